@@ -1,0 +1,29 @@
+# A road-car front-left double wishbone on 225/45 R17 tyres (loaded radius 305 mm).
+name: Road car front left (17 in)
+axle: front
+hardpoints:
+  upper_front:   [120, 450, 470]
+  upper_rear:    [-110, 450, 480]
+  upper_ball:    [-25, 690, 480]
+  lower_front:   [200, 380, 140]
+  lower_rear:    [-160, 390, 150]
+  lower_ball:    [0, 720, 135]
+  tie_rod_inner: [-150, 360, 200]
+  tie_rod_outer: [-140, 705, 205]
+wheel:
+  center: [0, 770, 305]
+  radius: 305
+  width: 225
+  camber_deg: -0.8
+  toe_deg: 0.1
+travel: { bump: 80, droop: 70 }
+rack:   { travel: [-70, 70] }
+vehicle:
+  wheelbase: 2700
+  cg_height: 520
+  brake_front_fraction: 0.7
+targets:
+  camber_gain_deg_per_mm: [-0.03, -0.005]
+  scrub_radius_mm: [-10, 60]
+  kpi_deg: [5, 15]
+  toe_deg: { over: travel, range: [-0.5, 0.5] }

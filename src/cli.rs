@@ -1,0 +1,261 @@
+//! The command line (SPEC §4): clap types, turned into calls on the library.
+
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use wishbone::design::Design;
+use wishbone::kinematics::columns;
+use wishbone::math::Real;
+use wishbone::output::write_atomic;
+use wishbone::sweep::{self, evaluate_targets, write_csv, write_json, Surface, Sweep, Table};
+use wishbone::Corner;
+
+/// How a command ended, as SPEC §4's exit status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// 0: success.
+    Ok,
+    /// 1: a check failed (a target, an image diff).
+    CheckFailed,
+}
+
+/// An error with the exit status it deserves.
+#[derive(Debug, thiserror::Error)]
+#[error("{source:#}")]
+pub struct Failure {
+    pub code: u8,
+    pub source: anyhow::Error,
+}
+
+/// Bad input or usage: exit 2.
+pub fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
+    Failure { code: 2, source: e.into() }
+}
+
+/// The environment cannot do it (e.g. no graphics adapter): exit 3.
+pub fn environment(e: impl Into<anyhow::Error>) -> Failure {
+    Failure { code: 3, source: e.into() }
+}
+
+#[derive(Debug, Parser)]
+#[command(name = "wishbone", version, about = "Closed-form SLA double-wishbone kinematics: sweeps, surfaces, renders, charts and reports",
+    long_about = "wishbone solves one corner of an SLA (short-long arm) double-wishbone suspension in closed form.\n\
+Axes: x forward, y left, z up (ISO 8855, body fixed); mm and degrees everywhere. A design file describes one LEFT corner.\n\
+Exit status: 0 success, 1 a check failed (targets, diff), 2 bad input or usage, 3 environment.")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Validate a design, print its design-position table and check its targets (exit 1 when one fails).
+    #[command(after_help = "Example:\n  wishbone check designs/fsae-front.yaml")]
+    Check(CheckArgs),
+    /// Every SPEC §3 column at each (rack, travel) pose, rows ordered by rack then travel.
+    #[command(after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json")]
+    Sweep(SweepArgs),
+    /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
+    #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
+    Surface(SurfaceArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+}
+
+/// Where and how a table is written.
+#[derive(Debug, Args)]
+pub struct TableOut {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to FILE (atomically: whole or not at all) instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// Comma-separated, one header line.
+    Csv,
+    /// An array of objects, keys in column order.
+    Json,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Wheel travel, mm (W_z − W_z at design, + bump): MIN:MAX:N or a comma list. Default: the design's -droop:bump:61.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub travel: Option<Vec<Real>>,
+    /// Rack displacement along +y, mm: MIN:MAX:N or a comma list. Default: 0. Front only.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub rack: Option<Vec<Real>>,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct SurfaceArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Lower-arm angle λ, degrees, absolute (as lambda_deg): MIN:MAX:N or a comma list.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub lambda: Vec<Real>,
+    /// Rack displacement, mm: MIN:MAX:N or a comma list. Default: 0.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub rack: Option<Vec<Real>>,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+/// `MIN:MAX:N` (N evenly spaced values, both ends included) or a comma list of values.
+pub fn parse_range(s: &str) -> Result<Vec<Real>, String> {
+    let num = |t: &str| -> Result<Real, String> {
+        let v: Real = t.trim().parse().map_err(|_| format!("`{t}` is not a number"))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("`{t}` is not a finite number"))
+        }
+    };
+    let parts: Vec<&str> = s.split(':').collect();
+    match parts.len() {
+        1 => s.split(',').map(num).collect(),
+        3 => {
+            let (min, max) = (num(parts[0])?, num(parts[1])?);
+            let n: usize = parts[2].trim().parse().map_err(|_| format!("`{}` is not a count of values (N in MIN:MAX:N)", parts[2]))?;
+            if n == 0 {
+                return Err("N in MIN:MAX:N must be at least 1".into());
+            }
+            if n == 1 && min != max {
+                return Err("MIN:MAX:1 is ambiguous: give N ≥ 2, or a single value".into());
+            }
+            if n > 10_000_000 {
+                return Err(format!("N = {n} is more than 10,000,000 values"));
+            }
+            if min > max {
+                return Err(format!("MIN ({min}) is greater than MAX ({max})"));
+            }
+            Ok(sweep::linspace(min, max, n))
+        }
+        _ => Err(format!("`{s}` is neither MIN:MAX:N nor a comma list")),
+    }
+}
+
+/// Loads a design and its corner; bad files are exit 2.
+pub fn load(path: &Path) -> Result<(Design, Corner), Failure> {
+    wishbone::load(path).map_err(bad_input)
+}
+
+/// Writes a table to `-o FILE` (atomically) or stdout.
+fn emit(table: &dyn Table, out: &TableOut) -> Result<(), Failure> {
+    let write = |w: &mut dyn Write| match out.format {
+        Format::Csv => write_csv(table, w),
+        Format::Json => write_json(table, w),
+    };
+    match &out.output {
+        Some(path) => write_atomic(path, write).with_context(|| format!("cannot write {}", path.display())).map_err(bad_input),
+        None => {
+            let stdout = std::io::stdout();
+            let mut lock = std::io::BufWriter::new(stdout.lock());
+            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(bad_input)
+        }
+    }
+}
+
+fn ignore_broken_pipe(e: std::io::Error) -> std::io::Result<()> {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        Ok(())
+    } else {
+        Err(e)
+    }
+}
+
+pub fn run(cli: Cli) -> Result<Outcome, Failure> {
+    match cli.command {
+        Command::Check(a) => check(&a),
+        Command::Sweep(a) => {
+            let (design, corner) = load(&a.design)?;
+            let travel = a.travel.unwrap_or_else(|| sweep::default_travel(&design));
+            let rack = a.rack.unwrap_or_else(|| vec![0.0]);
+            let s = Sweep::run(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            emit(&s, &a.out)?;
+            Ok(Outcome::Ok)
+        }
+        Command::Surface(a) => {
+            let (design, corner) = load(&a.design)?;
+            let rack = a.rack.unwrap_or_else(|| vec![0.0]);
+            let s = Surface::compute(&corner, &a.lambda, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            emit(&s, &a.out)?;
+            Ok(Outcome::Ok)
+        }
+    }
+}
+
+/// Significant-figure display for tables people read (CSV/JSON keep full precision).
+pub fn display(v: Real) -> String {
+    if v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let mag = v.abs().log10().floor() as i32;
+    let decimals = (5 - mag).clamp(0, 9) as usize;
+    let s = format!("{:.*}", decimals, v);
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
+    let (design, corner) = load(&a.design)?;
+    let pose_err = |e: wishbone::PoseError| bad_input(anyhow::anyhow!("{}: {e}", design.file));
+    let m = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
+    let mut out = String::new();
+    use std::fmt::Write as _;
+    let _ = writeln!(out, "{} — {} ({} axle)", design.name, design.file, design.axle.as_str());
+    let _ = writeln!(out, "sha256 {}", design.content_hash());
+    let slice = corner.at_rack(0.0).map_err(pose_err)?;
+    let (tmin, tmax) = slice.travel_range();
+    let _ = write!(out, "reachable travel at rack 0: {} … {} mm", display(tmin), display(tmax));
+    if let Some((rmin, rmax)) = corner.rack_range_at(corner.design_pose().lambda).filter(|_| design.rack.is_some()) {
+        let _ = write!(out, "; reachable rack at design: {} … {} mm", display(rmin), display(rmax));
+    }
+    let _ = writeln!(out, "\n\nDesign position");
+    for c in columns::for_design(design.axle, design.vehicle.is_some()) {
+        if let Some(v) = c.value(&m) {
+            let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, display(v), c.unit, c.label);
+        }
+    }
+    let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
+    let failed = results.iter().filter(|r| !r.pass).count();
+    if results.is_empty() {
+        let _ = writeln!(out, "\nNo targets.");
+    } else {
+        let _ = writeln!(out, "\nTargets: {} of {} met", results.len() - failed, results.len());
+        let mut sorted: Vec<_> = results.iter().collect();
+        sorted.sort_by_key(|r| r.pass);
+        for r in sorted {
+            let t = &r.target;
+            let value = if r.min == r.max { display(r.min) } else { format!("{} … {}", display(r.min), display(r.max)) };
+            let _ = writeln!(
+                out,
+                "  {}  {:<28} {:>22}  in [{}, {}] over {}",
+                if r.pass { "PASS" } else { "FAIL" },
+                t.quantity,
+                value,
+                display(t.min),
+                display(t.max),
+                t.scope.as_str()
+            );
+        }
+    }
+    print!("{out}");
+    Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
+}

@@ -1,0 +1,468 @@
+//! The design file (SPEC §2): one LEFT corner as hardpoints, read with serde_yaml into a validated
+//! [`Design`]. Every rejection is a [`DesignError`] naming the file, the key and, where known, the
+//! line and column.
+
+mod locate;
+mod raw;
+
+pub use locate::locate;
+
+use crate::kinematics::columns;
+use crate::math::{point, Point3, Real};
+use raw::{RawAxle, RawDesign};
+use std::fmt;
+use std::path::Path;
+
+/// Whether the corner is steered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Axle {
+    /// Steered: the tie rod's inner joint rides on the rack (2 DOF: λ and rack).
+    Front,
+    /// The tie rod's inner joint is fixed to the chassis (1 DOF: λ).
+    Rear,
+}
+
+impl Axle {
+    /// `front` or `rear`, as in the design file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Axle::Front => "front",
+            Axle::Rear => "rear",
+        }
+    }
+}
+
+/// The eight hardpoints at design (static) position, mm.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hardpoints {
+    /// UF, upper arm chassis pivot, front.
+    pub upper_front: Point3,
+    /// UR, upper arm chassis pivot, rear.
+    pub upper_rear: Point3,
+    /// KU, upper ball joint.
+    pub upper_ball: Point3,
+    /// DF, lower arm chassis pivot, front.
+    pub lower_front: Point3,
+    /// DR, lower arm chassis pivot, rear.
+    pub lower_rear: Point3,
+    /// KD, lower ball joint.
+    pub lower_ball: Point3,
+    /// RAT, the rack end (front, at rack 0) or the chassis point (rear).
+    pub tie_rod_inner: Point3,
+    /// WCT, the tie-rod joint on the knuckle.
+    pub tie_rod_outer: Point3,
+}
+
+impl Hardpoints {
+    /// Name (as in the design file) and position of each hardpoint, in file order.
+    pub fn named(&self) -> [(&'static str, Point3); 8] {
+        [
+            ("upper_front", self.upper_front),
+            ("upper_rear", self.upper_rear),
+            ("upper_ball", self.upper_ball),
+            ("lower_front", self.lower_front),
+            ("lower_rear", self.lower_rear),
+            ("lower_ball", self.lower_ball),
+            ("tie_rod_inner", self.tie_rod_inner),
+            ("tie_rod_outer", self.tie_rod_outer),
+        ]
+    }
+}
+
+/// The wheel, fixed to the knuckle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wheel {
+    /// W, the wheel centre at design.
+    pub center: Point3,
+    /// Loaded radius, mm.
+    pub radius: Real,
+    /// Tyre width, mm (drawing only).
+    pub width: Real,
+    /// Static camber at design, degrees (negative: top inboard).
+    pub camber_deg: Real,
+    /// Static toe at design, degrees (positive: toe-in).
+    pub toe_deg: Real,
+}
+
+/// Default sweep range of wheel travel, mm (both ≥ 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Travel {
+    pub bump: Real,
+    pub droop: Real,
+}
+
+/// Rack travel range, mm (front only); `min ≤ 0 ≤ max`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RackTravel {
+    pub min: Real,
+    pub max: Real,
+}
+
+/// Whole-vehicle figures for anti-dive/anti-squat and Ackermann.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Vehicle {
+    pub wheelbase: Real,
+    pub cg_height: Real,
+    /// Share of the braking force on the front axle, 0..1.
+    pub brake_front_fraction: Real,
+}
+
+/// Which poses a target constrains.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TargetScope {
+    /// The design position only.
+    Design,
+    /// Every pose of the default travel sweep (rack 0).
+    Travel,
+    /// Every pose of the default rack sweep (travel 0), front only.
+    Rack,
+}
+
+impl TargetScope {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            TargetScope::Design => "design",
+            TargetScope::Travel => "travel",
+            TargetScope::Rack => "rack",
+        }
+    }
+}
+
+/// A design target: `quantity` (a SPEC §3 column) must lie in `[min, max]` over `scope`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Target {
+    pub quantity: &'static str,
+    pub scope: TargetScope,
+    pub min: Real,
+    pub max: Real,
+}
+
+/// A validated design: one LEFT corner.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// Free text, shown in reports.
+    pub name: String,
+    /// The file it was read from, as given (for messages).
+    pub file: String,
+    pub axle: Axle,
+    pub hardpoints: Hardpoints,
+    pub wheel: Wheel,
+    pub travel: Travel,
+    /// Present exactly when `axle` is front.
+    pub rack: Option<RackTravel>,
+    pub vehicle: Option<Vehicle>,
+    pub targets: Vec<Target>,
+    source: String,
+}
+
+/// A design file that cannot be used, with where and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub struct DesignError {
+    pub file: String,
+    /// Dotted key, e.g. `hardpoints.upper_ball`; empty for the whole file.
+    pub key: String,
+    pub line: Option<usize>,
+    pub column: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for DesignError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file)?;
+        if let Some(line) = self.line {
+            write!(f, ":{line}")?;
+            if let Some(col) = self.column {
+                write!(f, ":{col}")?;
+            }
+        }
+        if !self.key.is_empty() {
+            write!(f, ": {}", self.key)?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl Design {
+    /// Reads and validates a design file.
+    pub fn load(path: &Path) -> Result<Design, DesignError> {
+        let file = path.display().to_string();
+        let source = std::fs::read_to_string(path).map_err(|e| DesignError {
+            file: file.clone(),
+            key: String::new(),
+            line: None,
+            column: None,
+            message: format!("cannot read the design file: {e}"),
+        })?;
+        Design::parse(&source, &file)
+    }
+
+    /// Parses and validates design text; `file` names it in messages.
+    pub fn parse(source: &str, file: &str) -> Result<Design, DesignError> {
+        let raw: RawDesign = serde_yaml::from_str(source).map_err(|e| yaml_error(&e, file))?;
+        Validator { source, file }.design(raw)
+    }
+
+    /// The design file's text, as read.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// A [`DesignError`] about `key` of this design, placed at the key's line where it can be found.
+    pub fn error_at(&self, key: &str, message: impl Into<String>) -> DesignError {
+        Validator { source: &self.source, file: &self.file }.error(key, message)
+    }
+
+    /// The rack range, `[0, 0]` for a rear corner.
+    pub fn rack_range(&self) -> (Real, Real) {
+        self.rack.map_or((0.0, 0.0), |r| (r.min, r.max))
+    }
+
+    /// A hex SHA-256 of the file's bytes: names the exact revision in reports.
+    pub fn content_hash(&self) -> String {
+        use sha2::{Digest, Sha256};
+        let digest = Sha256::digest(self.source.as_bytes());
+        digest.iter().map(|b| format!("{b:02x}")).collect()
+    }
+}
+
+/// serde_yaml's message is `path: reason at line L column C`; split it into our parts.
+fn yaml_error(e: &serde_yaml::Error, file: &str) -> DesignError {
+    let mut message = e.to_string();
+    let (line, column) = match e.location() {
+        Some(loc) => (Some(loc.line()), Some(loc.column())),
+        None => (None, None),
+    };
+    if let Some(i) = message.rfind(" at line ") {
+        message.truncate(i);
+    }
+    let mut key = String::new();
+    // serde_yaml prefixes the path of the failing value, e.g. `hardpoints.upper_ball: invalid type…`.
+    if let Some((path, rest)) = message.split_once(": ") {
+        let is_path = !path.is_empty()
+            && path.chars().all(|c| c.is_ascii_alphanumeric() || "_.[]-".contains(c));
+        if is_path {
+            key = path.to_string();
+            message = rest.to_string();
+        }
+    }
+    if key.is_empty() && message.contains("missing field") {
+        key = "(top level)".to_string();
+    }
+    let message = if message.starts_with("invalid type") || message.starts_with("invalid length") {
+        format!("wrong type: {}", message)
+    } else {
+        message
+    };
+    DesignError { file: file.to_string(), key, line, column, message }
+}
+
+struct Validator<'a> {
+    source: &'a str,
+    file: &'a str,
+}
+
+/// Below this (mm) two points count as coincident, or a point as lying on a line.
+const COINCIDENT_MM: Real = 1e-6;
+
+impl Validator<'_> {
+    fn error(&self, key: &str, message: impl Into<String>) -> DesignError {
+        let (line, column) = match locate(self.source, key) {
+            Some((l, c)) => (Some(l), Some(c)),
+            None => (None, None),
+        };
+        DesignError { file: self.file.to_string(), key: key.to_string(), line, column, message: message.into() }
+    }
+
+    fn finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.error(key, format!("not a finite number ({v})")))
+        }
+    }
+
+    fn point(&self, key: &str, p: [Real; 3]) -> Result<Point3, DesignError> {
+        for (i, v) in p.iter().enumerate() {
+            self.finite(&format!("{key}[{i}]"), *v)?;
+        }
+        Ok(point(p))
+    }
+
+    fn positive(&self, key: &str, v: Real) -> Result<Real, DesignError> {
+        let v = self.finite(key, v)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.error(key, format!("must be greater than 0 (got {v})")))
+        }
+    }
+
+    fn design(&self, raw: RawDesign) -> Result<Design, DesignError> {
+        let axle = match raw.axle {
+            RawAxle::Front => Axle::Front,
+            RawAxle::Rear => Axle::Rear,
+        };
+        let h = &raw.hardpoints;
+        let hp = Hardpoints {
+            upper_front: self.point("hardpoints.upper_front", h.upper_front)?,
+            upper_rear: self.point("hardpoints.upper_rear", h.upper_rear)?,
+            upper_ball: self.point("hardpoints.upper_ball", h.upper_ball)?,
+            lower_front: self.point("hardpoints.lower_front", h.lower_front)?,
+            lower_rear: self.point("hardpoints.lower_rear", h.lower_rear)?,
+            lower_ball: self.point("hardpoints.lower_ball", h.lower_ball)?,
+            tie_rod_inner: self.point("hardpoints.tie_rod_inner", h.tie_rod_inner)?,
+            tie_rod_outer: self.point("hardpoints.tie_rod_outer", h.tie_rod_outer)?,
+        };
+        self.geometry(&hp)?;
+        let w = &raw.wheel;
+        let wheel = Wheel {
+            center: self.point("wheel.center", w.center)?,
+            radius: self.positive("wheel.radius", w.radius)?,
+            width: self.positive("wheel.width", w.width)?,
+            camber_deg: self.finite("wheel.camber_deg", w.camber_deg)?,
+            toe_deg: self.finite("wheel.toe_deg", w.toe_deg)?,
+        };
+        for (key, v) in [("wheel.camber_deg", wheel.camber_deg), ("wheel.toe_deg", wheel.toe_deg)] {
+            if v.abs() >= 45.0 {
+                return Err(self.error(key, format!("{v}° is not a plausible static angle (|angle| < 45°)")));
+            }
+        }
+        if (wheel.center - hp.upper_ball).norm() < COINCIDENT_MM || (wheel.center - hp.lower_ball).norm() < COINCIDENT_MM {
+            // Not degenerate in itself, but almost certainly a copy-paste slip.
+            return Err(self.error("wheel.center", "coincides with a ball joint"));
+        }
+
+        let travel = match &raw.travel {
+            Some(t) => {
+                let bump = self.finite("travel.bump", t.bump)?;
+                let droop = self.finite("travel.droop", t.droop)?;
+                if bump < 0.0 || droop < 0.0 {
+                    return Err(self.error(if bump < 0.0 { "travel.bump" } else { "travel.droop" }, "must be ≥ 0 (both are distances from design)"));
+                }
+                if bump + droop == 0.0 {
+                    return Err(self.error("travel", "bump and droop are both 0: the sweep would be a single pose"));
+                }
+                Travel { bump, droop }
+            }
+            None => return Err(self.error("", "missing field `travel`")),
+        };
+
+        let rack = match (axle, &raw.rack) {
+            (Axle::Rear, Some(_)) => {
+                return Err(self.error("rack", "a rear corner has no rack: its tie rod is fixed to the chassis (remove `rack`, or set `axle: front`)"));
+            }
+            (Axle::Rear, None) => None,
+            (Axle::Front, None) => return Err(self.error("", "missing field `rack` (a front corner needs its rack travel)")),
+            (Axle::Front, Some(r)) => {
+                let min = self.finite("rack.travel[0]", r.travel[0])?;
+                let max = self.finite("rack.travel[1]", r.travel[1])?;
+                if !(min <= 0.0 && 0.0 <= max && min < max) {
+                    return Err(self.error("rack.travel", format!("must be [min, max] with min ≤ 0 ≤ max and min < max (got [{min}, {max}])")));
+                }
+                Some(RackTravel { min, max })
+            }
+        };
+
+        let vehicle = match &raw.vehicle {
+            None => None,
+            Some(v) => {
+                let brake = self.finite("vehicle.brake_front_fraction", v.brake_front_fraction)?;
+                if !(0.0..=1.0).contains(&brake) {
+                    return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {brake})")));
+                }
+                Some(Vehicle {
+                    wheelbase: self.positive("vehicle.wheelbase", v.wheelbase)?,
+                    cg_height: self.positive("vehicle.cg_height", v.cg_height)?,
+                    brake_front_fraction: brake,
+                })
+            }
+        };
+
+        let mut targets = Vec::new();
+        for (name, t) in raw.targets.map(|t| t.0).unwrap_or_default() {
+            let key = format!("targets.{name}");
+            let Some(column) = columns::by_name(&name) else {
+                return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see SPEC §3), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg")));
+            };
+            if !column.applies(axle, vehicle.is_some()) {
+                return Err(self.error(&key, format!("`{name}` is not defined for this design ({} axle{})", axle.as_str(), if vehicle.is_some() { "" } else { ", no `vehicle`" })));
+            }
+            let scope = match t.over.as_deref() {
+                None | Some("design") => TargetScope::Design,
+                Some("travel") => TargetScope::Travel,
+                Some("rack") if axle == Axle::Front => TargetScope::Rack,
+                Some("rack") => return Err(self.error(&format!("{key}.over"), "`over: rack` needs a front (steered) corner")),
+                Some(other) => return Err(self.error(&format!("{key}.over"), format!("unknown scope `{other}`: expected design, travel or rack"))),
+            };
+            let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
+            let max = self.finite(&format!("{key}.range[1]"), t.range[1])?;
+            if min > max {
+                return Err(self.error(&key, format!("range [{min}, {max}] is empty: min must not exceed max")));
+            }
+            targets.push(Target { quantity: column.name, scope, min, max });
+        }
+
+        Ok(Design {
+            name: raw.name,
+            file: self.file.to_string(),
+            axle,
+            hardpoints: hp,
+            wheel,
+            travel,
+            rack,
+            vehicle,
+            targets,
+            source: self.source.to_string(),
+        })
+    }
+
+    /// Degenerate geometry: zero-length arms, pivot axes, kingpin or tie rod.
+    fn geometry(&self, h: &Hardpoints) -> Result<(), DesignError> {
+        let same = |a: Point3, b: Point3| (a - b).norm() < COINCIDENT_MM;
+        let on_line = |p: Point3, a: Point3, b: Point3| {
+            let d = (b - a).normalize();
+            let v = p - a;
+            (v - d * v.dot(&d)).norm() < COINCIDENT_MM
+        };
+        let pairs = [
+            ("hardpoints.upper_rear", h.upper_front, h.upper_rear, "coincides with upper_front: the upper arm's pivot axis has zero length"),
+            ("hardpoints.lower_rear", h.lower_front, h.lower_rear, "coincides with lower_front: the lower arm's pivot axis has zero length"),
+            ("hardpoints.lower_ball", h.upper_ball, h.lower_ball, "coincides with upper_ball: the kingpin has zero length"),
+            ("hardpoints.tie_rod_outer", h.tie_rod_inner, h.tie_rod_outer, "coincides with tie_rod_inner: the tie rod has zero length"),
+        ];
+        for (key, a, b, why) in pairs {
+            if same(a, b) {
+                return Err(self.error(key, why));
+            }
+        }
+        let lines = [
+            ("hardpoints.upper_ball", h.upper_ball, h.upper_front, h.upper_rear, "lies on the upper arm's pivot axis (upper_front–upper_rear): the arm has zero length"),
+            ("hardpoints.lower_ball", h.lower_ball, h.lower_front, h.lower_rear, "lies on the lower arm's pivot axis (lower_front–lower_rear): the arm has zero length"),
+            ("hardpoints.tie_rod_outer", h.tie_rod_outer, h.lower_ball, h.upper_ball, "lies on the kingpin axis (lower_ball–upper_ball): the tie rod cannot steer the knuckle"),
+        ];
+        for (key, p, a, b, why) in lines {
+            if on_line(p, a, b) {
+                return Err(self.error(key, why));
+            }
+        }
+        for (key, a, b, what) in [
+            ("hardpoints.upper_rear", h.upper_front, h.upper_rear, "the upper arm's pivot axis"),
+            ("hardpoints.lower_rear", h.lower_front, h.lower_rear, "the lower arm's pivot axis"),
+        ] {
+            let d = (b - a).normalize();
+            if d.z.abs() > 1.0 - 1e-9 {
+                return Err(self.error(key, format!("{what} is vertical: an arm's angle is measured from the horizontal about its pivot axis")));
+            }
+        }
+        let k = (h.upper_ball - h.lower_ball).normalize();
+        if k.z.abs() < 1e-9 {
+            return Err(self.error("hardpoints.upper_ball", "the kingpin (lower_ball → upper_ball) is horizontal"));
+        }
+        if k.z < 0.0 {
+            return Err(self.error("hardpoints.upper_ball", "upper_ball is below lower_ball: the kingpin must point up (swap them?)"));
+        }
+        Ok(())
+    }
+}

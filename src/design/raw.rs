@@ -1,0 +1,136 @@
+//! The design file exactly as written (SPEC §2), before validation. serde_yaml lives here.
+
+use serde::de::{self, MapAccess, SeqAccess, Visitor};
+use serde::Deserialize;
+use std::fmt;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDesign {
+    pub name: String,
+    pub axle: RawAxle,
+    pub hardpoints: RawHardpoints,
+    pub wheel: RawWheel,
+    pub travel: Option<RawTravel>,
+    pub rack: Option<RawRack>,
+    pub vehicle: Option<RawVehicle>,
+    pub targets: Option<RawTargets>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum RawAxle {
+    Front,
+    Rear,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHardpoints {
+    pub upper_front: [f64; 3],
+    pub upper_rear: [f64; 3],
+    pub upper_ball: [f64; 3],
+    pub lower_front: [f64; 3],
+    pub lower_rear: [f64; 3],
+    pub lower_ball: [f64; 3],
+    pub tie_rod_inner: [f64; 3],
+    pub tie_rod_outer: [f64; 3],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawWheel {
+    pub center: [f64; 3],
+    pub radius: f64,
+    pub width: f64,
+    pub camber_deg: f64,
+    pub toe_deg: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTravel {
+    pub bump: f64,
+    pub droop: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRack {
+    pub travel: [f64; 2],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawVehicle {
+    pub wheelbase: f64,
+    pub cg_height: f64,
+    pub brake_front_fraction: f64,
+}
+
+/// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).
+#[derive(Debug, Default)]
+pub struct RawTargets(pub Vec<(String, RawTarget)>);
+
+/// One target: `[min, max]` at design, or `{ over: travel|rack|design, range: [min, max] }`.
+#[derive(Debug, Clone)]
+pub struct RawTarget {
+    pub over: Option<String>,
+    pub range: [f64; 2],
+}
+
+impl<'de> Deserialize<'de> for RawTargets {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawTargets;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a mapping from quantity names to ranges")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawTargets, A::Error> {
+                let mut out: Vec<(String, RawTarget)> = Vec::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    if out.iter().any(|(k, _)| *k == key) {
+                        return Err(de::Error::custom(format_args!("duplicate target `{key}`")));
+                    }
+                    let value = map.next_value::<RawTarget>()?;
+                    out.push((key, value));
+                }
+                Ok(RawTargets(out))
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
+impl<'de> Deserialize<'de> for RawTarget {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawTarget;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a range [min, max] or a mapping { over: travel|rack|design, range: [min, max] }")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<RawTarget, A::Error> {
+                let range = <[f64; 2]>::deserialize(de::value::SeqAccessDeserializer::new(seq))?;
+                Ok(RawTarget { over: None, range })
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawTarget, A::Error> {
+                let mut over = None;
+                let mut range = None;
+                while let Some(key) = map.next_key::<String>()? {
+                    match key.as_str() {
+                        "over" => over = Some(map.next_value::<String>()?),
+                        "range" => range = Some(map.next_value::<[f64; 2]>()?),
+                        other => {
+                            return Err(de::Error::unknown_field(other, &["over", "range"]));
+                        }
+                    }
+                }
+                let range = range.ok_or_else(|| de::Error::missing_field("range"))?;
+                Ok(RawTarget { over, range })
+            }
+        }
+        d.deserialize_any(V)
+    }
+}

@@ -1,0 +1,591 @@
+//! The seed's closed form (chapter 3): the SLA corner as a spatial four-bar.
+//!
+//! Stage 1 ([`Corner::arms`]): the lower arm angle λ fixes KD (eq. 3.2); the upper ball KU must sit
+//! at the knuckle length d from it, which in ΣTU is `A cos τ + B sin τ + C = 0` (eq. 3.5, 3.6),
+//! solved for τ(λ) by the half-angle substitution. KU, KD give the kingpin (eq. 3.10).
+//! Stage 2 ([`ArmPose::knuckle`]): in ΣTK the tie-rod joint WCT runs on a circle of radius r about
+//! the kingpin; the tie rod of length Lt from RAT (moved by the rack, eq. 3.12) gives
+//! `AA cos ρ + BB sin ρ + CC = 0` (eq. 3.15, 3.17), solved the same way for ρ(λ, rack).
+//! ΣTC then carries the wheel centre W and spin axis (eq. 3.19, 3.20).
+
+use super::frames::{kingpin_axes, knuckle_axes, ArmFrame};
+use super::trig;
+use crate::design::{Axle, Design, DesignError, Vehicle};
+use crate::math::{deg, Matrix3, Point3, Real, Rotation3, UnitVector3, Vector3};
+use nalgebra::{IsometryMatrix3, Translation3};
+
+/// The rigid motion of the knuckle from its design position to a pose.
+pub type KnuckleMotion = IsometryMatrix3<Real>;
+
+/// A solved corner, ready to be posed: the frames and lengths of the seed, fixed at design.
+#[derive(Debug, Clone)]
+pub struct Corner {
+    pub axle: Axle,
+    /// ΣTU.
+    upper: ArmFrame,
+    /// ΣTD.
+    lower: ArmFrame,
+    /// d, the knuckle length |KU − KD|.
+    kingpin_length: Real,
+    /// The branch of τ(λ) continuous with the design.
+    tau_branch: Real,
+    /// KO = KD + s·k: where the tie-rod joint projects on the kingpin.
+    ko_offset: Real,
+    /// r, the distance of WCT from the kingpin.
+    steer_radius: Real,
+    /// RAT at rack 0.
+    tie_rod_inner: Point3,
+    /// Lt, the tie-rod length.
+    tie_rod_length: Real,
+    /// The branch of ρ(λ, rack) continuous with the design.
+    rho_branch: Real,
+    /// KO and ΣTC at design: the knuckle's reference placement.
+    ko0: Point3,
+    tc0: Matrix3<Real>,
+    /// W and the spin axis at design.
+    wheel_center0: Point3,
+    spin_axis0: UnitVector3,
+    /// The loaded radius.
+    pub radius: Real,
+    /// Whole-vehicle figures, when the design gives them.
+    pub vehicle: Option<Vehicle>,
+    /// The pose at design (λ₀, rack 0).
+    design_pose: Pose,
+}
+
+/// The seed's first stage at one λ: both ball joints and the kingpin.
+#[derive(Debug, Clone, Copy)]
+pub struct ArmPose {
+    /// λ, the lower arm angle, rad.
+    pub lambda: Real,
+    /// τ(λ), the upper arm angle, rad.
+    pub tau: Real,
+    /// KD.
+    pub lower_ball: Point3,
+    /// KU.
+    pub upper_ball: Point3,
+    /// k = unit(KU − KD).
+    pub kingpin: UnitVector3,
+    /// ΣTK.
+    tk: Matrix3<Real>,
+    /// KO, the origin of ΣTK.
+    ko: Point3,
+}
+
+/// A complete pose of the corner at (λ, rack).
+#[derive(Debug, Clone, Copy)]
+pub struct Pose {
+    /// λ, rad.
+    pub lambda: Real,
+    /// τ, rad.
+    pub tau: Real,
+    /// ρ, rad.
+    pub rho: Real,
+    /// Rack displacement along +y, mm (0 for rear).
+    pub rack: Real,
+    /// KD.
+    pub lower_ball: Point3,
+    /// KU.
+    pub upper_ball: Point3,
+    /// RAT, moved by the rack.
+    pub tie_rod_inner: Point3,
+    /// WCT.
+    pub tie_rod_outer: Point3,
+    /// k = unit(KU − KD).
+    pub kingpin: UnitVector3,
+    /// W.
+    pub wheel_center: Point3,
+    /// a, the spin axis, outboard.
+    pub spin_axis: UnitVector3,
+    /// Design → pose, for any point fixed to the knuckle (and the wheel).
+    pub knuckle: KnuckleMotion,
+}
+
+impl Pose {
+    /// Where a point fixed to the knuckle, given at its design position, is in this pose.
+    pub fn knuckle_point(&self, design_point: Point3) -> Point3 {
+        self.knuckle * design_point
+    }
+}
+
+/// A pose the linkage cannot take.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PoseError {
+    #[error("travel {travel} mm at rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm")]
+    Travel { travel: Real, rack: Real, min: Real, max: Real },
+    #[error("λ = {lambda_deg}° at rack {rack} mm is outside the reachable range {min_deg:.4}° … {max_deg:.4}°")]
+    Lambda { lambda_deg: Real, rack: Real, min_deg: Real, max_deg: Real },
+    #[error("rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm at travel {travel} mm")]
+    Rack { rack: Real, travel: Real, min: Real, max: Real },
+    #[error("a rear corner has no rack: rack must be 0 (got {rack} mm)")]
+    RackOnRear { rack: Real },
+    #[error("{what} is not a finite number")]
+    NotFinite { what: &'static str },
+}
+
+/// How far either side of the design λ we look for the edge of the reachable range: beyond ±90° an
+/// arm would have swung through its pivot's vertical.
+const LAMBDA_SEARCH: Real = std::f64::consts::FRAC_PI_2;
+
+impl Corner {
+    /// Sets up the seed's frames and lengths from a validated design and checks that the closed form
+    /// reassembles the linkage at design.
+    pub fn new(design: &Design) -> Result<Corner, DesignError> {
+        let h = &design.hardpoints;
+        let upper = ArmFrame::new(h.upper_front, h.upper_rear, h.upper_ball);
+        let lower = ArmFrame::new(h.lower_front, h.lower_rear, h.lower_ball);
+        let kingpin_length = (h.upper_ball - h.lower_ball).norm();
+        let k = UnitVector3::new_normalize(h.upper_ball - h.lower_ball);
+        let ko_offset = (h.tie_rod_outer - h.lower_ball).dot(&k);
+        let ko0 = h.lower_ball + k.into_inner() * ko_offset;
+        let radial = h.tie_rod_outer - ko0;
+        let steer_radius = radial.norm();
+        let tc0 = knuckle_axes(&k, &(radial / steer_radius));
+        let (camber, toe) = (design.wheel.camber_deg.to_radians(), design.wheel.toe_deg.to_radians());
+        let spin_axis0 = UnitVector3::new_normalize(Vector3::new(camber.cos() * toe.sin(), camber.cos() * toe.cos(), -camber.sin()));
+
+        let mut corner = Corner {
+            axle: design.axle,
+            upper,
+            lower,
+            kingpin_length,
+            tau_branch: 1.0,
+            ko_offset,
+            steer_radius,
+            tie_rod_inner: h.tie_rod_inner,
+            tie_rod_length: (h.tie_rod_outer - h.tie_rod_inner).norm(),
+            rho_branch: 1.0,
+            ko0,
+            tc0,
+            wheel_center0: design.wheel.center,
+            spin_axis0,
+            radius: design.wheel.radius,
+            vehicle: design.vehicle,
+            design_pose: placeholder_pose(design),
+        };
+
+        let lambda0 = lower.angle_of(h.lower_ball);
+        let tau0 = upper.angle_of(h.upper_ball);
+        corner.design_pose.lambda = lambda0;
+        let (a, b, c) = corner.tau_coefficients(lower.ball_at(lambda0));
+        let assemble_err = |what: String| design.error_at("hardpoints", format!("the linkage cannot assemble at the design position: {what}"));
+        if trig::margin(a, b, c) < 1e-12 {
+            return Err(assemble_err("the arms are at a dead centre (upper and lower arm cannot be told apart from their toggle position)".into()));
+        }
+        corner.tau_branch = trig::branch_of(a, b, c, tau0);
+        let arms = corner.arms(lambda0).map_err(|e| assemble_err(e.to_string()))?;
+        let rho0 = {
+            let v = h.tie_rod_outer - arms.ko;
+            v.dot(&arms.tk.column(1)).atan2(v.dot(&arms.tk.column(0)))
+        };
+        let (aa, bb, cc) = corner.rho_coefficients(&arms, 0.0);
+        if trig::margin(aa, bb, cc) < 1e-12 {
+            return Err(assemble_err("the tie rod is in line with the steering arm (a dead centre of the steering)".into()));
+        }
+        corner.rho_branch = trig::branch_of(aa, bb, cc, rho0);
+        let pose = corner.knuckle(&arms, 0.0).ok_or_else(|| assemble_err("the tie rod cannot reach the knuckle".into()))?;
+        // The closed form must give back the hardpoints it was built from.
+        for (name, solved, given) in [
+            ("upper_ball", pose.upper_ball, h.upper_ball),
+            ("lower_ball", pose.lower_ball, h.lower_ball),
+            ("tie_rod_outer", pose.tie_rod_outer, h.tie_rod_outer),
+            ("wheel.center", pose.wheel_center, design.wheel.center),
+        ] {
+            let err = (solved - given).norm();
+            if !(err < 1e-6) {
+                return Err(assemble_err(format!("{name} solves to {err:.3e} mm from its given position")));
+            }
+        }
+        corner.design_pose = pose;
+        Ok(corner)
+    }
+
+    /// The pose at design (λ₀, rack 0).
+    pub fn design_pose(&self) -> &Pose {
+        &self.design_pose
+    }
+
+    /// ΣTU and ΣTD (upper, lower).
+    pub fn arm_frames(&self) -> (&ArmFrame, &ArmFrame) {
+        (&self.upper, &self.lower)
+    }
+
+    /// W and the spin axis at design.
+    pub fn design_wheel(&self) -> (Point3, UnitVector3) {
+        (self.wheel_center0, self.spin_axis0)
+    }
+
+    /// A, B, C of eq. 3.6 for the lower ball at `kd`: |KU(τ) − KD|² = d² in ΣTU.
+    fn tau_coefficients(&self, kd: Point3) -> (Real, Real, Real) {
+        let p = self.upper.axes.transpose() * (kd - self.upper.origin);
+        let lu = self.upper.length;
+        let d = self.kingpin_length;
+        (-2.0 * lu * p.y, -2.0 * lu * p.z, lu * lu + p.norm_squared() - d * d)
+    }
+
+    /// AA, BB, CC of eq. 3.17: |WCT(ρ) − RAT|² = Lt² in ΣTK.
+    fn rho_coefficients(&self, arms: &ArmPose, rack: Real) -> (Real, Real, Real) {
+        let rat = self.tie_rod_inner + Vector3::new(0.0, rack, 0.0);
+        let q = arms.tk.transpose() * (rat - arms.ko);
+        let r = self.steer_radius;
+        let lt = self.tie_rod_length;
+        (-2.0 * r * q.x, -2.0 * r * q.y, r * r + q.norm_squared() - lt * lt)
+    }
+
+    /// Stage 1 at lower arm angle `lambda` (rad): τ(λ), KU, KD and the kingpin.
+    pub fn arms(&self, lambda: Real) -> Result<ArmPose, PoseError> {
+        if !lambda.is_finite() {
+            return Err(PoseError::NotFinite { what: "λ" });
+        }
+        self.try_arms(lambda).ok_or_else(|| self.lambda_error(lambda, 0.0))
+    }
+
+    /// Stage 1 without the error report (which searches the reachable range, through this).
+    fn try_arms(&self, lambda: Real) -> Option<ArmPose> {
+        let kd = self.lower.ball_at(lambda);
+        let (a, b, c) = self.tau_coefficients(kd);
+        let tau = trig::solve(a, b, c, self.tau_branch)?;
+        let ku = self.upper.ball_at(tau);
+        let k = UnitVector3::new_normalize(ku - kd);
+        let tk = kingpin_axes(&k);
+        let ko = kd + k.into_inner() * self.ko_offset;
+        Some(ArmPose { lambda, tau, lower_ball: kd, upper_ball: ku, kingpin: k, tk, ko })
+    }
+
+    /// Stage 2: the knuckle at `rack` for the arms `arms`; `None` where the tie rod cannot reach.
+    pub fn knuckle(&self, arms: &ArmPose, rack: Real) -> Option<Pose> {
+        let (aa, bb, cc) = self.rho_coefficients(arms, rack);
+        let rho = trig::solve(aa, bb, cc, self.rho_branch)?;
+        let (s, c) = rho.sin_cos();
+        let radial = arms.tk * Vector3::new(c, s, 0.0);
+        let wct = arms.ko + radial * self.steer_radius;
+        let k = arms.kingpin.into_inner();
+        let tc = knuckle_axes(&k, &radial);
+        // Design → pose: p ↦ KO + TC·TC0ᵀ (p − KO0).
+        let rotation = Rotation3::from_matrix_unchecked(tc * self.tc0.transpose());
+        let translation = arms.ko.coords - rotation * self.ko0.coords;
+        let knuckle = KnuckleMotion::from_parts(Translation3::from(translation), rotation);
+        Some(Pose {
+            lambda: arms.lambda,
+            tau: arms.tau,
+            rho,
+            rack,
+            lower_ball: arms.lower_ball,
+            upper_ball: arms.upper_ball,
+            tie_rod_inner: self.tie_rod_inner + Vector3::new(0.0, rack, 0.0),
+            tie_rod_outer: wct,
+            kingpin: arms.kingpin,
+            wheel_center: knuckle * self.wheel_center0,
+            spin_axis: UnitVector3::new_unchecked(rotation * self.spin_axis0.into_inner()),
+            knuckle,
+        })
+    }
+
+    /// The pose at (λ, rack): the seed's W(λ, rack) surface.
+    pub fn pose(&self, lambda: Real, rack: Real) -> Result<Pose, PoseError> {
+        self.check_rack(rack)?;
+        if !lambda.is_finite() {
+            return Err(PoseError::NotFinite { what: "λ" });
+        }
+        self.try_pose(lambda, rack).ok_or_else(|| self.lambda_error(lambda, rack))
+    }
+
+    fn try_pose(&self, lambda: Real, rack: Real) -> Option<Pose> {
+        self.try_arms(lambda).and_then(|a| self.knuckle(&a, rack))
+    }
+
+    fn check_rack(&self, rack: Real) -> Result<(), PoseError> {
+        if !rack.is_finite() {
+            return Err(PoseError::NotFinite { what: "rack" });
+        }
+        if self.axle == Axle::Rear && rack != 0.0 {
+            return Err(PoseError::RackOnRear { rack });
+        }
+        Ok(())
+    }
+
+    fn reachable(&self, lambda: Real, rack: Real) -> bool {
+        self.try_pose(lambda, rack).is_some()
+    }
+
+    /// The reachable interval of λ (rad) at `rack` containing the design λ₀, found by stepping out
+    /// from λ₀ and bisecting the edge to full precision; `None` where λ₀ itself is unreachable.
+    pub fn lambda_range(&self, rack: Real) -> Option<(Real, Real)> {
+        let lambda0 = self.design_pose.lambda;
+        if !self.reachable(lambda0, rack) {
+            return None;
+        }
+        let edge = |dir: Real| {
+            let step = 0.5_f64.to_radians();
+            let mut good = lambda0;
+            let mut bad = None;
+            let mut x = lambda0;
+            while (x - lambda0).abs() < LAMBDA_SEARCH {
+                x = (x + dir * step).clamp(lambda0 - LAMBDA_SEARCH, lambda0 + LAMBDA_SEARCH);
+                if self.reachable(x, rack) {
+                    good = x;
+                } else {
+                    bad = Some(x);
+                    break;
+                }
+            }
+            let Some(mut bad) = bad else { return good };
+            for _ in 0..80 {
+                let mid = 0.5 * (good + bad);
+                if mid == good || mid == bad {
+                    break;
+                }
+                if self.reachable(mid, rack) {
+                    good = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+            good
+        };
+        Some((edge(-1.0), edge(1.0)))
+    }
+
+    /// The reachable rack interval at lower arm angle `lambda`, by stepping out from rack 0 and
+    /// bisecting; `None` when rack 0 itself is unreachable there.
+    pub fn rack_range_at(&self, lambda: Real) -> Option<(Real, Real)> {
+        let arms = self.try_arms(lambda)?;
+        if self.axle == Axle::Rear {
+            return self.knuckle(&arms, 0.0).map(|_| (0.0, 0.0));
+        }
+        let ok = |r: Real| self.knuckle(&arms, r).is_some();
+        if !ok(0.0) {
+            return None;
+        }
+        let limit = 4.0 * self.tie_rod_length + 4.0 * self.steer_radius;
+        let edge = |dir: Real| {
+            let step = self.steer_radius / 20.0;
+            let (mut good, mut bad) = (0.0, None);
+            let mut x: Real = 0.0;
+            while x.abs() < limit {
+                x += dir * step;
+                if ok(x) {
+                    good = x;
+                } else {
+                    bad = Some(x);
+                    break;
+                }
+            }
+            let Some(mut bad) = bad else { return good };
+            for _ in 0..80 {
+                let mid = 0.5 * (good + bad);
+                if mid == good || mid == bad {
+                    break;
+                }
+                if ok(mid) {
+                    good = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+            good
+        };
+        Some((edge(-1.0), edge(1.0)))
+    }
+
+    fn lambda_error(&self, lambda: Real, rack: Real) -> PoseError {
+        match self.lambda_range(rack) {
+            Some((lo, hi)) => PoseError::Lambda { lambda_deg: deg(lambda), rack, min_deg: deg(lo), max_deg: deg(hi) },
+            None => {
+                let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
+                PoseError::Rack { rack, travel: 0.0, min, max }
+            }
+        }
+    }
+
+    /// Poses by wheel travel at one rack position: see [`RackSlice`].
+    pub fn at_rack(&self, rack: Real) -> Result<RackSlice<'_>, PoseError> {
+        self.check_rack(rack)?;
+        let Some((lo, hi)) = self.lambda_range(rack) else {
+            let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
+            return Err(PoseError::Rack { rack, travel: 0.0, min, max });
+        };
+        let wz = |l: Real| self.try_pose(l, rack).map_or(Real::NAN, |p| p.wheel_center.z);
+        let lambda0 = self.design_pose.lambda.clamp(lo, hi);
+        // The branch of W_z(λ) through λ₀ on which W_z is monotonic: walk out to each edge and stop
+        // at a turning point.
+        let walk = |to: Real| {
+            let n = 256;
+            let mut prev_l = lambda0;
+            let mut prev = wz(lambda0);
+            let mut dir = 0.0;
+            for i in 1..=n {
+                let l = lambda0 + (to - lambda0) * (i as Real / n as Real);
+                let z = wz(l);
+                if !z.is_finite() {
+                    break;
+                }
+                let s = (z - prev).signum();
+                if dir == 0.0 {
+                    dir = s;
+                } else if s != dir {
+                    break;
+                }
+                prev_l = l;
+                prev = z;
+            }
+            prev_l
+        };
+        let (a, b) = (walk(lo), walk(hi));
+        Ok(RackSlice { corner: self, rack, lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b) })
+    }
+
+    /// The pose at wheel travel `travel` (W_z − W_z at design, mm) and `rack`.
+    pub fn pose_at_travel(&self, travel: Real, rack: Real) -> Result<Pose, PoseError> {
+        self.at_rack(rack)?.pose_at_travel(travel)
+    }
+
+    /// W_z at design.
+    pub fn design_wheel_z(&self) -> Real {
+        self.design_pose.wheel_center.z
+    }
+}
+
+/// The corner at a fixed rack, with the λ interval on which W_z(λ) is monotonic, so that a wheel
+/// travel has exactly one pose.
+#[derive(Debug, Clone, Copy)]
+pub struct RackSlice<'a> {
+    corner: &'a Corner,
+    pub rack: Real,
+    lambda_lo: Real,
+    lambda_hi: Real,
+    wz_lo: Real,
+    wz_hi: Real,
+}
+
+impl RackSlice<'_> {
+    /// The reachable travel at this rack (min, max), mm.
+    pub fn travel_range(&self) -> (Real, Real) {
+        let z0 = self.corner.design_wheel_z();
+        let (a, b) = (self.wz_lo - z0, self.wz_hi - z0);
+        (a.min(b), a.max(b))
+    }
+
+    /// The pose at `travel`: λ solved by Brent's method on the closed form, to W_z within 1e-11 mm.
+    pub fn pose_at_travel(&self, travel: Real) -> Result<Pose, PoseError> {
+        if !travel.is_finite() {
+            return Err(PoseError::NotFinite { what: "travel" });
+        }
+        let (min, max) = self.travel_range();
+        // The edges come from bisection to full precision, so a request at the edge itself passes.
+        let slack = 1e-9;
+        if travel < min - slack || travel > max + slack {
+            return Err(PoseError::Travel { travel, rack: self.rack, min, max });
+        }
+        let target = self.corner.design_wheel_z() + travel;
+        let f = |l: Real| match self.corner.pose(l, self.rack) {
+            Ok(p) => Ok((p.wheel_center.z - target, p)),
+            Err(e) => Err(e),
+        };
+        let (mut a, mut b) = (self.lambda_lo, self.lambda_hi);
+        // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
+        let lambda0 = self.corner.design_pose.lambda;
+        if a < lambda0 && lambda0 < b {
+            let (f0, p0) = f(lambda0)?;
+            if f0 == 0.0 {
+                return Ok(p0);
+            }
+            let (fa, _) = f(a)?;
+            if fa.signum() == f0.signum() {
+                a = lambda0;
+            } else {
+                b = lambda0;
+            }
+        }
+        let (mut fa, pa) = f(a)?;
+        let (mut fb, pb) = f(b)?;
+        if fa == 0.0 {
+            return Ok(pa);
+        }
+        if fb == 0.0 {
+            return Ok(pb);
+        }
+        if fa.signum() == fb.signum() {
+            // Only within `slack` of an edge: take the nearer edge.
+            return Ok(if fa.abs() < fb.abs() { pa } else { pb });
+        }
+        // Brent's method (Brent 1973, as in Numerical Recipes' zbrent).
+        let mut c = a;
+        let mut fc = fa;
+        let mut d = b - a;
+        let mut e = d;
+        for _ in 0..200 {
+            if fb.signum() == fc.signum() {
+                c = a;
+                fc = fa;
+                d = b - a;
+                e = d;
+            }
+            if fc.abs() < fb.abs() {
+                a = b;
+                b = c;
+                c = a;
+                fa = fb;
+                fb = fc;
+                fc = fa;
+            }
+            let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
+            let m = 0.5 * (c - b);
+            if m.abs() <= tol || fb.abs() < 1e-11 {
+                break;
+            }
+            if e.abs() >= tol && fa.abs() > fb.abs() {
+                let s = fb / fa;
+                let (mut p, mut q);
+                if a == c {
+                    p = 2.0 * m * s;
+                    q = 1.0 - s;
+                } else {
+                    let qq = fa / fc;
+                    let r = fb / fc;
+                    p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                    q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+                }
+                if p > 0.0 {
+                    q = -q;
+                } else {
+                    p = -p;
+                }
+                if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                    e = d;
+                    d = p / q;
+                } else {
+                    d = m;
+                    e = d;
+                }
+            } else {
+                d = m;
+                e = d;
+            }
+            a = b;
+            fa = fb;
+            b += if d.abs() > tol { d } else { tol.copysign(m) };
+            fb = f(b)?.0;
+        }
+        self.corner.pose(b, self.rack)
+    }
+}
+
+/// Stands in for the design pose while [`Corner::new`] is still computing it.
+fn placeholder_pose(design: &Design) -> Pose {
+    let h = &design.hardpoints;
+    Pose {
+        lambda: 0.0,
+        tau: 0.0,
+        rho: 0.0,
+        rack: 0.0,
+        lower_ball: h.lower_ball,
+        upper_ball: h.upper_ball,
+        tie_rod_inner: h.tie_rod_inner,
+        tie_rod_outer: h.tie_rod_outer,
+        kingpin: UnitVector3::new_normalize(h.upper_ball - h.lower_ball),
+        wheel_center: design.wheel.center,
+        spin_axis: UnitVector3::new_unchecked(Vector3::y()),
+        knuckle: KnuckleMotion::identity(),
+    }
+}

@@ -1,0 +1,10 @@
+//! The seed's closed-form kinematics: arm angles, kingpin, knuckle frame; and the SPEC §3 metrics.
+
+pub mod columns;
+mod corner;
+pub mod frames;
+mod metrics;
+pub mod trig;
+
+pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice};
+pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};

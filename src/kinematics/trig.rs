@@ -1,0 +1,77 @@
+//! `A cos θ + B sin θ + C = 0`, solved as the seed does (eq. 3.5–3.7): with t = tan(θ/2),
+//! cos θ = (1 − t²)/(1 + t²) and sin θ = 2t/(1 + t²), the equation becomes the quadratic
+//! `(C − A) t² + 2B t + (A + C) = 0`, whose roots are
+//! `t = (−B + σ√D)/(C − A) = (A + C)/(−B − σ√D)`, with `D = A² + B² − C²` and σ = ±1 the branch.
+//! The two forms are the same root; we take whichever has the larger denominator, so neither
+//! `C = A` (θ = π on the other branch) nor cancellation costs precision.
+
+use crate::math::Real;
+
+/// The root on branch `sigma` (±1), or `None` where `D < 0` (the linkage cannot reach).
+pub fn solve(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
+    let d = a * a + b * b - c * c;
+    if d < 0.0 || !d.is_finite() {
+        return None;
+    }
+    let s = sigma * d.sqrt();
+    let den1 = c - a;
+    let den2 = -b - s;
+    // A zero denominator with a non-zero numerator is t = ±∞, i.e. θ = π; 0/0 has no root.
+    let t = if den1.abs() >= den2.abs() { (-b + s) / den1 } else { (a + c) / den2 };
+    (!t.is_nan()).then(|| 2.0 * t.atan())
+}
+
+/// The discriminant `A² + B² − C²` scaled to be dimensionless (≥ 0 where the pose exists).
+pub fn margin(a: Real, b: Real, c: Real) -> Real {
+    let r2 = a * a + b * b;
+    if r2 == 0.0 {
+        return -1.0;
+    }
+    (r2 - c * c) / r2
+}
+
+/// The branch σ on which `theta` is a root: the one whose root lies nearer `theta`.
+pub fn branch_of(a: Real, b: Real, c: Real, theta: Real) -> Real {
+    let dist = |sigma: Real| match solve(a, b, c, sigma) {
+        Some(root) => angle_diff(root, theta).abs(),
+        None => Real::INFINITY,
+    };
+    if dist(1.0) <= dist(-1.0) {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// `x − y` wrapped into (−π, π].
+pub fn angle_diff(x: Real, y: Real) -> Real {
+    let d = (x - y).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_branches_satisfy_the_equation() {
+        for &(a, b, c) in &[(3.0, 4.0, 1.0), (-2.0, 0.5, 1.2), (1.0, 1e-9, -0.5), (0.3, -2.0, 0.3)] {
+            for sigma in [1.0, -1.0] {
+                let t = solve(a, b, c, sigma).unwrap();
+                let r: Real = a * t.cos() + b * t.sin() + c;
+                assert!(r.abs() < 1e-12, "{a} {b} {c} {sigma}: residual {r}");
+                assert_eq!(branch_of(a, b, c, t), sigma);
+            }
+        }
+    }
+
+    #[test]
+    fn no_root_when_discriminant_negative() {
+        assert_eq!(solve(1.0, 1.0, 2.0, 1.0), None);
+        assert!(margin(1.0, 1.0, 2.0) < 0.0);
+    }
+}

@@ -1,0 +1,29 @@
+//! # wishbone
+//!
+//! Closed-form kinematics of one corner of an SLA (short-long arm) double-wishbone suspension, after
+//! the spatial four-bar method of `suspension-model-chapter3` (the seed): τ(λ) and ρ(λ, rack) from
+//! `A cos + B sin + C = 0` by the half-angle substitution.
+//!
+//! The pipeline: a [`design::Design`] (validated YAML) → a [`kinematics::Corner`] (the seed's frames
+//! and lengths) → [`kinematics::Pose`]s by (λ, rack) or by (travel, rack) → [`kinematics::Metrics`]
+//! (every SPEC §3 quantity) → [`sweep::Sweep`]s and the [`sweep::Surface`].
+//!
+//! Conventions (SPEC §1): ISO 8855 body axes, x forward, y left, z up; mm and degrees at the edges
+//! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
+
+pub mod design;
+pub mod kinematics;
+pub mod math;
+pub mod output;
+pub mod sweep;
+
+pub use design::{Design, DesignError};
+pub use kinematics::{Corner, Metrics, Pose, PoseError};
+pub use sweep::{Surface, Sweep};
+
+/// Reads a design file and sets up its corner: everything a command needs before it poses.
+pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
+    let design = Design::load(path)?;
+    let corner = Corner::new(&design)?;
+    Ok((design, corner))
+}
