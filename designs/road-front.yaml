@@ -4,11 +4,11 @@ axle: front
 hardpoints:
   upper_front:   [120, 450, 470]
   upper_rear:    [-110, 450, 480]
-  upper_ball:    [-25, 690, 480]
+  upper_ball:    [-25, 685, 480]
   lower_front:   [200, 380, 140]
   lower_rear:    [-160, 390, 150]
   lower_ball:    [0, 720, 135]
-  tie_rod_inner: [-150, 360, 200]
+  tie_rod_inner: [-150, 384, 214]
   tie_rod_outer: [-140, 705, 205]
 wheel:
   center: [0, 770, 305]

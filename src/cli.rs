@@ -30,19 +30,29 @@ pub struct Failure {
 
 /// Bad input or usage: exit 2.
 pub fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
-    Failure { code: 2, source: e.into() }
+    Failure {
+        code: 2,
+        source: e.into(),
+    }
 }
 
 /// The environment cannot do it (e.g. no graphics adapter): exit 3.
 pub fn environment(e: impl Into<anyhow::Error>) -> Failure {
-    Failure { code: 3, source: e.into() }
+    Failure {
+        code: 3,
+        source: e.into(),
+    }
 }
 
 #[derive(Debug, Parser)]
-#[command(name = "wishbone", version, about = "Closed-form SLA double-wishbone kinematics: sweeps, surfaces, renders, charts and reports",
+#[command(
+    name = "wishbone",
+    version,
+    about = "Closed-form SLA double-wishbone kinematics: sweeps, surfaces, renders, charts and reports",
     long_about = "wishbone solves one corner of an SLA (short-long arm) double-wishbone suspension in closed form.\n\
 Axes: x forward, y left, z up (ISO 8855, body fixed); mm and degrees everywhere. A design file describes one LEFT corner.\n\
-Exit status: 0 success, 1 a check failed (targets, diff), 2 bad input or usage, 3 environment.")]
+Exit status: 0 success, 1 a check failed (targets, diff), 2 bad input or usage, 3 environment."
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -54,10 +64,14 @@ pub enum Command {
     #[command(after_help = "Example:\n  wishbone check designs/fsae-front.yaml")]
     Check(CheckArgs),
     /// Every SPEC §3 column at each (rack, travel) pose, rows ordered by rack then travel.
-    #[command(after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json")]
+    #[command(
+        after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
+    )]
     Sweep(SweepArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
-    #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
+    #[command(
+        after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv"
+    )]
     Surface(SurfaceArgs),
 }
 
@@ -92,10 +106,10 @@ pub struct SweepArgs {
     pub design: PathBuf,
     /// Wheel travel, mm (W_z − W_z at design, + bump): MIN:MAX:N or a comma list. Default: the design's -droop:bump:61.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
-    pub travel: Option<Vec<Real>>,
+    pub travel: Option<Values>,
     /// Rack displacement along +y, mm: MIN:MAX:N or a comma list. Default: 0. Front only.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
-    pub rack: Option<Vec<Real>>,
+    pub rack: Option<Values>,
     #[command(flatten)]
     pub out: TableOut,
 }
@@ -106,18 +120,29 @@ pub struct SurfaceArgs {
     pub design: PathBuf,
     /// Lower-arm angle λ, degrees, absolute (as lambda_deg): MIN:MAX:N or a comma list.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
-    pub lambda: Vec<Real>,
+    pub lambda: Values,
     /// Rack displacement, mm: MIN:MAX:N or a comma list. Default: 0.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
-    pub rack: Option<Vec<Real>>,
+    pub rack: Option<Values>,
     #[command(flatten)]
     pub out: TableOut,
 }
 
+/// The values of a range flag.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values(pub Vec<Real>);
+
 /// `MIN:MAX:N` (N evenly spaced values, both ends included) or a comma list of values.
-pub fn parse_range(s: &str) -> Result<Vec<Real>, String> {
+pub fn parse_range(s: &str) -> Result<Values, String> {
+    parse_values(s).map(Values)
+}
+
+fn parse_values(s: &str) -> Result<Vec<Real>, String> {
     let num = |t: &str| -> Result<Real, String> {
-        let v: Real = t.trim().parse().map_err(|_| format!("`{t}` is not a number"))?;
+        let v: Real = t
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{t}` is not a number"))?;
         if v.is_finite() {
             Ok(v)
         } else {
@@ -129,7 +154,10 @@ pub fn parse_range(s: &str) -> Result<Vec<Real>, String> {
         1 => s.split(',').map(num).collect(),
         3 => {
             let (min, max) = (num(parts[0])?, num(parts[1])?);
-            let n: usize = parts[2].trim().parse().map_err(|_| format!("`{}` is not a count of values (N in MIN:MAX:N)", parts[2]))?;
+            let n: usize = parts[2]
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{}` is not a count of values (N in MIN:MAX:N)", parts[2]))?;
             if n == 0 {
                 return Err("N in MIN:MAX:N must be at least 1".into());
             }
@@ -160,11 +188,17 @@ fn emit(table: &dyn Table, out: &TableOut) -> Result<(), Failure> {
         Format::Json => write_json(table, w),
     };
     match &out.output {
-        Some(path) => write_atomic(path, write).with_context(|| format!("cannot write {}", path.display())).map_err(bad_input),
+        Some(path) => write_atomic(path, write)
+            .with_context(|| format!("cannot write {}", path.display()))
+            .map_err(bad_input),
         None => {
             let stdout = std::io::stdout();
             let mut lock = std::io::BufWriter::new(stdout.lock());
-            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(bad_input)
+            write(&mut lock)
+                .and_then(|_| lock.flush())
+                .or_else(ignore_broken_pipe)
+                .context("cannot write to stdout")
+                .map_err(bad_input)
         }
     }
 }
@@ -182,16 +216,20 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Check(a) => check(&a),
         Command::Sweep(a) => {
             let (design, corner) = load(&a.design)?;
-            let travel = a.travel.unwrap_or_else(|| sweep::default_travel(&design));
-            let rack = a.rack.unwrap_or_else(|| vec![0.0]);
-            let s = Sweep::run(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            let travel = a
+                .travel
+                .map_or_else(|| sweep::default_travel(&design), |v| v.0);
+            let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
+            let s = Sweep::run(&corner, &travel, &rack)
+                .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
         Command::Surface(a) => {
             let (design, corner) = load(&a.design)?;
-            let rack = a.rack.unwrap_or_else(|| vec![0.0]);
-            let s = Surface::compute(&corner, &a.lambda, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
+            let s = Surface::compute(&corner, &a.lambda.0, &rack)
+                .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
@@ -219,18 +257,44 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     let m = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     let mut out = String::new();
     use std::fmt::Write as _;
-    let _ = writeln!(out, "{} — {} ({} axle)", design.name, design.file, design.axle.as_str());
+    let _ = writeln!(
+        out,
+        "{} — {} ({} axle)",
+        design.name,
+        design.file,
+        design.axle.as_str()
+    );
     let _ = writeln!(out, "sha256 {}", design.content_hash());
     let slice = corner.at_rack(0.0).map_err(pose_err)?;
     let (tmin, tmax) = slice.travel_range();
-    let _ = write!(out, "reachable travel at rack 0: {} … {} mm", display(tmin), display(tmax));
-    if let Some((rmin, rmax)) = corner.rack_range_at(corner.design_pose().lambda).filter(|_| design.rack.is_some()) {
-        let _ = write!(out, "; reachable rack at design: {} … {} mm", display(rmin), display(rmax));
+    let _ = write!(
+        out,
+        "reachable travel at rack 0: {} … {} mm",
+        display(tmin),
+        display(tmax)
+    );
+    if let Some((rmin, rmax)) = corner
+        .rack_range_at(corner.design_pose().lambda)
+        .filter(|_| design.rack.is_some())
+    {
+        let _ = write!(
+            out,
+            "; reachable rack at design: {} … {} mm",
+            display(rmin),
+            display(rmax)
+        );
     }
     let _ = writeln!(out, "\n\nDesign position");
     for c in columns::for_design(design.axle, design.vehicle.is_some()) {
         if let Some(v) = c.value(&m) {
-            let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, display(v), c.unit, c.label);
+            let _ = writeln!(
+                out,
+                "  {:<30} {:>14} {:<7} {}",
+                c.name,
+                display(v),
+                c.unit,
+                c.label
+            );
         }
     }
     let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
@@ -238,12 +302,21 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     if results.is_empty() {
         let _ = writeln!(out, "\nNo targets.");
     } else {
-        let _ = writeln!(out, "\nTargets: {} of {} met", results.len() - failed, results.len());
+        let _ = writeln!(
+            out,
+            "\nTargets: {} of {} met",
+            results.len() - failed,
+            results.len()
+        );
         let mut sorted: Vec<_> = results.iter().collect();
         sorted.sort_by_key(|r| r.pass);
         for r in sorted {
             let t = &r.target;
-            let value = if r.min == r.max { display(r.min) } else { format!("{} … {}", display(r.min), display(r.max)) };
+            let value = if r.min == r.max {
+                display(r.min)
+            } else {
+                format!("{} … {}", display(r.min), display(r.max))
+            };
             let _ = writeln!(
                 out,
                 "  {}  {:<28} {:>22}  in [{}, {}] over {}",
@@ -257,5 +330,9 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
         }
     }
     print!("{out}");
-    Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
+    Ok(if failed > 0 {
+        Outcome::CheckFailed
+    } else {
+        Outcome::Ok
+    })
 }

@@ -22,7 +22,9 @@ pub fn locate(source: &str, key: &str) -> Option<(usize, usize)> {
             continue;
         }
         let indent = text.len() - trimmed.len();
-        let Some(name) = key_of(trimmed) else { continue };
+        let Some(name) = key_of(trimmed) else {
+            continue;
+        };
         while stack.last().is_some_and(|&(i, _)| i >= indent) {
             stack.pop();
         }
@@ -54,12 +56,19 @@ fn key_of(trimmed: &str) -> Option<&str> {
     let body = trimmed.strip_prefix("- ").unwrap_or(trimmed);
     let end = body.find(':')?;
     let name = body[..end].trim().trim_matches(|c| c == '"' || c == '\'');
-    let ok = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    let ok = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
     ok.then_some(name)
 }
 
 fn matching_depth(stack: &[(usize, &str)], path: &[&str]) -> usize {
-    stack.iter().zip(path).take_while(|((_, a), b)| a == *b).count()
+    stack
+        .iter()
+        .zip(path)
+        .take_while(|((_, a), b)| a == *b)
+        .count()
 }
 
 fn find_flow_key(line: &str, key: &str) -> Option<usize> {

@@ -26,8 +26,21 @@ pub struct SurfacePoint {
 
 /// Column names of the surface, in output order.
 pub const SURFACE_COLUMNS: [&str; 16] = [
-    "lambda_deg", "rack_mm", "tau_deg", "rho_deg", "wheel_center_x_mm", "wheel_center_y_mm", "wheel_center_z_mm",
-    "travel_mm", "spin_axis_x", "spin_axis_y", "spin_axis_z", "camber_deg", "toe_deg", "steer_deg", "caster_deg",
+    "lambda_deg",
+    "rack_mm",
+    "tau_deg",
+    "rho_deg",
+    "wheel_center_x_mm",
+    "wheel_center_y_mm",
+    "wheel_center_z_mm",
+    "travel_mm",
+    "spin_axis_x",
+    "spin_axis_y",
+    "spin_axis_z",
+    "camber_deg",
+    "toe_deg",
+    "steer_deg",
+    "caster_deg",
     "kpi_deg",
 ];
 
@@ -41,21 +54,50 @@ pub struct Surface {
 
 impl Surface {
     /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack.
-    pub fn compute(corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<Surface, PoseError> {
-        if let Some(&rack) = racks.iter().find(|&&r| corner.axle == Axle::Rear && r != 0.0) {
+    pub fn compute(
+        corner: &Corner,
+        lambdas_deg: &[Real],
+        racks: &[Real],
+    ) -> Result<Surface, PoseError> {
+        if let Some(&rack) = racks
+            .iter()
+            .find(|&&r| corner.axle == Axle::Rear && r != 0.0)
+        {
             return Err(PoseError::RackOnRear { rack });
         }
-        let arms: Vec<ArmPose> = lambdas_deg.par_iter().map(|&l| corner.arms(rad(l))).collect::<Result<_, _>>()?;
+        let arms: Vec<ArmPose> = lambdas_deg
+            .par_iter()
+            .map(|&l| corner.arms(rad(l)))
+            .collect::<Result<_, _>>()?;
+        // (The arms solve on their own branch far beyond the reachable range; the check below is
+        // what decides.)
         let design = corner.design_pose();
         let (z0, toe0) = (design.wheel_center.z, toe_deg(&design.spin_axis));
+        // Only the λ interval connected to the design position counts as reachable.
+        let ranges = racks
+            .par_iter()
+            .map(|&rack| {
+                corner
+                    .lambda_range(rack)
+                    .ok_or(())
+                    .or_else(|_| corner.at_rack(rack).map(|_| (0.0, 0.0)))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         let points = racks
             .par_iter()
-            .flat_map_iter(|&rack| {
+            .zip(ranges.par_iter())
+            .flat_map_iter(|(&rack, &(lo, hi))| {
                 arms.iter().map(move |a| {
-                    let p = match corner.knuckle(a, rack) {
-                        Some(p) => p,
-                        None => corner.pose(a.lambda, rack)?, // the error, with the reachable range
+                    let outside = || PoseError::Lambda {
+                        lambda_deg: deg(a.lambda),
+                        rack,
+                        min_deg: deg(lo),
+                        max_deg: deg(hi),
                     };
+                    if a.lambda < lo || a.lambda > hi {
+                        return Err(outside());
+                    }
+                    let p = corner.knuckle(a, rack).ok_or_else(outside)?;
                     let toe = toe_deg(&p.spin_axis);
                     Ok(SurfacePoint {
                         lambda_deg: deg(p.lambda),
@@ -74,7 +116,11 @@ impl Surface {
                 })
             })
             .collect::<Result<Vec<_>, PoseError>>()?;
-        Ok(Surface { lambdas_deg: lambdas_deg.to_vec(), racks: racks.to_vec(), points })
+        Ok(Surface {
+            lambdas_deg: lambdas_deg.to_vec(),
+            racks: racks.to_vec(),
+            points,
+        })
     }
 
     /// The point at grid indices (λ index, rack index).
@@ -94,9 +140,22 @@ impl Table for Surface {
         let p = &self.points[i];
         out.extend(
             [
-                p.lambda_deg, p.rack_mm, p.tau_deg, p.rho_deg, p.wheel_center.x, p.wheel_center.y, p.wheel_center.z,
-                p.travel_mm, p.spin_axis.x, p.spin_axis.y, p.spin_axis.z, p.camber_deg, p.toe_deg, p.steer_deg,
-                p.caster_deg, p.kpi_deg,
+                p.lambda_deg,
+                p.rack_mm,
+                p.tau_deg,
+                p.rho_deg,
+                p.wheel_center.x,
+                p.wheel_center.y,
+                p.wheel_center.z,
+                p.travel_mm,
+                p.spin_axis.x,
+                p.spin_axis.y,
+                p.spin_axis.z,
+                p.camber_deg,
+                p.toe_deg,
+                p.steer_deg,
+                p.caster_deg,
+                p.kpi_deg,
             ]
             .map(Some),
         );

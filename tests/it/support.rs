@@ -1,0 +1,83 @@
+//! Shared helpers: the bundled designs, the reference adapter, running the binary.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use wishbone::design::{Axle, Design};
+use wishbone::Corner;
+
+use crate::reference::{RefDesign, RefVehicle};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every design in `designs/`, sorted by name.
+pub fn bundled_designs() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("designs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    v.sort();
+    assert!(v.len() >= 3, "designs/ should hold at least three designs");
+    v
+}
+
+pub fn load(path: &Path) -> (Design, Corner) {
+    wishbone::load(path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+pub fn parse(yaml: &str) -> (Design, Corner) {
+    let d = Design::parse(yaml, "test.yaml").unwrap_or_else(|e| panic!("{e}"));
+    let c = Corner::new(&d).unwrap_or_else(|e| panic!("{e}"));
+    (d, c)
+}
+
+/// The same design for the independent solver.
+pub fn to_ref(d: &Design) -> RefDesign {
+    let p = |p: wishbone::math::Point3| [p.x, p.y, p.z];
+    let h = &d.hardpoints;
+    RefDesign {
+        front: d.axle == Axle::Front,
+        upper_front: p(h.upper_front),
+        upper_rear: p(h.upper_rear),
+        upper_ball: p(h.upper_ball),
+        lower_front: p(h.lower_front),
+        lower_rear: p(h.lower_rear),
+        lower_ball: p(h.lower_ball),
+        tie_rod_inner: p(h.tie_rod_inner),
+        tie_rod_outer: p(h.tie_rod_outer),
+        wheel_center: p(d.wheel.center),
+        radius: d.wheel.radius,
+        camber_deg: d.wheel.camber_deg,
+        toe_deg: d.wheel.toe_deg,
+        vehicle: d.vehicle.map(|v| RefVehicle {
+            wheelbase: v.wheelbase,
+            cg_height: v.cg_height,
+            brake_front_fraction: v.brake_front_fraction,
+        }),
+    }
+}
+
+/// Runs the `wishbone` binary with `args` from the repository root.
+pub fn wishbone(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args(args)
+        .current_dir(root())
+        .env_remove("CI")
+        .output()
+        .expect("run wishbone")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The SPEC §2 sample, as text, for tests that edit it.
+pub fn sample_yaml() -> String {
+    std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
+}
