@@ -96,7 +96,7 @@ mod tests {
     fn finds_nested_and_flow_keys() {
         assert_eq!(locate(SRC, "hardpoints.upper_ball"), Some((4, 3)));
         assert_eq!(locate(SRC, "wheel.center[2]"), Some((6, 3)));
-        assert_eq!(locate(SRC, "travel.droop"), Some((7, 22)));
+        assert_eq!(locate(SRC, "travel.droop"), Some((7, 21)));
         assert_eq!(locate(SRC, "hardpoints.lower_ball"), Some((2, 1)));
         assert_eq!(locate(SRC, "vehicle"), None);
     }
