@@ -59,6 +59,9 @@ pub enum Command {
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
     Surface(SurfaceArgs),
+    /// One 2D chart of a corner (PNG or SVG by the extension of -o); --list names every chart.
+    #[command(after_help = "Examples:\n  wishbone plot --list\n  wishbone plot designs/fsae-front.yaml --chart camber -o camber.png\n  wishbone plot designs/fsae-front.yaml --chart steer-angle --baseline designs/road-front.yaml -o steer.svg")]
+    Plot(PlotArgs),
 }
 
 #[derive(Debug, Args)]
@@ -112,6 +115,35 @@ pub struct SurfaceArgs {
     pub rack: Option<Vec<Real>>,
     #[command(flatten)]
     pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// The design file (YAML, SPEC §2); not needed with --list.
+    #[arg(required_unless_present = "list")]
+    pub design: Option<PathBuf>,
+    /// The chart to draw (see --list).
+    #[arg(long, value_name = "NAME", required_unless_present = "list")]
+    pub chart: Option<String>,
+    /// Write to FILE.png or FILE.svg (atomically). Default: CHART.png in the current folder.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// A second design overlaid in a second colour.
+    #[arg(long, value_name = "OTHER.yaml")]
+    pub baseline: Option<PathBuf>,
+    /// Chart size in px, WxH.
+    #[arg(long, value_name = "WxH", default_value = "800x560", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Print every chart's name and what it shows, then exit.
+    #[arg(long)]
+    pub list: bool,
+}
+
+/// `WxH` in px, e.g. `800x560`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("`{s}` is not WxH (e.g. 800x560)"))?;
+    let px = |t: &str| t.trim().parse::<u32>().map_err(|_| format!("`{t}` is not a whole number of pixels"));
+    Ok((px(w)?, px(h)?))
 }
 
 /// `MIN:MAX:N` (N evenly spaced values, both ends included) or a comma list of values.
@@ -195,7 +227,35 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
+        Command::Plot(a) => plot(&a),
     }
+}
+
+fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
+    use wishbone::plot::{self, Chart, Format, PlotInput, Subject, CATALOGUE};
+    if a.list {
+        let width = CATALOGUE.iter().map(|i| i.name.len()).max().unwrap_or(0);
+        let mut out = String::new();
+        for i in CATALOGUE {
+            out.push_str(&format!("{:<width$}  {:<8} {}\n", i.name, i.family.as_str(), i.description));
+        }
+        print!("{out}");
+        return Ok(Outcome::Ok);
+    }
+    let (Some(design), Some(name)) = (&a.design, &a.chart) else {
+        return Err(bad_input(anyhow::anyhow!("plot needs a DESIGN and --chart NAME (or --list)")));
+    };
+    let names = || CATALOGUE.iter().map(|i| i.name).collect::<Vec<_>>().join(", ");
+    let chart = Chart::from_name(name).ok_or_else(|| bad_input(anyhow::anyhow!("unknown chart `{name}`; the charts are: {}", names())))?;
+    let output = a.output.clone().unwrap_or_else(|| PathBuf::from(format!("{name}.png")));
+    let format = Format::from_path(&output)
+        .ok_or_else(|| bad_input(anyhow::anyhow!("{}: the output must end in .png or .svg", output.display())))?;
+    let main = Subject::load(design).map_err(bad_input)?;
+    let baseline = a.baseline.as_deref().map(Subject::load).transpose().map_err(bad_input)?;
+    let input = PlotInput::new(main, baseline);
+    let bytes = plot::draw(chart, &input, a.size, format).map_err(bad_input)?;
+    wishbone::output::write_bytes_atomic(&output, &bytes).with_context(|| format!("cannot write {}", output.display())).map_err(bad_input)?;
+    Ok(Outcome::Ok)
 }
 
 /// Significant-figure display for tables people read (CSV/JSON keep full precision).

@@ -1,0 +1,447 @@
+//! 2D charts of a corner (plotters): the curves an engineer reads values from.
+//!
+//! The pipeline: a [`PlotInput`] (the design, its corner and, computed once on first use, its
+//! sweeps and surface; optionally a baseline design) → a [`Figure`] (plain data: series, bands,
+//! axes, a grid of values) → pixels through plotters' bitmap backend or an SVG string. One file per
+//! family builds its figures (`travel`, `steer`, `path`, `surface`); `lines` and `surface` draw them;
+//! `style` holds the one palette, the embedded font and the sizes.
+
+mod contour;
+mod lines;
+mod path;
+pub mod scale;
+mod steer;
+pub mod style;
+mod surface;
+mod travel;
+
+pub use lines::{Band, LineChart, Series};
+pub use surface::HeatMap;
+
+use crate::design::{Axle, Design, DesignError, TargetScope};
+use crate::kinematics::{Corner, PoseError};
+use crate::sweep::Sweep;
+use image::{ImageEncoder, RgbImage, RgbaImage};
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::OnceLock;
+
+/// Chart families: what the x axis is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Against wheel travel (rack 0).
+    Travel,
+    /// Against rack travel (travel 0), front only.
+    Steer,
+    /// The wheel-centre path, front and side view.
+    Path,
+    /// Heat maps over the seed's (λ, rack) grid, front only.
+    Surface,
+}
+
+impl Family {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Family::Travel => "travel",
+            Family::Steer => "steer",
+            Family::Path => "path",
+            Family::Surface => "surface",
+        }
+    }
+}
+
+/// Every chart `wishbone plot` draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Chart {
+    Camber,
+    Toe,
+    Caster,
+    Kpi,
+    ScrubRadius,
+    Trail,
+    RollCentre,
+    HalfTrack,
+    WheelbaseChange,
+    CamberGain,
+    AntiDive,
+    AntiSquat,
+    SteerAngle,
+    Ackermann,
+    SteerRatio,
+    CamberSteer,
+    CasterSteer,
+    PathFront,
+    PathSide,
+    SurfaceCamber,
+    SurfaceToe,
+    SurfaceWx,
+    SurfaceWy,
+    SurfaceWz,
+}
+
+/// A chart's name, family and one line on what it shows.
+#[derive(Debug, Clone, Copy)]
+pub struct ChartInfo {
+    pub chart: Chart,
+    pub name: &'static str,
+    pub family: Family,
+    pub description: &'static str,
+}
+
+macro_rules! info {
+    ($c:ident, $name:literal, $fam:ident, $desc:literal) => {
+        ChartInfo { chart: Chart::$c, name: $name, family: Family::$fam, description: $desc }
+    };
+}
+
+/// The catalogue, in the order `--list` prints and a report lays out.
+pub static CATALOGUE: &[ChartInfo] = &[
+    info!(Camber, "camber", Travel, "camber angle against wheel travel"),
+    info!(Toe, "toe", Travel, "toe angle against wheel travel: the bump-steer curve"),
+    info!(Caster, "caster", Travel, "caster angle against wheel travel"),
+    info!(Kpi, "kpi", Travel, "kingpin inclination against wheel travel"),
+    info!(ScrubRadius, "scrub-radius", Travel, "scrub radius at the ground against wheel travel"),
+    info!(Trail, "trail", Travel, "trail at the ground, along the wheel's heading, against wheel travel"),
+    info!(RollCentre, "roll-centre", Travel, "roll-centre height, kinematic and geometric estimate, against wheel travel"),
+    info!(HalfTrack, "half-track", Travel, "half-track change (contact patch, lateral) against wheel travel"),
+    info!(WheelbaseChange, "wheelbase-change", Travel, "wheelbase change (contact patch, fore-aft) against wheel travel"),
+    info!(CamberGain, "camber-gain", Travel, "camber gain d camber / d travel against wheel travel"),
+    info!(AntiDive, "anti-dive", Travel, "anti-dive against wheel travel (front, needs vehicle)"),
+    info!(AntiSquat, "anti-squat", Travel, "anti-squat against wheel travel (rear, needs vehicle)"),
+    info!(SteerAngle, "steer-angle", Steer, "steer angle of the left wheel and the mirrored right wheel against rack travel (front)"),
+    info!(Ackermann, "ackermann", Steer, "Ackermann percentage against rack travel (front, needs vehicle)"),
+    info!(SteerRatio, "steer-ratio", Steer, "steering ratio, steer angle per mm of rack, against rack travel (front)"),
+    info!(CamberSteer, "camber-steer", Steer, "camber under steer: camber against rack travel (front)"),
+    info!(CasterSteer, "caster-steer", Steer, "caster under steer: caster against rack travel (front)"),
+    info!(PathFront, "path-front", Path, "wheel-centre path over the travel sweep, front view (y, z)"),
+    info!(PathSide, "path-side", Path, "wheel-centre path over the travel sweep, side view (x, z)"),
+    info!(
+        SurfaceCamber,
+        "surface-camber", Surface, "kinematic surface: camber over the (lambda, rack) grid, heat map with contours (front)"
+    ),
+    info!(SurfaceToe, "surface-toe", Surface, "kinematic surface: toe over the (lambda, rack) grid, heat map with contours (front)"),
+    info!(SurfaceWx, "surface-wx", Surface, "kinematic surface: wheel centre x over the (lambda, rack) grid (front)"),
+    info!(SurfaceWy, "surface-wy", Surface, "kinematic surface: wheel centre y over the (lambda, rack) grid (front)"),
+    info!(SurfaceWz, "surface-wz", Surface, "kinematic surface: wheel centre z over the (lambda, rack) grid (front)"),
+];
+
+impl Chart {
+    /// Every chart, in catalogue order.
+    pub fn all() -> impl Iterator<Item = Chart> {
+        CATALOGUE.iter().map(|i| i.chart)
+    }
+
+    pub fn info(self) -> &'static ChartInfo {
+        CATALOGUE.iter().find(|i| i.chart == self).expect("every chart is in the catalogue")
+    }
+
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+
+    pub fn family(self) -> Family {
+        self.info().family
+    }
+
+    /// The chart called `name`.
+    pub fn from_name(name: &str) -> Option<Chart> {
+        CATALOGUE.iter().find(|i| i.name == name).map(|i| i.chart)
+    }
+
+    /// Why the chart does not apply to `design`, if it does not.
+    pub fn not_applicable(self, design: &Design) -> Option<String> {
+        let front = design.axle == Axle::Front;
+        let vehicle = design.vehicle.is_some();
+        match self {
+            Chart::AntiDive if !front => Some("anti-dive is a front-axle quantity; this is a rear corner (use anti-squat)".into()),
+            Chart::AntiSquat if front => Some("anti-squat is a rear-axle quantity; this is a front corner (use anti-dive)".into()),
+            Chart::AntiDive | Chart::AntiSquat if !vehicle => {
+                Some("it needs the design's `vehicle` (wheelbase, cg_height, brake_front_fraction), which this design does not give".into())
+            }
+            _ if !front && matches!(self.family(), Family::Steer | Family::Surface) => {
+                Some("a rear corner has no rack, so there is no steering sweep or (λ, rack) surface".into())
+            }
+            Chart::Ackermann if !vehicle => {
+                Some("Ackermann needs the design's `vehicle` (its wheelbase), which this design does not give".into())
+            }
+            _ => None,
+        }
+    }
+}
+
+/// Output formats, chosen by the file extension of `-o`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Png,
+    Svg,
+}
+
+impl Format {
+    /// `.png` or `.svg` (any case).
+    pub fn from_path(path: &Path) -> Option<Format> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "png" => Some(Format::Png),
+            "svg" => Some(Format::Svg),
+            _ => None,
+        }
+    }
+}
+
+/// Why a chart could not be drawn.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlotError {
+    #[error("chart `{chart}` does not apply to {design}: {reason}")]
+    NotApplicable { chart: &'static str, design: String, reason: String },
+    #[error("{design}: {source}")]
+    Pose { design: String, source: PoseError },
+    #[error("chart size {w}×{h} px is outside 200×150 … 8000×8000")]
+    Size { w: u32, h: u32 },
+    #[error("drawing chart `{chart}` failed: {message}")]
+    Draw { chart: &'static str, message: String },
+    #[error("encoding PNG failed: {0}")]
+    Encode(String),
+}
+
+/// A design with its corner, and its sweeps computed once on first use.
+#[derive(Debug)]
+pub struct Subject {
+    pub design: Design,
+    pub corner: Corner,
+    travel: OnceLock<Result<Sweep, PoseError>>,
+    steer: OnceLock<Result<steer::SteerSweep, PoseError>>,
+    surface: OnceLock<Result<surface::SurfaceGrid, PoseError>>,
+}
+
+impl Subject {
+    pub fn new(design: Design, corner: Corner) -> Subject {
+        Subject { design, corner, travel: OnceLock::new(), steer: OnceLock::new(), surface: OnceLock::new() }
+    }
+
+    /// Reads a design file and sets up its corner.
+    pub fn load(path: &Path) -> Result<Subject, DesignError> {
+        let (design, corner) = crate::load(path)?;
+        Ok(Subject::new(design, corner))
+    }
+
+    /// Uses an already-computed default travel sweep (`Sweep::travel`), e.g. the report's.
+    pub fn with_travel_sweep(self, sweep: Sweep) -> Subject {
+        let _ = self.travel.set(Ok(sweep));
+        self
+    }
+
+    fn pose_err(&self, e: &PoseError) -> PlotError {
+        PlotError::Pose { design: self.design.file.clone(), source: e.clone() }
+    }
+
+    /// The default travel sweep (rack 0, −droop … +bump).
+    pub fn travel(&self) -> Result<&Sweep, PlotError> {
+        self.travel.get_or_init(|| Sweep::travel(&self.corner, &self.design)).as_ref().map_err(|e| self.pose_err(e))
+    }
+
+    fn steer(&self) -> Result<&steer::SteerSweep, PlotError> {
+        self.steer.get_or_init(|| steer::SteerSweep::compute(&self.corner, &self.design)).as_ref().map_err(|e| self.pose_err(e))
+    }
+
+    fn surface(&self) -> Result<&surface::SurfaceGrid, PlotError> {
+        self.surface.get_or_init(|| surface::SurfaceGrid::compute(&self.corner, &self.design)).as_ref().map_err(|e| self.pose_err(e))
+    }
+
+    /// How the design is named in legends.
+    fn label(&self) -> String {
+        self.design.name.clone()
+    }
+
+    /// The design's targets on `quantity` that a chart over `scope` shows (the sweep's own scope
+    /// and the design position, which every sweep passes through).
+    fn bands(&self, quantity: &str, scope: TargetScope, unit: &str) -> Vec<(TargetScope, f64, f64, String)> {
+        self.design
+            .targets
+            .iter()
+            .filter(|t| t.quantity == quantity && (t.scope == scope || t.scope == TargetScope::Design))
+            .map(|t| {
+                let where_ = match t.scope {
+                    TargetScope::Design => "at design",
+                    TargetScope::Travel => "over travel",
+                    TargetScope::Rack => "over rack",
+                };
+                let label = format!("target {where_}: {} … {} {unit}", number(t.min), number(t.max));
+                (t.scope, t.min, t.max, label)
+            })
+            .collect()
+    }
+}
+
+/// What a chart is drawn from: the design and, with `--baseline`, a second design overlaid.
+#[derive(Debug)]
+pub struct PlotInput {
+    pub main: Subject,
+    pub baseline: Option<Subject>,
+}
+
+impl PlotInput {
+    pub fn new(main: Subject, baseline: Option<Subject>) -> PlotInput {
+        PlotInput { main, baseline }
+    }
+
+    /// The designs to draw, baseline first (so the design draws on top), with their colours;
+    /// a baseline the chart does not apply to is left out.
+    fn subjects(&self, chart: Chart) -> Vec<(&Subject, RGBColor)> {
+        let mut v = Vec::new();
+        if let Some(b) = &self.baseline {
+            if chart.not_applicable(&b.design).is_none() {
+                v.push((b, style::BASELINE));
+            }
+        }
+        v.push((&self.main, style::DESIGN));
+        v
+    }
+
+    fn has_baseline(&self, chart: Chart) -> bool {
+        self.subjects(chart).len() > 1
+    }
+}
+
+/// A chart as plain data, ready to draw.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Figure {
+    Lines(LineChart),
+    Heat(HeatMap),
+}
+
+/// Builds the figure of `chart` from `input` (computing any sweep not yet computed).
+pub fn figure(chart: Chart, input: &PlotInput) -> Result<Figure, PlotError> {
+    if let Some(reason) = chart.not_applicable(&input.main.design) {
+        return Err(PlotError::NotApplicable { chart: chart.name(), design: input.main.design.file.clone(), reason });
+    }
+    Ok(match chart.family() {
+        Family::Travel => Figure::Lines(travel::figure(chart, input)?),
+        Family::Steer => Figure::Lines(steer::figure(chart, input)?),
+        Family::Path => Figure::Lines(path::figure(chart, input)?),
+        Family::Surface => Figure::Heat(surface::figure(chart, input)?),
+    })
+}
+
+fn check_size((w, h): (u32, u32)) -> Result<(), PlotError> {
+    if (200..=8000).contains(&w) && (150..=8000).contains(&h) {
+        Ok(())
+    } else {
+        Err(PlotError::Size { w, h })
+    }
+}
+
+fn paint<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    fig: &Figure,
+    size: (u32, u32),
+    bitmap: bool,
+) -> lines::DrawResult<(), DB> {
+    let sz = style::Sizes::for_chart(size.0, size.1);
+    match fig {
+        Figure::Lines(c) => lines::draw(root, c, &sz)?,
+        Figure::Heat(h) => surface::draw(root, h, &sz, bitmap)?,
+    }
+    root.present()
+}
+
+/// Draws a figure into an RGB image of `size` px.
+pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError> {
+    check_size(size)?;
+    style::ensure_font();
+    let (w, h) = size;
+    let mut buf = vec![255u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        paint(&root, fig, size, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+    }
+    Ok(RgbImage::from_raw(w, h, buf).expect("buffer sized w × h × 3"))
+}
+
+/// Draws a figure as an SVG document of `size` px.
+pub fn render_svg(fig: &Figure, size: (u32, u32)) -> Result<String, PlotError> {
+    check_size(size)?;
+    style::ensure_font();
+    let mut s = String::new();
+    {
+        let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
+        paint(&root, fig, size, false).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+    }
+    Ok(s)
+}
+
+/// PNG bytes of an RGB image (no timestamps or other metadata: the same pixels give the same bytes).
+pub fn encode_png(img: &RgbImage) -> Result<Vec<u8>, PlotError> {
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut out)
+        .write_image(img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgb8)
+        .map_err(|e| PlotError::Encode(e.to_string()))?;
+    Ok(out)
+}
+
+/// `chart` of `input` as an image (for golden tests and the report's sheet).
+pub fn render_image(chart: Chart, input: &PlotInput, size: (u32, u32)) -> Result<RgbaImage, PlotError> {
+    let fig = figure(chart, input)?;
+    let rgb = render_rgb(&fig, size).map_err(|e| name_draw_error(e, chart))?;
+    Ok(image::DynamicImage::ImageRgb8(rgb).to_rgba8())
+}
+
+fn name_draw_error(e: PlotError, chart: Chart) -> PlotError {
+    match e {
+        PlotError::Draw { message, .. } => PlotError::Draw { chart: chart.name(), message },
+        e => e,
+    }
+}
+
+/// `chart` of `input`, `size` px, as the bytes of a PNG or SVG file: the entry point of
+/// `wishbone plot` and the report.
+pub fn draw(chart: Chart, input: &PlotInput, size: (u32, u32), format: Format) -> Result<Vec<u8>, PlotError> {
+    let fig = figure(chart, input)?;
+    match format {
+        Format::Png => encode_png(&render_rgb(&fig, size).map_err(|e| name_draw_error(e, chart))?),
+        Format::Svg => Ok(render_svg(&fig, size).map_err(|e| name_draw_error(e, chart))?.into_bytes()),
+    }
+}
+
+/// A number as short as it reads back (target limits come from the design file as written).
+fn number(v: f64) -> String {
+    let mut s = String::new();
+    crate::sweep::format_number(v, &mut s);
+    s
+}
+
+/// The "y [unit]" axis description of a catalogue column.
+fn desc(label: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        label.to_string()
+    } else {
+        format!("{label} [{unit}]")
+    }
+}
+
+/// The subtitle: which design(s), under which condition.
+fn subtitle(input: &PlotInput, chart: Chart, condition: &str) -> String {
+    let who = if input.has_baseline(chart) {
+        format!("{} vs baseline {}", input.main.design.name, input.baseline.as_ref().map(|b| b.design.name.as_str()).unwrap_or(""))
+    } else {
+        input.main.design.name.clone()
+    };
+    format!("{who} · {condition} · ● design position")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_round_trip() {
+        for i in CATALOGUE {
+            assert_eq!(Chart::from_name(i.name), Some(i.chart));
+            assert_eq!(CATALOGUE.iter().filter(|j| j.name == i.name).count(), 1);
+        }
+        assert_eq!(Chart::from_name("nope"), None);
+    }
+
+    #[test]
+    fn embedded_font_parses() {
+        style::ensure_font();
+    }
+}

@@ -1,0 +1,309 @@
+//! Heat maps of the seed's kinematic surface over the (λ, rack) grid, with contours and a colour bar.
+//!
+//! λ (the lower arm angle, absolute, degrees) runs from the pose at full droop to the pose at full
+//! bump with a margin, clamped to what the linkage reaches at every rack of the grid; rack runs
+//! over the design's rack range.
+
+use super::contour::{self, Segment};
+use super::lines::{self, DrawResult, Header, LegendEntry, Swatch};
+use super::scale::{self, Axis, Fit};
+use super::style::{self, Sizes};
+use super::{desc, Chart, PlotError, PlotInput};
+use crate::design::Design;
+use crate::kinematics::{Corner, PoseError};
+use crate::math::{deg, rad};
+use crate::sweep::{default_rack, linspace, Surface, SurfacePoint};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Grid size: λ values × rack values.
+pub const GRID: (usize, usize) = (81, 61);
+
+/// The surface of one design on its grid, with its design point (λ₀ in degrees, rack 0).
+#[derive(Debug, Clone)]
+pub struct SurfaceGrid {
+    pub surface: Surface,
+    pub lambda0_deg: f64,
+}
+
+impl SurfaceGrid {
+    pub fn compute(corner: &Corner, design: &Design) -> Result<SurfaceGrid, PoseError> {
+        let racks = linspace(design.rack_range().0, design.rack_range().1, GRID.1);
+        let racks = if racks.len() < 2 { default_rack(design) } else { racks };
+        let l_droop = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
+        let l_bump = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
+        let (a, b) = (l_droop.min(l_bump), l_droop.max(l_bump));
+        let margin = 0.1 * (b - a).max(rad(1.0));
+        let (mut lo, mut hi) = (a - margin, b + margin);
+        let lambda0 = corner.design_pose().lambda;
+        for &r in &racks {
+            match corner.lambda_range(r) {
+                // Keep a hair inside the edge, where the closed form is still well conditioned.
+                Some((rlo, rhi)) => {
+                    lo = lo.max(rlo + 1e-6);
+                    hi = hi.min(rhi - 1e-6);
+                }
+                None => return Err(corner.pose(lambda0, r).err().unwrap_or(PoseError::NotFinite { what: "rack" })),
+            }
+        }
+        let lambdas = linspace(deg(lo), deg(hi), GRID.0);
+        let surface = Surface::compute(corner, &lambdas, &racks)?;
+        Ok(SurfaceGrid { surface, lambda0_deg: deg(lambda0) })
+    }
+
+    /// The values of one quantity, row-major (rack, then λ).
+    fn values(&self, get: fn(&SurfacePoint) -> f64) -> Vec<f64> {
+        self.surface.points.iter().map(get).collect()
+    }
+}
+
+/// A heat map with contours, as plain data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeatMap {
+    pub title: String,
+    pub subtitle: String,
+    pub x_desc: String,
+    pub y_desc: String,
+    /// The coloured quantity, with its unit: the colour bar's caption.
+    pub value_desc: String,
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    /// Row-major: `values[j * xs.len() + i]` at `(xs[i], ys[j])`.
+    pub values: Vec<f64>,
+    /// The colour scale; its ticks are the contour levels.
+    pub scale: Axis,
+    pub contours: Vec<(f64, Vec<Segment>)>,
+    pub design_point: (f64, f64),
+    /// The baseline's contours at the same levels and its design point, in the baseline colour.
+    pub baseline: Option<(String, Vec<Segment>, (f64, f64))>,
+}
+
+fn quantity(chart: Chart) -> (&'static str, &'static str, &'static str, fn(&SurfacePoint) -> f64, f64) {
+    match chart {
+        Chart::SurfaceCamber => ("camber", "Camber", "deg", |p| p.camber_deg, 1.0),
+        Chart::SurfaceToe => ("toe", "Toe, toe-in +", "deg", |p| p.toe_deg, 1.0),
+        Chart::SurfaceWx => ("W_x", "Wheel centre x", "mm", |p| p.wheel_center.x, 10.0),
+        Chart::SurfaceWy => ("W_y", "Wheel centre y", "mm", |p| p.wheel_center.y, 10.0),
+        Chart::SurfaceWz => ("W_z", "Wheel centre z", "mm", |p| p.wheel_center.z, 10.0),
+        _ => unreachable!("not a surface chart: {chart:?}"),
+    }
+}
+
+pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<HeatMap, PlotError> {
+    let (short, label, unit, get, min_span) = quantity(chart);
+    let g = input.main.surface()?;
+    let values = g.values(get);
+    let (lo, hi) = scale::extent(values.iter().copied());
+    let scale = scale::fit(lo, hi, Fit { min_span, pad: 0.0, intervals: 8 });
+    let (xs, ys) = (g.surface.lambdas_deg.clone(), g.surface.racks.clone());
+    let levels: Vec<f64> = scale.ticks.iter().copied().filter(|&t| t > lo && t < hi).collect();
+    let contours = levels.iter().map(|&l| (l, contour::segments(&xs, &ys, &values, l))).collect();
+    let baseline = match &input.baseline {
+        Some(b) if chart.not_applicable(&b.design).is_none() => {
+            let bg = b.surface()?;
+            let bv = bg.values(get);
+            let segs = levels.iter().flat_map(|&l| contour::segments(&bg.surface.lambdas_deg, &bg.surface.racks, &bv, l)).collect();
+            Some((b.design.name.clone(), segs, (bg.lambda0_deg, 0.0)))
+        }
+        _ => None,
+    };
+    let who = match &baseline {
+        Some((name, ..)) => format!("{} vs baseline {name}", input.main.design.name),
+        None => input.main.design.name.clone(),
+    };
+    Ok(HeatMap {
+        title: format!("Kinematic surface: {short} over (λ, rack)"),
+        subtitle: format!("{who} · contour every {} {unit} · ● design position", scale::label(scale.step, scale.decimals)),
+        x_desc: "Lower arm angle λ [deg]".into(),
+        y_desc: "Rack travel, +y [mm]".into(),
+        value_desc: desc(label, unit),
+        xs,
+        ys,
+        values,
+        scale,
+        contours,
+        design_point: (g.lambda0_deg, 0.0),
+        baseline,
+    })
+}
+
+/// Viridis (perceptually uniform, colour-blind safe), sampled at nine stops.
+const VIRIDIS: [(u8, u8, u8); 9] = [
+    (68, 1, 84),
+    (71, 44, 122),
+    (59, 81, 139),
+    (44, 113, 142),
+    (33, 144, 141),
+    (39, 173, 129),
+    (92, 200, 99),
+    (170, 220, 50),
+    (253, 231, 37),
+];
+
+/// The colour of `t` in 0..1.
+pub fn colormap(t: f64) -> RGBColor {
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let x = t * (VIRIDIS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
+    let f = x - i as f64;
+    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
+    let mix = |p: u8, q: u8| (p as f64 + f * (q as f64 - p as f64)).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// An axis over exactly `lo ..= hi` (a grid's extent), ticks at round values inside it.
+fn axis_within(lo: f64, hi: f64) -> Axis {
+    let step = scale::nice_step(hi - lo, 6);
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    let ticks = (first..=last).map(|k| k as f64 * step).map(|v| if v == 0.0 { 0.0 } else { v }).collect();
+    Axis { min: lo, max: hi, step, ticks, decimals: scale::decimals_for(step) }
+}
+
+/// Bilinear interpolation of the grid at (x, y) (clamped to the grid).
+fn sample(h: &HeatMap, x: f64, y: f64) -> f64 {
+    let (nx, ny) = (h.xs.len(), h.ys.len());
+    let fx = ((x - h.xs[0]) / (h.xs[nx - 1] - h.xs[0]) * (nx - 1) as f64).clamp(0.0, (nx - 1) as f64);
+    let fy = ((y - h.ys[0]) / (h.ys[ny - 1] - h.ys[0]) * (ny - 1) as f64).clamp(0.0, (ny - 1) as f64);
+    let (i, j) = ((fx.floor() as usize).min(nx - 2), (fy.floor() as usize).min(ny - 2));
+    let (u, v) = (fx - i as f64, fy - j as f64);
+    let z = |i: usize, j: usize| h.values[j * nx + i];
+    (1.0 - v) * ((1.0 - u) * z(i, j) + u * z(i + 1, j)) + v * ((1.0 - u) * z(i, j + 1) + u * z(i + 1, j + 1))
+}
+
+/// Draws a heat map filling `root`. `bitmap`: fill pixel by pixel (smooth); otherwise one
+/// rectangle per grid cell (compact SVG).
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: &Sizes, bitmap: bool) -> DrawResult<(), DB> {
+    root.fill(&style::BACKGROUND)?;
+    let mut legend = Vec::new();
+    if let Some((name, ..)) = &h.baseline {
+        legend.push(LegendEntry {
+            label: "contours and ● of this design".into(),
+            swatch: Swatch::Line { color: style::CONTOUR, dashed: false },
+        });
+        legend.push(LegendEntry {
+            label: format!("contours and ● of baseline {name}"),
+            swatch: Swatch::Line { color: style::BASELINE, dashed: false },
+        });
+    }
+    let header = Header { title: h.title.clone(), subtitle: h.subtitle.clone(), legend };
+    let area = lines::draw_header(root, &header, sz)?;
+    let (w, _) = area.dim_in_pixel();
+    let bar_w = (sz.tick * 7.5) as u32;
+    let (plot_area, bar_area) = area.split_horizontally(w.saturating_sub(bar_w));
+    let (xa, ya) = (axis_within(h.xs[0], h.xs[h.xs.len() - 1]), axis_within(h.ys[0], h.ys[h.ys.len() - 1]));
+    let (x_area, y_area) = lines::label_areas(sz, &ya, root);
+    let font = |s: f64| (style::FAMILY, s).into_font().color(&style::TEXT);
+    let mut chart = ChartBuilder::on(&plot_area)
+        .margin_right((sz.tick * 0.8) as u32)
+        .margin_top((sz.tick * 0.6) as u32)
+        .margin_bottom((sz.tick * 0.4) as u32)
+        .margin_left((sz.tick * 0.6) as u32)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
+    let norm = |v: f64| (v - h.scale.min) / (h.scale.max - h.scale.min);
+    // The fill first, then the mesh's ticks and labels over it.
+    if bitmap {
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        for y in py.clone() {
+            let dy = ya.max - (y - py.start) as f64 / (py.end - py.start - 1).max(1) as f64 * (ya.max - ya.min);
+            for x in px.clone() {
+                let dx = xa.min + (x - px.start) as f64 / (px.end - px.start - 1).max(1) as f64 * (xa.max - xa.min);
+                root.draw_pixel((x, y), &colormap(norm(sample(h, dx, dy))))?;
+            }
+        }
+    } else {
+        let nx = h.xs.len();
+        let edges = |v: &[f64], k: usize| {
+            let a = if k == 0 { v[0] } else { 0.5 * (v[k - 1] + v[k]) };
+            let b = if k + 1 == v.len() { v[k] } else { 0.5 * (v[k] + v[k + 1]) };
+            (a, b)
+        };
+        chart.draw_series((0..h.ys.len()).flat_map(|j| {
+            (0..nx).map(move |i| {
+                let (x0, x1) = edges(&h.xs, i);
+                let (y0, y1) = edges(&h.ys, j);
+                Rectangle::new([(x0, y0), (x1, y1)], colormap(norm(h.values[j * nx + i])).filled())
+            })
+        }))?;
+    }
+    let xfmt = |v: &f64| scale::label(*v, xa.decimals);
+    let yfmt = |v: &f64| scale::label(*v, ya.decimals);
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(xa.ticks.len() + 1)
+        .y_labels(ya.ticks.len() + 1)
+        .axis_style(style::AXIS.stroke_width(1))
+        .x_label_formatter(&xfmt)
+        .y_label_formatter(&yfmt)
+        .label_style(font(sz.tick))
+        .axis_desc_style(font(sz.axis_desc))
+        .x_desc(h.x_desc.clone())
+        .y_desc(h.y_desc.clone())
+        .draw()?;
+
+    let inside = |p: (f64, f64)| p.0 >= xa.min && p.0 <= xa.max && p.1 >= ya.min && p.1 <= ya.max;
+    // Contours: dark over the light half of the map, white over the dark half.
+    for (level, segs) in &h.contours {
+        let color = if norm(*level) > 0.45 { style::CONTOUR } else { WHITE };
+        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(1))))?;
+    }
+    if let Some((_, segs, dp)) = &h.baseline {
+        let st = style::BASELINE.stroke_width(2);
+        chart.draw_series(segs.iter().filter(|s| inside(s.0) && inside(s.1)).map(|&(a, b)| PathElement::new(vec![a, b], st)))?;
+        if inside(*dp) {
+            chart.draw_series(std::iter::once(Circle::new(*dp, sz.marker + 2, WHITE.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new(*dp, sz.marker, style::BASELINE.filled())))?;
+        }
+    }
+    chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker + 2, WHITE.filled())))?;
+    chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker, style::DESIGN.filled())))?;
+
+    draw_colour_bar(&bar_area, h, sz, x_area)
+}
+
+/// The colour bar at the right: the scale's range, ticks at the contour levels, the caption
+/// running up its left side.
+fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, h: &HeatMap, sz: &Sizes, x_area: u32) -> DrawResult<(), DB> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let s = &h.scale;
+    let font = (style::FAMILY, sz.tick).into_font().color(&style::TEXT);
+    let cap_w = (sz.axis_desc * 1.8) as u32;
+    let (cap, rest) = area.split_horizontally(cap_w);
+    let mut bar = ChartBuilder::on(&rest)
+        .margin_top((sz.tick * 0.6) as u32)
+        .margin_bottom((sz.tick * 0.4) as u32 + x_area)
+        .y_label_area_size(0)
+        .right_y_label_area_size((sz.tick * 4.2) as u32)
+        .build_cartesian_2d(0.0..1.0, scale::Ticked::from(s))?;
+    let n = 200;
+    bar.draw_series((0..n).map(|k| {
+        let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+        let (v0, v1) = (s.min + a * (s.max - s.min), s.min + b * (s.max - s.min));
+        Rectangle::new([(0.0, v0), (1.0, v1)], colormap(0.5 * (a + b)).filled())
+    }))?;
+    let fmt = |v: &f64| scale::label(*v, s.decimals);
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(s.ticks.len() + 1)
+        .y_label_formatter(&fmt)
+        .label_style(font.clone())
+        .axis_style(style::AXIS.stroke_width(1))
+        .draw()?;
+    // Level marks across the bar, matching the contour lines.
+    for (level, _) in &h.contours {
+        bar.draw_series(std::iter::once(PathElement::new(vec![(0.0, *level), (1.0, *level)], style::CONTOUR.stroke_width(1))))?;
+    }
+    let (_, py) = bar.plotting_area().get_pixel_range();
+    let cy = (py.start + py.end) / 2 - cap.get_base_pixel().1;
+    let caption = (style::FAMILY, sz.axis_desc)
+        .into_font()
+        .color(&style::TEXT)
+        .transform(FontTransform::Rotate270)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    cap.draw(&Text::new(h.value_desc.clone(), (cap_w as i32 / 2, cy), caption))?;
+    Ok(())
+}

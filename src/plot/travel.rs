@@ -1,0 +1,136 @@
+//! Charts against wheel travel (the default travel sweep, rack 0): x is travel, bump positive.
+
+use super::lines::{Band, LineChart, Series};
+use super::scale::Fit;
+use super::{desc, subtitle, Chart, PlotError, PlotInput, Subject};
+use crate::design::TargetScope;
+use crate::kinematics::columns;
+use crate::sweep::Sweep;
+
+/// One curve of a chart: a column and, on charts with several, its legend name.
+pub(super) struct Curve {
+    pub column: &'static str,
+    pub name: &'static str,
+    pub dashed: bool,
+}
+
+const fn curve(column: &'static str) -> Curve {
+    Curve { column, name: "", dashed: false }
+}
+
+/// What a travel chart shows.
+pub(super) struct Spec {
+    pub title: &'static str,
+    /// The y axis description; empty: the column's label and unit.
+    pub y_desc: &'static str,
+    pub curves: Vec<Curve>,
+    /// The smallest y span shown, in the column's unit.
+    pub min_span: f64,
+}
+
+fn spec(chart: Chart) -> Spec {
+    let one = |title, column, min_span| Spec { title, y_desc: "", curves: vec![curve(column)], min_span };
+    match chart {
+        Chart::Camber => one("Camber vs wheel travel", "camber_deg", 1.0),
+        Chart::Toe => Spec { y_desc: "Toe, toe-in + [deg]", ..one("Toe vs wheel travel (bump steer)", "toe_deg", 0.5) },
+        Chart::Caster => one("Caster vs wheel travel", "caster_deg", 1.0),
+        Chart::Kpi => one("Kingpin inclination vs wheel travel", "kpi_deg", 1.0),
+        Chart::ScrubRadius => one("Scrub radius vs wheel travel", "scrub_radius_mm", 10.0),
+        Chart::Trail => {
+            Spec { y_desc: "Trail at the ground, along the heading [mm]", ..one("Trail (ground) vs wheel travel", "trail_mm", 10.0) }
+        }
+        Chart::RollCentre => Spec {
+            title: "Roll-centre height vs wheel travel",
+            y_desc: "Roll-centre height above ground [mm]",
+            curves: vec![
+                Curve { column: "roll_center_z_mm", name: "kinematic", dashed: false },
+                Curve { column: "roll_center_geometric_z_mm", name: "geometric estimate", dashed: true },
+            ],
+            min_span: 20.0,
+        },
+        Chart::HalfTrack => one("Half-track change vs wheel travel", "half_track_change_mm", 10.0),
+        Chart::WheelbaseChange => one("Wheelbase change vs wheel travel", "wheelbase_change_mm", 10.0),
+        Chart::CamberGain => one("Camber gain vs wheel travel", "camber_gain_deg_per_mm", 0.02),
+        Chart::AntiDive => one("Anti-dive vs wheel travel", "anti_dive_pct", 10.0),
+        Chart::AntiSquat => one("Anti-squat vs wheel travel", "anti_squat_pct", 10.0),
+        _ => unreachable!("not a travel chart: {chart:?}"),
+    }
+}
+
+/// (x, y) points of `column` against `x_column` over a sweep, dropping poses where it is undefined.
+pub(super) fn points(sweep: &Sweep, x_column: &str, column: &str) -> Vec<(f64, f64)> {
+    let (xc, yc) = (columns::by_name(x_column).expect("known column"), columns::by_name(column).expect("known column"));
+    sweep.rows.iter().filter_map(|m| Some((xc.value(m)?, yc.value(m)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect()
+}
+
+/// The value at the design position (x = 0), when the sweep passes through it.
+pub(super) fn at_zero(points: &[(f64, f64)]) -> Option<(f64, f64)> {
+    points.iter().copied().find(|p| p.0.abs() < 1e-9)
+}
+
+/// The series of every subject for every curve: baseline first, then the design.
+pub(super) fn series(
+    input: &PlotInput,
+    chart: Chart,
+    curves: &[Curve],
+    sweep_of: impl Fn(&Subject) -> Result<&Sweep, PlotError>,
+    x_column: &str,
+) -> Result<Vec<Series>, PlotError> {
+    let subjects = input.subjects(chart);
+    let several = subjects.len() > 1;
+    let mut out = Vec::new();
+    for (s, color) in subjects {
+        let sweep = sweep_of(s)?;
+        for c in curves {
+            let pts = points(sweep, x_column, c.column);
+            let label = match (several, c.name.is_empty()) {
+                (true, true) => s.label(),
+                (true, false) => format!("{} — {}", c.name, s.label()),
+                (false, _) => c.name.to_string(),
+            };
+            out.push(Series { label, design_point: at_zero(&pts), points: pts, color, dashed: c.dashed });
+        }
+    }
+    Ok(out)
+}
+
+/// The main design's target bands on the chart's columns, for a chart over `scope`.
+pub(super) fn bands(input: &PlotInput, curves: &[Curve], scope: TargetScope, x_span: f64) -> Vec<Band> {
+    let mut out = Vec::new();
+    for c in curves {
+        let unit = columns::by_name(c.column).map(|c| c.unit).unwrap_or("");
+        for (sc, min, max, label) in input.main.bands(c.column, scope, unit) {
+            // A target at design is a short bar around x = 0; a sweep target spans the chart.
+            let x = (sc == TargetScope::Design).then(|| (-0.04 * x_span, 0.04 * x_span));
+            out.push(Band { label, y: (min, max), x });
+        }
+    }
+    out
+}
+
+/// The y description of a single-column chart: the catalogue's label and unit.
+pub(super) fn column_desc(spec_desc: &str, column: &str) -> String {
+    if !spec_desc.is_empty() {
+        return spec_desc.to_string();
+    }
+    let c = columns::by_name(column).expect("known column");
+    desc(c.label, c.unit)
+}
+
+pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
+    let sp = spec(chart);
+    let series = series(input, chart, &sp.curves, |s| s.travel(), "travel_mm")?;
+    let d = &input.main.design;
+    let x_span = d.travel.bump + d.travel.droop;
+    Ok(LineChart {
+        title: sp.title.to_string(),
+        subtitle: subtitle(input, chart, "rack 0 mm"),
+        x_desc: "Wheel travel, bump + [mm]".into(),
+        y_desc: column_desc(sp.y_desc, sp.curves[0].column),
+        x_fit: Fit::exact(10.0),
+        y_fit: Fit::new(sp.min_span),
+        bands: bands(input, &sp.curves, TargetScope::Travel, x_span),
+        series,
+        zero_lines: true,
+    })
+}
