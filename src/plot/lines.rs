@@ -85,9 +85,12 @@ impl LineChart {
     pub fn legend(&self) -> Vec<LegendEntry> {
         let mut out = Vec::new();
         if self.series.len() > 1 {
+            // The design's series first: they are drawn last (on top), so they come last in `series`.
+            let mut by_design: Vec<&Series> = self.series.iter().collect();
+            by_design.sort_by_key(|s| s.color != style::DESIGN);
             out.extend(
-                self.series
-                    .iter()
+                by_design
+                    .into_iter()
                     .map(|s| LegendEntry { label: s.label.clone(), swatch: Swatch::Line { color: s.color, dashed: s.dashed } }),
             );
         }

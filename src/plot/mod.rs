@@ -24,7 +24,7 @@ use crate::sweep::Sweep;
 use image::{ImageEncoder, RgbImage, RgbaImage};
 use plotters::prelude::*;
 use std::path::Path;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Chart families: what the x axis is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -272,15 +272,17 @@ impl Subject {
 }
 
 /// What a chart is drawn from: the design and, with `--baseline`, a second design overlaid.
-#[derive(Debug)]
+/// Subjects are shared (`Arc`), so one design's sweeps serve the charts with and without a
+/// baseline alike.
+#[derive(Debug, Clone)]
 pub struct PlotInput {
-    pub main: Subject,
-    pub baseline: Option<Subject>,
+    pub main: Arc<Subject>,
+    pub baseline: Option<Arc<Subject>>,
 }
 
 impl PlotInput {
-    pub fn new(main: Subject, baseline: Option<Subject>) -> PlotInput {
-        PlotInput { main, baseline }
+    pub fn new(main: impl Into<Arc<Subject>>, baseline: Option<impl Into<Arc<Subject>>>) -> PlotInput {
+        PlotInput { main: main.into(), baseline: baseline.map(Into::into) }
     }
 
     /// The designs to draw, baseline first (so the design draws on top), with their colours;
@@ -289,10 +291,10 @@ impl PlotInput {
         let mut v = Vec::new();
         if let Some(b) = &self.baseline {
             if chart.not_applicable(&b.design).is_none() {
-                v.push((b, style::BASELINE));
+                v.push((&**b, style::BASELINE));
             }
         }
-        v.push((&self.main, style::DESIGN));
+        v.push((&*self.main, style::DESIGN));
         v
     }
 

@@ -27,7 +27,7 @@ impl SteerSweep {
         let mirrored: Vec<f64> =
             racks.iter().map(|r| -r).filter(|&r| corner.at_rack(r).and_then(|s| s.pose_at_travel(0.0)).is_ok()).collect();
         let m = Sweep::run(corner, &[0.0], &mirrored)?;
-        let right = m.rows.iter().map(|row| (-row.rack_mm, -row.steer_deg)).rev().collect();
+        let right = m.rows.iter().map(|row| (-row.rack_mm, -row.steer_deg)).collect();
         Ok(SteerSweep { left, right })
     }
 }

@@ -245,10 +245,11 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
         .draw()?;
 
     let inside = |p: (f64, f64)| p.0 >= xa.min && p.0 <= xa.max && p.1 >= ya.min && p.1 <= ya.max;
-    // Contours: dark over the light half of the map, white over the dark half.
+    // Contours: dark over the light half of the map, white over the dark half; 2 px, because
+    // plotters anti-aliases 1 px lines per segment and short segments then look dashed.
     for (level, segs) in &h.contours {
         let color = if norm(*level) > 0.45 { style::CONTOUR } else { WHITE };
-        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(1))))?;
+        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(2))))?;
     }
     if let Some((_, segs, dp)) = &h.baseline {
         let st = style::BASELINE.stroke_width(2);
