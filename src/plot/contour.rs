@@ -59,7 +59,7 @@ mod tests {
     fn a_plane_gives_a_straight_contour() {
         let xs: Vec<f64> = (0..5).map(|i| i as f64).collect();
         let ys = xs.clone();
-        let values: Vec<f64> = ys.iter().flat_map(|_| xs.iter().map(|&x| x)).collect();
+        let values: Vec<f64> = ys.iter().flat_map(|_| xs.iter().copied()).collect();
         let segs = segments(&xs, &ys, &values, 1.5);
         assert_eq!(segs.len(), 4);
         for (a, b) in segs {

@@ -421,12 +421,12 @@ fn desc(label: &str, unit: &str) -> String {
 
 /// The subtitle: which design(s), under which condition.
 fn subtitle(input: &PlotInput, chart: Chart, condition: &str) -> String {
-    let who = if input.has_baseline(chart) {
-        format!("{} vs baseline {}", input.main.design.name, input.baseline.as_ref().map(|b| b.design.name.as_str()).unwrap_or(""))
+    // With a baseline the legend names both designs; the subtitle stays short enough to fit.
+    if input.has_baseline(chart) {
+        format!("{condition} · ● design position")
     } else {
-        input.main.design.name.clone()
-    };
-    format!("{who} · {condition} · ● design position")
+        format!("{} · {condition} · ● design position", input.main.design.name)
+    }
 }
 
 #[cfg(test)]

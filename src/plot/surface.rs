@@ -78,7 +78,10 @@ pub struct HeatMap {
     pub baseline: Option<(String, Vec<Segment>, (f64, f64))>,
 }
 
-fn quantity(chart: Chart) -> (&'static str, &'static str, &'static str, fn(&SurfacePoint) -> f64, f64) {
+/// A surface chart's quantity: short name, label, unit, how to read it, the smallest colour span.
+type Quantity = (&'static str, &'static str, &'static str, fn(&SurfacePoint) -> f64, f64);
+
+fn quantity(chart: Chart) -> Quantity {
     match chart {
         Chart::SurfaceCamber => ("camber", "Camber", "deg", |p| p.camber_deg, 1.0),
         Chart::SurfaceToe => ("toe", "Toe, toe-in +", "deg", |p| p.toe_deg, 1.0),

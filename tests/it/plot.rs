@@ -81,7 +81,7 @@ fn golden_plot_path_front() {
 
 #[test]
 fn golden_plot_path_side_with_baseline() {
-    golden_chart("plot_path_side_fsae_rear_vs_fsae_front", "path-side", "fsae-rear", Some("fsae-front"));
+    golden_chart("plot_path_side_fsae_front_vs_road_front", "path-side", "fsae-front", Some("road-front"));
 }
 
 #[test]
