@@ -10,3 +10,4 @@ mod properties;
 mod reference;
 #[allow(dead_code)]
 mod support;
+mod plot;
