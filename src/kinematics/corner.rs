@@ -395,9 +395,9 @@ impl Corner {
             let step = 1.0_f64.to_radians();
             let mut good = lambda0;
             let mut bad = None;
-            let mut x = lambda0;
-            while (x - lambda0).abs() < LAMBDA_SEARCH {
-                x = (x + dir * step).clamp(lambda0 - LAMBDA_SEARCH, lambda0 + LAMBDA_SEARCH);
+            let steps = (LAMBDA_SEARCH / step).ceil() as usize;
+            for i in 1..=steps {
+                let x = lambda0 + dir * (i as Real * step).min(LAMBDA_SEARCH);
                 if self.reachable(x, rack) {
                     good = x;
                 } else {
@@ -438,9 +438,9 @@ impl Corner {
             // A twentieth of the steering arm, but never more than 400 steps to the limit.
             let step = (self.steer_radius / 20.0).max(limit / 400.0);
             let (mut good, mut bad) = (0.0, None);
-            let mut x: Real = 0.0;
-            while x.abs() < limit {
-                x += dir * step;
+            let steps = (limit / step).ceil() as usize;
+            for i in 1..=steps {
+                let x = dir * i as Real * step;
                 if ok(x) {
                     good = x;
                 } else {
