@@ -16,6 +16,7 @@ pub mod imgdiff;
 pub mod kinematics;
 pub mod math;
 pub mod output;
+pub mod scene;
 pub mod sweep;
 
 pub use design::{Design, DesignError};
