@@ -59,6 +59,12 @@ pub enum Command {
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
     Surface(SurfaceArgs),
+    /// A headless 3D picture of the linkage (wgpu; software Vulkan works): PNG.
+    #[command(after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan).")]
+    Render(RenderArgs),
+    /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
+    #[command(after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance 8/0.1% --diff-out diff.png\nTOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255);\nthe images match when at most FRACTION of the pixels differ (0.001 or 0.1%).")]
+    Diff(DiffArgs),
 }
 
 #[derive(Debug, Args)]
@@ -112,6 +118,83 @@ pub struct SurfaceArgs {
     pub rack: Option<Vec<Real>>,
     #[command(flatten)]
     pub out: TableOut,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ViewArg {
+    /// Orthographic, from ahead.
+    Front,
+    /// Orthographic, from the left.
+    Side,
+    /// Orthographic, from above.
+    Top,
+    /// Perspective, from ahead, left and above.
+    Iso,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SurfaceMetricArg {
+    Camber,
+    Toe,
+    Travel,
+}
+
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Which view.
+    #[arg(long, value_enum, default_value_t = ViewArg::Iso)]
+    pub view: ViewArg,
+    /// Wheel travel of the drawn pose, mm (+ bump).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub travel: Real,
+    /// Rack displacement of the drawn pose, mm (front only).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub rack: Real,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "1600x1200", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Draw full bump, full droop and (front) both full locks translucent over the pose.
+    #[arg(long, conflicts_with = "surface")]
+    pub ghost: bool,
+    /// Draw the kinematic surface (W over the λ × rack grid) coloured by this quantity instead of the linkage.
+    #[arg(long, value_enum, value_name = "METRIC")]
+    pub surface: Option<SurfaceMetricArg>,
+    /// Add the mirrored right corner (a full-axle picture, best in the front view).
+    #[arg(long)]
+    pub mirror: bool,
+    /// The PNG to write (atomically).
+    #[arg(short, long, value_name = "FILE.png")]
+    pub output: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct DiffArgs {
+    /// The expected image (PNG).
+    pub expected: PathBuf,
+    /// The actual image (PNG).
+    pub actual: PathBuf,
+    /// THRESHOLD[/FRACTION]: channel threshold 0-255 and the largest fraction (or %) of pixels that may differ.
+    #[arg(long, default_value = "8/0.1%", value_parser = wishbone::imgdiff::Tolerance::parse)]
+    pub tolerance: wishbone::imgdiff::Tolerance,
+    /// Where the difference image goes when they differ (default: ACTUAL with .diff.png).
+    #[arg(long, value_name = "FILE.png")]
+    pub diff_out: Option<PathBuf>,
+}
+
+/// `WIDTHxHEIGHT`, each 1 … 16384.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT (e.g. 1600x1200)"))?;
+    let side = |t: &str| -> Result<u32, String> {
+        let v: u32 = t.trim().parse().map_err(|_| format!("`{t}` is not a whole number of pixels"))?;
+        if (1..=16384).contains(&v) {
+            Ok(v)
+        } else {
+            Err(format!("{v} pixels: each side must be 1 … 16384"))
+        }
+    };
+    Ok((side(w)?, side(h)?))
 }
 
 /// `MIN:MAX:N` (N evenly spaced values, both ends included) or a comma list of values.
@@ -195,6 +278,8 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
+        Command::Render(a) => render(&a),
+        Command::Diff(a) => diff(&a),
     }
 }
 
@@ -258,4 +343,55 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     }
     print!("{out}");
     Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
+}
+
+fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
+    use wishbone::scene::{Camera, Scene, SceneOptions, SurfaceMetric, View};
+    let (design, corner) = load(&a.design)?;
+    let pose_err = |e: wishbone::PoseError| bad_input(anyhow::anyhow!("{}: {e}", design.file));
+    let pose = corner.pose_at_travel(a.travel, a.rack).map_err(pose_err)?;
+    let options = SceneOptions { mirror: a.mirror, ..Default::default() };
+    let scene = match a.surface {
+        Some(m) => {
+            let metric = match m {
+                SurfaceMetricArg::Camber => SurfaceMetric::Camber,
+                SurfaceMetricArg::Toe => SurfaceMetric::Toe,
+                SurfaceMetricArg::Travel => SurfaceMetric::Travel,
+            };
+            let surface = wishbone::scene::default_surface(&design, &corner).map_err(pose_err)?;
+            Scene::surface(&design, &corner, &surface, metric)
+        }
+        None if a.ghost => Scene::ghosted(&design, &corner, &pose, options).map_err(pose_err)?,
+        None => Scene::from_pose(&design, &corner, &pose, options),
+    };
+    let view = match a.view {
+        ViewArg::Front => View::Front,
+        ViewArg::Side => View::Side,
+        ViewArg::Top => View::Top,
+        ViewArg::Iso => View::Iso,
+    };
+    let (w, h) = a.size;
+    let camera = Camera::frame(view, &scene.bounds(), w, h);
+    let renderer = wishbone::render::Renderer::new().map_err(environment)?;
+    let img = renderer.render(&scene, &camera, w, h).map_err(environment)?;
+    let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
+    wishbone::output::write_bytes_atomic(&a.output, &png).with_context(|| format!("cannot write {}", a.output.display())).map_err(bad_input)?;
+    Ok(Outcome::Ok)
+}
+
+fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
+    use wishbone::imgdiff::{compare, diff_image};
+    let read = |p: &Path| image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input);
+    let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
+    let c = compare(&expected, &actual, &a.tolerance).map_err(|e| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display())))?;
+    if c.within {
+        println!("match: {}", c.summary(&a.tolerance));
+        return Ok(Outcome::Ok);
+    }
+    let out = a.diff_out.clone().unwrap_or_else(|| a.actual.with_extension("diff.png"));
+    let img = diff_image(&expected, &actual, &a.tolerance).map_err(|e| bad_input(anyhow::anyhow!("{e}")))?;
+    let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
+    wishbone::output::write_bytes_atomic(&out, &png).with_context(|| format!("cannot write {}", out.display())).map_err(bad_input)?;
+    println!("differ: {}; diff image {}", c.summary(&a.tolerance), out.display());
+    Ok(Outcome::CheckFailed)
 }

@@ -16,6 +16,7 @@ pub mod imgdiff;
 pub mod kinematics;
 pub mod math;
 pub mod output;
+pub mod render;
 pub mod scene;
 pub mod sweep;
 

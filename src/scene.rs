@@ -875,6 +875,20 @@ impl Scene {
     }
 }
 
+/// The surface a render shows by default: λ from full droop to full bump (41 values) by the
+/// design's rack range (21 values; rack 0 alone for a rear corner).
+pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, PoseError> {
+    let lo = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
+    let hi = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
+    let (lo, hi) = (lo.min(hi).to_degrees(), lo.max(hi).to_degrees());
+    let lambdas = crate::sweep::linspace(lo, hi, 41);
+    let racks = match (design.axle, design.rack) {
+        (Axle::Front, Some(r)) => crate::sweep::linspace(r.min, r.max, 21),
+        _ => vec![0.0],
+    };
+    Surface::compute(corner, &lambdas, &racks)
+}
+
 /// A perceptually even colour scale (viridis, by its published control points), `t` in 0–1.
 pub fn colormap(t: f32) -> Rgba {
     const STOPS: [[f32; 3]; 9] = [

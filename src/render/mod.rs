@@ -1,0 +1,628 @@
+//! Headless rendering of a [`Scene`] with wgpu: no window and no surface, an offscreen texture
+//! (4× MSAA where the adapter has it) resolved and read back into an [`RgbaImage`].
+//!
+//! One [`Renderer`] holds the device, the pipelines and the render targets; it draws as many
+//! frames as asked (targets are kept while the size stays the same). Draw order: the grid, the
+//! opaque parts, then the translucent parts back to front with depth writes off.
+//!
+//! The backend comes from `WGPU_BACKEND` when set (e.g. `vulkan`, `gl`); otherwise Vulkan, then
+//! GL. Without a GPU, Mesa's lavapipe (Debian: `mesa-vulkan-drivers`) is a software Vulkan.
+
+mod overlay;
+pub mod tessellate;
+
+use crate::math::{Real, Vector3};
+use crate::scene::{grid_for, Camera, Projection, Scene};
+use image::RgbaImage;
+use std::sync::Mutex;
+use tessellate::{closed, tessellate, Vertex};
+use wgpu::util::DeviceExt;
+
+/// Every WGSL shader of the renderer, by file name (the tests validate each with naga).
+pub const SHADERS: [(&str, &str); 2] = [
+    ("mesh.wgsl", include_str!("../../shaders/mesh.wgsl")),
+    ("grid.wgsl", include_str!("../../shaders/grid.wgsl")),
+];
+
+const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+/// The page: white.
+const BACKGROUND: wgpu::Color = wgpu::Color {
+    r: 1.0,
+    g: 1.0,
+    b: 1.0,
+    a: 1.0,
+};
+
+/// Why a picture could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error(
+        "no usable graphics adapter (tried {tried}). Rendering needs a GPU driver or a software one: on Debian or Ubuntu, \
+         `apt-get install mesa-vulkan-drivers libvulkan1` (lavapipe, software Vulkan) and try again{hint}"
+    )]
+    NoAdapter { tried: String, hint: String },
+    #[error("the graphics device could not be opened: {0}")]
+    Device(String),
+    #[error("the image size {width}×{height} is not drawable: each side must be 1 … {max} pixels")]
+    Size { width: u32, height: u32, max: u32 },
+    #[error("reading the picture back from the device failed: {0}")]
+    Readback(String),
+}
+
+/// What the renderer runs on, for logs and benchmarks.
+#[derive(Debug, Clone)]
+pub struct AdapterInfo {
+    pub name: String,
+    pub backend: String,
+    pub device_type: String,
+    /// MSAA samples per pixel (4, or 1 where the adapter lacks it).
+    pub samples: u32,
+}
+
+/// The offscreen targets for one image size.
+struct Target {
+    width: u32,
+    height: u32,
+    msaa: Option<wgpu::TextureView>,
+    resolve: wgpu::Texture,
+    resolve_view: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+/// The device, its pipelines and the current targets.
+pub struct Renderer {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    info: AdapterInfo,
+    max_side: u32,
+    bind_layout: wgpu::BindGroupLayout,
+    grid: wgpu::RenderPipeline,
+    opaque: wgpu::RenderPipeline,
+    /// Translucent, closed shapes: back faces culled, so each is blended once.
+    glass: wgpu::RenderPipeline,
+    /// Translucent, open shapes: both sides.
+    glass_open: wgpu::RenderPipeline,
+    target: Mutex<Option<Target>>,
+}
+
+/// The uniform block every shader reads (`Globals` in the WGSL).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct Globals {
+    view_proj: [[f32; 4]; 4],
+    light_dir: [f32; 4],
+    view_dir: [f32; 4],
+    eye: [f32; 4],
+    grid: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct GridVertex {
+    position: [f32; 3],
+    uv: [f32; 2],
+}
+
+fn backend_name(b: wgpu::Backends) -> String {
+    let mut names = Vec::new();
+    for (flag, name) in [
+        (wgpu::Backends::VULKAN, "Vulkan"),
+        (wgpu::Backends::GL, "GL"),
+        (wgpu::Backends::METAL, "Metal"),
+        (wgpu::Backends::DX12, "DX12"),
+    ] {
+        if b.contains(flag) {
+            names.push(name);
+        }
+    }
+    if names.is_empty() {
+        "no backend".into()
+    } else {
+        names.join(", ")
+    }
+}
+
+fn request_adapter(backends: wgpu::Backends) -> Option<wgpu::Adapter> {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+    desc.backends = backends;
+    // No validation layers even in debug builds: the same pixels in debug and release.
+    desc.flags = wgpu::InstanceFlags::empty().with_env();
+    desc.backend_options = wgpu::BackendOptions::from_env_or_default();
+    let instance = wgpu::Instance::new(desc);
+    let options = wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::default(),
+        force_fallback_adapter: false,
+        compatible_surface: None,
+        apply_limit_buckets: false,
+    };
+    pollster::block_on(instance.request_adapter(&options)).ok()
+}
+
+impl Renderer {
+    /// Opens a device: the backends in `WGPU_BACKEND` if set, else Vulkan, then GL.
+    pub fn new() -> Result<Renderer, RenderError> {
+        let (adapter, tried) = match wgpu::Backends::from_env() {
+            Some(b) => (
+                request_adapter(b),
+                format!("{} from WGPU_BACKEND", backend_name(b)),
+            ),
+            None => (
+                request_adapter(wgpu::Backends::VULKAN)
+                    .or_else(|| request_adapter(wgpu::Backends::GL)),
+                "Vulkan, GL".into(),
+            ),
+        };
+        let Some(adapter) = adapter else {
+            let hint = if std::env::var_os("WGPU_BACKEND").is_some() {
+                "; or unset WGPU_BACKEND".to_string()
+            } else {
+                String::new()
+            };
+            return Err(RenderError::NoAdapter { tried, hint });
+        };
+        Renderer::with_adapter(adapter)
+    }
+
+    fn with_adapter(adapter: wgpu::Adapter) -> Result<Renderer, RenderError> {
+        let ai = adapter.get_info();
+        let msaa_ok = |f: wgpu::TextureFormat| {
+            adapter
+                .get_texture_format_features(f)
+                .flags
+                .sample_count_supported(4)
+        };
+        let samples = if msaa_ok(COLOR_FORMAT) && msaa_ok(DEPTH_FORMAT) {
+            4
+        } else {
+            1
+        };
+        let limits = adapter.limits();
+        let max_side = limits.max_texture_dimension_2d;
+        let desc = wgpu::DeviceDescriptor {
+            label: Some("wishbone"),
+            required_limits: limits,
+            ..Default::default()
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
+            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let info = AdapterInfo {
+            name: ai.name.clone(),
+            backend: format!("{:?}", ai.backend),
+            device_type: format!("{:?}", ai.device_type),
+            samples,
+        };
+
+        let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("wishbone"),
+            bind_group_layouts: &[Some(&bind_layout)],
+            immediate_size: 0,
+        });
+        let module = |name: &str, src: &str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(name),
+                source: wgpu::ShaderSource::Wgsl(src.into()),
+            })
+        };
+        let mesh_module = module(SHADERS[0].0, SHADERS[0].1);
+        let grid_module = module(SHADERS[1].0, SHADERS[1].1);
+
+        let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4];
+        let mesh_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &mesh_attrs,
+        })];
+        let grid_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x2];
+        let grid_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<GridVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &grid_attrs,
+        })];
+
+        let pipeline = |label: &str,
+                        module: &wgpu::ShaderModule,
+                        buffers: &[Option<wgpu::VertexBufferLayout>],
+                        cull: Option<wgpu::Face>,
+                        translucent: bool| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: cull,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(!translucent),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend: translucent.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let grid = pipeline("grid", &grid_module, &grid_buffers, None, false);
+        let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, false);
+        let glass = pipeline(
+            "glass",
+            &mesh_module,
+            &mesh_buffers,
+            Some(wgpu::Face::Back),
+            true,
+        );
+        let glass_open = pipeline("glass-open", &mesh_module, &mesh_buffers, None, true);
+        Ok(Renderer {
+            device,
+            queue,
+            info,
+            max_side,
+            bind_layout,
+            grid,
+            opaque,
+            glass,
+            glass_open,
+            target: Mutex::new(None),
+        })
+    }
+
+    /// The adapter in use.
+    pub fn info(&self) -> &AdapterInfo {
+        &self.info
+    }
+
+    fn make_target(&self, width: u32, height: u32) -> Target {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label: &str, format, samples, usage| {
+            self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let s = self.info.samples;
+        let msaa = (s > 1).then(|| {
+            texture(
+                "msaa",
+                COLOR_FORMAT,
+                s,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+            .create_view(&Default::default())
+        });
+        let resolve = texture(
+            "resolve",
+            COLOR_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let resolve_view = resolve.create_view(&Default::default());
+        let depth = texture(
+            "depth",
+            DEPTH_FORMAT,
+            s,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        )
+        .create_view(&Default::default());
+        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let padded_row = (width * 4).div_ceil(align) * align;
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: padded_row as u64 * height as u64,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Target {
+            width,
+            height,
+            msaa,
+            resolve,
+            resolve_view,
+            depth,
+            readback,
+            padded_row,
+        }
+    }
+
+    /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
+    /// with the scene's legend and a scale note drawn over it.
+    pub fn render(
+        &self,
+        scene: &Scene,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+    ) -> Result<RgbaImage, RenderError> {
+        if width == 0 || height == 0 || width > self.max_side || height > self.max_side {
+            return Err(RenderError::Size {
+                width,
+                height,
+                max: self.max_side,
+            });
+        }
+        let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
+        if !matches!(&*slot, Some(t) if t.width == width && t.height == height) {
+            *slot = Some(self.make_target(width, height));
+        }
+        let target = slot.as_ref().expect("a target was just made");
+
+        // Geometry: the grid; opaque parts; translucent parts sorted far to near.
+        let grid = grid_for(scene, camera);
+        let corner = |s: Real, t: Real| {
+            let p = grid.origin + grid.u * s + grid.v * t;
+            GridVertex {
+                position: [p.x as f32, p.y as f32, p.z as f32],
+                uv: [(grid.origin_uv.0 + s) as f32, (grid.origin_uv.1 + t) as f32],
+            }
+        };
+        let (s0, s1, t0, t1) = (
+            grid.s_range.0,
+            grid.s_range.1,
+            grid.t_range.0,
+            grid.t_range.1,
+        );
+        let grid_vertices = [
+            corner(s0, t0),
+            corner(s1, t0),
+            corner(s1, t1),
+            corner(s0, t0),
+            corner(s1, t1),
+            corner(s0, t1),
+        ];
+
+        let mut vertices: Vec<Vertex> = Vec::new();
+        for part in scene.parts.iter().filter(|p| !p.translucent()) {
+            tessellate(part, &mut vertices);
+        }
+        let opaque_end = vertices.len() as u32;
+        let depth_of = |p: &crate::scene::Part| (p.centroid() - camera.eye).dot(&camera.forward);
+        let mut glass: Vec<_> = scene
+            .parts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.translucent())
+            .map(|(i, p)| (depth_of(p), i, p))
+            .collect();
+        // Far first; ties keep scene order, so the order is total and the same every time.
+        glass.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        let mut runs: Vec<(bool, u32, u32)> = Vec::new();
+        for (_, _, part) in glass {
+            let start = vertices.len() as u32;
+            tessellate(part, &mut vertices);
+            let end = vertices.len() as u32;
+            match runs.last_mut() {
+                Some(r) if r.0 == closed(&part.shape) && r.2 == start => r.2 = end,
+                _ => runs.push((closed(&part.shape), start, end)),
+            }
+        }
+
+        let globals = globals(camera, scene.grid);
+        let uniform = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("globals"),
+                contents: bytemuck::bytes_of(&globals),
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+        let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &self.bind_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        let grid_buffer = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("grid"),
+                contents: bytemuck::cast_slice(&grid_vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            });
+        let mesh_buffer = (!vertices.is_empty()).then(|| {
+            self.device
+                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("mesh"),
+                    contents: bytemuck::cast_slice(&vertices),
+                    usage: wgpu::BufferUsages::VERTEX,
+                })
+        });
+
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
+        {
+            let (view, resolve_target) = match &target.msaa {
+                Some(m) => (m, Some(&target.resolve_view)),
+                None => (&target.resolve_view, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(BACKGROUND),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &target.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &bind, &[]);
+            pass.set_pipeline(&self.grid);
+            pass.set_vertex_buffer(0, grid_buffer.slice(..));
+            pass.draw(0..6, 0..1);
+            if let Some(buf) = &mesh_buffer {
+                pass.set_vertex_buffer(0, buf.slice(..));
+                if opaque_end > 0 {
+                    pass.set_pipeline(&self.opaque);
+                    pass.draw(0..opaque_end, 0..1);
+                }
+                for (closed, start, end) in runs {
+                    pass.set_pipeline(if closed {
+                        &self.glass
+                    } else {
+                        &self.glass_open
+                    });
+                    pass.draw(start..end, 0..1);
+                }
+            }
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &target.resolve,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &target.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(target.padded_row),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.queue.submit([encoder.finish()]);
+
+        let slice = target.readback.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((width * height * 4) as usize);
+        {
+            let data = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for row in data.chunks(target.padded_row as usize) {
+                pixels.extend_from_slice(&row[..(width * 4) as usize]);
+            }
+        }
+        target.readback.unmap();
+        let mut img = RgbaImage::from_raw(width, height, pixels)
+            .ok_or_else(|| RenderError::Readback("short read".into()))?;
+        overlay::annotate(&mut img, scene, camera);
+        Ok(img)
+    }
+}
+
+/// The uniforms of a frame: matrices, the key light (over the viewer's left shoulder), the view
+/// direction and the grid spacing.
+fn globals(camera: &Camera, grid: (Real, Real)) -> Globals {
+    let m = camera.view_projection();
+    let mut view_proj = [[0f32; 4]; 4];
+    for (c, col) in view_proj.iter_mut().enumerate() {
+        for (r, v) in col.iter_mut().enumerate() {
+            *v = m[(r, c)] as f32;
+        }
+    }
+    let (f, up, right) = (camera.forward, camera.up, camera.right());
+    let light: Vector3 = (-f * 1.0 + up * 0.9 - right * 0.55).normalize();
+    let v4 = |v: Vector3, w: f32| [v.x as f32, v.y as f32, v.z as f32, w];
+    let perspective = matches!(camera.projection, Projection::Perspective { .. });
+    Globals {
+        view_proj,
+        light_dir: v4(light, 0.0),
+        view_dir: v4(-f, 0.0),
+        eye: [
+            camera.eye.x as f32,
+            camera.eye.y as f32,
+            camera.eye.z as f32,
+            if perspective { 1.0 } else { 0.0 },
+        ],
+        grid: [grid.0 as f32, grid.1 as f32, 1.0, 0.0],
+    }
+}
+
+/// PNG bytes of an image (RGBA, 8 bits; no timestamp or other metadata: the same image gives the
+/// same bytes).
+pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
+    let mut out = Vec::new();
+    let encoder = image::codecs::png::PngEncoder::new_with_quality(
+        &mut out,
+        image::codecs::png::CompressionType::Default,
+        image::codecs::png::FilterType::Adaptive,
+    );
+    image::ImageEncoder::write_image(
+        encoder,
+        img.as_raw(),
+        img.width(),
+        img.height(),
+        image::ExtendedColorType::Rgba8,
+    )?;
+    Ok(out)
+}

@@ -1,0 +1,249 @@
+//! What is drawn over the rendered picture on the CPU: a key of the parts' colours, the view and
+//! grid spacing (the scale), and the surface's colour legend. A built-in 5×7 pixel font keeps it
+//! exact and the same on every machine.
+
+use crate::scene::{colormap, palette, Camera, PartKind, Projection, Rgba, Scene};
+use image::{Rgba as Px, RgbaImage};
+
+/// Rows of a 5×7 glyph, most significant of the 5 bits on the left.
+fn glyph(c: char) -> [u8; 7] {
+    match c.to_ascii_uppercase() {
+        '0' => [0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E],
+        '1' => [0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E],
+        '2' => [0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F],
+        '3' => [0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E],
+        '4' => [0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02],
+        '5' => [0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E],
+        '6' => [0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E],
+        '7' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08],
+        '8' => [0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E],
+        '9' => [0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C],
+        'A' => [0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
+        'B' => [0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E],
+        'C' => [0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E],
+        'D' => [0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C],
+        'E' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F],
+        'F' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10],
+        'G' => [0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F],
+        'H' => [0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
+        'I' => [0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
+        'J' => [0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C],
+        'K' => [0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11],
+        'L' => [0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F],
+        'M' => [0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11],
+        'N' => [0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11],
+        'O' => [0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
+        'P' => [0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10],
+        'Q' => [0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D],
+        'R' => [0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11],
+        'S' => [0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E],
+        'T' => [0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04],
+        'U' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
+        'V' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04],
+        'W' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
+        'X' => [0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11],
+        'Y' => [0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04],
+        'Z' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F],
+        '-' => [0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00],
+        '.' => [0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C],
+        ',' => [0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08],
+        '/' => [0x00, 0x01, 0x02, 0x04, 0x08, 0x10, 0x00],
+        '+' => [0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00],
+        ':' => [0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00],
+        '(' => [0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02],
+        ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
+        '=' => [0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00],
+        _ => [0; 7],
+    }
+}
+
+const INK: Px<u8> = Px([40, 40, 44, 255]);
+
+fn px(c: Rgba) -> Px<u8> {
+    let b = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    Px([b(c[0]), b(c[1]), b(c[2]), 255])
+}
+
+fn fill(img: &mut RgbaImage, x: i64, y: i64, w: i64, h: i64, c: Px<u8>) {
+    for yy in y.max(0)..(y + h).min(img.height() as i64) {
+        for xx in x.max(0)..(x + w).min(img.width() as i64) {
+            img.put_pixel(xx as u32, yy as u32, c);
+        }
+    }
+}
+
+/// Lightens a rectangle towards white so text over the picture stays legible.
+fn veil(img: &mut RgbaImage, x: i64, y: i64, w: i64, h: i64) {
+    for yy in y.max(0)..(y + h).min(img.height() as i64) {
+        for xx in x.max(0)..(x + w).min(img.width() as i64) {
+            let p = img.get_pixel_mut(xx as u32, yy as u32);
+            for c in 0..3 {
+                p[c] = (255 - (255 - p[c] as u16) * 3 / 20) as u8;
+            }
+        }
+    }
+}
+
+/// Text width in pixels at `scale`.
+fn text_width(s: &str, scale: i64) -> i64 {
+    s.chars().count() as i64 * 6 * scale - scale
+}
+
+fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
+    for (i, ch) in s.chars().enumerate() {
+        let g = glyph(ch);
+        let x0 = x + i as i64 * 6 * scale;
+        for (row, bits) in g.iter().enumerate() {
+            for col in 0..5 {
+                if bits & (0x10 >> col) != 0 {
+                    fill(
+                        img,
+                        x0 + col * scale,
+                        y + row as i64 * scale,
+                        scale,
+                        scale,
+                        c,
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// A number for a legend: about three significant figures.
+fn number(v: f64) -> String {
+    let a = v.abs();
+    let s = if a >= 100.0 {
+        format!("{v:.0}")
+    } else if a >= 10.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    };
+    if s.starts_with('-')
+        && s.trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+    {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// The part key, the scale note and the legend.
+pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera) {
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    let scale = (h / 560).clamp(1, 4);
+    let pad = 8 * scale;
+    let line = 10 * scale;
+
+    // The scale: which view, and what the grid's lines are.
+    let projection = match camera.projection {
+        Projection::Orthographic { .. } => "orthographic",
+        Projection::Perspective { .. } => "perspective",
+    };
+    let plane = match camera.view {
+        crate::scene::View::Front | crate::scene::View::Side => "behind, z from the ground",
+        _ => "on the ground",
+    };
+    let note = format!(
+        "{} view ({projection})   grid {} mm / {} mm, {plane}",
+        camera.view.name(),
+        fmt_mm(scene.grid.0),
+        fmt_mm(scene.grid.1)
+    );
+    let nw = text_width(&note, scale);
+    veil(
+        img,
+        pad - 3 * scale,
+        h - pad - 7 * scale - 3 * scale,
+        nw + 6 * scale,
+        13 * scale,
+    );
+    text(img, pad, h - pad - 7 * scale, &note, scale, INK);
+
+    // The part key, for the kinds present.
+    let entries: [(PartKind, &str, Rgba); 8] = [
+        (PartKind::UpperArm, "upper arm", palette::UPPER_ARM),
+        (PartKind::LowerArm, "lower arm", palette::LOWER_ARM),
+        (PartKind::TieRod, "tie rod", palette::TIE_ROD),
+        (PartKind::Knuckle, "knuckle", palette::KNUCKLE),
+        (PartKind::Rack, "rack", palette::RACK),
+        (PartKind::KingpinAxis, "kingpin axis", palette::KINGPIN),
+        (PartKind::Marker, "roll centre", palette::ROLL_CENTER),
+        (PartKind::Marker, "contact point", palette::CONTACT),
+    ];
+    let present: Vec<_> = entries
+        .iter()
+        .filter(|(k, _, c)| {
+            scene
+                .parts
+                .iter()
+                .any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))
+        })
+        .collect();
+    if scene.legend.is_none() && !present.is_empty() {
+        let kw = present
+            .iter()
+            .map(|(_, n, _)| text_width(n, scale))
+            .max()
+            .unwrap_or(0)
+            + 12 * scale;
+        veil(
+            img,
+            pad - 3 * scale,
+            pad - 3 * scale,
+            kw + 6 * scale,
+            present.len() as i64 * line + 5 * scale,
+        );
+        for (i, (_, name, c)) in present.iter().enumerate() {
+            let y = pad + i as i64 * line;
+            fill(img, pad, y, 8 * scale, 7 * scale, px(*c));
+            text(img, pad + 12 * scale, y, name, scale, INK);
+        }
+    }
+
+    // The colour legend: a vertical bar, its ends and middle labelled.
+    if let Some(legend) = &scene.legend {
+        let bar_w = 14 * scale;
+        let bar_h = (h * 55 / 100).max(20);
+        let labels = [legend.max, (legend.min + legend.max) / 2.0, legend.min].map(number);
+        let label_w = labels
+            .iter()
+            .map(|l| text_width(l, scale))
+            .max()
+            .unwrap_or(0);
+        let title_w = text_width(&legend.title, scale);
+        let block_w = (bar_w + 6 * scale + label_w).max(title_w);
+        let x = w - pad - block_w;
+        let y = (h - bar_h) / 2;
+        veil(
+            img,
+            x - 4 * scale,
+            y - 14 * scale,
+            block_w + 8 * scale,
+            bar_h + 22 * scale,
+        );
+        text(img, x, y - 11 * scale, &legend.title, scale, INK);
+        for r in 0..bar_h {
+            let t = 1.0 - r as f32 / (bar_h - 1).max(1) as f32;
+            fill(img, x, y + r, bar_w, 1, px(colormap(t)));
+        }
+        for (i, l) in labels.iter().enumerate() {
+            let ly = y + (bar_h - 1) * i as i64 / 2;
+            fill(img, x + bar_w, ly, 3 * scale, scale.max(1), INK);
+            text(img, x + bar_w + 6 * scale, ly - 3 * scale, l, scale, INK);
+        }
+    }
+}
+
+fn fmt_mm(v: f64) -> String {
+    if v.fract() == 0.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v}")
+    }
+}

@@ -1,0 +1,400 @@
+//! A scene's shapes as triangles: positions, normals and colours, ready for a vertex buffer.
+//!
+//! Closed shapes are wound counter-clockwise seen from outside (so translucent ones can cull
+//! their back faces); each triangle is oriented by its vertex normals, which every shape knows
+//! exactly.
+
+use crate::math::{Point3, Real, UnitVector3, Vector3};
+use crate::scene::{Part, Rgba, Shape};
+use std::f64::consts::TAU;
+
+/// One vertex as the shaders read it.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Vertex {
+    pub position: [f32; 3],
+    pub normal: [f32; 3],
+    pub color: [f32; 4],
+}
+
+/// Segments around a tube, a sphere's meridians, a wheel's circumference.
+const TUBE_SEGMENTS: usize = 20;
+const SPHERE_SEGMENTS: usize = 24;
+const WHEEL_SEGMENTS: usize = 96;
+
+/// Whether a shape is closed (its back faces are never seen from outside).
+pub fn closed(shape: &Shape) -> bool {
+    !matches!(shape, Shape::Shell { .. } | Shape::Mesh { .. })
+}
+
+struct Out<'a> {
+    v: &'a mut Vec<Vertex>,
+    color: Rgba,
+}
+
+impl Out<'_> {
+    fn vert(&self, p: &Point3, n: &Vector3, color: Rgba) -> Vertex {
+        Vertex {
+            position: [p.x as f32, p.y as f32, p.z as f32],
+            normal: [n.x as f32, n.y as f32, n.z as f32],
+            color,
+        }
+    }
+
+    /// A triangle with per-vertex normals, turned to face along them.
+    fn tri_c(&mut self, p: [(Point3, Vector3); 3], colors: [Rgba; 3]) {
+        let face = (p[1].0 - p[0].0).cross(&(p[2].0 - p[0].0));
+        let avg = p[0].1 + p[1].1 + p[2].1;
+        let order = if face.dot(&avg) < 0.0 {
+            [0, 2, 1]
+        } else {
+            [0, 1, 2]
+        };
+        for i in order {
+            let v = self.vert(&p[i].0, &p[i].1, colors[i]);
+            self.v.push(v);
+        }
+    }
+
+    fn tri(&mut self, p: [(Point3, Vector3); 3]) {
+        let c = self.color;
+        self.tri_c(p, [c, c, c]);
+    }
+
+    /// A quad a-b-c-d (in order around it).
+    fn quad(
+        &mut self,
+        a: (Point3, Vector3),
+        b: (Point3, Vector3),
+        c: (Point3, Vector3),
+        d: (Point3, Vector3),
+    ) {
+        self.tri([a, b, c]);
+        self.tri([a, c, d]);
+    }
+
+    /// A flat polygon fan with one normal.
+    fn flat(&mut self, pts: &[Point3], n: Vector3) {
+        for i in 1..pts.len().saturating_sub(1) {
+            self.tri([(pts[0], n), (pts[i], n), (pts[i + 1], n)]);
+        }
+    }
+}
+
+/// Two unit vectors ⟂ `axis` and each other.
+fn perpendiculars(axis: &Vector3) -> (Vector3, Vector3) {
+    let a = axis.normalize();
+    let helper = if a.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let u = a.cross(&helper).normalize();
+    (u, a.cross(&u))
+}
+
+/// Appends the triangles of `part` to `out`.
+pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
+    let mut o = Out {
+        v: out,
+        color: part.color,
+    };
+    match &part.shape {
+        Shape::Tube { a, b, radius } => tube(&mut o, a, b, *radius, *radius),
+        Shape::Cone { base, tip, radius } => tube(&mut o, base, tip, *radius, 0.0),
+        Shape::Sphere { center, radius } => sphere(&mut o, center, *radius),
+        Shape::Cuboid { center, half } => cuboid(&mut o, center, half),
+        Shape::Plate { corners, thickness } => plate(&mut o, corners, *thickness),
+        Shape::Ring {
+            center,
+            axis,
+            radius,
+            tube_radius,
+        } => {
+            revolve(&mut o, center, axis, 12, |t| {
+                let (s, c) = (t * TAU).sin_cos();
+                ((radius + tube_radius * c, tube_radius * s), (c, s))
+            });
+        }
+        Shape::Shell {
+            center,
+            axis,
+            radius,
+            width,
+        } => {
+            let (u, v) = perpendiculars(axis);
+            let a = axis.into_inner();
+            for i in 0..WHEEL_SEGMENTS {
+                let ring = |k: usize| {
+                    let (s, c) = (TAU * k as Real / WHEEL_SEGMENTS as Real).sin_cos();
+                    u * c + v * s
+                };
+                let (r0, r1) = (ring(i), ring(i + 1));
+                let h = a * (width / 2.0);
+                let p = |r: Vector3, sign: Real| (center + r * *radius + h * sign, r);
+                o.quad(p(r0, -1.0), p(r1, -1.0), p(r1, 1.0), p(r0, 1.0));
+            }
+        }
+        Shape::Tyre {
+            center,
+            axis,
+            radius,
+            inner_radius,
+            width,
+        } => {
+            // The section: a superellipse (exponent 4) between the rim and the tread.
+            let (rc, ra, wa) = (
+                (radius + inner_radius) / 2.0,
+                (radius - inner_radius) / 2.0,
+                width / 2.0,
+            );
+            let e = 4.0;
+            revolve(&mut o, center, axis, 24, |t| {
+                let (s, c) = (t * TAU).sin_cos();
+                let pw = |x: Real| x.signum() * x.abs().powf(2.0 / e);
+                let (x, y) = (ra * pw(c), wa * pw(s));
+                // ∇ of (x/ra)^e + (y/wa)^e.
+                let g = |v: Real, a: Real| v.signum() * (v.abs() / a).powf(e - 1.0) / a;
+                let (nx, ny) = (g(x, ra), g(y, wa));
+                let l = (nx * nx + ny * ny).sqrt().max(1e-12);
+                ((rc + x, y), (nx / l, ny / l))
+            });
+        }
+        Shape::Mesh {
+            positions,
+            colors,
+            triangles,
+        } => {
+            // Smooth normals: the area-weighted sum of the faces at each vertex.
+            let mut normals = vec![Vector3::zeros(); positions.len()];
+            for t in triangles {
+                let [a, b, c] = t.map(|i| positions[i as usize]);
+                let n = (b - a).cross(&(c - a));
+                t.iter().for_each(|&i| normals[i as usize] += n);
+            }
+            for t in triangles {
+                let [a, b, c] = t.map(|i| i as usize);
+                // Keep the mesh's own winding (it is open: both sides are lit).
+                for i in [a, b, c] {
+                    let n = normals[i].try_normalize(1e-12).unwrap_or(Vector3::z());
+                    let v = o.vert(&positions[i], &n, colors[i]);
+                    o.v.push(v);
+                }
+            }
+        }
+    }
+}
+
+/// A capped frustum from `a` (radius `ra`) to `b` (radius `rb`; 0 makes a cone).
+fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real) {
+    let axis = b - a;
+    let len = axis.norm();
+    if len < 1e-12 {
+        return;
+    }
+    let d = axis / len;
+    let (u, v) = perpendiculars(&d);
+    // The side's normal tilts along the axis for a cone.
+    let slope = (ra - rb) / len;
+    let ring = |k: usize| {
+        let (s, c) = (TAU * k as Real / TUBE_SEGMENTS as Real).sin_cos();
+        u * c + v * s
+    };
+    for i in 0..TUBE_SEGMENTS {
+        let (r0, r1) = (ring(i), ring(i + 1));
+        let n0 = (r0 + d * slope).normalize();
+        let n1 = (r1 + d * slope).normalize();
+        if rb > 0.0 {
+            o.quad(
+                (a + r0 * ra, n0),
+                (a + r1 * ra, n1),
+                (b + r1 * rb, n1),
+                (b + r0 * rb, n0),
+            );
+            o.tri([(*b, d), (b + r0 * rb, d), (b + r1 * rb, d)]);
+        } else {
+            let nm = (n0 + n1).normalize();
+            o.tri([(a + r0 * ra, n0), (a + r1 * ra, n1), (*b, nm)]);
+        }
+        o.tri([(*a, -d), (a + r1 * ra, -d), (a + r0 * ra, -d)]);
+    }
+}
+
+fn sphere(o: &mut Out, c: &Point3, r: Real) {
+    let rings = SPHERE_SEGMENTS / 2;
+    let dir = |i: usize, j: usize| {
+        let theta = std::f64::consts::PI * i as Real / rings as Real;
+        let phi = TAU * j as Real / SPHERE_SEGMENTS as Real;
+        Vector3::new(
+            theta.sin() * phi.cos(),
+            theta.sin() * phi.sin(),
+            theta.cos(),
+        )
+    };
+    for i in 0..rings {
+        for j in 0..SPHERE_SEGMENTS {
+            let (a, b, cc, d) = (dir(i, j), dir(i + 1, j), dir(i + 1, j + 1), dir(i, j + 1));
+            let p = |n: Vector3| (c + n * r, n);
+            if i == 0 {
+                o.tri([p(a), p(b), p(cc)]);
+            } else if i == rings - 1 {
+                o.tri([p(a), p(b), p(d)]);
+            } else {
+                o.quad(p(a), p(b), p(cc), p(d));
+            }
+        }
+    }
+}
+
+fn cuboid(o: &mut Out, c: &Point3, h: &Vector3) {
+    for axis in 0..3 {
+        for sign in [-1.0, 1.0] {
+            let mut n = Vector3::zeros();
+            n[axis] = sign;
+            let (i, j) = ((axis + 1) % 3, (axis + 2) % 3);
+            let corner = |si: Real, sj: Real| {
+                let mut p = *c;
+                p[axis] += sign * h[axis];
+                p[i] += si * h[i];
+                p[j] += sj * h[j];
+                p
+            };
+            o.flat(
+                &[
+                    corner(-1.0, -1.0),
+                    corner(1.0, -1.0),
+                    corner(1.0, 1.0),
+                    corner(-1.0, 1.0),
+                ],
+                n,
+            );
+        }
+    }
+}
+
+fn plate(o: &mut Out, p: &[Point3; 3], thickness: Real) {
+    let n = (p[1] - p[0]).cross(&(p[2] - p[0]));
+    let Some(n) = n.try_normalize(1e-12) else {
+        return;
+    };
+    let h = n * (thickness / 2.0);
+    let top: Vec<Point3> = p.iter().map(|q| q + h).collect();
+    let bottom: Vec<Point3> = p.iter().map(|q| q - h).collect();
+    o.flat(&top, n);
+    o.flat(&bottom, -n);
+    let centroid = Point3::from((p[0].coords + p[1].coords + p[2].coords) / 3.0);
+    for i in 0..3 {
+        let k = (i + 1) % 3;
+        let edge = p[k] - p[i];
+        let mut side = edge.cross(&n).normalize();
+        if side.dot(&(p[i] - centroid)) < 0.0 {
+            side = -side;
+        }
+        o.flat(&[bottom[i], bottom[k], top[k], top[i]], side);
+    }
+}
+
+/// A surface of revolution about `axis` through `center`: `profile(t)` for t in 0–1 (closed)
+/// gives ((radial, axial) position, (radial, axial) normal).
+fn revolve(
+    o: &mut Out,
+    center: &Point3,
+    axis: &UnitVector3,
+    steps: usize,
+    profile: impl Fn(Real) -> ((Real, Real), (Real, Real)),
+) {
+    let (u, v) = perpendiculars(axis);
+    let a = axis.into_inner();
+    let sec: Vec<_> = (0..=steps)
+        .map(|k| profile(k as Real / steps as Real))
+        .collect();
+    let at = |j: usize, k: usize| {
+        let (s, c) = (TAU * j as Real / WHEEL_SEGMENTS as Real).sin_cos();
+        let radial = u * c + v * s;
+        let ((r, w), (nr, nw)) = sec[k];
+        (
+            center + radial * r + a * w,
+            (radial * nr + a * nw).normalize(),
+        )
+    };
+    for j in 0..WHEEL_SEGMENTS {
+        for k in 0..steps {
+            o.quad(at(j, k), at(j + 1, k), at(j + 1, k + 1), at(j, k + 1));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::PartKind;
+
+    /// Closed shapes face outward: every triangle's winding normal points away from the centre.
+    #[test]
+    fn closed_shapes_wind_outward() {
+        let c = Point3::new(10.0, 20.0, 30.0);
+        let axis = UnitVector3::new_normalize(Vector3::new(0.1, 1.0, 0.05));
+        let shapes = [
+            Shape::Sphere {
+                center: c,
+                radius: 5.0,
+            },
+            Shape::Cuboid {
+                center: c,
+                half: Vector3::new(1.0, 2.0, 3.0),
+            },
+            Shape::Tube {
+                a: c - Vector3::x() * 10.0,
+                b: c + Vector3::x() * 10.0,
+                radius: 2.0,
+            },
+            Shape::Tyre {
+                center: c,
+                axis,
+                radius: 228.0,
+                inner_radius: 160.0,
+                width: 180.0,
+            },
+            Shape::Plate {
+                corners: [
+                    c + Vector3::x() * 50.0,
+                    c + Vector3::y() * 50.0,
+                    c - Vector3::x() * 50.0 - Vector3::y() * 5.0,
+                ],
+                thickness: 4.0,
+            },
+        ];
+        for shape in shapes {
+            let part = Part {
+                kind: PartKind::Marker,
+                shape: shape.clone(),
+                color: [1.0; 4],
+            };
+            let mut v = Vec::new();
+            tessellate(&part, &mut v);
+            assert!(!v.is_empty() && v.len() % 3 == 0);
+            for t in v.chunks(3) {
+                let p: Vec<Vector3> = t
+                    .iter()
+                    .map(|q| {
+                        Vector3::new(
+                            q.position[0] as Real,
+                            q.position[1] as Real,
+                            q.position[2] as Real,
+                        )
+                    })
+                    .collect();
+                let face = (p[1] - p[0]).cross(&(p[2] - p[0]));
+                let n = Vector3::new(
+                    t[0].normal[0] as Real,
+                    t[0].normal[1] as Real,
+                    t[0].normal[2] as Real,
+                );
+                assert!(
+                    face.norm() < 1e-9 || face.dot(&n) >= -1e-6,
+                    "{shape:?}: inward triangle"
+                );
+            }
+        }
+    }
+}
