@@ -7,7 +7,7 @@ struct Globals {
     light_dir: vec4<f32>,
     view_dir: vec4<f32>,
     eye: vec4<f32>,
-    // Minor spacing, major spacing, line width in pixels, unused.
+    // Minor spacing, major spacing, line width in pixels; w: lighting strength (mesh.wgsl).
     grid: vec4<f32>,
 };
 

@@ -10,7 +10,7 @@ struct Globals {
     view_dir: vec4<f32>,
     // The eye, world; w = 1 in perspective (the view direction is per fragment), 0 otherwise.
     eye: vec4<f32>,
-    // Grid: minor spacing, major spacing, line width in pixels, unused.
+    // Grid: minor spacing, major spacing, line width in pixels; w: lighting strength 0–1.
     grid: vec4<f32>,
 };
 
@@ -60,8 +60,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     let facing = abs(dot(n, v));
     let edge = smoothstep(0.0, 0.5, facing);
     let base = in.color.rgb;
-    var rgb = base * (0.45 * ambient + 0.62 * diffuse);
-    rgb = rgb * mix(0.40, 1.0, edge) + vec3<f32>(specular);
+    let strength = globals.grid.w;
+    let lit = base * (0.45 * ambient + 0.62 * diffuse) * mix(0.40, 1.0, edge) + vec3<f32>(specular);
+    let soft = base * (0.80 + 0.25 * diffuse) * mix(0.75, 1.0, edge);
+    let rgb = mix(soft, lit, strength);
     // Translucent parts thicken towards their silhouettes, as glass does, so their outline shows.
     let alpha = clamp(in.color.a * mix(2.4, 1.0, edge), 0.0, 1.0);
     return vec4<f32>(clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0)), alpha);

@@ -371,7 +371,7 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
         ViewArg::Iso => View::Iso,
     };
     let (w, h) = a.size;
-    let camera = Camera::frame(view, &scene.bounds(), w, h);
+    let camera = Camera::for_scene(view, &scene, w, h);
     let renderer = wishbone::render::Renderer::new().map_err(environment)?;
     let img = renderer.render(&scene, &camera, w, h).map_err(environment)?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;

@@ -26,8 +26,8 @@ pub mod palette {
     pub const PIVOT_AXIS: Rgba = [0.45, 0.45, 0.48, 1.0];
     pub const BALL_JOINT: Rgba = [0.16, 0.16, 0.18, 1.0];
     pub const KINGPIN: Rgba = [0.70, 0.05, 0.15, 1.0];
-    pub const TYRE: Rgba = [0.16, 0.16, 0.17, 0.30];
-    pub const RIM: Rgba = [0.62, 0.64, 0.67, 0.40];
+    pub const TYRE: Rgba = [0.16, 0.16, 0.17, 0.24];
+    pub const RIM: Rgba = [0.62, 0.64, 0.67, 0.22];
     pub const RIM_FLANGE: Rgba = [0.50, 0.52, 0.55, 1.0];
     pub const CONTACT: Rgba = [0.05, 0.05, 0.05, 1.0];
     pub const ROLL_CENTER: Rgba = [0.80, 0.475, 0.655, 1.0];
@@ -451,7 +451,7 @@ impl Scene {
             ghosts.push(corner.pose_at_travel(travel, r.max)?);
         }
         for g in &ghosts {
-            scene.add_corner(design, corner, g, 0.28, false);
+            scene.add_corner(design, corner, g, 0.35, false);
         }
         Ok(scene)
     }
@@ -694,7 +694,7 @@ impl Scene {
             k,
             flange - a.into_inner() * 5.0,
             flange + a.into_inner() * 5.0,
-            design.wheel.radius * 0.25,
+            design.wheel.radius * 0.16,
         );
         // The rack (front) or the tie rod's chassis point (rear).
         if !ghost {
@@ -744,28 +744,41 @@ impl Scene {
         let r = design.wheel.radius;
         let wd = design.wheel.width;
         let rim_r = r * 0.70;
-        let tyre_alpha = if ghost { 0.35 } else { 1.0 };
-        self.push(
-            PartKind::Wheel,
-            with_alpha(palette::TYRE, tyre_alpha),
-            Shape::Tyre {
-                center: w,
-                axis: a,
-                radius: r,
-                inner_radius: rim_r,
-                width: wd,
-            },
-        );
-        self.push(
-            PartKind::Wheel,
-            with_alpha(palette::RIM, tyre_alpha),
-            Shape::Shell {
-                center: w,
-                axis: a,
-                radius: rim_r,
-                width: wd * 0.92,
-            },
-        );
+        if ghost {
+            // A ghost wheel is its outline only: the tread's centre line and the rim flanges.
+            self.push(
+                PartKind::Wheel,
+                with_alpha(palette::TYRE, alpha * 2.0),
+                Shape::Ring {
+                    center: w,
+                    axis: a,
+                    radius: r - sz.line * 2.0,
+                    tube_radius: sz.line * 2.0,
+                },
+            );
+        } else {
+            self.push(
+                PartKind::Wheel,
+                palette::TYRE,
+                Shape::Tyre {
+                    center: w,
+                    axis: a,
+                    radius: r,
+                    inner_radius: rim_r,
+                    width: wd,
+                },
+            );
+            self.push(
+                PartKind::Wheel,
+                palette::RIM,
+                Shape::Shell {
+                    center: w,
+                    axis: a,
+                    radius: rim_r,
+                    width: wd * 0.92,
+                },
+            );
+        }
         for s in [-0.46, 0.46] {
             self.push(
                 PartKind::Wheel,
@@ -838,8 +851,8 @@ impl Scene {
         if b.is_empty() {
             return;
         }
-        let len = 14.0 * radius;
-        let origin = Point3::new(b.max.x + len * 0.4, b.min.y - len * 0.4, self.ground_z);
+        let len = 11.0 * radius;
+        let origin = Point3::new(b.max.x + len * 0.4, b.min.y - len, self.ground_z);
         for (dir, col) in [
             (Vector3::x(), palette::AXIS_X),
             (Vector3::y(), palette::AXIS_Y),
@@ -928,7 +941,7 @@ pub enum View {
     Side,
     /// Orthographic, from above (forward is up, the left is on the left).
     Top,
-    /// Perspective, from ahead, left and above.
+    /// Perspective, from ahead, inboard and above (the linkage in front of its wheel).
     Iso,
 }
 
@@ -950,7 +963,7 @@ impl View {
             View::Front => (-Vector3::x(), Vector3::z()),
             View::Side => (-Vector3::y(), Vector3::z()),
             View::Top => (-Vector3::z(), Vector3::x()),
-            View::Iso => (Vector3::new(-1.0, -1.15, -0.75).normalize(), Vector3::z()),
+            View::Iso => (Vector3::new(-1.0, 0.85, -0.75).normalize(), Vector3::z()),
         }
     }
 }
@@ -989,6 +1002,28 @@ const MARGIN: Real = 0.06;
 impl Camera {
     /// The camera of `view` that shows all of `bounds` in a `width` × `height` image with a margin.
     pub fn frame(view: View, bounds: &Aabb, width: u32, height: u32) -> Camera {
+        Camera::frame_points(view, bounds, &bounds.corners(), width, height)
+    }
+
+    /// The camera of `view` for `scene`: framed on the corners of each part's own box (tighter
+    /// than the scene's box in perspective, and as safe).
+    pub fn for_scene(view: View, scene: &Scene, width: u32, height: u32) -> Camera {
+        let points: Vec<Point3> = scene
+            .parts
+            .iter()
+            .flat_map(|p| p.bounds().corners())
+            .collect();
+        Camera::frame_points(view, &scene.bounds(), &points, width, height)
+    }
+
+    /// The camera of `view` that shows every one of `points` (all inside `bounds`).
+    pub fn frame_points(
+        view: View,
+        bounds: &Aabb,
+        points: &[Point3],
+        width: u32,
+        height: u32,
+    ) -> Camera {
         let aspect = width.max(1) as Real / height.max(1) as Real;
         let (forward, up) = view.basis();
         let up = (up - forward * forward.dot(&up)).normalize();
@@ -1003,7 +1038,11 @@ impl Camera {
         };
         let center = b.center();
         let radius = (b.diagonal() / 2.0).max(1.0);
-        let corners = b.corners();
+        let corners = if points.is_empty() {
+            b.corners().to_vec()
+        } else {
+            points.to_vec()
+        };
         let fit = 1.0 - 2.0 * MARGIN;
         match view {
             View::Iso => {
@@ -1362,11 +1401,10 @@ mod tests {
         let (design, corner) = fsae();
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
         let scene = Scene::ghosted(&design, &corner, &pose, SceneOptions::default()).unwrap();
-        let b = scene.bounds();
         for view in View::ALL {
             for (w, h) in [(640, 480), (480, 640), (1600, 1200)] {
-                let cam = Camera::frame(view, &b, w, h);
-                for c in b.corners() {
+                let cam = Camera::for_scene(view, &scene, w, h);
+                for c in scene.parts.iter().flat_map(|p| p.bounds().corners()) {
                     let q = cam.project(&c);
                     assert!(
                         q.x.abs() <= 1.0 - MARGIN * 0.9 && q.y.abs() <= 1.0 - MARGIN * 0.9,

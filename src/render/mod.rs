@@ -444,7 +444,11 @@ impl Renderer {
             }
         }
 
-        let globals = globals(camera, scene.grid);
+        let globals = globals(
+            camera,
+            scene.grid,
+            if scene.legend.is_some() { 0.35 } else { 1.0 },
+        );
         let uniform = self
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -581,8 +585,9 @@ impl Renderer {
 }
 
 /// The uniforms of a frame: matrices, the key light (over the viewer's left shoulder), the view
-/// direction and the grid spacing.
-fn globals(camera: &Camera, grid: (Real, Real)) -> Globals {
+/// direction, the grid spacing and how strongly light shades colour (less on a colour-coded
+/// surface, whose colours must match its legend).
+fn globals(camera: &Camera, grid: (Real, Real), lighting: f32) -> Globals {
     let m = camera.view_projection();
     let mut view_proj = [[0f32; 4]; 4];
     for (c, col) in view_proj.iter_mut().enumerate() {
@@ -604,7 +609,7 @@ fn globals(camera: &Camera, grid: (Real, Real)) -> Globals {
             camera.eye.z as f32,
             if perspective { 1.0 } else { 0.0 },
         ],
-        grid: [grid.0 as f32, grid.1 as f32, 1.0, 0.0],
+        grid: [grid.0 as f32, grid.1 as f32, 1.0, lighting],
     }
 }
 

@@ -234,8 +234,8 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera) {
         }
         for (i, l) in labels.iter().enumerate() {
             let ly = y + (bar_h - 1) * i as i64 / 2;
-            fill(img, x + bar_w, ly, 3 * scale, scale.max(1), INK);
-            text(img, x + bar_w + 6 * scale, ly - 3 * scale, l, scale, INK);
+            fill(img, x + bar_w - 3 * scale, ly, 3 * scale, scale, INK);
+            text(img, x + bar_w + 4 * scale, ly - 3 * scale, l, scale, INK);
         }
     }
 }
