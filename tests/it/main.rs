@@ -4,3 +4,4 @@
 mod golden;
 #[allow(dead_code)]
 mod reference;
+mod render;

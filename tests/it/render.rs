@@ -1,0 +1,397 @@
+//! Headless renders: golden images of every view and mode, byte-identical reruns, the shaders'
+//! validity, and the `render` and `diff` commands' exit statuses.
+//!
+//! The renders need a graphics adapter; without a GPU, Mesa's lavapipe (Debian:
+//! `mesa-vulkan-drivers`). The backend is pinned to Vulkan (unless `WGPU_BACKEND` says otherwise)
+//! so that the pixels are the ones the goldens were blessed with.
+
+use crate::golden;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use wishbone::imgdiff::Tolerance;
+use wishbone::render::{encode_png, Renderer, SHADERS};
+use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetric, View};
+
+/// Golden tolerance. On one machine and backend the renders are byte-identical (tested below);
+/// the goldens must also pass on other CPUs and Mesa builds, where antialiased silhouette and grid
+/// pixels shift by a few levels and a few edge pixels flip. A channel difference of up to 24 is
+/// such noise, and 0.5 % of the pixels (about 1500 of 640 × 480) may differ beyond it: measured
+/// here, the same scenes through GL instead of Vulkan stay well inside that, while a part that is
+/// missing, recoloured or moved by a few pixels changes several times as many.
+const TOLERANCE: Tolerance = Tolerance {
+    pixel_threshold: 24,
+    max_differing: 0.005,
+};
+
+const W: u32 = 640;
+const H: u32 = 480;
+
+fn design(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("designs")
+        .join(name)
+}
+
+/// One device for every render test in the process.
+fn renderer() -> &'static Renderer {
+    static R: OnceLock<Renderer> = OnceLock::new();
+    R.get_or_init(|| {
+        if std::env::var_os("WGPU_BACKEND").is_none() {
+            // Pinned before the first instance is made; nothing else in the tests reads it.
+            std::env::set_var("WGPU_BACKEND", "vulkan");
+        }
+        Renderer::new().unwrap_or_else(|e| panic!("{e}"))
+    })
+}
+
+enum Mode {
+    Pose {
+        travel: f64,
+        rack: f64,
+        mirror: bool,
+    },
+    Ghost,
+    Surface(SurfaceMetric),
+}
+
+fn scene(file: &str, mode: &Mode) -> Scene {
+    let (d, c) = wishbone::load(&design(file)).unwrap();
+    match mode {
+        Mode::Pose {
+            travel,
+            rack,
+            mirror,
+        } => {
+            let pose = c.pose_at_travel(*travel, *rack).unwrap();
+            Scene::from_pose(
+                &d,
+                &c,
+                &pose,
+                SceneOptions {
+                    mirror: *mirror,
+                    ..Default::default()
+                },
+            )
+        }
+        Mode::Ghost => Scene::ghosted(&d, &c, c.design_pose(), SceneOptions::default()).unwrap(),
+        Mode::Surface(m) => Scene::surface(&d, &c, &default_surface(&d, &c).unwrap(), *m),
+    }
+}
+
+fn draw(file: &str, mode: &Mode, view: View) -> image::RgbaImage {
+    let s = scene(file, mode);
+    let cam = Camera::for_scene(view, &s, W, H);
+    renderer().render(&s, &cam, W, H).unwrap()
+}
+
+const DESIGN: Mode = Mode::Pose {
+    travel: 0.0,
+    rack: 0.0,
+    mirror: false,
+};
+
+#[test]
+fn render_front() {
+    golden::check(
+        "render_front",
+        &draw("fsae-front.yaml", &DESIGN, View::Front),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_front_axle() {
+    let mode = Mode::Pose {
+        travel: 15.0,
+        rack: 10.0,
+        mirror: true,
+    };
+    golden::check(
+        "render_front_axle",
+        &draw("fsae-front.yaml", &mode, View::Front),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_side() {
+    golden::check(
+        "render_side",
+        &draw("fsae-front.yaml", &DESIGN, View::Side),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_top() {
+    golden::check(
+        "render_top",
+        &draw("fsae-front.yaml", &DESIGN, View::Top),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_iso() {
+    golden::check(
+        "render_iso",
+        &draw("fsae-front.yaml", &DESIGN, View::Iso),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_iso_rear() {
+    golden::check(
+        "render_iso_rear",
+        &draw("fsae-rear.yaml", &DESIGN, View::Iso),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_ghost_front() {
+    golden::check(
+        "render_ghost_front",
+        &draw("fsae-front.yaml", &Mode::Ghost, View::Front),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_ghost_iso() {
+    golden::check(
+        "render_ghost_iso",
+        &draw("road-front.yaml", &Mode::Ghost, View::Iso),
+        TOLERANCE,
+    );
+}
+
+#[test]
+fn render_surface_camber() {
+    let img = draw(
+        "fsae-front.yaml",
+        &Mode::Surface(SurfaceMetric::Camber),
+        View::Iso,
+    );
+    golden::check("render_surface_camber", &img, TOLERANCE);
+}
+
+#[test]
+fn render_surface_toe() {
+    let img = draw(
+        "fsae-front.yaml",
+        &Mode::Surface(SurfaceMetric::Toe),
+        View::Front,
+    );
+    golden::check("render_surface_toe", &img, TOLERANCE);
+}
+
+#[test]
+fn render_surface_travel() {
+    let img = draw(
+        "fsae-rear.yaml",
+        &Mode::Surface(SurfaceMetric::Travel),
+        View::Side,
+    );
+    golden::check("render_surface_travel", &img, TOLERANCE);
+}
+
+#[test]
+fn render_is_byte_identical_in_one_process() {
+    let a = encode_png(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso)).unwrap();
+    // Another size in between, so the second frame gets fresh targets.
+    let _ = draw("fsae-front.yaml", &DESIGN, View::Top);
+    let b = encode_png(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso)).unwrap();
+    assert!(a == b, "two renders of one scene differ");
+}
+
+fn wishbone() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    c
+}
+
+#[test]
+fn render_is_byte_identical_across_processes() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str| {
+        let out = dir.path().join(name);
+        let st = wishbone()
+            .args([
+                "render",
+                design("fsae-front.yaml").to_str().unwrap(),
+                "--view",
+                "iso",
+                "--ghost",
+                "--size",
+                "320x240",
+                "-o",
+            ])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            st.status.success(),
+            "render failed: {}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        std::fs::read(out).unwrap()
+    };
+    let (a, b) = (run("a.png"), run("b.png"));
+    assert!(a == b, "two processes rendered different bytes");
+    let img = image::load_from_memory(&a).unwrap();
+    assert_eq!((img.width(), img.height()), (320, 240));
+}
+
+#[test]
+fn render_command_reports_bad_input_and_missing_adapters() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.png");
+    let front = design("fsae-front.yaml");
+    // A pose the linkage cannot reach: bad input, 2.
+    let st = wishbone()
+        .args(["render", front.to_str().unwrap(), "--travel", "900", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(
+        st.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let st = wishbone()
+        .args(["render", front.to_str().unwrap(), "--size", "0x10", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(st.status.code(), Some(2));
+    // No backend that can exist here: environment, 3, naming the package to install.
+    let st = wishbone()
+        .env("WGPU_BACKEND", "metal")
+        .args(["render", front.to_str().unwrap(), "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&st.stderr);
+    assert_eq!(st.status.code(), Some(3), "{err}");
+    assert!(err.contains("mesa-vulkan-drivers"), "{err}");
+    assert!(!out.exists(), "nothing is written when rendering fails");
+}
+
+#[test]
+fn every_shader_validates_with_naga() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "wgsl"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty());
+    for path in &files {
+        let src = std::fs::read_to_string(path).unwrap();
+        let module = naga::front::wgsl::parse_str(&src)
+            .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&src)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::default(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&src)));
+    }
+    // The renderer compiles in exactly these files.
+    let names: Vec<_> = files
+        .iter()
+        .map(|p| p.file_name().unwrap().to_str().unwrap().to_string())
+        .collect();
+    for (name, src) in SHADERS {
+        assert!(
+            names.contains(&name.to_string()),
+            "{name} is not in shaders/"
+        );
+        assert_eq!(std::fs::read_to_string(dir.join(name)).unwrap(), src);
+    }
+}
+
+fn gradient(w: u32, h: u32) -> image::RgbaImage {
+    image::RgbaImage::from_fn(w, h, |x, y| {
+        image::Rgba([(x * 4) as u8, (y * 5) as u8, 128, 255])
+    })
+}
+
+#[test]
+fn diff_command_exit_statuses() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |n: &str| dir.path().join(n);
+    let a = gradient(60, 40);
+    a.save(p("a.png")).unwrap();
+    let mut b = a.clone();
+    for x in 0..20 {
+        b.put_pixel(x, 0, image::Rgba([255, 0, 0, 255]));
+    }
+    b.save(p("b.png")).unwrap();
+    gradient(60, 41).save(p("tall.png")).unwrap();
+    std::fs::write(p("junk.png"), b"not a png").unwrap();
+    let diff = |args: &[&Path], extra: &[&str]| {
+        let out = wishbone()
+            .arg("diff")
+            .args(args)
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout).to_string(),
+            String::from_utf8_lossy(&out.stderr).to_string(),
+        )
+    };
+
+    let (code, stdout, _) = diff(&[&p("a.png"), &p("a.png")], &[]);
+    assert_eq!(code, Some(0));
+    assert_eq!(stdout.lines().count(), 1);
+
+    // 20 of 2400 pixels (0.83 %) differ: outside the default 0.1 %, inside 1 %.
+    let out = p("d.png");
+    let (code, stdout, _) = diff(
+        &[&p("a.png"), &p("b.png")],
+        &["--diff-out", out.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(1));
+    assert_eq!(stdout.lines().count(), 1, "{stdout}");
+    assert!(stdout.contains("20 of 2400 pixels differ"), "{stdout}");
+    assert_eq!(
+        image::open(&out).unwrap().to_rgba8().get_pixel(0, 0),
+        &image::Rgba([230, 20, 20, 255])
+    );
+    assert_eq!(
+        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/1%"]).0,
+        Some(0)
+    );
+    assert_eq!(
+        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "255"]).0,
+        Some(0)
+    );
+    // Without --diff-out the diff image goes beside ACTUAL.
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &[]).0, Some(1));
+    assert!(p("b.diff.png").exists());
+
+    for (args, why) in [
+        (vec![p("a.png"), p("tall.png")], "differ in size"),
+        (vec![p("a.png"), p("missing.png")], "missing.png"),
+        (vec![p("junk.png"), p("a.png")], "junk.png"),
+    ] {
+        let refs: Vec<&Path> = args.iter().map(|x| x.as_path()).collect();
+        let (code, _, stderr) = diff(&refs, &[]);
+        assert_eq!(code, Some(2), "{stderr}");
+        assert!(stderr.contains(why), "{stderr}");
+    }
+    assert_eq!(
+        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/300%"]).0,
+        Some(2)
+    );
+}
