@@ -332,6 +332,8 @@ pub struct Scene {
     pub legend: Option<Legend>,
     /// Grid spacing, mm: minor and major lines.
     pub grid: (Real, Real),
+    /// The height a backdrop grid counts z from, and what it is (for the note under the picture).
+    pub z_datum: (Real, &'static str),
 }
 
 /// Sizes of the drawn parts, mm, scaled with the wheel (an FSAE 13" wheel is 1).
@@ -373,6 +375,7 @@ impl Scene {
             ground_z,
             legend: None,
             grid: (10.0, 100.0),
+            z_datum: (ground_z, "the ground"),
         }
     }
 
@@ -487,6 +490,7 @@ impl Scene {
         // The grid sits a little below the surface so that it reads as a floor under it.
         let mut scene = Scene::new(lowest - 10.0);
         scene.grid = (1.0, 10.0);
+        scene.z_datum = (design_w.z, "the design wheel centre");
         let span = {
             let mut b = Aabb::empty();
             surface.points.iter().for_each(|p| b.add(&p.wheel_center));
@@ -1289,7 +1293,7 @@ pub fn grid_for(scene: &Scene, camera: &Camera) -> GridPlane {
                 v,
                 s_range: (0.0, 2.02 * w),
                 t_range: (0.0, 2.02 * h),
-                origin_uv: (origin.coords.dot(&u), origin.z - gz),
+                origin_uv: (origin.coords.dot(&u), origin.z - scene.z_datum.0),
                 spacing: scene.grid,
             }
         }

@@ -146,8 +146,10 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera) {
         Projection::Perspective { .. } => "perspective",
     };
     let plane = match camera.view {
-        crate::scene::View::Front | crate::scene::View::Side => "behind, z from the ground",
-        _ => "on the ground",
+        crate::scene::View::Front | crate::scene::View::Side => {
+            format!("behind, z from {}", scene.z_datum.1)
+        }
+        _ => "on the ground".to_string(),
     };
     let note = format!(
         "{} view ({projection})   grid {} mm / {} mm, {plane}",
