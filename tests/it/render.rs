@@ -13,15 +13,15 @@ use wishbone::imgdiff::Tolerance;
 use wishbone::render::{encode_png, Renderer, SHADERS};
 use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetric, View};
 
-/// Golden tolerance. On one machine and backend the renders are byte-identical (tested below);
-/// the goldens must also pass on other CPUs and Mesa builds, where antialiased silhouette and grid
-/// pixels shift by a few levels and a few edge pixels flip. A channel difference of up to 24 is
-/// such noise, and 0.5 % of the pixels (about 1500 of 640 × 480) may differ beyond it: measured
-/// here, the same scenes through GL instead of Vulkan stay well inside that, while a part that is
-/// missing, recoloured or moved by a few pixels changes several times as many.
+/// Golden tolerance: a channel difference above 24 makes a pixel differ, and 0.1 % of the pixels
+/// (307 of 640 × 480) may differ. On one machine and backend the renders are byte-identical (tested
+/// below); the slack is for other CPUs and Mesa builds, where antialiased silhouette and grid-line
+/// pixels move by a few levels. Measured here, the same scenes through GL (llvmpipe) instead of
+/// Vulkan (lavapipe) differ in at most 2 pixels beyond 24 (largest channel difference 37), while
+/// changing only the caption under one picture made 3766 pixels differ.
 const TOLERANCE: Tolerance = Tolerance {
     pixel_threshold: 24,
-    max_differing: 0.005,
+    max_differing: 0.001,
 };
 
 const W: u32 = 640;
