@@ -783,7 +783,8 @@ impl Scene {
                 },
             );
         }
-        for s in [-0.46, 0.46] {
+        // The rim flanges (a ghost has its tread line only: fewer, clearer lines).
+        for s in if ghost { &[][..] } else { &[-0.46, 0.46][..] } {
             self.push(
                 PartKind::Wheel,
                 c(palette::RIM_FLANGE),

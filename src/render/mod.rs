@@ -11,8 +11,8 @@
 mod overlay;
 pub mod tessellate;
 
-use crate::math::{Real, Vector3};
-use crate::scene::{grid_for, Camera, Projection, Scene};
+use crate::math::{Point3, Real, Vector3};
+use crate::scene::{grid_for, Camera, GridPlane, Projection, Scene};
 use image::RgbaImage;
 use std::sync::Mutex;
 use tessellate::{closed, tessellate, Vertex};
@@ -97,13 +97,6 @@ struct Globals {
     view_dir: [f32; 4],
     eye: [f32; 4],
     grid: [f32; 4],
-}
-
-#[repr(C)]
-#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct GridVertex {
-    position: [f32; 3],
-    uv: [f32; 2],
 }
 
 fn backend_name(b: wgpu::Backends) -> String {
@@ -228,13 +221,6 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &mesh_attrs,
         })];
-        let grid_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x2];
-        let grid_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<GridVertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &grid_attrs,
-        })];
-
         let pipeline = |label: &str,
                         module: &wgpu::ShaderModule,
                         buffers: &[Option<wgpu::VertexBufferLayout>],
@@ -258,7 +244,11 @@ impl Renderer {
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
                     depth_write_enabled: Some(!translucent),
-                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    depth_compare: Some(if label == "grid" {
+                        wgpu::CompareFunction::Always
+                    } else {
+                        wgpu::CompareFunction::LessEqual
+                    }),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
@@ -281,7 +271,7 @@ impl Renderer {
                 cache: None,
             })
         };
-        let grid = pipeline("grid", &grid_module, &grid_buffers, None, false);
+        let grid = pipeline("grid", &grid_module, &mesh_buffers, None, true);
         let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, false);
         let glass = pipeline(
             "glass",
@@ -395,28 +385,7 @@ impl Renderer {
         let target = slot.as_ref().expect("a target was just made");
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
-        let grid = grid_for(scene, camera);
-        let corner = |s: Real, t: Real| {
-            let p = grid.origin + grid.u * s + grid.v * t;
-            GridVertex {
-                position: [p.x as f32, p.y as f32, p.z as f32],
-                uv: [(grid.origin_uv.0 + s) as f32, (grid.origin_uv.1 + t) as f32],
-            }
-        };
-        let (s0, s1, t0, t1) = (
-            grid.s_range.0,
-            grid.s_range.1,
-            grid.t_range.0,
-            grid.t_range.1,
-        );
-        let grid_vertices = [
-            corner(s0, t0),
-            corner(s1, t0),
-            corner(s1, t1),
-            corner(s0, t0),
-            corner(s1, t1),
-            corner(s0, t1),
-        ];
+        let grid_vertices = grid_lines(&grid_for(scene, camera), camera, height);
 
         let mut vertices: Vec<Vertex> = Vec::new();
         for part in scene.parts.iter().filter(|p| !p.translucent()) {
@@ -498,7 +467,12 @@ impl Renderer {
                     resolve_target,
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(BACKGROUND),
-                        store: wgpu::StoreOp::Store,
+                        // With MSAA only the resolved image is kept.
+                        store: if resolve_target.is_some() {
+                            wgpu::StoreOp::Discard
+                        } else {
+                            wgpu::StoreOp::Store
+                        },
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
@@ -516,7 +490,7 @@ impl Renderer {
             pass.set_bind_group(0, &bind, &[]);
             pass.set_pipeline(&self.grid);
             pass.set_vertex_buffer(0, grid_buffer.slice(..));
-            pass.draw(0..6, 0..1);
+            pass.draw(0..grid_vertices.len() as u32, 0..1);
             if let Some(buf) = &mesh_buffer {
                 pass.set_vertex_buffer(0, buf.slice(..));
                 if opaque_end > 0 {
@@ -630,4 +604,75 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
         image::ExtendedColorType::Rgba8,
     )?;
     Ok(out)
+}
+
+/// The grid's lines as thin quads in its plane: minor (where they would be at least 6 px apart),
+/// major, then the axes (the ground line and the centreline), each drawn over the last. Widths are
+/// in pixels at the grid's centre.
+fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> Vec<Vertex> {
+    let center = g.origin
+        + g.u * ((g.s_range.0 + g.s_range.1) / 2.0)
+        + g.v * ((g.t_range.0 + g.t_range.1) / 2.0);
+    let mm_per_px = match camera.projection {
+        Projection::Orthographic { half_height } => 2.0 * half_height / height.max(1) as Real,
+        Projection::Perspective { fov_y } => {
+            let depth = (center - camera.eye).dot(&camera.forward).max(1e-6);
+            2.0 * depth * (fov_y / 2.0).tan() / (camera.zoom * height.max(1) as Real)
+        }
+    };
+    let n = g.u.cross(&g.v).normalize();
+    let mut out = Vec::new();
+    let quad = |out: &mut Vec<Vertex>,
+                a: Point3,
+                b: Point3,
+                across: Vector3,
+                width_px: Real,
+                color: [f32; 4]| {
+        let h = across * (width_px * mm_per_px / 2.0);
+        let v = |p: Point3| Vertex {
+            position: [p.x as f32, p.y as f32, p.z as f32],
+            normal: [n.x as f32, n.y as f32, n.z as f32],
+            color,
+        };
+        let (p0, p1, p2, p3) = (a - h, b - h, b + h, a + h);
+        out.extend([v(p0), v(p1), v(p2), v(p0), v(p2), v(p3)]);
+    };
+    // Lines where the grid coordinate (origin_uv + s along u, origin_uv + t along v) is a multiple of `step`.
+    let family =
+        |out: &mut Vec<Vertex>, step: Real, width_px: Real, color: [f32; 4], only_zero: bool| {
+            for (along_u, (r0, r1), o) in [
+                (true, g.s_range, g.origin_uv.0),
+                (false, g.t_range, g.origin_uv.1),
+            ] {
+                let first = ((o + r0) / step).ceil() as i64;
+                let last = ((o + r1) / step).floor() as i64;
+                for k in first..=last {
+                    if only_zero && k != 0 {
+                        continue;
+                    }
+                    let c = k as Real * step - o;
+                    let (a, b, across) = if along_u {
+                        (
+                            g.origin + g.u * c + g.v * g.t_range.0,
+                            g.origin + g.u * c + g.v * g.t_range.1,
+                            g.u,
+                        )
+                    } else {
+                        (
+                            g.origin + g.v * c + g.u * g.s_range.0,
+                            g.origin + g.v * c + g.u * g.s_range.1,
+                            g.v,
+                        )
+                    };
+                    quad(out, a, b, across, width_px, color);
+                }
+            }
+        };
+    let (minor, major) = g.spacing;
+    if minor / mm_per_px >= 6.0 {
+        family(&mut out, minor, 1.0, [0.88, 0.89, 0.90, 1.0], false);
+    }
+    family(&mut out, major, 1.4, [0.70, 0.72, 0.75, 1.0], false);
+    family(&mut out, major, 2.4, [0.35, 0.36, 0.38, 1.0], true);
+    out
 }

@@ -18,9 +18,9 @@ pub struct Vertex {
 }
 
 /// Segments around a tube, a sphere's meridians, a wheel's circumference.
-const TUBE_SEGMENTS: usize = 20;
-const SPHERE_SEGMENTS: usize = 24;
-const WHEEL_SEGMENTS: usize = 96;
+const TUBE_SEGMENTS: usize = 16;
+const SPHERE_SEGMENTS: usize = 20;
+const WHEEL_SEGMENTS: usize = 72;
 
 /// Whether a shape is closed (its back faces are never seen from outside).
 pub fn closed(shape: &Shape) -> bool {
@@ -111,7 +111,7 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
             radius,
             tube_radius,
         } => {
-            revolve(&mut o, center, axis, 12, |t| {
+            revolve(&mut o, center, axis, 6, |t| {
                 let (s, c) = (t * TAU).sin_cos();
                 ((radius + tube_radius * c, tube_radius * s), (c, s))
             });
@@ -149,7 +149,7 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
                 width / 2.0,
             );
             let e = 4.0;
-            revolve(&mut o, center, axis, 24, |t| {
+            revolve(&mut o, center, axis, 16, |t| {
                 let (s, c) = (t * TAU).sin_cos();
                 let pw = |x: Real| x.signum() * x.abs().powf(2.0 / e);
                 let (x, y) = (ra * pw(c), wa * pw(s));
