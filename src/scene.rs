@@ -693,13 +693,15 @@ impl Scene {
         self.tube(PartKind::Knuckle, k, arm_root, wct, sz.knuckle * 0.8);
         self.tube(PartKind::Knuckle, k, root, w, sz.knuckle * 1.4);
         let flange = w - a.into_inner() * (design.wheel.width * 0.08);
-        self.tube(
-            PartKind::Knuckle,
-            k,
-            flange - a.into_inner() * 5.0,
-            flange + a.into_inner() * 5.0,
-            design.wheel.radius * 0.16,
-        );
+        if !ghost {
+            self.tube(
+                PartKind::Knuckle,
+                k,
+                flange - a.into_inner() * 5.0,
+                flange + a.into_inner() * 5.0,
+                design.wheel.radius * 0.16,
+            );
+        }
         // The rack (front) or the tie rod's chassis point (rear).
         if !ghost {
             match design.axle {

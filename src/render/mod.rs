@@ -385,7 +385,7 @@ impl Renderer {
         let target = slot.as_ref().expect("a target was just made");
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
-        let grid_vertices = grid_lines(&grid_for(scene, camera), camera, height);
+        let (grid_vertices, minor_shown) = grid_lines(&grid_for(scene, camera), camera, height);
 
         let mut vertices: Vec<Vertex> = Vec::new();
         for part in scene.parts.iter().filter(|p| !p.translucent()) {
@@ -553,7 +553,7 @@ impl Renderer {
         target.readback.unmap();
         let mut img = RgbaImage::from_raw(width, height, pixels)
             .ok_or_else(|| RenderError::Readback("short read".into()))?;
-        overlay::annotate(&mut img, scene, camera);
+        overlay::annotate(&mut img, scene, camera, minor_shown);
         Ok(img)
     }
 }
@@ -608,8 +608,8 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
 
 /// The grid's lines as thin quads in its plane: minor (where they would be at least 6 px apart),
 /// major, then the axes (the ground line and the centreline), each drawn over the last. Widths are
-/// in pixels at the grid's centre.
-fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> Vec<Vertex> {
+/// in pixels at the grid's centre. Also says whether the minor lines are drawn.
+fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> (Vec<Vertex>, bool) {
     let center = g.origin
         + g.u * ((g.s_range.0 + g.s_range.1) / 2.0)
         + g.v * ((g.t_range.0 + g.t_range.1) / 2.0);
@@ -669,10 +669,11 @@ fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> Vec<Vertex> {
             }
         };
     let (minor, major) = g.spacing;
-    if minor / mm_per_px >= 6.0 {
+    let minor_shown = minor / mm_per_px >= 6.0;
+    if minor_shown {
         family(&mut out, minor, 1.0, [0.88, 0.89, 0.90, 1.0], false);
     }
     family(&mut out, major, 1.4, [0.70, 0.72, 0.75, 1.0], false);
     family(&mut out, major, 2.4, [0.35, 0.36, 0.38, 1.0], true);
-    out
+    (out, minor_shown)
 }

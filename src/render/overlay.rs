@@ -133,8 +133,8 @@ fn number(v: f64) -> String {
     }
 }
 
-/// The part key, the scale note and the legend.
-pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera) {
+/// The part key, the scale note (naming the grid lines drawn) and the legend.
+pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown: bool) {
     let (w, h) = (img.width() as i64, img.height() as i64);
     let scale = (h / 560).clamp(1, 4);
     let pad = 8 * scale;
@@ -151,11 +151,14 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera) {
         }
         _ => "on the ground".to_string(),
     };
+    let spacing = if minor_shown {
+        format!("{} mm / {} mm", fmt_mm(scene.grid.0), fmt_mm(scene.grid.1))
+    } else {
+        format!("{} mm", fmt_mm(scene.grid.1))
+    };
     let note = format!(
-        "{} view ({projection})   grid {} mm / {} mm, {plane}",
-        camera.view.name(),
-        fmt_mm(scene.grid.0),
-        fmt_mm(scene.grid.1)
+        "{} view ({projection})   grid {spacing}, {plane}",
+        camera.view.name()
     );
     let nw = text_width(&note, scale);
     veil(
