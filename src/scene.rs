@@ -691,8 +691,9 @@ impl Scene {
         self.tube(PartKind::Knuckle, k, ku, root, sz.knuckle);
         let arm_root = kd + (ku - kd) * 0.25;
         self.tube(PartKind::Knuckle, k, arm_root, wct, sz.knuckle * 0.8);
-        self.tube(PartKind::Knuckle, k, root, w, sz.knuckle * 1.4);
+        // The spindle ends inside the hub flange, so its cap never pokes through the flange face.
         let flange = w - a.into_inner() * (design.wheel.width * 0.08);
+        self.tube(PartKind::Knuckle, k, root, flange, sz.knuckle * 1.4);
         if !ghost {
             self.tube(
                 PartKind::Knuckle,
@@ -1432,6 +1433,40 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn ghosts_are_translucent_and_complete() {
+        let (design, corner) = fsae();
+        let pose = *corner.design_pose();
+        let plain = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
+        let ghosted = Scene::ghosted(&design, &corner, &pose, SceneOptions::default()).unwrap();
+        let count = |s: &Scene, kind| {
+            s.parts
+                .iter()
+                .filter(|p| p.kind == kind && p.translucent())
+                .count()
+        };
+        // Bump, droop and both locks: four more of each arm leg, all translucent.
+        assert_eq!(
+            count(&ghosted, PartKind::UpperArm) - count(&plain, PartKind::UpperArm),
+            8
+        );
+        assert!(ghosted.parts.len() > plain.parts.len());
+        // The design pose itself stays opaque.
+        assert!(plain
+            .parts
+            .iter()
+            .filter(|p| p.kind == PartKind::UpperArm)
+            .all(|p| !p.translucent()));
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-rear.yaml");
+        let (rd, rc) = crate::load(&path).unwrap();
+        let rear = Scene::ghosted(&rd, &rc, rc.design_pose(), SceneOptions::default()).unwrap();
+        assert_eq!(
+            count(&rear, PartKind::LowerArm),
+            4,
+            "a rear corner ghosts bump and droop only"
+        );
     }
 
     #[test]
