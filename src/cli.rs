@@ -373,7 +373,11 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
     let (w, h) = a.size;
     let camera = Camera::for_scene(view, &scene, w, h);
     let renderer = wishbone::render::Renderer::new().map_err(environment)?;
-    let img = renderer.render(&scene, &camera, w, h).map_err(environment)?;
+    let img = renderer.render(&scene, &camera, w, h).map_err(|e| match e {
+        // Larger than this adapter can draw: the request, not the machine, has to change.
+        wishbone::render::RenderError::Size { .. } => bad_input(e),
+        e => environment(e),
+    })?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
     wishbone::output::write_bytes_atomic(&a.output, &png).with_context(|| format!("cannot write {}", a.output.display())).map_err(bad_input)?;
     Ok(Outcome::Ok)
