@@ -385,7 +385,8 @@ impl Renderer {
         let target = slot.as_ref().expect("a target was just made");
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
-        let (grid_vertices, minor_shown) = grid_lines(&grid_for(scene, camera), camera, height);
+        let grid = grid_for(scene, camera);
+        let (grid_vertices, minor_shown) = grid_lines(&grid, camera, height);
 
         let mut vertices: Vec<Vertex> = Vec::new();
         for part in scene.parts.iter().filter(|p| !p.translucent()) {
@@ -553,7 +554,7 @@ impl Renderer {
         target.readback.unmap();
         let mut img = RgbaImage::from_raw(width, height, pixels)
             .ok_or_else(|| RenderError::Readback("short read".into()))?;
-        overlay::annotate(&mut img, scene, camera, minor_shown);
+        overlay::annotate(&mut img, scene, camera, &grid, minor_shown);
         Ok(img)
     }
 }

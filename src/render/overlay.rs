@@ -2,7 +2,7 @@
 //! grid spacing (the scale), and the surface's colour legend. A built-in 5×7 pixel font keeps it
 //! exact and the same on every machine.
 
-use crate::scene::{colormap, palette, Camera, PartKind, Projection, Rgba, Scene};
+use crate::scene::{colormap, palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
 use image::{Rgba as Px, RgbaImage};
 
 /// Rows of a 5×7 glyph, most significant of the 5 bits on the left.
@@ -134,7 +134,14 @@ fn number(v: f64) -> String {
 }
 
 /// The part key, the scale note (naming the grid lines drawn) and the legend.
-pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown: bool) {
+pub fn annotate(
+    img: &mut RgbaImage,
+    scene: &Scene,
+    camera: &Camera,
+    grid: &GridPlane,
+    minor_shown: bool,
+) {
+    let mut taken: Vec<Rect> = Vec::new();
     let (w, h) = (img.width() as i64, img.height() as i64);
     let scale = (h / 560).clamp(1, 4);
     let pad = 8 * scale;
@@ -161,13 +168,14 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown
         camera.view.name()
     );
     let nw = text_width(&note, scale);
-    veil(
-        img,
+    let r = (
         pad - 3 * scale,
         h - pad - 7 * scale - 3 * scale,
         nw + 6 * scale,
         13 * scale,
     );
+    taken.push(r);
+    veil(img, r.0, r.1, r.2, r.3);
     text(img, pad, h - pad - 7 * scale, &note, scale, INK);
 
     // The part key, for the kinds present.
@@ -197,13 +205,14 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown
             .max()
             .unwrap_or(0)
             + 12 * scale;
-        veil(
-            img,
+        let r = (
             pad - 3 * scale,
             pad - 3 * scale,
             kw + 6 * scale,
             present.len() as i64 * line + 5 * scale,
         );
+        taken.push(r);
+        veil(img, r.0, r.1, r.2, r.3);
         for (i, (_, name, c)) in present.iter().enumerate() {
             let y = pad + i as i64 * line;
             fill(img, pad, y, 8 * scale, 7 * scale, px(*c));
@@ -225,14 +234,15 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown
         let block_w = (bar_w + 6 * scale + label_w).max(title_w);
         let x = w - pad - block_w;
         let y = (h - bar_h) / 2;
-        veil(
-            img,
+        let r = (
             x - 4 * scale,
-            y - 14 * scale,
+            y - 22 * scale,
             block_w + 8 * scale,
-            bar_h + 22 * scale,
+            bar_h + 30 * scale,
         );
-        text(img, x, y - 11 * scale, &legend.title, scale, INK);
+        taken.push(r);
+        veil(img, r.0, r.1, r.2, r.3);
+        text(img, x, y - 18 * scale, &legend.title, scale, INK);
         for r in 0..bar_h {
             let t = 1.0 - r as f32 / (bar_h - 1).max(1) as f32;
             fill(img, x, y + r, bar_w, 1, px(colormap(t)));
@@ -243,7 +253,98 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, minor_shown
             text(img, x + bar_w + 4 * scale, ly - 3 * scale, l, scale, INK);
         }
     }
+
+    grid_labels(img, grid, camera, scale, &mut taken);
 }
+
+/// x, y, width, height in pixels.
+type Rect = (i64, i64, i64, i64);
+
+fn overlaps(a: &Rect, b: &Rect) -> bool {
+    a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
+}
+
+/// The coordinates of the major grid lines in the orthographic views, in mm, written at the image's
+/// top edge (lines upright on the screen) and right edge (level lines), wherever they have room.
+fn grid_labels(
+    img: &mut RgbaImage,
+    grid: &GridPlane,
+    camera: &Camera,
+    scale: i64,
+    taken: &mut Vec<Rect>,
+) {
+    use crate::scene::View;
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    let to_px = |p: &crate::math::Point3| {
+        let q = camera.project(p);
+        ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64)
+    };
+    // The world axis each grid direction measures, and the sign from grid to world coordinates.
+    let (u_axis, u_sign, v_axis) = match camera.view {
+        View::Front => ("y", 1.0, "z"),
+        View::Side => ("x", -1.0, "z"),
+        View::Top => ("x", 1.0, "y"),
+        View::Iso => return,
+    };
+    let major = grid.spacing.1;
+    let pad = 8 * scale;
+    for (along_u, (r0, r1), o, axis, sign) in [
+        (true, grid.s_range, grid.origin_uv.0, u_axis, u_sign),
+        (false, grid.t_range, grid.origin_uv.1, v_axis, 1.0),
+    ] {
+        let mut placed: Vec<Rect> = Vec::new();
+        for k in ((o + r0) / major).ceil() as i64..=((o + r1) / major).floor() as i64 {
+            let c = k as f64 * major - o;
+            let (a, b) = if along_u {
+                (
+                    grid.origin + grid.u * c + grid.v * grid.t_range.0,
+                    grid.origin + grid.u * c + grid.v * grid.t_range.1,
+                )
+            } else {
+                (
+                    grid.origin + grid.v * c + grid.u * grid.s_range.0,
+                    grid.origin + grid.v * c + grid.u * grid.s_range.1,
+                )
+            };
+            let (pa, pb) = (to_px(&a), to_px(&b));
+            let value = sign * k as f64 * major;
+            let label = format!("{axis} {}", fmt_mm(if value == 0.0 { 0.0 } else { value }));
+            let tw = text_width(&label, scale);
+            let upright = (pa.0 - pb.0).abs() < (pa.1 - pb.1).abs();
+            // Upright lines are labelled at the top; level ones at the right, else the left.
+            let candidates: Vec<Rect> = if upright {
+                let x = pa.0.round() as i64 + 3 * scale;
+                vec![(x - scale, pad - scale, tw + 2 * scale, 9 * scale)]
+            } else {
+                let y = pa.1.round() as i64 - 9 * scale;
+                vec![
+                    (w - pad - tw - scale, y - scale, tw + 2 * scale, 9 * scale),
+                    (pad - scale, y - scale, tw + 2 * scale, 9 * scale),
+                ]
+            };
+            let fits = |r: &Rect| {
+                let inside = r.0 >= 0 && r.1 >= 0 && r.0 + r.2 <= w && r.1 + r.3 <= h;
+                let gap = (
+                    r.0 - 4 * scale,
+                    r.1 - 2 * scale,
+                    r.2 + 8 * scale,
+                    r.3 + 4 * scale,
+                );
+                inside
+                    && !taken.iter().any(|t| overlaps(t, r))
+                    && !placed.iter().any(|l| overlaps(l, &gap))
+            };
+            if let Some(r) = candidates.into_iter().find(fits) {
+                veil(img, r.0, r.1, r.2, r.3);
+                text(img, r.0 + scale, r.1 + scale, &label, scale, LABEL);
+                placed.push(r);
+            }
+        }
+        taken.append(&mut placed);
+    }
+}
+
+const LABEL: Px<u8> = Px([95, 98, 104, 255]);
 
 fn fmt_mm(v: f64) -> String {
     if v.fract() == 0.0 {

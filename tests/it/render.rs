@@ -181,9 +181,9 @@ fn render_surface_camber() {
 #[test]
 fn render_surface_toe() {
     let img = draw(
-        "fsae-front.yaml",
+        "road-front.yaml",
         &Mode::Surface(SurfaceMetric::Toe),
-        View::Front,
+        View::Iso,
     );
     golden::check("render_surface_toe", &img, TOLERANCE);
 }
