@@ -88,6 +88,16 @@ pub struct Renderer {
     target: Mutex<Option<Target>>,
 }
 
+/// Which part of the frame a pipeline draws: the grid first (opaque colour, no depth writes, so
+/// the parts always cover it and crossing lines never fight), the opaque parts (depth writes), then
+/// the translucent ones (blended, depth-tested, no depth writes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Stage {
+    Grid,
+    Opaque,
+    Glass,
+}
+
 /// The uniform block every shader reads (`Globals` in the WGSL).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -225,7 +235,7 @@ impl Renderer {
                         module: &wgpu::ShaderModule,
                         buffers: &[Option<wgpu::VertexBufferLayout>],
                         cull: Option<wgpu::Face>,
-                        translucent: bool| {
+                        stage: Stage| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -243,8 +253,8 @@ impl Renderer {
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(!translucent),
-                    depth_compare: Some(if label == "grid" {
+                    depth_write_enabled: Some(stage == Stage::Opaque),
+                    depth_compare: Some(if stage == Stage::Grid {
                         wgpu::CompareFunction::Always
                     } else {
                         wgpu::CompareFunction::LessEqual
@@ -263,7 +273,7 @@ impl Renderer {
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: COLOR_FORMAT,
-                        blend: translucent.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        blend: (stage == Stage::Glass).then_some(wgpu::BlendState::ALPHA_BLENDING),
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -271,16 +281,22 @@ impl Renderer {
                 cache: None,
             })
         };
-        let grid = pipeline("grid", &grid_module, &mesh_buffers, None, true);
-        let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, false);
+        let grid = pipeline("grid", &grid_module, &mesh_buffers, None, Stage::Grid);
+        let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, Stage::Opaque);
         let glass = pipeline(
             "glass",
             &mesh_module,
             &mesh_buffers,
             Some(wgpu::Face::Back),
-            true,
+            Stage::Glass,
         );
-        let glass_open = pipeline("glass-open", &mesh_module, &mesh_buffers, None, true);
+        let glass_open = pipeline(
+            "glass-open",
+            &mesh_module,
+            &mesh_buffers,
+            None,
+            Stage::Glass,
+        );
         Ok(Renderer {
             device,
             queue,
