@@ -13,11 +13,7 @@ fn surface(c: &mut Criterion) {
     let (_, corner) = corner();
     let (lo, hi) = corner.lambda_range(0.0).unwrap();
     let l0 = corner.design_pose().lambda;
-    let lambdas = linspace(
-        (l0 - 0.15).max(lo).to_degrees(),
-        (l0 + 0.15).min(hi).to_degrees(),
-        1000,
-    );
+    let lambdas = linspace((l0 - 0.15).max(lo).to_degrees(), (l0 + 0.15).min(hi).to_degrees(), 1000);
     let racks = linspace(-30.0, 30.0, 1000);
 
     let mut g = c.benchmark_group("surface");
@@ -27,37 +23,18 @@ fn surface(c: &mut Criterion) {
         let mut i = 0usize;
         b.iter(|| {
             i = (i + 1) % 1000;
-            let p = corner
-                .pose(
-                    black_box(lambdas[i].to_radians()),
-                    black_box(racks[999 - i]),
-                )
-                .unwrap();
-            black_box(
-                wishbone::kinematics::camber_deg(&p.spin_axis)
-                    + wishbone::kinematics::toe_deg(&p.spin_axis),
-            )
+            let p = corner.pose(black_box(lambdas[i].to_radians()), black_box(racks[999 - i])).unwrap();
+            black_box(wishbone::kinematics::camber_deg(&p.spin_axis) + wishbone::kinematics::toe_deg(&p.spin_axis))
         })
     });
     g.sample_size(10);
     g.throughput(Throughput::Elements(1_000_000));
-    g.bench_function("1000x1000 grid (rayon)", |b| {
-        b.iter(|| Surface::compute(&corner, &lambdas, &racks).unwrap())
-    });
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap();
-    g.bench_function("1000x1000 grid (1 thread)", |b| {
-        b.iter(|| one.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap()))
-    });
+    g.bench_function("1000x1000 grid (rayon)", |b| b.iter(|| Surface::compute(&corner, &lambdas, &racks).unwrap()));
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    g.bench_function("1000x1000 grid (1 thread)", |b| b.iter(|| one.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap())));
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {
-        b.iter_batched(
-            || Vec::with_capacity(300 << 20),
-            |mut out| write_csv(&s, &mut out).unwrap(),
-            BatchSize::LargeInput,
-        )
+        b.iter_batched(|| Vec::with_capacity(300 << 20), |mut out| write_csv(&s, &mut out).unwrap(), BatchSize::LargeInput)
     });
     g.finish();
 }
@@ -66,9 +43,7 @@ fn sweep(c: &mut Criterion) {
     let (design, corner) = corner();
     let travel = linspace(-design.travel.droop, design.travel.bump, 61);
     let mut g = c.benchmark_group("sweep");
-    g.bench_function("61-point travel sweep, every metric", |b| {
-        b.iter(|| Sweep::run(&corner, black_box(&travel), &[0.0]).unwrap())
-    });
+    g.bench_function("61-point travel sweep, every metric", |b| b.iter(|| Sweep::run(&corner, black_box(&travel), &[0.0]).unwrap()));
     g.bench_function("61-point rack sweep, every metric", |b| {
         let racks = linspace(-30.0, 30.0, 61);
         b.iter(|| Sweep::run(&corner, &[0.0], black_box(&racks)).unwrap())

@@ -18,17 +18,8 @@ fn ms(t: Instant) -> f64 {
 fn cpu_ms() -> f64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
     // The fields after the command name (which may hold spaces) start after the last ')'.
-    let fields: Vec<&str> = stat
-        .rsplit_once(')')
-        .map_or("", |(_, r)| r)
-        .split_whitespace()
-        .collect();
-    let tick = |i: usize| {
-        fields
-            .get(i)
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(0.0)
-    };
+    let fields: Vec<&str> = stat.rsplit_once(')').map_or("", |(_, r)| r).split_whitespace().collect();
+    let tick = |i: usize| fields.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
     // utime and stime are fields 14 and 15 (1-based), in clock ticks of 10 ms on Linux.
     (tick(11) + tick(12)) * 10.0
 }
@@ -54,28 +45,14 @@ fn main() {
     let (w, h) = (1600, 1200);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
     let (design, corner) = wishbone::load(&path).expect("the sample design loads");
-    let plain = Scene::from_pose(
-        &design,
-        &corner,
-        corner.design_pose(),
-        SceneOptions::default(),
-    );
-    let ghosted = Scene::ghosted(
-        &design,
-        &corner,
-        corner.design_pose(),
-        SceneOptions::default(),
-    )
-    .expect("ghost poses");
+    let plain = Scene::from_pose(&design, &corner, corner.design_pose(), SceneOptions::default());
+    let ghosted = Scene::ghosted(&design, &corner, corner.design_pose(), SceneOptions::default()).expect("ghost poses");
 
     let t = Instant::now();
     let renderer = Renderer::new().unwrap_or_else(|e| panic!("{e}"));
     let setup = ms(t);
     let info = renderer.info();
-    println!(
-        "adapter: {} ({}, {}), {}x MSAA, {w}x{h}",
-        info.name, info.backend, info.device_type, info.samples
-    );
+    println!("adapter: {} ({}, {}), {}x MSAA, {w}x{h}", info.name, info.backend, info.device_type, info.samples);
     println!("device set-up: {setup:.1} ms");
 
     let cam = Camera::for_scene(View::Iso, &plain, w, h);
@@ -86,10 +63,7 @@ fn main() {
     for (name, scene) in [("design pose", &plain), ("ghosted", &ghosted)] {
         for view in View::ALL {
             let (median, min, cpu) = warm(&renderer, scene, view, 11);
-            println!(
-                "warm frame ({name}, {}): median {median:.1} ms, min {min:.1} ms, CPU {cpu:.0} ms",
-                view.name()
-            );
+            println!("warm frame ({name}, {}): median {median:.1} ms, min {min:.1} ms, CPU {cpu:.0} ms", view.name());
         }
     }
     let t = Instant::now();

@@ -30,18 +30,12 @@ pub struct Failure {
 
 /// Bad input or usage: exit 2.
 pub fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
-    Failure {
-        code: 2,
-        source: e.into(),
-    }
+    Failure { code: 2, source: e.into() }
 }
 
 /// The environment cannot do it (e.g. no graphics adapter): exit 3.
 pub fn environment(e: impl Into<anyhow::Error>) -> Failure {
-    Failure {
-        code: 3,
-        source: e.into(),
-    }
+    Failure { code: 3, source: e.into() }
 }
 
 #[derive(Debug, Parser)]
@@ -69,18 +63,22 @@ pub enum Command {
     )]
     Sweep(SweepArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
-    #[command(
-        after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv"
-    )]
+    #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
     Surface(SurfaceArgs),
     /// One 2D chart of a corner (PNG or SVG by the extension of -o); --list names every chart.
-    #[command(after_help = "Examples:\n  wishbone plot --list\n  wishbone plot designs/fsae-front.yaml --chart camber -o camber.png\n  wishbone plot designs/fsae-front.yaml --chart steer-angle --baseline designs/road-front.yaml -o steer.svg")]
+    #[command(
+        after_help = "Examples:\n  wishbone plot --list\n  wishbone plot designs/fsae-front.yaml --chart camber -o camber.png\n  wishbone plot designs/fsae-front.yaml --chart steer-angle --baseline designs/road-front.yaml -o steer.svg"
+    )]
     Plot(PlotArgs),
     /// A headless 3D picture of the linkage (wgpu; software Vulkan works): PNG.
-    #[command(after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan).")]
+    #[command(
+        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
+    )]
     Render(RenderArgs),
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
-    #[command(after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance 8/0.1% --diff-out diff.png\nTOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255);\nthe images match when at most FRACTION of the pixels differ (0.001 or 0.1%).")]
+    #[command(
+        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance 8/0.1% --diff-out diff.png\nTOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255);\nthe images match when at most FRACTION of the pixels differ (0.001 or 0.1%)."
+    )]
     Diff(DiffArgs),
 }
 
@@ -247,10 +245,7 @@ pub fn parse_range(s: &str) -> Result<Values, String> {
 
 fn parse_values(s: &str) -> Result<Vec<Real>, String> {
     let num = |t: &str| -> Result<Real, String> {
-        let v: Real = t
-            .trim()
-            .parse()
-            .map_err(|_| format!("`{t}` is not a number"))?;
+        let v: Real = t.trim().parse().map_err(|_| format!("`{t}` is not a number"))?;
         if v.is_finite() {
             Ok(v)
         } else {
@@ -262,10 +257,7 @@ fn parse_values(s: &str) -> Result<Vec<Real>, String> {
         1 => s.split(',').map(num).collect(),
         3 => {
             let (min, max) = (num(parts[0])?, num(parts[1])?);
-            let n: usize = parts[2]
-                .trim()
-                .parse()
-                .map_err(|_| format!("`{}` is not a count of values (N in MIN:MAX:N)", parts[2]))?;
+            let n: usize = parts[2].trim().parse().map_err(|_| format!("`{}` is not a count of values (N in MIN:MAX:N)", parts[2]))?;
             if n == 0 {
                 return Err("N in MIN:MAX:N must be at least 1".into());
             }
@@ -296,17 +288,11 @@ fn emit(table: &dyn Table, out: &TableOut) -> Result<(), Failure> {
         Format::Json => write_json(table, w),
     };
     match &out.output {
-        Some(path) => write_atomic(path, write)
-            .with_context(|| format!("cannot write {}", path.display()))
-            .map_err(bad_input),
+        Some(path) => write_atomic(path, write).with_context(|| format!("cannot write {}", path.display())).map_err(bad_input),
         None => {
             let stdout = std::io::stdout();
             let mut lock = std::io::BufWriter::new(stdout.lock());
-            write(&mut lock)
-                .and_then(|_| lock.flush())
-                .or_else(ignore_broken_pipe)
-                .context("cannot write to stdout")
-                .map_err(bad_input)
+            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(bad_input)
         }
     }
 }
@@ -324,20 +310,16 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Check(a) => check(&a),
         Command::Sweep(a) => {
             let (design, corner) = load(&a.design)?;
-            let travel = a
-                .travel
-                .map_or_else(|| sweep::default_travel(&design), |v| v.0);
+            let travel = a.travel.map_or_else(|| sweep::default_travel(&design), |v| v.0);
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
-            let s = Sweep::run(&corner, &travel, &rack)
-                .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            let s = Sweep::run(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
         Command::Surface(a) => {
             let (design, corner) = load(&a.design)?;
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
-            let s = Surface::compute(&corner, &a.lambda.0, &rack)
-                .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            let s = Surface::compute(&corner, &a.lambda.0, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }
@@ -370,7 +352,9 @@ fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
     let baseline = a.baseline.as_deref().map(Subject::load).transpose().map_err(bad_input)?;
     let input = PlotInput::new(main, baseline);
     let bytes = plot::draw(chart, &input, a.size, format).map_err(bad_input)?;
-    wishbone::output::write_bytes_atomic(&output, &bytes).with_context(|| format!("cannot write {}", output.display())).map_err(bad_input)?;
+    wishbone::output::write_bytes_atomic(&output, &bytes)
+        .with_context(|| format!("cannot write {}", output.display()))
+        .map_err(bad_input)?;
     Ok(Outcome::Ok)
 }
 
@@ -395,44 +379,18 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     let m = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     let mut out = String::new();
     use std::fmt::Write as _;
-    let _ = writeln!(
-        out,
-        "{} — {} ({} axle)",
-        design.name,
-        design.file,
-        design.axle.as_str()
-    );
+    let _ = writeln!(out, "{} — {} ({} axle)", design.name, design.file, design.axle.as_str());
     let _ = writeln!(out, "sha256 {}", design.content_hash());
     let slice = corner.at_rack(0.0).map_err(pose_err)?;
     let (tmin, tmax) = slice.travel_range();
-    let _ = write!(
-        out,
-        "reachable travel at rack 0: {} … {} mm",
-        display(tmin),
-        display(tmax)
-    );
-    if let Some((rmin, rmax)) = corner
-        .rack_range_at(corner.design_pose().lambda)
-        .filter(|_| design.rack.is_some())
-    {
-        let _ = write!(
-            out,
-            "; reachable rack at design: {} … {} mm",
-            display(rmin),
-            display(rmax)
-        );
+    let _ = write!(out, "reachable travel at rack 0: {} … {} mm", display(tmin), display(tmax));
+    if let Some((rmin, rmax)) = corner.rack_range_at(corner.design_pose().lambda).filter(|_| design.rack.is_some()) {
+        let _ = write!(out, "; reachable rack at design: {} … {} mm", display(rmin), display(rmax));
     }
     let _ = writeln!(out, "\n\nDesign position");
     for c in columns::for_design(design.axle, design.vehicle.is_some()) {
         if let Some(v) = c.value(&m) {
-            let _ = writeln!(
-                out,
-                "  {:<30} {:>14} {:<7} {}",
-                c.name,
-                display(v),
-                c.unit,
-                c.label
-            );
+            let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, display(v), c.unit, c.label);
         }
     }
     let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
@@ -440,21 +398,12 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     if results.is_empty() {
         let _ = writeln!(out, "\nNo targets.");
     } else {
-        let _ = writeln!(
-            out,
-            "\nTargets: {} of {} met",
-            results.len() - failed,
-            results.len()
-        );
+        let _ = writeln!(out, "\nTargets: {} of {} met", results.len() - failed, results.len());
         let mut sorted: Vec<_> = results.iter().collect();
         sorted.sort_by_key(|r| r.pass);
         for r in sorted {
             let t = &r.target;
-            let value = if r.min == r.max {
-                display(r.min)
-            } else {
-                format!("{} … {}", display(r.min), display(r.max))
-            };
+            let value = if r.min == r.max { display(r.min) } else { format!("{} … {}", display(r.min), display(r.max)) };
             let _ = writeln!(
                 out,
                 "  {}  {:<28} {:>22}  in [{}, {}] over {}",
@@ -468,11 +417,7 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
         }
     }
     print!("{out}");
-    Ok(if failed > 0 {
-        Outcome::CheckFailed
-    } else {
-        Outcome::Ok
-    })
+    Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
 }
 
 fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
@@ -509,15 +454,20 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
         e => environment(e),
     })?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
-    wishbone::output::write_bytes_atomic(&a.output, &png).with_context(|| format!("cannot write {}", a.output.display())).map_err(bad_input)?;
+    wishbone::output::write_bytes_atomic(&a.output, &png)
+        .with_context(|| format!("cannot write {}", a.output.display()))
+        .map_err(bad_input)?;
     Ok(Outcome::Ok)
 }
 
 fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
     use wishbone::imgdiff::{compare, diff_image};
-    let read = |p: &Path| image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input);
+    let read = |p: &Path| {
+        image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input)
+    };
     let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
-    let c = compare(&expected, &actual, &a.tolerance).map_err(|e| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display())))?;
+    let c = compare(&expected, &actual, &a.tolerance)
+        .map_err(|e| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display())))?;
     if c.within {
         println!("match: {}", c.summary(&a.tolerance));
         return Ok(Outcome::Ok);

@@ -18,36 +18,23 @@ pub struct Tolerance {
 
 impl Tolerance {
     /// Byte-exact.
-    pub const EXACT: Tolerance = Tolerance {
-        pixel_threshold: 0,
-        max_differing: 0.0,
-    };
+    pub const EXACT: Tolerance = Tolerance { pixel_threshold: 0, max_differing: 0.0 };
 
     /// Parses `THRESHOLD` or `THRESHOLD/FRACTION`, e.g. `8/0.001` (fraction of pixels, or a
     /// percentage with `%`: `8/0.1%`).
     pub fn parse(s: &str) -> Result<Tolerance, String> {
         let (t, f) = s.split_once('/').unwrap_or((s, "0"));
-        let pixel_threshold: u8 = t
-            .trim()
-            .parse()
-            .map_err(|_| format!("`{t}`: the per-pixel threshold is a whole number 0–255"))?;
+        let pixel_threshold: u8 = t.trim().parse().map_err(|_| format!("`{t}`: the per-pixel threshold is a whole number 0–255"))?;
         let f = f.trim();
         let max_differing = match f.strip_suffix('%') {
             Some(p) => p.trim().parse::<f64>().map(|v| v / 100.0),
             None => f.parse::<f64>(),
         }
-        .map_err(|_| {
-            format!("`{f}`: the differing-pixel bound is a fraction (0.001) or a percentage (0.1%)")
-        })?;
+        .map_err(|_| format!("`{f}`: the differing-pixel bound is a fraction (0.001) or a percentage (0.1%)"))?;
         if !(0.0..=1.0).contains(&max_differing) {
-            return Err(format!(
-                "`{f}`: the differing-pixel bound must lie between 0 and 1 (0% and 100%)"
-            ));
+            return Err(format!("`{f}`: the differing-pixel bound must lie between 0 and 1 (0% and 100%)"));
         }
-        Ok(Tolerance {
-            pixel_threshold,
-            max_differing,
-        })
+        Ok(Tolerance { pixel_threshold, max_differing })
     }
 }
 
@@ -96,16 +83,9 @@ pub struct SizeMismatch {
 }
 
 /// Compares `actual` with `expected` under `tol`.
-pub fn compare(
-    expected: &RgbaImage,
-    actual: &RgbaImage,
-    tol: &Tolerance,
-) -> Result<Comparison, SizeMismatch> {
+pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<Comparison, SizeMismatch> {
     if expected.dimensions() != actual.dimensions() {
-        return Err(SizeMismatch {
-            expected: expected.dimensions(),
-            actual: actual.dimensions(),
-        });
+        return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
     }
     let (mut differing, mut max, mut sum) = (0u64, 0u8, 0u64);
     for (e, a) in expected.pixels().zip(actual.pixels()) {
@@ -135,16 +115,9 @@ pub fn compare(
 
 /// A picture of where two images differ: the expected image faded to grey, differing pixels in
 /// red (over the threshold) or amber (under it but not equal).
-pub fn diff_image(
-    expected: &RgbaImage,
-    actual: &RgbaImage,
-    tol: &Tolerance,
-) -> Result<RgbaImage, SizeMismatch> {
+pub fn diff_image(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<RgbaImage, SizeMismatch> {
     if expected.dimensions() != actual.dimensions() {
-        return Err(SizeMismatch {
-            expected: expected.dimensions(),
-            actual: actual.dimensions(),
-        });
+        return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
     }
     let mut out = RgbaImage::new(expected.width(), expected.height());
     for ((o, e), a) in out.pixels_mut().zip(expected.pixels()).zip(actual.pixels()) {
@@ -172,29 +145,17 @@ mod tests {
         let mut b = a.clone();
         b.put_pixel(0, 0, Rgba([110, 100, 100, 255]));
         b.put_pixel(1, 0, Rgba([103, 100, 100, 255]));
-        let tol = Tolerance {
-            pixel_threshold: 4,
-            max_differing: 0.01,
-        };
+        let tol = Tolerance { pixel_threshold: 4, max_differing: 0.01 };
         let c = compare(&a, &b, &tol).unwrap();
         assert_eq!((c.differing, c.max_channel_diff, c.within), (1, 10, true));
-        let strict = Tolerance {
-            pixel_threshold: 4,
-            max_differing: 0.0,
-        };
+        let strict = Tolerance { pixel_threshold: 4, max_differing: 0.0 };
         assert!(!compare(&a, &b, &strict).unwrap().within);
         assert!(compare(&a, &RgbaImage::new(9, 10), &tol).is_err());
     }
 
     #[test]
     fn parses_tolerances() {
-        assert_eq!(
-            Tolerance::parse("8/0.001").unwrap(),
-            Tolerance {
-                pixel_threshold: 8,
-                max_differing: 0.001
-            }
-        );
+        assert_eq!(Tolerance::parse("8/0.001").unwrap(), Tolerance { pixel_threshold: 8, max_differing: 0.001 });
         assert_eq!(Tolerance::parse("8/0.1%").unwrap().max_differing, 0.001);
         assert_eq!(Tolerance::parse("0").unwrap(), Tolerance::EXACT);
         assert!(Tolerance::parse("300").is_err());

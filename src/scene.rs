@@ -130,12 +130,7 @@ impl Part {
     pub fn bounds(&self) -> Aabb {
         let mut b = Aabb::empty();
         match &self.shape {
-            Shape::Tube { a, b: e, radius }
-            | Shape::Cone {
-                base: a,
-                tip: e,
-                radius,
-            } => {
+            Shape::Tube { a, b: e, radius } | Shape::Cone { base: a, tip: e, radius } => {
                 b.add_sphere(a, *radius);
                 b.add_sphere(e, *radius);
             }
@@ -144,30 +139,12 @@ impl Part {
                 b.add(&(center - half));
                 b.add(&(center + half));
             }
-            Shape::Plate { corners, thickness } => corners
-                .iter()
-                .for_each(|c| b.add_sphere(c, thickness / 2.0)),
-            Shape::Ring {
-                center,
-                axis,
-                radius,
-                tube_radius,
-            } => {
+            Shape::Plate { corners, thickness } => corners.iter().for_each(|c| b.add_sphere(c, thickness / 2.0)),
+            Shape::Ring { center, axis, radius, tube_radius } => {
                 b.add_disc(center, axis, radius + tube_radius, *tube_radius);
             }
-            Shape::Shell {
-                center,
-                axis,
-                radius,
-                width,
-            } => b.add_disc(center, axis, *radius, width / 2.0),
-            Shape::Tyre {
-                center,
-                axis,
-                radius,
-                width,
-                ..
-            } => b.add_disc(center, axis, *radius, width / 2.0),
+            Shape::Shell { center, axis, radius, width } => b.add_disc(center, axis, *radius, width / 2.0),
+            Shape::Tyre { center, axis, radius, width, .. } => b.add_disc(center, axis, *radius, width / 2.0),
             Shape::Mesh { positions, .. } => positions.iter().for_each(|p| b.add(p)),
         }
         b
@@ -225,10 +202,7 @@ impl Aabb {
     }
 
     pub fn union(&self, o: &Aabb) -> Aabb {
-        Aabb {
-            min: self.min.inf(&o.min),
-            max: self.max.sup(&o.max),
-        }
+        Aabb { min: self.min.inf(&o.min), max: self.max.sup(&o.max) }
     }
 
     pub fn center(&self) -> Point3 {
@@ -281,11 +255,7 @@ pub struct SceneOptions {
 
 impl Default for SceneOptions {
     fn default() -> Self {
-        SceneOptions {
-            mirror: false,
-            markers: true,
-            axes: true,
-        }
+        SceneOptions { mirror: false, markers: true, axes: true }
     }
 }
 
@@ -351,15 +321,7 @@ struct Sizes {
 impl Sizes {
     fn of(design: &Design) -> Sizes {
         let s = (design.wheel.radius / 228.0).clamp(0.5, 3.0);
-        Sizes {
-            arm: 7.0 * s,
-            tie_rod: 5.5 * s,
-            ball: 12.0 * s,
-            pickup: 9.0 * s,
-            knuckle: 9.0 * s,
-            line: 1.6 * s,
-            marker: 8.0 * s,
-        }
+        Sizes { arm: 7.0 * s, tie_rod: 5.5 * s, ball: 12.0 * s, pickup: 9.0 * s, knuckle: 9.0 * s, line: 1.6 * s, marker: 8.0 * s }
     }
 }
 
@@ -370,13 +332,7 @@ fn with_alpha(c: Rgba, a: f32) -> Rgba {
 impl Scene {
     /// An empty scene with its ground at `ground_z`.
     pub fn new(ground_z: Real) -> Scene {
-        Scene {
-            parts: Vec::new(),
-            ground_z,
-            legend: None,
-            grid: (10.0, 100.0),
-            z_datum: (ground_z, "the ground"),
-        }
+        Scene { parts: Vec::new(), ground_z, legend: None, grid: (10.0, 100.0), z_datum: (ground_z, "the ground") }
     }
 
     pub fn push(&mut self, kind: PartKind, color: Rgba, shape: Shape) {
@@ -390,15 +346,7 @@ impl Scene {
     }
 
     /// A dashed thin line.
-    fn dashed(
-        &mut self,
-        kind: PartKind,
-        color: Rgba,
-        a: Point3,
-        b: Point3,
-        radius: Real,
-        dash: Real,
-    ) {
+    fn dashed(&mut self, kind: PartKind, color: Rgba, a: Point3, b: Point3, radius: Real, dash: Real) {
         let len = (b - a).norm();
         let n = ((len / (2.0 * dash)).round() as usize).max(1);
         let step = (b - a) / (2 * n - 1) as Real;
@@ -410,12 +358,7 @@ impl Scene {
 
     /// The corner at `pose`: chassis pickups, arms, ball joints, knuckle, tie rod, rack, kingpin
     /// axis, wheel, and (with `options`) markers, axes and the mirrored right corner.
-    pub fn from_pose(
-        design: &Design,
-        corner: &Corner,
-        pose: &Pose,
-        options: SceneOptions,
-    ) -> Scene {
+    pub fn from_pose(design: &Design, corner: &Corner, pose: &Pose, options: SceneOptions) -> Scene {
         let g = ground(pose, corner.radius);
         let mut scene = Scene::new(g.contact.z);
         scene.add_corner(design, corner, pose, 1.0, false);
@@ -437,17 +380,10 @@ impl Scene {
 
     /// The corner at design with full bump, full droop and (front) both full locks drawn
     /// translucent over it.
-    pub fn ghosted(
-        design: &Design,
-        corner: &Corner,
-        pose: &Pose,
-        options: SceneOptions,
-    ) -> Result<Scene, PoseError> {
+    pub fn ghosted(design: &Design, corner: &Corner, pose: &Pose, options: SceneOptions) -> Result<Scene, PoseError> {
         let mut scene = Scene::from_pose(design, corner, pose, options);
-        let mut ghosts = vec![
-            corner.pose_at_travel(design.travel.bump, pose.rack)?,
-            corner.pose_at_travel(-design.travel.droop, pose.rack)?,
-        ];
+        let mut ghosts =
+            vec![corner.pose_at_travel(design.travel.bump, pose.rack)?, corner.pose_at_travel(-design.travel.droop, pose.rack)?];
         if let (Axle::Front, Some(r)) = (design.axle, design.rack) {
             let travel = pose.wheel_center.z - corner.design_wheel_z();
             ghosts.push(corner.pose_at_travel(travel, r.min)?);
@@ -461,32 +397,16 @@ impl Scene {
 
     /// The seed's kinematic surface: W over the λ × rack grid as a shaded mesh coloured by
     /// `metric` (a polyline where there is one rack value), with its legend and the design W.
-    pub fn surface(
-        design: &Design,
-        corner: &Corner,
-        surface: &Surface,
-        metric: SurfaceMetric,
-    ) -> Scene {
+    pub fn surface(design: &Design, corner: &Corner, surface: &Surface, metric: SurfaceMetric) -> Scene {
         let sz = Sizes::of(design);
         let (nl, nr) = (surface.lambdas_deg.len(), surface.racks.len());
         let values: Vec<Real> = surface.points.iter().map(|p| metric.value(p)).collect();
-        let (lo, hi) = values
-            .iter()
-            .fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
-        let (lo, hi) = if hi - lo < 1e-9 {
-            (lo - 0.5, hi + 0.5)
-        } else {
-            (lo, hi)
-        };
+        let (lo, hi) = values.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        let (lo, hi) = if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
         let color = |v: Real| colormap(((v - lo) / (hi - lo)) as f32);
         let design_w = corner.design_pose().wheel_center;
         let mut lowest = Real::INFINITY;
-        surface
-            .points
-            .iter()
-            .for_each(|p| lowest = lowest.min(p.wheel_center.z));
+        surface.points.iter().for_each(|p| lowest = lowest.min(p.wheel_center.z));
         // The grid sits a little below the surface so that it reads as a floor under it.
         let mut scene = Scene::new(lowest - 10.0);
         scene.grid = (1.0, 10.0);
@@ -508,184 +428,71 @@ impl Scene {
                     triangles.push([idx(il, ir), idx(il + 1, ir + 1), idx(il, ir + 1)]);
                 }
             }
-            scene.push(
-                PartKind::Surface,
-                [1.0; 4],
-                Shape::Mesh {
-                    positions,
-                    colors,
-                    triangles,
-                },
-            );
+            scene.push(PartKind::Surface, [1.0; 4], Shape::Mesh { positions, colors, triangles });
             // Iso-lines of the grid: about eight each way, plus the edges.
             let every = |n: usize| ((n - 1) / 8).max(1);
             let dark = [0.15, 0.15, 0.15, 1.0];
             for ir in (0..nr).step_by(every(nr)).chain([nr - 1]) {
                 for il in 0..nl - 1 {
-                    scene.tube(
-                        PartKind::Surface,
-                        dark,
-                        surface.at(il, ir).wheel_center,
-                        surface.at(il + 1, ir).wheel_center,
-                        line_r,
-                    );
+                    scene.tube(PartKind::Surface, dark, surface.at(il, ir).wheel_center, surface.at(il + 1, ir).wheel_center, line_r);
                 }
             }
             for il in (0..nl).step_by(every(nl)).chain([nl - 1]) {
                 for ir in 0..nr - 1 {
-                    scene.tube(
-                        PartKind::Surface,
-                        dark,
-                        surface.at(il, ir).wheel_center,
-                        surface.at(il, ir + 1).wheel_center,
-                        line_r,
-                    );
+                    scene.tube(PartKind::Surface, dark, surface.at(il, ir).wheel_center, surface.at(il, ir + 1).wheel_center, line_r);
                 }
             }
         } else {
-            let line: Vec<_> = (0..nr)
-                .flat_map(|ir| (0..nl).map(move |il| (il, ir)))
-                .collect();
+            let line: Vec<_> = (0..nr).flat_map(|ir| (0..nl).map(move |il| (il, ir))).collect();
             for w in line.windows(2) {
                 let (p, q) = (surface.at(w[0].0, w[0].1), surface.at(w[1].0, w[1].1));
                 let c = color((metric.value(p) + metric.value(q)) / 2.0);
-                scene.tube(
-                    PartKind::Surface,
-                    c,
-                    p.wheel_center,
-                    q.wheel_center,
-                    span * 0.012,
-                );
-                scene.push(
-                    PartKind::Surface,
-                    c,
-                    Shape::Sphere {
-                        center: q.wheel_center,
-                        radius: span * 0.012,
-                    },
-                );
+                scene.tube(PartKind::Surface, c, p.wheel_center, q.wheel_center, span * 0.012);
+                scene.push(PartKind::Surface, c, Shape::Sphere { center: q.wheel_center, radius: span * 0.012 });
             }
         }
-        scene.push(
-            PartKind::Marker,
-            palette::CONTACT,
-            Shape::Sphere {
-                center: design_w,
-                radius: span * 0.015,
-            },
-        );
+        scene.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: design_w, radius: span * 0.015 });
         scene.add_axes(span * 0.01);
-        scene.legend = Some(Legend {
-            title: format!("{}, {}", metric.name(), metric.unit()),
-            min: lo,
-            max: hi,
-        });
+        scene.legend = Some(Legend { title: format!("{}, {}", metric.name(), metric.unit()), min: lo, max: hi });
         let _ = sz;
         scene
     }
 
     /// One corner's parts; `alpha < 1` draws the moving parts only, translucent (a ghost).
-    fn add_corner(
-        &mut self,
-        design: &Design,
-        corner: &Corner,
-        pose: &Pose,
-        alpha: f32,
-        mirrored: bool,
-    ) {
+    fn add_corner(&mut self, design: &Design, corner: &Corner, pose: &Pose, alpha: f32, mirrored: bool) {
         let sz = Sizes::of(design);
         let m = |p: Point3| if mirrored { mirror_y(p) } else { p };
         let mv = |v: Vector3| if mirrored { mirror_y_vec(v) } else { v };
         let ghost = alpha < 1.0;
         let c = |col: Rgba| with_alpha(col, alpha);
         let hp = &design.hardpoints;
-        let (kd, ku, wct, rat, w) = (
-            m(pose.lower_ball),
-            m(pose.upper_ball),
-            m(pose.tie_rod_outer),
-            m(pose.tie_rod_inner),
-            m(pose.wheel_center),
-        );
+        let (kd, ku, wct, rat, w) =
+            (m(pose.lower_ball), m(pose.upper_ball), m(pose.tie_rod_outer), m(pose.tie_rod_inner), m(pose.wheel_center));
         let a = UnitVector3::new_normalize(mv(pose.spin_axis.into_inner()));
         if !ghost {
             for p in [hp.upper_front, hp.upper_rear, hp.lower_front, hp.lower_rear] {
-                self.push(
-                    PartKind::Chassis,
-                    palette::CHASSIS,
-                    Shape::Cuboid {
-                        center: m(p),
-                        half: Vector3::repeat(sz.pickup),
-                    },
-                );
+                self.push(PartKind::Chassis, palette::CHASSIS, Shape::Cuboid { center: m(p), half: Vector3::repeat(sz.pickup) });
             }
             // The arms' pivot axes, extended a little past the pickups.
-            for (f, r) in [
-                (hp.upper_front, hp.upper_rear),
-                (hp.lower_front, hp.lower_rear),
-            ] {
+            for (f, r) in [(hp.upper_front, hp.upper_rear), (hp.lower_front, hp.lower_rear)] {
                 let d = (f - r).normalize() * 25.0;
-                self.dashed(
-                    PartKind::Chassis,
-                    palette::PIVOT_AXIS,
-                    m(f + d),
-                    m(r - d),
-                    sz.line,
-                    8.0,
-                );
+                self.dashed(PartKind::Chassis, palette::PIVOT_AXIS, m(f + d), m(r - d), sz.line, 8.0);
             }
         }
         // Wishbones: both legs, then the ball joints on top.
-        self.tube(
-            PartKind::UpperArm,
-            c(palette::UPPER_ARM),
-            m(hp.upper_front),
-            ku,
-            sz.arm,
-        );
-        self.tube(
-            PartKind::UpperArm,
-            c(palette::UPPER_ARM),
-            m(hp.upper_rear),
-            ku,
-            sz.arm,
-        );
-        self.tube(
-            PartKind::LowerArm,
-            c(palette::LOWER_ARM),
-            m(hp.lower_front),
-            kd,
-            sz.arm,
-        );
-        self.tube(
-            PartKind::LowerArm,
-            c(palette::LOWER_ARM),
-            m(hp.lower_rear),
-            kd,
-            sz.arm,
-        );
+        self.tube(PartKind::UpperArm, c(palette::UPPER_ARM), m(hp.upper_front), ku, sz.arm);
+        self.tube(PartKind::UpperArm, c(palette::UPPER_ARM), m(hp.upper_rear), ku, sz.arm);
+        self.tube(PartKind::LowerArm, c(palette::LOWER_ARM), m(hp.lower_front), kd, sz.arm);
+        self.tube(PartKind::LowerArm, c(palette::LOWER_ARM), m(hp.lower_rear), kd, sz.arm);
         self.tube(PartKind::TieRod, c(palette::TIE_ROD), rat, wct, sz.tie_rod);
         for p in [kd, ku, wct, rat] {
-            self.push(
-                PartKind::BallJoint,
-                c(palette::BALL_JOINT),
-                Shape::Sphere {
-                    center: p,
-                    radius: sz.ball,
-                },
-            );
+            self.push(PartKind::BallJoint, c(palette::BALL_JOINT), Shape::Sphere { center: p, radius: sz.ball });
         }
         // The knuckle: a plate joining the ball joints and the spindle root, the steering arm, the
         // spindle and the hub flange.
         let root = w - a.into_inner() * (design.wheel.width * 0.28);
         let k = c(palette::KNUCKLE);
-        self.push(
-            PartKind::Knuckle,
-            k,
-            Shape::Plate {
-                corners: [kd, ku, root],
-                thickness: sz.knuckle * 1.2,
-            },
-        );
+        self.push(PartKind::Knuckle, k, Shape::Plate { corners: [kd, ku, root], thickness: sz.knuckle * 1.2 });
         self.tube(PartKind::Knuckle, k, kd, ku, sz.knuckle);
         self.tube(PartKind::Knuckle, k, kd, root, sz.knuckle);
         self.tube(PartKind::Knuckle, k, ku, root, sz.knuckle);
@@ -695,13 +502,7 @@ impl Scene {
         let flange = w - a.into_inner() * (design.wheel.width * 0.08);
         self.tube(PartKind::Knuckle, k, root, flange, sz.knuckle * 1.4);
         if !ghost {
-            self.tube(
-                PartKind::Knuckle,
-                k,
-                flange - a.into_inner() * 5.0,
-                flange + a.into_inner() * 5.0,
-                design.wheel.radius * 0.16,
-            );
+            self.tube(PartKind::Knuckle, k, flange - a.into_inner() * 5.0, flange + a.into_inner() * 5.0, design.wheel.radius * 0.16);
         }
         // The rack (front) or the tie rod's chassis point (rear).
         if !ghost {
@@ -709,30 +510,13 @@ impl Scene {
                 Axle::Front => {
                     let at0 = corner.design_pose().tie_rod_inner;
                     let max = design.rack.map_or(0.0, |r| r.max.max(0.0));
-                    let end = m(Point3::new(
-                        at0.x,
-                        (at0.y - max - 2.0 * sz.ball).max(0.0),
-                        at0.z,
-                    ));
+                    let end = m(Point3::new(at0.x, (at0.y - max - 2.0 * sz.ball).max(0.0), at0.z));
                     let centre = Point3::new(at0.x, 0.0, at0.z);
-                    self.tube(
-                        PartKind::Rack,
-                        palette::RACK_HOUSING,
-                        centre,
-                        end,
-                        sz.arm * 2.0,
-                    );
+                    self.tube(PartKind::Rack, palette::RACK_HOUSING, centre, end, sz.arm * 2.0);
                     self.tube(PartKind::Rack, palette::RACK, centre, rat, sz.arm * 0.9);
                 }
                 Axle::Rear => {
-                    self.push(
-                        PartKind::Chassis,
-                        palette::CHASSIS,
-                        Shape::Cuboid {
-                            center: rat,
-                            half: Vector3::repeat(sz.pickup),
-                        },
-                    );
+                    self.push(PartKind::Chassis, palette::CHASSIS, Shape::Cuboid { center: rat, half: Vector3::repeat(sz.pickup) });
                 }
             }
         }
@@ -740,13 +524,7 @@ impl Scene {
         let g = ground(pose, corner.radius);
         let kp = UnitVector3::new_normalize(mv(pose.kingpin.into_inner()));
         let top = ku + kp.into_inner() * (4.0 * sz.ball);
-        self.tube(
-            PartKind::KingpinAxis,
-            c(palette::KINGPIN),
-            m(g.kingpin_ground),
-            top,
-            sz.line,
-        );
+        self.tube(PartKind::KingpinAxis, c(palette::KINGPIN), m(g.kingpin_ground), top, sz.line);
         // The wheel: tyre, rim shell and its flanges.
         let r = design.wheel.radius;
         let wd = design.wheel.width;
@@ -756,47 +534,18 @@ impl Scene {
             self.push(
                 PartKind::Wheel,
                 with_alpha(palette::TYRE, alpha * 2.0),
-                Shape::Ring {
-                    center: w,
-                    axis: a,
-                    radius: r - sz.line * 2.0,
-                    tube_radius: sz.line * 2.0,
-                },
+                Shape::Ring { center: w, axis: a, radius: r - sz.line * 2.0, tube_radius: sz.line * 2.0 },
             );
         } else {
-            self.push(
-                PartKind::Wheel,
-                palette::TYRE,
-                Shape::Tyre {
-                    center: w,
-                    axis: a,
-                    radius: r,
-                    inner_radius: rim_r,
-                    width: wd,
-                },
-            );
-            self.push(
-                PartKind::Wheel,
-                palette::RIM,
-                Shape::Shell {
-                    center: w,
-                    axis: a,
-                    radius: rim_r,
-                    width: wd * 0.92,
-                },
-            );
+            self.push(PartKind::Wheel, palette::TYRE, Shape::Tyre { center: w, axis: a, radius: r, inner_radius: rim_r, width: wd });
+            self.push(PartKind::Wheel, palette::RIM, Shape::Shell { center: w, axis: a, radius: rim_r, width: wd * 0.92 });
         }
         // The rim flanges (a ghost has its tread line only: fewer, clearer lines).
         for s in if ghost { &[][..] } else { &[-0.46, 0.46][..] } {
             self.push(
                 PartKind::Wheel,
                 c(palette::RIM_FLANGE),
-                Shape::Ring {
-                    center: w + a.into_inner() * (wd * s),
-                    axis: a,
-                    radius: rim_r,
-                    tube_radius: sz.line * 1.8,
-                },
+                Shape::Ring { center: w + a.into_inner() * (wd * s), axis: a, radius: rim_r, tube_radius: sz.line * 1.8 },
             );
         }
     }
@@ -808,47 +557,14 @@ impl Scene {
         let g = ground(pose, corner.radius);
         let metrics = corner.metrics(pose);
         let c = g.contact;
-        self.push(
-            PartKind::Marker,
-            palette::CONTACT,
-            Shape::Sphere {
-                center: c,
-                radius: sz.marker,
-            },
-        );
+        self.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: c, radius: sz.marker });
         let (h, l) = (g.heading * 40.0, g.lateral * 40.0);
-        self.tube(
-            PartKind::Marker,
-            palette::CONTACT,
-            c - h,
-            c + h,
-            sz.line * 1.2,
-        );
-        self.tube(
-            PartKind::Marker,
-            palette::CONTACT,
-            c - l,
-            c + l,
-            sz.line * 1.2,
-        );
-        self.push(
-            PartKind::Marker,
-            palette::KINGPIN,
-            Shape::Sphere {
-                center: g.kingpin_ground,
-                radius: sz.marker * 0.6,
-            },
-        );
+        self.tube(PartKind::Marker, palette::CONTACT, c - h, c + h, sz.line * 1.2);
+        self.tube(PartKind::Marker, palette::CONTACT, c - l, c + l, sz.line * 1.2);
+        self.push(PartKind::Marker, palette::KINGPIN, Shape::Sphere { center: g.kingpin_ground, radius: sz.marker * 0.6 });
         let rc = Point3::new(c.x, 0.0, c.z + metrics.roll_center_z_mm);
         if rc.coords.iter().all(|v| v.is_finite()) && (rc - c).norm() < 20.0 * design.wheel.radius {
-            self.push(
-                PartKind::Marker,
-                palette::ROLL_CENTER,
-                Shape::Sphere {
-                    center: rc,
-                    radius: sz.marker * 1.2,
-                },
-            );
+            self.push(PartKind::Marker, palette::ROLL_CENTER, Shape::Sphere { center: rc, radius: sz.marker * 1.2 });
             self.dashed(PartKind::Marker, palette::ROLL_CENTER, c, rc, sz.line, 10.0);
         }
     }
@@ -861,38 +577,17 @@ impl Scene {
         }
         let len = 11.0 * radius;
         let origin = Point3::new(b.max.x + len * 0.4, b.min.y - len, self.ground_z);
-        for (dir, col) in [
-            (Vector3::x(), palette::AXIS_X),
-            (Vector3::y(), palette::AXIS_Y),
-            (Vector3::z(), palette::AXIS_Z),
-        ] {
+        for (dir, col) in [(Vector3::x(), palette::AXIS_X), (Vector3::y(), palette::AXIS_Y), (Vector3::z(), palette::AXIS_Z)] {
             let shaft = origin + dir * (len * 0.72);
             self.tube(PartKind::Axes, col, origin, shaft, radius);
-            self.push(
-                PartKind::Axes,
-                col,
-                Shape::Cone {
-                    base: shaft,
-                    tip: origin + dir * len,
-                    radius: radius * 2.4,
-                },
-            );
+            self.push(PartKind::Axes, col, Shape::Cone { base: shaft, tip: origin + dir * len, radius: radius * 2.4 });
         }
-        self.push(
-            PartKind::Axes,
-            palette::CHASSIS,
-            Shape::Sphere {
-                center: origin,
-                radius: radius * 1.6,
-            },
-        );
+        self.push(PartKind::Axes, palette::CHASSIS, Shape::Sphere { center: origin, radius: radius * 1.6 });
     }
 
     /// A box containing every part.
     pub fn bounds(&self) -> Aabb {
-        self.parts
-            .iter()
-            .fold(Aabb::empty(), |b, p| b.union(&p.bounds()))
+        self.parts.iter().fold(Aabb::empty(), |b, p| b.union(&p.bounds()))
     }
 }
 
@@ -923,21 +618,12 @@ pub fn colormap(t: f32) -> Rgba {
         [0.667, 0.862, 0.196],
         [0.993, 0.906, 0.144],
     ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
     let x = t * (STOPS.len() - 1) as f32;
     let i = (x.floor() as usize).min(STOPS.len() - 2);
     let f = x - i as f32;
     let (a, b) = (STOPS[i], STOPS[i + 1]);
-    [
-        a[0] + (b[0] - a[0]) * f,
-        a[1] + (b[1] - a[1]) * f,
-        a[2] + (b[2] - a[2]) * f,
-        1.0,
-    ]
+    [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f, 1.0]
 }
 
 /// The engineering views.
@@ -1016,41 +702,20 @@ impl Camera {
     /// The camera of `view` for `scene`: framed on the corners of each part's own box (tighter
     /// than the scene's box in perspective, and as safe).
     pub fn for_scene(view: View, scene: &Scene, width: u32, height: u32) -> Camera {
-        let points: Vec<Point3> = scene
-            .parts
-            .iter()
-            .flat_map(|p| p.bounds().corners())
-            .collect();
+        let points: Vec<Point3> = scene.parts.iter().flat_map(|p| p.bounds().corners()).collect();
         Camera::frame_points(view, &scene.bounds(), &points, width, height)
     }
 
     /// The camera of `view` that shows every one of `points` (all inside `bounds`).
-    pub fn frame_points(
-        view: View,
-        bounds: &Aabb,
-        points: &[Point3],
-        width: u32,
-        height: u32,
-    ) -> Camera {
+    pub fn frame_points(view: View, bounds: &Aabb, points: &[Point3], width: u32, height: u32) -> Camera {
         let aspect = width.max(1) as Real / height.max(1) as Real;
         let (forward, up) = view.basis();
         let up = (up - forward * forward.dot(&up)).normalize();
         let right = forward.cross(&up);
-        let b = if bounds.is_empty() {
-            Aabb {
-                min: Point3::origin(),
-                max: Point3::new(1.0, 1.0, 1.0),
-            }
-        } else {
-            *bounds
-        };
+        let b = if bounds.is_empty() { Aabb { min: Point3::origin(), max: Point3::new(1.0, 1.0, 1.0) } } else { *bounds };
         let center = b.center();
         let radius = (b.diagonal() / 2.0).max(1.0);
-        let corners = if points.is_empty() {
-            b.corners().to_vec()
-        } else {
-            points.to_vec()
-        };
+        let corners = if points.is_empty() { b.corners().to_vec() } else { points.to_vec() };
         let fit = 1.0 - 2.0 * MARGIN;
         match view {
             View::Iso => {
@@ -1084,12 +749,7 @@ impl Camera {
                 cam
             }
             _ => {
-                let (mut x0, mut x1, mut y0, mut y1) = (
-                    Real::INFINITY,
-                    Real::NEG_INFINITY,
-                    Real::INFINITY,
-                    Real::NEG_INFINITY,
-                );
+                let (mut x0, mut x1, mut y0, mut y1) = (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY, Real::NEG_INFINITY);
                 for p in &corners {
                     let v = p - center;
                     x0 = x0.min(v.dot(&right));
@@ -1134,66 +794,16 @@ impl Camera {
         let base = match self.projection {
             Projection::Orthographic { half_height } => {
                 let (h, w) = (half_height, half_height * self.aspect);
-                Matrix4::new(
-                    1.0 / w,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    1.0 / h,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    -1.0 / (f - n),
-                    -n / (f - n),
-                    0.0,
-                    0.0,
-                    0.0,
-                    1.0,
-                )
+                Matrix4::new(1.0 / w, 0.0, 0.0, 0.0, 0.0, 1.0 / h, 0.0, 0.0, 0.0, 0.0, -1.0 / (f - n), -n / (f - n), 0.0, 0.0, 0.0, 1.0)
             }
             Projection::Perspective { fov_y } => {
                 let t = 1.0 / (fov_y / 2.0).tan();
-                Matrix4::new(
-                    t / self.aspect,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    t,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    f / (n - f),
-                    n * f / (n - f),
-                    0.0,
-                    0.0,
-                    -1.0,
-                    0.0,
-                )
+                Matrix4::new(t / self.aspect, 0.0, 0.0, 0.0, 0.0, t, 0.0, 0.0, 0.0, 0.0, f / (n - f), n * f / (n - f), 0.0, 0.0, -1.0, 0.0)
             }
         };
         // x' = zoom·x + shift·w: a crop of the image plane, still linear in clip space.
-        let crop = Matrix4::new(
-            self.zoom,
-            0.0,
-            0.0,
-            self.shift.0,
-            0.0,
-            self.zoom,
-            0.0,
-            self.shift.1,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-        );
+        let crop =
+            Matrix4::new(self.zoom, 0.0, 0.0, self.shift.0, 0.0, self.zoom, 0.0, self.shift.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
         crop * base
     }
 
@@ -1209,12 +819,7 @@ impl Camera {
 
     /// Zooms and shifts so that `points` span `fit` of the image, centred.
     fn fit_ndc(&mut self, points: &[Point3], fit: Real) {
-        let (mut x0, mut x1, mut y0, mut y1) = (
-            Real::INFINITY,
-            Real::NEG_INFINITY,
-            Real::INFINITY,
-            Real::NEG_INFINITY,
-        );
+        let (mut x0, mut x1, mut y0, mut y1) = (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY, Real::NEG_INFINITY);
         for p in points {
             let q = self.project(p);
             x0 = x0.min(q.x);
@@ -1230,9 +835,7 @@ impl Camera {
     /// The half extents of the orthographic view, mm (right, up); `None` in perspective.
     pub fn ortho_extent(&self) -> Option<(Real, Real)> {
         match self.projection {
-            Projection::Orthographic { half_height } => {
-                Some((half_height * self.aspect, half_height))
-            }
+            Projection::Orthographic { half_height } => Some((half_height * self.aspect, half_height)),
             Projection::Perspective { .. } => None,
         }
     }
@@ -1258,14 +861,7 @@ pub struct GridPlane {
 /// height, or a backdrop behind the parts (front, side) with z counted from the ground.
 pub fn grid_for(scene: &Scene, camera: &Camera) -> GridPlane {
     let b = scene.bounds();
-    let b = if b.is_empty() {
-        Aabb {
-            min: Point3::origin(),
-            max: Point3::new(1.0, 1.0, 1.0),
-        }
-    } else {
-        b
-    };
+    let b = if b.is_empty() { Aabb { min: Point3::origin(), max: Point3::new(1.0, 1.0, 1.0) } } else { b };
     let pad = b.diagonal() * 0.04;
     let gz = scene.ground_z;
     let snap = scene.grid.1;
@@ -1273,18 +869,11 @@ pub fn grid_for(scene: &Scene, camera: &Camera) -> GridPlane {
     let upr = |v: Real| (v / snap).ceil() * snap;
     match camera.view {
         View::Front | View::Side => {
-            let (w, h) = camera
-                .ortho_extent()
-                .unwrap_or((b.diagonal(), b.diagonal()));
+            let (w, h) = camera.ortho_extent().unwrap_or((b.diagonal(), b.diagonal()));
             let target = camera.eye + camera.forward * (camera.far - camera.near).max(0.0) * 0.5;
             let right = camera.right();
             // Behind the parts: beyond their far side along the view direction.
-            let depth = b
-                .corners()
-                .iter()
-                .map(|p| (p - camera.eye).dot(&camera.forward))
-                .fold(Real::NEG_INFINITY, Real::max)
-                + pad;
+            let depth = b.corners().iter().map(|p| (p - camera.eye).dot(&camera.forward)).fold(Real::NEG_INFINITY, Real::max) + pad;
             let center = camera.eye
                 + camera.forward * depth
                 + right * (target - camera.eye).dot(&right)
@@ -1306,19 +895,9 @@ pub fn grid_for(scene: &Scene, camera: &Camera) -> GridPlane {
                 (View::Top, Some((w, h))) => {
                     let c = camera.eye;
                     // Top: up is +x and right is −y.
-                    (
-                        c.x - h * 1.01,
-                        c.x + h * 1.01,
-                        c.y - w * 1.01,
-                        c.y + w * 1.01,
-                    )
+                    (c.x - h * 1.01, c.x + h * 1.01, c.y - w * 1.01, c.y + w * 1.01)
                 }
-                _ => (
-                    down(b.min.x - pad),
-                    upr(b.max.x + pad),
-                    down(b.min.y - pad),
-                    upr(b.max.y + pad),
-                ),
+                _ => (down(b.min.x - pad), upr(b.max.x + pad), down(b.min.y - pad), upr(b.max.y + pad)),
             };
             let origin = Point3::new(x0, y0, gz);
             GridPlane {
@@ -1348,22 +927,10 @@ mod tests {
     fn bounds_contain_every_part() {
         let (design, corner) = fsae();
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
-        let scene = Scene::from_pose(
-            &design,
-            &corner,
-            &pose,
-            SceneOptions {
-                mirror: true,
-                ..Default::default()
-            },
-        );
+        let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions { mirror: true, ..Default::default() });
         let b = scene.bounds();
         for p in &scene.parts {
-            assert!(
-                b.contains(&p.bounds(), 1e-9),
-                "{:?} outside the scene bounds",
-                p.kind
-            );
+            assert!(b.contains(&p.bounds(), 1e-9), "{:?} outside the scene bounds", p.kind);
         }
         // The wheel reaches the ground and the mirror reaches the right side.
         assert!((b.min.z - scene.ground_z).abs() < 20.0);
@@ -1391,14 +958,10 @@ mod tests {
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
         let m = corner.metrics(&pose);
         let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
-        let rc =
-            scene
-                .parts
-                .iter()
-                .find_map(|p| match (&p.shape, p.color == palette::ROLL_CENTER) {
-                    (Shape::Sphere { center, .. }, true) => Some(*center),
-                    _ => None,
-                });
+        let rc = scene.parts.iter().find_map(|p| match (&p.shape, p.color == palette::ROLL_CENTER) {
+            (Shape::Sphere { center, .. }, true) => Some(*center),
+            _ => None,
+        });
         let rc = rc.expect("a roll-centre marker");
         assert_eq!(rc.y, 0.0);
         assert!((rc.z - (m.contact.z + m.roll_center_z_mm)).abs() < 1e-9);
@@ -1414,10 +977,7 @@ mod tests {
                 let cam = Camera::for_scene(view, &scene, w, h);
                 for c in scene.parts.iter().flat_map(|p| p.bounds().corners()) {
                     let q = cam.project(&c);
-                    assert!(
-                        q.x.abs() <= 1.0 - MARGIN * 0.9 && q.y.abs() <= 1.0 - MARGIN * 0.9,
-                        "{view:?} {w}x{h}: {c} at {q}"
-                    );
+                    assert!(q.x.abs() <= 1.0 - MARGIN * 0.9 && q.y.abs() <= 1.0 - MARGIN * 0.9, "{view:?} {w}x{h}: {c} at {q}");
                     assert!((0.0..=1.0).contains(&q.z), "{view:?}: {c} depth {}", q.z);
                 }
                 // The grid lies within the depth range too.
@@ -1425,11 +985,7 @@ mod tests {
                 for (s, t) in [(g.s_range.0, g.t_range.0), (g.s_range.1, g.t_range.1)] {
                     let p = g.origin + g.u * s + g.v * t;
                     let q = cam.project(&p);
-                    assert!(
-                        view == View::Iso || (0.0..=1.0).contains(&q.z),
-                        "{view:?} grid depth {}",
-                        q.z
-                    );
+                    assert!(view == View::Iso || (0.0..=1.0).contains(&q.z), "{view:?} grid depth {}", q.z);
                 }
             }
         }
@@ -1441,40 +997,21 @@ mod tests {
         let pose = *corner.design_pose();
         let plain = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
         let ghosted = Scene::ghosted(&design, &corner, &pose, SceneOptions::default()).unwrap();
-        let count = |s: &Scene, kind| {
-            s.parts
-                .iter()
-                .filter(|p| p.kind == kind && p.translucent())
-                .count()
-        };
+        let count = |s: &Scene, kind| s.parts.iter().filter(|p| p.kind == kind && p.translucent()).count();
         // Bump, droop and both locks: four more of each arm leg, all translucent.
-        assert_eq!(
-            count(&ghosted, PartKind::UpperArm) - count(&plain, PartKind::UpperArm),
-            8
-        );
+        assert_eq!(count(&ghosted, PartKind::UpperArm) - count(&plain, PartKind::UpperArm), 8);
         assert!(ghosted.parts.len() > plain.parts.len());
         // The design pose itself stays opaque.
-        assert!(plain
-            .parts
-            .iter()
-            .filter(|p| p.kind == PartKind::UpperArm)
-            .all(|p| !p.translucent()));
+        assert!(plain.parts.iter().filter(|p| p.kind == PartKind::UpperArm).all(|p| !p.translucent()));
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-rear.yaml");
         let (rd, rc) = crate::load(&path).unwrap();
         let rear = Scene::ghosted(&rd, &rc, rc.design_pose(), SceneOptions::default()).unwrap();
-        assert_eq!(
-            count(&rear, PartKind::LowerArm),
-            4,
-            "a rear corner ghosts bump and droop only"
-        );
+        assert_eq!(count(&rear, PartKind::LowerArm), 4, "a rear corner ghosts bump and droop only");
     }
 
     #[test]
     fn views_face_the_expected_way() {
-        let b = Aabb {
-            min: Point3::new(-100.0, 0.0, 0.0),
-            max: Point3::new(100.0, 600.0, 400.0),
-        };
+        let b = Aabb { min: Point3::new(-100.0, 0.0, 0.0), max: Point3::new(100.0, 600.0, 400.0) };
         let left = Point3::new(0.0, 600.0, 200.0);
         let fore = Point3::new(100.0, 300.0, 200.0);
         // Front: the left (+y) is on the image's right. Side: forward on the image's left. Top: forward up.
@@ -1488,17 +1025,13 @@ mod tests {
     fn surface_scene_is_a_coloured_mesh_with_a_legend() {
         let (design, corner) = fsae();
         let (l0, l1) = corner.lambda_range(0.0).unwrap();
-        let lambdas: Vec<Real> = (0..9)
-            .map(|i| crate::math::deg(l0 + (l1 - l0) * (0.2 + 0.6 * i as Real / 8.0)))
-            .collect();
+        let lambdas: Vec<Real> = (0..9).map(|i| crate::math::deg(l0 + (l1 - l0) * (0.2 + 0.6 * i as Real / 8.0))).collect();
         let racks = vec![-20.0, -10.0, 0.0, 10.0, 20.0];
         let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
         let scene = Scene::surface(&design, &corner, &s, SurfaceMetric::Camber);
         let legend = scene.legend.clone().unwrap();
         assert!(legend.min < legend.max);
-        assert!(scene.parts.iter().any(
-            |p| matches!(&p.shape, Shape::Mesh { triangles, .. } if triangles.len() == 2 * 8 * 4)
-        ));
+        assert!(scene.parts.iter().any(|p| matches!(&p.shape, Shape::Mesh { triangles, .. } if triangles.len() == 2 * 8 * 4)));
     }
 
     #[test]

@@ -5,11 +5,7 @@
 /// block-style YAML. Falls back to the deepest enclosing key found; `None` when not even the first
 /// component is found.
 pub fn locate(source: &str, key: &str) -> Option<(usize, usize)> {
-    let path: Vec<&str> = key
-        .split('.')
-        .map(|k| k.split('[').next().unwrap_or(k))
-        .filter(|k| !k.is_empty())
-        .collect();
+    let path: Vec<&str> = key.split('.').map(|k| k.split('[').next().unwrap_or(k)).filter(|k| !k.is_empty()).collect();
     if path.is_empty() {
         return None;
     }
@@ -56,19 +52,12 @@ fn key_of(trimmed: &str) -> Option<&str> {
     let body = trimmed.strip_prefix("- ").unwrap_or(trimmed);
     let end = body.find(':')?;
     let name = body[..end].trim().trim_matches(|c| c == '"' || c == '\'');
-    let ok = !name.is_empty()
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    let ok = !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
     ok.then_some(name)
 }
 
 fn matching_depth(stack: &[(usize, &str)], path: &[&str]) -> usize {
-    stack
-        .iter()
-        .zip(path)
-        .take_while(|((_, a), b)| a == *b)
-        .count()
+    stack.iter().zip(path).take_while(|((_, a), b)| a == *b).count()
 }
 
 fn find_flow_key(line: &str, key: &str) -> Option<usize> {

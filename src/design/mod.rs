@@ -220,11 +220,7 @@ impl Design {
 
     /// A [`DesignError`] about `key` of this design, placed at the key's line where it can be found.
     pub fn error_at(&self, key: &str, message: impl Into<String>) -> DesignError {
-        Validator {
-            source: &self.source,
-            file: &self.file,
-        }
-        .error(key, message)
+        Validator { source: &self.source, file: &self.file }.error(key, message)
     }
 
     /// The rack range, `[0, 0]` for a rear corner.
@@ -252,10 +248,7 @@ fn yaml_error(e: &serde_yaml::Error, file: &str) -> DesignError {
         let rest = &message[i + 9..];
         let end = rest.find(" column ").map(|c| {
             let tail = &rest[c + 8..];
-            c + 8
-                + tail
-                    .find(|ch: char| !ch.is_ascii_digit())
-                    .unwrap_or(tail.len())
+            c + 8 + tail.find(|ch: char| !ch.is_ascii_digit()).unwrap_or(tail.len())
         });
         match end {
             Some(e) => message.replace_range(i..i + 9 + e, ""),
@@ -269,10 +262,7 @@ fn yaml_error(e: &serde_yaml::Error, file: &str) -> DesignError {
     let mut key = String::new();
     // serde_yaml prefixes the path of the failing value, e.g. `hardpoints.upper_ball: invalid type…`.
     if let Some((path, rest)) = message.split_once(": ") {
-        let is_path = !path.is_empty()
-            && path
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || "_.[]-".contains(c));
+        let is_path = !path.is_empty() && path.chars().all(|c| c.is_ascii_alphanumeric() || "_.[]-".contains(c));
         if is_path {
             key = path.to_string();
             message = rest.to_string();
@@ -284,31 +274,17 @@ fn yaml_error(e: &serde_yaml::Error, file: &str) -> DesignError {
     // serde names our private structs (`struct RawWheel`): say what the file needs instead.
     let message = match message.find("struct Raw") {
         Some(i) => {
-            let end = message[i + 10..]
-                .find(|c: char| !c.is_ascii_alphanumeric())
-                .map_or(message.len(), |e| i + 10 + e);
+            let end = message[i + 10..].find(|c: char| !c.is_ascii_alphanumeric()).map_or(message.len(), |e| i + 10 + e);
             format!("{}a mapping{}", &message[..i], &message[end..])
         }
         None => message,
     };
-    let message = match message
-        .strip_prefix("invalid type: ")
-        .and_then(|m| m.split_once(", expected "))
-    {
+    let message = match message.strip_prefix("invalid type: ").and_then(|m| m.split_once(", expected ")) {
         Some((found, expected)) => format!("wrong type: expected {expected}, found {found}"),
-        None if message.starts_with("invalid length") => format!(
-            "wrong number of values: {}",
-            &message["invalid length ".len()..]
-        ),
+        None if message.starts_with("invalid length") => format!("wrong number of values: {}", &message["invalid length ".len()..]),
         None => message,
     };
-    DesignError {
-        file: file.to_string(),
-        key,
-        line,
-        column,
-        message,
-    }
+    DesignError { file: file.to_string(), key, line, column, message }
 }
 
 struct Validator<'a> {
@@ -325,13 +301,7 @@ impl Validator<'_> {
             Some((l, c)) => (Some(l), Some(c)),
             None => (None, None),
         };
-        DesignError {
-            file: self.file.to_string(),
-            key: key.to_string(),
-            line,
-            column,
-            message: message.into(),
-        }
+        DesignError { file: self.file.to_string(), key: key.to_string(), line, column, message: message.into() }
     }
 
     fn finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
@@ -383,20 +353,12 @@ impl Validator<'_> {
             camber_deg: self.finite("wheel.camber_deg", w.camber_deg)?,
             toe_deg: self.finite("wheel.toe_deg", w.toe_deg)?,
         };
-        for (key, v) in [
-            ("wheel.camber_deg", wheel.camber_deg),
-            ("wheel.toe_deg", wheel.toe_deg),
-        ] {
+        for (key, v) in [("wheel.camber_deg", wheel.camber_deg), ("wheel.toe_deg", wheel.toe_deg)] {
             if v.abs() >= 45.0 {
-                return Err(self.error(
-                    key,
-                    format!("{v}° is not a plausible static angle (|angle| < 45°)"),
-                ));
+                return Err(self.error(key, format!("{v}° is not a plausible static angle (|angle| < 45°)")));
             }
         }
-        if (wheel.center - hp.upper_ball).norm() < COINCIDENT_MM
-            || (wheel.center - hp.lower_ball).norm() < COINCIDENT_MM
-        {
+        if (wheel.center - hp.upper_ball).norm() < COINCIDENT_MM || (wheel.center - hp.lower_ball).norm() < COINCIDENT_MM {
             // Not degenerate in itself, but almost certainly a copy-paste slip.
             return Err(self.error("wheel.center", "coincides with a ball joint"));
         }
@@ -406,20 +368,12 @@ impl Validator<'_> {
                 let bump = self.finite("travel.bump", t.bump)?;
                 let droop = self.finite("travel.droop", t.droop)?;
                 if bump < 0.0 || droop < 0.0 {
-                    return Err(self.error(
-                        if bump < 0.0 {
-                            "travel.bump"
-                        } else {
-                            "travel.droop"
-                        },
-                        "must be ≥ 0 (both are distances from design)",
-                    ));
+                    return Err(
+                        self.error(if bump < 0.0 { "travel.bump" } else { "travel.droop" }, "must be ≥ 0 (both are distances from design)")
+                    );
                 }
                 if bump + droop == 0.0 {
-                    return Err(self.error(
-                        "travel",
-                        "bump and droop are both 0: the sweep would be a single pose",
-                    ));
+                    return Err(self.error("travel", "bump and droop are both 0: the sweep would be a single pose"));
                 }
                 Travel { bump, droop }
             }
@@ -428,20 +382,20 @@ impl Validator<'_> {
 
         let rack = match (axle, &raw.rack) {
             (Axle::Rear, Some(_)) => {
-                return Err(self.error("rack", "a rear corner has no rack: its tie rod is fixed to the chassis (remove `rack`, or set `axle: front`)"));
+                return Err(self.error(
+                    "rack",
+                    "a rear corner has no rack: its tie rod is fixed to the chassis (remove `rack`, or set `axle: front`)",
+                ));
             }
             (Axle::Rear, None) => None,
-            (Axle::Front, None) => {
-                return Err(self.error(
-                    "",
-                    "missing field `rack` (a front corner needs its rack travel)",
-                ))
-            }
+            (Axle::Front, None) => return Err(self.error("", "missing field `rack` (a front corner needs its rack travel)")),
             (Axle::Front, Some(r)) => {
                 let min = self.finite("rack.travel[0]", r.travel[0])?;
                 let max = self.finite("rack.travel[1]", r.travel[1])?;
                 if !(min <= 0.0 && 0.0 <= max && min < max) {
-                    return Err(self.error("rack.travel", format!("must be [min, max] with min ≤ 0 ≤ max and min < max (got [{min}, {max}])")));
+                    return Err(
+                        self.error("rack.travel", format!("must be [min, max] with min ≤ 0 ≤ max and min < max (got [{min}, {max}])"))
+                    );
                 }
                 Some(RackTravel { min, max })
             }
@@ -452,10 +406,7 @@ impl Validator<'_> {
             Some(v) => {
                 let brake = self.finite("vehicle.brake_front_fraction", v.brake_front_fraction)?;
                 if !(0.0..=1.0).contains(&brake) {
-                    return Err(self.error(
-                        "vehicle.brake_front_fraction",
-                        format!("must lie in [0, 1] (got {brake})"),
-                    ));
+                    return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {brake})")));
                 }
                 Some(Vehicle {
                     wheelbase: self.positive("vehicle.wheelbase", v.wheelbase)?,
@@ -477,11 +428,7 @@ impl Validator<'_> {
                     format!(
                         "`{name}` is not defined for this design ({} axle{})",
                         axle.as_str(),
-                        if vehicle.is_some() {
-                            ""
-                        } else {
-                            ", no `vehicle`"
-                        }
+                        if vehicle.is_some() { "" } else { ", no `vehicle`" }
                     ),
                 ));
             }
@@ -489,33 +436,17 @@ impl Validator<'_> {
                 None | Some("design") => TargetScope::Design,
                 Some("travel") => TargetScope::Travel,
                 Some("rack") if axle == Axle::Front => TargetScope::Rack,
-                Some("rack") => {
-                    return Err(self.error(
-                        &format!("{key}.over"),
-                        "`over: rack` needs a front (steered) corner",
-                    ))
-                }
+                Some("rack") => return Err(self.error(&format!("{key}.over"), "`over: rack` needs a front (steered) corner")),
                 Some(other) => {
-                    return Err(self.error(
-                        &format!("{key}.over"),
-                        format!("unknown scope `{other}`: expected design, travel or rack"),
-                    ))
+                    return Err(self.error(&format!("{key}.over"), format!("unknown scope `{other}`: expected design, travel or rack")))
                 }
             };
             let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
             let max = self.finite(&format!("{key}.range[1]"), t.range[1])?;
             if min > max {
-                return Err(self.error(
-                    &key,
-                    format!("range [{min}, {max}] is empty: min must not exceed max"),
-                ));
+                return Err(self.error(&key, format!("range [{min}, {max}] is empty: min must not exceed max")));
             }
-            targets.push(Target {
-                quantity: column.name,
-                scope,
-                min,
-                max,
-            });
+            targets.push(Target { quantity: column.name, scope, min, max });
         }
 
         Ok(Design {
@@ -553,18 +484,8 @@ impl Validator<'_> {
                 h.lower_rear,
                 "coincides with lower_front: the lower arm's pivot axis has zero length",
             ),
-            (
-                "hardpoints.lower_ball",
-                h.upper_ball,
-                h.lower_ball,
-                "coincides with upper_ball: the kingpin has zero length",
-            ),
-            (
-                "hardpoints.tie_rod_outer",
-                h.tie_rod_inner,
-                h.tie_rod_outer,
-                "coincides with tie_rod_inner: the tie rod has zero length",
-            ),
+            ("hardpoints.lower_ball", h.upper_ball, h.lower_ball, "coincides with upper_ball: the kingpin has zero length"),
+            ("hardpoints.tie_rod_outer", h.tie_rod_inner, h.tie_rod_outer, "coincides with tie_rod_inner: the tie rod has zero length"),
         ];
         for (key, a, b, why) in pairs {
             if same(a, b) {
@@ -572,9 +493,27 @@ impl Validator<'_> {
             }
         }
         let lines = [
-            ("hardpoints.upper_ball", h.upper_ball, h.upper_front, h.upper_rear, "lies on the upper arm's pivot axis (upper_front–upper_rear): the arm has zero length"),
-            ("hardpoints.lower_ball", h.lower_ball, h.lower_front, h.lower_rear, "lies on the lower arm's pivot axis (lower_front–lower_rear): the arm has zero length"),
-            ("hardpoints.tie_rod_outer", h.tie_rod_outer, h.lower_ball, h.upper_ball, "lies on the kingpin axis (lower_ball–upper_ball): the tie rod cannot steer the knuckle"),
+            (
+                "hardpoints.upper_ball",
+                h.upper_ball,
+                h.upper_front,
+                h.upper_rear,
+                "lies on the upper arm's pivot axis (upper_front–upper_rear): the arm has zero length",
+            ),
+            (
+                "hardpoints.lower_ball",
+                h.lower_ball,
+                h.lower_front,
+                h.lower_rear,
+                "lies on the lower arm's pivot axis (lower_front–lower_rear): the arm has zero length",
+            ),
+            (
+                "hardpoints.tie_rod_outer",
+                h.tie_rod_outer,
+                h.lower_ball,
+                h.upper_ball,
+                "lies on the kingpin axis (lower_ball–upper_ball): the tie rod cannot steer the knuckle",
+            ),
         ];
         for (key, p, a, b, why) in lines {
             if on_line(p, a, b) {
@@ -582,36 +521,22 @@ impl Validator<'_> {
             }
         }
         for (key, a, b, what) in [
-            (
-                "hardpoints.upper_rear",
-                h.upper_front,
-                h.upper_rear,
-                "the upper arm's pivot axis",
-            ),
-            (
-                "hardpoints.lower_rear",
-                h.lower_front,
-                h.lower_rear,
-                "the lower arm's pivot axis",
-            ),
+            ("hardpoints.upper_rear", h.upper_front, h.upper_rear, "the upper arm's pivot axis"),
+            ("hardpoints.lower_rear", h.lower_front, h.lower_rear, "the lower arm's pivot axis"),
         ] {
             let d = (b - a).normalize();
             if d.z.abs() > 1.0 - 1e-9 {
-                return Err(self.error(key, format!("{what} is vertical: an arm's angle is measured from the horizontal about its pivot axis")));
+                return Err(
+                    self.error(key, format!("{what} is vertical: an arm's angle is measured from the horizontal about its pivot axis"))
+                );
             }
         }
         let k = (h.upper_ball - h.lower_ball).normalize();
         if k.z.abs() < 1e-9 {
-            return Err(self.error(
-                "hardpoints.upper_ball",
-                "the kingpin (lower_ball → upper_ball) is horizontal",
-            ));
+            return Err(self.error("hardpoints.upper_ball", "the kingpin (lower_ball → upper_ball) is horizontal"));
         }
         if k.z < 0.0 {
-            return Err(self.error(
-                "hardpoints.upper_ball",
-                "upper_ball is below lower_ball: the kingpin must point up (swap them?)",
-            ));
+            return Err(self.error("hardpoints.upper_ball", "upper_ball is below lower_ball: the kingpin must point up (swap them?)"));
         }
         Ok(())
     }

@@ -59,314 +59,57 @@ impl Column {
 
 macro_rules! col {
     ($name:literal, $unit:literal, $label:literal, $applies:ident, $kind:ident, |$m:ident| $e:expr) => {
-        Column {
-            name: $name,
-            unit: $unit,
-            label: $label,
-            applies: Applies::$applies,
-            kind: Kind::$kind,
-            get: |$m| $e,
-        }
+        Column { name: $name, unit: $unit, label: $label, applies: Applies::$applies, kind: Kind::$kind, get: |$m| $e }
     };
 }
 
 /// Every column, in output order: SPEC §3 first, then the extras.
 pub static ALL: &[Column] = &[
-    col!("travel_mm", "mm", "Wheel travel", All, Position, |m| Some(
-        m.travel_mm
-    )),
-    col!("rack_mm", "mm", "Rack travel", All, Position, |m| Some(
-        m.rack_mm
-    )),
-    col!("lambda_deg", "deg", "Lower arm angle λ", All, Angle, |m| {
-        Some(m.lambda_deg)
-    }),
-    col!("tau_deg", "deg", "Upper arm angle τ", All, Angle, |m| Some(
-        m.tau_deg
-    )),
-    col!("rho_deg", "deg", "Steering arm angle ρ", All, Angle, |m| {
-        Some(m.rho_deg)
-    }),
-    col!(
-        "wheel_center_x_mm",
-        "mm",
-        "Wheel centre x",
-        All,
-        Position,
-        |m| Some(m.wheel_center.x)
-    ),
-    col!(
-        "wheel_center_y_mm",
-        "mm",
-        "Wheel centre y",
-        All,
-        Position,
-        |m| Some(m.wheel_center.y)
-    ),
-    col!(
-        "wheel_center_z_mm",
-        "mm",
-        "Wheel centre z",
-        All,
-        Position,
-        |m| Some(m.wheel_center.z)
-    ),
-    col!("camber_deg", "deg", "Camber", All, Angle, |m| Some(
-        m.camber_deg
-    )),
-    col!("toe_deg", "deg", "Toe (in +)", All, Angle, |m| Some(
-        m.toe_deg
-    )),
-    col!(
-        "steer_deg",
-        "deg",
-        "Steer angle (left +)",
-        All,
-        Angle,
-        |m| Some(m.steer_deg)
-    ),
-    col!("caster_deg", "deg", "Caster", All, Angle, |m| Some(
-        m.caster_deg
-    )),
-    col!("kpi_deg", "deg", "Kingpin inclination", All, Angle, |m| {
-        Some(m.kpi_deg)
-    }),
-    col!(
-        "scrub_radius_mm",
-        "mm",
-        "Scrub radius",
-        All,
-        Position,
-        |m| Some(m.scrub_radius_mm)
-    ),
-    col!("trail_mm", "mm", "Trail (ground)", All, Position, |m| Some(
-        m.trail_mm
-    )),
-    col!(
-        "contact_x_mm",
-        "mm",
-        "Contact point x",
-        All,
-        Position,
-        |m| Some(m.contact.x)
-    ),
-    col!(
-        "contact_y_mm",
-        "mm",
-        "Contact point y",
-        All,
-        Position,
-        |m| Some(m.contact.y)
-    ),
-    col!(
-        "contact_z_mm",
-        "mm",
-        "Contact point z",
-        All,
-        Position,
-        |m| Some(m.contact.z)
-    ),
-    col!(
-        "kingpin_offset_wc_mm",
-        "mm",
-        "Kingpin offset at wheel centre",
-        All,
-        Position,
-        |m| Some(m.kingpin_offset_wc_mm)
-    ),
-    col!(
-        "camber_gain_deg_per_mm",
-        "deg/mm",
-        "Camber gain",
-        All,
-        Derivative,
-        |m| Some(m.camber_gain_deg_per_mm)
-    ),
-    col!(
-        "bump_steer_deg_per_mm",
-        "deg/mm",
-        "Bump steer",
-        All,
-        Derivative,
-        |m| Some(m.bump_steer_deg_per_mm)
-    ),
-    col!(
-        "roll_center_z_mm",
-        "mm",
-        "Roll centre height (kinematic)",
-        All,
-        Derivative,
-        |m| Some(m.roll_center_z_mm)
-    ),
-    col!(
-        "roll_center_geometric_z_mm",
-        "mm",
-        "Roll centre height (geometric)",
-        All,
-        Position,
-        |m| Some(m.roll_center_geometric_z_mm)
-    ),
-    col!(
-        "anti_dive_pct",
-        "%",
-        "Anti-dive",
-        FrontWithVehicle,
-        Derivative,
-        |m| m.anti_dive_pct
-    ),
-    col!(
-        "anti_squat_pct",
-        "%",
-        "Anti-squat",
-        RearWithVehicle,
-        Derivative,
-        |m| m.anti_squat_pct
-    ),
-    col!(
-        "ackermann_pct",
-        "%",
-        "Ackermann",
-        FrontWithVehicle,
-        Derivative,
-        |m| m.ackermann_pct
-    ),
-    col!(
-        "steer_ratio_deg_per_mm",
-        "deg/mm",
-        "Steering ratio (steer per rack)",
-        Front,
-        Derivative,
-        |m| m.steer_ratio_deg_per_mm
-    ),
-    col!(
-        "trail_normal_mm",
-        "mm",
-        "Trail normal to kingpin",
-        All,
-        Position,
-        |m| Some(m.trail_normal_mm)
-    ),
-    col!(
-        "half_track_change_mm",
-        "mm",
-        "Half-track change",
-        All,
-        Position,
-        |m| Some(m.half_track_change_mm)
-    ),
-    col!(
-        "wheelbase_change_mm",
-        "mm",
-        "Wheelbase change",
-        All,
-        Position,
-        |m| Some(m.wheelbase_change_mm)
-    ),
-    col!("spin_axis_x", "", "Spin axis x", All, Direction, |m| Some(
-        m.spin_axis.x
-    )),
-    col!("spin_axis_y", "", "Spin axis y", All, Direction, |m| Some(
-        m.spin_axis.y
-    )),
-    col!("spin_axis_z", "", "Spin axis z", All, Direction, |m| Some(
-        m.spin_axis.z
-    )),
-    col!(
-        "upper_ball_x_mm",
-        "mm",
-        "Upper ball joint x",
-        All,
-        Position,
-        |m| Some(m.upper_ball.x)
-    ),
-    col!(
-        "upper_ball_y_mm",
-        "mm",
-        "Upper ball joint y",
-        All,
-        Position,
-        |m| Some(m.upper_ball.y)
-    ),
-    col!(
-        "upper_ball_z_mm",
-        "mm",
-        "Upper ball joint z",
-        All,
-        Position,
-        |m| Some(m.upper_ball.z)
-    ),
-    col!(
-        "lower_ball_x_mm",
-        "mm",
-        "Lower ball joint x",
-        All,
-        Position,
-        |m| Some(m.lower_ball.x)
-    ),
-    col!(
-        "lower_ball_y_mm",
-        "mm",
-        "Lower ball joint y",
-        All,
-        Position,
-        |m| Some(m.lower_ball.y)
-    ),
-    col!(
-        "lower_ball_z_mm",
-        "mm",
-        "Lower ball joint z",
-        All,
-        Position,
-        |m| Some(m.lower_ball.z)
-    ),
-    col!(
-        "tie_rod_outer_x_mm",
-        "mm",
-        "Tie-rod outer joint x",
-        All,
-        Position,
-        |m| Some(m.tie_rod_outer.x)
-    ),
-    col!(
-        "tie_rod_outer_y_mm",
-        "mm",
-        "Tie-rod outer joint y",
-        All,
-        Position,
-        |m| Some(m.tie_rod_outer.y)
-    ),
-    col!(
-        "tie_rod_outer_z_mm",
-        "mm",
-        "Tie-rod outer joint z",
-        All,
-        Position,
-        |m| Some(m.tie_rod_outer.z)
-    ),
-    col!(
-        "tie_rod_inner_x_mm",
-        "mm",
-        "Tie-rod inner joint x",
-        All,
-        Position,
-        |m| Some(m.tie_rod_inner.x)
-    ),
-    col!(
-        "tie_rod_inner_y_mm",
-        "mm",
-        "Tie-rod inner joint y",
-        All,
-        Position,
-        |m| Some(m.tie_rod_inner.y)
-    ),
-    col!(
-        "tie_rod_inner_z_mm",
-        "mm",
-        "Tie-rod inner joint z",
-        All,
-        Position,
-        |m| Some(m.tie_rod_inner.z)
-    ),
+    col!("travel_mm", "mm", "Wheel travel", All, Position, |m| Some(m.travel_mm)),
+    col!("rack_mm", "mm", "Rack travel", All, Position, |m| Some(m.rack_mm)),
+    col!("lambda_deg", "deg", "Lower arm angle λ", All, Angle, |m| { Some(m.lambda_deg) }),
+    col!("tau_deg", "deg", "Upper arm angle τ", All, Angle, |m| Some(m.tau_deg)),
+    col!("rho_deg", "deg", "Steering arm angle ρ", All, Angle, |m| { Some(m.rho_deg) }),
+    col!("wheel_center_x_mm", "mm", "Wheel centre x", All, Position, |m| Some(m.wheel_center.x)),
+    col!("wheel_center_y_mm", "mm", "Wheel centre y", All, Position, |m| Some(m.wheel_center.y)),
+    col!("wheel_center_z_mm", "mm", "Wheel centre z", All, Position, |m| Some(m.wheel_center.z)),
+    col!("camber_deg", "deg", "Camber", All, Angle, |m| Some(m.camber_deg)),
+    col!("toe_deg", "deg", "Toe (in +)", All, Angle, |m| Some(m.toe_deg)),
+    col!("steer_deg", "deg", "Steer angle (left +)", All, Angle, |m| Some(m.steer_deg)),
+    col!("caster_deg", "deg", "Caster", All, Angle, |m| Some(m.caster_deg)),
+    col!("kpi_deg", "deg", "Kingpin inclination", All, Angle, |m| { Some(m.kpi_deg) }),
+    col!("scrub_radius_mm", "mm", "Scrub radius", All, Position, |m| Some(m.scrub_radius_mm)),
+    col!("trail_mm", "mm", "Trail (ground)", All, Position, |m| Some(m.trail_mm)),
+    col!("contact_x_mm", "mm", "Contact point x", All, Position, |m| Some(m.contact.x)),
+    col!("contact_y_mm", "mm", "Contact point y", All, Position, |m| Some(m.contact.y)),
+    col!("contact_z_mm", "mm", "Contact point z", All, Position, |m| Some(m.contact.z)),
+    col!("kingpin_offset_wc_mm", "mm", "Kingpin offset at wheel centre", All, Position, |m| Some(m.kingpin_offset_wc_mm)),
+    col!("camber_gain_deg_per_mm", "deg/mm", "Camber gain", All, Derivative, |m| Some(m.camber_gain_deg_per_mm)),
+    col!("bump_steer_deg_per_mm", "deg/mm", "Bump steer", All, Derivative, |m| Some(m.bump_steer_deg_per_mm)),
+    col!("roll_center_z_mm", "mm", "Roll centre height (kinematic)", All, Derivative, |m| Some(m.roll_center_z_mm)),
+    col!("roll_center_geometric_z_mm", "mm", "Roll centre height (geometric)", All, Position, |m| Some(m.roll_center_geometric_z_mm)),
+    col!("anti_dive_pct", "%", "Anti-dive", FrontWithVehicle, Derivative, |m| m.anti_dive_pct),
+    col!("anti_squat_pct", "%", "Anti-squat", RearWithVehicle, Derivative, |m| m.anti_squat_pct),
+    col!("ackermann_pct", "%", "Ackermann", FrontWithVehicle, Derivative, |m| m.ackermann_pct),
+    col!("steer_ratio_deg_per_mm", "deg/mm", "Steering ratio (steer per rack)", Front, Derivative, |m| m.steer_ratio_deg_per_mm),
+    col!("trail_normal_mm", "mm", "Trail normal to kingpin", All, Position, |m| Some(m.trail_normal_mm)),
+    col!("half_track_change_mm", "mm", "Half-track change", All, Position, |m| Some(m.half_track_change_mm)),
+    col!("wheelbase_change_mm", "mm", "Wheelbase change", All, Position, |m| Some(m.wheelbase_change_mm)),
+    col!("spin_axis_x", "", "Spin axis x", All, Direction, |m| Some(m.spin_axis.x)),
+    col!("spin_axis_y", "", "Spin axis y", All, Direction, |m| Some(m.spin_axis.y)),
+    col!("spin_axis_z", "", "Spin axis z", All, Direction, |m| Some(m.spin_axis.z)),
+    col!("upper_ball_x_mm", "mm", "Upper ball joint x", All, Position, |m| Some(m.upper_ball.x)),
+    col!("upper_ball_y_mm", "mm", "Upper ball joint y", All, Position, |m| Some(m.upper_ball.y)),
+    col!("upper_ball_z_mm", "mm", "Upper ball joint z", All, Position, |m| Some(m.upper_ball.z)),
+    col!("lower_ball_x_mm", "mm", "Lower ball joint x", All, Position, |m| Some(m.lower_ball.x)),
+    col!("lower_ball_y_mm", "mm", "Lower ball joint y", All, Position, |m| Some(m.lower_ball.y)),
+    col!("lower_ball_z_mm", "mm", "Lower ball joint z", All, Position, |m| Some(m.lower_ball.z)),
+    col!("tie_rod_outer_x_mm", "mm", "Tie-rod outer joint x", All, Position, |m| Some(m.tie_rod_outer.x)),
+    col!("tie_rod_outer_y_mm", "mm", "Tie-rod outer joint y", All, Position, |m| Some(m.tie_rod_outer.y)),
+    col!("tie_rod_outer_z_mm", "mm", "Tie-rod outer joint z", All, Position, |m| Some(m.tie_rod_outer.z)),
+    col!("tie_rod_inner_x_mm", "mm", "Tie-rod inner joint x", All, Position, |m| Some(m.tie_rod_inner.x)),
+    col!("tie_rod_inner_y_mm", "mm", "Tie-rod inner joint y", All, Position, |m| Some(m.tie_rod_inner.y)),
+    col!("tie_rod_inner_z_mm", "mm", "Tie-rod inner joint z", All, Position, |m| Some(m.tie_rod_inner.z)),
 ];
 
 /// The column called `name`.
@@ -376,7 +119,5 @@ pub fn by_name(name: &str) -> Option<&'static Column> {
 
 /// The columns that apply to a design, in output order.
 pub fn for_design(axle: Axle, has_vehicle: bool) -> Vec<&'static Column> {
-    ALL.iter()
-        .filter(|c| c.applies(axle, has_vehicle))
-        .collect()
+    ALL.iter().filter(|c| c.applies(axle, has_vehicle)).collect()
 }

@@ -133,26 +133,11 @@ impl Pose {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseError {
     #[error("travel {travel} mm at rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm")]
-    Travel {
-        travel: Real,
-        rack: Real,
-        min: Real,
-        max: Real,
-    },
+    Travel { travel: Real, rack: Real, min: Real, max: Real },
     #[error("λ = {lambda_deg}° at rack {rack} mm is outside the reachable range {min_deg:.4}° … {max_deg:.4}°")]
-    Lambda {
-        lambda_deg: Real,
-        rack: Real,
-        min_deg: Real,
-        max_deg: Real,
-    },
+    Lambda { lambda_deg: Real, rack: Real, min_deg: Real, max_deg: Real },
     #[error("rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm at travel {travel} mm")]
-    Rack {
-        rack: Real,
-        travel: Real,
-        min: Real,
-        max: Real,
-    },
+    Rack { rack: Real, travel: Real, min: Real, max: Real },
     #[error("a rear corner has no rack: rack must be 0 (got {rack} mm)")]
     RackOnRear { rack: Real },
     #[error("{what} is not a finite number")]
@@ -177,15 +162,8 @@ impl Corner {
         let radial = h.tie_rod_outer - ko0;
         let steer_radius = radial.norm();
         let tc0 = knuckle_axes(&k, &(radial / steer_radius));
-        let (camber, toe) = (
-            design.wheel.camber_deg.to_radians(),
-            design.wheel.toe_deg.to_radians(),
-        );
-        let spin_axis0 = UnitVector3::new_normalize(Vector3::new(
-            camber.cos() * toe.sin(),
-            camber.cos() * toe.cos(),
-            -camber.sin(),
-        ));
+        let (camber, toe) = (design.wheel.camber_deg.to_radians(), design.wheel.toe_deg.to_radians());
+        let spin_axis0 = UnitVector3::new_normalize(Vector3::new(camber.cos() * toe.sin(), camber.cos() * toe.cos(), -camber.sin()));
 
         let mut corner = Corner {
             axle: design.axle,
@@ -212,34 +190,25 @@ impl Corner {
         let tau0 = upper.angle_of(h.upper_ball);
         corner.design_pose.lambda = lambda0;
         let (a, b, c) = corner.tau_coefficients(lower.ball_at(lambda0));
-        let assemble_err = |what: String| {
-            design.error_at(
-                "hardpoints",
-                format!("the linkage cannot assemble at the design position: {what}"),
-            )
-        };
+        let assemble_err =
+            |what: String| design.error_at("hardpoints", format!("the linkage cannot assemble at the design position: {what}"));
         if trig::margin(a, b, c) < 1e-12 {
-            return Err(assemble_err("the upper arm and the kingpin are in line (a dead centre of the four-bar), so τ(λ) has no unique branch".into()));
+            return Err(assemble_err(
+                "the upper arm and the kingpin are in line (a dead centre of the four-bar), so τ(λ) has no unique branch".into(),
+            ));
         }
         corner.tau_branch = trig::branch_of(a, b, c, tau0);
-        let arms = corner
-            .arms(lambda0)
-            .map_err(|e| assemble_err(e.to_string()))?;
+        let arms = corner.arms(lambda0).map_err(|e| assemble_err(e.to_string()))?;
         let rho0 = {
             let v = h.tie_rod_outer - arms.ko;
             v.dot(&arms.tk.column(1)).atan2(v.dot(&arms.tk.column(0)))
         };
         let (aa, bb, cc) = corner.rho_coefficients(&arms, 0.0);
         if trig::margin(aa, bb, cc) < 1e-12 {
-            return Err(assemble_err(
-                "the tie rod is in line with the steering arm (a dead centre of the steering)"
-                    .into(),
-            ));
+            return Err(assemble_err("the tie rod is in line with the steering arm (a dead centre of the steering)".into()));
         }
         corner.rho_branch = trig::branch_of(aa, bb, cc, rho0);
-        let pose = corner
-            .knuckle(&arms, 0.0)
-            .ok_or_else(|| assemble_err("the tie rod cannot reach the knuckle".into()))?;
+        let pose = corner.knuckle(&arms, 0.0).ok_or_else(|| assemble_err("the tie rod cannot reach the knuckle".into()))?;
         // The closed form must give back the hardpoints it was built from.
         for (name, solved, given) in [
             ("upper_ball", pose.upper_ball, h.upper_ball),
@@ -249,9 +218,7 @@ impl Corner {
         ] {
             let err = (solved - given).norm();
             if !(err < 1e-6) {
-                return Err(assemble_err(format!(
-                    "{name} solves to {err:.3e} mm from its given position"
-                )));
+                return Err(assemble_err(format!("{name} solves to {err:.3e} mm from its given position")));
             }
         }
         corner.design_pose = pose;
@@ -278,11 +245,7 @@ impl Corner {
         let p = self.upper.axes.transpose() * (kd - self.upper.origin);
         let lu = self.upper.length;
         let d = self.kingpin_length;
-        (
-            -2.0 * lu * p.y,
-            -2.0 * lu * p.z,
-            lu * lu + p.norm_squared() - d * d,
-        )
+        (-2.0 * lu * p.y, -2.0 * lu * p.z, lu * lu + p.norm_squared() - d * d)
     }
 
     /// AA, BB, CC of eq. 3.17: |WCT(ρ) − RAT|² = Lt² in ΣTK.
@@ -291,11 +254,7 @@ impl Corner {
         let q = arms.tk.transpose() * (rat - arms.ko);
         let r = self.steer_radius;
         let lt = self.tie_rod_length;
-        (
-            -2.0 * r * q.x,
-            -2.0 * r * q.y,
-            r * r + q.norm_squared() - lt * lt,
-        )
+        (-2.0 * r * q.x, -2.0 * r * q.y, r * r + q.norm_squared() - lt * lt)
     }
 
     /// Stage 1 at lower arm angle `lambda` (rad): τ(λ), KU, KD and the kingpin.
@@ -303,8 +262,7 @@ impl Corner {
         if !lambda.is_finite() {
             return Err(PoseError::NotFinite { what: "λ" });
         }
-        self.try_arms(lambda)
-            .ok_or_else(|| self.lambda_error(lambda, 0.0))
+        self.try_arms(lambda).ok_or_else(|| self.lambda_error(lambda, 0.0))
     }
 
     /// Stage 1 without the error report (which searches the reachable range, through this).
@@ -316,15 +274,7 @@ impl Corner {
         let k = UnitVector3::new_normalize(ku - kd);
         let tk = kingpin_axes(&k);
         let ko = kd + k.into_inner() * self.ko_offset;
-        Some(ArmPose {
-            lambda,
-            tau,
-            lower_ball: kd,
-            upper_ball: ku,
-            kingpin: k,
-            tk,
-            ko,
-        })
+        Some(ArmPose { lambda, tau, lower_ball: kd, upper_ball: ku, kingpin: k, tk, ko })
     }
 
     /// Stage 2: the knuckle at `rack` for the arms `arms`; `None` where the tie rod cannot reach.
@@ -362,8 +312,7 @@ impl Corner {
         if !lambda.is_finite() {
             return Err(PoseError::NotFinite { what: "λ" });
         }
-        self.try_pose(lambda, rack)
-            .ok_or_else(|| self.lambda_error(lambda, rack))
+        self.try_pose(lambda, rack).ok_or_else(|| self.lambda_error(lambda, rack))
     }
 
     fn try_pose(&self, lambda: Real, rack: Real) -> Option<Pose> {
@@ -467,22 +416,10 @@ impl Corner {
 
     fn lambda_error(&self, lambda: Real, rack: Real) -> PoseError {
         match self.lambda_range(rack) {
-            Some((lo, hi)) => PoseError::Lambda {
-                lambda_deg: deg(lambda),
-                rack,
-                min_deg: deg(lo),
-                max_deg: deg(hi),
-            },
+            Some((lo, hi)) => PoseError::Lambda { lambda_deg: deg(lambda), rack, min_deg: deg(lo), max_deg: deg(hi) },
             None => {
-                let (min, max) = self
-                    .rack_range_at(self.design_pose.lambda)
-                    .unwrap_or((0.0, 0.0));
-                PoseError::Rack {
-                    rack,
-                    travel: 0.0,
-                    min,
-                    max,
-                }
+                let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
+                PoseError::Rack { rack, travel: 0.0, min, max }
             }
         }
     }
@@ -505,32 +442,15 @@ impl Corner {
                 b
             }
         };
-        Ok(RackSlice {
-            corner: self,
-            rack,
-            lambda_lo: b.lambda_lo,
-            lambda_hi: b.lambda_hi,
-            wz_lo: b.wz_lo,
-            wz_hi: b.wz_hi,
-        })
+        Ok(RackSlice { corner: self, rack, lambda_lo: b.lambda_lo, lambda_hi: b.lambda_hi, wz_lo: b.wz_lo, wz_hi: b.wz_hi })
     }
 
     fn slice_bounds(&self, rack: Real) -> Result<SliceBounds, PoseError> {
         let Some((lo, hi)) = self.lambda_range(rack) else {
-            let (min, max) = self
-                .rack_range_at(self.design_pose.lambda)
-                .unwrap_or((0.0, 0.0));
-            return Err(PoseError::Rack {
-                rack,
-                travel: 0.0,
-                min,
-                max,
-            });
+            let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
+            return Err(PoseError::Rack { rack, travel: 0.0, min, max });
         };
-        let wz = |l: Real| {
-            self.try_pose(l, rack)
-                .map_or(Real::NAN, |p| p.wheel_center.z)
-        };
+        let wz = |l: Real| self.try_pose(l, rack).map_or(Real::NAN, |p| p.wheel_center.z);
         let lambda0 = self.design_pose.lambda.clamp(lo, hi);
         // The branch of W_z(λ) through λ₀ on which W_z is monotonic: walk out to each edge and stop
         // at a turning point.
@@ -557,12 +477,7 @@ impl Corner {
             prev_l
         };
         let (a, b) = (walk(lo), walk(hi));
-        Ok(SliceBounds {
-            lambda_lo: a,
-            lambda_hi: b,
-            wz_lo: wz(a),
-            wz_hi: wz(b),
-        })
+        Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b) })
     }
 
     /// The pose at wheel travel `travel` (W_z − W_z at design, mm) and `rack`.
@@ -605,12 +520,7 @@ impl RackSlice<'_> {
         // The edges come from bisection to full precision, so a request at the edge itself passes.
         let slack = 1e-9;
         if travel < min - slack || travel > max + slack {
-            return Err(PoseError::Travel {
-                travel,
-                rack: self.rack,
-                min,
-                max,
-            });
+            return Err(PoseError::Travel { travel, rack: self.rack, min, max });
         }
         let target = self.corner.design_wheel_z() + travel;
         let f = |l: Real| match self.corner.pose(l, self.rack) {

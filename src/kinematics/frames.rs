@@ -34,18 +34,13 @@ impl ArmFrame {
         }
         let x = y.cross(&z);
         let origin = rear + e * (ball - rear).dot(&e);
-        ArmFrame {
-            origin,
-            axes: Matrix3::from_columns(&[x, y, z]),
-            length: (ball - origin).norm(),
-        }
+        ArmFrame { origin, axes: Matrix3::from_columns(&[x, y, z]), length: (ball - origin).norm() }
     }
 
     /// The arm angle of a point (λ or τ): atan2(v·z, v·y), v = p − O.
     pub fn angle_of(&self, p: Point3) -> Real {
         let v = p - self.origin;
-        v.dot(&self.axes.column(2))
-            .atan2(v.dot(&self.axes.column(1)))
+        v.dot(&self.axes.column(2)).atan2(v.dot(&self.axes.column(1)))
     }
 
     /// The ball joint at arm angle `theta` (eq. 3.8, 3.9).

@@ -30,12 +30,7 @@ pub fn ground(pose: &Pose, radius: Real) -> Ground {
     let lateral = up().cross(&heading);
     let k = pose.kingpin.into_inner();
     let kingpin_ground = pose.lower_ball + k * ((contact.z - pose.lower_ball.z) / k.z);
-    Ground {
-        contact,
-        heading,
-        lateral,
-        kingpin_ground,
-    }
+    Ground { contact, heading, lateral, kingpin_ground }
 }
 
 /// camber = −asin(a_z), degrees: positive with the wheel's top leaning outboard.
@@ -99,12 +94,7 @@ pub struct Metrics {
 }
 
 /// Finite-difference weights: (offset in steps, weight); divide by the step.
-const CENTRAL: [(Real, Real); 4] = [
-    (-2.0, 1.0 / 12.0),
-    (-1.0, -8.0 / 12.0),
-    (1.0, 8.0 / 12.0),
-    (2.0, -1.0 / 12.0),
-];
+const CENTRAL: [(Real, Real); 4] = [(-2.0, 1.0 / 12.0), (-1.0, -8.0 / 12.0), (1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)];
 const FORWARD: [(Real, Real); 3] = [(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)];
 const BACKWARD: [(Real, Real); 3] = [(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)];
 
@@ -117,10 +107,7 @@ impl Stencil {
     /// Around `x` with step `h`, posing by `at`; falls back to one-sided stencils near an edge.
     fn new(x: Real, h: Real, at: impl Fn(Real) -> Option<Pose>) -> Option<Stencil> {
         for scheme in [&CENTRAL[..], &FORWARD[..], &BACKWARD[..]] {
-            let poses: Option<Vec<(Real, Pose)>> = scheme
-                .iter()
-                .map(|&(o, w)| at(x + o * h).map(|p| (w / h, p)))
-                .collect();
+            let poses: Option<Vec<(Real, Pose)>> = scheme.iter().map(|&(o, w)| at(x + o * h).map(|p| (w / h, p))).collect();
             if let Some(poses) = poses {
                 return Some(Stencil { poses });
             }
@@ -187,17 +174,10 @@ impl Corner {
 
         let vehicle = self.vehicle;
         let (anti_dive, anti_squat) = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => (
-                Some(
-                    100.0 * (v_contact.x / v_contact.z) * v.wheelbase / v.cg_height
-                        * v.brake_front_fraction,
-                ),
-                None,
-            ),
-            (Axle::Rear, Some(v)) => (
-                None,
-                Some(100.0 * (-v_wheel.x / v_wheel.z) * v.wheelbase / v.cg_height),
-            ),
+            (Axle::Front, Some(v)) => {
+                (Some(100.0 * (v_contact.x / v_contact.z) * v.wheelbase / v.cg_height * v.brake_front_fraction), None)
+            }
+            (Axle::Rear, Some(v)) => (None, Some(100.0 * (-v_wheel.x / v_wheel.z) * v.wheelbase / v.cg_height)),
             _ => (None, None),
         };
 
@@ -207,17 +187,14 @@ impl Corner {
             match (&along, across) {
                 (Some(al), Some(ac)) => {
                     let steer = |p: &Pose| -toe_deg(&p.spin_axis);
-                    ac.d(steer)
-                        - al.d(steer) * ac.d(|p| p.wheel_center.z) / al.d(|p| p.wheel_center.z)
+                    ac.d(steer) - al.d(steer) * ac.d(|p| p.wheel_center.z) / al.d(|p| p.wheel_center.z)
                 }
                 _ => 0.0,
             }
         });
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => {
-                self.ackermann_pct(travel, pose.rack, 2.0 * g0.contact.y / v.wheelbase)
-            }
+            (Axle::Front, Some(v)) => self.ackermann_pct(travel, pose.rack, 2.0 * g0.contact.y / v.wheelbase),
             _ => None,
         };
 
@@ -300,14 +277,8 @@ impl Corner {
         }
         let left = steer(rack)?;
         let right = -steer(-rack)?;
-        let (inner, outer) = if left + right >= 0.0 {
-            (left, right)
-        } else {
-            (-right, -left)
-        };
-        let ideal = outer
-            .sin()
-            .atan2(outer.cos() - outer.sin() * track_over_wheelbase);
+        let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
+        let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;
         if den.abs() < 1e-12 {
             return limit();

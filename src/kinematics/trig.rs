@@ -17,11 +17,7 @@ pub fn solve(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
     let den1 = c - a;
     let den2 = -b - s;
     // A zero denominator with a non-zero numerator is t = ±∞, i.e. θ = π; 0/0 has no root.
-    let t = if den1.abs() >= den2.abs() {
-        (-b + s) / den1
-    } else {
-        (a + c) / den2
-    };
+    let t = if den1.abs() >= den2.abs() { (-b + s) / den1 } else { (a + c) / den2 };
     (!t.is_nan()).then(|| 2.0 * t.atan())
 }
 
@@ -63,12 +59,7 @@ mod tests {
 
     #[test]
     fn both_branches_satisfy_the_equation() {
-        for &(a, b, c) in &[
-            (3.0, 4.0, 1.0),
-            (-2.0, 0.5, 1.2),
-            (1.0, 1e-9, -0.5),
-            (0.3, -2.0, 0.3),
-        ] {
+        for &(a, b, c) in &[(3.0, 4.0, 1.0), (-2.0, 0.5, 1.2), (1.0, 1e-9, -0.5), (0.3, -2.0, 0.3)] {
             for sigma in [1.0, -1.0] {
                 let t = solve(a, b, c, sigma).unwrap();
                 let r: Real = a * t.cos() + b * t.sin() + c;

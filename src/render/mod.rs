@@ -19,20 +19,13 @@ use tessellate::{closed, tessellate, Vertex};
 use wgpu::util::DeviceExt;
 
 /// Every WGSL shader of the renderer, by file name (the tests validate each with naga).
-pub const SHADERS: [(&str, &str); 2] = [
-    ("mesh.wgsl", include_str!("../../shaders/mesh.wgsl")),
-    ("grid.wgsl", include_str!("../../shaders/grid.wgsl")),
-];
+pub const SHADERS: [(&str, &str); 2] =
+    [("mesh.wgsl", include_str!("../../shaders/mesh.wgsl")), ("grid.wgsl", include_str!("../../shaders/grid.wgsl"))];
 
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// The page: white.
-const BACKGROUND: wgpu::Color = wgpu::Color {
-    r: 1.0,
-    g: 1.0,
-    b: 1.0,
-    a: 1.0,
-};
+const BACKGROUND: wgpu::Color = wgpu::Color { r: 1.0, g: 1.0, b: 1.0, a: 1.0 };
 
 /// Why a picture could not be drawn.
 #[derive(Debug, thiserror::Error)]
@@ -111,12 +104,9 @@ struct Globals {
 
 fn backend_name(b: wgpu::Backends) -> String {
     let mut names = Vec::new();
-    for (flag, name) in [
-        (wgpu::Backends::VULKAN, "Vulkan"),
-        (wgpu::Backends::GL, "GL"),
-        (wgpu::Backends::METAL, "Metal"),
-        (wgpu::Backends::DX12, "DX12"),
-    ] {
+    for (flag, name) in
+        [(wgpu::Backends::VULKAN, "Vulkan"), (wgpu::Backends::GL, "GL"), (wgpu::Backends::METAL, "Metal"), (wgpu::Backends::DX12, "DX12")]
+    {
         if b.contains(flag) {
             names.push(name);
         }
@@ -148,22 +138,11 @@ impl Renderer {
     /// Opens a device: the backends in `WGPU_BACKEND` if set, else Vulkan, then GL.
     pub fn new() -> Result<Renderer, RenderError> {
         let (adapter, tried) = match wgpu::Backends::from_env() {
-            Some(b) => (
-                request_adapter(b),
-                format!("{} from WGPU_BACKEND", backend_name(b)),
-            ),
-            None => (
-                request_adapter(wgpu::Backends::VULKAN)
-                    .or_else(|| request_adapter(wgpu::Backends::GL)),
-                "Vulkan, GL".into(),
-            ),
+            Some(b) => (request_adapter(b), format!("{} from WGPU_BACKEND", backend_name(b))),
+            None => (request_adapter(wgpu::Backends::VULKAN).or_else(|| request_adapter(wgpu::Backends::GL)), "Vulkan, GL".into()),
         };
         let Some(adapter) = adapter else {
-            let hint = if std::env::var_os("WGPU_BACKEND").is_some() {
-                "; or unset WGPU_BACKEND".to_string()
-            } else {
-                String::new()
-            };
+            let hint = if std::env::var_os("WGPU_BACKEND").is_some() { "; or unset WGPU_BACKEND".to_string() } else { String::new() };
             return Err(RenderError::NoAdapter { tried, hint });
         };
         Renderer::with_adapter(adapter)
@@ -171,26 +150,12 @@ impl Renderer {
 
     fn with_adapter(adapter: wgpu::Adapter) -> Result<Renderer, RenderError> {
         let ai = adapter.get_info();
-        let msaa_ok = |f: wgpu::TextureFormat| {
-            adapter
-                .get_texture_format_features(f)
-                .flags
-                .sample_count_supported(4)
-        };
-        let samples = if msaa_ok(COLOR_FORMAT) && msaa_ok(DEPTH_FORMAT) {
-            4
-        } else {
-            1
-        };
+        let msaa_ok = |f: wgpu::TextureFormat| adapter.get_texture_format_features(f).flags.sample_count_supported(4);
+        let samples = if msaa_ok(COLOR_FORMAT) && msaa_ok(DEPTH_FORMAT) { 4 } else { 1 };
         let limits = adapter.limits();
         let max_side = limits.max_texture_dimension_2d;
-        let desc = wgpu::DeviceDescriptor {
-            label: Some("wishbone"),
-            required_limits: limits,
-            ..Default::default()
-        };
-        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
-            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let desc = wgpu::DeviceDescriptor { label: Some("wishbone"), required_limits: limits, ..Default::default() };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc)).map_err(|e| RenderError::Device(e.to_string()))?;
         let info = AdapterInfo {
             name: ai.name.clone(),
             backend: format!("{:?}", ai.backend),
@@ -203,11 +168,7 @@ impl Renderer {
             entries: &[wgpu::BindGroupLayoutEntry {
                 binding: 0,
                 visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
+                ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
                 count: None,
             }],
         });
@@ -217,10 +178,7 @@ impl Renderer {
             immediate_size: 0,
         });
         let module = |name: &str, src: &str| {
-            device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(name),
-                source: wgpu::ShaderSource::Wgsl(src.into()),
-            })
+            device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(name), source: wgpu::ShaderSource::Wgsl(src.into()) })
         };
         let mesh_module = module(SHADERS[0].0, SHADERS[0].1);
         let grid_module = module(SHADERS[1].0, SHADERS[1].1);
@@ -239,12 +197,7 @@ impl Renderer {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: Default::default(),
-                    buffers,
-                },
+                vertex: wgpu::VertexState { module, entry_point: Some("vs_main"), compilation_options: Default::default(), buffers },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
                     front_face: wgpu::FrontFace::Ccw,
@@ -262,11 +215,7 @@ impl Renderer {
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
-                multisample: wgpu::MultisampleState {
-                    count: samples,
-                    mask: !0,
-                    alpha_to_coverage_enabled: false,
-                },
+                multisample: wgpu::MultisampleState { count: samples, mask: !0, alpha_to_coverage_enabled: false },
                 fragment: Some(wgpu::FragmentState {
                     module,
                     entry_point: Some("fs_main"),
@@ -283,32 +232,9 @@ impl Renderer {
         };
         let grid = pipeline("grid", &grid_module, &mesh_buffers, None, Stage::Grid);
         let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, Stage::Opaque);
-        let glass = pipeline(
-            "glass",
-            &mesh_module,
-            &mesh_buffers,
-            Some(wgpu::Face::Back),
-            Stage::Glass,
-        );
-        let glass_open = pipeline(
-            "glass-open",
-            &mesh_module,
-            &mesh_buffers,
-            None,
-            Stage::Glass,
-        );
-        Ok(Renderer {
-            device,
-            queue,
-            info,
-            max_side,
-            bind_layout,
-            grid,
-            opaque,
-            glass,
-            glass_open,
-            target: Mutex::new(None),
-        })
+        let glass = pipeline("glass", &mesh_module, &mesh_buffers, Some(wgpu::Face::Back), Stage::Glass);
+        let glass_open = pipeline("glass-open", &mesh_module, &mesh_buffers, None, Stage::Glass);
+        Ok(Renderer { device, queue, info, max_side, bind_layout, grid, opaque, glass, glass_open, target: Mutex::new(None) })
     }
 
     /// The adapter in use.
@@ -317,11 +243,7 @@ impl Renderer {
     }
 
     fn make_target(&self, width: u32, height: u32) -> Target {
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
+        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
         let texture = |label: &str, format, samples, usage| {
             self.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -335,29 +257,11 @@ impl Renderer {
             })
         };
         let s = self.info.samples;
-        let msaa = (s > 1).then(|| {
-            texture(
-                "msaa",
-                COLOR_FORMAT,
-                s,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            )
-            .create_view(&Default::default())
-        });
-        let resolve = texture(
-            "resolve",
-            COLOR_FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
+        let msaa =
+            (s > 1).then(|| texture("msaa", COLOR_FORMAT, s, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default()));
+        let resolve = texture("resolve", COLOR_FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
         let resolve_view = resolve.create_view(&Default::default());
-        let depth = texture(
-            "depth",
-            DEPTH_FORMAT,
-            s,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        )
-        .create_view(&Default::default());
+        let depth = texture("depth", DEPTH_FORMAT, s, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let padded_row = (width * 4).div_ceil(align) * align;
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
@@ -366,33 +270,14 @@ impl Renderer {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Target {
-            width,
-            height,
-            msaa,
-            resolve,
-            resolve_view,
-            depth,
-            readback,
-            padded_row,
-        }
+        Target { width, height, msaa, resolve, resolve_view, depth, readback, padded_row }
     }
 
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
     /// with the scene's legend and a scale note drawn over it.
-    pub fn render(
-        &self,
-        scene: &Scene,
-        camera: &Camera,
-        width: u32,
-        height: u32,
-    ) -> Result<RgbaImage, RenderError> {
+    pub fn render(&self, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
         if width == 0 || height == 0 || width > self.max_side || height > self.max_side {
-            return Err(RenderError::Size {
-                width,
-                height,
-                max: self.max_side,
-            });
+            return Err(RenderError::Size { width, height, max: self.max_side });
         }
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
         if !matches!(&*slot, Some(t) if t.width == width && t.height == height) {
@@ -410,13 +295,7 @@ impl Renderer {
         }
         let opaque_end = vertices.len() as u32;
         let depth_of = |p: &crate::scene::Part| (p.centroid() - camera.eye).dot(&camera.forward);
-        let mut glass: Vec<_> = scene
-            .parts
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.translucent())
-            .map(|(i, p)| (depth_of(p), i, p))
-            .collect();
+        let mut glass: Vec<_> = scene.parts.iter().enumerate().filter(|(_, p)| p.translucent()).map(|(i, p)| (depth_of(p), i, p)).collect();
         // Far first; ties keep scene order, so the order is total and the same every time.
         glass.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let mut runs: Vec<(bool, u32, u32)> = Vec::new();
@@ -430,47 +309,31 @@ impl Renderer {
             }
         }
 
-        let globals = globals(
-            camera,
-            scene.grid,
-            if scene.legend.is_some() { 0.35 } else { 1.0 },
-        );
-        let uniform = self
-            .device
-            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("globals"),
-                contents: bytemuck::bytes_of(&globals),
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
+        let globals = globals(camera, scene.grid, if scene.legend.is_some() { 0.35 } else { 1.0 });
+        let uniform = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("globals"),
+            contents: bytemuck::bytes_of(&globals),
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
         let bind = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("globals"),
             layout: &self.bind_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
         });
-        let grid_buffer = self
-            .device
-            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("grid"),
-                contents: bytemuck::cast_slice(&grid_vertices),
-                usage: wgpu::BufferUsages::VERTEX,
-            });
+        let grid_buffer = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("grid"),
+            contents: bytemuck::cast_slice(&grid_vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
         let mesh_buffer = (!vertices.is_empty()).then(|| {
-            self.device
-                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("mesh"),
-                    contents: bytemuck::cast_slice(&vertices),
-                    usage: wgpu::BufferUsages::VERTEX,
-                })
+            self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh"),
+                contents: bytemuck::cast_slice(&vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            })
         });
 
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("frame"),
-            });
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         {
             let (view, resolve_target) = match &target.msaa {
                 Some(m) => (m, Some(&target.resolve_view)),
@@ -485,19 +348,12 @@ impl Renderer {
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(BACKGROUND),
                         // With MSAA only the resolved image is kept.
-                        store: if resolve_target.is_some() {
-                            wgpu::StoreOp::Discard
-                        } else {
-                            wgpu::StoreOp::Store
-                        },
+                        store: if resolve_target.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &target.depth,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
                 timestamp_writes: None,
@@ -515,11 +371,7 @@ impl Renderer {
                     pass.draw(0..opaque_end, 0..1);
                 }
                 for (closed, start, end) in runs {
-                    pass.set_pipeline(if closed {
-                        &self.glass
-                    } else {
-                        &self.glass_open
-                    });
+                    pass.set_pipeline(if closed { &self.glass } else { &self.glass_open });
                     pass.draw(start..end, 0..1);
                 }
             }
@@ -533,17 +385,9 @@ impl Renderer {
             },
             wgpu::TexelCopyBufferInfo {
                 buffer: &target.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(target.padded_row),
-                    rows_per_image: Some(height),
-                },
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(target.padded_row), rows_per_image: Some(height) },
             },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
         self.queue.submit([encoder.finish()]);
 
@@ -552,24 +396,17 @@ impl Renderer {
         slice.map_async(wgpu::MapMode::Read, move |r| {
             let _ = tx.send(r);
         });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+        rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
         let mut pixels = Vec::with_capacity((width * height * 4) as usize);
         {
-            let data = slice
-                .get_mapped_range()
-                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
             for row in data.chunks(target.padded_row as usize) {
                 pixels.extend_from_slice(&row[..(width * 4) as usize]);
             }
         }
         target.readback.unmap();
-        let mut img = RgbaImage::from_raw(width, height, pixels)
-            .ok_or_else(|| RenderError::Readback("short read".into()))?;
+        let mut img = RgbaImage::from_raw(width, height, pixels).ok_or_else(|| RenderError::Readback("short read".into()))?;
         overlay::annotate(&mut img, scene, camera, &grid, minor_shown);
         Ok(img)
     }
@@ -594,12 +431,7 @@ fn globals(camera: &Camera, grid: (Real, Real), lighting: f32) -> Globals {
         view_proj,
         light_dir: v4(light, 0.0),
         view_dir: v4(-f, 0.0),
-        eye: [
-            camera.eye.x as f32,
-            camera.eye.y as f32,
-            camera.eye.z as f32,
-            if perspective { 1.0 } else { 0.0 },
-        ],
+        eye: [camera.eye.x as f32, camera.eye.y as f32, camera.eye.z as f32, if perspective { 1.0 } else { 0.0 }],
         grid: [grid.0 as f32, grid.1 as f32, 1.0, lighting],
     }
 }
@@ -613,13 +445,7 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
         image::codecs::png::CompressionType::Default,
         image::codecs::png::FilterType::Adaptive,
     );
-    image::ImageEncoder::write_image(
-        encoder,
-        img.as_raw(),
-        img.width(),
-        img.height(),
-        image::ExtendedColorType::Rgba8,
-    )?;
+    image::ImageEncoder::write_image(encoder, img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgba8)?;
     Ok(out)
 }
 
@@ -627,9 +453,7 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
 /// major, then the axes (the ground line and the centreline), each drawn over the last. Widths are
 /// in pixels at the grid's centre. Also says whether the minor lines are drawn.
 fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> (Vec<Vertex>, bool) {
-    let center = g.origin
-        + g.u * ((g.s_range.0 + g.s_range.1) / 2.0)
-        + g.v * ((g.t_range.0 + g.t_range.1) / 2.0);
+    let center = g.origin + g.u * ((g.s_range.0 + g.s_range.1) / 2.0) + g.v * ((g.t_range.0 + g.t_range.1) / 2.0);
     let mm_per_px = match camera.projection {
         Projection::Orthographic { half_height } => 2.0 * half_height / height.max(1) as Real,
         Projection::Perspective { fov_y } => {
@@ -639,52 +463,31 @@ fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> (Vec<Vertex>, bool
     };
     let n = g.u.cross(&g.v).normalize();
     let mut out = Vec::new();
-    let quad = |out: &mut Vec<Vertex>,
-                a: Point3,
-                b: Point3,
-                across: Vector3,
-                width_px: Real,
-                color: [f32; 4]| {
+    let quad = |out: &mut Vec<Vertex>, a: Point3, b: Point3, across: Vector3, width_px: Real, color: [f32; 4]| {
         let h = across * (width_px * mm_per_px / 2.0);
-        let v = |p: Point3| Vertex {
-            position: [p.x as f32, p.y as f32, p.z as f32],
-            normal: [n.x as f32, n.y as f32, n.z as f32],
-            color,
-        };
+        let v = |p: Point3| Vertex { position: [p.x as f32, p.y as f32, p.z as f32], normal: [n.x as f32, n.y as f32, n.z as f32], color };
         let (p0, p1, p2, p3) = (a - h, b - h, b + h, a + h);
         out.extend([v(p0), v(p1), v(p2), v(p0), v(p2), v(p3)]);
     };
     // Lines where the grid coordinate (origin_uv + s along u, origin_uv + t along v) is a multiple of `step`.
-    let family =
-        |out: &mut Vec<Vertex>, step: Real, width_px: Real, color: [f32; 4], only_zero: bool| {
-            for (along_u, (r0, r1), o) in [
-                (true, g.s_range, g.origin_uv.0),
-                (false, g.t_range, g.origin_uv.1),
-            ] {
-                let first = ((o + r0) / step).ceil() as i64;
-                let last = ((o + r1) / step).floor() as i64;
-                for k in first..=last {
-                    if only_zero && k != 0 {
-                        continue;
-                    }
-                    let c = k as Real * step - o;
-                    let (a, b, across) = if along_u {
-                        (
-                            g.origin + g.u * c + g.v * g.t_range.0,
-                            g.origin + g.u * c + g.v * g.t_range.1,
-                            g.u,
-                        )
-                    } else {
-                        (
-                            g.origin + g.v * c + g.u * g.s_range.0,
-                            g.origin + g.v * c + g.u * g.s_range.1,
-                            g.v,
-                        )
-                    };
-                    quad(out, a, b, across, width_px, color);
+    let family = |out: &mut Vec<Vertex>, step: Real, width_px: Real, color: [f32; 4], only_zero: bool| {
+        for (along_u, (r0, r1), o) in [(true, g.s_range, g.origin_uv.0), (false, g.t_range, g.origin_uv.1)] {
+            let first = ((o + r0) / step).ceil() as i64;
+            let last = ((o + r1) / step).floor() as i64;
+            for k in first..=last {
+                if only_zero && k != 0 {
+                    continue;
                 }
+                let c = k as Real * step - o;
+                let (a, b, across) = if along_u {
+                    (g.origin + g.u * c + g.v * g.t_range.0, g.origin + g.u * c + g.v * g.t_range.1, g.u)
+                } else {
+                    (g.origin + g.v * c + g.u * g.s_range.0, g.origin + g.v * c + g.u * g.s_range.1, g.v)
+                };
+                quad(out, a, b, across, width_px, color);
             }
-        };
+        }
+    };
     let (minor, major) = g.spacing;
     let minor_shown = minor / mm_per_px >= 6.0;
     if minor_shown {

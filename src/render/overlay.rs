@@ -96,14 +96,7 @@ fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
         for (row, bits) in g.iter().enumerate() {
             for col in 0..5 {
                 if bits & (0x10 >> col) != 0 {
-                    fill(
-                        img,
-                        x0 + col * scale,
-                        y + row as i64 * scale,
-                        scale,
-                        scale,
-                        c,
-                    );
+                    fill(img, x0 + col * scale, y + row as i64 * scale, scale, scale, c);
                 }
             }
         }
@@ -122,11 +115,7 @@ fn number(v: f64) -> String {
     } else {
         format!("{v:.3}")
     };
-    if s.starts_with('-')
-        && s.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-    {
+    if s.starts_with('-') && s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
         s[1..].to_string()
     } else {
         s
@@ -134,13 +123,7 @@ fn number(v: f64) -> String {
 }
 
 /// The part key, the scale note (naming the grid lines drawn) and the legend.
-pub fn annotate(
-    img: &mut RgbaImage,
-    scene: &Scene,
-    camera: &Camera,
-    grid: &GridPlane,
-    minor_shown: bool,
-) {
+pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &GridPlane, minor_shown: bool) {
     let mut taken: Vec<Rect> = Vec::new();
     let (w, h) = (img.width() as i64, img.height() as i64);
     let scale = (h / 560).clamp(1, 4);
@@ -163,17 +146,9 @@ pub fn annotate(
     } else {
         format!("{} mm", fmt_mm(scene.grid.1))
     };
-    let note = format!(
-        "{} view ({projection})   grid {spacing}, {plane}",
-        camera.view.name()
-    );
+    let note = format!("{} view ({projection})   grid {spacing}, {plane}", camera.view.name());
     let nw = text_width(&note, scale);
-    let r = (
-        pad - 3 * scale,
-        h - pad - 7 * scale - 3 * scale,
-        nw + 6 * scale,
-        13 * scale,
-    );
+    let r = (pad - 3 * scale, h - pad - 7 * scale - 3 * scale, nw + 6 * scale, 13 * scale);
     taken.push(r);
     veil(img, r.0, r.1, r.2, r.3);
     text(img, pad, h - pad - 7 * scale, &note, scale, INK);
@@ -189,28 +164,11 @@ pub fn annotate(
         (PartKind::Marker, "roll centre", palette::ROLL_CENTER),
         (PartKind::Marker, "contact point", palette::CONTACT),
     ];
-    let present: Vec<_> = entries
-        .iter()
-        .filter(|(k, _, c)| {
-            scene
-                .parts
-                .iter()
-                .any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))
-        })
-        .collect();
+    let present: Vec<_> =
+        entries.iter().filter(|(k, _, c)| scene.parts.iter().any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))).collect();
     if scene.legend.is_none() && !present.is_empty() {
-        let kw = present
-            .iter()
-            .map(|(_, n, _)| text_width(n, scale))
-            .max()
-            .unwrap_or(0)
-            + 12 * scale;
-        let r = (
-            pad - 3 * scale,
-            pad - 3 * scale,
-            kw + 6 * scale,
-            present.len() as i64 * line + 5 * scale,
-        );
+        let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + 12 * scale;
+        let r = (pad - 3 * scale, pad - 3 * scale, kw + 6 * scale, present.len() as i64 * line + 5 * scale);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
         for (i, (_, name, c)) in present.iter().enumerate() {
@@ -225,21 +183,12 @@ pub fn annotate(
         let bar_w = 14 * scale;
         let bar_h = (h * 55 / 100).max(20);
         let labels = [legend.max, (legend.min + legend.max) / 2.0, legend.min].map(number);
-        let label_w = labels
-            .iter()
-            .map(|l| text_width(l, scale))
-            .max()
-            .unwrap_or(0);
+        let label_w = labels.iter().map(|l| text_width(l, scale)).max().unwrap_or(0);
         let title_w = text_width(&legend.title, scale);
         let block_w = (bar_w + 6 * scale + label_w).max(title_w);
         let x = w - pad - block_w;
         let y = (h - bar_h) / 2;
-        let r = (
-            x - 4 * scale,
-            y - 22 * scale,
-            block_w + 8 * scale,
-            bar_h + 30 * scale,
-        );
+        let r = (x - 4 * scale, y - 22 * scale, block_w + 8 * scale, bar_h + 30 * scale);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
         text(img, x, y - 18 * scale, &legend.title, scale, INK);
@@ -266,13 +215,7 @@ fn overlaps(a: &Rect, b: &Rect) -> bool {
 
 /// The coordinates of the major grid lines in the orthographic views, in mm, written at the image's
 /// top edge (lines upright on the screen) and right edge (level lines), wherever they have room.
-fn grid_labels(
-    img: &mut RgbaImage,
-    grid: &GridPlane,
-    camera: &Camera,
-    scale: i64,
-    taken: &mut Vec<Rect>,
-) {
+fn grid_labels(img: &mut RgbaImage, grid: &GridPlane, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) {
     use crate::scene::View;
     let (w, h) = (img.width() as i64, img.height() as i64);
     let to_px = |p: &crate::math::Point3| {
@@ -288,23 +231,16 @@ fn grid_labels(
     };
     let major = grid.spacing.1;
     let pad = 8 * scale;
-    for (along_u, (r0, r1), o, axis, sign) in [
-        (true, grid.s_range, grid.origin_uv.0, u_axis, u_sign),
-        (false, grid.t_range, grid.origin_uv.1, v_axis, 1.0),
-    ] {
+    for (along_u, (r0, r1), o, axis, sign) in
+        [(true, grid.s_range, grid.origin_uv.0, u_axis, u_sign), (false, grid.t_range, grid.origin_uv.1, v_axis, 1.0)]
+    {
         let mut placed: Vec<Rect> = Vec::new();
         for k in ((o + r0) / major).ceil() as i64..=((o + r1) / major).floor() as i64 {
             let c = k as f64 * major - o;
             let (a, b) = if along_u {
-                (
-                    grid.origin + grid.u * c + grid.v * grid.t_range.0,
-                    grid.origin + grid.u * c + grid.v * grid.t_range.1,
-                )
+                (grid.origin + grid.u * c + grid.v * grid.t_range.0, grid.origin + grid.u * c + grid.v * grid.t_range.1)
             } else {
-                (
-                    grid.origin + grid.v * c + grid.u * grid.s_range.0,
-                    grid.origin + grid.v * c + grid.u * grid.s_range.1,
-                )
+                (grid.origin + grid.v * c + grid.u * grid.s_range.0, grid.origin + grid.v * c + grid.u * grid.s_range.1)
             };
             let (pa, pb) = (to_px(&a), to_px(&b));
             let value = sign * k as f64 * major;
@@ -317,22 +253,12 @@ fn grid_labels(
                 vec![(x - scale, pad - scale, tw + 2 * scale, 9 * scale)]
             } else {
                 let y = pa.1.round() as i64 - 9 * scale;
-                vec![
-                    (w - pad - tw - scale, y - scale, tw + 2 * scale, 9 * scale),
-                    (pad - scale, y - scale, tw + 2 * scale, 9 * scale),
-                ]
+                vec![(w - pad - tw - scale, y - scale, tw + 2 * scale, 9 * scale), (pad - scale, y - scale, tw + 2 * scale, 9 * scale)]
             };
             let fits = |r: &Rect| {
                 let inside = r.0 >= 0 && r.1 >= 0 && r.0 + r.2 <= w && r.1 + r.3 <= h;
-                let gap = (
-                    r.0 - 4 * scale,
-                    r.1 - 2 * scale,
-                    r.2 + 8 * scale,
-                    r.3 + 4 * scale,
-                );
-                inside
-                    && !taken.iter().any(|t| overlaps(t, r))
-                    && !placed.iter().any(|l| overlaps(l, &gap))
+                let gap = (r.0 - 4 * scale, r.1 - 2 * scale, r.2 + 8 * scale, r.3 + 4 * scale);
+                inside && !taken.iter().any(|t| overlaps(t, r)) && !placed.iter().any(|l| overlaps(l, &gap))
             };
             if let Some(r) = candidates.into_iter().find(fits) {
                 veil(img, r.0, r.1, r.2, r.3);

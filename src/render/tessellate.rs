@@ -34,22 +34,14 @@ struct Out<'a> {
 
 impl Out<'_> {
     fn vert(&self, p: &Point3, n: &Vector3, color: Rgba) -> Vertex {
-        Vertex {
-            position: [p.x as f32, p.y as f32, p.z as f32],
-            normal: [n.x as f32, n.y as f32, n.z as f32],
-            color,
-        }
+        Vertex { position: [p.x as f32, p.y as f32, p.z as f32], normal: [n.x as f32, n.y as f32, n.z as f32], color }
     }
 
     /// A triangle with per-vertex normals, turned to face along them.
     fn tri_c(&mut self, p: [(Point3, Vector3); 3], colors: [Rgba; 3]) {
         let face = (p[1].0 - p[0].0).cross(&(p[2].0 - p[0].0));
         let avg = p[0].1 + p[1].1 + p[2].1;
-        let order = if face.dot(&avg) < 0.0 {
-            [0, 2, 1]
-        } else {
-            [0, 1, 2]
-        };
+        let order = if face.dot(&avg) < 0.0 { [0, 2, 1] } else { [0, 1, 2] };
         for i in order {
             let v = self.vert(&p[i].0, &p[i].1, colors[i]);
             self.v.push(v);
@@ -62,13 +54,7 @@ impl Out<'_> {
     }
 
     /// A quad a-b-c-d (in order around it).
-    fn quad(
-        &mut self,
-        a: (Point3, Vector3),
-        b: (Point3, Vector3),
-        c: (Point3, Vector3),
-        d: (Point3, Vector3),
-    ) {
+    fn quad(&mut self, a: (Point3, Vector3), b: (Point3, Vector3), c: (Point3, Vector3), d: (Point3, Vector3)) {
         self.tri([a, b, c]);
         self.tri([a, c, d]);
     }
@@ -84,44 +70,27 @@ impl Out<'_> {
 /// Two unit vectors ⟂ `axis` and each other.
 fn perpendiculars(axis: &Vector3) -> (Vector3, Vector3) {
     let a = axis.normalize();
-    let helper = if a.x.abs() < 0.9 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let helper = if a.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
     let u = a.cross(&helper).normalize();
     (u, a.cross(&u))
 }
 
 /// Appends the triangles of `part` to `out`.
 pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
-    let mut o = Out {
-        v: out,
-        color: part.color,
-    };
+    let mut o = Out { v: out, color: part.color };
     match &part.shape {
         Shape::Tube { a, b, radius } => tube(&mut o, a, b, *radius, *radius),
         Shape::Cone { base, tip, radius } => tube(&mut o, base, tip, *radius, 0.0),
         Shape::Sphere { center, radius } => sphere(&mut o, center, *radius),
         Shape::Cuboid { center, half } => cuboid(&mut o, center, half),
         Shape::Plate { corners, thickness } => plate(&mut o, corners, *thickness),
-        Shape::Ring {
-            center,
-            axis,
-            radius,
-            tube_radius,
-        } => {
+        Shape::Ring { center, axis, radius, tube_radius } => {
             revolve(&mut o, center, axis, 6, |t| {
                 let (s, c) = (t * TAU).sin_cos();
                 ((radius + tube_radius * c, tube_radius * s), (c, s))
             });
         }
-        Shape::Shell {
-            center,
-            axis,
-            radius,
-            width,
-        } => {
+        Shape::Shell { center, axis, radius, width } => {
             let (u, v) = perpendiculars(axis);
             let a = axis.into_inner();
             for i in 0..WHEEL_SEGMENTS {
@@ -135,19 +104,9 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
                 o.quad(p(r0, -1.0), p(r1, -1.0), p(r1, 1.0), p(r0, 1.0));
             }
         }
-        Shape::Tyre {
-            center,
-            axis,
-            radius,
-            inner_radius,
-            width,
-        } => {
+        Shape::Tyre { center, axis, radius, inner_radius, width } => {
             // The section: a superellipse (exponent 4) between the rim and the tread.
-            let (rc, ra, wa) = (
-                (radius + inner_radius) / 2.0,
-                (radius - inner_radius) / 2.0,
-                width / 2.0,
-            );
+            let (rc, ra, wa) = ((radius + inner_radius) / 2.0, (radius - inner_radius) / 2.0, width / 2.0);
             let e = 4.0;
             revolve(&mut o, center, axis, 16, |t| {
                 let (s, c) = (t * TAU).sin_cos();
@@ -160,11 +119,7 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
                 ((rc + x, y), (nx / l, ny / l))
             });
         }
-        Shape::Mesh {
-            positions,
-            colors,
-            triangles,
-        } => {
+        Shape::Mesh { positions, colors, triangles } => {
             // Smooth normals: the area-weighted sum of the faces at each vertex.
             let mut normals = vec![Vector3::zeros(); positions.len()];
             for t in triangles {
@@ -205,12 +160,7 @@ fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real) {
         let n0 = (r0 + d * slope).normalize();
         let n1 = (r1 + d * slope).normalize();
         if rb > 0.0 {
-            o.quad(
-                (a + r0 * ra, n0),
-                (a + r1 * ra, n1),
-                (b + r1 * rb, n1),
-                (b + r0 * rb, n0),
-            );
+            o.quad((a + r0 * ra, n0), (a + r1 * ra, n1), (b + r1 * rb, n1), (b + r0 * rb, n0));
             o.tri([(*b, d), (b + r0 * rb, d), (b + r1 * rb, d)]);
         } else {
             let nm = (n0 + n1).normalize();
@@ -225,11 +175,7 @@ fn sphere(o: &mut Out, c: &Point3, r: Real) {
     let dir = |i: usize, j: usize| {
         let theta = std::f64::consts::PI * i as Real / rings as Real;
         let phi = TAU * j as Real / SPHERE_SEGMENTS as Real;
-        Vector3::new(
-            theta.sin() * phi.cos(),
-            theta.sin() * phi.sin(),
-            theta.cos(),
-        )
+        Vector3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
     };
     for i in 0..rings {
         for j in 0..SPHERE_SEGMENTS {
@@ -259,15 +205,7 @@ fn cuboid(o: &mut Out, c: &Point3, h: &Vector3) {
                 p[j] += sj * h[j];
                 p
             };
-            o.flat(
-                &[
-                    corner(-1.0, -1.0),
-                    corner(1.0, -1.0),
-                    corner(1.0, 1.0),
-                    corner(-1.0, 1.0),
-                ],
-                n,
-            );
+            o.flat(&[corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)], n);
         }
     }
 }
@@ -296,26 +234,15 @@ fn plate(o: &mut Out, p: &[Point3; 3], thickness: Real) {
 
 /// A surface of revolution about `axis` through `center`: `profile(t)` for t in 0–1 (closed)
 /// gives ((radial, axial) position, (radial, axial) normal).
-fn revolve(
-    o: &mut Out,
-    center: &Point3,
-    axis: &UnitVector3,
-    steps: usize,
-    profile: impl Fn(Real) -> ((Real, Real), (Real, Real)),
-) {
+fn revolve(o: &mut Out, center: &Point3, axis: &UnitVector3, steps: usize, profile: impl Fn(Real) -> ((Real, Real), (Real, Real))) {
     let (u, v) = perpendiculars(axis);
     let a = axis.into_inner();
-    let sec: Vec<_> = (0..=steps)
-        .map(|k| profile(k as Real / steps as Real))
-        .collect();
+    let sec: Vec<_> = (0..=steps).map(|k| profile(k as Real / steps as Real)).collect();
     let at = |j: usize, k: usize| {
         let (s, c) = (TAU * j as Real / WHEEL_SEGMENTS as Real).sin_cos();
         let radial = u * c + v * s;
         let ((r, w), (nr, nw)) = sec[k];
-        (
-            center + radial * r + a * w,
-            (radial * nr + a * nw).normalize(),
-        )
+        (center + radial * r + a * w, (radial * nr + a * nw).normalize())
     };
     for j in 0..WHEEL_SEGMENTS {
         for k in 0..steps {
@@ -335,65 +262,26 @@ mod tests {
         let c = Point3::new(10.0, 20.0, 30.0);
         let axis = UnitVector3::new_normalize(Vector3::new(0.1, 1.0, 0.05));
         let shapes = [
-            Shape::Sphere {
-                center: c,
-                radius: 5.0,
-            },
-            Shape::Cuboid {
-                center: c,
-                half: Vector3::new(1.0, 2.0, 3.0),
-            },
-            Shape::Tube {
-                a: c - Vector3::x() * 10.0,
-                b: c + Vector3::x() * 10.0,
-                radius: 2.0,
-            },
-            Shape::Tyre {
-                center: c,
-                axis,
-                radius: 228.0,
-                inner_radius: 160.0,
-                width: 180.0,
-            },
+            Shape::Sphere { center: c, radius: 5.0 },
+            Shape::Cuboid { center: c, half: Vector3::new(1.0, 2.0, 3.0) },
+            Shape::Tube { a: c - Vector3::x() * 10.0, b: c + Vector3::x() * 10.0, radius: 2.0 },
+            Shape::Tyre { center: c, axis, radius: 228.0, inner_radius: 160.0, width: 180.0 },
             Shape::Plate {
-                corners: [
-                    c + Vector3::x() * 50.0,
-                    c + Vector3::y() * 50.0,
-                    c - Vector3::x() * 50.0 - Vector3::y() * 5.0,
-                ],
+                corners: [c + Vector3::x() * 50.0, c + Vector3::y() * 50.0, c - Vector3::x() * 50.0 - Vector3::y() * 5.0],
                 thickness: 4.0,
             },
         ];
         for shape in shapes {
-            let part = Part {
-                kind: PartKind::Marker,
-                shape: shape.clone(),
-                color: [1.0; 4],
-            };
+            let part = Part { kind: PartKind::Marker, shape: shape.clone(), color: [1.0; 4] };
             let mut v = Vec::new();
             tessellate(&part, &mut v);
             assert!(!v.is_empty() && v.len() % 3 == 0);
             for t in v.chunks(3) {
-                let p: Vec<Vector3> = t
-                    .iter()
-                    .map(|q| {
-                        Vector3::new(
-                            q.position[0] as Real,
-                            q.position[1] as Real,
-                            q.position[2] as Real,
-                        )
-                    })
-                    .collect();
+                let p: Vec<Vector3> =
+                    t.iter().map(|q| Vector3::new(q.position[0] as Real, q.position[1] as Real, q.position[2] as Real)).collect();
                 let face = (p[1] - p[0]).cross(&(p[2] - p[0]));
-                let n = Vector3::new(
-                    t[0].normal[0] as Real,
-                    t[0].normal[1] as Real,
-                    t[0].normal[2] as Real,
-                );
-                assert!(
-                    face.norm() < 1e-9 || face.dot(&n) >= -1e-6,
-                    "{shape:?}: inward triangle"
-                );
+                let n = Vector3::new(t[0].normal[0] as Real, t[0].normal[1] as Real, t[0].normal[2] as Real);
+                assert!(face.norm() < 1e-9 || face.dot(&n) >= -1e-6, "{shape:?}: inward triangle");
             }
         }
     }

@@ -22,15 +22,7 @@ pub fn linspace(min: Real, max: Real, n: usize) -> Vec<Real> {
     match n {
         0 => Vec::new(),
         1 => vec![min],
-        _ => (0..n)
-            .map(|i| {
-                if i == n - 1 {
-                    max
-                } else {
-                    min + (max - min) * (i as Real) / ((n - 1) as Real)
-                }
-            })
-            .collect(),
+        _ => (0..n).map(|i| if i == n - 1 { max } else { min + (max - min) * (i as Real) / ((n - 1) as Real) }).collect(),
     }
 }
 
@@ -63,17 +55,10 @@ impl Sweep {
             .into_iter()
             .filter(|c| c.name != "ackermann_pct" || steers)
             .collect();
-        let slices = racks
-            .par_iter()
-            .map(|&r| corner.at_rack(r))
-            .collect::<Result<Vec<_>, _>>()?;
+        let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
         let rows = slices
             .par_iter()
-            .flat_map_iter(|slice| {
-                travels
-                    .iter()
-                    .map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics(&p)))
-            })
+            .flat_map_iter(|slice| travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics(&p))))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Sweep { columns, rows })
     }

@@ -54,21 +54,11 @@ pub struct Surface {
 
 impl Surface {
     /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack.
-    pub fn compute(
-        corner: &Corner,
-        lambdas_deg: &[Real],
-        racks: &[Real],
-    ) -> Result<Surface, PoseError> {
-        if let Some(&rack) = racks
-            .iter()
-            .find(|&&r| corner.axle == Axle::Rear && r != 0.0)
-        {
+    pub fn compute(corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<Surface, PoseError> {
+        if let Some(&rack) = racks.iter().find(|&&r| corner.axle == Axle::Rear && r != 0.0) {
             return Err(PoseError::RackOnRear { rack });
         }
-        let arms: Vec<ArmPose> = lambdas_deg
-            .par_iter()
-            .map(|&l| corner.arms(rad(l)))
-            .collect::<Result<_, _>>()?;
+        let arms: Vec<ArmPose> = lambdas_deg.par_iter().map(|&l| corner.arms(rad(l))).collect::<Result<_, _>>()?;
         // (The arms solve on their own branch far beyond the reachable range; the check below is
         // what decides.)
         let design = corner.design_pose();
@@ -76,24 +66,14 @@ impl Surface {
         // Only the λ interval connected to the design position counts as reachable.
         let ranges = racks
             .par_iter()
-            .map(|&rack| {
-                corner
-                    .lambda_range(rack)
-                    .ok_or(())
-                    .or_else(|_| corner.at_rack(rack).map(|_| (0.0, 0.0)))
-            })
+            .map(|&rack| corner.lambda_range(rack).ok_or(()).or_else(|_| corner.at_rack(rack).map(|_| (0.0, 0.0))))
             .collect::<Result<Vec<_>, _>>()?;
         let points = racks
             .par_iter()
             .zip(ranges.par_iter())
             .flat_map_iter(|(&rack, &(lo, hi))| {
                 arms.iter().map(move |a| {
-                    let outside = || PoseError::Lambda {
-                        lambda_deg: deg(a.lambda),
-                        rack,
-                        min_deg: deg(lo),
-                        max_deg: deg(hi),
-                    };
+                    let outside = || PoseError::Lambda { lambda_deg: deg(a.lambda), rack, min_deg: deg(lo), max_deg: deg(hi) };
                     if a.lambda < lo || a.lambda > hi {
                         return Err(outside());
                     }
@@ -116,11 +96,7 @@ impl Surface {
                 })
             })
             .collect::<Result<Vec<_>, PoseError>>()?;
-        Ok(Surface {
-            lambdas_deg: lambdas_deg.to_vec(),
-            racks: racks.to_vec(),
-            points,
-        })
+        Ok(Surface { lambdas_deg: lambdas_deg.to_vec(), racks: racks.to_vec(), points })
     }
 
     /// The point at grid indices (λ index, rack index).

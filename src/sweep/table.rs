@@ -24,11 +24,7 @@ pub fn format_number(v: Real, out: &mut String) {
 
 const CHUNK: usize = 4096;
 
-fn write_chunks(
-    t: &dyn Table,
-    w: &mut dyn Write,
-    line: impl Fn(&[Option<Real>], &mut String, bool) + Sync,
-) -> io::Result<()> {
+fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>], &mut String, bool) + Sync) -> io::Result<()> {
     let n = t.len();
     let chunks: Vec<String> = (0..n.div_ceil(CHUNK))
         .into_par_iter()
@@ -94,18 +90,7 @@ mod tests {
 
     #[test]
     fn numbers_round_trip_shortest() {
-        for v in [
-            0.0,
-            -0.0,
-            1.0,
-            -30.0,
-            0.1,
-            1e-20,
-            123456.789,
-            f64::MAX,
-            5e-324,
-            -1.5e300,
-        ] {
+        for v in [0.0, -0.0, 1.0, -30.0, 0.1, 1e-20, 123456.789, f64::MAX, 5e-324, -1.5e300] {
             let mut s = String::new();
             format_number(v, &mut s);
             assert_eq!(s.parse::<f64>().unwrap(), v + 0.0, "{s}");

@@ -20,9 +20,7 @@ impl TargetResult {
     /// The value that matters: the one farthest outside the range, or the design value.
     pub fn worst(&self) -> Real {
         let t = &self.target;
-        if self.min < t.min
-            || (self.max <= t.max && (t.min - self.min).abs() >= (self.max - t.max).abs())
-        {
+        if self.min < t.min || (self.max <= t.max && (t.min - self.min).abs() >= (self.max - t.max).abs()) {
             self.min
         } else {
             self.max
@@ -39,24 +37,15 @@ pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetRe
     for t in &design.targets {
         let sweep: &Sweep = match t.scope {
             TargetScope::Design => design_sweep.get_or_insert(Sweep::run(corner, &[0.0], &[0.0])?),
-            TargetScope::Travel => {
-                travel_sweep.get_or_insert(Sweep::run(corner, &default_travel(design), &[0.0])?)
-            }
-            TargetScope::Rack => {
-                rack_sweep.get_or_insert(Sweep::run(corner, &[0.0], &default_rack(design))?)
-            }
+            TargetScope::Travel => travel_sweep.get_or_insert(Sweep::run(corner, &default_travel(design), &[0.0])?),
+            TargetScope::Rack => rack_sweep.get_or_insert(Sweep::run(corner, &[0.0], &default_rack(design))?),
         };
         let column = columns::by_name(t.quantity).expect("validated target name");
         let values: Vec<Real> = sweep.rows.iter().filter_map(|m| column.value(m)).collect();
         let min = values.iter().copied().fold(Real::INFINITY, Real::min);
         let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
         let pass = !values.is_empty() && min >= t.min && max <= t.max;
-        out.push(TargetResult {
-            target: t.clone(),
-            min,
-            max,
-            pass,
-        });
+        out.push(TargetResult { target: t.clone(), min, max, pass });
     }
     Ok(out)
 }

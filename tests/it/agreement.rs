@@ -14,34 +14,18 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
         let r = to_ref(&design);
         let travels = linspace(-design.travel.droop, design.travel.bump, 7);
         let racks = match design.rack {
-            Some(rk) => vec![
-                rk.min * 2.0 / 3.0,
-                rk.min / 3.0,
-                0.0,
-                rk.max / 3.0,
-                rk.max * 2.0 / 3.0,
-            ],
+            Some(rk) => vec![rk.min * 2.0 / 3.0, rk.min / 3.0, 0.0, rk.max / 3.0, rk.max * 2.0 / 3.0],
             None => vec![0.0],
         };
         let sweep = Sweep::run(&corner, &travels, &racks).unwrap();
         assert_eq!(sweep.rows.len(), travels.len() * racks.len());
         let mut worst: Vec<(f64, String)> = Vec::new();
         for m in &sweep.rows {
-            let q = reference::quantities(&r, m.travel_mm, m.rack_mm).unwrap_or_else(|| {
-                panic!(
-                    "{}: reference cannot reach travel {} rack {}",
-                    path.display(),
-                    m.travel_mm,
-                    m.rack_mm
-                )
-            });
+            let q = reference::quantities(&r, m.travel_mm, m.rack_mm)
+                .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
             for c in &sweep.columns {
-                let ours = c
-                    .value(m)
-                    .unwrap_or_else(|| panic!("{} has no value", c.name));
-                let theirs = *q
-                    .get(c.name)
-                    .unwrap_or_else(|| panic!("reference lacks column {}", c.name));
+                let ours = c.value(m).unwrap_or_else(|| panic!("{} has no value", c.name));
+                let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks column {}", c.name));
                 let (err, ok) = match c.kind {
                     Kind::Derivative => {
                         let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
@@ -72,31 +56,15 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
             }
         }
         worst.sort_by(|a, b| b.0.total_cmp(&a.0));
-        eprintln!(
-            "{}: worst errors {:?}",
-            path.display(),
-            &worst[..3.min(worst.len())]
-        );
+        eprintln!("{}: worst errors {:?}", path.display(), &worst[..3.min(worst.len())]);
     }
 }
 
 /// The acceptance command: 21 poses, every column, matching the Newton solution.
 #[test]
 fn sweep_command_prints_every_column_for_21_poses() {
-    let out = crate::support::wishbone(&[
-        "sweep",
-        "designs/fsae-front.yaml",
-        "--travel",
-        "-30:30:7",
-        "--rack",
-        "-20,0,20",
-    ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        crate::support::stderr(&out)
-    );
+    let out = crate::support::wishbone(&["sweep", "designs/fsae-front.yaml", "--travel", "-30:30:7", "--rack", "-20,0,20"]);
+    assert_eq!(out.status.code(), Some(0), "{}", crate::support::stderr(&out));
     let text = crate::support::stdout(&out);
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -129,9 +97,7 @@ fn sweep_command_prints_every_column_for_21_poses() {
     ] {
         assert!(header.contains(&name), "missing column {name}");
     }
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 21);
     // Ordered by rack, then travel.
     let (ti, ri) = (0, 1);
@@ -144,23 +110,13 @@ fn sweep_command_prints_every_column_for_21_poses() {
         let q = reference::quantities(&r, row[ti], row[ri]).unwrap();
         for (name, v) in header.iter().zip(row) {
             let want = q[name];
-            let tol =
-                if name.contains("per_mm") || name.contains("pct") || *name == "roll_center_z_mm" {
-                    1e-4 * want.abs().max(1e-3)
-                } else {
-                    1e-6
-                };
-            let diff = if *name == "rho_deg" {
-                ((v - want + 180.0).rem_euclid(360.0) - 180.0).abs()
+            let tol = if name.contains("per_mm") || name.contains("pct") || *name == "roll_center_z_mm" {
+                1e-4 * want.abs().max(1e-3)
             } else {
-                (v - want).abs()
+                1e-6
             };
-            assert!(
-                diff <= tol,
-                "{name} at travel {} rack {}: {v} vs {want}",
-                row[ti],
-                row[ri]
-            );
+            let diff = if *name == "rho_deg" { ((v - want + 180.0).rem_euclid(360.0) - 180.0).abs() } else { (v - want).abs() };
+            assert!(diff <= tol, "{name} at travel {} rack {}: {v} vs {want}", row[ti], row[ri]);
         }
     }
 }

@@ -5,151 +5,41 @@ use crate::support::{stderr, stdout, wishbone};
 
 /// (fixture, the start of the message after `wishbone: `, a phrase the message must contain).
 const CASES: &[(&str, &str, &str)] = &[
-    (
-        "yaml-syntax",
-        "tests/data/bad/yaml-syntax.yaml:6:33: ",
-        "YAML syntax",
-    ),
-    (
-        "unknown-key",
-        "tests/data/bad/unknown-key.yaml:4:3: hardpoints: ",
-        "unknown field `upper_frnt`",
-    ),
-    (
-        "unknown-top-key",
-        "tests/data/bad/unknown-top-key.yaml:28:1: ",
-        "unknown field `suspension_type`",
-    ),
-    (
-        "missing-key",
-        "tests/data/bad/missing-key.yaml:4:3: hardpoints: ",
-        "missing field `lower_ball`",
-    ),
-    (
-        "wrong-type",
-        "tests/data/bad/wrong-type.yaml:14:11: wheel.radius: ",
-        "wrong type: expected a number, found string \"big\"",
-    ),
-    (
-        "wrong-length",
-        "tests/data/bad/wrong-length.yaml:11:18: hardpoints.tie_rod_outer: ",
-        "wrong number of values: 2",
-    ),
-    (
-        "bad-axle",
-        "tests/data/bad/bad-axle.yaml:2:7: axle: ",
-        "unknown variant `middle`",
-    ),
-    (
-        "not-finite",
-        "tests/data/bad/not-finite.yaml:7:3: hardpoints.lower_front[1]: ",
-        "not a finite number",
-    ),
-    (
-        "infinite",
-        "tests/data/bad/infinite.yaml:15:3: wheel.width: ",
-        "not a finite number",
-    ),
-    (
-        "negative-radius",
-        "tests/data/bad/negative-radius.yaml:14:3: wheel.radius: ",
-        "greater than 0",
-    ),
-    (
-        "coincident-pivots",
-        "tests/data/bad/coincident-pivots.yaml:5:3: hardpoints.upper_rear: ",
-        "pivot axis has zero length",
-    ),
-    (
-        "zero-length-arm",
-        "tests/data/bad/zero-length-arm.yaml:9:3: hardpoints.lower_ball: ",
-        "the arm has zero length",
-    ),
-    (
-        "zero-length-kingpin",
-        "tests/data/bad/zero-length-kingpin.yaml:9:3: hardpoints.lower_ball: ",
-        "kingpin has zero length",
-    ),
-    (
-        "zero-length-tie-rod",
-        "tests/data/bad/zero-length-tie-rod.yaml:11:3: hardpoints.tie_rod_outer: ",
-        "tie rod has zero length",
-    ),
-    (
-        "tie-rod-on-kingpin",
-        "tests/data/bad/tie-rod-on-kingpin.yaml:11:3: hardpoints.tie_rod_outer: ",
-        "lies on the kingpin axis",
-    ),
-    (
-        "rear-with-rack",
-        "tests/data/bad/rear-with-rack.yaml:19:1: rack: ",
-        "a rear corner has no rack",
-    ),
-    (
-        "front-without-rack",
-        "tests/data/bad/front-without-rack.yaml: ",
-        "missing field `rack`",
-    ),
-    (
-        "bad-rack-range",
-        "tests/data/bad/bad-rack-range.yaml:19:11: rack.travel: ",
-        "min ≤ 0 ≤ max",
-    ),
-    (
-        "unknown-target",
-        "tests/data/bad/unknown-target.yaml:26:3: targets.scrub_radius: ",
-        "unknown quantity `scrub_radius`",
-    ),
-    (
-        "empty-target-range",
-        "tests/data/bad/empty-target-range.yaml:26:3: targets.scrub_radius_mm: ",
-        "is empty",
-    ),
-    (
-        "bad-target-scope",
-        "tests/data/bad/bad-target-scope.yaml:27:14: targets.toe_deg.over: ",
-        "unknown scope `roll`",
-    ),
-    (
-        "brake-fraction",
-        "tests/data/bad/brake-fraction.yaml:23:3: vehicle.brake_front_fraction: ",
-        "must lie in [0, 1]",
-    ),
-    (
-        "cannot-assemble",
-        "tests/data/bad/cannot-assemble.yaml:3:1: hardpoints: ",
-        "cannot assemble at the design position",
-    ),
-    (
-        "empty",
-        "tests/data/bad/empty.yaml: ",
-        "the design file is empty",
-    ),
-    (
-        "not-a-mapping",
-        "tests/data/bad/not-a-mapping.yaml:1:1: ",
-        "expected a mapping",
-    ),
+    ("yaml-syntax", "tests/data/bad/yaml-syntax.yaml:6:33: ", "YAML syntax"),
+    ("unknown-key", "tests/data/bad/unknown-key.yaml:4:3: hardpoints: ", "unknown field `upper_frnt`"),
+    ("unknown-top-key", "tests/data/bad/unknown-top-key.yaml:28:1: ", "unknown field `suspension_type`"),
+    ("missing-key", "tests/data/bad/missing-key.yaml:4:3: hardpoints: ", "missing field `lower_ball`"),
+    ("wrong-type", "tests/data/bad/wrong-type.yaml:14:11: wheel.radius: ", "wrong type: expected a number, found string \"big\""),
+    ("wrong-length", "tests/data/bad/wrong-length.yaml:11:18: hardpoints.tie_rod_outer: ", "wrong number of values: 2"),
+    ("bad-axle", "tests/data/bad/bad-axle.yaml:2:7: axle: ", "unknown variant `middle`"),
+    ("not-finite", "tests/data/bad/not-finite.yaml:7:3: hardpoints.lower_front[1]: ", "not a finite number"),
+    ("infinite", "tests/data/bad/infinite.yaml:15:3: wheel.width: ", "not a finite number"),
+    ("negative-radius", "tests/data/bad/negative-radius.yaml:14:3: wheel.radius: ", "greater than 0"),
+    ("coincident-pivots", "tests/data/bad/coincident-pivots.yaml:5:3: hardpoints.upper_rear: ", "pivot axis has zero length"),
+    ("zero-length-arm", "tests/data/bad/zero-length-arm.yaml:9:3: hardpoints.lower_ball: ", "the arm has zero length"),
+    ("zero-length-kingpin", "tests/data/bad/zero-length-kingpin.yaml:9:3: hardpoints.lower_ball: ", "kingpin has zero length"),
+    ("zero-length-tie-rod", "tests/data/bad/zero-length-tie-rod.yaml:11:3: hardpoints.tie_rod_outer: ", "tie rod has zero length"),
+    ("tie-rod-on-kingpin", "tests/data/bad/tie-rod-on-kingpin.yaml:11:3: hardpoints.tie_rod_outer: ", "lies on the kingpin axis"),
+    ("rear-with-rack", "tests/data/bad/rear-with-rack.yaml:19:1: rack: ", "a rear corner has no rack"),
+    ("front-without-rack", "tests/data/bad/front-without-rack.yaml: ", "missing field `rack`"),
+    ("bad-rack-range", "tests/data/bad/bad-rack-range.yaml:19:11: rack.travel: ", "min ≤ 0 ≤ max"),
+    ("unknown-target", "tests/data/bad/unknown-target.yaml:26:3: targets.scrub_radius: ", "unknown quantity `scrub_radius`"),
+    ("empty-target-range", "tests/data/bad/empty-target-range.yaml:26:3: targets.scrub_radius_mm: ", "is empty"),
+    ("bad-target-scope", "tests/data/bad/bad-target-scope.yaml:27:14: targets.toe_deg.over: ", "unknown scope `roll`"),
+    ("brake-fraction", "tests/data/bad/brake-fraction.yaml:23:3: vehicle.brake_front_fraction: ", "must lie in [0, 1]"),
+    ("cannot-assemble", "tests/data/bad/cannot-assemble.yaml:3:1: hardpoints: ", "cannot assemble at the design position"),
+    ("empty", "tests/data/bad/empty.yaml: ", "the design file is empty"),
+    ("not-a-mapping", "tests/data/bad/not-a-mapping.yaml:1:1: ", "expected a mapping"),
 ];
 
 #[test]
 fn each_bad_design_gets_its_message_and_exit_2() {
     let fixtures: Vec<String> = std::fs::read_dir(crate::support::root().join("tests/data/bad"))
         .unwrap()
-        .map(|e| {
-            e.unwrap()
-                .path()
-                .file_stem()
-                .unwrap()
-                .to_string_lossy()
-                .into_owned()
-        })
+        .map(|e| e.unwrap().path().file_stem().unwrap().to_string_lossy().into_owned())
         .collect();
     for f in &fixtures {
-        assert!(
-            CASES.iter().any(|c| c.0 == f),
-            "fixture {f} has no expected message"
-        );
+        assert!(CASES.iter().any(|c| c.0 == f), "fixture {f} has no expected message");
     }
     for (name, prefix, phrase) in CASES {
         for cmd in ["check", "sweep"] {
@@ -158,18 +48,9 @@ fn each_bad_design_gets_its_message_and_exit_2() {
             let err = stderr(&out);
             assert_eq!(out.status.code(), Some(2), "{cmd} {name}: {err}");
             assert!(stdout(&out).is_empty(), "{cmd} {name} wrote to stdout");
-            let msg = err
-                .trim_end()
-                .strip_prefix("wishbone: ")
-                .unwrap_or_else(|| panic!("{name}: {err}"));
-            assert!(
-                msg.starts_with(prefix),
-                "{name}: expected `{prefix}…`, got `{msg}`"
-            );
-            assert!(
-                msg.contains(phrase),
-                "{name}: expected `{phrase}` in `{msg}`"
-            );
+            let msg = err.trim_end().strip_prefix("wishbone: ").unwrap_or_else(|| panic!("{name}: {err}"));
+            assert!(msg.starts_with(prefix), "{name}: expected `{prefix}…`, got `{msg}`");
+            assert!(msg.contains(phrase), "{name}: expected `{phrase}` in `{msg}`");
             assert_eq!(err.lines().count(), 1, "{name}: one line: {err}");
             assert!(!err.contains("panicked"));
         }
@@ -180,11 +61,7 @@ fn each_bad_design_gets_its_message_and_exit_2() {
 fn a_missing_file_is_exit_2_naming_it() {
     let out = wishbone(&["check", "designs/nope.yaml"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("designs/nope.yaml: cannot read the design file"),
-        "{}",
-        stderr(&out)
-    );
+    assert!(stderr(&out).contains("designs/nope.yaml: cannot read the design file"), "{}", stderr(&out));
 }
 
 #[test]
@@ -192,32 +69,16 @@ fn unreachable_poses_give_the_reachable_range() {
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--travel", "0,400"]);
     assert_eq!(out.status.code(), Some(2));
     let e = stderr(&out);
-    assert!(
-        e.contains("travel 400 mm at rack 0 mm is outside the reachable range -306.")
-            && e.contains("… 325."),
-        "{e}"
-    );
+    assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range -306.") && e.contains("… 325."), "{e}");
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--rack", "200"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("rack 200 mm is outside the reachable range -57.7"),
-        "{}",
-        stderr(&out)
-    );
+    assert!(stderr(&out).contains("rack 200 mm is outside the reachable range -57.7"), "{}", stderr(&out));
     let out = wishbone(&["surface", "designs/fsae-front.yaml", "--lambda", "0,170"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("λ = 170° at rack 0 mm is outside the reachable range"),
-        "{}",
-        stderr(&out)
-    );
+    assert!(stderr(&out).contains("λ = 170° at rack 0 mm is outside the reachable range"), "{}", stderr(&out));
     let out = wishbone(&["sweep", "designs/fsae-rear.yaml", "--rack", "5"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("a rear corner has no rack"),
-        "{}",
-        stderr(&out)
-    );
+    assert!(stderr(&out).contains("a rear corner has no rack"), "{}", stderr(&out));
 }
 
 #[test]
@@ -242,39 +103,17 @@ fn bad_flags_are_usage_errors() {
 fn outputs_are_whole_or_absent() {
     let dir = tempfile::tempdir().unwrap();
     let missing_dir = dir.path().join("no/such/dir/out.csv");
-    let out = wishbone(&[
-        "sweep",
-        "designs/fsae-front.yaml",
-        "-o",
-        missing_dir.to_str().unwrap(),
-    ]);
+    let out = wishbone(&["sweep", "designs/fsae-front.yaml", "-o", missing_dir.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(!missing_dir.exists());
     let existing = dir.path().join("keep.csv");
     std::fs::write(&existing, "old").unwrap();
-    let out = wishbone(&[
-        "sweep",
-        "designs/fsae-front.yaml",
-        "--travel",
-        "999",
-        "-o",
-        existing.to_str().unwrap(),
-    ]);
+    let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--travel", "999", "-o", existing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(std::fs::read_to_string(&existing).unwrap(), "old");
-    let out = wishbone(&[
-        "sweep",
-        "designs/fsae-front.yaml",
-        "-o",
-        existing.to_str().unwrap(),
-    ]);
+    let out = wishbone(&["sweep", "designs/fsae-front.yaml", "-o", existing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(0));
-    assert!(std::fs::read_to_string(&existing)
-        .unwrap()
-        .starts_with("travel_mm,rack_mm,"));
-    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
+    assert!(std::fs::read_to_string(&existing).unwrap().starts_with("travel_mm,rack_mm,"));
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(leftovers.len(), 1, "temporary files left: {leftovers:?}");
 }

@@ -26,11 +26,7 @@ fn edit() -> impl Strategy<Value = Edit> {
         (any::<usize>(), byte).prop_map(|(i, b)| Edit::Insert(i, b)),
         any::<usize>().prop_map(Edit::DupLine),
         any::<usize>().prop_map(Edit::DropLine),
-        (
-            any::<usize>(),
-            prop_oneof![-1e6..1e6f64, Just(0.0), Just(1e300), Just(-1e-300)]
-        )
-            .prop_map(|(i, v)| Edit::Number(i, v)),
+        (any::<usize>(), prop_oneof![-1e6..1e6f64, Just(0.0), Just(1e300), Just(-1e-300)]).prop_map(|(i, v)| Edit::Number(i, v)),
     ]
 }
 
@@ -66,9 +62,7 @@ fn apply(text: &str, edits: &[Edit]) -> String {
                         // Replace the first number on the line.
                         let l = &lines[k];
                         if let Some(start) = l.find(|c: char| c.is_ascii_digit()) {
-                            let end = l[start..]
-                                .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-                                .map_or(l.len(), |e| start + e);
+                            let end = l[start..].find(|c: char| !(c.is_ascii_digit() || c == '.')).map_or(l.len(), |e| start + e);
                             lines[k] = format!("{}{}{}", &l[..start], v, &l[end..]);
                         }
                     }
@@ -89,35 +83,21 @@ fn exercise(text: &str) -> Result<(), TestCaseError> {
     let Ok(corner) = Corner::new(&design) else {
         return Ok(());
     };
-    let travels = wishbone::sweep::linspace(
-        -design.travel.droop.min(500.0),
-        design.travel.bump.min(500.0),
-        5,
-    );
+    let travels = wishbone::sweep::linspace(-design.travel.droop.min(500.0), design.travel.bump.min(500.0), 5);
     let (rmin, rmax) = design.rack_range();
-    let racks = if design.rack.is_some() {
-        vec![rmin, 0.0, rmax]
-    } else {
-        vec![0.0]
-    };
+    let racks = if design.rack.is_some() { vec![rmin, 0.0, rmax] } else { vec![0.0] };
     if let Ok(sweep) = Sweep::run(&corner, &travels, &racks) {
         let mut out = Vec::new();
         write_csv(&sweep, &mut out).unwrap();
         let text = String::from_utf8(out).unwrap();
-        prop_assert!(
-            !text.to_lowercase().contains("nan") && !text.contains("inf"),
-            "non-finite output:\n{text}"
-        );
+        prop_assert!(!text.to_lowercase().contains("nan") && !text.contains("inf"), "non-finite output:\n{text}");
     }
     let l0 = corner.design_pose().lambda.to_degrees();
     if let Ok(surface) = Surface::compute(&corner, &[l0 - 20.0, l0, l0 + 20.0], &racks) {
         let mut out = Vec::new();
         write_csv(&surface, &mut out).unwrap();
         let text = String::from_utf8(out).unwrap();
-        prop_assert!(
-            !text.to_lowercase().contains("nan") && !text.contains("inf"),
-            "non-finite surface:\n{text}"
-        );
+        prop_assert!(!text.to_lowercase().contains("nan") && !text.contains("inf"), "non-finite surface:\n{text}");
     }
     Ok(())
 }

@@ -11,9 +11,7 @@ use std::path::PathBuf;
 use wishbone::imgdiff::{compare, diff_image, Tolerance};
 
 fn golden_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("golden")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join("golden")
 }
 
 #[derive(PartialEq)]
@@ -45,10 +43,7 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
     let diff_path = dir.join(format!("{name}.diff.png"));
     let mode = update_mode();
     let bless = format!("UPDATE_GOLDEN=1 cargo test --release --test it -- {name}");
-    let save = |p: &PathBuf, img: &RgbaImage| {
-        img.save(p)
-            .unwrap_or_else(|e| panic!("cannot write {}: {e}", p.display()))
-    };
+    let save = |p: &PathBuf, img: &RgbaImage| img.save(p).unwrap_or_else(|e| panic!("cannot write {}: {e}", p.display()));
     if mode == Update::Force {
         std::fs::create_dir_all(&dir).unwrap();
         save(&path, actual);
@@ -64,7 +59,11 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
         }
         Err(e) => {
             save(&new_path, actual);
-            panic!("golden {} is missing or unreadable ({e}); the actual image is at {}. To bless: {bless}", path.display(), new_path.display());
+            panic!(
+                "golden {} is missing or unreadable ({e}); the actual image is at {}. To bless: {bless}",
+                path.display(),
+                new_path.display()
+            );
         }
     };
     let outcome = compare(&expected, actual, &tol);
@@ -80,19 +79,11 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
         Ok(c) => {
             save(&new_path, actual);
             save(&diff_path, &diff_image(&expected, actual, &tol).unwrap());
-            panic!(
-                "{name}: {}\n  actual: {}\n  diff:   {}\n  to bless: {bless}",
-                c.summary(&tol),
-                new_path.display(),
-                diff_path.display()
-            );
+            panic!("{name}: {}\n  actual: {}\n  diff:   {}\n  to bless: {bless}", c.summary(&tol), new_path.display(), diff_path.display());
         }
         Err(e) => {
             save(&new_path, actual);
-            panic!(
-                "{name}: {e}\n  actual: {}\n  to bless: {bless}",
-                new_path.display()
-            );
+            panic!("{name}: {e}\n  actual: {}\n  to bless: {bless}", new_path.display());
         }
     }
 }

@@ -5,10 +5,10 @@ mod bad_input;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;
+mod plot;
 mod properties;
 #[allow(dead_code)]
 mod reference;
+mod render;
 #[allow(dead_code)]
 mod support;
-mod plot;
-mod render;

@@ -9,32 +9,14 @@ use wishbone::{Corner, Pose};
 /// The sample design with every hardpoint coordinate moved by `d[i]` mm.
 fn perturbed(d: &[Real; 24]) -> String {
     let mut yaml = String::new();
-    let names = [
-        "upper_front",
-        "upper_rear",
-        "upper_ball",
-        "lower_front",
-        "lower_rear",
-        "lower_ball",
-        "tie_rod_inner",
-        "tie_rod_outer",
-    ];
+    let names = ["upper_front", "upper_rear", "upper_ball", "lower_front", "lower_rear", "lower_ball", "tie_rod_inner", "tie_rod_outer"];
     for line in sample_yaml().lines() {
         let t = line.trim_start();
         match names.iter().position(|n| t.starts_with(&format!("{n}:"))) {
             Some(i) => {
                 let inner = &t[t.find('[').unwrap() + 1..t.find(']').unwrap()];
-                let v: Vec<Real> = inner
-                    .split(',')
-                    .map(|x| x.trim().parse().unwrap())
-                    .collect();
-                yaml.push_str(&format!(
-                    "  {}: [{}, {}, {}]\n",
-                    names[i],
-                    v[0] + d[3 * i],
-                    v[1] + d[3 * i + 1],
-                    v[2] + d[3 * i + 2]
-                ));
+                let v: Vec<Real> = inner.split(',').map(|x| x.trim().parse().unwrap()).collect();
+                yaml.push_str(&format!("  {}: [{}, {}, {}]\n", names[i], v[0] + d[3 * i], v[1] + d[3 * i + 1], v[2] + d[3 * i + 2]));
             }
             None => {
                 yaml.push_str(line);
@@ -70,13 +52,7 @@ fn check_lengths(design: &Design, corner: &Corner, p: &Pose) -> Result<(), TestC
     let l0 = lengths(design, corner.design_pose());
     let l = lengths(design, p);
     for (i, (a, b)) in l0.iter().zip(&l).enumerate() {
-        prop_assert!(
-            (a - b).abs() <= 1e-9,
-            "length {i} changed by {:e} mm at λ {} rack {}",
-            a - b,
-            p.lambda,
-            p.rack
-        );
+        prop_assert!((a - b).abs() <= 1e-9, "length {i} changed by {:e} mm at λ {} rack {}", a - b, p.lambda, p.rack);
     }
     prop_assert!((p.spin_axis.norm() - 1.0).abs() < 1e-12);
     Ok(())
@@ -136,10 +112,7 @@ fn equal_parallel_arms_keep_the_wheel_upright() {
         let l = m.lambda_deg.to_radians();
         assert!((m.wheel_center.y - (250.0 + 300.0 * l.cos() + 50.0)).abs() < 1e-9);
         // The knuckle only translates, so the ground geometry is the design's.
-        assert!(
-            (m.trail_mm - m0.trail_mm).abs() < 1e-9
-                && (m.scrub_radius_mm - m0.scrub_radius_mm).abs() < 1e-9
-        );
+        assert!((m.trail_mm - m0.trail_mm).abs() < 1e-9 && (m.scrub_radius_mm - m0.scrub_radius_mm).abs() < 1e-9);
     }
 }
 
@@ -150,16 +123,8 @@ fn vertical_kingpin_has_zero_caster_and_kpi() {
     let (_, corner) = parse(&parallelogram(0.0, 0.0));
     let m = corner.metrics_at(0.0, 0.0).unwrap();
     assert!(m.caster_deg.abs() < 1e-12 && m.kpi_deg.abs() < 1e-12);
-    assert!(
-        (m.kingpin_offset_wc_mm - 50.0).abs() < 1e-9,
-        "offset {}",
-        m.kingpin_offset_wc_mm
-    );
-    assert!(
-        (m.scrub_radius_mm - 50.0).abs() < 1e-9,
-        "scrub {}",
-        m.scrub_radius_mm
-    );
+    assert!((m.kingpin_offset_wc_mm - 50.0).abs() < 1e-9, "offset {}", m.kingpin_offset_wc_mm);
+    assert!((m.scrub_radius_mm - 50.0).abs() < 1e-9, "scrub {}", m.scrub_radius_mm);
     assert!((m.contact.z - 0.0).abs() < 1e-9 && (m.contact.y - 600.0).abs() < 1e-9);
     // Horizontal parallel arms: both roll-centre estimates at the ground.
     assert!(m.roll_center_z_mm.abs() < 1e-6 && m.roll_center_geometric_z_mm.abs() < 1e-9);
@@ -179,11 +144,7 @@ fn steering_a_vertical_kingpin_turns_about_it() {
         let m = corner.metrics(&p);
         assert!(m.camber_deg.abs() < 1e-9);
         // Rack outboard pushes the arm (behind the axis) outward: the wheel turns right.
-        assert!(
-            m.steer_deg * rack < 0.0,
-            "steer {} at rack {rack}",
-            m.steer_deg
-        );
+        assert!(m.steer_deg * rack < 0.0, "steer {} at rack {rack}", m.steer_deg);
     }
 }
 

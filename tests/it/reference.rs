@@ -43,11 +43,7 @@ fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 fn norm(a: V3) -> f64 {
     dot(a, a).sqrt()
@@ -240,11 +236,7 @@ pub fn sample_design() -> RefDesign {
         radius: 228.0,
         camber_deg: -1.5,
         toe_deg: 0.0,
-        vehicle: Some(RefVehicle {
-            wheelbase: 1550.0,
-            cg_height: 280.0,
-            brake_front_fraction: 0.65,
-        }),
+        vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65 }),
     }
 }
 
@@ -436,11 +428,7 @@ pub fn solve_pose_from(d: &RefDesign, p: &RefPose, travel: f64, rack: f64) -> Op
     let mut cur = p.clone();
     for i in 1..=n {
         let f = i as f64 / n as f64;
-        let (tt, rr) = if i == n {
-            (travel, rack)
-        } else {
-            (p.travel + f * dt, p.rack + f * dr)
-        };
+        let (tt, rr) = if i == n { (travel, rack) } else { (p.travel + f * dt, p.rack + f * dr) };
         cur = step_to(d, &cur, tt, rr, 0)?;
     }
     Some(cur)
@@ -485,11 +473,7 @@ pub fn twist_travel(d: &RefDesign, p: &RefPose) -> Option<Twist> {
     let o = p.wheel_center;
     let j = jacobian6(d, &p.rotation, p.translation, p.rack, o);
     let s = solve_n(j, [0.0, 0.0, 0.0, 0.0, 0.0, 1.0])?;
-    Some(Twist {
-        omega: [s[0], s[1], s[2]],
-        u: [s[3], s[4], s[5]],
-        o,
-    })
+    Some(Twist { omega: [s[0], s[1], s[2]], u: [s[3], s[4], s[5]], o })
 }
 
 /// d(pose)/d(rack) at travel held (front only).
@@ -502,11 +486,7 @@ pub fn twist_rack(d: &RefDesign, p: &RefPose) -> Option<Twist> {
     // f4 = |WCT − RAT0 − rack·ŷ| − L  ⇒  ∂f4/∂rack = −e_y ; J·ẋ = −∂F/∂rack
     let e = unit(sub(p.tie_rod_outer, p.tie_rod_inner));
     let s = solve_n(j, [0.0, 0.0, 0.0, 0.0, e[1], 0.0])?;
-    Some(Twist {
-        omega: [s[0], s[1], s[2]],
-        u: [s[3], s[4], s[5]],
-        o,
-    })
+    Some(Twist { omega: [s[0], s[1], s[2]], u: [s[3], s[4], s[5]], o })
 }
 
 fn camber_rad(a: V3) -> f64 {
@@ -569,14 +549,8 @@ fn rho_deg(ku: V3, kd: V3, wct: V3) -> f64 {
 
 /// Geometric roll-centre height above C_z from the arm planes.
 fn geometric_roll_center(p: &RefPose, c: V3) -> f64 {
-    let nu = cross(
-        sub(p.upper_rear, p.upper_front),
-        sub(p.upper_ball, p.upper_front),
-    );
-    let nl = cross(
-        sub(p.lower_rear, p.lower_front),
-        sub(p.lower_ball, p.lower_front),
-    );
+    let nu = cross(sub(p.upper_rear, p.upper_front), sub(p.upper_ball, p.upper_front));
+    let nl = cross(sub(p.lower_rear, p.lower_front), sub(p.lower_ball, p.lower_front));
     let det = cross(nu, nl)[0]; // det of [nu; nl; x̂]
     if det.abs() <= 1e-12 * norm(nu) * norm(nl) {
         // parallel in front view: the line through C along the traces (0, n_z, −n_y)
@@ -646,11 +620,7 @@ pub fn ackermann_pct(d: &RefDesign, travel: f64, rack: f64) -> Option<f64> {
 /// Ackermann % from the left and right steer angles (rad, positive = turning left) and track/wheelbase.
 pub fn ackermann_from_angles(dl: f64, dr: f64, track_over_wheelbase: f64) -> f64 {
     let left_turn = dl + dr > 0.0;
-    let (inner, outer) = if left_turn {
-        (dl.abs(), dr.abs())
-    } else {
-        (dr.abs(), dl.abs())
-    };
+    let (inner, outer) = if left_turn { (dl.abs(), dr.abs()) } else { (dr.abs(), dl.abs()) };
     let cot_o = outer.cos() / outer.sin();
     let ideal = 1.0f64.atan2(cot_o - track_over_wheelbase);
     100.0 * (inner - outer) / (ideal - outer)
@@ -666,11 +636,7 @@ pub fn ackermann_from_angles(dl: f64, dr: f64, track_over_wheelbase: f64) -> f64
 /// front: steer_ratio_deg_per_mm; with vehicle: anti_dive_pct (front) / anti_squat_pct (rear);
 /// front with vehicle: ackermann_pct, and ackermann_literal_pct (angles = steer_deg itself,
 /// only where rack ≠ 0).
-pub fn quantities(
-    d: &RefDesign,
-    travel_mm: f64,
-    rack_mm: f64,
-) -> Option<BTreeMap<&'static str, f64>> {
+pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMap<&'static str, f64>> {
     let p = solve_pose(d, travel_mm, rack_mm)?;
     let dp = design_pose(d);
     let mut m = BTreeMap::new();
@@ -688,21 +654,9 @@ pub fn quantities(
 
     ins(&mut m, "travel_mm", w[2] - d.wheel_center[2]);
     ins(&mut m, "rack_mm", if d.front { rack_mm } else { 0.0 });
-    ins(
-        &mut m,
-        "lambda_deg",
-        arm_angle_deg(d.lower_front, d.lower_rear, p.lower_ball),
-    );
-    ins(
-        &mut m,
-        "tau_deg",
-        arm_angle_deg(d.upper_front, d.upper_rear, p.upper_ball),
-    );
-    ins(
-        &mut m,
-        "rho_deg",
-        rho_deg(p.upper_ball, p.lower_ball, p.tie_rod_outer),
-    );
+    ins(&mut m, "lambda_deg", arm_angle_deg(d.lower_front, d.lower_rear, p.lower_ball));
+    ins(&mut m, "tau_deg", arm_angle_deg(d.upper_front, d.upper_rear, p.upper_ball));
+    ins(&mut m, "rho_deg", rho_deg(p.upper_ball, p.lower_ball, p.tie_rod_outer));
     ins(&mut m, "wheel_center_x_mm", w[0]);
     ins(&mut m, "wheel_center_y_mm", w[1]);
     ins(&mut m, "wheel_center_z_mm", w[2]);
@@ -726,70 +680,30 @@ pub fn quantities(
     ins(&mut m, "spin_axis_y", a[1]);
     ins(&mut m, "spin_axis_z", a[2]);
     let pts: [(V3, [&'static str; 3]); 4] = [
-        (
-            p.upper_ball,
-            ["upper_ball_x_mm", "upper_ball_y_mm", "upper_ball_z_mm"],
-        ),
-        (
-            p.lower_ball,
-            ["lower_ball_x_mm", "lower_ball_y_mm", "lower_ball_z_mm"],
-        ),
-        (
-            p.tie_rod_outer,
-            [
-                "tie_rod_outer_x_mm",
-                "tie_rod_outer_y_mm",
-                "tie_rod_outer_z_mm",
-            ],
-        ),
-        (
-            p.tie_rod_inner,
-            [
-                "tie_rod_inner_x_mm",
-                "tie_rod_inner_y_mm",
-                "tie_rod_inner_z_mm",
-            ],
-        ),
+        (p.upper_ball, ["upper_ball_x_mm", "upper_ball_y_mm", "upper_ball_z_mm"]),
+        (p.lower_ball, ["lower_ball_x_mm", "lower_ball_y_mm", "lower_ball_z_mm"]),
+        (p.tie_rod_outer, ["tie_rod_outer_x_mm", "tie_rod_outer_y_mm", "tie_rod_outer_z_mm"]),
+        (p.tie_rod_inner, ["tie_rod_inner_x_mm", "tie_rod_inner_y_mm", "tie_rod_inner_z_mm"]),
     ];
     for (v, names) in pts.iter() {
         for i in 0..3 {
             ins(&mut m, names[i], v[i]);
         }
     }
-    ins(
-        &mut m,
-        "roll_center_geometric_z_mm",
-        geometric_roll_center(&p, c),
-    );
+    ins(&mut m, "roll_center_geometric_z_mm", geometric_roll_center(&p, c));
 
     if let Some(tw) = twist_travel(d, &p) {
         let ad = tw.axis_rate(a);
-        ins(
-            &mut m,
-            "camber_gain_deg_per_mm",
-            camber_rate(a, ad).to_degrees(),
-        );
-        ins(
-            &mut m,
-            "bump_steer_deg_per_mm",
-            toe_rate(a, ad).to_degrees(),
-        );
+        ins(&mut m, "camber_gain_deg_per_mm", camber_rate(a, ad).to_degrees());
+        ins(&mut m, "bump_steer_deg_per_mm", toe_rate(a, ad).to_degrees());
         let vc = tw.velocity(c);
         ins(&mut m, "roll_center_z_mm", c[1] * vc[1] / vc[2]);
         if let Some(v) = d.vehicle.as_ref() {
             if d.front {
-                ins(
-                    &mut m,
-                    "anti_dive_pct",
-                    100.0 * (vc[0] / vc[2]) * v.wheelbase / v.cg_height * v.brake_front_fraction,
-                );
+                ins(&mut m, "anti_dive_pct", 100.0 * (vc[0] / vc[2]) * v.wheelbase / v.cg_height * v.brake_front_fraction);
             } else {
                 let vw = tw.velocity(w);
-                ins(
-                    &mut m,
-                    "anti_squat_pct",
-                    100.0 * (-vw[0] / vw[2]) * v.wheelbase / v.cg_height,
-                );
+                ins(&mut m, "anti_squat_pct", 100.0 * (-vw[0] / vw[2]) * v.wheelbase / v.cg_height);
             }
         }
     }
@@ -807,11 +721,7 @@ pub fn quantities(
                 if let Some(pr) = solve_pose(d, travel_mm, -rack_mm) {
                     let dl = steer_rad(d, &p);
                     let dr = -steer_rad(d, &pr);
-                    ins(
-                        &mut m,
-                        "ackermann_literal_pct",
-                        ackermann_from_angles(dl, dr, track / v.wheelbase),
-                    );
+                    ins(&mut m, "ackermann_literal_pct", ackermann_from_angles(dl, dr, track / v.wheelbase));
                 }
             }
         }
@@ -824,12 +734,7 @@ pub fn quantities(
 // ----------------------------------------------------------------------------------------------
 
 /// Richardson-extrapolated central difference of `f(pose)` in travel (rack held).
-pub fn fd_travel<F: Fn(&RefPose, &RefPose) -> f64>(
-    d: &RefDesign,
-    p: &RefPose,
-    h: f64,
-    f: F,
-) -> Option<f64> {
+pub fn fd_travel<F: Fn(&RefPose, &RefPose) -> f64>(d: &RefDesign, p: &RefPose, h: f64, f: F) -> Option<f64> {
     let cd = |h: f64| -> Option<f64> {
         let pp = solve_pose_from(d, p, p.travel + h, p.rack)?;
         let pm = solve_pose_from(d, p, p.travel - h, p.rack)?;
@@ -841,12 +746,7 @@ pub fn fd_travel<F: Fn(&RefPose, &RefPose) -> f64>(
 }
 
 /// Richardson-extrapolated central difference of `f(pose)` in rack (travel held).
-pub fn fd_rack<F: Fn(&RefPose, &RefPose) -> f64>(
-    d: &RefDesign,
-    p: &RefPose,
-    h: f64,
-    f: F,
-) -> Option<f64> {
+pub fn fd_rack<F: Fn(&RefPose, &RefPose) -> f64>(d: &RefDesign, p: &RefPose, h: f64, f: F) -> Option<f64> {
     let cd = |h: f64| -> Option<f64> {
         let pp = solve_pose_from(d, p, p.travel, p.rack + h)?;
         let pm = solve_pose_from(d, p, p.travel, p.rack - h)?;
@@ -881,11 +781,7 @@ mod tests {
             radius: 228.0,
             camber_deg: -1.5,
             toe_deg: 0.0,
-            vehicle: Some(RefVehicle {
-                wheelbase: 1550.0,
-                cg_height: 280.0,
-                brake_front_fraction: 0.65,
-            }),
+            vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65 }),
         }
     }
 
@@ -979,11 +875,7 @@ mod tests {
         for it in -8..=8 {
             let t = it as f64 * 10.0;
             let q = quantities(&d, t, 0.0).unwrap();
-            assert!(
-                q["camber_deg"].abs() < 1e-10,
-                "camber {t}: {}",
-                q["camber_deg"]
-            );
+            assert!(q["camber_deg"].abs() < 1e-10, "camber {t}: {}", q["camber_deg"]);
             assert!(q["toe_deg"].abs() < 1e-10);
             assert!(q["caster_deg"].abs() < 1e-10);
             assert!(q["kpi_deg"].abs() < 1e-10);
@@ -999,19 +891,10 @@ mod tests {
             assert!((q["tau_deg"] - lam).abs() < 1e-9);
             // parallel arms: kinematic = geometric roll centre = −C_y·tan λ
             let rc = -q["contact_y_mm"] * (t / 300.0).asin().tan();
-            assert!(
-                (q["roll_center_z_mm"] - rc).abs() < 1e-8,
-                "{} vs {rc}",
-                q["roll_center_z_mm"]
-            );
+            assert!((q["roll_center_z_mm"] - rc).abs() < 1e-8, "{} vs {rc}", q["roll_center_z_mm"]);
             assert!((q["roll_center_geometric_z_mm"] - rc).abs() < 1e-8);
             // vertical kingpin through x = 0, y = 500; C at y = 550
-            assert!(
-                (q["scrub_radius_mm"]
-                    - (q["contact_y_mm"] - (500.0 - (300.0 - (90000.0 - t * t).sqrt()))))
-                .abs()
-                    < 1e-9
-            );
+            assert!((q["scrub_radius_mm"] - (q["contact_y_mm"] - (500.0 - (300.0 - (90000.0 - t * t).sqrt())))).abs() < 1e-9);
             assert!(q["trail_mm"].abs() < 1e-10);
         }
     }
@@ -1027,15 +910,9 @@ mod tests {
                     let p = solve_pose(&d, travel, rack).unwrap();
                     let q = quantities(&d, travel, rack).unwrap();
                     let h = 0.5;
-                    let cg =
-                        fd_travel(&d, &p, h, |_, x| camber_rad(x.spin_axis).to_degrees()).unwrap();
-                    let bs =
-                        fd_travel(&d, &p, h, |_, x| toe_rad(x.spin_axis).to_degrees()).unwrap();
-                    assert!(
-                        (cg - q["camber_gain_deg_per_mm"]).abs() < 1e-8 * (1.0 + cg.abs()),
-                        "{cg} {}",
-                        q["camber_gain_deg_per_mm"]
-                    );
+                    let cg = fd_travel(&d, &p, h, |_, x| camber_rad(x.spin_axis).to_degrees()).unwrap();
+                    let bs = fd_travel(&d, &p, h, |_, x| toe_rad(x.spin_axis).to_degrees()).unwrap();
+                    assert!((cg - q["camber_gain_deg_per_mm"]).abs() < 1e-8 * (1.0 + cg.abs()), "{cg} {}", q["camber_gain_deg_per_mm"]);
                     assert!((bs - q["bump_steer_deg_per_mm"]).abs() < 1e-8 * (1.0 + bs.abs()));
                     // knuckle-fixed point at C
                     let c = [q["contact_x_mm"], q["contact_y_mm"], q["contact_z_mm"]];
@@ -1044,15 +921,10 @@ mod tests {
                     let vy = fd_travel(&d, &p, h, |_, x| x.map_design_point(cd)[1]).unwrap();
                     let vz = fd_travel(&d, &p, h, |_, x| x.map_design_point(cd)[2]).unwrap();
                     let rc = c[1] * vy / vz;
-                    assert!(
-                        (rc - q["roll_center_z_mm"]).abs() < 1e-7 * (1.0 + rc.abs()),
-                        "{rc} {}",
-                        q["roll_center_z_mm"]
-                    );
+                    assert!((rc - q["roll_center_z_mm"]).abs() < 1e-7 * (1.0 + rc.abs()), "{rc} {}", q["roll_center_z_mm"]);
                     let v = d.vehicle.as_ref().unwrap();
                     if front {
-                        let ad =
-                            100.0 * vx / vz * v.wheelbase / v.cg_height * v.brake_front_fraction;
+                        let ad = 100.0 * vx / vz * v.wheelbase / v.cg_height * v.brake_front_fraction;
                         assert!((ad - q["anti_dive_pct"]).abs() < 1e-7 * (1.0 + ad.abs()));
                         let sr = fd_rack(&d, &p, h, |_, x| steer_rad(&d, x).to_degrees()).unwrap();
                         assert!((sr - q["steer_ratio_deg_per_mm"]).abs() < 1e-8 * (1.0 + sr.abs()));
@@ -1083,11 +955,11 @@ mod tests {
         let a1 = ackermann_pct(&d, 0.0, 0.02).unwrap();
         let a2 = ackermann_pct(&d, 0.0, 0.01).unwrap();
         let extrap = 2.0 * a2 - a1;
-        println!("reference: ackermann limit at rack 0 = {a0}; at 0.02 = {a1}, 0.01 = {a2}, extrapolated = {extrap}; at 10 = {}", ackermann_pct(&d, 0.0, 10.0).unwrap());
-        assert!(
-            (extrap - a0).abs() < 1e-5 * (1.0 + a0.abs()),
-            "{extrap} vs {a0}"
+        println!(
+            "reference: ackermann limit at rack 0 = {a0}; at 0.02 = {a1}, 0.01 = {a2}, extrapolated = {extrap}; at 10 = {}",
+            ackermann_pct(&d, 0.0, 10.0).unwrap()
         );
+        assert!((extrap - a0).abs() < 1e-5 * (1.0 + a0.abs()), "{extrap} vs {a0}");
         // at travel 0 the relative and literal definitions coincide
         let q = quantities(&d, 0.0, 8.0).unwrap();
         assert!((q["ackermann_pct"] - q["ackermann_literal_pct"]).abs() < 1e-9);

@@ -19,18 +19,13 @@ use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetri
 /// pixels move by a few levels. Measured here, the same scenes through GL (llvmpipe) instead of
 /// Vulkan (lavapipe) differ in at most 2 pixels beyond 24 (largest channel difference 37), while
 /// changing only the caption under one picture made 3766 pixels differ.
-const TOLERANCE: Tolerance = Tolerance {
-    pixel_threshold: 24,
-    max_differing: 0.001,
-};
+const TOLERANCE: Tolerance = Tolerance { pixel_threshold: 24, max_differing: 0.001 };
 
 const W: u32 = 640;
 const H: u32 = 480;
 
 fn design(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("designs")
-        .join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)
 }
 
 /// One device for every render test in the process.
@@ -46,11 +41,7 @@ fn renderer() -> &'static Renderer {
 }
 
 enum Mode {
-    Pose {
-        travel: f64,
-        rack: f64,
-        mirror: bool,
-    },
+    Pose { travel: f64, rack: f64, mirror: bool },
     Ghost,
     Surface(SurfaceMetric),
 }
@@ -58,21 +49,9 @@ enum Mode {
 fn scene(file: &str, mode: &Mode) -> Scene {
     let (d, c) = wishbone::load(&design(file)).unwrap();
     match mode {
-        Mode::Pose {
-            travel,
-            rack,
-            mirror,
-        } => {
+        Mode::Pose { travel, rack, mirror } => {
             let pose = c.pose_at_travel(*travel, *rack).unwrap();
-            Scene::from_pose(
-                &d,
-                &c,
-                &pose,
-                SceneOptions {
-                    mirror: *mirror,
-                    ..Default::default()
-                },
-            )
+            Scene::from_pose(&d, &c, &pose, SceneOptions { mirror: *mirror, ..Default::default() })
         }
         Mode::Ghost => Scene::ghosted(&d, &c, c.design_pose(), SceneOptions::default()).unwrap(),
         Mode::Surface(m) => Scene::surface(&d, &c, &default_surface(&d, &c).unwrap(), *m),
@@ -85,116 +64,64 @@ fn draw(file: &str, mode: &Mode, view: View) -> image::RgbaImage {
     renderer().render(&s, &cam, W, H).unwrap()
 }
 
-const DESIGN: Mode = Mode::Pose {
-    travel: 0.0,
-    rack: 0.0,
-    mirror: false,
-};
+const DESIGN: Mode = Mode::Pose { travel: 0.0, rack: 0.0, mirror: false };
 
 #[test]
 fn render_front() {
-    golden::check(
-        "render_front",
-        &draw("fsae-front.yaml", &DESIGN, View::Front),
-        TOLERANCE,
-    );
+    golden::check("render_front", &draw("fsae-front.yaml", &DESIGN, View::Front), TOLERANCE);
 }
 
 #[test]
 fn render_front_axle() {
-    let mode = Mode::Pose {
-        travel: 15.0,
-        rack: 10.0,
-        mirror: true,
-    };
-    golden::check(
-        "render_front_axle",
-        &draw("fsae-front.yaml", &mode, View::Front),
-        TOLERANCE,
-    );
+    let mode = Mode::Pose { travel: 15.0, rack: 10.0, mirror: true };
+    golden::check("render_front_axle", &draw("fsae-front.yaml", &mode, View::Front), TOLERANCE);
 }
 
 #[test]
 fn render_side() {
-    golden::check(
-        "render_side",
-        &draw("fsae-front.yaml", &DESIGN, View::Side),
-        TOLERANCE,
-    );
+    golden::check("render_side", &draw("fsae-front.yaml", &DESIGN, View::Side), TOLERANCE);
 }
 
 #[test]
 fn render_top() {
-    golden::check(
-        "render_top",
-        &draw("fsae-front.yaml", &DESIGN, View::Top),
-        TOLERANCE,
-    );
+    golden::check("render_top", &draw("fsae-front.yaml", &DESIGN, View::Top), TOLERANCE);
 }
 
 #[test]
 fn render_iso() {
-    golden::check(
-        "render_iso",
-        &draw("fsae-front.yaml", &DESIGN, View::Iso),
-        TOLERANCE,
-    );
+    golden::check("render_iso", &draw("fsae-front.yaml", &DESIGN, View::Iso), TOLERANCE);
 }
 
 #[test]
 fn render_iso_rear() {
-    golden::check(
-        "render_iso_rear",
-        &draw("fsae-rear.yaml", &DESIGN, View::Iso),
-        TOLERANCE,
-    );
+    golden::check("render_iso_rear", &draw("fsae-rear.yaml", &DESIGN, View::Iso), TOLERANCE);
 }
 
 #[test]
 fn render_ghost_front() {
-    golden::check(
-        "render_ghost_front",
-        &draw("fsae-front.yaml", &Mode::Ghost, View::Front),
-        TOLERANCE,
-    );
+    golden::check("render_ghost_front", &draw("fsae-front.yaml", &Mode::Ghost, View::Front), TOLERANCE);
 }
 
 #[test]
 fn render_ghost_iso() {
-    golden::check(
-        "render_ghost_iso",
-        &draw("road-front.yaml", &Mode::Ghost, View::Iso),
-        TOLERANCE,
-    );
+    golden::check("render_ghost_iso", &draw("road-front.yaml", &Mode::Ghost, View::Iso), TOLERANCE);
 }
 
 #[test]
 fn render_surface_camber() {
-    let img = draw(
-        "fsae-front.yaml",
-        &Mode::Surface(SurfaceMetric::Camber),
-        View::Iso,
-    );
+    let img = draw("fsae-front.yaml", &Mode::Surface(SurfaceMetric::Camber), View::Iso);
     golden::check("render_surface_camber", &img, TOLERANCE);
 }
 
 #[test]
 fn render_surface_toe() {
-    let img = draw(
-        "road-front.yaml",
-        &Mode::Surface(SurfaceMetric::Toe),
-        View::Iso,
-    );
+    let img = draw("road-front.yaml", &Mode::Surface(SurfaceMetric::Toe), View::Iso);
     golden::check("render_surface_toe", &img, TOLERANCE);
 }
 
 #[test]
 fn render_surface_travel() {
-    let img = draw(
-        "fsae-rear.yaml",
-        &Mode::Surface(SurfaceMetric::Travel),
-        View::Side,
-    );
+    let img = draw("fsae-rear.yaml", &Mode::Surface(SurfaceMetric::Travel), View::Side);
     golden::check("render_surface_travel", &img, TOLERANCE);
 }
 
@@ -221,24 +148,11 @@ fn render_is_byte_identical_across_processes() {
     let run = |name: &str| {
         let out = dir.path().join(name);
         let st = wishbone()
-            .args([
-                "render",
-                design("fsae-front.yaml").to_str().unwrap(),
-                "--view",
-                "iso",
-                "--ghost",
-                "--size",
-                "320x240",
-                "-o",
-            ])
+            .args(["render", design("fsae-front.yaml").to_str().unwrap(), "--view", "iso", "--ghost", "--size", "320x240", "-o"])
             .arg(&out)
             .output()
             .unwrap();
-        assert!(
-            st.status.success(),
-            "render failed: {}",
-            String::from_utf8_lossy(&st.stderr)
-        );
+        assert!(st.status.success(), "render failed: {}", String::from_utf8_lossy(&st.stderr));
         std::fs::read(out).unwrap()
     };
     let (a, b) = (run("a.png"), run("b.png"));
@@ -253,30 +167,12 @@ fn render_command_reports_bad_input_and_missing_adapters() {
     let out = dir.path().join("x.png");
     let front = design("fsae-front.yaml");
     // A pose the linkage cannot reach: bad input, 2.
-    let st = wishbone()
-        .args(["render", front.to_str().unwrap(), "--travel", "900", "-o"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(
-        st.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
-    let st = wishbone()
-        .args(["render", front.to_str().unwrap(), "--size", "0x10", "-o"])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let st = wishbone().args(["render", front.to_str().unwrap(), "--travel", "900", "-o"]).arg(&out).output().unwrap();
+    assert_eq!(st.status.code(), Some(2), "{}", String::from_utf8_lossy(&st.stderr));
+    let st = wishbone().args(["render", front.to_str().unwrap(), "--size", "0x10", "-o"]).arg(&out).output().unwrap();
     assert_eq!(st.status.code(), Some(2));
     // No backend that can exist here: environment, 3, naming the package to install.
-    let st = wishbone()
-        .env("WGPU_BACKEND", "metal")
-        .args(["render", front.to_str().unwrap(), "-o"])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let st = wishbone().env("WGPU_BACKEND", "metal").args(["render", front.to_str().unwrap(), "-o"]).arg(&out).output().unwrap();
     let err = String::from_utf8_lossy(&st.stderr);
     assert_eq!(st.status.code(), Some(3), "{err}");
     assert!(err.contains("mesa-vulkan-drivers"), "{err}");
@@ -286,42 +182,27 @@ fn render_command_reports_bad_input_and_missing_adapters() {
 #[test]
 fn every_shader_validates_with_naga() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "wgsl"))
-        .collect();
+    let mut files: Vec<_> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "wgsl")).collect();
     files.sort();
     assert!(!files.is_empty());
     for path in &files {
         let src = std::fs::read_to_string(path).unwrap();
-        let module = naga::front::wgsl::parse_str(&src)
+        let module = naga::front::wgsl::parse_str(&src).unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&src)));
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
+            .validate(&module)
             .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&src)));
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::default(),
-        )
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&src)));
     }
     // The renderer compiles in exactly these files.
-    let names: Vec<_> = files
-        .iter()
-        .map(|p| p.file_name().unwrap().to_str().unwrap().to_string())
-        .collect();
+    let names: Vec<_> = files.iter().map(|p| p.file_name().unwrap().to_str().unwrap().to_string()).collect();
     for (name, src) in SHADERS {
-        assert!(
-            names.contains(&name.to_string()),
-            "{name} is not in shaders/"
-        );
+        assert!(names.contains(&name.to_string()), "{name} is not in shaders/");
         assert_eq!(std::fs::read_to_string(dir.join(name)).unwrap(), src);
     }
 }
 
 fn gradient(w: u32, h: u32) -> image::RgbaImage {
-    image::RgbaImage::from_fn(w, h, |x, y| {
-        image::Rgba([(x * 4) as u8, (y * 5) as u8, 128, 255])
-    })
+    image::RgbaImage::from_fn(w, h, |x, y| image::Rgba([(x * 4) as u8, (y * 5) as u8, 128, 255]))
 }
 
 #[test]
@@ -338,17 +219,8 @@ fn diff_command_exit_statuses() {
     gradient(60, 41).save(p("tall.png")).unwrap();
     std::fs::write(p("junk.png"), b"not a png").unwrap();
     let diff = |args: &[&Path], extra: &[&str]| {
-        let out = wishbone()
-            .arg("diff")
-            .args(args)
-            .args(extra)
-            .output()
-            .unwrap();
-        (
-            out.status.code(),
-            String::from_utf8_lossy(&out.stdout).to_string(),
-            String::from_utf8_lossy(&out.stderr).to_string(),
-        )
+        let out = wishbone().arg("diff").args(args).args(extra).output().unwrap();
+        (out.status.code(), String::from_utf8_lossy(&out.stdout).to_string(), String::from_utf8_lossy(&out.stderr).to_string())
     };
 
     let (code, stdout, _) = diff(&[&p("a.png"), &p("a.png")], &[]);
@@ -357,25 +229,13 @@ fn diff_command_exit_statuses() {
 
     // 20 of 2400 pixels (0.83 %) differ: outside the default 0.1 %, inside 1 %.
     let out = p("d.png");
-    let (code, stdout, _) = diff(
-        &[&p("a.png"), &p("b.png")],
-        &["--diff-out", out.to_str().unwrap()],
-    );
+    let (code, stdout, _) = diff(&[&p("a.png"), &p("b.png")], &["--diff-out", out.to_str().unwrap()]);
     assert_eq!(code, Some(1));
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
     assert!(stdout.contains("20 of 2400 pixels differ"), "{stdout}");
-    assert_eq!(
-        image::open(&out).unwrap().to_rgba8().get_pixel(0, 0),
-        &image::Rgba([230, 20, 20, 255])
-    );
-    assert_eq!(
-        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/1%"]).0,
-        Some(0)
-    );
-    assert_eq!(
-        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "255"]).0,
-        Some(0)
-    );
+    assert_eq!(image::open(&out).unwrap().to_rgba8().get_pixel(0, 0), &image::Rgba([230, 20, 20, 255]));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/1%"]).0, Some(0));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "255"]).0, Some(0));
     // Without --diff-out the diff image goes beside ACTUAL.
     assert_eq!(diff(&[&p("a.png"), &p("b.png")], &[]).0, Some(1));
     assert!(p("b.diff.png").exists());
@@ -390,8 +250,5 @@ fn diff_command_exit_statuses() {
         assert_eq!(code, Some(2), "{stderr}");
         assert!(stderr.contains(why), "{stderr}");
     }
-    assert_eq!(
-        diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/300%"]).0,
-        Some(2)
-    );
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/300%"]).0, Some(2));
 }

@@ -61,12 +61,7 @@ pub fn to_ref(d: &Design) -> RefDesign {
 
 /// Runs the `wishbone` binary with `args` from the repository root.
 pub fn wishbone(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_wishbone"))
-        .args(args)
-        .current_dir(root())
-        .env_remove("CI")
-        .output()
-        .expect("run wishbone")
+    Command::new(env!("CARGO_BIN_EXE_wishbone")).args(args).current_dir(root()).env_remove("CI").output().expect("run wishbone")
 }
 
 pub fn stdout(o: &Output) -> String {
