@@ -400,25 +400,25 @@ impl Scene {
     pub fn surface(design: &Design, corner: &Corner, surface: &Surface, metric: SurfaceMetric) -> Scene {
         let sz = Sizes::of(design);
         let (nl, nr) = (surface.lambdas_deg.len(), surface.racks.len());
-        let values: Vec<Real> = surface.points.iter().map(|p| metric.value(p)).collect();
+        let values: Vec<Real> = surface.points().map(|p| metric.value(&p)).collect();
         let (lo, hi) = values.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
         let (lo, hi) = if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
         let color = |v: Real| colormap(((v - lo) / (hi - lo)) as f32);
         let design_w = corner.design_pose().wheel_center;
         let mut lowest = Real::INFINITY;
-        surface.points.iter().for_each(|p| lowest = lowest.min(p.wheel_center.z));
+        surface.points().for_each(|p| lowest = lowest.min(p.wheel_center.z));
         // The grid sits a little below the surface so that it reads as a floor under it.
         let mut scene = Scene::new(lowest - 10.0);
         scene.grid = (1.0, 10.0);
         scene.z_datum = (design_w.z, "the design wheel centre");
         let span = {
             let mut b = Aabb::empty();
-            surface.points.iter().for_each(|p| b.add(&p.wheel_center));
+            surface.points().for_each(|p| b.add(&p.wheel_center));
             b.diagonal().max(1.0)
         };
         let line_r = span * 0.0025;
         if nl >= 2 && nr >= 2 {
-            let positions: Vec<Point3> = surface.points.iter().map(|p| p.wheel_center).collect();
+            let positions: Vec<Point3> = surface.points().map(|p| p.wheel_center).collect();
             let colors: Vec<Rgba> = values.iter().map(|&v| color(v)).collect();
             let mut triangles = Vec::with_capacity(2 * (nl - 1) * (nr - 1));
             let idx = |il: usize, ir: usize| (ir * nl + il) as u32;
@@ -446,7 +446,7 @@ impl Scene {
             let line: Vec<_> = (0..nr).flat_map(|ir| (0..nl).map(move |il| (il, ir))).collect();
             for w in line.windows(2) {
                 let (p, q) = (surface.at(w[0].0, w[0].1), surface.at(w[1].0, w[1].1));
-                let c = color((metric.value(p) + metric.value(q)) / 2.0);
+                let c = color((metric.value(&p) + metric.value(&q)) / 2.0);
                 scene.tube(PartKind::Surface, c, p.wheel_center, q.wheel_center, span * 0.012);
                 scene.push(PartKind::Surface, c, Shape::Sphere { center: q.wheel_center, radius: span * 0.012 });
             }

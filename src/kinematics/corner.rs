@@ -45,6 +45,9 @@ pub struct Corner {
     /// W and the spin axis at design.
     wheel_center0: Point3,
     spin_axis0: UnitVector3,
+    /// W − KO and the spin axis in ΣTC (the seed's W_TC), constant on the knuckle.
+    w_tc: Vector3,
+    a_tc: Vector3,
     /// The loaded radius.
     pub radius: Real,
     /// Whole-vehicle figures, when the design gives them.
@@ -129,6 +132,17 @@ impl Pose {
     }
 }
 
+/// The wheel alone at (λ, rack): what the seed's surface needs.
+#[derive(Debug, Clone, Copy)]
+pub struct WheelPose {
+    /// ρ, rad.
+    pub rho: Real,
+    /// W.
+    pub wheel_center: Point3,
+    /// a, the spin axis.
+    pub spin_axis: UnitVector3,
+}
+
 /// A pose the linkage cannot take.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseError {
@@ -146,7 +160,7 @@ pub enum PoseError {
 
 /// How far either side of the design λ we look for the edge of the reachable range: beyond ±90° an
 /// arm would have swung through its pivot's vertical.
-const LAMBDA_SEARCH: Real = std::f64::consts::FRAC_PI_2;
+pub const LAMBDA_SEARCH: Real = std::f64::consts::FRAC_PI_2;
 
 impl Corner {
     /// Sets up the seed's frames and lengths from a validated design and checks that the closed form
@@ -180,6 +194,8 @@ impl Corner {
             tc0,
             wheel_center0: design.wheel.center,
             spin_axis0,
+            w_tc: tc0.transpose() * (design.wheel.center - ko0),
+            a_tc: tc0.transpose() * spin_axis0.into_inner(),
             radius: design.wheel.radius,
             vehicle: design.vehicle,
             design_pose: placeholder_pose(design),
@@ -217,7 +233,7 @@ impl Corner {
             ("wheel.center", pose.wheel_center, design.wheel.center),
         ] {
             let err = (solved - given).norm();
-            if !(err < 1e-6) {
+            if err.is_nan() || err >= 1e-6 {
                 return Err(assemble_err(format!("{name} solves to {err:.3e} mm from its given position")));
             }
         }
@@ -279,10 +295,8 @@ impl Corner {
 
     /// Stage 2: the knuckle at `rack` for the arms `arms`; `None` where the tie rod cannot reach.
     pub fn knuckle(&self, arms: &ArmPose, rack: Real) -> Option<Pose> {
-        let (aa, bb, cc) = self.rho_coefficients(arms, rack);
-        let rho = trig::solve(aa, bb, cc, self.rho_branch)?;
-        let (s, c) = rho.sin_cos();
-        let radial = arms.tk * Vector3::new(c, s, 0.0);
+        let (t, radial) = self.steering_radial(arms, rack)?;
+        let rho = 2.0 * t.atan();
         let wct = arms.ko + radial * self.steer_radius;
         let k = arms.kingpin.into_inner();
         let tc = knuckle_axes(&k, &radial);
@@ -303,6 +317,28 @@ impl Corner {
             wheel_center: knuckle * self.wheel_center0,
             spin_axis: UnitVector3::new_unchecked(rotation * self.spin_axis0.into_inner()),
             knuckle,
+        })
+    }
+
+    /// ρ(λ, rack) as t = tan(ρ/2), and the unit steering radius (WCT − KO)/r in the vehicle frame.
+    fn steering_radial(&self, arms: &ArmPose, rack: Real) -> Option<(Real, Vector3)> {
+        let (aa, bb, cc) = self.rho_coefficients(arms, rack);
+        let t = trig::solve_half_angle(aa, bb, cc, self.rho_branch)?;
+        let (c, s) = trig::cos_sin_of_half_angle(t);
+        Some((t, arms.tk * Vector3::new(c, s, 0.0)))
+    }
+
+    /// Only the wheel at (arms, rack): ρ, W and the spin axis, by ΣTC (eq. 3.19, 3.20), without the
+    /// knuckle's full motion — the seed's surface at the least cost per point.
+    pub fn wheel(&self, arms: &ArmPose, rack: Real) -> Option<WheelPose> {
+        let (t, x) = self.steering_radial(arms, rack)?;
+        let z = arms.kingpin.into_inner();
+        let y = z.cross(&x);
+        let in_tc = |v: &Vector3| x * v.x + y * v.y + z * v.z;
+        Some(WheelPose {
+            rho: 2.0 * t.atan(),
+            wheel_center: arms.ko + in_tc(&self.w_tc),
+            spin_axis: UnitVector3::new_unchecked(in_tc(&self.a_tc)),
         })
     }
 
@@ -329,7 +365,8 @@ impl Corner {
         Ok(())
     }
 
-    fn reachable(&self, lambda: Real, rack: Real) -> bool {
+    /// Whether the closed form has a pose at (λ, rack) on the design's branches.
+    pub fn reachable(&self, lambda: Real, rack: Real) -> bool {
         self.try_pose(lambda, rack).is_some()
     }
 

@@ -6,5 +6,5 @@ pub mod frames;
 mod metrics;
 pub mod trig;
 
-pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice};
+pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};

@@ -9,6 +9,20 @@ use crate::math::Real;
 
 /// The root on branch `sigma` (±1), or `None` where `D < 0` (the linkage cannot reach).
 pub fn solve(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
+    solve_half_angle(a, b, c, sigma).map(|t| 2.0 * t.atan())
+}
+
+/// cos θ and sin θ from t = tan(θ/2) (eq. 3.7), without a trigonometric call; t = ±∞ is θ = π.
+pub fn cos_sin_of_half_angle(t: Real) -> (Real, Real) {
+    if t.is_nan() || t.abs() >= 1e150 {
+        return (-1.0, 0.0);
+    }
+    let d = 1.0 + t * t;
+    ((1.0 - t * t) / d, 2.0 * t / d)
+}
+
+/// t = tan(θ/2) of the root on branch `sigma`, or `None` where `D < 0`.
+pub fn solve_half_angle(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
     let d = a * a + b * b - c * c;
     if d < 0.0 || !d.is_finite() {
         return None;
@@ -18,7 +32,7 @@ pub fn solve(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
     let den2 = -b - s;
     // A zero denominator with a non-zero numerator is t = ±∞, i.e. θ = π; 0/0 has no root.
     let t = if den1.abs() >= den2.abs() { (-b + s) / den1 } else { (a + c) / den2 };
-    (!t.is_nan()).then(|| 2.0 * t.atan())
+    (!t.is_nan()).then_some(t)
 }
 
 /// The discriminant `A² + B² − C²` scaled to be dimensionless (≥ 0 where the pose exists).
@@ -64,6 +78,8 @@ mod tests {
                 let t = solve(a, b, c, sigma).unwrap();
                 let r: Real = a * t.cos() + b * t.sin() + c;
                 assert!(r.abs() < 1e-12, "{a} {b} {c} {sigma}: residual {r}");
+                let (co, si) = cos_sin_of_half_angle(solve_half_angle(a, b, c, sigma).unwrap());
+                assert!((co - t.cos()).abs() < 1e-14 && (si - t.sin()).abs() < 1e-14);
                 assert_eq!(branch_of(a, b, c, t), sigma);
             }
         }

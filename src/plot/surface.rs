@@ -53,7 +53,7 @@ impl SurfaceGrid {
 
     /// The values of one quantity, row-major (rack, then λ).
     fn values(&self, get: fn(&SurfacePoint) -> f64) -> Vec<f64> {
-        self.surface.points.iter().map(get).collect()
+        self.surface.points().map(|p| get(&p)).collect()
     }
 }
 
