@@ -24,23 +24,29 @@ pub fn format_number(v: Real, out: &mut String) {
 
 const CHUNK: usize = 4096;
 
+/// Formats rows in parallel, a batch of chunks at a time, and writes them in order: memory stays
+/// bounded by the batch however large the table.
 fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>], &mut String, bool) + Sync) -> io::Result<()> {
     let n = t.len();
-    let chunks: Vec<String> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut s = String::with_capacity(CHUNK * 64);
-            let mut row = Vec::new();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                row.clear();
-                t.row(i, &mut row);
-                line(&row, &mut s, i + 1 == n);
-            }
-            s
-        })
-        .collect();
-    for s in chunks {
-        w.write_all(s.as_bytes())?;
+    let n_chunks = n.div_ceil(CHUNK);
+    let batch = 8 * rayon::current_num_threads().max(1);
+    for first in (0..n_chunks).step_by(batch) {
+        let chunks: Vec<String> = (first..(first + batch).min(n_chunks))
+            .into_par_iter()
+            .map(|c| {
+                let mut s = String::with_capacity(CHUNK * 64);
+                let mut row = Vec::new();
+                for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                    row.clear();
+                    t.row(i, &mut row);
+                    line(&row, &mut s, i + 1 == n);
+                }
+                s
+            })
+            .collect();
+        for s in chunks {
+            w.write_all(s.as_bytes())?;
+        }
     }
     Ok(())
 }
