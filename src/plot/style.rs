@@ -7,8 +7,7 @@
 use plotters::style::{register_font, FontStyle, RGBAColor, RGBColor};
 use std::sync::Once;
 
-/// DejaVu Sans, as committed in `assets/fonts/DejaVuSans.ttf`.
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+use crate::font::DEJAVU_SANS as FONT;
 
 /// The family name charts ask plotters for.
 pub const FAMILY: &str = "sans-serif";
