@@ -123,7 +123,7 @@ pub fn draw_header<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &Header
         y += (sz.legend * 0.2) as i32;
         for e in &h.legend {
             let (tw, _) = root.estimate_text_size(&e.label, &lf)?;
-            let need = swatch_w + 6 + tw as i32;
+            let need = swatch_w + 6 * sz.px as i32 + tw as i32;
             if x > left && x + need > w as i32 - left {
                 x = left;
                 y += row;
@@ -143,14 +143,14 @@ pub fn draw_header<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &Header
                 Swatch::Band => {
                     let hgt = (sz.legend * 0.45) as i32;
                     root.draw(&Rectangle::new([(x, mid - hgt), (x + swatch_w, mid + hgt)], style::TARGET_FILL.filled()))?;
-                    root.draw(&Rectangle::new([(x, mid - hgt), (x + swatch_w, mid + hgt)], style::TARGET_EDGE.stroke_width(1)))?;
+                    root.draw(&Rectangle::new([(x, mid - hgt), (x + swatch_w, mid + hgt)], style::TARGET_EDGE.stroke_width(sz.px)))?;
                 }
                 Swatch::Marker(color) => {
-                    root.draw(&Circle::new((x + swatch_w / 2, mid), sz.marker + 1, WHITE.filled()))?;
+                    root.draw(&Circle::new((x + swatch_w / 2, mid), sz.marker + sz.px, WHITE.filled()))?;
                     root.draw(&Circle::new((x + swatch_w / 2, mid), sz.marker, color.filled()))?;
                 }
             }
-            root.draw(&Text::new(e.label.clone(), (x + swatch_w + 6, y), lf.clone()))?;
+            root.draw(&Text::new(e.label.clone(), (x + swatch_w + 6 * sz.px as i32, y), lf.clone()))?;
             x += need + gap;
         }
         y += row;
@@ -195,8 +195,8 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
         .x_labels(xa.ticks.len() + 1)
         .y_labels(ya.ticks.len() + 1)
         .max_light_lines(0)
-        .bold_line_style(style::GRID.stroke_width(1))
-        .axis_style(style::AXIS.stroke_width(1))
+        .bold_line_style(style::GRID.stroke_width(sz.px))
+        .axis_style(style::AXIS.stroke_width(sz.px))
         .x_label_formatter(&xfmt)
         .y_label_formatter(&yfmt)
         .label_style(font(sz.tick, &style::TEXT))
@@ -205,7 +205,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
         .y_desc(c.y_desc.clone())
         .draw()?;
 
-    let zero = RGBColor(165, 165, 165).stroke_width(1);
+    let zero = RGBColor(165, 165, 165).stroke_width(sz.px);
     if c.zero_lines {
         if ya.min < 0.0 && ya.max > 0.0 {
             chart.draw_series(std::iter::once(PathElement::new(vec![(xa.min, 0.0), (xa.max, 0.0)], zero)))?;
@@ -219,7 +219,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
         let (x0, x1) = b.x.unwrap_or((xa.min, xa.max));
         let (y0, y1) = (b.y.0.max(ya.min), b.y.1.min(ya.max));
         chart.draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], style::TARGET_FILL.filled())))?;
-        let edge = style::TARGET_EDGE.stroke_width(1);
+        let edge = style::TARGET_EDGE.stroke_width(sz.px);
         for yv in [b.y.0, b.y.1] {
             if yv >= ya.min && yv <= ya.max {
                 chart.draw_series(std::iter::once(PathElement::new(vec![(x0, yv), (x1, yv)], edge)))?;
@@ -244,7 +244,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
     }
     for s in &c.series {
         if let Some(p) = s.design_point {
-            chart.draw_series(std::iter::once(Circle::new(p, sz.marker + 2, WHITE.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new(p, sz.marker + 2 * sz.px, WHITE.filled())))?;
             chart.draw_series(std::iter::once(Circle::new(p, sz.marker, s.color.filled())))?;
         }
     }

@@ -335,9 +335,10 @@ fn paint<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     fig: &Figure,
     size: (u32, u32),
+    supersample: u32,
     bitmap: bool,
 ) -> lines::DrawResult<(), DB> {
-    let sz = style::Sizes::for_chart(size.0, size.1);
+    let sz = style::Sizes::for_chart(size.0, size.1).scaled(supersample);
     match fig {
         Figure::Lines(c) => lines::draw(root, c, &sz)?,
         Figure::Heat(h) => surface::draw(root, h, &sz, bitmap)?,
@@ -345,17 +346,40 @@ fn paint<DB: DrawingBackend>(
     root.present()
 }
 
+/// Bitmaps are drawn at this many times their size and averaged down: plotters' bitmap backend
+/// does not anti-alias lines, and a 2 × 2 box filter gives smooth curves and text, exactly and the
+/// same on every machine.
+const SUPERSAMPLE: u32 = 2;
+
 /// Draws a figure into an RGB image of `size` px.
 pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError> {
     check_size(size)?;
     style::ensure_font();
     let (w, h) = size;
-    let mut buf = vec![255u8; w as usize * h as usize * 3];
+    let k = SUPERSAMPLE;
+    let (bw, bh) = (w * k, h * k);
+    let mut buf = vec![255u8; bw as usize * bh as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        paint(&root, fig, size, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+        let root = BitMapBackend::with_buffer(&mut buf, (bw, bh)).into_drawing_area();
+        paint(&root, fig, size, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
-    Ok(RgbImage::from_raw(w, h, buf).expect("buffer sized w × h × 3"))
+    let mut out = vec![0u8; w as usize * h as usize * 3];
+    let n = (k * k) as u32;
+    for y in 0..h as usize {
+        for x in 0..w as usize {
+            for c in 0..3 {
+                let mut sum = 0u32;
+                for dy in 0..k as usize {
+                    let row = (y * k as usize + dy) * bw as usize;
+                    for dx in 0..k as usize {
+                        sum += buf[(row + x * k as usize + dx) * 3 + c] as u32;
+                    }
+                }
+                out[(y * w as usize + x) * 3 + c] = ((sum + n / 2) / n) as u8;
+            }
+        }
+    }
+    Ok(RgbImage::from_raw(w, h, out).expect("buffer sized w × h × 3"))
 }
 
 /// Draws a figure as an SVG document of `size` px.
@@ -365,7 +389,7 @@ pub fn render_svg(fig: &Figure, size: (u32, u32)) -> Result<String, PlotError> {
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-        paint(&root, fig, size, false).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+        paint(&root, fig, size, 1, false).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
     Ok(s)
 }

@@ -66,9 +66,26 @@ pub struct Sizes {
     pub legend: f64,
     pub line: u32,
     pub marker: u32,
+    /// One device pixel of the final image, in drawing pixels (the supersampling factor).
+    pub px: u32,
 }
 
 impl Sizes {
+    /// Every size multiplied by `k` (drawing at `k`× for supersampling).
+    pub fn scaled(self, k: u32) -> Sizes {
+        let f = k as f64;
+        Sizes {
+            title: self.title * f,
+            subtitle: self.subtitle * f,
+            axis_desc: self.axis_desc * f,
+            tick: self.tick * f,
+            legend: self.legend * f,
+            line: self.line * k,
+            marker: self.marker * k,
+            px: self.px * k,
+        }
+    }
+
     /// Sizes for a chart `w × h` px: the defaults at 800 × 560, scaled by the smaller ratio and
     /// clamped so small thumbnails stay legible and posters do not shout.
     pub fn for_chart(w: u32, h: u32) -> Sizes {
@@ -81,6 +98,7 @@ impl Sizes {
             legend: (15.0 * s).round(),
             line: (3.0 * s).round().max(1.0) as u32,
             marker: (6.0 * s).round().max(3.0) as u32,
+            px: 1,
         }
     }
 }

@@ -238,7 +238,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
         .disable_mesh()
         .x_labels(xa.ticks.len() + 1)
         .y_labels(ya.ticks.len() + 1)
-        .axis_style(style::AXIS.stroke_width(1))
+        .axis_style(style::AXIS.stroke_width(sz.px))
         .x_label_formatter(&xfmt)
         .y_label_formatter(&yfmt)
         .label_style(font(sz.tick))
@@ -252,17 +252,17 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     // plotters anti-aliases 1 px lines per segment and short segments then look dashed.
     for (level, segs) in &h.contours {
         let color = if norm(*level) > 0.45 { style::CONTOUR } else { WHITE };
-        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(2))))?;
+        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(2 * sz.px))))?;
     }
     if let Some((_, segs, dp)) = &h.baseline {
-        let st = style::BASELINE.stroke_width(2);
+        let st = style::BASELINE.stroke_width(2 * sz.px);
         chart.draw_series(segs.iter().filter(|s| inside(s.0) && inside(s.1)).map(|&(a, b)| PathElement::new(vec![a, b], st)))?;
         if inside(*dp) {
-            chart.draw_series(std::iter::once(Circle::new(*dp, sz.marker + 2, WHITE.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new(*dp, sz.marker + 2 * sz.px, WHITE.filled())))?;
             chart.draw_series(std::iter::once(Circle::new(*dp, sz.marker, style::BASELINE.filled())))?;
         }
     }
-    chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker + 2, WHITE.filled())))?;
+    chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker + 2 * sz.px, WHITE.filled())))?;
     chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker, style::DESIGN.filled())))?;
 
     draw_colour_bar(&bar_area, h, sz, x_area)
@@ -295,11 +295,11 @@ fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, h: &HeatMa
         .y_labels(s.ticks.len() + 1)
         .y_label_formatter(&fmt)
         .label_style(font.clone())
-        .axis_style(style::AXIS.stroke_width(1))
+        .axis_style(style::AXIS.stroke_width(sz.px))
         .draw()?;
     // Level marks across the bar, matching the contour lines.
     for (level, _) in &h.contours {
-        bar.draw_series(std::iter::once(PathElement::new(vec![(0.0, *level), (1.0, *level)], style::CONTOUR.stroke_width(1))))?;
+        bar.draw_series(std::iter::once(PathElement::new(vec![(0.0, *level), (1.0, *level)], style::CONTOUR.stroke_width(sz.px))))?;
     }
     let (_, py) = bar.plotting_area().get_pixel_range();
     let cy = (py.start + py.end) / 2 - cap.get_base_pixel().1;
