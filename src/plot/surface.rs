@@ -209,11 +209,18 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     // The fill first, then the mesh's ticks and labels over it.
     if bitmap {
         let (px, py) = chart.plotting_area().get_pixel_range();
-        for y in py.clone() {
+        // The field is smooth: one sample per final pixel (a block of `sz.px` drawing pixels).
+        let k = sz.px.max(1) as i32;
+        for y in py.clone().step_by(k as usize) {
             let dy = ya.max - (y - py.start) as f64 / (py.end - py.start - 1).max(1) as f64 * (ya.max - ya.min);
-            for x in px.clone() {
+            for x in px.clone().step_by(k as usize) {
                 let dx = xa.min + (x - px.start) as f64 / (px.end - px.start - 1).max(1) as f64 * (xa.max - xa.min);
-                root.draw_pixel((x, y), &colormap(norm(sample(h, dx, dy))))?;
+                let c = colormap(norm(sample(h, dx, dy)));
+                for yy in y..(y + k).min(py.end) {
+                    for xx in x..(x + k).min(px.end) {
+                        root.draw_pixel((xx, yy), &c)?;
+                    }
+                }
             }
         }
     } else {
