@@ -548,7 +548,7 @@ impl RackSlice<'_> {
         (a.min(b), a.max(b))
     }
 
-    /// The pose at `travel`: λ solved by Brent's method on the closed form, to W_z within 1e-11 mm.
+    /// The pose at `travel`: λ solved by Brent's method on the closed form, to full precision.
     pub fn pose_at_travel(&self, travel: Real) -> Result<Pose, PoseError> {
         if !travel.is_finite() {
             return Err(PoseError::NotFinite { what: "travel" });
@@ -613,7 +613,7 @@ impl RackSlice<'_> {
             }
             let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
             let m = 0.5 * (c - b);
-            if m.abs() <= tol || fb.abs() < 1e-11 {
+            if m.abs() <= tol || fb == 0.0 {
                 break;
             }
             if e.abs() >= tol && fa.abs() > fb.abs() {
