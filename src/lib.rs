@@ -17,6 +17,8 @@ pub mod kinematics;
 pub mod math;
 pub mod output;
 pub mod plot;
+pub mod render;
+pub mod scene;
 pub mod sweep;
 
 pub use design::{Design, DesignError};

@@ -11,3 +11,4 @@ mod reference;
 #[allow(dead_code)]
 mod support;
 mod plot;
+mod render;
