@@ -82,6 +82,9 @@ pub enum Command {
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
     #[command(after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance 8/0.1% --diff-out diff.png\nTOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255);\nthe images match when at most FRACTION of the pixels differ (0.001 or 0.1%).")]
     Diff(DiffArgs),
+    /// The design report: a self-contained index.html, a one-page report.png, summary.json, sweep.csv and every image.
+    #[command(after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d).")]
+    Report(ReportArgs),
 }
 
 #[derive(Debug, Args)]
@@ -135,6 +138,24 @@ pub struct SurfaceArgs {
     pub rack: Option<Values>,
     #[command(flatten)]
     pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// A second design to compare with: every chart overlays both, the tables show both and the deltas.
+    #[arg(long, value_name = "OTHER.yaml")]
+    pub baseline: Option<PathBuf>,
+    /// The report folder, written whole or not at all (an existing report there is replaced).
+    #[arg(short, long, value_name = "DIR")]
+    pub output: PathBuf,
+    /// Leave out the 3D views (no graphics adapter needed); the page says they were skipped.
+    #[arg(long)]
+    pub no_3d: bool,
+    /// No progress on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 /// The values of a range flag.
@@ -344,6 +365,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Plot(a) => plot(&a),
         Command::Render(a) => render(&a),
         Command::Diff(a) => diff(&a),
+        Command::Report(a) => report(&a),
     }
 }
 
@@ -528,4 +550,20 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
     wishbone::output::write_bytes_atomic(&out, &png).with_context(|| format!("cannot write {}", out.display())).map_err(bad_input)?;
     println!("differ: {}; diff image {}", c.summary(&a.tolerance), out.display());
     Ok(Outcome::CheckFailed)
+}
+
+fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
+    use wishbone::report::{self, progress::{Mode, Progress}, Options};
+    let progress = Progress::new(Mode::detect(a.quiet));
+    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d };
+    let fail = |e: report::ReportError| {
+        progress.abandon();
+        Failure { code: e.exit_code(), source: e.into() }
+    };
+    let r = report::build(&opts, &progress).map_err(fail)?;
+    progress.step("writing");
+    report::write(&a.output, &r).map_err(fail)?;
+    let (met, total) = (r.main.targets_met(), r.main.targets.len());
+    progress.finish(&format!("{} written; {met} of {total} targets met", a.output.display()));
+    Ok(if r.all_targets_met() { Outcome::Ok } else { Outcome::CheckFailed })
 }

@@ -18,6 +18,7 @@ pub mod math;
 pub mod output;
 pub mod plot;
 pub mod render;
+pub mod report;
 pub mod scene;
 pub mod sweep;
 

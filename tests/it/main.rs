@@ -12,3 +12,4 @@ mod reference;
 mod support;
 mod plot;
 mod render;
+mod report;

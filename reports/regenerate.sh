@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Regenerates reports/<design>/ for every design in designs/ (the example reports are committed;
+# `cargo test` checks they are current). Run from anywhere:
+#   reports/regenerate.sh
+# The renders are made with software Vulkan pinned (as CI has it), so they match across machines
+# within the tests' image tolerance. A design whose target fails (exit 1) still gets its report.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
+cargo build --release --quiet
+for design in designs/*.yaml; do
+  stem="$(basename "$design" .yaml)"
+  status=0
+  target/release/wishbone report "$design" -o "reports/$stem" --quiet || status=$?
+  if [ "$status" -gt 1 ]; then
+    echo "reports/regenerate.sh: wishbone report $design failed (exit $status)" >&2
+    exit "$status"
+  fi
+  echo "reports/$stem"
+done

@@ -1,0 +1,410 @@
+//! `index.html` from a minijinja template compiled into the binary (`templates/report.html`).
+//!
+//! The template stays dumb: it is fed a [`Serialize`] context of pre-formatted strings, and
+//! minijinja escapes every value (auto-escape is on for `.html` templates). The one exception is
+//! an image's `src`: a `data:image/png;base64,…` URI built here from base64's own alphabet, passed
+//! as a safe string so the escaper does not turn each `/` into `&#x2f;` (6 % more bytes).
+//!
+//! Images are PNG data URIs, not SVG: a PNG has the embedded font's exact pixels in every viewer
+//! (an SVG's text falls back to whatever sans-serif the viewer has), the page shows the very bytes
+//! written beside it under `charts/` and `views/`, and the heat maps would be thousands of SVG
+//! rectangles each.
+
+use super::summary::moved;
+use super::{
+    display, fixed, range_text, scope_text, Analysis, ChartImage, Group, ReportError, Views,
+    KEY_METRICS, VERSION,
+};
+use crate::kinematics::columns;
+use crate::plot::Chart;
+use base64::Engine;
+use minijinja::{Environment, Value};
+use serde::Serialize;
+
+const TEMPLATE: &str = include_str!("templates/report.html");
+
+/// What the page is made from.
+pub struct PageInput<'a> {
+    pub main: &'a Analysis,
+    pub baseline: Option<&'a Analysis>,
+    pub views: &'a Views,
+    pub charts: &'a [ChartImage],
+    pub skipped_charts: &'a [(Chart, String)],
+}
+
+#[derive(Serialize)]
+struct Page {
+    title: String,
+    version: &'static str,
+    design: Ident,
+    baseline: Option<Ident>,
+    verdict: Verdict,
+    targets: Vec<TargetRow>,
+    hardpoints: Vec<HardpointRow>,
+    moved: usize,
+    key_metrics: Vec<MetricRow>,
+    all_metrics: Vec<MetricRow>,
+    views: Vec<Img>,
+    views_skipped: Option<String>,
+    groups: Vec<ChartGroup>,
+    skipped_charts: Vec<Skipped>,
+    sweep_note: String,
+    /// Whether the design has a rack sweep (front): the tables' "over rack" column.
+    has_rack: bool,
+}
+
+#[derive(Serialize)]
+struct Ident {
+    name: String,
+    file: String,
+    sha256: String,
+    axle: &'static str,
+}
+
+#[derive(Serialize)]
+struct Verdict {
+    text: String,
+    detail: String,
+    class: &'static str,
+}
+
+#[derive(Serialize)]
+struct TargetRow {
+    status: &'static str,
+    class: &'static str,
+    label: &'static str,
+    quantity: &'static str,
+    scope: &'static str,
+    range: String,
+    value: String,
+    worst: String,
+    baseline: Option<String>,
+}
+
+#[derive(Serialize)]
+struct HardpointRow {
+    name: &'static str,
+    symbol: &'static str,
+    description: &'static str,
+    xyz: [String; 3],
+    base: Option<[String; 3]>,
+    delta: Option<[String; 3]>,
+    distance: Option<String>,
+    moved: bool,
+}
+
+#[derive(Serialize)]
+struct MetricRow {
+    label: &'static str,
+    name: &'static str,
+    unit: &'static str,
+    design: String,
+    travel: String,
+    rack: String,
+    baseline: Option<String>,
+    delta: Option<String>,
+    changed: bool,
+}
+
+#[derive(Serialize)]
+struct Img {
+    title: String,
+    caption: String,
+    file: String,
+    src: Value,
+    width: u32,
+    height: u32,
+}
+
+#[derive(Serialize)]
+struct ChartGroup {
+    id: &'static str,
+    title: &'static str,
+    charts: Vec<Img>,
+}
+
+#[derive(Serialize)]
+struct Skipped {
+    name: &'static str,
+    reason: String,
+}
+
+fn data_uri(png: &[u8]) -> Value {
+    let b64 = base64::engine::general_purpose::STANDARD.encode(png);
+    // Only [A-Za-z0-9+/=] follows the prefix: nothing to escape in an attribute.
+    Value::from_safe_string(format!("data:image/png;base64,{b64}"))
+}
+
+/// Width and height from a PNG's IHDR (the page gives every image its size, so the layout does
+/// not jump while it loads).
+fn png_size(png: &[u8]) -> (u32, u32) {
+    let be = |i: usize| {
+        png.get(i..i + 4)
+            .map_or(0, |b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    (be(16), be(20))
+}
+
+fn ident(a: &Analysis) -> Ident {
+    let id = &a.identity;
+    Ident {
+        name: id.name.clone(),
+        file: id.file.clone(),
+        sha256: id.sha256.clone(),
+        axle: id.axle.as_str(),
+    }
+}
+
+fn hardpoint_info(name: &str) -> (&'static str, &'static str) {
+    match name {
+        "upper_front" => ("UF", "upper arm chassis pivot, front"),
+        "upper_rear" => ("UR", "upper arm chassis pivot, rear"),
+        "upper_ball" => ("KU", "upper ball joint"),
+        "lower_front" => ("DF", "lower arm chassis pivot, front"),
+        "lower_rear" => ("DR", "lower arm chassis pivot, rear"),
+        "lower_ball" => ("KD", "lower ball joint"),
+        "tie_rod_inner" => (
+            "RAT",
+            "tie rod, inner joint (rack end or chassis, at rack 0)",
+        ),
+        "tie_rod_outer" => ("WCT", "tie rod, outer joint on the knuckle"),
+        "wheel_center" => ("W", "wheel centre"),
+        _ => ("", ""),
+    }
+}
+
+fn mm(v: f64) -> String {
+    fixed(v, "mm")
+}
+
+fn hardpoints(main: &Analysis, base: Option<&Analysis>) -> Vec<HardpointRow> {
+    let moved_names = base.map(|b| moved(main, b)).unwrap_or_default();
+    main.hardpoints
+        .iter()
+        .map(|(name, p)| {
+            let (symbol, description) = hardpoint_info(name);
+            let bp = base.and_then(|b| {
+                b.hardpoints
+                    .iter()
+                    .find(|(k, _)| k == name)
+                    .map(|(_, q)| *q)
+            });
+            HardpointRow {
+                name,
+                symbol,
+                description,
+                xyz: [mm(p.x), mm(p.y), mm(p.z)],
+                base: bp.map(|q| [mm(q.x), mm(q.y), mm(q.z)]),
+                delta: bp.map(|q| [mm(p.x - q.x), mm(p.y - q.y), mm(p.z - q.z)]),
+                distance: bp.map(|q| mm((p - q).norm())),
+                moved: moved_names.contains(name),
+            }
+        })
+        .collect()
+}
+
+fn range(r: Option<(f64, f64)>, unit: &str) -> String {
+    r.map_or_else(
+        || "—".to_string(),
+        |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)),
+    )
+}
+
+fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[&str]>) -> Vec<MetricRow> {
+    let quantities: Vec<_> = match names {
+        Some(n) => n.iter().filter_map(|k| main.quantity(k)).collect(),
+        None => main.quantities.iter().collect(),
+    };
+    quantities
+        .into_iter()
+        .map(|q| {
+            let unit = q.column.unit;
+            let bv = base
+                .and_then(|b| b.quantity(q.column.name))
+                .and_then(|bq| bq.design);
+            let delta = match (q.design, bv) {
+                (Some(a), Some(b)) => Some(a - b),
+                _ => None,
+            };
+            MetricRow {
+                label: q.column.label,
+                name: q.column.name,
+                unit,
+                design: q.design.map_or_else(|| "—".to_string(), |v| fixed(v, unit)),
+                travel: range(q.travel, unit),
+                rack: range(q.rack, unit),
+                baseline: base.map(|_| bv.map_or_else(|| "—".to_string(), |v| fixed(v, unit))),
+                delta: base.map(|_| delta.map_or_else(|| "—".to_string(), |d| fixed(d, unit))),
+                changed: delta.is_some_and(|d| fixed(d, unit) != fixed(0.0, unit)),
+            }
+        })
+        .collect()
+}
+
+fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
+    main.targets_failures_first()
+        .into_iter()
+        .map(|t| {
+            let c = columns::by_name(t.target.quantity);
+            let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
+            let any = t.min.is_finite();
+            let value = match () {
+                _ if !any => "no value".to_string(),
+                _ if t.min == t.max => format!("{} {unit}", fixed(t.min, unit)),
+                _ => format!("{} … {} {unit}", fixed(t.min, unit), fixed(t.max, unit)),
+            };
+            // The baseline's values over the same scope, for comparison.
+            let baseline = base.map(|b| match b.quantity(t.target.quantity) {
+                None => "—".to_string(),
+                Some(q) => match t.target.scope {
+                    crate::design::TargetScope::Design => q
+                        .design
+                        .map_or("—".into(), |v| format!("{} {unit}", fixed(v, unit))),
+                    crate::design::TargetScope::Travel => range(q.travel, unit),
+                    crate::design::TargetScope::Rack => range(q.rack, unit),
+                },
+            });
+            TargetRow {
+                status: if t.pass { "PASS" } else { "FAIL" },
+                class: if t.pass { "pass" } else { "fail" },
+                label,
+                quantity: t.target.quantity,
+                scope: scope_text(t.target.scope),
+                range: range_text(t.target.min, t.target.max, unit),
+                value: value.trim_end().to_string(),
+                worst: if any {
+                    format!("{} {unit}", fixed(t.worst(), unit))
+                        .trim_end()
+                        .to_string()
+                } else {
+                    "—".into()
+                },
+                baseline,
+            }
+        })
+        .collect()
+}
+
+/// The page as HTML.
+pub fn render(input: &PageInput) -> Result<String, ReportError> {
+    let main = input.main;
+    let (met, total) = (main.targets_met(), main.targets.len());
+    let verdict = match total {
+        0 => Verdict {
+            text: "No targets".into(),
+            detail: "The design file sets no targets.".into(),
+            class: "none",
+        },
+        _ if met == total => Verdict {
+            text: format!("{met} of {total} targets met"),
+            detail: "Every target passes.".into(),
+            class: "pass",
+        },
+        _ => Verdict {
+            text: format!("{met} of {total} targets met"),
+            detail: format!("{} failing; failures are listed first.", total - met),
+            class: "fail",
+        },
+    };
+    let (views, views_skipped) = match input.views {
+        Views::Rendered(v) => (
+            v.iter()
+                .map(|(v, png)| Img {
+                    title: v.title.to_string(),
+                    caption: v.caption.clone(),
+                    file: format!("views/{}.png", v.name),
+                    src: data_uri(png),
+                    width: v.image.width() / 2,
+                    height: v.image.height() / 2,
+                })
+                .collect(),
+            None,
+        ),
+        Views::Skipped(why) => (
+            Vec::new(),
+            Some(format!("3D views were not rendered: {why}.")),
+        ),
+    };
+    let groups = Group::ALL
+        .iter()
+        .map(|&g| ChartGroup {
+            id: match g {
+                Group::RideBump => "ride",
+                Group::Steering => "steering",
+                Group::RollAnti => "roll",
+                Group::Surface => "surface",
+            },
+            title: g.title(),
+            charts: input
+                .charts
+                .iter()
+                .filter(|c| c.group == g)
+                .map(|c| {
+                    let (w, h) = png_size(&c.png);
+                    let info = c.chart.info();
+                    Img {
+                        title: info.name.to_string(),
+                        caption: info.description.to_string(),
+                        file: format!("charts/{}.png", info.name),
+                        src: data_uri(&c.png),
+                        width: w / 2,
+                        height: h / 2,
+                    }
+                })
+                .collect(),
+        })
+        .filter(|g| !g.charts.is_empty())
+        .collect();
+    let (t0, t1) = main.travel_span;
+    let mut sweep_note = format!(
+        "Travel sweep: {} … {} mm wheel travel at rack 0, {} poses.",
+        display(t0),
+        display(t1),
+        crate::sweep::DEFAULT_POINTS
+    );
+    if let Some((r0, r1)) = main.rack_span {
+        sweep_note.push_str(&format!(
+            " Rack sweep: {} … {} mm at travel 0, {} poses.",
+            display(r0),
+            display(r1),
+            crate::sweep::DEFAULT_POINTS
+        ));
+    }
+    let page = Page {
+        title: format!("{} — wishbone report", main.identity.name),
+        version: VERSION,
+        design: ident(main),
+        baseline: input.baseline.map(ident),
+        verdict,
+        targets: targets(main, input.baseline),
+        hardpoints: hardpoints(main, input.baseline),
+        moved: input.baseline.map_or(0, |b| moved(main, b).len()),
+        key_metrics: metric_rows(main, input.baseline, Some(KEY_METRICS)),
+        all_metrics: metric_rows(main, input.baseline, None),
+        views,
+        views_skipped,
+        groups,
+        skipped_charts: input
+            .skipped_charts
+            .iter()
+            .map(|(c, r)| Skipped {
+                name: c.name(),
+                reason: r.clone(),
+            })
+            .collect(),
+        sweep_note,
+        has_rack: main.rack_span.is_some(),
+    };
+    let mut env = Environment::new();
+    env.add_template("report.html", TEMPLATE)
+        .map_err(template_error)?;
+    let t = env.get_template("report.html").map_err(template_error)?;
+    t.render(&page).map_err(template_error)
+}
+
+fn template_error(e: minijinja::Error) -> ReportError {
+    ReportError::Encode {
+        what: "index.html".into(),
+        message: format!("{e:#}"),
+    }
+}

@@ -1,0 +1,754 @@
+//! The design report (`wishbone report`): one folder a reviewer opens or CI publishes.
+//!
+//! The pipeline: inputs (a design, optionally a baseline) → an [`Analysis`] of each (plain data:
+//! identity, hardpoints, every SPEC §3 quantity at design with its extremes over the travel and
+//! rack sweeps, the targets) → images (the 3D views through [`views`], the charts through
+//! [`crate::plot`], the one-page sheet through [`sheet`]) → the files of the folder
+//! ([`html`], [`summary`], `sweep.csv`) → [`write`], which assembles them in a temporary folder
+//! beside the destination and renames it into place.
+//!
+//! The folder:
+//! - `index.html`: self-contained (images as PNG data URIs, CSS inline, no script);
+//! - `report.png`: the one-page sheet (A4 portrait at 150 dpi);
+//! - `summary.json`: the numbers, at full precision;
+//! - `sweep.csv`: the default travel sweep at rack 0 (the same rows as `wishbone sweep DESIGN`);
+//! - `views/<view>.png` and `charts/<chart>.png`: every image the page shows, as its own file.
+//!
+//! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
+//! order threads finish in.
+
+pub mod html;
+pub mod progress;
+pub mod sheet;
+pub mod summary;
+pub mod views;
+
+use crate::design::{Axle, Design, DesignError, TargetScope};
+use crate::kinematics::columns::{self, Column};
+use crate::kinematics::{Corner, Metrics, PoseError};
+use crate::math::{Point3, Real};
+use crate::plot::{self, Chart, PlotError, PlotInput, Subject};
+use crate::sweep::{evaluate_targets, write_csv, Sweep, TargetResult};
+use progress::Progress;
+use rayon::prelude::*;
+use std::io;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The wishbone version written into every report.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// Chart size on the page, px: shown at half size (520 CSS px), so 2 device px per CSS px; the
+/// plot style scales its fonts with the size, so the chart reads as the 800 × 560 default.
+pub const CHART_SIZE: (u32, u32) = (1040, 728);
+
+/// What to report on.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The design file.
+    pub design: PathBuf,
+    /// A second design to compare with (`--baseline`).
+    pub baseline: Option<PathBuf>,
+    /// Leave out the 3D views (no graphics adapter needed); the page says so.
+    pub no_3d: bool,
+}
+
+/// Why no report could be made.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    #[error("{0}")]
+    Design(#[from] DesignError),
+    #[error("{file}: {source}")]
+    Pose { file: String, source: PoseError },
+    #[error("{0}")]
+    Plot(#[from] PlotError),
+    #[error("{0}\nUse --no-3d for a report without the 3D views.")]
+    NoAdapter(String),
+    #[error("{0}")]
+    Render(String),
+    #[error("encoding {what} failed: {message}")]
+    Encode { what: String, message: String },
+    #[error("cannot write the report to {}: {source}", dir.display())]
+    Write { dir: PathBuf, source: io::Error },
+}
+
+impl ReportError {
+    /// SPEC §4's exit status: 3 when the machine cannot render, 2 for everything else (bad input,
+    /// or an output folder that cannot be written).
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            ReportError::NoAdapter(_) => 3,
+            _ => 2,
+        }
+    }
+}
+
+/// Where a design came from and which revision it is.
+#[derive(Debug, Clone)]
+pub struct Identity {
+    pub name: String,
+    /// The file, as given on the command line.
+    pub file: String,
+    /// SHA-256 of the file's bytes, hex.
+    pub sha256: String,
+    pub axle: Axle,
+}
+
+/// One SPEC §3 quantity of a design: its value at design and its extremes over the sweeps.
+#[derive(Debug, Clone)]
+pub struct Quantity {
+    pub column: &'static Column,
+    pub design: Option<Real>,
+    /// (min, max) over the default travel sweep (rack 0).
+    pub travel: Option<(Real, Real)>,
+    /// (min, max) over the default rack sweep (travel 0), front only.
+    pub rack: Option<(Real, Real)>,
+}
+
+/// Everything the report says about one design, as plain data.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub identity: Identity,
+    /// The eight hardpoints and the wheel centre W, by their design-file names.
+    pub hardpoints: Vec<(&'static str, Point3)>,
+    /// Every column that applies to the design, in catalogue order.
+    pub quantities: Vec<Quantity>,
+    /// The design's targets, in file order.
+    pub targets: Vec<TargetResult>,
+    /// (−droop, +bump) and the rack range, mm: the sweeps' spans.
+    pub travel_span: (Real, Real),
+    pub rack_span: Option<(Real, Real)>,
+}
+
+impl Analysis {
+    /// The quantity called `name`, if it applies to the design.
+    pub fn quantity(&self, name: &str) -> Option<&Quantity> {
+        self.quantities.iter().find(|q| q.column.name == name)
+    }
+
+    /// How many targets pass.
+    pub fn targets_met(&self) -> usize {
+        self.targets.iter().filter(|t| t.pass).count()
+    }
+
+    /// Targets in the order a reader needs them: failures first, then file order.
+    pub fn targets_failures_first(&self) -> Vec<&TargetResult> {
+        let mut v: Vec<&TargetResult> = self.targets.iter().collect();
+        v.sort_by_key(|t| t.pass); // stable: file order within each group
+        v
+    }
+}
+
+fn extremes(values: impl Iterator<Item = Real>) -> Option<(Real, Real)> {
+    values.fold(None, |acc, v| match acc {
+        None => Some((v, v)),
+        Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+    })
+}
+
+/// Analyses one design from its sweeps.
+pub fn analyse(
+    design: &Design,
+    corner: &Corner,
+    travel: &Sweep,
+    rack: Option<&Sweep>,
+) -> Result<Analysis, ReportError> {
+    let pose_err = |source: PoseError| ReportError::Pose {
+        file: design.file.clone(),
+        source,
+    };
+    let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
+    let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)));
+    let quantities = columns::for_design(design.axle, design.vehicle.is_some())
+        .into_iter()
+        .map(|c| Quantity {
+            column: c,
+            design: c.value(&at_design),
+            travel: over(travel, c),
+            rack: rack.and_then(|r| over(r, c)),
+        })
+        .collect();
+    let mut hardpoints: Vec<(&'static str, Point3)> = design.hardpoints.named().to_vec();
+    hardpoints.push(("wheel_center", design.wheel.center));
+    Ok(Analysis {
+        identity: Identity {
+            name: design.name.clone(),
+            file: design.file.clone(),
+            sha256: design.content_hash(),
+            axle: design.axle,
+        },
+        hardpoints,
+        quantities,
+        targets: evaluate_targets(design, corner).map_err(pose_err)?,
+        travel_span: (-design.travel.droop, design.travel.bump),
+        rack_span: design.rack.map(|r| (r.min, r.max)),
+    })
+}
+
+/// How the charts are grouped on the page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Group {
+    RideBump,
+    Steering,
+    RollAnti,
+    Surface,
+}
+
+impl Group {
+    pub const ALL: [Group; 4] = [
+        Group::RideBump,
+        Group::Steering,
+        Group::RollAnti,
+        Group::Surface,
+    ];
+
+    pub fn title(self) -> &'static str {
+        match self {
+            Group::RideBump => "Ride and bump",
+            Group::Steering => "Steering",
+            Group::RollAnti => "Roll and anti-geometry",
+            Group::Surface => "Kinematic surface",
+        }
+    }
+
+    /// The charts of the group, in page order.
+    pub fn charts(self) -> &'static [Chart] {
+        use Chart::*;
+        match self {
+            Group::RideBump => &[
+                Camber,
+                Toe,
+                Caster,
+                Kpi,
+                CamberGain,
+                HalfTrack,
+                WheelbaseChange,
+                PathFront,
+                PathSide,
+            ],
+            Group::Steering => &[
+                SteerAngle,
+                Ackermann,
+                SteerRatio,
+                CamberSteer,
+                CasterSteer,
+                ScrubRadius,
+                Trail,
+            ],
+            Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
+            Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
+        }
+    }
+}
+
+/// The six charts on the sheet: the first six of these that apply.
+const SHEET_CHARTS: &[Chart] = &[
+    Chart::Camber,
+    Chart::Toe,
+    Chart::RollCentre,
+    Chart::SteerAngle,
+    Chart::Ackermann,
+    Chart::AntiDive,
+    Chart::AntiSquat,
+    Chart::Caster,
+    Chart::CamberGain,
+    Chart::HalfTrack,
+    Chart::ScrubRadius,
+    Chart::Kpi,
+];
+
+/// The rows of the key-metric table (page and sheet), by column name; those that do not apply are
+/// left out.
+pub const KEY_METRICS: &[&str] = &[
+    "camber_deg",
+    "toe_deg",
+    "caster_deg",
+    "kpi_deg",
+    "scrub_radius_mm",
+    "trail_mm",
+    "kingpin_offset_wc_mm",
+    "camber_gain_deg_per_mm",
+    "bump_steer_deg_per_mm",
+    "roll_center_z_mm",
+    "roll_center_geometric_z_mm",
+    "anti_dive_pct",
+    "anti_squat_pct",
+    "ackermann_pct",
+    "steer_ratio_deg_per_mm",
+];
+
+/// A chart as the page shows it.
+#[derive(Debug, Clone)]
+pub struct ChartImage {
+    pub chart: Chart,
+    pub group: Group,
+    pub png: Vec<u8>,
+}
+
+/// The 3D views, or why there are none.
+#[derive(Debug, Clone)]
+pub enum Views {
+    Rendered(Vec<(views::ViewImage, Vec<u8>)>),
+    Skipped(String),
+}
+
+/// A file of the report folder: its path relative to the folder, and its bytes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct OutFile {
+    pub path: String,
+    pub bytes: Vec<u8>,
+}
+
+/// A finished report: the analyses and every file of the folder, in a fixed order.
+#[derive(Debug, Clone)]
+pub struct Report {
+    pub main: Analysis,
+    pub baseline: Option<Analysis>,
+    pub files: Vec<OutFile>,
+}
+
+impl Report {
+    /// Whether every target of the design passes (exit 0; else 1).
+    pub fn all_targets_met(&self) -> bool {
+        self.main.targets.iter().all(|t| t.pass)
+    }
+}
+
+/// PNG bytes of an RGB image, compressed hard (the reports are committed and regenerated, so
+/// bytes matter more than the few milliseconds) with no metadata.
+pub fn encode_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    use image::ImageEncoder;
+    let mut out = Vec::new();
+    PngEncoder::new_with_quality(&mut out, CompressionType::Best, FilterType::Adaptive)
+        .write_image(
+            img.as_raw(),
+            img.width(),
+            img.height(),
+            image::ExtendedColorType::Rgb8,
+        )
+        .map_err(|e| ReportError::Encode {
+            what: "a PNG".into(),
+            message: e.to_string(),
+        })?;
+    Ok(out)
+}
+
+/// Drops the alpha channel of an opaque picture (the renders are opaque on white).
+pub fn to_rgb(img: &image::RgbaImage) -> image::RgbImage {
+    image::DynamicImage::ImageRgba8(img.clone()).to_rgb8()
+}
+
+/// Builds the whole report in memory: sweeps, views, charts, sheet, page, summary.
+pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError> {
+    let main_design = Design::load(&opts.design)?;
+    let main_corner = Corner::new(&main_design)?;
+    let baseline = match &opts.baseline {
+        Some(p) => {
+            let d = Design::load(p)?;
+            let c = Corner::new(&d)?;
+            Some((d, c))
+        }
+        None => None,
+    };
+
+    // Open the device first: without one (and without --no-3d) nothing else is worth doing.
+    let renderer = if opts.no_3d {
+        None
+    } else {
+        Some(views::ViewRenderer::open().map_err(|e| ReportError::NoAdapter(e.to_string()))?)
+    };
+
+    let applicable = |d: &Design| {
+        Group::ALL
+            .iter()
+            .flat_map(|g| g.charts().iter().map(move |c| (*g, *c)))
+            .filter(|(_, c)| c.not_applicable(d).is_none())
+            .collect::<Vec<_>>()
+    };
+    let charts_wanted = applicable(&main_design);
+    let view_count = if renderer.is_some() {
+        views::count(&main_design) + 1
+    } else {
+        0
+    };
+    progress.start(3 + view_count + charts_wanted.len() + 3);
+
+    progress.step("sweeps");
+    let pose_err = |d: &Design| {
+        let file = d.file.clone();
+        move |source: PoseError| ReportError::Pose {
+            file: file.clone(),
+            source,
+        }
+    };
+    let sweeps = |d: &Design, c: &Corner| -> Result<(Sweep, Option<Sweep>), ReportError> {
+        let t = Sweep::travel(c, d).map_err(pose_err(d))?;
+        let r = Sweep::rack(c, d).transpose().map_err(pose_err(d))?;
+        Ok((t, r))
+    };
+    let (main_travel, main_rack) = sweeps(&main_design, &main_corner)?;
+    let main = analyse(&main_design, &main_corner, &main_travel, main_rack.as_ref())?;
+    let mut sweep_csv = Vec::new();
+    write_csv(&main_travel, &mut sweep_csv).map_err(|e| ReportError::Encode {
+        what: "sweep.csv".into(),
+        message: e.to_string(),
+    })?;
+    progress.advance();
+
+    progress.step("baseline");
+    let (base_analysis, base_subject) = match baseline {
+        Some((d, c)) => {
+            let (t, r) = sweeps(&d, &c)?;
+            let a = analyse(&d, &c, &t, r.as_ref())?;
+            (
+                Some(a),
+                Some(Arc::new(Subject::new(d, c).with_travel_sweep(t))),
+            )
+        }
+        None => (None, None),
+    };
+    progress.advance();
+
+    let main_subject = Arc::new(
+        Subject::new(main_design.clone(), main_corner.clone()).with_travel_sweep(main_travel),
+    );
+    let input = PlotInput {
+        main: main_subject,
+        baseline: base_subject,
+    };
+    let sheet_charts: Vec<Chart> = SHEET_CHARTS
+        .iter()
+        .copied()
+        .filter(|c| c.not_applicable(&main_design).is_none())
+        .take(6)
+        .collect();
+
+    // The views (one device, frame after frame) on one thread while the charts draw on the rest.
+    let (views, charts) = rayon::join(
+        || -> Result<(Views, Option<image::RgbImage>), ReportError> {
+            let Some(r) = &renderer else {
+                return Ok((
+                    Views::Skipped(
+                        "the report was made with --no-3d, so the 3D views were not rendered"
+                            .into(),
+                    ),
+                    None,
+                ));
+            };
+            progress.step("3D views");
+            let imgs = r
+                .render_all(&main_design, &main_corner, |_| progress.advance())
+                .map_err(view_error)?;
+            let sheet_iso = r
+                .iso(&main_design, &main_corner, sheet::ISO_SIZE)
+                .map_err(view_error)?;
+            progress.advance();
+            let encoded = imgs
+                .into_par_iter()
+                .map(|v| {
+                    let png = encode_png(&to_rgb(&v.image))?;
+                    Ok((v, png))
+                })
+                .collect::<Result<Vec<_>, ReportError>>()?;
+            Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso))))
+        },
+        || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
+            progress.step("charts");
+            let page = charts_wanted
+                .par_iter()
+                .map(|&(group, chart)| {
+                    let fig = plot::figure(chart, &input)?;
+                    let img = plot::render_rgb(&fig, CHART_SIZE)?;
+                    let png = encode_png(&img)?;
+                    progress.advance();
+                    Ok(ChartImage { chart, group, png })
+                })
+                .collect::<Result<Vec<_>, ReportError>>()?;
+            let small = sheet_charts
+                .par_iter()
+                .map(|&c| {
+                    Ok(plot::render_rgb(
+                        &plot::figure(c, &input)?,
+                        sheet::CHART_SIZE,
+                    )?)
+                })
+                .collect::<Result<Vec<_>, ReportError>>()?;
+            Ok((page, small))
+        },
+    );
+    let (views, sheet_iso) = views?;
+    let (charts, sheet_chart_images) = charts?;
+
+    progress.step("sheet");
+    let sheet_img = sheet::compose(
+        &main,
+        base_analysis.as_ref(),
+        sheet_iso.as_ref(),
+        &sheet_chart_images,
+    );
+    let sheet_png = encode_png(&sheet_img)?;
+    progress.advance();
+
+    progress.step("page and summary");
+    let skipped_charts: Vec<(Chart, String)> = Group::ALL
+        .iter()
+        .flat_map(|g| g.charts().iter())
+        .filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r)))
+        .collect();
+    let page = html::render(&html::PageInput {
+        main: &main,
+        baseline: base_analysis.as_ref(),
+        views: &views,
+        charts: &charts,
+        skipped_charts: &skipped_charts,
+    })?;
+    let summary = summary::to_json(&main, base_analysis.as_ref());
+    progress.advance();
+
+    let mut files = vec![
+        OutFile {
+            path: "index.html".into(),
+            bytes: page.into_bytes(),
+        },
+        OutFile {
+            path: "report.png".into(),
+            bytes: sheet_png,
+        },
+        OutFile {
+            path: "summary.json".into(),
+            bytes: summary.into_bytes(),
+        },
+        OutFile {
+            path: "sweep.csv".into(),
+            bytes: sweep_csv,
+        },
+    ];
+    if let Views::Rendered(v) = &views {
+        files.extend(v.iter().map(|(v, png)| OutFile {
+            path: format!("views/{}.png", v.name),
+            bytes: png.clone(),
+        }));
+    }
+    files.extend(charts.iter().map(|c| OutFile {
+        path: format!("charts/{}.png", c.chart.name()),
+        bytes: c.png.clone(),
+    }));
+    Ok(Report {
+        main,
+        baseline: base_analysis,
+        files,
+    })
+}
+
+fn view_error(e: views::ViewError) -> ReportError {
+    match e {
+        views::ViewError::NoAdapter(m) => ReportError::NoAdapter(m),
+        views::ViewError::Pose { file, source } => ReportError::Pose { file, source },
+        e @ views::ViewError::Render { .. } => ReportError::Render(e.to_string()),
+    }
+}
+
+/// Writes `report`'s files as the folder `dir` (see [`write_entries`]).
+pub fn write(dir: &Path, report: &Report) -> Result<(), ReportError> {
+    write_entries(
+        dir,
+        report
+            .files
+            .iter()
+            .map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))),
+    )
+    .map_err(|source| ReportError::Write {
+        dir: dir.to_path_buf(),
+        source,
+    })
+}
+
+/// Whether an existing folder may be replaced: empty, or a report (it has `index.html` and
+/// `summary.json`). Anything else is someone's folder, and `-o` pointing at it is a mistake.
+fn replaceable(dir: &Path) -> io::Result<bool> {
+    if !dir.is_dir() {
+        return Ok(false);
+    }
+    let empty = std::fs::read_dir(dir)?.next().is_none();
+    Ok(empty || (dir.join("index.html").is_file() && dir.join("summary.json").is_file()))
+}
+
+/// Writes the folder `dir` from `entries` (relative path, bytes) whole or not at all.
+///
+/// The files go into a temporary folder beside `dir` (same file system, so the rename is
+/// atomic), each synced; then an existing `dir` is moved aside, the new folder renamed into its
+/// place and the old one removed. Until the first rename nothing at `dir` changes, so an error in
+/// any entry (the iterator may yield one) leaves an old report untouched and no temporary folder
+/// behind. An existing `dir` that is neither empty nor a report is refused.
+pub fn write_entries<'a>(
+    dir: &Path,
+    entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>,
+) -> io::Result<()> {
+    let name = dir
+        .file_name()
+        .and_then(|n| n.to_str())
+        .filter(|n| !n.is_empty() && *n != "." && *n != "..")
+        .ok_or_else(|| {
+            io::Error::new(
+                io::ErrorKind::InvalidInput,
+                "the output must name a folder (not `.`, `..` or `/`)",
+            )
+        })?;
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let exists = dir.symlink_metadata().is_ok();
+    if exists && !replaceable(dir)? {
+        return Err(io::Error::new(
+            io::ErrorKind::AlreadyExists,
+            "it exists and is not a wishbone report (no index.html and summary.json); refusing to replace it",
+        ));
+    }
+    std::fs::create_dir_all(&parent)?;
+    let tmp = tempfile::Builder::new()
+        .prefix(&format!(".{name}.wishbone-"))
+        .tempdir_in(&parent)?;
+    for entry in entries {
+        let (rel, bytes) = entry?;
+        let rel = Path::new(rel);
+        if rel.is_absolute()
+            || rel
+                .components()
+                .any(|c| !matches!(c, std::path::Component::Normal(_)))
+        {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!("{} is not a plain relative path", rel.display()),
+            ));
+        }
+        let path = tmp.path().join(rel);
+        if let Some(p) = path.parent() {
+            std::fs::create_dir_all(p)?;
+        }
+        let mut f = std::fs::File::create(&path)?;
+        io::Write::write_all(&mut f, bytes)?;
+        f.sync_all()?;
+    }
+    set_folder_permissions(tmp.path())?;
+    if exists {
+        let old = tempfile::Builder::new()
+            .prefix(&format!(".{name}.wishbone-old-"))
+            .tempdir_in(&parent)?;
+        // Renaming a folder over an empty folder replaces it (POSIX); `old` is then the old report.
+        std::fs::rename(dir, old.path())?;
+        if let Err(e) = std::fs::rename(tmp.path(), dir) {
+            let _ = std::fs::rename(old.path(), dir);
+            return Err(e);
+        }
+        let _ = tmp.keep();
+        drop(old); // removes the old report
+    } else {
+        std::fs::rename(tmp.path(), dir)?;
+        let _ = tmp.keep();
+    }
+    Ok(())
+}
+
+/// Folders 0755 and files 0644 (a temporary folder is created 0700).
+fn set_folder_permissions(root: &Path) -> io::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mut stack = vec![root.to_path_buf()];
+        while let Some(d) = stack.pop() {
+            std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o755))?;
+            for e in std::fs::read_dir(&d)? {
+                let e = e?;
+                if e.file_type()?.is_dir() {
+                    stack.push(e.path());
+                } else {
+                    std::fs::set_permissions(e.path(), std::fs::Permissions::from_mode(0o644))?;
+                }
+            }
+        }
+    }
+    #[cfg(not(unix))]
+    let _ = root;
+    Ok(())
+}
+
+/// Significant-figure text for prose (captions, notes): at most 6 significant digits.
+pub fn display(v: Real) -> String {
+    if v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let mag = v.abs().log10().floor() as i32;
+    let decimals = (5 - mag).clamp(0, 9) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// A table value at a fixed number of decimals for its unit, so columns line up.
+pub fn fixed(v: Real, unit: &str) -> String {
+    let decimals = match unit {
+        "mm" => 2,
+        "deg" => 3,
+        "deg/mm" => 4,
+        "%" => 1,
+        _ => 4,
+    };
+    let s = format!("{v:.decimals$}");
+    // No "-0.000".
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// `[min, max]` with the unit, for target ranges.
+pub fn range_text(min: Real, max: Real, unit: &str) -> String {
+    format!("{} … {} {unit}", display(min), display(max))
+        .trim_end()
+        .to_string()
+}
+
+/// How a target's scope reads in a sentence.
+pub fn scope_text(s: TargetScope) -> &'static str {
+    match s {
+        TargetScope::Design => "at design",
+        TargetScope::Travel => "over travel",
+        TargetScope::Rack => "over rack",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_has_no_negative_zero() {
+        assert_eq!(fixed(-0.0001, "deg"), "0.000");
+        assert_eq!(fixed(-1.5, "deg"), "-1.500");
+        assert_eq!(fixed(12.345, "mm"), "12.35");
+    }
+
+    #[test]
+    fn every_chart_is_in_one_group() {
+        for c in Chart::all() {
+            let n = Group::ALL
+                .iter()
+                .filter(|g| g.charts().contains(&c))
+                .count();
+            assert_eq!(n, 1, "{}", c.name());
+        }
+    }
+
+    #[test]
+    fn key_metrics_are_catalogue_columns() {
+        for k in KEY_METRICS {
+            assert!(columns::by_name(k).is_some(), "{k}");
+        }
+    }
+}

@@ -1,0 +1,338 @@
+//! `report.png`: the one-page sheet a reviewer hands around the table. A4 portrait at 150 dpi:
+//! the title block and the targets' verdict, the iso view beside the targets and key metrics, then
+//! six charts. Text is drawn with plotters in the charts' embedded font, so the sheet has the same
+//! pixels on every machine; the pictures are pasted in after.
+
+use super::{fixed, range_text, scope_text, Analysis, KEY_METRICS, VERSION};
+use crate::plot::style;
+use image::RgbImage;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// The sheet, px: A4 (210 × 297 mm) at 150 dpi.
+pub const SIZE: (u32, u32) = (1240, 1754);
+const MARGIN: i32 = 36;
+/// The iso view on the sheet, px.
+pub const ISO_SIZE: (u32, u32) = (470, 420);
+/// Each of the six charts, px (two columns, three rows).
+pub const CHART_SIZE: (u32, u32) = (576, 370);
+const TITLE_H: i32 = 104;
+const GAP: i32 = 16;
+const ROW: i32 = 19;
+
+const PASS: RGBColor = RGBColor(0, 122, 77);
+const FAIL: RGBColor = RGBColor(190, 30, 30);
+const RULE: RGBColor = RGBColor(200, 200, 200);
+const STRIPE: RGBColor = RGBColor(244, 245, 247);
+
+type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) {
+    // Drawing into a memory buffer does not fail; a glyph the font lacks is skipped.
+    let style = TextStyle::from((style::FAMILY, size).into_font())
+        .color(&color)
+        .pos(Pos::new(h, VPos::Top));
+    let _ = root.draw_text(s, &style, (x, y));
+}
+
+fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) {
+    let _ = root.draw(&Rectangle::new([(x0, y0), (x1, y1)], color.filled()));
+}
+
+/// Shortens `s` to `max` characters with an ellipsis.
+fn clip(s: &str, max: usize) -> String {
+    if s.chars().count() <= max {
+        s.to_string()
+    } else {
+        let mut t: String = s.chars().take(max - 1).collect();
+        t.push('…');
+        t
+    }
+}
+
+/// Composes the sheet from the analysis, the iso view (`None`: renders were skipped) and up to six
+/// charts of [`CHART_SIZE`].
+pub fn compose(
+    main: &Analysis,
+    baseline: Option<&Analysis>,
+    iso: Option<&RgbImage>,
+    charts: &[RgbImage],
+) -> RgbImage {
+    style::ensure_font();
+    let (w, h) = SIZE;
+    let mut buf = vec![255u8; w as usize * h as usize * 3];
+    let right = w as i32 - MARGIN;
+    let row2 = MARGIN + TITLE_H + GAP;
+    let charts_top = row2 + ISO_SIZE.1 as i32 + GAP;
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        title_block(&root, main, baseline, right);
+        if iso.is_none() {
+            rect(
+                &root,
+                MARGIN,
+                row2,
+                MARGIN + ISO_SIZE.0 as i32,
+                row2 + ISO_SIZE.1 as i32,
+                STRIPE,
+            );
+            let cx = MARGIN + ISO_SIZE.0 as i32 / 2;
+            text(
+                &root,
+                "3D views not rendered",
+                cx,
+                row2 + 190,
+                18.0,
+                style::SUBTLE_TEXT,
+                HPos::Center,
+            );
+            text(
+                &root,
+                "(report made with --no-3d)",
+                cx,
+                row2 + 216,
+                14.0,
+                style::SUBTLE_TEXT,
+                HPos::Center,
+            );
+        }
+        let x = MARGIN + ISO_SIZE.0 as i32 + 24;
+        let y = targets_table(&root, main, x, row2, right);
+        metrics_table(&root, main, baseline, x, y + 10, right);
+        let _ = root.present();
+    }
+    let mut img = RgbImage::from_raw(w, h, buf).expect("buffer sized w × h × 3");
+    if let Some(iso) = iso {
+        image::imageops::replace(&mut img, iso, MARGIN as i64, row2 as i64);
+    }
+    for (i, c) in charts.iter().take(6).enumerate() {
+        let col = (i % 2) as i64;
+        let row = (i / 2) as i64;
+        let x = MARGIN as i64 + col * (CHART_SIZE.0 as i64 + GAP as i64);
+        let y = charts_top as i64 + row * (CHART_SIZE.1 as i64 + 8);
+        image::imageops::replace(&mut img, c, x, y);
+    }
+    img
+}
+
+fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right: i32) {
+    let id = &main.identity;
+    let (met, total) = (main.targets_met(), main.targets.len());
+    let (verdict, color) = match total {
+        0 => ("no targets".to_string(), style::SUBTLE_TEXT),
+        _ if met == total => (format!("{met} of {total} targets met"), PASS),
+        _ => (format!("{met} of {total} targets met"), FAIL),
+    };
+    // The verdict box, top right.
+    let bw = 300;
+    rect(root, right - bw, MARGIN, right, MARGIN + 50, color);
+    text(
+        root,
+        &verdict,
+        right - bw / 2,
+        MARGIN + 13,
+        22.0,
+        RGBColor(255, 255, 255),
+        HPos::Center,
+    );
+
+    text(
+        root,
+        &clip(&id.name, 44),
+        MARGIN,
+        MARGIN - 2,
+        32.0,
+        style::TEXT,
+        HPos::Left,
+    );
+    let line = format!(
+        "{}  ·  {} axle  ·  wishbone {VERSION}",
+        id.file,
+        id.axle.as_str()
+    );
+    text(
+        root,
+        &clip(&line, 96),
+        MARGIN,
+        MARGIN + 42,
+        15.0,
+        style::SUBTLE_TEXT,
+        HPos::Left,
+    );
+    text(
+        root,
+        &format!("sha256 {}", id.sha256),
+        MARGIN,
+        MARGIN + 62,
+        13.0,
+        style::SUBTLE_TEXT,
+        HPos::Left,
+    );
+    if let Some(b) = baseline {
+        let line = format!(
+            "baseline: {} ({}, sha256 {}…)",
+            b.identity.name,
+            b.identity.file,
+            &b.identity.sha256[..12]
+        );
+        text(
+            root,
+            &clip(&line, 110),
+            MARGIN,
+            MARGIN + 81,
+            13.0,
+            style::BASELINE,
+            HPos::Left,
+        );
+    }
+    rect(
+        root,
+        MARGIN,
+        MARGIN + TITLE_H - 2,
+        right,
+        MARGIN + TITLE_H,
+        RULE,
+    );
+}
+
+/// The targets, failures first; returns the y below the table.
+fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i32 {
+    text(root, "Targets", x, y, 17.0, style::TEXT, HPos::Left);
+    let mut y = y + 26;
+    if main.targets.is_empty() {
+        text(
+            root,
+            "The design sets no targets.",
+            x,
+            y,
+            13.0,
+            style::SUBTLE_TEXT,
+            HPos::Left,
+        );
+        return y + ROW;
+    }
+    const MAX_ROWS: usize = 6;
+    let sorted = main.targets_failures_first();
+    for t in sorted.iter().take(MAX_ROWS) {
+        let c = crate::kinematics::columns::by_name(t.target.quantity);
+        let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
+        let (mark, color) = if t.pass {
+            ("PASS", PASS)
+        } else {
+            ("FAIL", FAIL)
+        };
+        rect(root, x, y - 1, x + 44, y + ROW - 3, color);
+        text(
+            root,
+            mark,
+            x + 22,
+            y + 1,
+            12.0,
+            RGBColor(255, 255, 255),
+            HPos::Center,
+        );
+        text(
+            root,
+            &clip(&format!("{label} {}", scope_text(t.target.scope)), 34),
+            x + 52,
+            y + 1,
+            13.0,
+            style::TEXT,
+            HPos::Left,
+        );
+        let value = if !t.min.is_finite() {
+            "no value".to_string()
+        } else if t.min == t.max {
+            fixed(t.min, unit)
+        } else {
+            format!("{} … {}", fixed(t.min, unit), fixed(t.max, unit))
+        };
+        text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right);
+        text(
+            root,
+            &format!("in {}", range_text(t.target.min, t.target.max, unit)),
+            right - 160,
+            y + 1,
+            12.0,
+            style::SUBTLE_TEXT,
+            HPos::Left,
+        );
+        y += ROW;
+    }
+    if sorted.len() > MAX_ROWS {
+        text(
+            root,
+            &format!("+ {} more in index.html", sorted.len() - MAX_ROWS),
+            x + 52,
+            y + 1,
+            12.0,
+            style::SUBTLE_TEXT,
+            HPos::Left,
+        );
+        y += ROW;
+    }
+    y
+}
+
+fn metrics_table(
+    root: &Area,
+    main: &Analysis,
+    baseline: Option<&Analysis>,
+    x: i32,
+    y: i32,
+    right: i32,
+) {
+    text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left);
+    let y = y + 26;
+    let (c1, c2, c3) = (right - 300, right - 150, right);
+    let heads: [&str; 3] = if baseline.is_some() {
+        ["design", "baseline", "Δ"]
+    } else {
+        ["at design", "over travel", "over rack"]
+    };
+    for (h, cx) in heads.iter().zip([c1, c2, c3]) {
+        text(root, h, cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
+    }
+    let mut y = y + ROW;
+    let range = |r: Option<(f64, f64)>, unit: &str| {
+        r.map_or("—".to_string(), |(lo, hi)| {
+            format!("{} … {}", fixed(lo, unit), fixed(hi, unit))
+        })
+    };
+    for (i, q) in KEY_METRICS
+        .iter()
+        .filter_map(|k| main.quantity(k))
+        .enumerate()
+    {
+        if i % 2 == 0 {
+            rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE);
+        }
+        let unit = q.column.unit;
+        let label = if unit.is_empty() {
+            q.column.label.to_string()
+        } else {
+            format!("{} [{unit}]", q.column.label)
+        };
+        text(root, &clip(&label, 42), x, y, 13.0, style::TEXT, HPos::Left);
+        let design = q.design.map_or("—".to_string(), |v| fixed(v, unit));
+        let cells = match baseline {
+            Some(b) => {
+                let bv = b.quantity(q.column.name).and_then(|bq| bq.design);
+                let delta = match (q.design, bv) {
+                    (Some(a), Some(b)) => fixed(a - b, unit),
+                    _ => "—".into(),
+                };
+                [
+                    design,
+                    bv.map_or("—".to_string(), |v| fixed(v, unit)),
+                    delta,
+                ]
+            }
+            None => [design, range(q.travel, unit), range(q.rack, unit)],
+        };
+        for (s, cx) in cells.iter().zip([c1, c2, c3]) {
+            text(root, s, cx, y, 13.0, style::TEXT, HPos::Right);
+        }
+        y += ROW;
+    }
+}

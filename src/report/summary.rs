@@ -1,0 +1,248 @@
+//! `summary.json`: the report's numbers for scripts and CI, at full precision (serde_json writes
+//! the shortest text that reads back as the same f64), keys in a fixed order (structs serialise
+//! in declaration order; maps are written from ordered lists).
+
+use super::{Analysis, Identity, VERSION};
+use crate::math::Real;
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+
+/// A JSON object whose keys come in the order given.
+struct Ordered<T>(Vec<(&'static str, T)>);
+
+impl<T: Serialize> Serialize for Ordered<T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}
+
+/// No −0 in the output (it reads back equal, but a diff would show it).
+fn n(v: Real) -> Real {
+    v + 0.0
+}
+
+#[derive(Serialize)]
+struct Summary {
+    wishbone_version: &'static str,
+    design: DesignJson,
+    targets: TargetsJson,
+    /// Every SPEC §3 column that applies, by name.
+    quantities: Ordered<QuantityJson>,
+    gains_at_design: Ordered<Option<Real>>,
+    sweeps: SweepsJson,
+    baseline: Option<BaselineJson>,
+}
+
+#[derive(Serialize)]
+struct DesignJson {
+    name: String,
+    file: String,
+    sha256: String,
+    axle: &'static str,
+    hardpoints: Ordered<Xyz>,
+}
+
+#[derive(Serialize)]
+struct Xyz {
+    x: Real,
+    y: Real,
+    z: Real,
+}
+
+#[derive(Serialize)]
+struct TargetsJson {
+    met: usize,
+    total: usize,
+    all_met: bool,
+    /// Failures first, then file order.
+    results: Vec<TargetJson>,
+}
+
+#[derive(Serialize)]
+struct TargetJson {
+    quantity: &'static str,
+    unit: &'static str,
+    over: &'static str,
+    range: [Real; 2],
+    /// The smallest and largest value over the scope (equal at design).
+    min: Option<Real>,
+    max: Option<Real>,
+    /// The value farthest outside the range, or the design value.
+    value: Option<Real>,
+    pass: bool,
+}
+
+#[derive(Serialize)]
+struct Range {
+    min: Real,
+    max: Real,
+}
+
+#[derive(Serialize)]
+struct QuantityJson {
+    unit: &'static str,
+    label: &'static str,
+    design: Option<Real>,
+    travel: Option<Range>,
+    rack: Option<Range>,
+}
+
+#[derive(Serialize)]
+struct SweepsJson {
+    travel: SweepJson,
+    rack: Option<SweepJson>,
+}
+
+#[derive(Serialize)]
+struct SweepJson {
+    min: Real,
+    max: Real,
+    points: usize,
+    /// The other parameter, held.
+    held: &'static str,
+}
+
+#[derive(Serialize)]
+struct BaselineJson {
+    design: DesignJson,
+    quantities: Ordered<QuantityJson>,
+    /// Hardpoints whose position differs from the design's.
+    hardpoints_moved: Vec<&'static str>,
+}
+
+fn design_json(id: &Identity, a: &Analysis) -> DesignJson {
+    DesignJson {
+        name: id.name.clone(),
+        file: id.file.clone(),
+        sha256: id.sha256.clone(),
+        axle: id.axle.as_str(),
+        hardpoints: Ordered(
+            a.hardpoints
+                .iter()
+                .map(|(k, p)| {
+                    (
+                        *k,
+                        Xyz {
+                            x: n(p.x),
+                            y: n(p.y),
+                            z: n(p.z),
+                        },
+                    )
+                })
+                .collect(),
+        ),
+    }
+}
+
+fn finite(v: Real) -> Option<Real> {
+    v.is_finite().then(|| n(v))
+}
+
+fn quantities(a: &Analysis) -> Ordered<QuantityJson> {
+    let range = |r: Option<(Real, Real)>| {
+        r.map(|(lo, hi)| Range {
+            min: n(lo),
+            max: n(hi),
+        })
+    };
+    Ordered(
+        a.quantities
+            .iter()
+            .map(|q| {
+                (
+                    q.column.name,
+                    QuantityJson {
+                        unit: q.column.unit,
+                        label: q.column.label,
+                        design: q.design.and_then(finite),
+                        travel: range(q.travel),
+                        rack: range(q.rack),
+                    },
+                )
+            })
+            .collect(),
+    )
+}
+
+/// The names of the hardpoints that differ between the two designs.
+pub fn moved(main: &Analysis, base: &Analysis) -> Vec<&'static str> {
+    main.hardpoints
+        .iter()
+        .filter(|(k, p)| {
+            base.hardpoints
+                .iter()
+                .find(|(bk, _)| bk == k)
+                .is_none_or(|(_, bp)| (p - bp).norm() > 1e-9)
+        })
+        .map(|(k, _)| *k)
+        .collect()
+}
+
+/// The summary as pretty JSON, ending in a newline.
+pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
+    let results = main
+        .targets_failures_first()
+        .into_iter()
+        .map(|t| {
+            let unit =
+                crate::kinematics::columns::by_name(t.target.quantity).map_or("", |c| c.unit);
+            let any = t.min.is_finite();
+            TargetJson {
+                quantity: t.target.quantity,
+                unit,
+                over: t.target.scope.as_str(),
+                range: [n(t.target.min), n(t.target.max)],
+                min: finite(t.min),
+                max: finite(t.max),
+                value: if any { finite(t.worst()) } else { None },
+                pass: t.pass,
+            }
+        })
+        .collect();
+    let gains = [
+        "camber_gain_deg_per_mm",
+        "bump_steer_deg_per_mm",
+        "steer_ratio_deg_per_mm",
+    ]
+    .iter()
+    .filter_map(|&g| main.quantity(g).map(|q| (g, q.design.and_then(finite))))
+    .collect();
+    let summary = Summary {
+        wishbone_version: VERSION,
+        design: design_json(&main.identity, main),
+        targets: TargetsJson {
+            met: main.targets_met(),
+            total: main.targets.len(),
+            all_met: main.targets_met() == main.targets.len(),
+            results,
+        },
+        quantities: quantities(main),
+        gains_at_design: Ordered(gains),
+        sweeps: SweepsJson {
+            travel: SweepJson {
+                min: n(main.travel_span.0),
+                max: n(main.travel_span.1),
+                points: crate::sweep::DEFAULT_POINTS,
+                held: "rack 0 mm",
+            },
+            rack: main.rack_span.map(|(lo, hi)| SweepJson {
+                min: n(lo),
+                max: n(hi),
+                points: crate::sweep::DEFAULT_POINTS,
+                held: "travel 0 mm",
+            }),
+        },
+        baseline: baseline.map(|b| BaselineJson {
+            design: design_json(&b.identity, b),
+            quantities: quantities(b),
+            hardpoints_moved: moved(main, b),
+        }),
+    };
+    let mut s = serde_json::to_string_pretty(&summary).expect("the summary is plain data");
+    s.push('\n');
+    s
+}

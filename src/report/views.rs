@@ -1,0 +1,208 @@
+//! The report's 3D views: the only file that touches the renderer (`crate::render`) and the
+//! scene (`crate::scene`).
+//!
+//! One [`Renderer`] (one device, its pipelines compiled once) draws every frame. Each view is a
+//! plain [`ViewImage`]: a file stem, a title and caption for the page, and the picture.
+
+use crate::design::{Axle, Design};
+use crate::kinematics::{Corner, PoseError};
+use crate::render::{RenderError, Renderer};
+use crate::scene::{self, Camera, Scene, SceneOptions, SurfaceMetric, View};
+use image::RgbaImage;
+
+/// Pixel size of every view: the page shows it at half size (520 CSS px), 2 device px per CSS px,
+/// like the charts. The full-size file is a click away (the page links each picture to it).
+pub const VIEW_SIZE: (u32, u32) = (1040, 832);
+
+/// One rendered view of the corner.
+#[derive(Debug, Clone)]
+pub struct ViewImage {
+    /// File stem under `views/` and the key in the page, e.g. `iso`.
+    pub name: &'static str,
+    pub title: &'static str,
+    pub caption: String,
+    pub image: RgbaImage,
+}
+
+/// Why the views could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum ViewError {
+    /// No graphics adapter (or device) is usable: the environment's fault, exit 3.
+    #[error("{0}")]
+    NoAdapter(String),
+    /// A pose of the design could not be reached: the design's fault, exit 2.
+    #[error("{file}: {source}")]
+    Pose { file: String, source: PoseError },
+    /// The device failed while drawing.
+    #[error("rendering the `{view}` view failed: {message}")]
+    Render { view: &'static str, message: String },
+}
+
+/// The renderer, opened once for all views.
+pub struct ViewRenderer {
+    renderer: Renderer,
+}
+
+impl ViewRenderer {
+    /// Opens the graphics device; [`ViewError::NoAdapter`] when none is usable.
+    pub fn open() -> Result<ViewRenderer, ViewError> {
+        Renderer::new()
+            .map(|renderer| ViewRenderer { renderer })
+            .map_err(|e| ViewError::NoAdapter(e.to_string()))
+    }
+
+    /// "llvmpipe (Vulkan, Cpu)": what drew the views, for logs.
+    pub fn adapter(&self) -> String {
+        let i = self.renderer.info();
+        format!("{} ({}, {})", i.name, i.backend, i.device_type)
+    }
+
+    /// The views of `design` in page order: front, side, top, iso (design position), ghosted
+    /// extremes (iso) and, front only, the kinematic surface coloured by camber (iso).
+    /// `done` is called after each frame (for progress).
+    pub fn render_all(
+        &self,
+        design: &Design,
+        corner: &Corner,
+        mut done: impl FnMut(&'static str),
+    ) -> Result<Vec<ViewImage>, ViewError> {
+        let pose_err = |source: PoseError| ViewError::Pose {
+            file: design.file.clone(),
+            source,
+        };
+        let pose = *corner.design_pose();
+        let options = SceneOptions {
+            mirror: false,
+            markers: true,
+            axes: true,
+        };
+        let at_design = Scene::from_pose(design, corner, &pose, options);
+        let mut out = Vec::new();
+        for (view, name, title, caption) in [
+            (
+                View::Front,
+                "front",
+                "Front view",
+                "From ahead, orthographic: camber, KPI, scrub radius and the roll centre.",
+            ),
+            (
+                View::Side,
+                "side",
+                "Side view",
+                "From the left, orthographic: caster, trail and the side-view arm geometry.",
+            ),
+            (
+                View::Top,
+                "top",
+                "Top view",
+                "From above, orthographic: the arms' pivot axes, the tie rod and the rack.",
+            ),
+            (
+                View::Iso,
+                "iso",
+                "Iso view",
+                "From ahead, outboard and above, in perspective.",
+            ),
+        ] {
+            let image = self.frame(&at_design, view, name)?;
+            out.push(ViewImage {
+                name,
+                title,
+                caption: caption.to_string(),
+                image,
+            });
+            done(name);
+        }
+
+        let ghosted = Scene::ghosted(design, corner, &pose, options).map_err(pose_err)?;
+        let lock = match (design.axle, design.rack) {
+            (Axle::Front, Some(r)) => format!(
+                " and both full locks (rack {} and {} mm)",
+                super::display(r.min),
+                super::display(r.max)
+            ),
+            _ => String::new(),
+        };
+        let caption = format!(
+            "The design position, with full bump (+{} mm), full droop (−{} mm){lock} drawn translucent over it.",
+            super::display(design.travel.bump),
+            super::display(design.travel.droop),
+        );
+        let image = self.frame(&ghosted, View::Iso, "ghosted")?;
+        out.push(ViewImage {
+            name: "ghosted",
+            title: "Ghosted extremes",
+            caption,
+            image,
+        });
+        done("ghosted");
+
+        if design.axle == Axle::Front {
+            let surface = scene::default_surface(design, corner).map_err(pose_err)?;
+            let s = Scene::surface(design, corner, &surface, SurfaceMetric::Camber);
+            let image = self.frame(&s, View::Iso, "surface")?;
+            let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid, full droop to full bump \
+                           by the rack's range, coloured by camber."
+                .to_string();
+            out.push(ViewImage {
+                name: "surface",
+                title: "Kinematic surface",
+                caption,
+                image,
+            });
+            done("surface");
+        }
+        Ok(out)
+    }
+
+    /// The iso view at design at another size (the sheet's: smaller, with the overlay text at
+    /// its own 1× scale rather than a downscaled 2×).
+    pub fn iso(
+        &self,
+        design: &Design,
+        corner: &Corner,
+        size: (u32, u32),
+    ) -> Result<RgbaImage, ViewError> {
+        let options = SceneOptions {
+            mirror: false,
+            markers: true,
+            axes: true,
+        };
+        let scene = Scene::from_pose(design, corner, corner.design_pose(), options);
+        self.frame_sized(&scene, View::Iso, "iso", size)
+    }
+
+    fn frame(&self, scene: &Scene, view: View, name: &'static str) -> Result<RgbaImage, ViewError> {
+        self.frame_sized(scene, view, name, VIEW_SIZE)
+    }
+
+    fn frame_sized(
+        &self,
+        scene: &Scene,
+        view: View,
+        name: &'static str,
+        (w, h): (u32, u32),
+    ) -> Result<RgbaImage, ViewError> {
+        let camera = Camera::for_scene(view, scene, w, h);
+        self.renderer
+            .render(scene, &camera, w, h)
+            .map_err(|e| match e {
+                RenderError::NoAdapter { .. } | RenderError::Device(_) => {
+                    ViewError::NoAdapter(e.to_string())
+                }
+                e => ViewError::Render {
+                    view: name,
+                    message: e.to_string(),
+                },
+            })
+    }
+}
+
+/// How many views [`ViewRenderer::render_all`] draws for `design` (for the progress bar).
+pub fn count(design: &Design) -> usize {
+    if design.axle == Axle::Front {
+        6
+    } else {
+        5
+    }
+}

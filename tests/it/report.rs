@@ -1,0 +1,713 @@
+//! Reports (`wishbone report`): the folder's files and their form, exit statuses, byte-identical
+//! reruns, the baseline comparison, all-or-nothing writing, a real browser, and the committed
+//! `reports/` being current.
+//!
+//! The 3D views need a graphics adapter (Mesa's lavapipe without a GPU; Debian:
+//! `mesa-vulkan-drivers`). Tests that render pin `WGPU_BACKEND=vulkan` unless it is set.
+
+use base64::Engine;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use wishbone::imgdiff::{compare, Tolerance};
+use wishbone::kinematics::columns;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn on_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// Runs `wishbone report ARGS` from the repository root, with the Vulkan backend pinned (as the
+/// committed reports were made) and Mesa's device-select layer quiet.
+fn report(args: &[&str]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    c.arg("report")
+        .args(args)
+        .current_dir(root())
+        .env_remove("CI")
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    c.output().expect("run wishbone")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix("wishbone-report-test-")
+        .tempdir()
+        .unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Every file under `dir`, relative, sorted.
+fn listing(dir: &Path) -> Vec<String> {
+    fn walk(base: &Path, d: &Path, out: &mut Vec<String>) {
+        for e in std::fs::read_dir(d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(base, &p, out);
+            } else {
+                out.push(p.strip_prefix(base).unwrap().to_string_lossy().into_owned());
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(dir, dir, &mut v);
+    v.sort();
+    v
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+fn json(p: &Path) -> serde_json::Value {
+    serde_json::from_str(&read(p)).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The PNG data URIs of a page, decoded, in page order.
+fn embedded_pngs(html: &str) -> Vec<Vec<u8>> {
+    let prefix = "src=\"data:image/png;base64,";
+    html.match_indices(prefix)
+        .map(|(i, _)| {
+            let rest = &html[i + prefix.len()..];
+            let end = rest.find('"').expect("closing quote");
+            base64::engine::general_purpose::STANDARD
+                .decode(&rest[..end])
+                .expect("valid base64")
+        })
+        .collect()
+}
+
+/// The page with every data URI replaced by a placeholder (for comparing text across machines
+/// whose renders differ by a few pixels).
+fn without_images(html: &str) -> String {
+    let mut out = String::with_capacity(html.len() / 8);
+    let mut rest = html;
+    while let Some(i) = rest.find("data:image/png;base64,") {
+        out.push_str(&rest[..i]);
+        out.push_str("data:…");
+        let after = &rest[i..];
+        rest = &after[after.find('"').unwrap_or(after.len())..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// What the shipped page must never do: fetch from the network or need a script.
+fn assert_self_contained(html: &str) {
+    for bad in ["http://", "https://", "<script", "<link", "@import", "url("] {
+        assert!(!html.contains(bad), "index.html contains `{bad}`");
+    }
+    for tag in ["<img ", "<source ", "<iframe", "<object", "<embed"] {
+        for (i, _) in html.match_indices(tag) {
+            let tail = &html[i..(i + 200).min(html.len())];
+            assert!(
+                tag != "<img " || tail.contains("src=\"data:image/png;base64,"),
+                "an image not inlined: {tail}"
+            );
+            assert!(tag == "<img ", "index.html contains {tag}");
+        }
+    }
+}
+
+#[test]
+fn report_writes_every_file_well_formed() {
+    let t = tmp();
+    let dir = t.path().join("fsae-front");
+    let o = report(&["designs/fsae-front.yaml", "-o", s(&dir)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+
+    let files = listing(&dir);
+    for f in [
+        "index.html",
+        "report.png",
+        "summary.json",
+        "sweep.csv",
+        "views/iso.png",
+        "views/ghosted.png",
+        "views/surface.png",
+        "charts/camber.png",
+        "charts/ackermann.png",
+    ] {
+        assert!(files.contains(&f.to_string()), "{f} missing from {files:?}");
+    }
+
+    // summary.json: every §3 column that applies, with design, travel and rack extremes; targets.
+    let j = json(&dir.join("summary.json"));
+    assert_eq!(j["wishbone_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(j["design"]["file"], "designs/fsae-front.yaml");
+    assert_eq!(j["design"]["sha256"].as_str().unwrap().len(), 64);
+    let q = j["quantities"].as_object().unwrap();
+    let expected: Vec<&str> = columns::for_design(wishbone::design::Axle::Front, true)
+        .iter()
+        .map(|c| c.name)
+        .collect();
+    assert_eq!(
+        q.keys().map(String::as_str).collect::<Vec<_>>().len(),
+        expected.len()
+    );
+    for name in &expected {
+        let v = &q[*name];
+        assert!(v["design"].is_number(), "{name} has no design value");
+        assert!(
+            v["travel"]["min"].as_f64().unwrap() <= v["travel"]["max"].as_f64().unwrap(),
+            "{name}"
+        );
+        assert!(v["rack"]["min"].is_number(), "{name} has no rack extremes");
+    }
+    assert!(
+        (q["camber_deg"]["design"].as_f64().unwrap() + 1.5).abs() < 1e-9,
+        "static camber at design"
+    );
+    assert_eq!(
+        j["design"]["hardpoints"]["upper_ball"],
+        serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0})
+    );
+    assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
+    let targets = &j["targets"];
+    assert_eq!(targets["total"], 3);
+    assert_eq!(targets["met"], 3);
+    for r in targets["results"].as_array().unwrap() {
+        assert!(
+            r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(),
+            "{r}"
+        );
+    }
+
+    // sweep.csv is the design's default travel sweep, exactly as `wishbone sweep` writes it.
+    let sweep = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args(["sweep", "designs/fsae-front.yaml"])
+        .current_dir(root())
+        .output()
+        .unwrap();
+    assert_eq!(std::fs::read(dir.join("sweep.csv")).unwrap(), sweep.stdout);
+
+    // index.html: self-contained, every image a PNG that is also its own file, in page order.
+    let html = read(&dir.join("index.html"));
+    assert_self_contained(&html);
+    let pngs = embedded_pngs(&html);
+    let files_shown: Vec<String> = files
+        .iter()
+        .filter(|f| f.starts_with("views/") || f.starts_with("charts/"))
+        .cloned()
+        .collect();
+    assert_eq!(
+        pngs.len(),
+        files_shown.len(),
+        "one embedded image per file under views/ and charts/"
+    );
+    for png in &pngs {
+        let img = image::load_from_memory_with_format(png, image::ImageFormat::Png).expect("a PNG");
+        assert!(img.width() > 100 && img.height() > 100);
+        assert!(
+            files_shown
+                .iter()
+                .any(|f| std::fs::read(dir.join(f)).unwrap() == *png),
+            "an embedded image is not also a file"
+        );
+    }
+    for needle in [
+        "Sample FSAE front left",
+        "designs&#x2f;fsae-front.yaml",
+        "3 of 3 targets met",
+        "Hardpoints",
+        "Ride and bump",
+        "Steering",
+        "Roll and anti-geometry",
+        "Kinematic surface",
+        "Ghosted extremes",
+        "@media print",
+    ] {
+        assert!(html.contains(needle), "index.html lacks `{needle}`");
+    }
+    assert!(
+        html.contains(j["design"]["sha256"].as_str().unwrap()),
+        "the title block names the content hash"
+    );
+
+    // report.png: one A4 page at 150 dpi.
+    let sheet = image::open(dir.join("report.png")).unwrap();
+    assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
+    // Lean: a few MB at most.
+    let total: u64 = files
+        .iter()
+        .map(|f| std::fs::metadata(dir.join(f)).unwrap().len())
+        .sum();
+    assert!(total < 6_000_000, "the report is {total} bytes");
+}
+
+#[test]
+fn a_failing_target_exits_1_with_the_report_written_failure_first() {
+    let t = tmp();
+    let dir = t.path().join("r");
+    let o = report(&[
+        "tests/data/impossible-target.yaml",
+        "--no-3d",
+        "-o",
+        s(&dir),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let j = json(&dir.join("summary.json"));
+    assert_eq!(j["targets"]["all_met"], false);
+    assert_eq!(j["targets"]["met"], 2);
+    let results = j["targets"]["results"].as_array().unwrap();
+    assert_eq!(results[0]["pass"], false, "failures first");
+    assert_eq!(results[0]["quantity"], "camber_deg");
+    let html = read(&dir.join("index.html"));
+    assert!(html.contains("2 of 3 targets met"));
+    let fail = html.find(">FAIL<").expect("a FAIL badge");
+    let pass = html.find(">PASS<").expect("a PASS badge");
+    assert!(fail < pass, "the failure comes first");
+    assert!(html.contains("verdict fail"));
+    // --no-3d: the page says the renders were skipped, and there are no view files.
+    assert!(html.contains("3D views were not rendered"));
+    assert!(!dir.join("views").exists());
+    assert!(
+        stderr(&o).contains("wishbone report:"),
+        "plain progress lines when stderr is not a terminal"
+    );
+}
+
+#[test]
+fn quiet_prints_nothing_and_bad_input_is_2() {
+    let t = tmp();
+    let dir = t.path().join("r");
+    let o = report(&[
+        "designs/fsae-rear.yaml",
+        "--no-3d",
+        "--quiet",
+        "-o",
+        s(&dir),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "");
+    assert!(dir.join("index.html").is_file());
+
+    let o = report(&[
+        "tests/data/no-such-design.yaml",
+        "--no-3d",
+        "-o",
+        s(&t.path().join("x")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!t.path().join("x").exists());
+    let o = report(&[
+        "designs/fsae-front.yaml",
+        "--baseline",
+        "tests/data/no-such-design.yaml",
+        "--no-3d",
+        "-o",
+        s(&t.path().join("x")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+
+    // An existing folder that is not a report is never replaced.
+    let mine = t.path().join("mine");
+    std::fs::create_dir(&mine).unwrap();
+    std::fs::write(mine.join("notes.txt"), "keep me").unwrap();
+    let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&mine)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("not a wishbone report"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(listing(&mine), vec!["notes.txt"]);
+}
+
+#[test]
+fn no_adapter_is_3_unless_no_3d() {
+    // An adapter of a backend this machine lacks: Metal is never there on Linux.
+    if !cfg!(target_os = "linux") {
+        return;
+    }
+    let t = tmp();
+    let dir = t.path().join("r");
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    let o = c
+        .args(["report", "designs/fsae-front.yaml", "-o", s(&dir)])
+        .current_dir(root())
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--no-3d"),
+        "the message names the way out: {}",
+        stderr(&o)
+    );
+    assert!(!dir.exists(), "nothing written");
+    let o = Command::new(env!("CARGO_BIN_EXE_wishbone"))
+        .args([
+            "report",
+            "designs/fsae-front.yaml",
+            "--no-3d",
+            "-o",
+            s(&dir),
+        ])
+        .current_dir(root())
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(read(&dir.join("index.html")).contains("3D views were not rendered"));
+}
+
+#[test]
+fn two_runs_give_byte_identical_folders() {
+    let t = tmp();
+    let (a, b) = (t.path().join("a"), t.path().join("b"));
+    for d in [&a, &b] {
+        let o = report(&["designs/road-front.yaml", "-o", s(d)]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    }
+    let files = listing(&a);
+    assert_eq!(files, listing(&b));
+    for f in &files {
+        assert!(
+            std::fs::read(a.join(f)).unwrap() == std::fs::read(b.join(f)).unwrap(),
+            "{f} differs between two runs"
+        );
+    }
+}
+
+#[test]
+fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
+    // The sample with only the upper ball joint moved: exactly one highlighted row.
+    let t = tmp();
+    let yaml = read(&root().join("designs/fsae-front.yaml")).replace(
+        "upper_ball:    [-10, 545, 340]",
+        "upper_ball:    [-10, 545, 352]",
+    );
+    let base = t.path().join("moved.yaml");
+    std::fs::write(&base, yaml).unwrap();
+    let dir = t.path().join("r");
+    let o = report(&[
+        "designs/fsae-front.yaml",
+        "--baseline",
+        s(&base),
+        "--no-3d",
+        "-o",
+        s(&dir),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let html = read(&dir.join("index.html"));
+    assert_eq!(
+        html.matches("<tr class=\"moved\">").count(),
+        1,
+        "one moved hardpoint"
+    );
+    let row = &html[html.find("<tr class=\"moved\">").unwrap()..];
+    let row = &row[..row.find("</tr>").unwrap()];
+    assert!(
+        row.contains("upper_ball") && row.contains("-12.00") && row.contains("12.00"),
+        "{row}"
+    );
+    assert!(html.contains("1 of 9 points moved"));
+    assert!(html.contains("Baseline SHA-256"));
+    let j = json(&dir.join("summary.json"));
+    assert_eq!(
+        j["baseline"]["hardpoints_moved"],
+        serde_json::json!(["upper_ball"])
+    );
+    assert!(j["baseline"]["quantities"]["camber_gain_deg_per_mm"]["design"].is_number());
+
+    // Against another design every point moved, and the metric table shows both and the delta.
+    let dir2 = t.path().join("r2");
+    let o = report(&[
+        "designs/fsae-front.yaml",
+        "--baseline",
+        "designs/road-front.yaml",
+        "--no-3d",
+        "-o",
+        s(&dir2),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let html2 = read(&dir2.join("index.html"));
+    assert_eq!(html2.matches("<tr class=\"moved\">").count(), 9);
+    assert!(html2.contains("Road car front left (17 in)"));
+    assert!(html2.contains("delta changed"), "changed metrics marked");
+    // Every chart overlays both designs: the charts differ from the report without a baseline.
+    let plain = t.path().join("plain");
+    let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&plain)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for f in listing(&plain).iter().filter(|f| f.starts_with("charts/")) {
+        assert!(
+            std::fs::read(plain.join(f)).unwrap() != std::fs::read(dir2.join(f)).unwrap(),
+            "{f} shows no baseline"
+        );
+    }
+}
+
+#[test]
+fn a_failure_midway_leaves_the_old_report_untouched() {
+    let t = tmp();
+    let dir = t.path().join("report");
+    let files: [(&str, &[u8]); 3] = [
+        ("index.html", b"old page"),
+        ("summary.json", b"{}"),
+        ("charts/a.png", b"old chart"),
+    ];
+    wishbone::report::write_entries(&dir, files.iter().map(|&(p, b)| Ok((p, b)))).unwrap();
+    let before = listing(&dir);
+
+    // The third file fails after two were written into the temporary folder.
+    let new: Vec<std::io::Result<(&str, &[u8])>> = vec![
+        Ok(("index.html", b"new page")),
+        Ok(("summary.json", b"{\"new\": true}")),
+        Err(std::io::Error::other("injected failure")),
+        Ok(("sweep.csv", b"never")),
+    ];
+    let e = wishbone::report::write_entries(&dir, new).unwrap_err();
+    assert_eq!(e.to_string(), "injected failure");
+    assert_eq!(listing(&dir), before);
+    assert_eq!(read(&dir.join("index.html")), "old page");
+    let leftovers: Vec<_> = std::fs::read_dir(t.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        leftovers,
+        vec![std::ffi::OsString::from("report")],
+        "no temporary folder left behind"
+    );
+
+    // A complete new report replaces the old one whole: no stale files survive.
+    let new: [(&str, &[u8]); 2] = [("index.html", b"new page"), ("summary.json", b"{}")];
+    wishbone::report::write_entries(&dir, new.iter().map(|&(p, b)| Ok((p, b)))).unwrap();
+    assert_eq!(listing(&dir), vec!["index.html", "summary.json"]);
+    assert_eq!(read(&dir.join("index.html")), "new page");
+    let leftovers: Vec<_> = std::fs::read_dir(t.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 1, "{leftovers:?}");
+}
+
+// --- reports/ -------------------------------------------------------------------------------
+
+/// Renders and charts may differ by a few anti-aliased pixels on another CPU or Mesa build: the
+/// render goldens' tolerance (a channel over 24 levels on at most 0.1 % of the pixels; see
+/// tests/it/render.rs for the measurement behind it).
+const REPORT_TOLERANCE: Tolerance = Tolerance {
+    pixel_threshold: 24,
+    max_differing: 0.001,
+};
+
+fn committed_reports() -> Vec<(String, PathBuf)> {
+    let mut v: Vec<(String, PathBuf)> = std::fs::read_dir(root().join("designs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .map(|p| (p.file_stem().unwrap().to_string_lossy().into_owned(), p))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn committed_reports_are_current() {
+    let regenerate = "reports/regenerate.sh";
+    for (stem, design) in committed_reports() {
+        let committed = root().join("reports").join(&stem);
+        assert!(
+            committed.join("index.html").is_file(),
+            "reports/{stem} is missing; run {regenerate}"
+        );
+        let t = tmp();
+        let fresh = t.path().join(&stem);
+        let rel = format!("designs/{}", design.file_name().unwrap().to_string_lossy());
+        let o = report(&[&rel, "--quiet", "-o", s(&fresh)]);
+        assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+        let files = listing(&fresh);
+        assert_eq!(
+            listing(&committed),
+            files,
+            "reports/{stem} has other files than a fresh report; run {regenerate}"
+        );
+        for f in &files {
+            let (a, b) = (committed.join(f), fresh.join(f));
+            if f.ends_with(".png") {
+                let (ea, eb) = (
+                    image::open(&a).unwrap().to_rgba8(),
+                    image::open(&b).unwrap().to_rgba8(),
+                );
+                let c = compare(&ea, &eb, &REPORT_TOLERANCE)
+                    .unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
+                assert!(
+                    c.within,
+                    "reports/{stem}/{f} is not current ({}); run {regenerate}",
+                    c.summary(&REPORT_TOLERANCE)
+                );
+            } else if f == "index.html" {
+                assert!(
+                    without_images(&read(&a)) == without_images(&read(&b)),
+                    "reports/{stem}/index.html is not current; run {regenerate}"
+                );
+            } else {
+                assert!(
+                    read(&a) == read(&b),
+                    "reports/{stem}/{f} is not current; run {regenerate}"
+                );
+            }
+        }
+    }
+}
+
+// --- a real browser ---------------------------------------------------------------------------
+
+fn chromium() -> Option<PathBuf> {
+    [
+        "/usr/bin/chromium",
+        "/usr/bin/chromium-browser",
+        "/usr/bin/google-chrome",
+    ]
+    .iter()
+    .map(PathBuf::from)
+    .find(|p| p.is_file())
+}
+
+/// Runs headless chromium on `page` with `extra` flags; returns (stdout, stderr).
+fn run_chromium(exe: &Path, page: &Path, extra: &[&str]) -> (String, String) {
+    let profile = tmp();
+    let o = Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--hide-scrollbars",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .args(extra)
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("run chromium");
+    (
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// The test page's probe (the shipped page has no script): records console errors and failed
+/// loads from the start, and on load writes what it found into `<pre id="wishbone-check">`.
+const PROBE: &str = r#"<script>
+(function () {
+  var errors = [];
+  var err = console.error;
+  console.error = function () { errors.push([].join.call(arguments, " ")); err.apply(console, arguments); };
+  window.addEventListener("error", function (e) { errors.push("load error: " + (e.target && e.target.tagName || e.message)); }, true);
+  window.addEventListener("load", function () {
+    var imgs = [].slice.call(document.images);
+    var broken = imgs.filter(function (i) { return !i.complete || i.naturalWidth === 0; }).map(function (i) { return i.alt; });
+    var fetched = performance.getEntriesByType("resource").map(function (r) { return r.name; });
+    var pre = document.createElement("pre");
+    pre.id = "wishbone-check";
+    pre.textContent = JSON.stringify({ images: imgs.length, broken: broken, errors: errors, fetched: fetched });
+    document.body.appendChild(pre);
+  });
+})();
+</script>"#;
+
+#[test]
+fn the_page_loads_in_a_real_browser() {
+    let Some(exe) = chromium() else {
+        assert!(!on_ci(), "chromium is not installed: under CI the browser test must run (apt-get install chromium)");
+        eprintln!("skipping the browser test: no chromium (Debian: apt-get install chromium)");
+        return;
+    };
+    let shots = root().join("target").join("report-browser");
+    std::fs::create_dir_all(&shots).unwrap();
+    for (stem, _) in committed_reports() {
+        let page = root().join("reports").join(&stem).join("index.html");
+        let html = read(&page);
+        assert_self_contained(&html);
+
+        // Probe a copy in a folder of its own: the page must need nothing beside it.
+        let alone = tmp();
+        let probe_page = alone.path().join("index.html");
+        std::fs::write(
+            &probe_page,
+            html.replacen("<head>", &format!("<head>\n{PROBE}"), 1),
+        )
+        .unwrap();
+        let (dom, log) = run_chromium(
+            &exe,
+            &probe_page,
+            &["--virtual-time-budget=10000", "--dump-dom"],
+        );
+        let start = dom.find("<pre id=\"wishbone-check\">").unwrap_or_else(|| {
+            panic!("reports/{stem}: the probe did not run; chromium said:\n{log}")
+        });
+        let body = &dom[start + "<pre id=\"wishbone-check\">".len()..];
+        let found: serde_json::Value = serde_json::from_str(
+            &body[..body.find("</pre>").unwrap()]
+                .replace("&quot;", "\"")
+                .replace("&amp;", "&"),
+        )
+        .unwrap();
+        assert!(
+            found["images"].as_u64().unwrap() >= 10,
+            "reports/{stem}: {found}"
+        );
+        assert_eq!(
+            found["broken"],
+            serde_json::json!([]),
+            "reports/{stem}: images that did not load"
+        );
+        assert_eq!(
+            found["errors"],
+            serde_json::json!([]),
+            "reports/{stem}: errors on the page"
+        );
+        assert_eq!(
+            found["fetched"],
+            serde_json::json!([]),
+            "reports/{stem}: the page fetched something"
+        );
+        assert!(!log.contains("Uncaught"), "reports/{stem}: {log}");
+
+        // The shipped page itself, as a reviewer sees it.
+        let shot = shots.join(format!("{stem}.png"));
+        let _ = std::fs::remove_file(&shot);
+        let (_, log) = run_chromium(
+            &exe,
+            &page,
+            &[
+                &format!("--screenshot={}", shot.display()),
+                "--window-size=1280,2000",
+            ],
+        );
+        assert!(
+            !log.contains("Uncaught") && !log.contains(":CONSOLE"),
+            "reports/{stem}: the page logged: {log}"
+        );
+        let img = image::open(&shot)
+            .unwrap_or_else(|e| {
+                panic!("no screenshot of reports/{stem} ({e}); chromium said:\n{log}")
+            })
+            .to_rgb8();
+        assert_eq!(img.width(), 1280);
+        let inked = img
+            .pixels()
+            .filter(|p| p.0.iter().any(|&c| c < 128))
+            .count();
+        assert!(inked > 10_000, "reports/{stem}: the screenshot is blank");
+    }
+}
