@@ -88,9 +88,15 @@ struct HardpointRow {
     description: &'static str,
     xyz: [String; 3],
     base: Option<[String; 3]>,
-    delta: Option<[String; 3]>,
+    delta: Option<[Delta; 3]>,
     distance: Option<String>,
     moved: bool,
+}
+
+#[derive(Serialize)]
+struct Delta {
+    text: String,
+    changed: bool,
 }
 
 #[derive(Serialize)]
@@ -195,7 +201,7 @@ fn hardpoints(main: &Analysis, base: Option<&Analysis>) -> Vec<HardpointRow> {
                 description,
                 xyz: [mm(p.x), mm(p.y), mm(p.z)],
                 base: bp.map(|q| [mm(q.x), mm(q.y), mm(q.z)]),
-                delta: bp.map(|q| [mm(p.x - q.x), mm(p.y - q.y), mm(p.z - q.z)]),
+                delta: bp.map(|q| [p.x - q.x, p.y - q.y, p.z - q.z].map(|d| Delta { text: mm(d), changed: mm(d) != mm(0.0) })),
                 distance: bp.map(|q| mm((p - q).norm())),
                 moved: moved_names.contains(name),
             }

@@ -314,13 +314,13 @@ impl Report {
     }
 }
 
-/// PNG bytes of an RGB image, compressed hard (the reports are committed and regenerated, so
-/// bytes matter more than the few milliseconds) with no metadata.
+/// PNG bytes of an RGB image, no metadata. Adaptive filtering at the default deflate level:
+/// measured on fsae-front, the best level saved 2 % of the bytes and cost 0.75 s of the 3 s budget.
 pub fn encode_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::ImageEncoder;
     let mut out = Vec::new();
-    PngEncoder::new_with_quality(&mut out, CompressionType::Best, FilterType::Adaptive)
+    PngEncoder::new_with_quality(&mut out, CompressionType::Default, FilterType::Adaptive)
         .write_image(
             img.as_raw(),
             img.width(),
