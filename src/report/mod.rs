@@ -372,7 +372,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     } else {
         0
     };
-    progress.start(3 + view_count + charts_wanted.len() + 3);
+    progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
     let pose_err = |d: &Design| {

@@ -34,6 +34,17 @@ fn report(args: &[&str]) -> Output {
     c.output().expect("run wishbone")
 }
 
+/// Whether a run that renders could: without a graphics adapter (exit 3) a test that needs the
+/// views is skipped locally with a note, and fails under CI, which installs lavapipe.
+fn rendered(o: &Output) -> bool {
+    if o.status.code() == Some(3) {
+        assert!(!on_ci(), "no graphics adapter under CI: {}", stderr(o));
+        eprintln!("skipping: no graphics adapter (Debian: apt-get install mesa-vulkan-drivers)");
+        return false;
+    }
+    true
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -126,6 +137,9 @@ fn report_writes_every_file_well_formed() {
     let t = tmp();
     let dir = t.path().join("fsae-front");
     let o = report(&["designs/fsae-front.yaml", "-o", s(&dir)]);
+    if !rendered(&o) {
+        return;
+    }
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
 
     let files = listing(&dir);
@@ -370,6 +384,9 @@ fn two_runs_give_byte_identical_folders() {
     let (a, b) = (t.path().join("a"), t.path().join("b"));
     for d in [&a, &b] {
         let o = report(&["designs/road-front.yaml", "-o", s(d)]);
+        if !rendered(&o) {
+            return;
+        }
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     }
     let files = listing(&a);
@@ -529,6 +546,9 @@ fn committed_reports_are_current() {
         let fresh = t.path().join(&stem);
         let rel = format!("designs/{}", design.file_name().unwrap().to_string_lossy());
         let o = report(&[&rel, "--quiet", "-o", s(&fresh)]);
+        if !rendered(&o) {
+            return;
+        }
         assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
         let files = listing(&fresh);
         assert_eq!(
@@ -624,6 +644,23 @@ const PROBE: &str = r#"<script>
   });
 })();
 </script>"#;
+
+/// The largest `/Count` of a PDF's page tree: its number of pages.
+fn pdf_page_count(pdf: &[u8]) -> usize {
+    let key = b"/Count ";
+    (0..pdf.len().saturating_sub(key.len()))
+        .filter(|&i| &pdf[i..i + key.len()] == key)
+        .filter_map(|i| {
+            let digits: Vec<u8> = pdf[i + key.len()..]
+                .iter()
+                .take_while(|b| b.is_ascii_digit())
+                .copied()
+                .collect();
+            std::str::from_utf8(&digits).ok()?.parse().ok()
+        })
+        .max()
+        .unwrap_or(0)
+}
 
 #[test]
 fn the_page_loads_in_a_real_browser() {
