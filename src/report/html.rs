@@ -201,7 +201,12 @@ fn hardpoints(main: &Analysis, base: Option<&Analysis>) -> Vec<HardpointRow> {
                 description,
                 xyz: [mm(p.x), mm(p.y), mm(p.z)],
                 base: bp.map(|q| [mm(q.x), mm(q.y), mm(q.z)]),
-                delta: bp.map(|q| [p.x - q.x, p.y - q.y, p.z - q.z].map(|d| Delta { text: mm(d), changed: mm(d) != mm(0.0) })),
+                delta: bp.map(|q| {
+                    [p.x - q.x, p.y - q.y, p.z - q.z].map(|d| Delta {
+                        text: mm(d),
+                        changed: mm(d) != mm(0.0),
+                    })
+                }),
                 distance: bp.map(|q| mm((p - q).norm())),
                 moved: moved_names.contains(name),
             }

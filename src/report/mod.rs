@@ -429,10 +429,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         || -> Result<(Views, Option<image::RgbImage>), ReportError> {
             let Some(r) = &renderer else {
                 return Ok((
-                    Views::Skipped(
-                        "the report was made with --no-3d, so the 3D views were not rendered"
-                            .into(),
-                    ),
+                    Views::Skipped("the report was made with --no-3d".into()),
                     None,
                 ));
             };

@@ -285,13 +285,16 @@ fn metrics_table(
     text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left);
     let y = y + 26;
     let (c1, c2, c3) = (right - 300, right - 150, right);
-    let heads: [&str; 3] = if baseline.is_some() {
-        ["design", "baseline", "Δ"]
-    } else {
-        ["at design", "over travel", "over rack"]
+    // Columns, right-aligned at these x: with a baseline, design | baseline | Δ; else the value
+    // at design and the extremes over travel and (front) rack.
+    let has_rack = main.rack_span.is_some();
+    let heads: Vec<(&str, i32)> = match (baseline.is_some(), has_rack) {
+        (true, _) => vec![("design", c1), ("baseline", c2), ("Δ", c3)],
+        (false, true) => vec![("at design", c1), ("over travel", c2), ("over rack", c3)],
+        (false, false) => vec![("at design", c2), ("over travel", c3)],
     };
-    for (h, cx) in heads.iter().zip([c1, c2, c3]) {
-        text(root, h, cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
+    for (h, cx) in &heads {
+        text(root, h, *cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
     }
     let mut y = y + ROW;
     let range = |r: Option<(f64, f64)>, unit: &str| {
@@ -322,16 +325,17 @@ fn metrics_table(
                     (Some(a), Some(b)) => fixed(a - b, unit),
                     _ => "—".into(),
                 };
-                [
+                vec![
                     design,
                     bv.map_or("—".to_string(), |v| fixed(v, unit)),
                     delta,
                 ]
             }
-            None => [design, range(q.travel, unit), range(q.rack, unit)],
+            None if has_rack => vec![design, range(q.travel, unit), range(q.rack, unit)],
+            None => vec![design, range(q.travel, unit)],
         };
-        for (s, cx) in cells.iter().zip([c1, c2, c3]) {
-            text(root, s, cx, y, 13.0, style::TEXT, HPos::Right);
+        for (s, (_, cx)) in cells.iter().zip(&heads) {
+            text(root, s, *cx, y, 13.0, style::TEXT, HPos::Right);
         }
         y += ROW;
     }

@@ -746,5 +746,24 @@ fn the_page_loads_in_a_real_browser() {
             .filter(|p| p.0.iter().any(|&c| c < 128))
             .count();
         assert!(inked > 10_000, "reports/{stem}: the screenshot is blank");
+
+        // Printed: a handful of pages, not one figure a page (a screen-only layout rule leaking
+        // into print once made it 32).
+        let pdf = alone.path().join("print.pdf");
+        let (_, log) = run_chromium(
+            &exe,
+            &page,
+            &[
+                "--no-pdf-header-footer",
+                &format!("--print-to-pdf={}", pdf.display()),
+            ],
+        );
+        let bytes = std::fs::read(&pdf)
+            .unwrap_or_else(|e| panic!("reports/{stem}: no PDF ({e}); chromium said:\n{log}"));
+        let pages = pdf_page_count(&bytes);
+        assert!(
+            (3..=20).contains(&pages),
+            "reports/{stem} prints on {pages} pages"
+        );
     }
 }
