@@ -81,7 +81,9 @@ pub enum Command {
     )]
     Diff(DiffArgs),
     /// The design report: a self-contained index.html, a one-page report.png, summary.json, sweep.csv and every image.
-    #[command(after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d).")]
+    #[command(
+        after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d)."
+    )]
     Report(ReportArgs),
 }
 
@@ -503,7 +505,11 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
 }
 
 fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
-    use wishbone::report::{self, progress::{Mode, Progress}, Options};
+    use wishbone::report::{
+        self,
+        progress::{Mode, Progress},
+        Options,
+    };
     let progress = Progress::new(Mode::detect(a.quiet));
     let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d };
     let fail = |e: report::ReportError| {

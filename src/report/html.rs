@@ -11,10 +11,7 @@
 //! rectangles each.
 
 use super::summary::moved;
-use super::{
-    display, fixed, range_text, scope_text, Analysis, ChartImage, Group, ReportError, Views,
-    KEY_METRICS, VERSION,
-};
+use super::{display, fixed, range_text, scope_text, Analysis, ChartImage, Group, ReportError, Views, KEY_METRICS, VERSION};
 use crate::kinematics::columns;
 use crate::plot::Chart;
 use base64::Engine;
@@ -144,21 +141,13 @@ fn data_uri(png: &[u8]) -> Value {
 /// Width and height from a PNG's IHDR (the page gives every image its size, so the layout does
 /// not jump while it loads).
 fn png_size(png: &[u8]) -> (u32, u32) {
-    let be = |i: usize| {
-        png.get(i..i + 4)
-            .map_or(0, |b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]))
-    };
+    let be = |i: usize| png.get(i..i + 4).map_or(0, |b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
     (be(16), be(20))
 }
 
 fn ident(a: &Analysis) -> Ident {
     let id = &a.identity;
-    Ident {
-        name: id.name.clone(),
-        file: id.file.clone(),
-        sha256: id.sha256.clone(),
-        axle: id.axle.as_str(),
-    }
+    Ident { name: id.name.clone(), file: id.file.clone(), sha256: id.sha256.clone(), axle: id.axle.as_str() }
 }
 
 fn hardpoint_info(name: &str) -> (&'static str, &'static str) {
@@ -169,10 +158,7 @@ fn hardpoint_info(name: &str) -> (&'static str, &'static str) {
         "lower_front" => ("DF", "lower arm chassis pivot, front"),
         "lower_rear" => ("DR", "lower arm chassis pivot, rear"),
         "lower_ball" => ("KD", "lower ball joint"),
-        "tie_rod_inner" => (
-            "RAT",
-            "tie rod, inner joint (rack end or chassis, at rack 0)",
-        ),
+        "tie_rod_inner" => ("RAT", "tie rod, inner joint (rack end or chassis, at rack 0)"),
         "tie_rod_outer" => ("WCT", "tie rod, outer joint on the knuckle"),
         "wheel_center" => ("W", "wheel centre"),
         _ => ("", ""),
@@ -189,12 +175,7 @@ fn hardpoints(main: &Analysis, base: Option<&Analysis>) -> Vec<HardpointRow> {
         .iter()
         .map(|(name, p)| {
             let (symbol, description) = hardpoint_info(name);
-            let bp = base.and_then(|b| {
-                b.hardpoints
-                    .iter()
-                    .find(|(k, _)| k == name)
-                    .map(|(_, q)| *q)
-            });
+            let bp = base.and_then(|b| b.hardpoints.iter().find(|(k, _)| k == name).map(|(_, q)| *q));
             HardpointRow {
                 name,
                 symbol,
@@ -210,10 +191,7 @@ fn hardpoints(main: &Analysis, base: Option<&Analysis>) -> Vec<HardpointRow> {
 }
 
 fn range(r: Option<(f64, f64)>, unit: &str) -> String {
-    r.map_or_else(
-        || "—".to_string(),
-        |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)),
-    )
+    r.map_or_else(|| "—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)))
 }
 
 fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[&str]>) -> Vec<MetricRow> {
@@ -225,9 +203,7 @@ fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[&str]>)
         .into_iter()
         .map(|q| {
             let unit = q.column.unit;
-            let bv = base
-                .and_then(|b| b.quantity(q.column.name))
-                .and_then(|bq| bq.design);
+            let bv = base.and_then(|b| b.quantity(q.column.name)).and_then(|bq| bq.design);
             let delta = match (q.design, bv) {
                 (Some(a), Some(b)) => Some(a - b),
                 _ => None,
@@ -263,9 +239,7 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
             let baseline = base.map(|b| match b.quantity(t.target.quantity) {
                 None => "—".to_string(),
                 Some(q) => match t.target.scope {
-                    crate::design::TargetScope::Design => q
-                        .design
-                        .map_or("—".into(), |v| format!("{} {unit}", fixed(v, unit))),
+                    crate::design::TargetScope::Design => q.design.map_or("—".into(), |v| format!("{} {unit}", fixed(v, unit))),
                     crate::design::TargetScope::Travel => range(q.travel, unit),
                     crate::design::TargetScope::Rack => range(q.rack, unit),
                 },
@@ -278,13 +252,7 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                 scope: scope_text(t.target.scope),
                 range: range_text(t.target.min, t.target.max, unit),
                 value: value.trim_end().to_string(),
-                worst: if any {
-                    format!("{} {unit}", fixed(t.worst(), unit))
-                        .trim_end()
-                        .to_string()
-                } else {
-                    "—".into()
-                },
+                worst: if any { format!("{} {unit}", fixed(t.worst(), unit)).trim_end().to_string() } else { "—".into() },
                 baseline,
             }
         })
@@ -296,16 +264,10 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
     let main = input.main;
     let (met, total) = (main.targets_met(), main.targets.len());
     let verdict = match total {
-        0 => Verdict {
-            text: "No targets".into(),
-            detail: "The design file sets no targets.".into(),
-            class: "none",
-        },
-        _ if met == total => Verdict {
-            text: format!("{met} of {total} targets met"),
-            detail: "Every target passes.".into(),
-            class: "pass",
-        },
+        0 => Verdict { text: "No targets".into(), detail: "The design file sets no targets.".into(), class: "none" },
+        _ if met == total => {
+            Verdict { text: format!("{met} of {total} targets met"), detail: "Every target passes.".into(), class: "pass" }
+        }
         _ => Verdict {
             text: format!("{met} of {total} targets met"),
             detail: format!("{} failing; failures are listed first.", total - met),
@@ -326,10 +288,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 .collect(),
             None,
         ),
-        Views::Skipped(why) => (
-            Vec::new(),
-            Some(format!("3D views were not rendered: {why}.")),
-        ),
+        Views::Skipped(why) => (Vec::new(), Some(format!("3D views were not rendered: {why}."))),
     };
     let groups = Group::ALL
         .iter()
@@ -362,12 +321,8 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         .filter(|g| !g.charts.is_empty())
         .collect();
     let (t0, t1) = main.travel_span;
-    let mut sweep_note = format!(
-        "Travel sweep: {} … {} mm wheel travel at rack 0, {} poses.",
-        display(t0),
-        display(t1),
-        crate::sweep::DEFAULT_POINTS
-    );
+    let mut sweep_note =
+        format!("Travel sweep: {} … {} mm wheel travel at rack 0, {} poses.", display(t0), display(t1), crate::sweep::DEFAULT_POINTS);
     if let Some((r0, r1)) = main.rack_span {
         sweep_note.push_str(&format!(
             " Rack sweep: {} … {} mm at travel 0, {} poses.",
@@ -390,27 +345,16 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         views,
         views_skipped,
         groups,
-        skipped_charts: input
-            .skipped_charts
-            .iter()
-            .map(|(c, r)| Skipped {
-                name: c.name(),
-                reason: r.clone(),
-            })
-            .collect(),
+        skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),
         sweep_note,
         has_rack: main.rack_span.is_some(),
     };
     let mut env = Environment::new();
-    env.add_template("report.html", TEMPLATE)
-        .map_err(template_error)?;
+    env.add_template("report.html", TEMPLATE).map_err(template_error)?;
     let t = env.get_template("report.html").map_err(template_error)?;
     t.render(&page).map_err(template_error)
 }
 
 fn template_error(e: minijinja::Error) -> ReportError {
-    ReportError::Encode {
-        what: "index.html".into(),
-        message: format!("{e:#}"),
-    }
+    ReportError::Encode { what: "index.html".into(), message: format!("{e:#}") }
 }

@@ -147,36 +147,18 @@ fn extremes(values: impl Iterator<Item = Real>) -> Option<(Real, Real)> {
 }
 
 /// Analyses one design from its sweeps.
-pub fn analyse(
-    design: &Design,
-    corner: &Corner,
-    travel: &Sweep,
-    rack: Option<&Sweep>,
-) -> Result<Analysis, ReportError> {
-    let pose_err = |source: PoseError| ReportError::Pose {
-        file: design.file.clone(),
-        source,
-    };
+pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&Sweep>) -> Result<Analysis, ReportError> {
+    let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), source };
     let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)));
     let quantities = columns::for_design(design.axle, design.vehicle.is_some())
         .into_iter()
-        .map(|c| Quantity {
-            column: c,
-            design: c.value(&at_design),
-            travel: over(travel, c),
-            rack: rack.and_then(|r| over(r, c)),
-        })
+        .map(|c| Quantity { column: c, design: c.value(&at_design), travel: over(travel, c), rack: rack.and_then(|r| over(r, c)) })
         .collect();
     let mut hardpoints: Vec<(&'static str, Point3)> = design.hardpoints.named().to_vec();
     hardpoints.push(("wheel_center", design.wheel.center));
     Ok(Analysis {
-        identity: Identity {
-            name: design.name.clone(),
-            file: design.file.clone(),
-            sha256: design.content_hash(),
-            axle: design.axle,
-        },
+        identity: Identity { name: design.name.clone(), file: design.file.clone(), sha256: design.content_hash(), axle: design.axle },
         hardpoints,
         quantities,
         targets: evaluate_targets(design, corner).map_err(pose_err)?,
@@ -195,12 +177,7 @@ pub enum Group {
 }
 
 impl Group {
-    pub const ALL: [Group; 4] = [
-        Group::RideBump,
-        Group::Steering,
-        Group::RollAnti,
-        Group::Surface,
-    ];
+    pub const ALL: [Group; 4] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::Surface];
 
     pub fn title(self) -> &'static str {
         match self {
@@ -215,26 +192,8 @@ impl Group {
     pub fn charts(self) -> &'static [Chart] {
         use Chart::*;
         match self {
-            Group::RideBump => &[
-                Camber,
-                Toe,
-                Caster,
-                Kpi,
-                CamberGain,
-                HalfTrack,
-                WheelbaseChange,
-                PathFront,
-                PathSide,
-            ],
-            Group::Steering => &[
-                SteerAngle,
-                Ackermann,
-                SteerRatio,
-                CamberSteer,
-                CasterSteer,
-                ScrubRadius,
-                Trail,
-            ],
+            Group::RideBump => &[Camber, Toe, Caster, Kpi, CamberGain, HalfTrack, WheelbaseChange, PathFront, PathSide],
+            Group::Steering => &[SteerAngle, Ackermann, SteerRatio, CamberSteer, CasterSteer, ScrubRadius, Trail],
             Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
         }
@@ -321,16 +280,8 @@ pub fn encode_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
     use image::ImageEncoder;
     let mut out = Vec::new();
     PngEncoder::new_with_quality(&mut out, CompressionType::Default, FilterType::Adaptive)
-        .write_image(
-            img.as_raw(),
-            img.width(),
-            img.height(),
-            image::ExtendedColorType::Rgb8,
-        )
-        .map_err(|e| ReportError::Encode {
-            what: "a PNG".into(),
-            message: e.to_string(),
-        })?;
+        .write_image(img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgb8)
+        .map_err(|e| ReportError::Encode { what: "a PNG".into(), message: e.to_string() })?;
     Ok(out)
 }
 
@@ -353,11 +304,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     };
 
     // Open the device first: without one (and without --no-3d) nothing else is worth doing.
-    let renderer = if opts.no_3d {
-        None
-    } else {
-        Some(views::ViewRenderer::open().map_err(|e| ReportError::NoAdapter(e.to_string()))?)
-    };
+    let renderer = if opts.no_3d { None } else { Some(views::ViewRenderer::open().map_err(|e| ReportError::NoAdapter(e.to_string()))?) };
 
     let applicable = |d: &Design| {
         Group::ALL
@@ -367,20 +314,13 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
             .collect::<Vec<_>>()
     };
     let charts_wanted = applicable(&main_design);
-    let view_count = if renderer.is_some() {
-        views::count(&main_design) + 1
-    } else {
-        0
-    };
+    let view_count = if renderer.is_some() { views::count(&main_design) + 1 } else { 0 };
     progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
     let pose_err = |d: &Design| {
         let file = d.file.clone();
-        move |source: PoseError| ReportError::Pose {
-            file: file.clone(),
-            source,
-        }
+        move |source: PoseError| ReportError::Pose { file: file.clone(), source }
     };
     let sweeps = |d: &Design, c: &Corner| -> Result<(Sweep, Option<Sweep>), ReportError> {
         let t = Sweep::travel(c, d).map_err(pose_err(d))?;
@@ -390,10 +330,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let (main_travel, main_rack) = sweeps(&main_design, &main_corner)?;
     let main = analyse(&main_design, &main_corner, &main_travel, main_rack.as_ref())?;
     let mut sweep_csv = Vec::new();
-    write_csv(&main_travel, &mut sweep_csv).map_err(|e| ReportError::Encode {
-        what: "sweep.csv".into(),
-        message: e.to_string(),
-    })?;
+    write_csv(&main_travel, &mut sweep_csv).map_err(|e| ReportError::Encode { what: "sweep.csv".into(), message: e.to_string() })?;
     progress.advance();
 
     progress.step("baseline");
@@ -401,48 +338,25 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         Some((d, c)) => {
             let (t, r) = sweeps(&d, &c)?;
             let a = analyse(&d, &c, &t, r.as_ref())?;
-            (
-                Some(a),
-                Some(Arc::new(Subject::new(d, c).with_travel_sweep(t))),
-            )
+            (Some(a), Some(Arc::new(Subject::new(d, c).with_travel_sweep(t))))
         }
         None => (None, None),
     };
     progress.advance();
 
-    let main_subject = Arc::new(
-        Subject::new(main_design.clone(), main_corner.clone()).with_travel_sweep(main_travel),
-    );
-    let input = PlotInput {
-        main: main_subject,
-        baseline: base_subject,
-    };
-    let sheet_charts: Vec<Chart> = SHEET_CHARTS
-        .iter()
-        .copied()
-        .filter(|c| c.not_applicable(&main_design).is_none())
-        .take(6)
-        .collect();
+    let main_subject = Arc::new(Subject::new(main_design.clone(), main_corner.clone()).with_travel_sweep(main_travel));
+    let input = PlotInput { main: main_subject, baseline: base_subject };
+    let sheet_charts: Vec<Chart> = SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(6).collect();
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest.
     let (views, charts) = rayon::join(
         || -> Result<(Views, Option<image::RgbImage>), ReportError> {
             let Some(r) = &renderer else {
-                return Ok((
-                    Views::Skipped(
-                        "the report was made with --no-3d, so the 3D views were not rendered"
-                            .into(),
-                    ),
-                    None,
-                ));
+                return Ok((Views::Skipped("the report was made with --no-3d".into()), None));
             };
             progress.step("3D views");
-            let imgs = r
-                .render_all(&main_design, &main_corner, |_| progress.advance())
-                .map_err(view_error)?;
-            let sheet_iso = r
-                .iso(&main_design, &main_corner, sheet::ISO_SIZE)
-                .map_err(view_error)?;
+            let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
+            let sheet_iso = r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?;
             progress.advance();
             let encoded = imgs
                 .into_par_iter()
@@ -467,12 +381,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                 .collect::<Result<Vec<_>, ReportError>>()?;
             let small = sheet_charts
                 .par_iter()
-                .map(|&c| {
-                    Ok(plot::render_rgb(
-                        &plot::figure(c, &input)?,
-                        sheet::CHART_SIZE,
-                    )?)
-                })
+                .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
                 .collect::<Result<Vec<_>, ReportError>>()?;
             Ok((page, small))
         },
@@ -481,21 +390,13 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let (charts, sheet_chart_images) = charts?;
 
     progress.step("sheet");
-    let sheet_img = sheet::compose(
-        &main,
-        base_analysis.as_ref(),
-        sheet_iso.as_ref(),
-        &sheet_chart_images,
-    );
+    let sheet_img = sheet::compose(&main, base_analysis.as_ref(), sheet_iso.as_ref(), &sheet_chart_images);
     let sheet_png = encode_png(&sheet_img)?;
     progress.advance();
 
     progress.step("page and summary");
-    let skipped_charts: Vec<(Chart, String)> = Group::ALL
-        .iter()
-        .flat_map(|g| g.charts().iter())
-        .filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r)))
-        .collect();
+    let skipped_charts: Vec<(Chart, String)> =
+        Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
     let page = html::render(&html::PageInput {
         main: &main,
         baseline: base_analysis.as_ref(),
@@ -507,38 +408,16 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     progress.advance();
 
     let mut files = vec![
-        OutFile {
-            path: "index.html".into(),
-            bytes: page.into_bytes(),
-        },
-        OutFile {
-            path: "report.png".into(),
-            bytes: sheet_png,
-        },
-        OutFile {
-            path: "summary.json".into(),
-            bytes: summary.into_bytes(),
-        },
-        OutFile {
-            path: "sweep.csv".into(),
-            bytes: sweep_csv,
-        },
+        OutFile { path: "index.html".into(), bytes: page.into_bytes() },
+        OutFile { path: "report.png".into(), bytes: sheet_png },
+        OutFile { path: "summary.json".into(), bytes: summary.into_bytes() },
+        OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
     ];
     if let Views::Rendered(v) = &views {
-        files.extend(v.iter().map(|(v, png)| OutFile {
-            path: format!("views/{}.png", v.name),
-            bytes: png.clone(),
-        }));
+        files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));
     }
-    files.extend(charts.iter().map(|c| OutFile {
-        path: format!("charts/{}.png", c.chart.name()),
-        bytes: c.png.clone(),
-    }));
-    Ok(Report {
-        main,
-        baseline: base_analysis,
-        files,
-    })
+    files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
+    Ok(Report { main, baseline: base_analysis, files })
 }
 
 fn view_error(e: views::ViewError) -> ReportError {
@@ -551,17 +430,8 @@ fn view_error(e: views::ViewError) -> ReportError {
 
 /// Writes `report`'s files as the folder `dir` (see [`write_entries`]).
 pub fn write(dir: &Path, report: &Report) -> Result<(), ReportError> {
-    write_entries(
-        dir,
-        report
-            .files
-            .iter()
-            .map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))),
-    )
-    .map_err(|source| ReportError::Write {
-        dir: dir.to_path_buf(),
-        source,
-    })
+    write_entries(dir, report.files.iter().map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))))
+        .map_err(|source| ReportError::Write { dir: dir.to_path_buf(), source })
 }
 
 /// Whether an existing folder may be replaced: empty, or a report (it has `index.html` and
@@ -581,20 +451,12 @@ fn replaceable(dir: &Path) -> io::Result<bool> {
 /// place and the old one removed. Until the first rename nothing at `dir` changes, so an error in
 /// any entry (the iterator may yield one) leaves an old report untouched and no temporary folder
 /// behind. An existing `dir` that is neither empty nor a report is refused.
-pub fn write_entries<'a>(
-    dir: &Path,
-    entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>,
-) -> io::Result<()> {
+pub fn write_entries<'a>(dir: &Path, entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>) -> io::Result<()> {
     let name = dir
         .file_name()
         .and_then(|n| n.to_str())
         .filter(|n| !n.is_empty() && *n != "." && *n != "..")
-        .ok_or_else(|| {
-            io::Error::new(
-                io::ErrorKind::InvalidInput,
-                "the output must name a folder (not `.`, `..` or `/`)",
-            )
-        })?;
+        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the output must name a folder (not `.`, `..` or `/`)"))?;
     let parent = match dir.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
@@ -607,21 +469,12 @@ pub fn write_entries<'a>(
         ));
     }
     std::fs::create_dir_all(&parent)?;
-    let tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}.wishbone-"))
-        .tempdir_in(&parent)?;
+    let tmp = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(&parent)?;
     for entry in entries {
         let (rel, bytes) = entry?;
         let rel = Path::new(rel);
-        if rel.is_absolute()
-            || rel
-                .components()
-                .any(|c| !matches!(c, std::path::Component::Normal(_)))
-        {
-            return Err(io::Error::new(
-                io::ErrorKind::InvalidInput,
-                format!("{} is not a plain relative path", rel.display()),
-            ));
+        if rel.is_absolute() || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
+            return Err(io::Error::new(io::ErrorKind::InvalidInput, format!("{} is not a plain relative path", rel.display())));
         }
         let path = tmp.path().join(rel);
         if let Some(p) = path.parent() {
@@ -633,9 +486,7 @@ pub fn write_entries<'a>(
     }
     set_folder_permissions(tmp.path())?;
     if exists {
-        let old = tempfile::Builder::new()
-            .prefix(&format!(".{name}.wishbone-old-"))
-            .tempdir_in(&parent)?;
+        let old = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-old-")).tempdir_in(&parent)?;
         // Renaming a folder over an empty folder replaces it (POSIX); `old` is then the old report.
         std::fs::rename(dir, old.path())?;
         if let Err(e) = std::fs::rename(tmp.path(), dir) {
@@ -709,9 +560,7 @@ pub fn fixed(v: Real, unit: &str) -> String {
 
 /// `[min, max]` with the unit, for target ranges.
 pub fn range_text(min: Real, max: Real, unit: &str) -> String {
-    format!("{} … {} {unit}", display(min), display(max))
-        .trim_end()
-        .to_string()
+    format!("{} … {} {unit}", display(min), display(max)).trim_end().to_string()
 }
 
 /// How a target's scope reads in a sentence.
@@ -737,10 +586,7 @@ mod tests {
     #[test]
     fn every_chart_is_in_one_group() {
         for c in Chart::all() {
-            let n = Group::ALL
-                .iter()
-                .filter(|g| g.charts().contains(&c))
-                .count();
+            let n = Group::ALL.iter().filter(|g| g.charts().contains(&c)).count();
             assert_eq!(n, 1, "{}", c.name());
         }
     }

@@ -40,11 +40,7 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(mode: Mode) -> Progress {
-        Progress {
-            mode,
-            bar: Mutex::new(None),
-            done: AtomicUsize::new(0),
-        }
+        Progress { mode, bar: Mutex::new(None), done: AtomicUsize::new(0) }
     }
 
     /// Shows nothing (library use, tests).
@@ -55,12 +51,10 @@ impl Progress {
     /// Starts counting `total` units of work.
     pub fn start(&self, total: usize) {
         if self.mode == Mode::Bar {
-            let bar =
-                ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
-            let style =
-                ProgressStyle::with_template("{prefix:.bold} [{bar:32}] {pos}/{len} {wide_msg}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar())
-                    .progress_chars("=> ");
+            let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+            let style = ProgressStyle::with_template("{prefix:.bold} [{bar:32}] {pos}/{len} {wide_msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> ");
             bar.set_style(style);
             bar.set_prefix("report");
             *self.bar.lock().unwrap_or_else(|e| e.into_inner()) = Some(bar);

@@ -29,9 +29,7 @@ type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
 fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) {
     // Drawing into a memory buffer does not fail; a glyph the font lacks is skipped.
-    let style = TextStyle::from((style::FAMILY, size).into_font())
-        .color(&color)
-        .pos(Pos::new(h, VPos::Top));
+    let style = TextStyle::from((style::FAMILY, size).into_font()).color(&color).pos(Pos::new(h, VPos::Top));
     let _ = root.draw_text(s, &style, (x, y));
 }
 
@@ -52,12 +50,7 @@ fn clip(s: &str, max: usize) -> String {
 
 /// Composes the sheet from the analysis, the iso view (`None`: renders were skipped) and up to six
 /// charts of [`CHART_SIZE`].
-pub fn compose(
-    main: &Analysis,
-    baseline: Option<&Analysis>,
-    iso: Option<&RgbImage>,
-    charts: &[RgbImage],
-) -> RgbImage {
+pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbImage>, charts: &[RgbImage]) -> RgbImage {
     style::ensure_font();
     let (w, h) = SIZE;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
@@ -68,33 +61,10 @@ pub fn compose(
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
         title_block(&root, main, baseline, right);
         if iso.is_none() {
-            rect(
-                &root,
-                MARGIN,
-                row2,
-                MARGIN + ISO_SIZE.0 as i32,
-                row2 + ISO_SIZE.1 as i32,
-                STRIPE,
-            );
+            rect(&root, MARGIN, row2, MARGIN + ISO_SIZE.0 as i32, row2 + ISO_SIZE.1 as i32, STRIPE);
             let cx = MARGIN + ISO_SIZE.0 as i32 / 2;
-            text(
-                &root,
-                "3D views not rendered",
-                cx,
-                row2 + 190,
-                18.0,
-                style::SUBTLE_TEXT,
-                HPos::Center,
-            );
-            text(
-                &root,
-                "(report made with --no-3d)",
-                cx,
-                row2 + 216,
-                14.0,
-                style::SUBTLE_TEXT,
-                HPos::Center,
-            );
+            text(&root, "3D views not rendered", cx, row2 + 190, 18.0, style::SUBTLE_TEXT, HPos::Center);
+            text(&root, "(report made with --no-3d)", cx, row2 + 216, 14.0, style::SUBTLE_TEXT, HPos::Center);
         }
         let x = MARGIN + ISO_SIZE.0 as i32 + 24;
         let y = targets_table(&root, main, x, row2, right);
@@ -126,73 +96,17 @@ fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right:
     // The verdict box, top right.
     let bw = 300;
     rect(root, right - bw, MARGIN, right, MARGIN + 50, color);
-    text(
-        root,
-        &verdict,
-        right - bw / 2,
-        MARGIN + 13,
-        22.0,
-        RGBColor(255, 255, 255),
-        HPos::Center,
-    );
+    text(root, &verdict, right - bw / 2, MARGIN + 13, 22.0, RGBColor(255, 255, 255), HPos::Center);
 
-    text(
-        root,
-        &clip(&id.name, 44),
-        MARGIN,
-        MARGIN - 2,
-        32.0,
-        style::TEXT,
-        HPos::Left,
-    );
-    let line = format!(
-        "{}  ·  {} axle  ·  wishbone {VERSION}",
-        id.file,
-        id.axle.as_str()
-    );
-    text(
-        root,
-        &clip(&line, 96),
-        MARGIN,
-        MARGIN + 42,
-        15.0,
-        style::SUBTLE_TEXT,
-        HPos::Left,
-    );
-    text(
-        root,
-        &format!("sha256 {}", id.sha256),
-        MARGIN,
-        MARGIN + 62,
-        13.0,
-        style::SUBTLE_TEXT,
-        HPos::Left,
-    );
+    text(root, &clip(&id.name, 44), MARGIN, MARGIN - 2, 32.0, style::TEXT, HPos::Left);
+    let line = format!("{}  ·  {} axle  ·  wishbone {VERSION}", id.file, id.axle.as_str());
+    text(root, &clip(&line, 96), MARGIN, MARGIN + 42, 15.0, style::SUBTLE_TEXT, HPos::Left);
+    text(root, &format!("sha256 {}", id.sha256), MARGIN, MARGIN + 62, 13.0, style::SUBTLE_TEXT, HPos::Left);
     if let Some(b) = baseline {
-        let line = format!(
-            "baseline: {} ({}, sha256 {}…)",
-            b.identity.name,
-            b.identity.file,
-            &b.identity.sha256[..12]
-        );
-        text(
-            root,
-            &clip(&line, 110),
-            MARGIN,
-            MARGIN + 81,
-            13.0,
-            style::BASELINE,
-            HPos::Left,
-        );
+        let line = format!("baseline: {} ({}, sha256 {}…)", b.identity.name, b.identity.file, &b.identity.sha256[..12]);
+        text(root, &clip(&line, 110), MARGIN, MARGIN + 81, 13.0, style::BASELINE, HPos::Left);
     }
-    rect(
-        root,
-        MARGIN,
-        MARGIN + TITLE_H - 2,
-        right,
-        MARGIN + TITLE_H,
-        RULE,
-    );
+    rect(root, MARGIN, MARGIN + TITLE_H - 2, right, MARGIN + TITLE_H, RULE);
 }
 
 /// The targets, failures first; returns the y below the table.
@@ -200,15 +114,7 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
     text(root, "Targets", x, y, 17.0, style::TEXT, HPos::Left);
     let mut y = y + 26;
     if main.targets.is_empty() {
-        text(
-            root,
-            "The design sets no targets.",
-            x,
-            y,
-            13.0,
-            style::SUBTLE_TEXT,
-            HPos::Left,
-        );
+        text(root, "The design sets no targets.", x, y, 13.0, style::SUBTLE_TEXT, HPos::Left);
         return y + ROW;
     }
     const MAX_ROWS: usize = 6;
@@ -216,30 +122,10 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
     for t in sorted.iter().take(MAX_ROWS) {
         let c = crate::kinematics::columns::by_name(t.target.quantity);
         let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
-        let (mark, color) = if t.pass {
-            ("PASS", PASS)
-        } else {
-            ("FAIL", FAIL)
-        };
+        let (mark, color) = if t.pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
         rect(root, x, y - 1, x + 44, y + ROW - 3, color);
-        text(
-            root,
-            mark,
-            x + 22,
-            y + 1,
-            12.0,
-            RGBColor(255, 255, 255),
-            HPos::Center,
-        );
-        text(
-            root,
-            &clip(&format!("{label} {}", scope_text(t.target.scope)), 34),
-            x + 52,
-            y + 1,
-            13.0,
-            style::TEXT,
-            HPos::Left,
-        );
+        text(root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center);
+        text(root, &clip(&format!("{label} {}", scope_text(t.target.scope)), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left);
         let value = if !t.min.is_finite() {
             "no value".to_string()
         } else if t.min == t.max {
@@ -260,59 +146,36 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
         y += ROW;
     }
     if sorted.len() > MAX_ROWS {
-        text(
-            root,
-            &format!("+ {} more in index.html", sorted.len() - MAX_ROWS),
-            x + 52,
-            y + 1,
-            12.0,
-            style::SUBTLE_TEXT,
-            HPos::Left,
-        );
+        text(root, &format!("+ {} more in index.html", sorted.len() - MAX_ROWS), x + 52, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left);
         y += ROW;
     }
     y
 }
 
-fn metrics_table(
-    root: &Area,
-    main: &Analysis,
-    baseline: Option<&Analysis>,
-    x: i32,
-    y: i32,
-    right: i32,
-) {
+fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i32, y: i32, right: i32) {
     text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left);
     let y = y + 26;
     let (c1, c2, c3) = (right - 300, right - 150, right);
-    let heads: [&str; 3] = if baseline.is_some() {
-        ["design", "baseline", "Δ"]
-    } else {
-        ["at design", "over travel", "over rack"]
+    // Columns, right-aligned at these x: with a baseline, design | baseline | Δ; else the value
+    // at design and the extremes over travel and (front) rack.
+    let has_rack = main.rack_span.is_some();
+    let heads: Vec<(&str, i32)> = match (baseline.is_some(), has_rack) {
+        (true, _) => vec![("design", c1), ("baseline", c2), ("Δ", c3)],
+        (false, true) => vec![("at design", c1), ("over travel", c2), ("over rack", c3)],
+        (false, false) => vec![("at design", c2), ("over travel", c3)],
     };
-    for (h, cx) in heads.iter().zip([c1, c2, c3]) {
-        text(root, h, cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
+    for (h, cx) in &heads {
+        text(root, h, *cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
     }
     let mut y = y + ROW;
-    let range = |r: Option<(f64, f64)>, unit: &str| {
-        r.map_or("—".to_string(), |(lo, hi)| {
-            format!("{} … {}", fixed(lo, unit), fixed(hi, unit))
-        })
-    };
-    for (i, q) in KEY_METRICS
-        .iter()
-        .filter_map(|k| main.quantity(k))
-        .enumerate()
-    {
+    let range =
+        |r: Option<(f64, f64)>, unit: &str| r.map_or("—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)));
+    for (i, q) in KEY_METRICS.iter().filter_map(|k| main.quantity(k)).enumerate() {
         if i % 2 == 0 {
             rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE);
         }
         let unit = q.column.unit;
-        let label = if unit.is_empty() {
-            q.column.label.to_string()
-        } else {
-            format!("{} [{unit}]", q.column.label)
-        };
+        let label = if unit.is_empty() { q.column.label.to_string() } else { format!("{} [{unit}]", q.column.label) };
         text(root, &clip(&label, 42), x, y, 13.0, style::TEXT, HPos::Left);
         let design = q.design.map_or("—".to_string(), |v| fixed(v, unit));
         let cells = match baseline {
@@ -322,16 +185,13 @@ fn metrics_table(
                     (Some(a), Some(b)) => fixed(a - b, unit),
                     _ => "—".into(),
                 };
-                [
-                    design,
-                    bv.map_or("—".to_string(), |v| fixed(v, unit)),
-                    delta,
-                ]
+                vec![design, bv.map_or("—".to_string(), |v| fixed(v, unit)), delta]
             }
-            None => [design, range(q.travel, unit), range(q.rack, unit)],
+            None if has_rack => vec![design, range(q.travel, unit), range(q.rack, unit)],
+            None => vec![design, range(q.travel, unit)],
         };
-        for (s, cx) in cells.iter().zip([c1, c2, c3]) {
-            text(root, s, cx, y, 13.0, style::TEXT, HPos::Right);
+        for (s, (_, cx)) in cells.iter().zip(&heads) {
+            text(root, s, *cx, y, 13.0, style::TEXT, HPos::Right);
         }
         y += ROW;
     }

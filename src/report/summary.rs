@@ -120,21 +120,7 @@ fn design_json(id: &Identity, a: &Analysis) -> DesignJson {
         file: id.file.clone(),
         sha256: id.sha256.clone(),
         axle: id.axle.as_str(),
-        hardpoints: Ordered(
-            a.hardpoints
-                .iter()
-                .map(|(k, p)| {
-                    (
-                        *k,
-                        Xyz {
-                            x: n(p.x),
-                            y: n(p.y),
-                            z: n(p.z),
-                        },
-                    )
-                })
-                .collect(),
-        ),
+        hardpoints: Ordered(a.hardpoints.iter().map(|(k, p)| (*k, Xyz { x: n(p.x), y: n(p.y), z: n(p.z) })).collect()),
     }
 }
 
@@ -143,12 +129,7 @@ fn finite(v: Real) -> Option<Real> {
 }
 
 fn quantities(a: &Analysis) -> Ordered<QuantityJson> {
-    let range = |r: Option<(Real, Real)>| {
-        r.map(|(lo, hi)| Range {
-            min: n(lo),
-            max: n(hi),
-        })
-    };
+    let range = |r: Option<(Real, Real)>| r.map(|(lo, hi)| Range { min: n(lo), max: n(hi) });
     Ordered(
         a.quantities
             .iter()
@@ -172,12 +153,7 @@ fn quantities(a: &Analysis) -> Ordered<QuantityJson> {
 pub fn moved(main: &Analysis, base: &Analysis) -> Vec<&'static str> {
     main.hardpoints
         .iter()
-        .filter(|(k, p)| {
-            base.hardpoints
-                .iter()
-                .find(|(bk, _)| bk == k)
-                .is_none_or(|(_, bp)| (p - bp).norm() > 1e-9)
-        })
+        .filter(|(k, p)| base.hardpoints.iter().find(|(bk, _)| bk == k).is_none_or(|(_, bp)| (p - bp).norm() > 1e-9))
         .map(|(k, _)| *k)
         .collect()
 }
@@ -188,8 +164,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
         .targets_failures_first()
         .into_iter()
         .map(|t| {
-            let unit =
-                crate::kinematics::columns::by_name(t.target.quantity).map_or("", |c| c.unit);
+            let unit = crate::kinematics::columns::by_name(t.target.quantity).map_or("", |c| c.unit);
             let any = t.min.is_finite();
             TargetJson {
                 quantity: t.target.quantity,
@@ -203,14 +178,10 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
             }
         })
         .collect();
-    let gains = [
-        "camber_gain_deg_per_mm",
-        "bump_steer_deg_per_mm",
-        "steer_ratio_deg_per_mm",
-    ]
-    .iter()
-    .filter_map(|&g| main.quantity(g).map(|q| (g, q.design.and_then(finite))))
-    .collect();
+    let gains = ["camber_gain_deg_per_mm", "bump_steer_deg_per_mm", "steer_ratio_deg_per_mm"]
+        .iter()
+        .filter_map(|&g| main.quantity(g).map(|q| (g, q.design.and_then(finite))))
+        .collect();
     let summary = Summary {
         wishbone_version: VERSION,
         design: design_json(&main.identity, main),

@@ -46,9 +46,7 @@ pub struct ViewRenderer {
 impl ViewRenderer {
     /// Opens the graphics device; [`ViewError::NoAdapter`] when none is usable.
     pub fn open() -> Result<ViewRenderer, ViewError> {
-        Renderer::new()
-            .map(|renderer| ViewRenderer { renderer })
-            .map_err(|e| ViewError::NoAdapter(e.to_string()))
+        Renderer::new().map(|renderer| ViewRenderer { renderer }).map_err(|e| ViewError::NoAdapter(e.to_string()))
     }
 
     /// "llvmpipe (Vulkan, Cpu)": what drew the views, for logs.
@@ -60,67 +58,26 @@ impl ViewRenderer {
     /// The views of `design` in page order: front, side, top, iso (design position), ghosted
     /// extremes (iso) and, front only, the kinematic surface coloured by camber (iso).
     /// `done` is called after each frame (for progress).
-    pub fn render_all(
-        &self,
-        design: &Design,
-        corner: &Corner,
-        mut done: impl FnMut(&'static str),
-    ) -> Result<Vec<ViewImage>, ViewError> {
-        let pose_err = |source: PoseError| ViewError::Pose {
-            file: design.file.clone(),
-            source,
-        };
+    pub fn render_all(&self, design: &Design, corner: &Corner, mut done: impl FnMut(&'static str)) -> Result<Vec<ViewImage>, ViewError> {
+        let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), source };
         let pose = *corner.design_pose();
-        let options = SceneOptions {
-            mirror: false,
-            markers: true,
-            axes: true,
-        };
+        let options = SceneOptions { mirror: false, markers: true, axes: true };
         let at_design = Scene::from_pose(design, corner, &pose, options);
         let mut out = Vec::new();
         for (view, name, title, caption) in [
-            (
-                View::Front,
-                "front",
-                "Front view",
-                "From ahead, orthographic: camber, KPI, scrub radius and the roll centre.",
-            ),
-            (
-                View::Side,
-                "side",
-                "Side view",
-                "From the left, orthographic: caster, trail and the side-view arm geometry.",
-            ),
-            (
-                View::Top,
-                "top",
-                "Top view",
-                "From above, orthographic: the arms' pivot axes, the tie rod and the rack.",
-            ),
-            (
-                View::Iso,
-                "iso",
-                "Iso view",
-                "From ahead, outboard and above, in perspective.",
-            ),
+            (View::Front, "front", "Front view", "From ahead, orthographic: camber, KPI, scrub radius and the roll centre."),
+            (View::Side, "side", "Side view", "From the left, orthographic: caster, trail and the side-view arm geometry."),
+            (View::Top, "top", "Top view", "From above, orthographic: the arms' pivot axes, the tie rod and the rack."),
+            (View::Iso, "iso", "Iso view", "From ahead, outboard and above, in perspective."),
         ] {
             let image = self.frame(&at_design, view, name)?;
-            out.push(ViewImage {
-                name,
-                title,
-                caption: caption.to_string(),
-                image,
-            });
+            out.push(ViewImage { name, title, caption: caption.to_string(), image });
             done(name);
         }
 
         let ghosted = Scene::ghosted(design, corner, &pose, options).map_err(pose_err)?;
         let lock = match (design.axle, design.rack) {
-            (Axle::Front, Some(r)) => format!(
-                " and both full locks (rack {} and {} mm)",
-                super::display(r.min),
-                super::display(r.max)
-            ),
+            (Axle::Front, Some(r)) => format!(" and both full locks (rack {} and {} mm)", super::display(r.min), super::display(r.max)),
             _ => String::new(),
         };
         let caption = format!(
@@ -129,12 +86,7 @@ impl ViewRenderer {
             super::display(design.travel.droop),
         );
         let image = self.frame(&ghosted, View::Iso, "ghosted")?;
-        out.push(ViewImage {
-            name: "ghosted",
-            title: "Ghosted extremes",
-            caption,
-            image,
-        });
+        out.push(ViewImage { name: "ghosted", title: "Ghosted extremes", caption, image });
         done("ghosted");
 
         if design.axle == Axle::Front {
@@ -144,12 +96,7 @@ impl ViewRenderer {
             let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid, full droop to full bump \
                            by the rack's range, coloured by camber."
                 .to_string();
-            out.push(ViewImage {
-                name: "surface",
-                title: "Kinematic surface",
-                caption,
-                image,
-            });
+            out.push(ViewImage { name: "surface", title: "Kinematic surface", caption, image });
             done("surface");
         }
         Ok(out)
@@ -157,17 +104,8 @@ impl ViewRenderer {
 
     /// The iso view at design at another size (the sheet's: smaller, with the overlay text at
     /// its own 1× scale rather than a downscaled 2×).
-    pub fn iso(
-        &self,
-        design: &Design,
-        corner: &Corner,
-        size: (u32, u32),
-    ) -> Result<RgbaImage, ViewError> {
-        let options = SceneOptions {
-            mirror: false,
-            markers: true,
-            axes: true,
-        };
+    pub fn iso(&self, design: &Design, corner: &Corner, size: (u32, u32)) -> Result<RgbaImage, ViewError> {
+        let options = SceneOptions { mirror: false, markers: true, axes: true };
         let scene = Scene::from_pose(design, corner, corner.design_pose(), options);
         self.frame_sized(&scene, View::Iso, "iso", size)
     }
@@ -176,25 +114,12 @@ impl ViewRenderer {
         self.frame_sized(scene, view, name, VIEW_SIZE)
     }
 
-    fn frame_sized(
-        &self,
-        scene: &Scene,
-        view: View,
-        name: &'static str,
-        (w, h): (u32, u32),
-    ) -> Result<RgbaImage, ViewError> {
+    fn frame_sized(&self, scene: &Scene, view: View, name: &'static str, (w, h): (u32, u32)) -> Result<RgbaImage, ViewError> {
         let camera = Camera::for_scene(view, scene, w, h);
-        self.renderer
-            .render(scene, &camera, w, h)
-            .map_err(|e| match e {
-                RenderError::NoAdapter { .. } | RenderError::Device(_) => {
-                    ViewError::NoAdapter(e.to_string())
-                }
-                e => ViewError::Render {
-                    view: name,
-                    message: e.to_string(),
-                },
-            })
+        self.renderer.render(scene, &camera, w, h).map_err(|e| match e {
+            RenderError::NoAdapter { .. } | RenderError::Device(_) => ViewError::NoAdapter(e.to_string()),
+            e => ViewError::Render { view: name, message: e.to_string() },
+        })
     }
 }
 

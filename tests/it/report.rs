@@ -23,11 +23,7 @@ fn on_ci() -> bool {
 /// committed reports were made) and Mesa's device-select layer quiet.
 fn report(args: &[&str]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
-    c.arg("report")
-        .args(args)
-        .current_dir(root())
-        .env_remove("CI")
-        .env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    c.arg("report").args(args).current_dir(root()).env_remove("CI").env("XDG_RUNTIME_DIR", std::env::temp_dir());
     if std::env::var_os("WGPU_BACKEND").is_none() {
         c.env("WGPU_BACKEND", "vulkan");
     }
@@ -50,10 +46,7 @@ fn stderr(o: &Output) -> String {
 }
 
 fn tmp() -> tempfile::TempDir {
-    tempfile::Builder::new()
-        .prefix("wishbone-report-test-")
-        .tempdir()
-        .unwrap()
+    tempfile::Builder::new().prefix("wishbone-report-test-").tempdir().unwrap()
 }
 
 fn s(p: &Path) -> &str {
@@ -93,9 +86,7 @@ fn embedded_pngs(html: &str) -> Vec<Vec<u8>> {
         .map(|(i, _)| {
             let rest = &html[i + prefix.len()..];
             let end = rest.find('"').expect("closing quote");
-            base64::engine::general_purpose::STANDARD
-                .decode(&rest[..end])
-                .expect("valid base64")
+            base64::engine::general_purpose::STANDARD.decode(&rest[..end]).expect("valid base64")
         })
         .collect()
 }
@@ -123,10 +114,7 @@ fn assert_self_contained(html: &str) {
     for tag in ["<img ", "<source ", "<iframe", "<object", "<embed"] {
         for (i, _) in html.match_indices(tag) {
             let tail = &html[i..(i + 200).min(html.len())];
-            assert!(
-                tag != "<img " || tail.contains("src=\"data:image/png;base64,"),
-                "an image not inlined: {tail}"
-            );
+            assert!(tag != "<img " || tail.contains("src=\"data:image/png;base64,"), "an image not inlined: {tail}");
             assert!(tag == "<img ", "index.html contains {tag}");
         }
     }
@@ -163,73 +151,39 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["file"], "designs/fsae-front.yaml");
     assert_eq!(j["design"]["sha256"].as_str().unwrap().len(), 64);
     let q = j["quantities"].as_object().unwrap();
-    let expected: Vec<&str> = columns::for_design(wishbone::design::Axle::Front, true)
-        .iter()
-        .map(|c| c.name)
-        .collect();
-    assert_eq!(
-        q.keys().map(String::as_str).collect::<Vec<_>>().len(),
-        expected.len()
-    );
+    let expected: Vec<&str> = columns::for_design(wishbone::design::Axle::Front, true).iter().map(|c| c.name).collect();
+    assert_eq!(q.keys().map(String::as_str).collect::<Vec<_>>().len(), expected.len());
     for name in &expected {
         let v = &q[*name];
         assert!(v["design"].is_number(), "{name} has no design value");
-        assert!(
-            v["travel"]["min"].as_f64().unwrap() <= v["travel"]["max"].as_f64().unwrap(),
-            "{name}"
-        );
+        assert!(v["travel"]["min"].as_f64().unwrap() <= v["travel"]["max"].as_f64().unwrap(), "{name}");
         assert!(v["rack"]["min"].is_number(), "{name} has no rack extremes");
     }
-    assert!(
-        (q["camber_deg"]["design"].as_f64().unwrap() + 1.5).abs() < 1e-9,
-        "static camber at design"
-    );
-    assert_eq!(
-        j["design"]["hardpoints"]["upper_ball"],
-        serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0})
-    );
+    assert!((q["camber_deg"]["design"].as_f64().unwrap() + 1.5).abs() < 1e-9, "static camber at design");
+    assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
     assert_eq!(targets["total"], 3);
     assert_eq!(targets["met"], 3);
     for r in targets["results"].as_array().unwrap() {
-        assert!(
-            r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(),
-            "{r}"
-        );
+        assert!(r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(), "{r}");
     }
 
     // sweep.csv is the design's default travel sweep, exactly as `wishbone sweep` writes it.
-    let sweep = Command::new(env!("CARGO_BIN_EXE_wishbone"))
-        .args(["sweep", "designs/fsae-front.yaml"])
-        .current_dir(root())
-        .output()
-        .unwrap();
+    let sweep =
+        Command::new(env!("CARGO_BIN_EXE_wishbone")).args(["sweep", "designs/fsae-front.yaml"]).current_dir(root()).output().unwrap();
     assert_eq!(std::fs::read(dir.join("sweep.csv")).unwrap(), sweep.stdout);
 
     // index.html: self-contained, every image a PNG that is also its own file, in page order.
     let html = read(&dir.join("index.html"));
     assert_self_contained(&html);
     let pngs = embedded_pngs(&html);
-    let files_shown: Vec<String> = files
-        .iter()
-        .filter(|f| f.starts_with("views/") || f.starts_with("charts/"))
-        .cloned()
-        .collect();
-    assert_eq!(
-        pngs.len(),
-        files_shown.len(),
-        "one embedded image per file under views/ and charts/"
-    );
+    let files_shown: Vec<String> = files.iter().filter(|f| f.starts_with("views/") || f.starts_with("charts/")).cloned().collect();
+    assert_eq!(pngs.len(), files_shown.len(), "one embedded image per file under views/ and charts/");
     for png in &pngs {
         let img = image::load_from_memory_with_format(png, image::ImageFormat::Png).expect("a PNG");
         assert!(img.width() > 100 && img.height() > 100);
-        assert!(
-            files_shown
-                .iter()
-                .any(|f| std::fs::read(dir.join(f)).unwrap() == *png),
-            "an embedded image is not also a file"
-        );
+        assert!(files_shown.iter().any(|f| std::fs::read(dir.join(f)).unwrap() == *png), "an embedded image is not also a file");
     }
     for needle in [
         "Sample FSAE front left",
@@ -245,19 +199,13 @@ fn report_writes_every_file_well_formed() {
     ] {
         assert!(html.contains(needle), "index.html lacks `{needle}`");
     }
-    assert!(
-        html.contains(j["design"]["sha256"].as_str().unwrap()),
-        "the title block names the content hash"
-    );
+    assert!(html.contains(j["design"]["sha256"].as_str().unwrap()), "the title block names the content hash");
 
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
     // Lean: a few MB at most.
-    let total: u64 = files
-        .iter()
-        .map(|f| std::fs::metadata(dir.join(f)).unwrap().len())
-        .sum();
+    let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
     assert!(total < 6_000_000, "the report is {total} bytes");
 }
 
@@ -265,12 +213,7 @@ fn report_writes_every_file_well_formed() {
 fn a_failing_target_exits_1_with_the_report_written_failure_first() {
     let t = tmp();
     let dir = t.path().join("r");
-    let o = report(&[
-        "tests/data/impossible-target.yaml",
-        "--no-3d",
-        "-o",
-        s(&dir),
-    ]);
+    let o = report(&["tests/data/impossible-target.yaml", "--no-3d", "-o", s(&dir)]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let j = json(&dir.join("summary.json"));
     assert_eq!(j["targets"]["all_met"], false);
@@ -287,43 +230,22 @@ fn a_failing_target_exits_1_with_the_report_written_failure_first() {
     // --no-3d: the page says the renders were skipped, and there are no view files.
     assert!(html.contains("3D views were not rendered"));
     assert!(!dir.join("views").exists());
-    assert!(
-        stderr(&o).contains("wishbone report:"),
-        "plain progress lines when stderr is not a terminal"
-    );
+    assert!(stderr(&o).contains("wishbone report:"), "plain progress lines when stderr is not a terminal");
 }
 
 #[test]
 fn quiet_prints_nothing_and_bad_input_is_2() {
     let t = tmp();
     let dir = t.path().join("r");
-    let o = report(&[
-        "designs/fsae-rear.yaml",
-        "--no-3d",
-        "--quiet",
-        "-o",
-        s(&dir),
-    ]);
+    let o = report(&["designs/fsae-rear.yaml", "--no-3d", "--quiet", "-o", s(&dir)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(stderr(&o), "");
     assert!(dir.join("index.html").is_file());
 
-    let o = report(&[
-        "tests/data/no-such-design.yaml",
-        "--no-3d",
-        "-o",
-        s(&t.path().join("x")),
-    ]);
+    let o = report(&["tests/data/no-such-design.yaml", "--no-3d", "-o", s(&t.path().join("x"))]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!t.path().join("x").exists());
-    let o = report(&[
-        "designs/fsae-front.yaml",
-        "--baseline",
-        "tests/data/no-such-design.yaml",
-        "--no-3d",
-        "-o",
-        s(&t.path().join("x")),
-    ]);
+    let o = report(&["designs/fsae-front.yaml", "--baseline", "tests/data/no-such-design.yaml", "--no-3d", "-o", s(&t.path().join("x"))]);
     assert_eq!(o.status.code(), Some(2));
 
     // An existing folder that is not a report is never replaced.
@@ -332,11 +254,7 @@ fn quiet_prints_nothing_and_bad_input_is_2() {
     std::fs::write(mine.join("notes.txt"), "keep me").unwrap();
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&mine)]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("not a wishbone report"),
-        "{}",
-        stderr(&o)
-    );
+    assert!(stderr(&o).contains("not a wishbone report"), "{}", stderr(&o));
     assert_eq!(listing(&mine), vec!["notes.txt"]);
 }
 
@@ -349,27 +267,12 @@ fn no_adapter_is_3_unless_no_3d() {
     let t = tmp();
     let dir = t.path().join("r");
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
-    let o = c
-        .args(["report", "designs/fsae-front.yaml", "-o", s(&dir)])
-        .current_dir(root())
-        .env("WGPU_BACKEND", "metal")
-        .output()
-        .unwrap();
+    let o = c.args(["report", "designs/fsae-front.yaml", "-o", s(&dir)]).current_dir(root()).env("WGPU_BACKEND", "metal").output().unwrap();
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("--no-3d"),
-        "the message names the way out: {}",
-        stderr(&o)
-    );
+    assert!(stderr(&o).contains("--no-3d"), "the message names the way out: {}", stderr(&o));
     assert!(!dir.exists(), "nothing written");
     let o = Command::new(env!("CARGO_BIN_EXE_wishbone"))
-        .args([
-            "report",
-            "designs/fsae-front.yaml",
-            "--no-3d",
-            "-o",
-            s(&dir),
-        ])
+        .args(["report", "designs/fsae-front.yaml", "--no-3d", "-o", s(&dir)])
         .current_dir(root())
         .env("WGPU_BACKEND", "metal")
         .output()
@@ -392,10 +295,7 @@ fn two_runs_give_byte_identical_folders() {
     let files = listing(&a);
     assert_eq!(files, listing(&b));
     for f in &files {
-        assert!(
-            std::fs::read(a.join(f)).unwrap() == std::fs::read(b.join(f)).unwrap(),
-            "{f} differs between two runs"
-        );
+        assert!(std::fs::read(a.join(f)).unwrap() == std::fs::read(b.join(f)).unwrap(), "{f} differs between two runs");
     }
 }
 
@@ -403,53 +303,26 @@ fn two_runs_give_byte_identical_folders() {
 fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
     // The sample with only the upper ball joint moved: exactly one highlighted row.
     let t = tmp();
-    let yaml = read(&root().join("designs/fsae-front.yaml")).replace(
-        "upper_ball:    [-10, 545, 340]",
-        "upper_ball:    [-10, 545, 352]",
-    );
+    let yaml = read(&root().join("designs/fsae-front.yaml")).replace("upper_ball:    [-10, 545, 340]", "upper_ball:    [-10, 545, 352]");
     let base = t.path().join("moved.yaml");
     std::fs::write(&base, yaml).unwrap();
     let dir = t.path().join("r");
-    let o = report(&[
-        "designs/fsae-front.yaml",
-        "--baseline",
-        s(&base),
-        "--no-3d",
-        "-o",
-        s(&dir),
-    ]);
+    let o = report(&["designs/fsae-front.yaml", "--baseline", s(&base), "--no-3d", "-o", s(&dir)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let html = read(&dir.join("index.html"));
-    assert_eq!(
-        html.matches("<tr class=\"moved\">").count(),
-        1,
-        "one moved hardpoint"
-    );
+    assert_eq!(html.matches("<tr class=\"moved\">").count(), 1, "one moved hardpoint");
     let row = &html[html.find("<tr class=\"moved\">").unwrap()..];
     let row = &row[..row.find("</tr>").unwrap()];
-    assert!(
-        row.contains("upper_ball") && row.contains("-12.00") && row.contains("12.00"),
-        "{row}"
-    );
+    assert!(row.contains("upper_ball") && row.contains("-12.00") && row.contains("12.00"), "{row}");
     assert!(html.contains("1 of 9 points moved"));
     assert!(html.contains("Baseline SHA-256"));
     let j = json(&dir.join("summary.json"));
-    assert_eq!(
-        j["baseline"]["hardpoints_moved"],
-        serde_json::json!(["upper_ball"])
-    );
+    assert_eq!(j["baseline"]["hardpoints_moved"], serde_json::json!(["upper_ball"]));
     assert!(j["baseline"]["quantities"]["camber_gain_deg_per_mm"]["design"].is_number());
 
     // Against another design every point moved, and the metric table shows both and the delta.
     let dir2 = t.path().join("r2");
-    let o = report(&[
-        "designs/fsae-front.yaml",
-        "--baseline",
-        "designs/road-front.yaml",
-        "--no-3d",
-        "-o",
-        s(&dir2),
-    ]);
+    let o = report(&["designs/fsae-front.yaml", "--baseline", "designs/road-front.yaml", "--no-3d", "-o", s(&dir2)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let html2 = read(&dir2.join("index.html"));
     assert_eq!(html2.matches("<tr class=\"moved\">").count(), 9);
@@ -460,10 +333,7 @@ fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&plain)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     for f in listing(&plain).iter().filter(|f| f.starts_with("charts/")) {
-        assert!(
-            std::fs::read(plain.join(f)).unwrap() != std::fs::read(dir2.join(f)).unwrap(),
-            "{f} shows no baseline"
-        );
+        assert!(std::fs::read(plain.join(f)).unwrap() != std::fs::read(dir2.join(f)).unwrap(), "{f} shows no baseline");
     }
 }
 
@@ -471,11 +341,7 @@ fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
 fn a_failure_midway_leaves_the_old_report_untouched() {
     let t = tmp();
     let dir = t.path().join("report");
-    let files: [(&str, &[u8]); 3] = [
-        ("index.html", b"old page"),
-        ("summary.json", b"{}"),
-        ("charts/a.png", b"old chart"),
-    ];
+    let files: [(&str, &[u8]); 3] = [("index.html", b"old page"), ("summary.json", b"{}"), ("charts/a.png", b"old chart")];
     wishbone::report::write_entries(&dir, files.iter().map(|&(p, b)| Ok((p, b)))).unwrap();
     let before = listing(&dir);
 
@@ -490,25 +356,15 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
     assert_eq!(e.to_string(), "injected failure");
     assert_eq!(listing(&dir), before);
     assert_eq!(read(&dir.join("index.html")), "old page");
-    let leftovers: Vec<_> = std::fs::read_dir(t.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    assert_eq!(
-        leftovers,
-        vec![std::ffi::OsString::from("report")],
-        "no temporary folder left behind"
-    );
+    let leftovers: Vec<_> = std::fs::read_dir(t.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(leftovers, vec![std::ffi::OsString::from("report")], "no temporary folder left behind");
 
     // A complete new report replaces the old one whole: no stale files survive.
     let new: [(&str, &[u8]); 2] = [("index.html", b"new page"), ("summary.json", b"{}")];
     wishbone::report::write_entries(&dir, new.iter().map(|&(p, b)| Ok((p, b)))).unwrap();
     assert_eq!(listing(&dir), vec!["index.html", "summary.json"]);
     assert_eq!(read(&dir.join("index.html")), "new page");
-    let leftovers: Vec<_> = std::fs::read_dir(t.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
+    let leftovers: Vec<_> = std::fs::read_dir(t.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(leftovers.len(), 1, "{leftovers:?}");
 }
 
@@ -517,10 +373,7 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
 /// Renders and charts may differ by a few anti-aliased pixels on another CPU or Mesa build: the
 /// render goldens' tolerance (a channel over 24 levels on at most 0.1 % of the pixels; see
 /// tests/it/render.rs for the measurement behind it).
-const REPORT_TOLERANCE: Tolerance = Tolerance {
-    pixel_threshold: 24,
-    max_differing: 0.001,
-};
+const REPORT_TOLERANCE: Tolerance = Tolerance { pixel_threshold: 24, max_differing: 0.001 };
 
 fn committed_reports() -> Vec<(String, PathBuf)> {
     let mut v: Vec<(String, PathBuf)> = std::fs::read_dir(root().join("designs"))
@@ -538,10 +391,7 @@ fn committed_reports_are_current() {
     let regenerate = "reports/regenerate.sh";
     for (stem, design) in committed_reports() {
         let committed = root().join("reports").join(&stem);
-        assert!(
-            committed.join("index.html").is_file(),
-            "reports/{stem} is missing; run {regenerate}"
-        );
+        assert!(committed.join("index.html").is_file(), "reports/{stem} is missing; run {regenerate}");
         let t = tmp();
         let fresh = t.path().join(&stem);
         let rel = format!("designs/{}", design.file_name().unwrap().to_string_lossy());
@@ -551,35 +401,20 @@ fn committed_reports_are_current() {
         }
         assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
         let files = listing(&fresh);
-        assert_eq!(
-            listing(&committed),
-            files,
-            "reports/{stem} has other files than a fresh report; run {regenerate}"
-        );
+        assert_eq!(listing(&committed), files, "reports/{stem} has other files than a fresh report; run {regenerate}");
         for f in &files {
             let (a, b) = (committed.join(f), fresh.join(f));
             if f.ends_with(".png") {
-                let (ea, eb) = (
-                    image::open(&a).unwrap().to_rgba8(),
-                    image::open(&b).unwrap().to_rgba8(),
-                );
-                let c = compare(&ea, &eb, &REPORT_TOLERANCE)
-                    .unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
-                assert!(
-                    c.within,
-                    "reports/{stem}/{f} is not current ({}); run {regenerate}",
-                    c.summary(&REPORT_TOLERANCE)
-                );
+                let (ea, eb) = (image::open(&a).unwrap().to_rgba8(), image::open(&b).unwrap().to_rgba8());
+                let c = compare(&ea, &eb, &REPORT_TOLERANCE).unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
+                assert!(c.within, "reports/{stem}/{f} is not current ({}); run {regenerate}", c.summary(&REPORT_TOLERANCE));
             } else if f == "index.html" {
                 assert!(
                     without_images(&read(&a)) == without_images(&read(&b)),
                     "reports/{stem}/index.html is not current; run {regenerate}"
                 );
             } else {
-                assert!(
-                    read(&a) == read(&b),
-                    "reports/{stem}/{f} is not current; run {regenerate}"
-                );
+                assert!(read(&a) == read(&b), "reports/{stem}/{f} is not current; run {regenerate}");
             }
         }
     }
@@ -588,14 +423,7 @@ fn committed_reports_are_current() {
 // --- a real browser ---------------------------------------------------------------------------
 
 fn chromium() -> Option<PathBuf> {
-    [
-        "/usr/bin/chromium",
-        "/usr/bin/chromium-browser",
-        "/usr/bin/google-chrome",
-    ]
-    .iter()
-    .map(PathBuf::from)
-    .find(|p| p.is_file())
+    ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"].iter().map(PathBuf::from).find(|p| p.is_file())
 }
 
 /// Runs headless chromium on `page` with `extra` flags; returns (stdout, stderr).
@@ -619,10 +447,7 @@ fn run_chromium(exe: &Path, page: &Path, extra: &[&str]) -> (String, String) {
         .arg(format!("file://{}", page.display()))
         .output()
         .expect("run chromium");
-    (
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
 }
 
 /// The test page's probe (the shipped page has no script): records console errors and failed
@@ -651,11 +476,7 @@ fn pdf_page_count(pdf: &[u8]) -> usize {
     (0..pdf.len().saturating_sub(key.len()))
         .filter(|&i| &pdf[i..i + key.len()] == key)
         .filter_map(|i| {
-            let digits: Vec<u8> = pdf[i + key.len()..]
-                .iter()
-                .take_while(|b| b.is_ascii_digit())
-                .copied()
-                .collect();
+            let digits: Vec<u8> = pdf[i + key.len()..].iter().take_while(|b| b.is_ascii_digit()).copied().collect();
             std::str::from_utf8(&digits).ok()?.parse().ok()
         })
         .max()
@@ -679,72 +500,36 @@ fn the_page_loads_in_a_real_browser() {
         // Probe a copy in a folder of its own: the page must need nothing beside it.
         let alone = tmp();
         let probe_page = alone.path().join("index.html");
-        std::fs::write(
-            &probe_page,
-            html.replacen("<head>", &format!("<head>\n{PROBE}"), 1),
-        )
-        .unwrap();
-        let (dom, log) = run_chromium(
-            &exe,
-            &probe_page,
-            &["--virtual-time-budget=10000", "--dump-dom"],
-        );
-        let start = dom.find("<pre id=\"wishbone-check\">").unwrap_or_else(|| {
-            panic!("reports/{stem}: the probe did not run; chromium said:\n{log}")
-        });
+        std::fs::write(&probe_page, html.replacen("<head>", &format!("<head>\n{PROBE}"), 1)).unwrap();
+        let (dom, log) = run_chromium(&exe, &probe_page, &["--virtual-time-budget=10000", "--dump-dom"]);
+        let start = dom
+            .find("<pre id=\"wishbone-check\">")
+            .unwrap_or_else(|| panic!("reports/{stem}: the probe did not run; chromium said:\n{log}"));
         let body = &dom[start + "<pre id=\"wishbone-check\">".len()..];
-        let found: serde_json::Value = serde_json::from_str(
-            &body[..body.find("</pre>").unwrap()]
-                .replace("&quot;", "\"")
-                .replace("&amp;", "&"),
-        )
-        .unwrap();
-        assert!(
-            found["images"].as_u64().unwrap() >= 10,
-            "reports/{stem}: {found}"
-        );
-        assert_eq!(
-            found["broken"],
-            serde_json::json!([]),
-            "reports/{stem}: images that did not load"
-        );
-        assert_eq!(
-            found["errors"],
-            serde_json::json!([]),
-            "reports/{stem}: errors on the page"
-        );
-        assert_eq!(
-            found["fetched"],
-            serde_json::json!([]),
-            "reports/{stem}: the page fetched something"
-        );
+        let found: serde_json::Value =
+            serde_json::from_str(&body[..body.find("</pre>").unwrap()].replace("&quot;", "\"").replace("&amp;", "&")).unwrap();
+        assert!(found["images"].as_u64().unwrap() >= 10, "reports/{stem}: {found}");
+        assert_eq!(found["broken"], serde_json::json!([]), "reports/{stem}: images that did not load");
+        assert_eq!(found["errors"], serde_json::json!([]), "reports/{stem}: errors on the page");
+        assert_eq!(found["fetched"], serde_json::json!([]), "reports/{stem}: the page fetched something");
         assert!(!log.contains("Uncaught"), "reports/{stem}: {log}");
 
         // The shipped page itself, as a reviewer sees it.
         let shot = shots.join(format!("{stem}.png"));
         let _ = std::fs::remove_file(&shot);
-        let (_, log) = run_chromium(
-            &exe,
-            &page,
-            &[
-                &format!("--screenshot={}", shot.display()),
-                "--window-size=1280,2000",
-            ],
-        );
-        assert!(
-            !log.contains("Uncaught") && !log.contains(":CONSOLE"),
-            "reports/{stem}: the page logged: {log}"
-        );
-        let img = image::open(&shot)
-            .unwrap_or_else(|e| {
-                panic!("no screenshot of reports/{stem} ({e}); chromium said:\n{log}")
-            })
-            .to_rgb8();
+        let (_, log) = run_chromium(&exe, &page, &[&format!("--screenshot={}", shot.display()), "--window-size=1280,2000"]);
+        assert!(!log.contains("Uncaught") && !log.contains(":CONSOLE"), "reports/{stem}: the page logged: {log}");
+        let img = image::open(&shot).unwrap_or_else(|e| panic!("no screenshot of reports/{stem} ({e}); chromium said:\n{log}")).to_rgb8();
         assert_eq!(img.width(), 1280);
-        let inked = img
-            .pixels()
-            .filter(|p| p.0.iter().any(|&c| c < 128))
-            .count();
+        let inked = img.pixels().filter(|p| p.0.iter().any(|&c| c < 128)).count();
         assert!(inked > 10_000, "reports/{stem}: the screenshot is blank");
+
+        // Printed: a handful of pages, not one figure a page (a screen-only layout rule leaking
+        // into print once made it 32).
+        let pdf = alone.path().join("print.pdf");
+        let (_, log) = run_chromium(&exe, &page, &["--no-pdf-header-footer", &format!("--print-to-pdf={}", pdf.display())]);
+        let bytes = std::fs::read(&pdf).unwrap_or_else(|e| panic!("reports/{stem}: no PDF ({e}); chromium said:\n{log}"));
+        let pages = pdf_page_count(&bytes);
+        assert!((3..=20).contains(&pages), "reports/{stem} prints on {pages} pages");
     }
 }
