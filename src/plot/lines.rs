@@ -173,6 +173,24 @@ pub fn label_areas(sz: &Sizes, y_axis: &Axis, root: &DrawingArea<impl DrawingBac
     (x_area, y_area)
 }
 
+/// The chart builder every figure starts from: the plot's margins (`margin_right` px on the
+/// right) and its label areas (x, y), in the one style.
+pub fn plot_builder<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sz: &Sizes,
+    margin_right: f64,
+    (x_area, y_area): (u32, u32),
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    b.margin_right(margin_right as u32)
+        .margin_top((sz.tick * 0.6) as u32)
+        .margin_bottom((sz.tick * 0.4) as u32)
+        .margin_left((sz.tick * 0.6) as u32)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area);
+    b
+}
+
 /// Draws a line chart filling `root`.
 pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz: &Sizes) -> DrawResult<(), DB> {
     root.fill(&style::BACKGROUND)?;
@@ -180,14 +198,8 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
     let area = draw_header(root, &header, sz)?;
     let (xa, ya) = c.axes();
     let (x_area, y_area) = label_areas(sz, &ya, root);
-    let mut chart = ChartBuilder::on(&area)
-        .margin_right((sz.title * 1.4) as u32)
-        .margin_top((sz.tick * 0.6) as u32)
-        .margin_bottom((sz.tick * 0.4) as u32)
-        .margin_left((sz.tick * 0.6) as u32)
-        .x_label_area_size(x_area)
-        .y_label_area_size(y_area)
-        .build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
+    let mut chart =
+        plot_builder(&area, sz, sz.title * 1.4, (x_area, y_area)).build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
     let xfmt = |v: &f64| scale::label(*v, xa.decimals);
     let yfmt = |v: &f64| scale::label(*v, ya.decimals);
     chart

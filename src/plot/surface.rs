@@ -197,13 +197,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     let (xa, ya) = (axis_within(h.xs[0], h.xs[h.xs.len() - 1]), axis_within(h.ys[0], h.ys[h.ys.len() - 1]));
     let (x_area, y_area) = lines::label_areas(sz, &ya, root);
     let font = |s: f64| (style::FAMILY, s).into_font().color(&style::TEXT);
-    let mut chart = ChartBuilder::on(&plot_area)
-        .margin_right((sz.tick * 0.8) as u32)
-        .margin_top((sz.tick * 0.6) as u32)
-        .margin_bottom((sz.tick * 0.4) as u32)
-        .margin_left((sz.tick * 0.6) as u32)
-        .x_label_area_size(x_area)
-        .y_label_area_size(y_area)
+    let mut chart = lines::plot_builder(&plot_area, sz, sz.tick * 0.8, (x_area, y_area))
         .build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
     let norm = |v: f64| (v - h.scale.min) / (h.scale.max - h.scale.min);
     // The fill first, then the mesh's ticks and labels over it.
