@@ -28,7 +28,7 @@ use crate::kinematics::columns::{self, Column};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::{Point3, Real};
 use crate::plot::{self, Chart, PlotError, PlotInput, Subject};
-use crate::sweep::{evaluate_targets, write_csv, Sweep, TargetResult};
+use crate::sweep::{targets_over, write_csv, Sweep, TargetResult};
 use progress::Progress;
 use rayon::prelude::*;
 use std::io;
@@ -161,7 +161,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         identity: Identity { name: design.name.clone(), file: design.file.clone(), sha256: design.content_hash(), axle: design.axle },
         hardpoints,
         quantities,
-        targets: evaluate_targets(design, corner).map_err(pose_err)?,
+        targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..])),
         travel_span: (-design.travel.droop, design.travel.bump),
         rack_span: design.rack.map(|r| (r.min, r.max)),
     })

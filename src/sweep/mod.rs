@@ -6,7 +6,7 @@ mod targets;
 
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{format_number, write_csv, write_json, Table};
-pub use targets::{evaluate_targets, TargetResult};
+pub use targets::{evaluate_targets, targets_over, TargetResult};
 
 use crate::design::{Axle, Design};
 use crate::kinematics::columns::{self, Column};

@@ -3,7 +3,7 @@
 use super::{default_rack, default_travel, Sweep};
 use crate::design::{Design, Target, TargetScope};
 use crate::kinematics::columns;
-use crate::kinematics::{Corner, PoseError};
+use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
 
 /// One target's outcome: the extremes of its quantity over its scope.
@@ -28,24 +28,33 @@ impl TargetResult {
     }
 }
 
-/// Every target of the design, in file order.
+/// Every target of the design, in file order, sweeping only the scopes its targets use.
 pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetResult>, PoseError> {
-    let mut design_sweep = None;
-    let mut travel_sweep = None;
-    let mut rack_sweep = None;
-    let mut out = Vec::new();
-    for t in &design.targets {
-        let sweep: &Sweep = match t.scope {
-            TargetScope::Design => design_sweep.get_or_insert(Sweep::run(corner, &[0.0], &[0.0])?),
-            TargetScope::Travel => travel_sweep.get_or_insert(Sweep::run(corner, &default_travel(design), &[0.0])?),
-            TargetScope::Rack => rack_sweep.get_or_insert(Sweep::run(corner, &[0.0], &default_rack(design))?),
-        };
-        let column = columns::by_name(t.quantity).expect("validated target name");
-        let values: Vec<Real> = sweep.rows.iter().filter_map(|m| column.value(m)).collect();
-        let min = values.iter().copied().fold(Real::INFINITY, Real::min);
-        let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
-        let pass = !values.is_empty() && min >= t.min && max <= t.max;
-        out.push(TargetResult { target: t.clone(), min, max, pass });
-    }
-    Ok(out)
+    let needs = |scope: TargetScope| design.targets.iter().any(|t| t.scope == scope);
+    let at_design = corner.metrics_at(0.0, 0.0)?;
+    let travel = if needs(TargetScope::Travel) { Sweep::run(corner, &default_travel(design), &[0.0])?.rows } else { Vec::new() };
+    let rack = if needs(TargetScope::Rack) { Sweep::run(corner, &[0.0], &default_rack(design))?.rows } else { Vec::new() };
+    Ok(targets_over(design, &at_design, &travel, &rack))
+}
+
+/// Every target of the design, in file order, over poses already solved: the design position, the
+/// default travel sweep's rows and the default rack sweep's rows (empty for a rear corner).
+pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], rack: &[Metrics]) -> Vec<TargetResult> {
+    design
+        .targets
+        .iter()
+        .map(|t| {
+            let rows = match t.scope {
+                TargetScope::Design => std::slice::from_ref(at_design),
+                TargetScope::Travel => travel,
+                TargetScope::Rack => rack,
+            };
+            let column = columns::by_name(t.quantity).expect("validated target name");
+            let values: Vec<Real> = rows.iter().filter_map(|m| column.value(m)).collect();
+            let min = values.iter().copied().fold(Real::INFINITY, Real::min);
+            let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+            let pass = !values.is_empty() && min >= t.min && max <= t.max;
+            TargetResult { target: t.clone(), min, max, pass }
+        })
+        .collect()
 }
