@@ -594,10 +594,8 @@ impl Scene {
 /// The surface a render shows by default: λ from full droop to full bump (41 values) by the
 /// design's rack range (21 values; rack 0 alone for a rear corner).
 pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, PoseError> {
-    let lo = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
-    let hi = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
-    let (lo, hi) = (lo.min(hi).to_degrees(), lo.max(hi).to_degrees());
-    let lambdas = crate::sweep::linspace(lo, hi, 41);
+    let (lo, hi) = crate::sweep::travel_lambda_span(design, corner)?;
+    let lambdas = crate::sweep::linspace(lo.to_degrees(), hi.to_degrees(), 41);
     let racks = match (design.axle, design.rack) {
         (Axle::Front, Some(r)) => crate::sweep::linspace(r.min, r.max, 21),
         _ => vec![0.0],

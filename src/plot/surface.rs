@@ -12,7 +12,7 @@ use super::{desc, Chart, PlotError, PlotInput};
 use crate::design::Design;
 use crate::kinematics::{Corner, PoseError};
 use crate::math::{deg, rad};
-use crate::sweep::{default_rack, linspace, Surface, SurfacePoint};
+use crate::sweep::{default_rack, linspace, travel_lambda_span, Surface, SurfacePoint};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -30,9 +30,7 @@ impl SurfaceGrid {
     pub fn compute(corner: &Corner, design: &Design) -> Result<SurfaceGrid, PoseError> {
         let racks = linspace(design.rack_range().0, design.rack_range().1, GRID.1);
         let racks = if racks.len() < 2 { default_rack(design) } else { racks };
-        let l_droop = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
-        let l_bump = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
-        let (a, b) = (l_droop.min(l_bump), l_droop.max(l_bump));
+        let (a, b) = travel_lambda_span(design, corner)?;
         let margin = 0.1 * (b - a).max(rad(1.0));
         let (mut lo, mut hi) = (a - margin, b + margin);
         let lambda0 = corner.design_pose().lambda;

@@ -39,6 +39,14 @@ pub fn default_rack(design: &Design) -> Vec<Real> {
     }
 }
 
+/// The λ interval (rad, ascending) the default travel sweep covers at rack 0: from full droop to
+/// full bump. The surfaces of the renders and charts span it.
+pub fn travel_lambda_span(design: &Design, corner: &Corner) -> Result<(Real, Real), PoseError> {
+    let droop = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
+    let bump = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
+    Ok((droop.min(bump), droop.max(bump)))
+}
+
 /// Rows of metrics at (rack, travel) poses, ordered by rack then travel.
 #[derive(Debug, Clone)]
 pub struct Sweep {
