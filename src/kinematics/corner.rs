@@ -451,13 +451,16 @@ impl Corner {
         Some((edge(-1.0), edge(1.0)))
     }
 
+    /// `rack` is beyond reach even at the design λ: the error gives the rack range there.
+    pub fn rack_error(&self, rack: Real) -> PoseError {
+        let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
+        PoseError::Rack { rack, travel: 0.0, min, max }
+    }
+
     fn lambda_error(&self, lambda: Real, rack: Real) -> PoseError {
         match self.lambda_range(rack) {
             Some((lo, hi)) => PoseError::Lambda { lambda_deg: deg(lambda), rack, min_deg: deg(lo), max_deg: deg(hi) },
-            None => {
-                let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
-                PoseError::Rack { rack, travel: 0.0, min, max }
-            }
+            None => self.rack_error(rack),
         }
     }
 
@@ -483,10 +486,7 @@ impl Corner {
     }
 
     fn slice_bounds(&self, rack: Real) -> Result<SliceBounds, PoseError> {
-        let Some((lo, hi)) = self.lambda_range(rack) else {
-            let (min, max) = self.rack_range_at(self.design_pose.lambda).unwrap_or((0.0, 0.0));
-            return Err(PoseError::Rack { rack, travel: 0.0, min, max });
-        };
+        let Some((lo, hi)) = self.lambda_range(rack) else { return Err(self.rack_error(rack)) };
         let wz = |l: Real| self.try_pose(l, rack).map_or(Real::NAN, |p| p.wheel_center.z);
         let lambda0 = self.design_pose.lambda.clamp(lo, hi);
         // The branch of W_z(λ) through λ₀ on which W_z is monotonic: walk out to each edge and stop

@@ -103,7 +103,7 @@ impl Surface {
                 return Ok(());
             }
             Err(match corner.lambda_range(rack) {
-                None => corner.at_rack(rack).err().unwrap_or(PoseError::Rack { rack, travel: 0.0, min: 0.0, max: 0.0 }),
+                None => corner.rack_error(rack),
                 Some((lo, hi)) => {
                     let far = arms.iter().map(|(a, _, _)| a.lambda).find(|&l| l < lo || l > hi).unwrap_or(lo);
                     PoseError::Lambda { lambda_deg: deg(far), rack, min_deg: deg(lo), max_deg: deg(hi) }
