@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 use wishbone::design::Design;
 use wishbone::kinematics::columns;
 use wishbone::math::Real;
-use wishbone::output::write_atomic;
-use wishbone::sweep::{self, evaluate_targets, write_csv, write_json, Surface, Sweep, Table};
+use wishbone::output::{self, Inputs, OutputError};
+use wishbone::sweep::{self, evaluate_targets, write_csv, write_json, Surface, SweepStream, Table};
 use wishbone::Corner;
 
 /// How a command ended, as SPEC §4's exit status.
@@ -36,6 +36,22 @@ pub fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
 /// The environment cannot do it (e.g. no graphics adapter): exit 3.
 pub fn environment(e: impl Into<anyhow::Error>) -> Failure {
     Failure { code: 3, source: e.into() }
+}
+
+/// An output that could not be written: 2 or 3 as [`OutputError::exit_code`] decides.
+pub fn output_failure(e: OutputError) -> Failure {
+    Failure { code: e.exit_code(), source: e.into() }
+}
+
+/// Writes text to stdout: a reader that went away (a closed pipe) is not an error; anything else
+/// (a full disk behind a redirection) is the environment, exit 3.
+pub fn print_out(text: &str) -> Result<(), Failure> {
+    let mut lock = std::io::stdout().lock();
+    lock.write_all(text.as_bytes())
+        .and_then(|_| lock.flush())
+        .or_else(ignore_broken_pipe)
+        .context("cannot write to stdout")
+        .map_err(environment)
 }
 
 #[derive(Debug, Parser)]
@@ -304,18 +320,18 @@ pub fn load(path: &Path) -> Result<(Design, Corner), Failure> {
     wishbone::load(path).map_err(bad_input)
 }
 
-/// Writes a table to `-o FILE` (atomically) or stdout.
-fn emit(table: &dyn Table, out: &TableOut) -> Result<(), Failure> {
+/// Writes a table to `-o FILE` (whole or not at all, never over one of `inputs`) or stdout.
+fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
     let write = |w: &mut dyn Write| match out.format {
         Format::Csv => write_csv(table, w),
         Format::Json => write_json(table, w),
     };
     match &out.output {
-        Some(path) => write_atomic(path, write).with_context(|| format!("cannot write {}", path.display())).map_err(bad_input),
+        Some(path) => output::write_file(path, inputs, write).map_err(output_failure),
         None => {
             let stdout = std::io::stdout();
             let mut lock = std::io::BufWriter::new(stdout.lock());
-            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(bad_input)
+            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(environment)
         }
     }
 }
@@ -335,15 +351,23 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             let (design, corner) = load(&a.design)?;
             let travel = a.travel.map_or_else(|| sweep::default_travel(&design), |v| v.0);
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
-            let s = Sweep::run(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-            emit(&s, &a.out)?;
+            if let Some(m) = sweep::grid_too_large("the sweep (--travel × --rack)", travel.len(), rack.len(), sweep::MAX_SWEEP_POSES) {
+                return Err(bad_input(anyhow::anyhow!(m)));
+            }
+            let s = SweepStream::new(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            emit(&s, &a.out, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
         Command::Surface(a) => {
             let (design, corner) = load(&a.design)?;
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
+            if let Some(m) =
+                sweep::grid_too_large("the surface (--lambda × --rack)", a.lambda.0.len(), rack.len(), sweep::MAX_SURFACE_POINTS)
+            {
+                return Err(bad_input(anyhow::anyhow!(m)));
+            }
             let s = Surface::compute(&corner, &a.lambda.0, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-            emit(&s, &a.out)?;
+            emit(&s, &a.out, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
         Command::Plot(a) => plot(&a),
@@ -361,7 +385,7 @@ fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
         for i in CATALOGUE {
             out.push_str(&format!("{:<width$}  {:<8} {}\n", i.name, i.family.as_str(), i.description));
         }
-        print!("{out}");
+        print_out(&out)?;
         return Ok(Outcome::Ok);
     }
     let (Some(design), Some(name)) = (&a.design, &a.chart) else {
@@ -376,9 +400,7 @@ fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
     let baseline = a.baseline.as_deref().map(Subject::load).transpose().map_err(bad_input)?;
     let input = PlotInput::new(main, baseline);
     let bytes = plot::draw(chart, &input, a.size, format).map_err(bad_input)?;
-    wishbone::output::write_bytes_atomic(&output, &bytes)
-        .with_context(|| format!("cannot write {}", output.display()))
-        .map_err(bad_input)?;
+    output::write_bytes(&output, &Inputs::new(std::iter::once(design).chain(a.baseline.as_ref())), &bytes).map_err(output_failure)?;
     Ok(Outcome::Ok)
 }
 
@@ -413,9 +435,9 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     }
     let _ = writeln!(out, "\n\nDesign position");
     for c in columns::for_design(design.axle, design.vehicle.is_some()) {
-        if let Some(v) = c.value(&m) {
-            let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, display(v), c.unit, c.label);
-        }
+        // A quantity undefined at this pose (e.g. a derivative at a turning point) says so.
+        let v = c.value(&m).map_or_else(|| "undefined".to_string(), display);
+        let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, v, c.unit, c.label);
     }
     let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
     let failed = results.iter().filter(|r| !r.pass).count();
@@ -440,7 +462,7 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
             );
         }
     }
-    print!("{out}");
+    print_out(&out)?;
     Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
 }
 
@@ -478,9 +500,7 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
         e => environment(e),
     })?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
-    wishbone::output::write_bytes_atomic(&a.output, &png)
-        .with_context(|| format!("cannot write {}", a.output.display()))
-        .map_err(bad_input)?;
+    output::write_bytes(&a.output, &Inputs::new([&a.design]), &png).map_err(output_failure)?;
     Ok(Outcome::Ok)
 }
 
@@ -499,7 +519,7 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
     let out = a.diff_out.clone().unwrap_or_else(|| a.actual.with_extension("diff.png"));
     let img = diff_image(&expected, &actual, &a.tolerance).map_err(|e| bad_input(anyhow::anyhow!("{e}")))?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
-    wishbone::output::write_bytes_atomic(&out, &png).with_context(|| format!("cannot write {}", out.display())).map_err(bad_input)?;
+    output::write_bytes(&out, &Inputs::new([&a.expected, &a.actual]), &png).map_err(output_failure)?;
     println!("differ: {}; diff image {}", c.summary(&a.tolerance), out.display());
     Ok(Outcome::CheckFailed)
 }
@@ -518,7 +538,8 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
     };
     let r = report::build(&opts, &progress).map_err(fail)?;
     progress.step("writing");
-    report::write(&a.output, &r).map_err(fail)?;
+    let inputs = Inputs::new(std::iter::once(&a.design).chain(a.baseline.as_ref()));
+    report::write(&a.output, &inputs, &r).map_err(fail)?;
     let (met, total) = (r.main.targets_met(), r.main.targets.len());
     progress.finish(&format!("{} written; {met} of {total} targets met", a.output.display()));
     Ok(if r.all_targets_met() { Outcome::Ok } else { Outcome::CheckFailed })

@@ -27,9 +27,12 @@ pub use design::{Design, DesignError};
 pub use kinematics::{Corner, Metrics, Pose, PoseError};
 pub use sweep::{Surface, Sweep};
 
-/// Reads a design file and sets up its corner: everything a command needs before it poses.
+/// Reads a design file and sets up its corner: everything a command needs before it poses. The
+/// design's own travel and rack ranges must be reachable (every command that sweeps them, `check`
+/// included, then agrees about the file).
 pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
     let design = Design::load(path)?;
     let corner = Corner::new(&design)?;
+    sweep::check_design_ranges(&design, &corner)?;
     Ok((design, corner))
 }

@@ -7,6 +7,7 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    quiet_vulkan_probe();
     let cli = match cli::Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -19,8 +20,34 @@ fn main() -> ExitCode {
         Ok(cli::Outcome::Ok) => ExitCode::SUCCESS,
         Ok(cli::Outcome::CheckFailed) => ExitCode::from(1),
         Err(f) => {
-            eprintln!("wishbone: {:#}", f.source);
+            eprintln!("wishbone: {}", message(&f.source));
             ExitCode::from(f.code)
         }
+    }
+}
+
+/// The error and its causes, each once: many errors already quote their cause in their own text,
+/// and printing the chain as well would say it twice ("X: X").
+fn message(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !out.contains(&text) {
+            if !out.is_empty() {
+                out.push_str(": ");
+            }
+            out.push_str(&text);
+        }
+    }
+    out
+}
+
+/// Mesa's Vulkan device-select layer prints "XDG_RUNTIME_DIR is invalid or not set" on every start
+/// where that variable is missing (CI, containers, cron); it only orders devices, so without a
+/// session directory it is turned off. Set before any thread exists.
+fn quiet_vulkan_probe() {
+    let runtime_dir_ok = std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+    if !runtime_dir_ok && std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
     }
 }

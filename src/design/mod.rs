@@ -188,12 +188,16 @@ impl Design {
     /// Reads and validates a design file.
     pub fn load(path: &Path) -> Result<Design, DesignError> {
         let file = path.display().to_string();
-        let source = std::fs::read_to_string(path).map_err(|e| DesignError {
+        let source = crate::output::read_bounded(path, MAX_FILE_BYTES).map_err(|e| DesignError {
             file: file.clone(),
             key: String::new(),
             line: None,
             column: None,
-            message: format!("cannot read the design file: {e}"),
+            message: match e.kind() {
+                std::io::ErrorKind::FileTooLarge => format!("{e}: a design file is a few kB of YAML, this is not one"),
+                std::io::ErrorKind::InvalidData => format!("{e}: a design file is YAML text"),
+                _ => format!("cannot read the design file: {e}"),
+            },
         })?;
         Design::parse(&source, &file)
     }
@@ -207,6 +211,15 @@ impl Design {
                 line: None,
                 column: None,
                 message: "the design file is empty".into(),
+            });
+        }
+        if let Some((line, column)) = too_deep(source) {
+            return Err(DesignError {
+                file: file.into(),
+                key: String::new(),
+                line: Some(line),
+                column: Some(column),
+                message: format!("brackets nested deeper than {MAX_NESTING} levels: a design file is not this deep"),
             });
         }
         let raw: RawDesign = serde_yaml::from_str(source).map_err(|e| yaml_error(&e, file))?;
@@ -234,6 +247,52 @@ impl Design {
         let digest = Sha256::digest(self.source.as_bytes());
         digest.iter().map(|b| format!("{b:02x}")).collect()
     }
+}
+
+/// The largest design file read: a real one is a few kB; this bounds memory and parse time on any
+/// input (`/dev/zero`, a huge file).
+pub const MAX_FILE_BYTES: u64 = 4 << 20;
+
+/// The deepest bracket nesting accepted before parsing (a design needs 2). The YAML parser's time
+/// grows with the square of the depth, so this keeps parsing linear in the file's size.
+pub const MAX_NESTING: usize = 32;
+
+/// The largest magnitude of any length in a design, mm: 100 m. Beyond it a number is a slip (an
+/// extra zero, metres typed as µm…), and geometry that large would only exhaust memory downstream.
+pub const MAX_MM: Real = 1e5;
+
+/// Where flow brackets (`[`, `{`) first nest deeper than [`MAX_NESTING`], 1-based (line, column);
+/// brackets inside quotes and comments do not count.
+fn too_deep(source: &str) -> Option<(usize, usize)> {
+    let mut depth = 0usize;
+    for (n, line) in source.lines().enumerate() {
+        let mut quote: Option<char> = None;
+        let mut prev = ' ';
+        let mut chars = line.char_indices().peekable();
+        while let Some((i, c)) = chars.next() {
+            match quote {
+                Some('"') if c == '\\' => {
+                    chars.next();
+                }
+                Some(q) if c == q => quote = None,
+                Some(_) => {}
+                None => match c {
+                    '#' if prev.is_whitespace() || i == 0 => break,
+                    '"' | '\'' if prev.is_whitespace() || "[{,:-".contains(prev) || i == 0 => quote = Some(c),
+                    '[' | '{' => {
+                        depth += 1;
+                        if depth > MAX_NESTING {
+                            return Some((n + 1, line[..i].chars().count() + 1));
+                        }
+                    }
+                    ']' | '}' => depth = depth.saturating_sub(1),
+                    _ => {}
+                },
+            }
+            prev = c;
+        }
+    }
+    None
 }
 
 /// serde_yaml's message is `path: reason at line L column C`; split it into our parts.
@@ -312,15 +371,24 @@ impl Validator<'_> {
         }
     }
 
+    /// A finite length in mm, at most [`MAX_MM`] in magnitude.
+    fn length(&self, key: &str, v: Real) -> Result<Real, DesignError> {
+        let v = self.finite(key, v)?;
+        if v.abs() > MAX_MM {
+            return Err(self.error(key, format!("{v} mm is beyond ±{MAX_MM} mm (100 m): not a suspension dimension")));
+        }
+        Ok(v)
+    }
+
     fn point(&self, key: &str, p: [Real; 3]) -> Result<Point3, DesignError> {
         for (i, v) in p.iter().enumerate() {
-            self.finite(&format!("{key}[{i}]"), *v)?;
+            self.length(&format!("{key}[{i}]"), *v)?;
         }
         Ok(point(p))
     }
 
     fn positive(&self, key: &str, v: Real) -> Result<Real, DesignError> {
-        let v = self.finite(key, v)?;
+        let v = self.length(key, v)?;
         if v > 0.0 {
             Ok(v)
         } else {
@@ -365,8 +433,8 @@ impl Validator<'_> {
 
         let travel = match &raw.travel {
             Some(t) => {
-                let bump = self.finite("travel.bump", t.bump)?;
-                let droop = self.finite("travel.droop", t.droop)?;
+                let bump = self.length("travel.bump", t.bump)?;
+                let droop = self.length("travel.droop", t.droop)?;
                 if bump < 0.0 || droop < 0.0 {
                     return Err(
                         self.error(if bump < 0.0 { "travel.bump" } else { "travel.droop" }, "must be ≥ 0 (both are distances from design)")
@@ -390,8 +458,8 @@ impl Validator<'_> {
             (Axle::Rear, None) => None,
             (Axle::Front, None) => return Err(self.error("", "missing field `rack` (a front corner needs its rack travel)")),
             (Axle::Front, Some(r)) => {
-                let min = self.finite("rack.travel[0]", r.travel[0])?;
-                let max = self.finite("rack.travel[1]", r.travel[1])?;
+                let min = self.length("rack.travel[0]", r.travel[0])?;
+                let max = self.length("rack.travel[1]", r.travel[1])?;
                 if !(min <= 0.0 && 0.0 <= max && min < max) {
                     return Err(
                         self.error("rack.travel", format!("must be [min, max] with min ≤ 0 ≤ max and min < max (got [{min}, {max}])"))
@@ -404,7 +472,14 @@ impl Validator<'_> {
         let vehicle = match &raw.vehicle {
             None => None,
             Some(v) => {
-                let brake = self.finite("vehicle.brake_front_fraction", v.brake_front_fraction)?;
+                // Anti-dive needs the brake balance; a rear corner (anti-squat) does not.
+                let brake = match (axle, v.brake_front_fraction) {
+                    (_, Some(b)) => self.finite("vehicle.brake_front_fraction", b)?,
+                    (Axle::Rear, None) => 0.0,
+                    (Axle::Front, None) => {
+                        return Err(self.error("vehicle", "missing field `brake_front_fraction` (a front corner's anti-dive needs it)"))
+                    }
+                };
                 if !(0.0..=1.0).contains(&brake) {
                     return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {brake})")));
                 }

@@ -65,7 +65,8 @@ pub struct RawRack {
 pub struct RawVehicle {
     pub wheelbase: f64,
     pub cg_height: f64,
-    pub brake_front_fraction: f64,
+    /// Front only (anti-dive); a rear corner may leave it out.
+    pub brake_front_fraction: Option<f64>,
 }
 
 /// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).

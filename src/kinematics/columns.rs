@@ -51,9 +51,11 @@ impl Column {
         }
     }
 
-    /// The value at a pose (`None` where the column does not apply).
+    /// The value at a pose: `None` where the column does not apply, or where the quantity is
+    /// undefined at this pose (a derivative at a turning point of W_z, a roll centre whose lines
+    /// are parallel): no output ever carries an infinity or a NaN.
     pub fn value(&self, m: &Metrics) -> Option<Real> {
-        (self.get)(m)
+        (self.get)(m).filter(|v| v.is_finite())
     }
 }
 

@@ -129,11 +129,21 @@ impl Stencil {
 const H_LAMBDA: Real = 1e-4;
 const H_RACK: Real = 1e-2;
 
+impl Metrics {
+    /// The same metrics labelled with the travel that was asked for: W_z is solved to it to the
+    /// last bit, but W_z − W_z(design) in floating point may differ from it in the last digits
+    /// (SPEC §3: `travel_mm` is the requested value).
+    pub fn at_travel(mut self, travel: Real) -> Metrics {
+        self.travel_mm = travel;
+        self
+    }
+}
+
 impl Corner {
     /// Every quantity at wheel travel `travel` (mm) and `rack` (mm).
     pub fn metrics_at(&self, travel: Real, rack: Real) -> Result<Metrics, PoseError> {
         let pose = self.pose_at_travel(travel, rack)?;
-        Ok(self.metrics(&pose))
+        Ok(self.metrics(&pose).at_travel(travel))
     }
 
     /// Heading angle (rad, positive to the left) of the left wheel at (travel, rack).

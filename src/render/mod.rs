@@ -41,6 +41,10 @@ pub enum RenderError {
     Size { width: u32, height: u32, max: u32 },
     #[error("reading the picture back from the device failed: {0}")]
     Readback(String),
+    #[error("the graphics device cannot allocate a {width}×{height} picture ({mib} MiB of render targets): {message}; try a smaller size")]
+    OutOfMemory { width: u32, height: u32, mib: u64, message: String },
+    #[error("the graphics device failed while drawing: {0}")]
+    Draw(String),
 }
 
 /// What the renderer runs on, for logs and benchmarks.
@@ -79,6 +83,8 @@ pub struct Renderer {
     /// Translucent, open shapes: both sides.
     glass_open: wgpu::RenderPipeline,
     target: Mutex<Option<Target>>,
+    /// Errors the device raised outside an error scope (wgpu would otherwise panic on them).
+    uncaptured: std::sync::Arc<Mutex<Vec<String>>>,
 }
 
 /// Which part of the frame a pipeline draws: the grid first (opaque colour, no depth writes, so
@@ -156,6 +162,14 @@ impl Renderer {
         let max_side = limits.max_texture_dimension_2d;
         let desc = wgpu::DeviceDescriptor { label: Some("wishbone"), required_limits: limits, ..Default::default() };
         let (device, queue) = pollster::block_on(adapter.request_device(&desc)).map_err(|e| RenderError::Device(e.to_string()))?;
+        // wgpu's default handler panics; every device error becomes a RenderError instead.
+        let uncaptured = std::sync::Arc::new(Mutex::new(Vec::new()));
+        let sink = uncaptured.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
         let info = AdapterInfo {
             name: ai.name.clone(),
             backend: format!("{:?}", ai.backend),
@@ -234,7 +248,7 @@ impl Renderer {
         let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, Stage::Opaque);
         let glass = pipeline("glass", &mesh_module, &mesh_buffers, Some(wgpu::Face::Back), Stage::Glass);
         let glass_open = pipeline("glass-open", &mesh_module, &mesh_buffers, None, Stage::Glass);
-        Ok(Renderer { device, queue, info, max_side, bind_layout, grid, opaque, glass, glass_open, target: Mutex::new(None) })
+        Ok(Renderer { device, queue, info, max_side, bind_layout, grid, opaque, glass, glass_open, target: Mutex::new(None), uncaptured })
     }
 
     /// The adapter in use.
@@ -281,9 +295,21 @@ impl Renderer {
         }
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
         if !matches!(&*slot, Some(t) if t.width == width && t.height == height) {
-            *slot = Some(self.make_target(width, height));
+            *slot = None; // free the old targets first
+            let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+            let invalid = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let target = self.make_target(width, height);
+            let invalid = pollster::block_on(invalid.pop());
+            let oom = pollster::block_on(oom.pop());
+            if let Some(e) = oom.or(invalid) {
+                let samples = self.info.samples as u64;
+                let bytes = width as u64 * height as u64 * 4 * (2 * samples + 2);
+                return Err(RenderError::OutOfMemory { width, height, mib: bytes >> 20, message: e.to_string() });
+            }
+            *slot = Some(target);
         }
         let target = slot.as_ref().expect("a target was just made");
+        let frame_scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
         let grid = grid_for(scene, camera);
@@ -390,6 +416,14 @@ impl Renderer {
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
         self.queue.submit([encoder.finish()]);
+        if let Some(e) = pollster::block_on(frame_scope.pop()) {
+            *slot = None;
+            return Err(RenderError::Draw(e.to_string()));
+        }
+        if let Some(e) = self.uncaptured.lock().ok().and_then(|mut v| v.drain(..).next()) {
+            *slot = None;
+            return Err(RenderError::Draw(e));
+        }
 
         let slice = target.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();

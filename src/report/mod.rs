@@ -27,6 +27,7 @@ use crate::design::{Axle, Design, DesignError, TargetScope};
 use crate::kinematics::columns::{self, Column};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::{Point3, Real};
+use crate::output::Inputs;
 use crate::plot::{self, Chart, PlotError, PlotInput, Subject};
 use crate::sweep::{targets_over, write_csv, Sweep, TargetResult};
 use progress::Progress;
@@ -68,17 +69,19 @@ pub enum ReportError {
     Render(String),
     #[error("encoding {what} failed: {message}")]
     Encode { what: String, message: String },
-    #[error("cannot write the report to {}: {source}", dir.display())]
-    Write { dir: PathBuf, source: io::Error },
+    #[error("{0}")]
+    Write(#[from] crate::output::OutputError),
 }
 
 impl ReportError {
-    /// SPEC §4's exit status: 3 when the machine cannot render, 2 for everything else (bad input,
-    /// or an output folder that cannot be written).
+    /// SPEC §4's exit status: 3 when the machine cannot render, encode or write (no adapter, a
+    /// graphics failure, disk full, read-only), 2 for bad input (the designs, an output that would
+    /// replace an input or someone's folder).
     pub fn exit_code(&self) -> u8 {
         match self {
-            ReportError::NoAdapter(_) => 3,
-            _ => 2,
+            ReportError::NoAdapter(_) | ReportError::Render(_) | ReportError::Encode { .. } => 3,
+            ReportError::Write(e) => e.exit_code(),
+            ReportError::Design(_) | ReportError::Pose { .. } | ReportError::Plot(_) => 2,
         }
     }
 }
@@ -428,101 +431,20 @@ fn view_error(e: views::ViewError) -> ReportError {
     }
 }
 
-/// Writes `report`'s files as the folder `dir` (see [`write_entries`]).
-pub fn write(dir: &Path, report: &Report) -> Result<(), ReportError> {
-    write_entries(dir, report.files.iter().map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))))
-        .map_err(|source| ReportError::Write { dir: dir.to_path_buf(), source })
+/// Writes `report`'s files as the folder `dir` (see [`crate::output::write_folder`]), never
+/// replacing a folder that holds one of `inputs`.
+pub fn write(dir: &Path, inputs: &Inputs, report: &Report) -> Result<(), ReportError> {
+    crate::output::write_folder(dir, inputs, report.files.iter().map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))))
+        .map_err(ReportError::Write)
 }
 
-/// Whether an existing folder may be replaced: empty, or a report (it has `index.html` and
-/// `summary.json`). Anything else is someone's folder, and `-o` pointing at it is a mistake.
-fn replaceable(dir: &Path) -> io::Result<bool> {
-    if !dir.is_dir() {
-        return Ok(false);
-    }
-    let empty = std::fs::read_dir(dir)?.next().is_none();
-    Ok(empty || (dir.join("index.html").is_file() && dir.join("summary.json").is_file()))
-}
-
-/// Writes the folder `dir` from `entries` (relative path, bytes) whole or not at all.
-///
-/// The files go into a temporary folder beside `dir` (same file system, so the rename is
-/// atomic), each synced; then an existing `dir` is moved aside, the new folder renamed into its
-/// place and the old one removed. Until the first rename nothing at `dir` changes, so an error in
-/// any entry (the iterator may yield one) leaves an old report untouched and no temporary folder
-/// behind. An existing `dir` that is neither empty nor a report is refused.
-pub fn write_entries<'a>(dir: &Path, entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>) -> io::Result<()> {
-    let name = dir
-        .file_name()
-        .and_then(|n| n.to_str())
-        .filter(|n| !n.is_empty() && *n != "." && *n != "..")
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "the output must name a folder (not `.`, `..` or `/`)"))?;
-    let parent = match dir.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let exists = dir.symlink_metadata().is_ok();
-    if exists && !replaceable(dir)? {
-        return Err(io::Error::new(
-            io::ErrorKind::AlreadyExists,
-            "it exists and is not a wishbone report (no index.html and summary.json); refusing to replace it",
-        ));
-    }
-    std::fs::create_dir_all(&parent)?;
-    let tmp = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(&parent)?;
-    for entry in entries {
-        let (rel, bytes) = entry?;
-        let rel = Path::new(rel);
-        if rel.is_absolute() || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
-            return Err(io::Error::new(io::ErrorKind::InvalidInput, format!("{} is not a plain relative path", rel.display())));
-        }
-        let path = tmp.path().join(rel);
-        if let Some(p) = path.parent() {
-            std::fs::create_dir_all(p)?;
-        }
-        let mut f = std::fs::File::create(&path)?;
-        io::Write::write_all(&mut f, bytes)?;
-        f.sync_all()?;
-    }
-    set_folder_permissions(tmp.path())?;
-    if exists {
-        let old = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-old-")).tempdir_in(&parent)?;
-        // Renaming a folder over an empty folder replaces it (POSIX); `old` is then the old report.
-        std::fs::rename(dir, old.path())?;
-        if let Err(e) = std::fs::rename(tmp.path(), dir) {
-            let _ = std::fs::rename(old.path(), dir);
-            return Err(e);
-        }
-        let _ = tmp.keep();
-        drop(old); // removes the old report
-    } else {
-        std::fs::rename(tmp.path(), dir)?;
-        let _ = tmp.keep();
-    }
-    Ok(())
-}
-
-/// Folders 0755 and files 0644 (a temporary folder is created 0700).
-fn set_folder_permissions(root: &Path) -> io::Result<()> {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mut stack = vec![root.to_path_buf()];
-        while let Some(d) = stack.pop() {
-            std::fs::set_permissions(&d, std::fs::Permissions::from_mode(0o755))?;
-            for e in std::fs::read_dir(&d)? {
-                let e = e?;
-                if e.file_type()?.is_dir() {
-                    stack.push(e.path());
-                } else {
-                    std::fs::set_permissions(e.path(), std::fs::Permissions::from_mode(0o644))?;
-                }
-            }
-        }
-    }
-    #[cfg(not(unix))]
-    let _ = root;
-    Ok(())
+/// Writes the folder `dir` from `entries` (relative path, bytes) whole or not at all (see
+/// [`crate::output::write_folder`]).
+pub fn write_entries<'a>(
+    dir: &Path,
+    entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>,
+) -> Result<(), crate::output::OutputError> {
+    crate::output::write_folder(dir, &Inputs::default(), entries)
 }
 
 /// Significant-figure text for prose (captions, notes): at most 6 significant digits.

@@ -6,9 +6,10 @@ mod targets;
 
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{format_number, write_csv, write_json, Table};
+
 pub use targets::{evaluate_targets, targets_over, TargetResult};
 
-use crate::design::{Axle, Design};
+use crate::design::{Axle, Design, DesignError};
 use crate::kinematics::columns::{self, Column};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
@@ -47,6 +48,42 @@ pub fn travel_lambda_span(design: &Design, corner: &Corner) -> Result<(Real, Rea
     Ok((droop.min(bump), droop.max(bump)))
 }
 
+/// The design's default sweeps must be reachable: its travel (−droop … bump at rack 0) and its
+/// rack range (at travel 0). The error names the key and gives the reachable range.
+pub fn check_design_ranges(design: &Design, corner: &Corner) -> Result<(), DesignError> {
+    let slice = corner.at_rack(0.0).map_err(|e| design.error_at("hardpoints", e.to_string()))?;
+    let (min, max) = slice.travel_range();
+    let fmt = |v: Real| format!("{v:.3}");
+    for (key, t, ok) in [
+        ("travel.bump", design.travel.bump, design.travel.bump <= max),
+        ("travel.droop", -design.travel.droop, -design.travel.droop >= min),
+    ] {
+        if !ok || slice.pose_at_travel(t).is_err() {
+            return Err(design
+                .error_at(key, format!("travel {} mm is beyond the reachable travel {} … {} mm (at rack 0)", fmt(t), fmt(min), fmt(max))));
+        }
+    }
+    if let Some(r) = design.rack {
+        for rack in default_rack(design) {
+            if corner.pose_at_travel(0.0, rack).is_err() {
+                let reach = corner.rack_range_at(corner.design_pose().lambda).unwrap_or((0.0, 0.0));
+                return Err(design.error_at(
+                    "rack.travel",
+                    format!(
+                        "rack [{}, {}] mm goes beyond reach: at travel 0 the rack cannot reach {} mm (reachable at design: {} … {} mm)",
+                        fmt(r.min),
+                        fmt(r.max),
+                        fmt(rack),
+                        fmt(reach.0),
+                        fmt(reach.1)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Rows of metrics at (rack, travel) poses, ordered by rack then travel.
 #[derive(Debug, Clone)]
 pub struct Sweep {
@@ -54,19 +91,79 @@ pub struct Sweep {
     pub rows: Vec<Metrics>,
 }
 
+/// The most poses one sweep may have (`--travel` × `--rack`): beyond it a request is a slip (and
+/// would run for hours). Sweeps are computed as they are written, so memory does not grow with it.
+pub const MAX_SWEEP_POSES: usize = 10_000_000;
+
+/// The most points one surface may have (`--lambda` × `--rack`; it is held in memory, 72 bytes a point).
+pub const MAX_SURFACE_POINTS: usize = 10_000_000;
+
+/// A grid of `a × b` values that is larger than `max`, as a message; `None` when it fits.
+pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<String> {
+    let n = a.checked_mul(b).unwrap_or(usize::MAX);
+    (n > max).then(|| format!("{what} would have {a} × {b} = {n} points; at most {max} in one run (split the range)"))
+}
+
+/// The columns of a sweep over `racks`: `ackermann_pct` only where the sweep steers (some rack ≠ 0),
+/// as SPEC §3 has it.
+fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
+    let steers = racks.iter().any(|&r| r != 0.0);
+    columns::for_design(corner.axle, corner.vehicle.is_some()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect()
+}
+
+/// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of
+/// millions of poses needs no more memory than a batch of rows. Every pose is checked reachable
+/// before the first row is written.
+pub struct SweepStream<'a> {
+    corner: &'a Corner,
+    columns: Vec<&'static Column>,
+    slices: Vec<crate::kinematics::RackSlice<'a>>,
+    travels: Vec<Real>,
+}
+
+impl<'a> SweepStream<'a> {
+    /// The poses `travels × racks`, rows ordered by rack then travel, each checked reachable.
+    pub fn new(corner: &'a Corner, travels: &[Real], racks: &[Real]) -> Result<SweepStream<'a>, PoseError> {
+        let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
+        let lo = travels.iter().copied().fold(Real::INFINITY, Real::min);
+        let hi = travels.iter().copied().fold(Real::NEG_INFINITY, Real::max);
+        // The reachable travel is an interval at each rack: its extremes decide for all.
+        if !travels.is_empty() {
+            slices.par_iter().try_for_each(|s| s.pose_at_travel(lo).and(s.pose_at_travel(hi)).map(|_| ()))?;
+        }
+        Ok(SweepStream { corner, columns: sweep_columns(corner, racks), slices, travels: travels.to_vec() })
+    }
+}
+
+impl Table for SweepStream<'_> {
+    fn header(&self) -> Vec<&'static str> {
+        self.columns.iter().map(|c| c.name).collect()
+    }
+    fn len(&self) -> usize {
+        self.slices.len() * self.travels.len()
+    }
+    fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
+        let (slice, t) = (&self.slices[i / self.travels.len()], self.travels[i % self.travels.len()]);
+        // Checked reachable in `new`; a pose that still fails writes empty cells, never a guess.
+        match slice.pose_at_travel(t) {
+            Ok(p) => {
+                let m = self.corner.metrics(&p).at_travel(t);
+                out.extend(self.columns.iter().map(|c| c.value(&m)));
+            }
+            Err(_) => out.extend(self.columns.iter().map(|_| None)),
+        }
+    }
+}
+
 impl Sweep {
     /// Every pose of `travels × racks`, rows ordered by rack then travel. `ackermann_pct` is
     /// included only where the sweep steers (some rack ≠ 0), as SPEC §3 has it.
     pub fn run(corner: &Corner, travels: &[Real], racks: &[Real]) -> Result<Sweep, PoseError> {
-        let steers = racks.iter().any(|&r| r != 0.0);
-        let columns = columns::for_design(corner.axle, corner.vehicle.is_some())
-            .into_iter()
-            .filter(|c| c.name != "ackermann_pct" || steers)
-            .collect();
+        let columns = sweep_columns(corner, racks);
         let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
         let rows = slices
             .par_iter()
-            .flat_map_iter(|slice| travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics(&p))))
+            .flat_map_iter(|slice| travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics(&p).at_travel(t))))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Sweep { columns, rows })
     }

@@ -16,7 +16,9 @@ pub trait Table: Sync {
 }
 
 /// The shortest text that reads back as the same f64 (ryu), without a redundant `.0`; −0 as 0.
+/// `v` must be finite (the writers turn a non-finite value into an empty cell / null).
 pub fn format_number(v: Real, out: &mut String) {
+    debug_assert!(v.is_finite(), "format_number({v})");
     let mut b = ryu::Buffer::new();
     let s = b.format_finite(v + 0.0);
     out.push_str(s.strip_suffix(".0").unwrap_or(s));
@@ -59,8 +61,9 @@ pub fn write_csv(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
             if j > 0 {
                 s.push(',');
             }
-            if let Some(v) = v {
-                format_number(*v, s);
+            // An undefined value is an empty cell, never a made-up number.
+            if let Some(v) = v.filter(|v| v.is_finite()) {
+                format_number(v, s);
             }
         }
         s.push('\n');
@@ -80,8 +83,8 @@ pub fn write_json(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
             s.push('"');
             s.push_str(name);
             s.push_str("\": ");
-            match v {
-                Some(v) => format_number(*v, s),
+            match v.filter(|v| v.is_finite()) {
+                Some(v) => format_number(v, s),
                 None => s.push_str("null"),
             }
         }

@@ -353,7 +353,7 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
         Ok(("sweep.csv", b"never")),
     ];
     let e = wishbone::report::write_entries(&dir, new).unwrap_err();
-    assert_eq!(e.to_string(), "injected failure");
+    assert!(e.to_string().contains("injected failure"), "{e}");
     assert_eq!(listing(&dir), before);
     assert_eq!(read(&dir.join("index.html")), "old page");
     let leftovers: Vec<_> = std::fs::read_dir(t.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
