@@ -121,6 +121,16 @@ fn destination(path: &Path) -> Result<Destination, OutputError> {
     }
 }
 
+/// tempfile's errors carry the temporary name ("… at path /x/.wishbone-a8F2.tmp"), which means
+/// nothing to the user: keep only the system's reason.
+fn plain(e: io::Error) -> io::Error {
+    if e.raw_os_error().is_some() {
+        return e;
+    }
+    let inner = e.get_ref().and_then(|i| i.source()).and_then(|s| s.downcast_ref::<io::Error>()).and_then(io::Error::raw_os_error);
+    inner.map_or_else(|| io::Error::from(e.kind()), io::Error::from_raw_os_error)
+}
+
 fn parent_of(path: &Path) -> PathBuf {
     match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
@@ -194,7 +204,7 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
             }
             remove_stale(&dir, is_temp_file_name);
             let tmp = loop {
-                let tmp = tempfile::Builder::new().prefix(".wishbone-").suffix(".tmp").tempfile_in(&dir).map_err(io_err)?;
+                let tmp = tempfile::Builder::new().prefix(".wishbone-").suffix(".tmp").tempfile_in(&dir).map_err(|e| io_err(plain(e)))?;
                 if lock_and_verify(tmp.as_file(), tmp.path()).map_err(io_err)? {
                     break tmp;
                 }
@@ -206,7 +216,7 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
             let mode = existing.map_or(0o644, |m| m.permissions().mode() & 0o7777);
             tmp.as_file().set_permissions(fs::Permissions::from_mode(mode)).map_err(io_err)?;
             tmp.as_file().sync_all().map_err(io_err)?;
-            tmp.persist(&real).map_err(|e| io_err(e.error))?;
+            tmp.persist(&real).map_err(|e| io_err(plain(e.error)))?;
             Ok(())
         }
     }
@@ -243,7 +253,7 @@ struct TempFolder {
 impl TempFolder {
     fn new(parent: &Path, name: &str) -> io::Result<TempFolder> {
         loop {
-            let dir = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(parent)?;
+            let dir = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(parent).map_err(plain)?;
             let lock = File::open(dir.path())?;
             if lock_and_verify(&lock, dir.path())? {
                 return Ok(TempFolder { dir: Some(dir), _lock: lock });

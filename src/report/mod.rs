@@ -295,16 +295,9 @@ pub fn to_rgb(img: &image::RgbaImage) -> image::RgbImage {
 
 /// Builds the whole report in memory: sweeps, views, charts, sheet, page, summary.
 pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError> {
-    let main_design = Design::load(&opts.design)?;
-    let main_corner = Corner::new(&main_design)?;
-    let baseline = match &opts.baseline {
-        Some(p) => {
-            let d = Design::load(p)?;
-            let c = Corner::new(&d)?;
-            Some((d, c))
-        }
-        None => None,
-    };
+    // As every command loads a design: its own travel and rack ranges must be reachable.
+    let (main_design, main_corner) = crate::load(&opts.design)?;
+    let baseline = opts.baseline.as_deref().map(crate::load).transpose()?;
 
     // Open the device first: without one (and without --no-3d) nothing else is worth doing.
     let renderer = if opts.no_3d { None } else { Some(views::ViewRenderer::open().map_err(|e| ReportError::NoAdapter(e.to_string()))?) };

@@ -5,6 +5,7 @@ mod bad_input;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;
+mod hostile;
 mod plot;
 mod properties;
 #[allow(dead_code)]
