@@ -62,6 +62,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
     )]
     Sweep(SweepArgs),
+    /// The axle in roll (SPEC §6): the corner and its mirror in equal and opposite travel, one row per (rack, roll angle).
+    #[command(
+        after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
+    )]
+    Roll(RollArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
     Surface(SurfaceArgs),
@@ -120,6 +125,20 @@ pub struct SweepArgs {
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub travel: Option<Values>,
     /// Rack displacement along +y, mm: MIN:MAX:N or a comma list. Default: 0. Front only.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub rack: Option<Values>,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct RollArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Roll angle φ, degrees (+ the body's left side up): MIN:MAX:N or a comma list. Default: -3:3:61.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub roll: Option<Values>,
+    /// Rack displacement along +y, mm (the right wheel at −rack): MIN:MAX:N or a comma list. Default: 0. Front only.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub rack: Option<Values>,
     #[command(flatten)]
@@ -343,6 +362,14 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             let (design, corner) = load(&a.design)?;
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
             let s = Surface::compute(&corner, &a.lambda.0, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            emit(&s, &a.out)?;
+            Ok(Outcome::Ok)
+        }
+        Command::Roll(a) => {
+            let (design, corner) = load(&a.design)?;
+            let roll = a.roll.map_or_else(sweep::default_roll, |v| v.0);
+            let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
+            let s = sweep::RollSweep::run(&corner, &roll, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out)?;
             Ok(Outcome::Ok)
         }

@@ -234,6 +234,14 @@ impl Corner {
         }
     }
 
+    /// v = dP/d travel (rack held) of the knuckle point P that sits at the contact point in `pose`:
+    /// the velocity `roll_center_z_mm` uses, by the same stencil; `None` where λ has no stencil.
+    pub fn contact_velocity(&self, pose: &Pose) -> Option<Vector3> {
+        let s = Stencil::new(pose.lambda, H_LAMBDA, |l| self.pose(l, pose.rack).ok())?;
+        let p_design = pose.knuckle.inverse_transform_point(&ground(pose, self.radius).contact);
+        Some(s.dv(|p| p.knuckle_point(p_design).coords) / s.d(|p| p.wheel_center.z))
+    }
+
     /// The front-view instant centre from the arm planes (each holds its pivot axis and ball
     /// joint), cut at x = C_x; the line C→IC meets y = 0 at the returned height above C_z.
     fn geometric_roll_center(&self, pose: &Pose, c: &Point3) -> Real {

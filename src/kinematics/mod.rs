@@ -4,7 +4,9 @@ pub mod columns;
 mod corner;
 pub mod frames;
 mod metrics;
+pub mod roll;
 pub mod trig;
 
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};
+pub use roll::{RollError, RollPoint, RollSlice};

@@ -1,9 +1,11 @@
 //! Travel and rack sweeps, the seed's (λ, rack) surface, and the design targets.
 
+mod roll;
 mod surface;
 mod table;
 mod targets;
 
+pub use roll::{default_roll, RollSweep, ROLL_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{format_number, write_csv, write_json, Table};
 pub use targets::{evaluate_targets, targets_over, TargetResult};

@@ -9,7 +9,9 @@ mod plot;
 mod properties;
 #[allow(dead_code)]
 mod reference;
+mod reference_roll;
 mod render;
 mod report;
+mod roll;
 #[allow(dead_code)]
 mod support;

@@ -1,0 +1,384 @@
+//! The axle in roll (SPEC §6): the design's left corner and its mirror in y = 0, in equal and
+//! opposite wheel travel (left −s, right +s) with the body fixed.
+//!
+//! The right wheel at travel t and rack r is the mirror of the left corner at travel t and rack −r,
+//! so every right-hand quantity comes from the left corner's closed form posed at (s, −rack) and
+//! mirrored. The roll angle φ = atan2(C_z,R − C_z,L, C_y,L − C_y,R) rises with s; a requested φ is
+//! solved for s by Brent's method on the closed form, to full precision.
+//!
+//! Symmetry: (φ, rack) ↦ (−φ, −rack) swaps the two sides (s ↦ −s; atan2 is odd in its first
+//! argument, so φ(−s) = −φ(s) bit for bit). A point with φ < 0 is solved at (−φ, −rack) and its
+//! sides swapped, so that φ ↦ −φ swaps left and right exactly.
+//!
+//! The d/dφ coefficients are (dq/ds)/(dφ/ds) by fourth-order central differences in s (one-sided
+//! second order at the edge of the reachable range).
+
+use super::corner::{Corner, Pose, PoseError, RackSlice};
+use super::metrics::{ground, toe_deg};
+use crate::math::{deg, mirror_y, mirror_y_vec, rad, Point3, Real, Vector3};
+
+/// A roll angle the axle cannot take, or a pose the corner cannot.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RollError {
+    #[error(
+        "roll {roll_deg}° at rack {rack} mm is outside the reachable roll range {min_deg:.4}° … {max_deg:.4}° \
+         (left travel −s and right travel +s within the linkage's reach: s from {s_min:.3} to {s_max:.3} mm)"
+    )]
+    Roll { roll_deg: Real, rack: Real, min_deg: Real, max_deg: Real, s_min: Real, s_max: Real },
+    #[error("roll is not a finite number")]
+    NotFinite,
+    #[error(transparent)]
+    Pose(#[from] PoseError),
+}
+
+/// The two wheels at one s: the left corner at (−s, rack) and at (s, −rack) (the right, unmirrored).
+#[derive(Debug, Clone, Copy)]
+struct Sides {
+    left: Pose,
+    right_unmirrored: Pose,
+    contact_left: Point3,
+    contact_right: Point3,
+    roll: Real,
+}
+
+impl Sides {
+    fn new(corner: &Corner, left: Pose, right_unmirrored: Pose) -> Sides {
+        let contact_left = ground(&left, corner.radius).contact;
+        let contact_right = mirror_y(ground(&right_unmirrored, corner.radius).contact);
+        let roll = (contact_right.z - contact_left.z).atan2(contact_left.y - contact_right.y);
+        Sides { left, right_unmirrored, contact_left, contact_right, roll }
+    }
+
+    /// Camber to the ground (left, right) and roll steer, degrees.
+    fn angles(&self) -> (Real, Real, Real) {
+        let n = Vector3::new(0.0, self.roll.sin(), self.roll.cos());
+        let a_left = self.left.spin_axis.into_inner();
+        let a_right = mirror_y_vec(self.right_unmirrored.spin_axis.into_inner());
+        let ground_camber = |a: Vector3| deg(-a.dot(&n).clamp(-1.0, 1.0).asin());
+        let steer = 0.5 * (toe_deg(&self.right_unmirrored.spin_axis) - toe_deg(&self.left.spin_axis));
+        (ground_camber(a_left), ground_camber(a_right), steer)
+    }
+}
+
+/// The axle at one rack position: s bounded so that both wheels are within the linkage's reach.
+#[derive(Debug, Clone, Copy)]
+pub struct RollSlice<'a> {
+    corner: &'a Corner,
+    pub rack: Real,
+    left: RackSlice<'a>,
+    right: RackSlice<'a>,
+    s_min: Real,
+    s_max: Real,
+}
+
+/// Everything SPEC §6 gives at one roll angle, with the poses that produced it.
+#[derive(Debug, Clone, Copy)]
+pub struct RollPoint {
+    pub roll_deg: Real,
+    pub rack_mm: Real,
+    pub travel_left_mm: Real,
+    pub travel_right_mm: Real,
+    pub camber_ground_left_deg: Real,
+    pub camber_ground_right_deg: Real,
+    pub toe_left_deg: Real,
+    pub toe_right_deg: Real,
+    pub roll_steer_deg: Real,
+    /// RC in the front view, (y, z) in the vehicle frame; `None` where the two lines are parallel.
+    pub roll_center: Option<(Real, Real)>,
+    /// (RC − C_L)·n, mm; `None` with the roll centre.
+    pub roll_center_height_mm: Option<Real>,
+    pub track_mm: Real,
+    pub roll_camber_left_deg_per_deg: Real,
+    pub roll_camber_right_deg_per_deg: Real,
+    pub roll_steer_deg_per_deg: Real,
+    /// The left corner's pose.
+    pub left: Pose,
+    /// The right wheel's pose as the left corner's at (travel_right, −rack): mirror it to draw it.
+    pub right_unmirrored: Pose,
+    /// C_L and C_R.
+    pub contact_left: Point3,
+    pub contact_right: Point3,
+}
+
+impl RollPoint {
+    /// `roll_center_y_mm`: RC_y, positive left.
+    pub fn roll_center_y_mm(&self) -> Option<Real> {
+        self.roll_center.map(|(y, _)| y)
+    }
+
+    /// The ground normal n = (0, sin φ, cos φ).
+    pub fn ground_normal(&self) -> Vector3 {
+        let r = rad(self.roll_deg);
+        Vector3::new(0.0, r.sin(), r.cos())
+    }
+
+    /// The same point seen from the other side: (φ, rack) ↦ (−φ, −rack).
+    fn swapped(&self) -> RollPoint {
+        let flip = |p: Point3| mirror_y(p);
+        RollPoint {
+            roll_deg: -self.roll_deg,
+            rack_mm: -self.rack_mm,
+            travel_left_mm: self.travel_right_mm,
+            travel_right_mm: self.travel_left_mm,
+            camber_ground_left_deg: self.camber_ground_right_deg,
+            camber_ground_right_deg: self.camber_ground_left_deg,
+            toe_left_deg: self.toe_right_deg,
+            toe_right_deg: self.toe_left_deg,
+            roll_steer_deg: -self.roll_steer_deg,
+            roll_center: self.roll_center.map(|(y, z)| (-y, z)),
+            roll_center_height_mm: self.roll_center_height_mm,
+            track_mm: self.track_mm,
+            roll_camber_left_deg_per_deg: -self.roll_camber_right_deg_per_deg,
+            roll_camber_right_deg_per_deg: -self.roll_camber_left_deg_per_deg,
+            roll_steer_deg_per_deg: self.roll_steer_deg_per_deg,
+            left: self.right_unmirrored,
+            right_unmirrored: self.left,
+            contact_left: flip(self.contact_right),
+            contact_right: flip(self.contact_left),
+        }
+    }
+}
+
+/// Two lines in the front view are parallel when the sine of the angle between them is below this:
+/// they would meet some 10¹² mm away, where no number means anything. The velocities come from the
+/// closed form to about 1e-12 relative, so a real intersection is never taken for parallel lines.
+const PARALLEL: Real = 1e-9;
+
+/// The s step (mm) of the d/dφ differences: the fourth-order truncation (h/L)⁴ with L ~ 100 mm and
+/// the rounding (1e-14 / h) are both far below 1e-9 relative.
+const H_S: Real = 0.05;
+
+impl Corner {
+    /// The axle in roll at `rack` (the right wheel at −rack): see [`RollSlice`].
+    pub fn roll_at_rack(&self, rack: Real) -> Result<RollSlice<'_>, PoseError> {
+        let left = self.at_rack(rack)?;
+        let right = self.at_rack(-rack)?;
+        let (lmin, lmax) = left.travel_range();
+        let (rmin, rmax) = right.travel_range();
+        Ok(RollSlice { corner: self, rack, left, right, s_min: (-lmax).max(rmin), s_max: (-lmin).min(rmax) })
+    }
+
+    /// Every SPEC §6 quantity at roll angle `roll_deg` and `rack`.
+    pub fn roll_point(&self, roll_deg: Real, rack: Real) -> Result<RollPoint, RollError> {
+        if !roll_deg.is_finite() {
+            return Err(RollError::NotFinite);
+        }
+        let slice = self.roll_at_rack(rack)?;
+        if roll_deg < 0.0 || (roll_deg == 0.0 && rack < 0.0) {
+            // Solve the mirror image and swap the sides: φ ↦ −φ then swaps them exactly. The error,
+            // though, is reported for the request as given.
+            return match self.roll_at_rack(-rack)?.point(-roll_deg) {
+                Ok(p) => Ok(p.swapped()),
+                Err(RollError::Roll { .. }) => Err(slice.range_error(roll_deg)),
+                Err(e) => Err(e),
+            };
+        }
+        slice.point(roll_deg + 0.0)
+    }
+}
+
+impl RollSlice<'_> {
+    /// The reachable s interval (mm): left travel −s and right travel +s both within reach.
+    pub fn s_range(&self) -> (Real, Real) {
+        (self.s_min, self.s_max)
+    }
+
+    /// The reachable roll range (min, max), degrees.
+    pub fn roll_range_deg(&self) -> Result<(Real, Real), PoseError> {
+        let a = deg(self.sides(self.s_min)?.roll);
+        let b = deg(self.sides(self.s_max)?.roll);
+        Ok((a.min(b), a.max(b)))
+    }
+
+    fn range_error(&self, roll_deg: Real) -> RollError {
+        match self.roll_range_deg() {
+            Ok((min_deg, max_deg)) => RollError::Roll { roll_deg, rack: self.rack, min_deg, max_deg, s_min: self.s_min, s_max: self.s_max },
+            Err(e) => e.into(),
+        }
+    }
+
+    fn sides(&self, s: Real) -> Result<Sides, PoseError> {
+        let left = self.left.pose_at_travel(-s)?;
+        let right = self.right.pose_at_travel(s)?;
+        Ok(Sides::new(self.corner, left, right))
+    }
+
+    /// s (mm) at roll angle `roll_deg`, by Brent's method on φ(s) − φ, to full precision.
+    pub fn solve_s(&self, roll_deg: Real) -> Result<Real, RollError> {
+        let target = rad(roll_deg);
+        let f = |s: Real| self.sides(s).map(|x| x.roll - target);
+        if self.s_min <= 0.0 && 0.0 <= self.s_max {
+            let f0 = f(0.0)?;
+            if f0 == 0.0 {
+                return Ok(0.0);
+            }
+        }
+        let (fa, fb) = (f(self.s_min)?, f(self.s_max)?);
+        if fa == 0.0 {
+            return Ok(self.s_min);
+        }
+        if fb == 0.0 {
+            return Ok(self.s_max);
+        }
+        if fa.signum() == fb.signum() {
+            return Err(self.range_error(roll_deg));
+        }
+        Ok(brent(self.s_min, self.s_max, fa, fb, f)?)
+    }
+
+    /// Every SPEC §6 quantity at roll angle `roll_deg`.
+    pub fn point(&self, roll_deg: Real) -> Result<RollPoint, RollError> {
+        let s = self.solve_s(roll_deg)?;
+        let x = self.sides(s)?;
+        let (camber_l, camber_r, steer) = x.angles();
+        let n = Vector3::new(0.0, x.roll.sin(), x.roll.cos());
+        let roll_center = self.roll_center(&x);
+        let (dl, dr, ds) = self.coefficients(s)?;
+        Ok(RollPoint {
+            roll_deg,
+            rack_mm: self.rack,
+            travel_left_mm: -s + 0.0,
+            travel_right_mm: s,
+            camber_ground_left_deg: camber_l,
+            camber_ground_right_deg: camber_r,
+            toe_left_deg: toe_deg(&x.left.spin_axis),
+            toe_right_deg: toe_deg(&x.right_unmirrored.spin_axis),
+            roll_steer_deg: steer,
+            roll_center,
+            roll_center_height_mm: roll_center.map(|(y, z)| (y - x.contact_left.y) * n.y + (z - x.contact_left.z) * n.z),
+            track_mm: (x.contact_left - x.contact_right).norm(),
+            roll_camber_left_deg_per_deg: dl,
+            roll_camber_right_deg_per_deg: dr,
+            roll_steer_deg_per_deg: ds,
+            left: x.left,
+            right_unmirrored: x.right_unmirrored,
+            contact_left: x.contact_left,
+            contact_right: x.contact_right,
+        })
+    }
+
+    /// The two sides' front-view lines through C ⟂ (v_y, v_z) meet at RC; `None` when parallel.
+    fn roll_center(&self, x: &Sides) -> Option<(Real, Real)> {
+        let vl = self.corner.contact_velocity(&x.left)?;
+        let vr = mirror_y_vec(self.corner.contact_velocity(&x.right_unmirrored)?);
+        let (cl, cr) = (x.contact_left, x.contact_right);
+        // vL·(X − CL) = 0 and vR·(X − CR) = 0 in (y, z), by Cramer's rule.
+        let det = vl.y * vr.z - vl.z * vr.y;
+        let scale = vl.y.hypot(vl.z) * vr.y.hypot(vr.z);
+        if !(det.abs() > PARALLEL * scale) {
+            return None;
+        }
+        let bl = vl.y * cl.y + vl.z * cl.z;
+        let br = vr.y * cr.y + vr.z * cr.z;
+        Some(((bl * vr.z - vl.z * br) / det, (vl.y * br - vr.y * bl) / det))
+    }
+
+    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at s.
+    ///
+    /// The central stencil sums differences q(s + oh) − q(s − oh): at the self-mirrored point
+    /// (s = 0, rack 0) the left coefficient is then exactly minus the right one.
+    fn coefficients(&self, s: Real) -> Result<(Real, Real, Real), PoseError> {
+        const CENTRAL: [(Real, Real); 2] = [(1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)];
+        const FORWARD: [(Real, Real); 3] = [(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)];
+        const BACKWARD: [(Real, Real); 3] = [(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)];
+        let inside = |o: Real| (self.s_min..=self.s_max).contains(&(s + o * H_S));
+        let q = |o: Real| {
+            self.sides(s + o * H_S).map(|x| {
+                let (l, r, st) = x.angles();
+                [deg(x.roll), l, r, st]
+            })
+        };
+        let mut d = [0.0; 4];
+        if inside(-2.0) && inside(2.0) {
+            for (o, w) in CENTRAL {
+                let (p, m) = (q(o)?, q(-o)?);
+                for i in 0..4 {
+                    d[i] += w * (p[i] - m[i]);
+                }
+            }
+        } else {
+            let scheme = if inside(2.0) { &FORWARD } else { &BACKWARD };
+            for &(o, w) in scheme {
+                let v = q(o)?;
+                for i in 0..4 {
+                    d[i] += w * v[i];
+                }
+            }
+        }
+        Ok((d[1] / d[0], d[2] / d[0], d[3] / d[0]))
+    }
+}
+
+/// A root of `f` in [a, b] with f(a) = fa and f(b) = fb of opposite signs, by Brent's method
+/// (Brent 1973, as in Numerical Recipes' zbrent) to full precision.
+fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: impl Fn(Real) -> Result<Real, E>) -> Result<Real, E> {
+    let mut c = a;
+    let mut fc = fa;
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            break;
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = d;
+            }
+        } else {
+            d = m;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b)?;
+    }
+    Ok(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::brent;
+
+    #[test]
+    fn brent_finds_a_root_to_full_precision() {
+        let r = brent(0.0, 2.0, -2.0, 2.0, |x: f64| Ok::<_, ()>(x * x - 2.0)).unwrap();
+        assert!((r - 2f64.sqrt()).abs() <= 4.0 * f64::EPSILON, "{r}");
+    }
+}

@@ -1,0 +1,315 @@
+//! The axle in roll (SPEC §6) against the independent reference (tests/it/reference_roll.rs), the
+//! symmetries, and the `roll` command's contract.
+
+use crate::reference_roll::{roll_center, roll_quantities, solve_roll};
+use crate::support::{bundled_designs, load, root, stderr, stdout, to_ref, wishbone};
+use wishbone::kinematics::{Pose, RollPoint};
+use wishbone::sweep::{RollSweep, ROLL_COLUMNS};
+
+/// SPEC §6's columns, in order.
+const SPEC_COLUMNS: [&str; 15] = [
+    "roll_deg",
+    "rack_mm",
+    "travel_left_mm",
+    "travel_right_mm",
+    "camber_ground_left_deg",
+    "camber_ground_right_deg",
+    "toe_left_deg",
+    "toe_right_deg",
+    "roll_steer_deg",
+    "roll_center_y_mm",
+    "roll_center_height_mm",
+    "track_mm",
+    "roll_camber_left_deg_per_deg",
+    "roll_camber_right_deg_per_deg",
+    "roll_steer_deg_per_deg",
+];
+
+/// The error of `ours` against `theirs` and whether it is within SPEC §3's agreement: 1e-4
+/// relative for the d/dφ coefficients, 1e-6 mm / deg for the rest.
+fn agreement(name: &str, ours: f64, theirs: f64) -> (f64, bool) {
+    if name.ends_with("_per_deg") {
+        let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
+        (e, e <= 1e-4)
+    } else {
+        let e = (ours - theirs).abs();
+        (e, e <= 1e-6)
+    }
+}
+
+fn check_row(label: &str, design: &wishbone::Design, p: &RollPoint, worst: &mut Vec<(f64, &'static str)>) {
+    let r = to_ref(design);
+    let q = roll_quantities(&r, p.roll_deg, p.rack_mm)
+        .unwrap_or_else(|| panic!("{label}: the reference cannot reach roll {} rack {}", p.roll_deg, p.rack_mm));
+    let ours = RollSweep { rows: vec![*p] };
+    for name in ROLL_COLUMNS {
+        let mine = ours.values(name).unwrap()[0];
+        let theirs = q[name];
+        match (mine, theirs) {
+            (Some(a), Some(b)) => {
+                let (e, ok) = agreement(name, a, b);
+                assert!(ok, "{label}: {name} at roll {} rack {}: closed form {a}, reference {b} (error {e:e})", p.roll_deg, p.rack_mm);
+                worst.push((e, name));
+            }
+            (None, None) => {}
+            _ => panic!("{label}: {name} at roll {} rack {}: closed form {mine:?}, reference {theirs:?}", p.roll_deg, p.rack_mm),
+        }
+    }
+}
+
+/// |link − link at design| over the five links of both poses, mm.
+fn link_error(design: &wishbone::Design, poses: [&Pose; 2]) -> f64 {
+    let h = &design.hardpoints;
+    let mut worst: f64 = 0.0;
+    for p in poses {
+        for (a, b, a0, b0) in [
+            (h.upper_front, p.upper_ball, h.upper_front, h.upper_ball),
+            (h.upper_rear, p.upper_ball, h.upper_rear, h.upper_ball),
+            (h.lower_front, p.lower_ball, h.lower_front, h.lower_ball),
+            (h.lower_rear, p.lower_ball, h.lower_rear, h.lower_ball),
+            (p.tie_rod_inner, p.tie_rod_outer, h.tie_rod_inner, h.tie_rod_outer),
+            (p.upper_ball, p.lower_ball, h.upper_ball, h.lower_ball),
+        ] {
+            worst = worst.max(((a - b).norm() - (a0 - b0).norm()).abs());
+        }
+    }
+    worst
+}
+
+#[test]
+fn every_roll_column_matches_the_reference_for_every_design() {
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let racks = match design.rack {
+            Some(rk) => vec![rk.min / 2.0, 0.0, rk.max / 3.0],
+            None => vec![0.0],
+        };
+        let rolls = [-3.0, -1.7, 0.0, 0.4, 2.5, 3.0];
+        let sweep = RollSweep::run(&corner, &rolls, &racks).unwrap();
+        assert_eq!(sweep.rows.len(), rolls.len() * racks.len());
+        let mut worst = Vec::new();
+        for p in &sweep.rows {
+            check_row(&path.display().to_string(), &design, p, &mut worst);
+            let e = link_error(&design, [&p.left, &p.right_unmirrored]);
+            assert!(e <= 1e-9, "{}: link lengths drift {e:e} mm at roll {} rack {}", path.display(), p.roll_deg, p.rack_mm);
+        }
+        worst.sort_by(|a, b| b.0.total_cmp(&a.0));
+        eprintln!("{}: worst roll errors {:?}", path.display(), &worst[..3]);
+    }
+}
+
+#[test]
+fn at_zero_roll_the_roll_centre_is_on_the_centreline_at_the_corners_height() {
+    for path in bundled_designs() {
+        let (_, corner) = load(&path);
+        let p = corner.roll_point(0.0, 0.0).unwrap();
+        let m = corner.metrics_at(0.0, 0.0).unwrap();
+        assert_eq!(p.travel_left_mm, 0.0);
+        assert_eq!(p.roll_center_y_mm(), Some(0.0), "{}", path.display());
+        let h = p.roll_center_height_mm.unwrap();
+        assert!(
+            (h - m.roll_center_z_mm).abs() <= 1e-9 * m.roll_center_z_mm.abs().max(1.0),
+            "{}: {h} vs {}",
+            path.display(),
+            m.roll_center_z_mm
+        );
+        // Flat ground: camber to the ground is the corner's camber; no roll steer.
+        assert_eq!(p.camber_ground_left_deg, m.camber_deg);
+        assert_eq!(p.camber_ground_right_deg, m.camber_deg);
+        assert_eq!(p.roll_steer_deg, 0.0);
+        assert!((p.track_mm - 2.0 * m.contact.y).abs() <= 1e-9);
+    }
+}
+
+#[test]
+fn negating_roll_and_rack_swaps_left_and_right_exactly() {
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let racks: Vec<f64> = if design.rack.is_some() { vec![0.0, 7.5, -12.0] } else { vec![0.0] };
+        for &rack in &racks {
+            for phi in [0.0, 0.3, 1.0, 2.9] {
+                let a = corner.roll_point(phi, rack).unwrap();
+                let b = corner.roll_point(-phi, -rack).unwrap();
+                let (ra, rb) = (RollSweep { rows: vec![a] }, RollSweep { rows: vec![b] });
+                let v = |t: &RollSweep, n: &str| t.values(n).unwrap()[0];
+                let neg = |x: Option<f64>| x.map(|x| -x);
+                let lbl = format!("{} roll {phi} rack {rack}", path.display());
+                assert_eq!(v(&ra, "roll_deg"), neg(v(&rb, "roll_deg")), "{lbl}");
+                for (l, r) in [
+                    ("travel_left_mm", "travel_right_mm"),
+                    ("camber_ground_left_deg", "camber_ground_right_deg"),
+                    ("toe_left_deg", "toe_right_deg"),
+                ] {
+                    assert_eq!(v(&ra, l), v(&rb, r), "{lbl}: {l}");
+                    assert_eq!(v(&ra, r), v(&rb, l), "{lbl}: {r}");
+                }
+                assert_eq!(v(&ra, "roll_camber_left_deg_per_deg"), neg(v(&rb, "roll_camber_right_deg_per_deg")), "{lbl}");
+                assert_eq!(v(&ra, "roll_camber_right_deg_per_deg"), neg(v(&rb, "roll_camber_left_deg_per_deg")), "{lbl}");
+                for n in ["roll_steer_deg", "roll_center_y_mm"] {
+                    assert_eq!(v(&ra, n), neg(v(&rb, n)), "{lbl}: {n}");
+                }
+                for n in ["roll_center_height_mm", "track_mm", "roll_steer_deg_per_deg"] {
+                    assert_eq!(v(&ra, n), v(&rb, n), "{lbl}: {n}");
+                }
+            }
+        }
+        // And the reference agrees that the sides swap (to its own precision), so the symmetry is
+        // the linkage's and not only the code's.
+        let r = to_ref(&design);
+        let rack = if design.rack.is_some() { 7.5 } else { 0.0 };
+        let (a, b) = (roll_quantities(&r, 1.3, rack).unwrap(), roll_quantities(&r, -1.3, -rack).unwrap());
+        for (l, rt) in [("camber_ground_left_deg", "camber_ground_right_deg"), ("toe_left_deg", "toe_right_deg")] {
+            assert!((a[l].unwrap() - b[rt].unwrap()).abs() < 1e-9, "{}: {l}", path.display());
+        }
+    }
+}
+
+/// Parses CSV output (empty cell: None).
+fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines.map(|l| l.split(',').map(|v| if v.is_empty() { None } else { Some(v.parse().unwrap()) }).collect()).collect();
+    (header, rows)
+}
+
+/// The acceptance command: the default ±3° sweep of the FSAE front axle, every column
+/// against the reference.
+#[test]
+fn roll_command_prints_the_spec_columns_over_3_degrees_matching_the_reference() {
+    let out = wishbone(&["roll", "designs/fsae-front.yaml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    assert_eq!(header, SPEC_COLUMNS);
+    assert_eq!(rows.len(), 61);
+    assert_eq!(rows[0][0], Some(-3.0));
+    assert_eq!(rows[30][0], Some(0.0));
+    assert_eq!(rows[60][0], Some(3.0));
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let r = to_ref(&design);
+    let mut worst: f64 = 0.0;
+    for row in &rows {
+        let q = roll_quantities(&r, row[0].unwrap(), row[1].unwrap()).unwrap();
+        for (name, v) in header.iter().zip(row) {
+            let (e, ok) = agreement(name, v.unwrap(), q[name.as_str()].unwrap());
+            assert!(ok, "{name} at roll {:?}: {v:?} vs {:?}", row[0], q[name.as_str()]);
+            worst = worst.max(e);
+        }
+    }
+    eprintln!("roll command: worst error {worst:e}");
+}
+
+#[test]
+fn roll_rows_are_ordered_by_rack_then_roll_and_json_matches_csv() {
+    let args = ["roll", "designs/road-front.yaml", "--roll", "-2:2:5", "--rack", "-10,0,10"];
+    let out = wishbone(&args);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let (_, rows) = parse_csv(&stdout(&out));
+    assert_eq!(rows.len(), 15);
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row[1], Some([-10.0, 0.0, 10.0][i / 5]), "row {i}");
+        assert_eq!(row[0], Some([-2.0, -1.0, 0.0, 1.0, 2.0][i % 5]), "row {i}");
+    }
+    let json = wishbone(&[&args[..], &["--format", "json"]].concat());
+    assert_eq!(json.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let arr = v.as_array().unwrap();
+    assert_eq!(arr.len(), 15);
+    let text = stdout(&json);
+    let objects: Vec<&str> = text.lines().filter(|l| l.trim_start().starts_with('{')).collect();
+    assert_eq!(objects.len(), 15);
+    for line in objects {
+        // Keys in column order.
+        let at: Vec<usize> = SPEC_COLUMNS.iter().map(|n| line.find(&format!("\"{n}\": ")).unwrap()).collect();
+        assert!(at.windows(2).all(|w| w[0] < w[1]), "{line}");
+    }
+    for (obj, row) in arr.iter().zip(&rows) {
+        assert_eq!(obj.as_object().unwrap().len(), 15);
+        for (name, cell) in SPEC_COLUMNS.iter().zip(row) {
+            // serde_json's default parser may round the last bit.
+            match (obj[name].as_f64(), cell) {
+                (Some(a), Some(b)) => assert!((a - b).abs() <= 4.0 * f64::EPSILON * b.abs(), "{name}: {a} vs {b}"),
+                (a, b) => assert_eq!(a, *b, "{name}"),
+            }
+        }
+    }
+    // Same inputs, same bytes.
+    assert_eq!(wishbone(&args).stdout, out.stdout);
+}
+
+#[test]
+fn parallel_instant_centre_lines_leave_the_roll_centre_empty() {
+    let path = "tests/data/parallel-arms.yaml";
+    let out = wishbone(&["roll", path, "--roll", "-2:2:9"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    let (yi, hi) =
+        (header.iter().position(|h| h == "roll_center_y_mm").unwrap(), header.iter().position(|h| h == "roll_center_height_mm").unwrap());
+    assert_eq!(rows.len(), 9);
+    for row in &rows {
+        assert_eq!((row[yi], row[hi]), (None, None), "roll {:?}", row[0]);
+        assert!(row.iter().enumerate().all(|(j, c)| j == yi || j == hi || c.is_some()));
+    }
+    let json = wishbone(&["roll", path, "--roll", "1.5", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert!(v[0]["roll_center_y_mm"].is_null() && v[0]["roll_center_height_mm"].is_null(), "{v}");
+    // The reference agrees that the lines are parallel there, and the fixture is not degenerate
+    // elsewhere: the bundled designs' lines cross.
+    let (design, _) = load(&root().join(path));
+    let x = solve_roll(&to_ref(&design), 0.0, 1.5f64.to_radians()).unwrap();
+    let (sine, rc) = roll_center(&to_ref(&design), &x).unwrap();
+    assert!(rc.is_none() && sine < 1e-12, "sine {sine:e}");
+    for p in bundled_designs() {
+        let (d, _) = load(&p);
+        let x = solve_roll(&to_ref(&d), 0.0, 1.5f64.to_radians()).unwrap();
+        assert!(roll_center(&to_ref(&d), &x).unwrap().0 > 1e-3, "{}", p.display());
+    }
+}
+
+#[test]
+fn an_unreachable_roll_or_a_rack_on_a_rear_axle_is_exit_2() {
+    let out = wishbone(&["roll", "designs/fsae-front.yaml", "--roll", "0,40"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stdout(&out).is_empty());
+    let err = stderr(&out);
+    assert!(err.starts_with("wishbone: designs/fsae-front.yaml: roll 40° at rack 0 mm is outside the reachable roll range "), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    // The range it names is the one the closed form reaches: just inside it works, just outside not.
+    let (_, corner) = load(&root().join("designs/fsae-front.yaml"));
+    let (lo, hi) = corner.roll_at_rack(0.0).unwrap().roll_range_deg().unwrap();
+    assert!(err.contains(&format!("{lo:.4}° … {hi:.4}°")), "{err}");
+    assert!(corner.roll_point(hi - 1e-6, 0.0).is_ok() && corner.roll_point(lo + 1e-6, 0.0).is_ok());
+    assert!(corner.roll_point(hi + 1e-3, 0.0).is_err() && corner.roll_point(lo - 1e-3, 0.0).is_err());
+    // Negative roll is refused with the range of the request as given.
+    let out = wishbone(&["roll", "designs/fsae-front.yaml", "--roll", "-40", "--rack", "5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("roll -40° at rack 5 mm is outside the reachable roll range"), "{}", stderr(&out));
+
+    let out = wishbone(&["roll", "designs/fsae-rear.yaml", "--rack", "5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("designs/fsae-rear.yaml: a rear corner has no rack: rack must be 0 (got 5 mm)"), "{}", stderr(&out));
+    for bad in [
+        &["roll", "designs/fsae-front.yaml", "--roll", "3:1:5"][..],
+        &["roll", "designs/fsae-front.yaml", "--roll", "x"][..],
+        &["roll", "tests/data/bad/missing-key.yaml"][..],
+    ] {
+        let out = wishbone(bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        assert!(!stderr(&out).contains("panicked"));
+    }
+}
+
+#[test]
+fn roll_output_file_is_written_whole_or_not_at_all() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("roll.csv");
+    let f = file.to_str().unwrap();
+    let out = wishbone(&["roll", "designs/fsae-rear.yaml", "--roll", "-1,1", "-o", f]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).is_empty());
+    assert_eq!(std::fs::read_to_string(&file).unwrap().lines().count(), 3);
+    let failed = dir.path().join("failed.csv");
+    let out = wishbone(&["roll", "designs/fsae-rear.yaml", "--roll", "1,90", "-o", failed.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!failed.exists());
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "no temp file left behind");
+}
