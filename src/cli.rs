@@ -77,7 +77,7 @@ pub enum Command {
     Plot(PlotArgs),
     /// A headless 3D picture of the linkage (wgpu; software Vulkan works): PNG.
     #[command(
-        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
+        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --roll 2 -o roll.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
     )]
     Render(RenderArgs),
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
@@ -247,6 +247,10 @@ pub struct RenderArgs {
     /// Add the mirrored right corner (a full-axle picture, best in the front view).
     #[arg(long)]
     pub mirror: bool,
+    /// With --mirror: the whole axle at this roll angle, degrees (SPEC §6: left travel −s, right +s), the
+    /// ground line tilted and the roll centre marked. --rack steers both wheels.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, requires = "mirror", conflicts_with_all = ["travel", "ghost", "surface"])]
+    pub roll: Option<Real>,
     /// The PNG to write (atomically).
     #[arg(short, long, value_name = "FILE.png")]
     pub output: PathBuf,
@@ -488,6 +492,10 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
             Scene::surface(&design, &corner, &surface, metric)
         }
         None if a.ghost => Scene::ghosted(&design, &corner, &pose, options).map_err(pose_err)?,
+        None if a.roll.is_some() => {
+            let point = corner.roll_point(a.roll.unwrap_or(0.0), a.rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            Scene::rolled(&design, &corner, &point, options)
+        }
         None => Scene::from_pose(&design, &corner, &pose, options),
     };
     let view = match a.view {

@@ -5,7 +5,7 @@
 //! (`< 1` draws the part translucent, after every opaque part).
 
 use crate::design::{Axle, Design};
-use crate::kinematics::{ground, Corner, Pose, PoseError};
+use crate::kinematics::{ground, Corner, Pose, PoseError, RollPoint};
 use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
 use crate::sweep::Surface;
 use nalgebra::Matrix4;
@@ -374,6 +374,38 @@ impl Scene {
         }
         if options.axes {
             scene.add_axes(Sizes::of(design).arm * 1.1);
+        }
+        scene
+    }
+
+    /// The whole axle at a roll point (SPEC §6): the left corner and the mirrored right one, the
+    /// ground line through both contact points (tilted by the roll angle), and (with markers) each
+    /// side's instant-centre line dashed from its contact point to the roll centre.
+    pub fn rolled(design: &Design, corner: &Corner, point: &RollPoint, options: SceneOptions) -> Scene {
+        let sz = Sizes::of(design);
+        let (cl, cr) = (point.contact_left, point.contact_right);
+        let mut scene = Scene::new(cl.z.min(cr.z));
+        scene.add_corner(design, corner, &point.left, 1.0, false);
+        scene.add_corner(design, corner, &point.right_unmirrored, 1.0, true);
+        // The ground line, a fifth of the track past each contact point.
+        let along = (cl - cr) / point.track_mm.max(1e-9);
+        let past = along * (0.2 * point.track_mm);
+        scene.tube(PartKind::Marker, palette::CONTACT, cr - past, cl + past, sz.line * 1.6);
+        if options.markers {
+            for c in [cl, cr] {
+                scene.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: c, radius: sz.marker });
+            }
+            if let Some((y, z)) = point.roll_center {
+                let rc = Point3::new(0.5 * (cl.x + cr.x), y, z);
+                if (rc - cl).norm().max((rc - cr).norm()) < 20.0 * design.wheel.radius {
+                    scene.push(PartKind::Marker, palette::ROLL_CENTER, Shape::Sphere { center: rc, radius: sz.marker * 1.2 });
+                    scene.dashed(PartKind::Marker, palette::ROLL_CENTER, cl, rc, sz.line, 10.0);
+                    scene.dashed(PartKind::Marker, palette::ROLL_CENTER, cr, rc, sz.line, 10.0);
+                }
+            }
+        }
+        if options.axes {
+            scene.add_axes(sz.arm * 1.1);
         }
         scene
     }

@@ -77,6 +77,16 @@ fn render_front_axle() {
     golden::check("render_front_axle", &draw("fsae-front.yaml", &mode, View::Front), TOLERANCE);
 }
 
+/// The whole axle rolled 2° (left side up): the ground line tilted, the roll centre marked.
+#[test]
+fn render_roll_axle() {
+    let (d, c) = wishbone::load(&design("fsae-front.yaml")).unwrap();
+    let point = c.roll_point(2.0, 0.0).unwrap();
+    let s = Scene::rolled(&d, &c, &point, SceneOptions { mirror: true, ..Default::default() });
+    let cam = Camera::for_scene(View::Front, &s, W, H);
+    golden::check("render_roll_axle", &renderer().render(&s, &cam, W, H).unwrap(), TOLERANCE);
+}
+
 #[test]
 fn render_side() {
     golden::check("render_side", &draw("fsae-front.yaml", &DESIGN, View::Side), TOLERANCE);

@@ -313,3 +313,18 @@ fn roll_output_file_is_written_whole_or_not_at_all() {
     assert!(!failed.exists());
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1, "no temp file left behind");
 }
+
+#[test]
+fn render_roll_needs_mirror_and_a_reachable_angle() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("roll.png");
+    let p = png.to_str().unwrap();
+    let out = wishbone(&["render", "designs/fsae-front.yaml", "--roll", "2", "-o", p]);
+    assert_eq!(out.status.code(), Some(2), "--roll without --mirror: {}", stderr(&out));
+    let out = wishbone(&["render", "designs/fsae-front.yaml", "--mirror", "--roll", "2", "--travel", "5", "-o", p]);
+    assert_eq!(out.status.code(), Some(2), "--roll with --travel: {}", stderr(&out));
+    let out = wishbone(&["render", "designs/fsae-front.yaml", "--mirror", "--roll", "-45", "-o", p]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("roll -45° at rack 0 mm is outside the reachable roll range"), "{}", stderr(&out));
+    assert!(!png.exists());
+}
