@@ -9,6 +9,7 @@
 mod contour;
 mod lines;
 mod path;
+mod roll;
 pub mod scale;
 mod steer;
 pub mod style;
@@ -19,8 +20,8 @@ pub use lines::{Band, LineChart, Series};
 pub use surface::HeatMap;
 
 use crate::design::{Axle, Design, DesignError, TargetScope};
-use crate::kinematics::{Corner, PoseError};
-use crate::sweep::Sweep;
+use crate::kinematics::{Corner, PoseError, RollError};
+use crate::sweep::{RollSweep, Sweep};
 use image::{ImageEncoder, RgbImage, RgbaImage};
 use plotters::prelude::*;
 use std::path::Path;
@@ -37,6 +38,8 @@ pub enum Family {
     Path,
     /// Heat maps over the seed's (λ, rack) grid, front only.
     Surface,
+    /// The axle in roll (SPEC §6): against the roll angle, rack 0.
+    Roll,
 }
 
 impl Family {
@@ -46,6 +49,7 @@ impl Family {
             Family::Steer => "steer",
             Family::Path => "path",
             Family::Surface => "surface",
+            Family::Roll => "roll",
         }
     }
 }
@@ -77,6 +81,9 @@ pub enum Chart {
     SurfaceWx,
     SurfaceWy,
     SurfaceWz,
+    RollCamber,
+    RollSteer,
+    RollCentrePath,
 }
 
 /// A chart's name, family and one line on what it shows.
@@ -123,6 +130,12 @@ pub static CATALOGUE: &[ChartInfo] = &[
     info!(SurfaceWx, "surface-wx", Surface, "kinematic surface: wheel centre x over the (lambda, rack) grid (front)"),
     info!(SurfaceWy, "surface-wy", Surface, "kinematic surface: wheel centre y over the (lambda, rack) grid (front)"),
     info!(SurfaceWz, "surface-wz", Surface, "kinematic surface: wheel centre z over the (lambda, rack) grid (front)"),
+    info!(RollCamber, "roll-camber", Roll, "the axle in roll: camber to the ground of the left and right wheel against roll angle"),
+    info!(RollSteer, "roll-steer", Roll, "the axle in roll: roll steer (mean steer of both wheels) against roll angle"),
+    info!(
+        RollCentrePath,
+        "roll-centre-path", Roll, "the axle in roll: the roll centre's path, lateral position against height, one point per roll angle"
+    ),
 ];
 
 impl Chart {
@@ -194,6 +207,8 @@ pub enum PlotError {
     NotApplicable { chart: &'static str, design: String, reason: String },
     #[error("{design}: {source}")]
     Pose { design: String, source: PoseError },
+    #[error("{design}: {source}")]
+    Roll { design: String, source: RollError },
     #[error("chart size {w}×{h} px is outside 200×150 … 8000×8000")]
     Size { w: u32, h: u32 },
     #[error("drawing chart `{chart}` failed: {message}")]
@@ -210,11 +225,12 @@ pub struct Subject {
     travel: OnceLock<Result<Sweep, PoseError>>,
     steer: OnceLock<Result<steer::SteerSweep, PoseError>>,
     surface: OnceLock<Result<surface::SurfaceGrid, PoseError>>,
+    roll: OnceLock<Result<RollSweep, RollError>>,
 }
 
 impl Subject {
     pub fn new(design: Design, corner: Corner) -> Subject {
-        Subject { design, corner, travel: OnceLock::new(), steer: OnceLock::new(), surface: OnceLock::new() }
+        Subject { design, corner, travel: OnceLock::new(), steer: OnceLock::new(), surface: OnceLock::new(), roll: OnceLock::new() }
     }
 
     /// Reads a design file and sets up its corner.
@@ -244,6 +260,14 @@ impl Subject {
 
     fn surface(&self) -> Result<&surface::SurfaceGrid, PlotError> {
         self.surface.get_or_init(|| surface::SurfaceGrid::compute(&self.corner, &self.design)).as_ref().map_err(|e| self.pose_err(e))
+    }
+
+    /// The default roll sweep (−3° … 3°, 61 angles, rack 0).
+    pub fn roll(&self) -> Result<&RollSweep, PlotError> {
+        self.roll
+            .get_or_init(|| RollSweep::run(&self.corner, &crate::sweep::default_roll(), &[0.0]))
+            .as_ref()
+            .map_err(|e| PlotError::Roll { design: self.design.file.clone(), source: e.clone() })
     }
 
     /// How the design is named in legends.
@@ -320,6 +344,7 @@ pub fn figure(chart: Chart, input: &PlotInput) -> Result<Figure, PlotError> {
         Family::Steer => Figure::Lines(steer::figure(chart, input)?),
         Family::Path => Figure::Lines(path::figure(chart, input)?),
         Family::Surface => Figure::Heat(surface::figure(chart, input)?),
+        Family::Roll => Figure::Lines(roll::figure(chart, input)?),
     })
 }
 

@@ -27,6 +27,8 @@ pub struct PageInput<'a> {
     pub views: &'a Views,
     pub charts: &'a [ChartImage],
     pub skipped_charts: &'a [(Chart, String)],
+    /// The roll coefficients of the design and of the baseline.
+    pub roll: (&'a super::roll::RollSummary, Option<&'a super::roll::RollSummary>),
 }
 
 #[derive(Serialize)]
@@ -124,6 +126,34 @@ struct ChartGroup {
     id: &'static str,
     title: &'static str,
     charts: Vec<Img>,
+    /// A table of coefficients before the charts (the Roll section's); empty for the others.
+    table: Vec<CoefficientRow>,
+}
+
+#[derive(Serialize)]
+struct CoefficientRow {
+    label: &'static str,
+    unit: &'static str,
+    value: String,
+    baseline: Option<String>,
+    how: &'static str,
+}
+
+/// The Roll section's coefficients, formatted; an undefined one (parallel roll-centre lines) reads "—".
+fn roll_rows(design: &super::roll::RollSummary, baseline: Option<&super::roll::RollSummary>) -> Vec<CoefficientRow> {
+    let text = |v: Option<f64>| v.map_or_else(|| "—".to_string(), display);
+    design
+        .rows()
+        .iter()
+        .enumerate()
+        .map(|(i, &(label, unit, value, how))| CoefficientRow {
+            label,
+            unit,
+            value: text(value),
+            baseline: baseline.map(|b| text(b.rows()[i].2)),
+            how,
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -297,6 +327,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 Group::RideBump => "ride",
                 Group::Steering => "steering",
                 Group::RollAnti => "roll",
+                Group::Roll => "axle-roll",
                 Group::Surface => "surface",
             },
             title: g.title(),
@@ -317,6 +348,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                     }
                 })
                 .collect(),
+            table: if g == Group::Roll { roll_rows(input.roll.0, input.roll.1) } else { Vec::new() },
         })
         .filter(|g| !g.charts.is_empty())
         .collect();

@@ -19,13 +19,14 @@
 
 pub mod html;
 pub mod progress;
+pub mod roll;
 pub mod sheet;
 pub mod summary;
 pub mod views;
 
 use crate::design::{Axle, Design, DesignError, TargetScope};
 use crate::kinematics::columns::{self, Column};
-use crate::kinematics::{Corner, Metrics, PoseError};
+use crate::kinematics::{Corner, Metrics, PoseError, RollError};
 use crate::math::{Point3, Real};
 use crate::plot::{self, Chart, PlotError, PlotInput, Subject};
 use crate::sweep::{targets_over, write_csv, Sweep, TargetResult};
@@ -62,6 +63,8 @@ pub enum ReportError {
     Pose { file: String, source: PoseError },
     #[error("{0}")]
     Plot(#[from] PlotError),
+    #[error("{file}: {source}")]
+    Roll { file: String, source: RollError },
     #[error("{0}\nUse --no-3d for a report without the 3D views.")]
     NoAdapter(String),
     #[error("{0}")]
@@ -173,17 +176,20 @@ pub enum Group {
     RideBump,
     Steering,
     RollAnti,
+    /// The axle in roll (SPEC §6).
+    Roll,
     Surface,
 }
 
 impl Group {
-    pub const ALL: [Group; 4] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::Surface];
+    pub const ALL: [Group; 5] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::Roll, Group::Surface];
 
     pub fn title(self) -> &'static str {
         match self {
             Group::RideBump => "Ride and bump",
             Group::Steering => "Steering",
             Group::RollAnti => "Roll and anti-geometry",
+            Group::Roll => "Roll",
             Group::Surface => "Kinematic surface",
         }
     }
@@ -195,6 +201,7 @@ impl Group {
             Group::RideBump => &[Camber, Toe, Caster, Kpi, CamberGain, HalfTrack, WheelbaseChange, PathFront, PathSide],
             Group::Steering => &[SteerAngle, Ackermann, SteerRatio, CamberSteer, CasterSteer, ScrubRadius, Trail],
             Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
+            Group::Roll => &[RollCamber, RollSteer, RollCentrePath],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
         }
     }
@@ -395,6 +402,12 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     progress.advance();
 
     progress.step("page and summary");
+    let roll_of = |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), source });
+    let roll_main = roll_of(&main_design, &main_corner)?;
+    let roll_base = match &input.baseline {
+        Some(b) => Some(roll_of(&b.design, &b.corner)?),
+        None => None,
+    };
     let skipped_charts: Vec<(Chart, String)> =
         Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
     let page = html::render(&html::PageInput {
@@ -403,6 +416,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         views: &views,
         charts: &charts,
         skipped_charts: &skipped_charts,
+        roll: (&roll_main, roll_base.as_ref()),
     })?;
     let summary = summary::to_json(&main, base_analysis.as_ref());
     progress.advance();

@@ -65,6 +65,21 @@ fn golden_plot_travel_roll_centre() {
 }
 
 #[test]
+fn golden_plot_roll_camber() {
+    golden_chart("plot_roll_camber_fsae_front", "roll-camber", "fsae-front", None);
+}
+
+#[test]
+fn golden_plot_roll_steer_with_baseline() {
+    golden_chart("plot_roll_steer_road_front_vs_fsae_front", "roll-steer", "road-front", Some("fsae-front"));
+}
+
+#[test]
+fn golden_plot_roll_centre_path() {
+    golden_chart("plot_roll_centre_path_fsae_rear", "roll-centre-path", "fsae-rear", None);
+}
+
+#[test]
 fn golden_plot_steer_angle() {
     golden_chart("plot_steer_angle_road_front", "steer-angle", "road-front", None);
 }
@@ -119,9 +134,9 @@ fn every_chart_renders_for_every_design_as_png_and_svg() {
             }
         }
     }
-    // fsae-front and road-front: all but anti-squat; fsae-rear: the travel and path families but
-    // anti-dive.
-    assert_eq!(drawn, 2 * (CATALOGUE.len() - 1) + 13);
+    // fsae-front and road-front: all but anti-squat; fsae-rear: the travel, path and roll families
+    // but anti-dive.
+    assert_eq!(drawn, 2 * (CATALOGUE.len() - 1) + 13 + 3);
 }
 
 #[test]

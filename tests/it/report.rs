@@ -204,9 +204,9 @@ fn report_writes_every_file_well_formed() {
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
-    // Lean: a few MB at most.
+    // Lean: a few MB at most (6.2 MB with the Roll section's three charts, each in the page and as a file).
     let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 6_000_000, "the report is {total} bytes");
+    assert!(total < 7_000_000, "the report is {total} bytes");
 }
 
 #[test]

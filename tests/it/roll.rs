@@ -328,3 +328,64 @@ fn render_roll_needs_mirror_and_a_reachable_angle() {
     assert!(stderr(&out).contains("roll -45° at rack 0 mm is outside the reachable roll range"), "{}", stderr(&out));
     assert!(!png.exists());
 }
+
+#[test]
+fn roll_charts_plot_the_roll_sweep_one_point_per_angle() {
+    use wishbone::plot::{figure, Chart, Figure, PlotInput, Subject};
+    let subject = Subject::load(&root().join("designs/fsae-front.yaml")).unwrap();
+    let m = subject.corner.metrics_at(0.0, 0.0).unwrap();
+    let input = PlotInput::new(subject, None::<Subject>);
+    let Figure::Lines(path) = figure(Chart::RollCentrePath, &input).unwrap() else { panic!("a line chart") };
+    assert_eq!(path.series.len(), 1);
+    let s = &path.series[0];
+    assert_eq!(s.points.len(), 61, "one point per roll angle of -3:3:61");
+    let (y0, h0) = s.design_point.unwrap();
+    assert_eq!(y0, 0.0);
+    assert!((h0 - m.roll_center_z_mm).abs() < 1e-9);
+    // The path is the roll sweep's roll centre, point for point.
+    let sweep = RollSweep::run(&input.main.corner, &wishbone::sweep::default_roll(), &[0.0]).unwrap();
+    for (p, row) in s.points.iter().zip(&sweep.rows) {
+        assert_eq!(*p, (row.roll_center_y_mm().unwrap(), row.roll_center_height_mm.unwrap()));
+    }
+    let Figure::Lines(camber) = figure(Chart::RollCamber, &input).unwrap() else { panic!("a line chart") };
+    assert_eq!(camber.series.len(), 2, "left and right wheel");
+    for (s, get) in camber.series.iter().zip([|p: &RollPoint| p.camber_ground_left_deg, |p: &RollPoint| p.camber_ground_right_deg]) {
+        assert_eq!(s.points.len(), 61);
+        for (pt, row) in s.points.iter().zip(&sweep.rows) {
+            assert_eq!(*pt, (row.roll_deg, get(row)));
+        }
+    }
+}
+
+/// Every committed report has the Roll section: the three roll charts and the coefficients,
+/// which are the library's roll points at 0° and ±3°.
+#[test]
+fn every_committed_report_has_the_roll_section() {
+    use wishbone::report::{display, roll::RollSummary};
+    for path in bundled_designs() {
+        let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
+        let dir = root().join("reports").join(&stem);
+        let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+        let start = html.find("<section id=\"charts-axle-roll\">").unwrap_or_else(|| panic!("reports/{stem}: no Roll section"));
+        let section = &html[start..start + html[start..].find("</section>").unwrap()];
+        assert!(section.contains("<h2>Roll</h2>"), "reports/{stem}");
+        for chart in ["roll-camber", "roll-steer", "roll-centre-path"] {
+            assert!(dir.join(format!("charts/{chart}.png")).is_file(), "reports/{stem}: charts/{chart}.png");
+            assert!(section.contains(&format!("charts&#x2f;{chart}.png")), "reports/{stem}: {chart} not in the Roll section");
+        }
+        let (_, corner) = load(&path);
+        let s = RollSummary::of(&corner).unwrap();
+        let p0 = corner.roll_point(0.0, 0.0).unwrap();
+        let (up, down) = (corner.roll_point(3.0, 0.0).unwrap(), corner.roll_point(-3.0, 0.0).unwrap());
+        assert_eq!(s.camber_outer, p0.roll_camber_right_deg_per_deg);
+        assert_eq!(s.camber_inner, p0.roll_camber_left_deg_per_deg);
+        assert_eq!(s.rc_lateral, Some((up.roll_center_y_mm().unwrap() - down.roll_center_y_mm().unwrap()) / 6.0));
+        assert_eq!(s.rc_vertical, Some((up.roll_center_height_mm.unwrap() - p0.roll_center_height_mm.unwrap()) / 3.0));
+        for (label, _, v, _) in s.rows() {
+            let cell = format!("<td>{label}</td><td class=\"unit\">");
+            let at = section.find(&cell).unwrap_or_else(|| panic!("reports/{stem}: no row `{label}`"));
+            let want = format!("<td class=\"num\">{}</td>", display(v.unwrap()));
+            assert!(section[at..].split("</tr>").next().unwrap().contains(&want), "reports/{stem}: {label} should read {want}");
+        }
+    }
+}
