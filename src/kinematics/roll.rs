@@ -265,7 +265,7 @@ impl RollSlice<'_> {
         // vL·(X − CL) = 0 and vR·(X − CR) = 0 in (y, z), by Cramer's rule.
         let det = vl.y * vr.z - vl.z * vr.y;
         let scale = vl.y.hypot(vl.z) * vr.y.hypot(vr.z);
-        if !(det.abs() > PARALLEL * scale) {
+        if !det.is_finite() || det.abs() <= PARALLEL * scale {
             return None;
         }
         let bl = vl.y * cl.y + vl.z * cl.z;
