@@ -78,6 +78,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
     )]
     Sweep(SweepArgs),
+    /// The axle in roll (SPEC §6): the corner and its mirror in equal and opposite travel, one row per (rack, roll angle).
+    #[command(
+        after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
+    )]
+    Roll(RollArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
     Surface(SurfaceArgs),
@@ -88,7 +93,7 @@ pub enum Command {
     Plot(PlotArgs),
     /// A headless 3D picture of the linkage (wgpu; software Vulkan works): PNG.
     #[command(
-        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
+        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --roll 2 -o roll.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
     )]
     Render(RenderArgs),
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
@@ -136,6 +141,20 @@ pub struct SweepArgs {
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub travel: Option<Values>,
     /// Rack displacement along +y, mm: MIN:MAX:N or a comma list. Default: 0. Front only.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub rack: Option<Values>,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct RollArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Roll angle φ, degrees (+ the body's left side up): MIN:MAX:N or a comma list. Default: -3:3:61.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub roll: Option<Values>,
+    /// Rack displacement along +y, mm (the right wheel at −rack): MIN:MAX:N or a comma list. Default: 0. Front only.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub rack: Option<Values>,
     #[command(flatten)]
@@ -244,6 +263,10 @@ pub struct RenderArgs {
     /// Add the mirrored right corner (a full-axle picture, best in the front view).
     #[arg(long)]
     pub mirror: bool,
+    /// With --mirror: the whole axle at this roll angle, degrees (SPEC §6: left travel −s, right +s), the
+    /// ground line tilted and the roll centre marked. --rack steers both wheels.
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true, requires = "mirror", conflicts_with_all = ["travel", "ghost", "surface"])]
+    pub roll: Option<Real>,
     /// The PNG to write (atomically).
     #[arg(short, long, value_name = "FILE.png")]
     pub output: PathBuf,
@@ -370,6 +393,17 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             emit(&s, &a.out, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
+        Command::Roll(a) => {
+            let (design, corner) = load(&a.design)?;
+            let roll = a.roll.map_or_else(sweep::default_roll, |v| v.0);
+            let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
+            if let Some(m) = sweep::grid_too_large("the roll sweep (--roll × --rack)", roll.len(), rack.len(), sweep::MAX_ROLL_POSES) {
+                return Err(bad_input(anyhow::anyhow!(m)));
+            }
+            let s = sweep::RollSweep::run(&corner, &roll, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            emit(&s, &a.out, &Inputs::new([&a.design]))?;
+            Ok(Outcome::Ok)
+        }
         Command::Plot(a) => plot(&a),
         Command::Render(a) => render(&a),
         Command::Diff(a) => diff(&a),
@@ -483,6 +517,10 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
             Scene::surface(&design, &corner, &surface, metric)
         }
         None if a.ghost => Scene::ghosted(&design, &corner, &pose, options).map_err(pose_err)?,
+        None if a.roll.is_some() => {
+            let point = corner.roll_point(a.roll.unwrap_or(0.0), a.rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+            Scene::rolled(&design, &corner, &point, options)
+        }
         None => Scene::from_pose(&design, &corner, &pose, options),
     };
     let view = match a.view {

@@ -489,29 +489,90 @@ impl Corner {
         let Some((lo, hi)) = self.lambda_range(rack) else { return Err(self.rack_error(rack)) };
         let wz = |l: Real| self.try_pose(l, rack).map_or(Real::NAN, |p| p.wheel_center.z);
         let lambda0 = self.design_pose.lambda.clamp(lo, hi);
-        // The branch of W_z(λ) through λ₀ on which W_z is monotonic: walk out to each edge and stop
-        // at a turning point.
+        // The branch of W_z(λ) through λ₀ on which W_z is monotonic: walk out to each edge, then
+        // pin the end down to full precision — the reachable edge by bisection, and a turning point
+        // of W_z (which may lie just short of that edge) by golden-section search.
         let walk = |to: Real| {
             let n = 128;
-            let mut prev_l = lambda0;
-            let mut prev = wz(lambda0);
+            let at = |i: usize| if i == n { to } else { lambda0 + (to - lambda0) * (i as Real / n as Real) };
+            let mut prev = (lambda0, wz(lambda0));
+            let mut before = prev;
             let mut dir = 0.0;
+            let mut end = None;
             for i in 1..=n {
-                let l = lambda0 + (to - lambda0) * (i as Real / n as Real);
+                let l = at(i);
                 let z = wz(l);
                 if !z.is_finite() {
+                    end = Some((l, false));
                     break;
                 }
-                let s = (z - prev).signum();
+                let s = (z - prev.1).signum();
                 if dir == 0.0 {
                     dir = s;
                 } else if s != dir {
+                    end = Some((l, true));
                     break;
                 }
-                prev_l = l;
-                prev = z;
+                before = prev;
+                prev = (l, z);
             }
-            prev_l
+            let dir = if dir == 0.0 { 1.0 } else { dir };
+            // Where the end lies: between the last two good steps even when the walk reached `to`
+            // (a turning point may hide in the last step).
+            let (mut a, mut b) = match end {
+                None => (before.0, prev.0),
+                // Beyond reach at `l`: the edge lies in (prev, l).
+                Some((l, false)) => {
+                    let (mut good, mut bad) = (prev.0, l);
+                    for _ in 0..200 {
+                        let mid = 0.5 * (good + bad);
+                        if mid == good || mid == bad {
+                            break;
+                        }
+                        if wz(mid).is_finite() {
+                            good = mid;
+                        } else {
+                            bad = mid;
+                        }
+                    }
+                    (before.0, good)
+                }
+                // W_z turned between `before` and `l`.
+                Some((l, true)) => (before.0, l),
+            };
+            // The extremum of dir·W_z on [a, b] (W_z is smooth and has one turning point there, or
+            // none and the extremum is at b, the edge).
+            let g = |l: Real| {
+                let z = wz(l);
+                if z.is_finite() {
+                    dir * z
+                } else {
+                    Real::NEG_INFINITY
+                }
+            };
+            let phi = (5.0_f64.sqrt() - 1.0) / 2.0;
+            let (mut x1, mut x2) = (b - phi * (b - a), a + phi * (b - a));
+            let (mut g1, mut g2) = (g(x1), g(x2));
+            for _ in 0..200 {
+                if g1 < g2 {
+                    a = x1;
+                    x1 = x2;
+                    g1 = g2;
+                    x2 = a + phi * (b - a);
+                    g2 = g(x2);
+                } else {
+                    b = x2;
+                    x2 = x1;
+                    g2 = g1;
+                    x1 = b - phi * (b - a);
+                    g1 = g(x1);
+                }
+                if (b - a).abs() <= 4.0 * Real::EPSILON * b.abs().max(1.0) {
+                    break;
+                }
+            }
+            // The best point seen, never one beyond reach.
+            [a, b, x1, x2, prev.0].into_iter().filter(|&l| wz(l).is_finite()).fold(prev.0, |best, l| if g(l) > g(best) { l } else { best })
         };
         let (a, b) = (walk(lo), walk(hi));
         Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b) })
@@ -564,33 +625,24 @@ impl RackSlice<'_> {
             Ok(p) => Ok((p.wheel_center.z - target, p)),
             Err(e) => Err(e),
         };
-        let (mut a, mut b) = (self.lambda_lo, self.lambda_hi);
         // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
         let lambda0 = self.corner.design_pose.lambda;
-        if a < lambda0 && lambda0 < b {
-            let (f0, p0) = f(lambda0)?;
-            if f0 == 0.0 {
-                return Ok(p0);
-            }
-            let (fa, _) = f(a)?;
-            if fa.signum() == f0.signum() {
-                a = lambda0;
-            } else {
-                b = lambda0;
-            }
+        let (lo, hi) = (self.lambda_lo, self.lambda_hi);
+        let mut ends = vec![(lo, f(lo)?), (hi, f(hi)?)];
+        if lo < lambda0 && lambda0 < hi {
+            ends.insert(1, (lambda0, f(lambda0)?));
         }
-        let (mut fa, pa) = f(a)?;
-        let (mut fb, pb) = f(b)?;
-        if fa == 0.0 {
-            return Ok(pa);
+        if let Some((_, (_, p))) = ends.iter().find(|(_, (v, _))| *v == 0.0) {
+            return Ok(*p);
         }
-        if fb == 0.0 {
-            return Ok(pb);
-        }
-        if fa.signum() == fb.signum() {
-            // Only within `slack` of an edge: take the nearer edge.
-            return Ok(if fa.abs() < fb.abs() { pa } else { pb });
-        }
+        // The sub-bracket where W_z − target changes sign; none only within `slack` of an edge,
+        // where the nearest of the points is the pose.
+        let Some(w) = ends.windows(2).find(|w| w[0].1 .0.signum() != w[1].1 .0.signum()) else {
+            let best = ends.iter().min_by(|x, y| x.1 .0.abs().total_cmp(&y.1 .0.abs())).expect("two ends");
+            return Ok(best.1 .1);
+        };
+        let (mut a, mut b) = (w[0].0, w[1].0);
+        let (mut fa, mut fb) = (w[0].1 .0, w[1].1 .0);
         // Brent's method (Brent 1973, as in Numerical Recipes' zbrent).
         let mut c = a;
         let mut fc = fa;

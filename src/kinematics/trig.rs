@@ -23,9 +23,19 @@ pub fn cos_sin_of_half_angle(t: Real) -> (Real, Real) {
 
 /// t = tan(θ/2) of the root on branch `sigma`, or `None` where `D < 0`.
 pub fn solve_half_angle(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
-    let d = a * a + b * b - c * c;
-    if d < 0.0 || !d.is_finite() {
+    let r2 = a * a + b * b;
+    let mut d = r2 - c * c;
+    if !d.is_finite() {
         return None;
+    }
+    if d < 0.0 {
+        // Within the rounding of A² + B² − C² (a few ulps of A² + B²) the pose is at its dead centre,
+        // the double root: without this, points a few ulps inside the reachable edge would come and
+        // go with the rounding, and a root search near the edge would stumble on them.
+        if d < -4.0 * Real::EPSILON * r2 {
+            return None;
+        }
+        d = 0.0;
     }
     let s = sigma * d.sqrt();
     let den1 = c - a;
@@ -83,6 +93,18 @@ mod tests {
                 assert_eq!(branch_of(a, b, c, t), sigma);
             }
         }
+    }
+
+    #[test]
+    fn a_discriminant_within_rounding_of_zero_is_the_double_root() {
+        // A tangent case: A² + B² = C² exactly in reals, a few ulps off in floating point.
+        let (a, b) = (0.1_f64, 0.7_f64);
+        let c = (a * a + b * b).sqrt() * (1.0 + 2.0 * Real::EPSILON);
+        assert!(a * a + b * b - c * c < 0.0, "the case must round below zero");
+        let t = solve(a, b, c, 1.0).expect("the dead centre is a pose");
+        assert!((a * t.cos() + b * t.sin() + c).abs() < 1e-7);
+        // Clearly beyond reach is still no root.
+        assert_eq!(solve(a, b, c * (1.0 + 1e-9), 1.0), None);
     }
 
     #[test]

@@ -1,9 +1,11 @@
 //! Travel and rack sweeps, the seed's (λ, rack) surface, and the design targets.
 
+mod roll;
 mod surface;
 mod table;
 mod targets;
 
+pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{format_number, write_csv, write_json, Table};
 
@@ -94,6 +96,9 @@ pub struct Sweep {
 /// The most poses one sweep may have (`--travel` × `--rack`): beyond it a request is a slip (and
 /// would run for hours). Sweeps are computed as they are written, so memory does not grow with it.
 pub const MAX_SWEEP_POSES: usize = 10_000_000;
+
+/// The most poses one roll sweep may have (`--roll` × `--rack`; its rows are held in memory).
+pub const MAX_ROLL_POSES: usize = 1_000_000;
 
 /// The most points one surface may have (`--lambda` × `--rack`; it is held in memory, 72 bytes a point).
 pub const MAX_SURFACE_POINTS: usize = 10_000_000;

@@ -734,7 +734,12 @@ mod whole_files {
         assert_all_finite_csv(&String::from_utf8_lossy(&sweep.stdout), "fuzzed sweep");
         if report {
             let r = run(t.path(), &["report", "f.yaml", "--no-3d", "-q", "-o", "rep"]);
-            prop_assert!(matches!(r.status.code(), Some(0 | 1)), "report: {:?} {}", r.status.code(), String::from_utf8_lossy(&r.stderr));
+            prop_assert!(
+                matches!(r.status.code(), Some(0 | 1)),
+                "check accepted it, so report must: exit {:?} {}\n--- file:\n{text}",
+                r.status.code(),
+                String::from_utf8_lossy(&r.stderr)
+            );
             let summary = std::fs::read_to_string(t.path().join("rep/summary.json")).unwrap();
             let v: serde_json::Value = serde_json::from_str(&summary).unwrap();
             fn finite(v: &serde_json::Value) -> bool {
@@ -789,4 +794,34 @@ mod whole_files {
         }
         assert!(accepted >= 10, "only {accepted} of 40 mildly scaled designs were accepted: the fuzzer would test nothing but the parser");
     }
+}
+
+/// At the very edges of the reachable travel (where W_z turns or the linkage reaches a dead centre)
+/// the pose returned is the one asked for, never another root or the design pose.
+#[test]
+fn poses_at_the_edges_of_reach_are_the_poses_asked_for() {
+    for design in crate::support::bundled_designs() {
+        let (d, corner) = crate::support::load(&design);
+        let racks = match d.rack {
+            Some(r) => vec![r.min, 0.0, r.max],
+            None => vec![0.0],
+        };
+        for rack in racks {
+            let slice = corner.at_rack(rack).unwrap();
+            let (lo, hi) = slice.travel_range();
+            for t in [lo, hi] {
+                let p = slice.pose_at_travel(t).unwrap_or_else(|e| panic!("{}: travel {t} at rack {rack}: {e}", design.display()));
+                let got = p.wheel_center.z - corner.design_wheel_z();
+                assert!((got - t).abs() < 1e-6, "{}: asked travel {t} at rack {rack}, got {got}", design.display());
+            }
+        }
+    }
+    // The sample reaches its extreme droop a hair before the dead centre: the edge is that extreme.
+    let (_, corner) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let (lo, _) = corner.at_rack(0.0).unwrap().travel_range();
+    let (l0, _) = corner.lambda_range(0.0).unwrap();
+    let scan = (0..=20000).map(|i| l0 + 0.02_f64.to_radians() * i as f64 / 20000.0);
+    let lowest =
+        scan.filter_map(|l| corner.pose(l, 0.0).ok()).map(|p| p.wheel_center.z - corner.design_wheel_z()).fold(f64::INFINITY, f64::min);
+    assert!(lo <= lowest + 1e-9, "the reachable travel starts at {lo}, but λ near the edge reaches {lowest}");
 }
