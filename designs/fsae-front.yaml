@@ -26,3 +26,16 @@ targets:                              # optional; checked by `report` and `check
   camber_gain_deg_per_mm: [-0.04, -0.01]   # at design
   scrub_radius_mm: [0, 40]                 # at design
   toe_deg: { over: travel, range: [-0.1, 0.1] }   # every pose of the travel sweep
+actuation:
+  kind: rocker                       # rocker: a pushrod or pullrod drives a rocker (bell crank) that drives the damper
+                                     # direct: the damper acts straight on the suspension
+  driven_by: lower_arm               # the part that drives it: lower_arm | upper_arm | knuckle
+  rod_outer: [-5, 520, 135]          # rocker: the rod's joint on that part
+  rocker_axis: [[40, 230, 420], [-40, 230, 425]]   # rocker: two points on its chassis pivot axis
+  rocker_rod: [0, 270, 480]          # rocker: the rod's joint on the rocker
+  rocker_damper: [0, 185, 490]       # rocker: the damper's joint on the rocker
+  damper_chassis: [0, 0, 400]        # the damper's chassis end
+  spring_rate_n_per_mm: 35           # optional: a coil spring on the damper axis
+  damper_length: [170, 240]          # optional: eye-to-eye limits, checked over the travel sweep
+  sprung_mass_kg: 65                 # optional, with a spring rate: ride frequency
+  tyre_rate_n_per_mm: 110            # optional: ride rate = wheel rate in series with the tyre

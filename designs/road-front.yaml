@@ -27,3 +27,13 @@ targets:
   scrub_radius_mm: [-10, 60]
   kpi_deg: [5, 15]
   toe_deg: { over: travel, range: [-0.5, 0.5] }
+  motion_ratio: { over: travel, range: [0.7, 0.85] }
+actuation:                           # a direct-acting coil-over from the lower arm to the body's strut tower
+  kind: direct
+  driven_by: lower_arm
+  damper_outer: [0, 640, 170]        # lower eye, on the lower arm between its pivots and the ball joint
+  damper_chassis: [0, 590, 560]      # upper mount, through the upper arm's fork
+  spring_rate_n_per_mm: 40
+  damper_length: [300, 480]
+  sprung_mass_kg: 400
+  tyre_rate_n_per_mm: 250

@@ -412,7 +412,7 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
         let _ = write!(out, "; reachable rack at design: {} … {} mm", display(rmin), display(rmax));
     }
     let _ = writeln!(out, "\n\nDesign position");
-    for c in columns::for_design(design.axle, design.vehicle.is_some()) {
+    for c in columns::for_features(design.axle, design.features()) {
         if let Some(v) = c.value(&m) {
             let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, display(v), c.unit, c.label);
         }
@@ -428,7 +428,7 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
         for r in sorted {
             let t = &r.target;
             let value = if r.min == r.max { display(r.min) } else { format!("{} … {}", display(r.min), display(r.max)) };
-            let _ = writeln!(
+            let _ = write!(
                 out,
                 "  {}  {:<28} {:>22}  in [{}, {}] over {}",
                 if r.pass { "PASS" } else { "FAIL" },
@@ -438,6 +438,17 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
                 display(t.max),
                 t.scope.as_str()
             );
+            match r.first_out_at_travel {
+                Some(at) if t.quantity == "damper_length_mm" => {
+                    let _ = writeln!(out, "; the damper runs out of stroke at travel {} mm", display(at));
+                }
+                Some(at) => {
+                    let _ = writeln!(out, "; first outside at travel {} mm", display(at));
+                }
+                None => {
+                    let _ = writeln!(out);
+                }
+            }
         }
     }
     print!("{out}");

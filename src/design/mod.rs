@@ -2,9 +2,11 @@
 //! [`Design`]. Every rejection is a [`DesignError`] naming the file, the key and, where known, the
 //! line and column.
 
+mod actuation;
 mod locate;
 mod raw;
 
+pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
 pub use locate::locate;
 
 use crate::kinematics::columns;
@@ -154,6 +156,8 @@ pub struct Design {
     pub rack: Option<RackTravel>,
     pub vehicle: Option<Vehicle>,
     pub targets: Vec<Target>,
+    /// The spring and damper (SPEC §5), when the file has an `actuation` section.
+    pub actuation: Option<Actuation>,
     source: String,
 }
 
@@ -416,19 +420,23 @@ impl Validator<'_> {
             }
         };
 
+        let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
+        let features = columns::Features::new(vehicle.is_some(), actuation.as_ref());
+
         let mut targets = Vec::new();
         for (name, t) in raw.targets.map(|t| t.0).unwrap_or_default() {
             let key = format!("targets.{name}");
             let Some(column) = columns::by_name(&name) else {
                 return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see SPEC §3), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg")));
             };
-            if !column.applies(axle, vehicle.is_some()) {
+            if !column.applies_to(axle, features) {
                 return Err(self.error(
                     &key,
                     format!(
-                        "`{name}` is not defined for this design ({} axle{})",
+                        "`{name}` is not defined for this design ({} axle{}{})",
                         axle.as_str(),
-                        if vehicle.is_some() { "" } else { ", no `vehicle`" }
+                        if vehicle.is_some() { "" } else { ", no `vehicle`" },
+                        features.missing_for(column),
                     ),
                 ));
             }
@@ -448,6 +456,10 @@ impl Validator<'_> {
             }
             targets.push(Target { quantity: column.name, scope, min, max });
         }
+        // The damper's stroke limits are a target over the travel sweep (SPEC §5).
+        if let Some((min, max)) = actuation.and_then(|a| a.damper_length) {
+            targets.push(Target { quantity: "damper_length_mm", scope: TargetScope::Travel, min, max });
+        }
 
         Ok(Design {
             name: raw.name,
@@ -459,6 +471,7 @@ impl Validator<'_> {
             rack,
             vehicle,
             targets,
+            actuation,
             source: self.source.to_string(),
         })
     }

@@ -15,6 +15,7 @@ pub struct RawDesign {
     pub rack: Option<RawRack>,
     pub vehicle: Option<RawVehicle>,
     pub targets: Option<RawTargets>,
+    pub actuation: Option<RawActuation>,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -66,6 +67,39 @@ pub struct RawVehicle {
     pub wheelbase: f64,
     pub cg_height: f64,
     pub brake_front_fraction: f64,
+}
+
+/// `actuation:` (SPEC §5); which points a kind needs is checked in `actuation.rs`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawActuation {
+    pub kind: RawActuationKind,
+    pub driven_by: RawDrivenBy,
+    pub rod_outer: Option<[f64; 3]>,
+    pub rocker_axis: Option<[[f64; 3]; 2]>,
+    pub rocker_rod: Option<[f64; 3]>,
+    pub rocker_damper: Option<[f64; 3]>,
+    pub damper_outer: Option<[f64; 3]>,
+    pub damper_chassis: [f64; 3],
+    pub spring_rate_n_per_mm: Option<f64>,
+    pub damper_length: Option<[f64; 2]>,
+    pub sprung_mass_kg: Option<f64>,
+    pub tyre_rate_n_per_mm: Option<f64>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum RawActuationKind {
+    Rocker,
+    Direct,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RawDrivenBy {
+    LowerArm,
+    UpperArm,
+    Knuckle,
 }
 
 /// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).

@@ -1,7 +1,7 @@
 //! The column catalogue: every quantity a sweep writes, by its SPEC §3 name, in output order.
 
 use super::metrics::Metrics;
-use crate::design::Axle;
+use crate::design::{Actuation, Axle};
 use crate::math::Real;
 
 /// Which designs a column applies to.
@@ -11,6 +11,48 @@ pub enum Applies {
     Front,
     FrontWithVehicle,
     RearWithVehicle,
+    /// With an `actuation` section (SPEC §5).
+    WithActuation,
+    /// With an actuation of `kind: rocker`.
+    WithRocker,
+    /// With a spring rate.
+    WithSpring,
+    /// With a spring rate and a sprung mass.
+    WithMass,
+}
+
+/// What a design has beyond its axle, for which columns apply.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Features {
+    pub vehicle: bool,
+    pub actuation: bool,
+    pub rocker: bool,
+    pub spring: bool,
+    pub mass: bool,
+}
+
+impl Features {
+    /// The features of a design with or without `vehicle`, and its `actuation` section if any.
+    pub fn new(vehicle: bool, actuation: Option<&Actuation>) -> Features {
+        Features {
+            vehicle,
+            actuation: actuation.is_some(),
+            rocker: actuation.is_some_and(|a| a.rocker().is_some()),
+            spring: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some()),
+            mass: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some() && a.sprung_mass_kg.is_some()),
+        }
+    }
+
+    /// What the design lacks for an actuation column, for messages (empty otherwise).
+    pub fn missing_for(&self, c: &Column) -> &'static str {
+        match c.applies {
+            Applies::WithActuation if !self.actuation => ", no `actuation`",
+            Applies::WithRocker if !self.rocker => ", no rocker (`actuation.kind: rocker`)",
+            Applies::WithSpring if !self.spring => ", no `actuation.spring_rate_n_per_mm`",
+            Applies::WithMass if !self.mass => ", no `actuation.spring_rate_n_per_mm` and `sprung_mass_kg`",
+            _ => "",
+        }
+    }
 }
 
 /// What kind of value a column holds (tests hold derivative columns to a relative tolerance).
@@ -42,12 +84,22 @@ pub struct Column {
 
 impl Column {
     /// Whether the column exists for a design of this axle, with or without `vehicle`.
+    /// (The actuation columns need [`Column::applies_to`].)
     pub fn applies(&self, axle: Axle, has_vehicle: bool) -> bool {
+        self.applies_to(axle, Features { vehicle: has_vehicle, ..Features::default() })
+    }
+
+    /// Whether the column exists for a design of this axle with these features.
+    pub fn applies_to(&self, axle: Axle, has: Features) -> bool {
         match self.applies {
             Applies::All => true,
             Applies::Front => axle == Axle::Front,
-            Applies::FrontWithVehicle => axle == Axle::Front && has_vehicle,
-            Applies::RearWithVehicle => axle == Axle::Rear && has_vehicle,
+            Applies::FrontWithVehicle => axle == Axle::Front && has.vehicle,
+            Applies::RearWithVehicle => axle == Axle::Rear && has.vehicle,
+            Applies::WithActuation => has.actuation,
+            Applies::WithRocker => has.rocker,
+            Applies::WithSpring => has.spring,
+            Applies::WithMass => has.mass,
         }
     }
 
@@ -92,6 +144,13 @@ pub static ALL: &[Column] = &[
     col!("anti_squat_pct", "%", "Anti-squat", RearWithVehicle, Derivative, |m| m.anti_squat_pct),
     col!("ackermann_pct", "%", "Ackermann", FrontWithVehicle, Derivative, |m| m.ackermann_pct),
     col!("steer_ratio_deg_per_mm", "deg/mm", "Steering ratio (steer per rack)", Front, Derivative, |m| m.steer_ratio_deg_per_mm),
+    col!("rocker_deg", "deg", "Rocker angle", WithRocker, Angle, |m| m.actuation.and_then(|a| a.rocker_deg)),
+    col!("damper_length_mm", "mm", "Damper length (eye to eye)", WithActuation, Position, |m| m.actuation.map(|a| a.damper_length_mm)),
+    col!("damper_compression_mm", "mm", "Damper compression", WithActuation, Position, |m| m.actuation.map(|a| a.damper_compression_mm)),
+    col!("motion_ratio", "", "Motion ratio (damper / wheel)", WithActuation, Derivative, |m| m.actuation.map(|a| a.motion_ratio)),
+    col!("wheel_rate_n_per_mm", "N/mm", "Wheel rate", WithSpring, Derivative, |m| m.actuation.and_then(|a| a.wheel_rate_n_per_mm)),
+    col!("ride_rate_n_per_mm", "N/mm", "Ride rate", WithSpring, Derivative, |m| m.actuation.and_then(|a| a.ride_rate_n_per_mm)),
+    col!("ride_frequency_hz", "Hz", "Ride frequency", WithMass, Derivative, |m| m.actuation.and_then(|a| a.ride_frequency_hz)),
     col!("trail_normal_mm", "mm", "Trail normal to kingpin", All, Position, |m| Some(m.trail_normal_mm)),
     col!("half_track_change_mm", "mm", "Half-track change", All, Position, |m| Some(m.half_track_change_mm)),
     col!("wheelbase_change_mm", "mm", "Wheelbase change", All, Position, |m| Some(m.wheelbase_change_mm)),
@@ -117,7 +176,13 @@ pub fn by_name(name: &str) -> Option<&'static Column> {
     ALL.iter().find(|c| c.name == name)
 }
 
-/// The columns that apply to a design, in output order.
+/// The columns that apply to a design, in output order (without the actuation columns: see
+/// [`for_features`]).
 pub fn for_design(axle: Axle, has_vehicle: bool) -> Vec<&'static Column> {
     ALL.iter().filter(|c| c.applies(axle, has_vehicle)).collect()
+}
+
+/// The columns that apply to a design of this axle with these features, in output order.
+pub fn for_features(axle: Axle, has: Features) -> Vec<&'static Column> {
+    ALL.iter().filter(|c| c.applies_to(axle, has)).collect()
 }

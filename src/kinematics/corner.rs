@@ -8,6 +8,7 @@
 //! `AA cos ρ + BB sin ρ + CC = 0` (eq. 3.15, 3.17), solved the same way for ρ(λ, rack).
 //! ΣTC then carries the wheel centre W and spin axis (eq. 3.19, 3.20).
 
+use super::actuation::{ActuationPose, Linkage};
 use super::frames::{kingpin_axes, knuckle_axes, ArmFrame};
 use super::trig;
 use crate::design::{Axle, Design, DesignError, Vehicle};
@@ -56,6 +57,8 @@ pub struct Corner {
     design_pose: Pose,
     /// [`RackSlice`] bounds already found, by rack (they cost a search each).
     slices: SliceCache,
+    /// The spring and damper (SPEC §5), when the design has them.
+    actuation: Option<Linkage>,
 }
 
 /// The λ and W_z bounds of a [`RackSlice`].
@@ -123,6 +126,8 @@ pub struct Pose {
     pub spin_axis: UnitVector3,
     /// Design → pose, for any point fixed to the knuckle (and the wheel).
     pub knuckle: KnuckleMotion,
+    /// The rod, rocker and damper, when the design has an actuation.
+    pub actuation: Option<ActuationPose>,
 }
 
 impl Pose {
@@ -200,6 +205,7 @@ impl Corner {
             vehicle: design.vehicle,
             design_pose: placeholder_pose(design),
             slices: SliceCache::default(),
+            actuation: None,
         };
 
         let lambda0 = lower.angle_of(h.lower_ball);
@@ -214,6 +220,7 @@ impl Corner {
             ));
         }
         corner.tau_branch = trig::branch_of(a, b, c, tau0);
+        corner.actuation = design.actuation.as_ref().map(|a| Linkage::new(a, &lower, &upper, lambda0, tau0));
         let arms = corner.arms(lambda0).map_err(|e| assemble_err(e.to_string()))?;
         let rho0 = {
             let v = h.tie_rod_outer - arms.ko;
@@ -237,6 +244,12 @@ impl Corner {
                 return Err(assemble_err(format!("{name} solves to {err:.3e} mm from its given position")));
             }
         }
+        if let Some(a) = &pose.actuation {
+            let err = (a.damper_end - design.actuation.map_or(a.damper_end, |s| s.damper_end())).norm();
+            if err.is_nan() || err >= 1e-6 || a.rocker.is_some_and(|t| t.abs() >= 1e-9) {
+                return Err(design.error_at("actuation", "the actuation cannot close at the design position"));
+            }
+        }
         corner.design_pose = pose;
         Ok(corner)
     }
@@ -244,6 +257,11 @@ impl Corner {
     /// The pose at design (λ₀, rack 0).
     pub fn design_pose(&self) -> &Pose {
         &self.design_pose
+    }
+
+    /// The spring and damper, when the design has them.
+    pub fn actuation(&self) -> Option<&Linkage> {
+        self.actuation.as_ref()
     }
 
     /// ΣTU and ΣTD (upper, lower).
@@ -304,6 +322,11 @@ impl Corner {
         let rotation = Rotation3::from_matrix_unchecked(tc * self.tc0.transpose());
         let translation = arms.ko.coords - rotation * self.ko0.coords;
         let knuckle = KnuckleMotion::from_parts(Translation3::from(translation), rotation);
+        // A pose where the rod cannot reach the rocker is outside the reachable range.
+        let actuation = match &self.actuation {
+            Some(l) => Some(l.solve(arms.lambda, arms.tau, &knuckle)?),
+            None => None,
+        };
         Some(Pose {
             lambda: arms.lambda,
             tau: arms.tau,
@@ -317,6 +340,7 @@ impl Corner {
             wheel_center: knuckle * self.wheel_center0,
             spin_axis: UnitVector3::new_unchecked(rotation * self.spin_axis0.into_inner()),
             knuckle,
+            actuation,
         })
     }
 
@@ -669,5 +693,6 @@ fn placeholder_pose(design: &Design) -> Pose {
         wheel_center: design.wheel.center,
         spin_axis: UnitVector3::new_unchecked(Vector3::y()),
         knuckle: KnuckleMotion::identity(),
+        actuation: None,
     }
 }

@@ -4,6 +4,7 @@
 //! d/dtravel = (d/dλ) / (dW_z/dλ), by fourth-order central differences of the closed form (one-sided
 //! second order at the edge of the reachable range).
 
+use super::actuation::{ActuationMetrics, PartRates};
 use super::corner::{Corner, Pose, PoseError};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
@@ -91,6 +92,8 @@ pub struct Metrics {
     pub lower_ball: Point3,
     pub tie_rod_outer: Point3,
     pub tie_rod_inner: Point3,
+    /// The spring and damper (SPEC §5), when the design has them.
+    pub actuation: Option<ActuationMetrics>,
 }
 
 /// Finite-difference weights: (offset in steps, weight); divide by the step.
@@ -172,6 +175,18 @@ impl Corner {
         };
         let roll_center = g.contact.y * v_contact.y / v_contact.z;
 
+        let actuation = self.actuation().zip(pose.actuation).map(|(linkage, at)| {
+            let rates = match &along {
+                Some(s) => {
+                    let dz = s.d(|p| p.wheel_center.z);
+                    let joint = linkage.part_joint0();
+                    PartRates { lambda: 1.0 / dz, tau: s.d(|p| p.tau) / dz, knuckle_joint: s.dv(|p| p.knuckle_point(joint).coords) / dz }
+                }
+                None => PartRates::default(),
+            };
+            linkage.metrics(&at, &rates)
+        });
+
         let vehicle = self.vehicle;
         let (anti_dive, anti_squat) = match (self.axle, vehicle) {
             (Axle::Front, Some(v)) => {
@@ -231,6 +246,7 @@ impl Corner {
             lower_ball: pose.lower_ball,
             tie_rod_outer: pose.tie_rod_outer,
             tie_rod_inner: pose.tie_rod_inner,
+            actuation,
         }
     }
 

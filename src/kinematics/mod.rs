@@ -1,5 +1,6 @@
 //! The seed's closed-form kinematics: arm angles, kingpin, knuckle frame; and the SPEC §3 metrics.
 
+pub mod actuation;
 pub mod columns;
 mod corner;
 pub mod frames;

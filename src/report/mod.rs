@@ -151,7 +151,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
     let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), source };
     let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)));
-    let quantities = columns::for_design(design.axle, design.vehicle.is_some())
+    let quantities = columns::for_features(design.axle, design.features())
         .into_iter()
         .map(|c| Quantity { column: c, design: c.value(&at_design), travel: over(travel, c), rack: rack.and_then(|r| over(r, c)) })
         .collect();

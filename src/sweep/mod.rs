@@ -59,10 +59,8 @@ impl Sweep {
     /// included only where the sweep steers (some rack ≠ 0), as SPEC §3 has it.
     pub fn run(corner: &Corner, travels: &[Real], racks: &[Real]) -> Result<Sweep, PoseError> {
         let steers = racks.iter().any(|&r| r != 0.0);
-        let columns = columns::for_design(corner.axle, corner.vehicle.is_some())
-            .into_iter()
-            .filter(|c| c.name != "ackermann_pct" || steers)
-            .collect();
+        let columns =
+            columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect();
         let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
         let rows = slices
             .par_iter()

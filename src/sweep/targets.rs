@@ -14,6 +14,9 @@ pub struct TargetResult {
     pub min: Real,
     pub max: Real,
     pub pass: bool,
+    /// Over the travel sweep: the travel nearest design at which the quantity is outside its range
+    /// (for `damper_length_mm`, where the damper runs out of stroke).
+    pub first_out_at_travel: Option<Real>,
 }
 
 impl TargetResult {
@@ -54,7 +57,15 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
             let min = values.iter().copied().fold(Real::INFINITY, Real::min);
             let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
             let pass = !values.is_empty() && min >= t.min && max <= t.max;
-            TargetResult { target: t.clone(), min, max, pass }
+            let first_out_at_travel = match t.scope {
+                TargetScope::Travel => rows
+                    .iter()
+                    .filter(|m| column.value(m).is_some_and(|v| v < t.min || v > t.max))
+                    .map(|m| m.travel_mm)
+                    .min_by(|a, b| a.abs().total_cmp(&b.abs())),
+                _ => None,
+            };
+            TargetResult { target: t.clone(), min, max, pass, first_out_at_travel }
         })
         .collect()
 }

@@ -24,6 +24,9 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
             let q = reference::quantities(&r, m.travel_mm, m.rack_mm)
                 .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
             for c in &sweep.columns {
+                if crate::actuation::COLUMNS.contains(&c.name) {
+                    continue; // SPEC §5: checked against its own reference in actuation.rs
+                }
                 let ours = c.value(m).unwrap_or_else(|| panic!("{} has no value", c.name));
                 let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks column {}", c.name));
                 let (err, ok) = match c.kind {
@@ -109,6 +112,9 @@ fn sweep_command_prints_every_column_for_21_poses() {
     for row in &rows {
         let q = reference::quantities(&r, row[ti], row[ri]).unwrap();
         for (name, v) in header.iter().zip(row) {
+            if crate::actuation::COLUMNS.contains(name) {
+                continue; // SPEC §5: checked in actuation.rs
+            }
             let want = q[name];
             let tol = if name.contains("per_mm") || name.contains("pct") || *name == "roll_center_z_mm" {
                 1e-4 * want.abs().max(1e-3)

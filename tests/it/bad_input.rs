@@ -30,6 +30,40 @@ const CASES: &[(&str, &str, &str)] = &[
     ("cannot-assemble", "tests/data/bad/cannot-assemble.yaml:3:1: hardpoints: ", "cannot assemble at the design position"),
     ("empty", "tests/data/bad/empty.yaml: ", "the design file is empty"),
     ("not-a-mapping", "tests/data/bad/not-a-mapping.yaml:1:1: ", "expected a mapping"),
+    // The `actuation` section (SPEC §5).
+    ("actuation-missing-key", "tests/data/bad/actuation-missing-key.yaml:29:1: actuation: ", "missing field `rocker_rod`"),
+    ("actuation-unknown-key", "tests/data/bad/actuation-unknown-key.yaml:34:3: actuation: ", "unknown field `rocker_pivot`"),
+    ("actuation-bad-kind", "tests/data/bad/actuation-bad-kind.yaml:30:9: actuation.kind: ", "unknown variant `torsion_bar`"),
+    ("actuation-bad-driven-by", "tests/data/bad/actuation-bad-driven-by.yaml:31:14: actuation.driven_by: ", "unknown variant `chassis`"),
+    (
+        "actuation-wrong-kind-key",
+        "tests/data/bad/actuation-wrong-kind-key.yaml:32:3: actuation.rod_outer: ",
+        "does not belong to `kind: direct`",
+    ),
+    (
+        "actuation-on-rocker-axis",
+        "tests/data/bad/actuation-on-rocker-axis.yaml:35:3: actuation.rocker_damper: ",
+        "lies on the rocker's pivot axis",
+    ),
+    ("actuation-zero-length-rod", "tests/data/bad/actuation-zero-length-rod.yaml:34:3: actuation.rocker_rod: ", "the rod has zero length"),
+    (
+        "actuation-zero-length-damper",
+        "tests/data/bad/actuation-zero-length-damper.yaml:36:3: actuation.damper_chassis: ",
+        "the damper has zero length",
+    ),
+    (
+        "actuation-zero-length-rocker-axis",
+        "tests/data/bad/actuation-zero-length-rocker-axis.yaml:33:3: actuation.rocker_axis: ",
+        "pivot axis has zero length",
+    ),
+    ("actuation-dead-centre", "tests/data/bad/actuation-dead-centre.yaml:34:3: actuation.rocker_rod: ", "cannot close at design"),
+    (
+        "actuation-mass-without-spring",
+        "tests/data/bad/actuation-mass-without-spring.yaml:37:3: actuation.sprung_mass_kg: ",
+        "needs `spring_rate_n_per_mm`",
+    ),
+    ("actuation-damper-limits", "tests/data/bad/actuation-damper-limits.yaml:38:3: actuation.damper_length: ", "min < max"),
+    ("actuation-not-finite", "tests/data/bad/actuation-not-finite.yaml:34:3: actuation.rocker_rod[1]: ", "not a finite number"),
 ];
 
 #[test]
@@ -69,7 +103,8 @@ fn unreachable_poses_give_the_reachable_range() {
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--travel", "0,400"]);
     assert_eq!(out.status.code(), Some(2));
     let e = stderr(&out);
-    assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range -306.") && e.contains("… 325."), "{e}");
+    // The sample's rocker (SPEC §5) reaches a dead centre before the arms do (actuation.rs checks where).
+    assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range -144.7") && e.contains("… 77.27"), "{e}");
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--rack", "200"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("rack 200 mm is outside the reachable range -57.7"), "{}", stderr(&out));

@@ -1,5 +1,6 @@
 //! The one integration-test binary: a module per topic.
 
+mod actuation;
 mod agreement;
 mod bad_input;
 mod fuzz;
@@ -9,6 +10,8 @@ mod plot;
 mod properties;
 #[allow(dead_code)]
 mod reference;
+#[allow(dead_code)]
+mod reference_actuation;
 mod render;
 mod report;
 #[allow(dead_code)]

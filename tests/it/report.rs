@@ -151,7 +151,8 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["file"], "designs/fsae-front.yaml");
     assert_eq!(j["design"]["sha256"].as_str().unwrap().len(), 64);
     let q = j["quantities"].as_object().unwrap();
-    let expected: Vec<&str> = columns::for_design(wishbone::design::Axle::Front, true).iter().map(|c| c.name).collect();
+    let (sample, _) = crate::support::load(&crate::support::root().join("designs/fsae-front.yaml"));
+    let expected: Vec<&str> = columns::for_features(wishbone::design::Axle::Front, sample.features()).iter().map(|c| c.name).collect();
     assert_eq!(q.keys().map(String::as_str).collect::<Vec<_>>().len(), expected.len());
     for name in &expected {
         let v = &q[*name];
@@ -163,8 +164,9 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
-    assert_eq!(targets["total"], 3);
-    assert_eq!(targets["met"], 3);
+    // The file's three and the damper's stroke limits (SPEC §5).
+    assert_eq!(targets["total"], 4);
+    assert_eq!(targets["met"], 4);
     for r in targets["results"].as_array().unwrap() {
         assert!(r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(), "{r}");
     }

@@ -1,0 +1,256 @@
+//! The optional `actuation` section (SPEC §5): a pushrod or pullrod driving a rocker that drives
+//! the damper, or a damper acting straight on the suspension. Validated here, posed in
+//! `kinematics::actuation`.
+
+use super::raw::{RawActuation, RawActuationKind, RawDrivenBy};
+use super::{DesignError, Validator, COINCIDENT_MM};
+use crate::kinematics::trig;
+use crate::math::{Point3, Real};
+
+/// The suspension part that drives the rod (rocker) or the damper (direct).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DrivenBy {
+    /// Turns with λ about the lower arm's pivot axis.
+    LowerArm,
+    /// Turns with τ about the upper arm's pivot axis.
+    UpperArm,
+    /// Moves with the knuckle.
+    Knuckle,
+}
+
+impl DrivenBy {
+    /// `lower_arm`, `upper_arm` or `knuckle`, as in the design file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DrivenBy::LowerArm => "lower_arm",
+            DrivenBy::UpperArm => "upper_arm",
+            DrivenBy::Knuckle => "knuckle",
+        }
+    }
+}
+
+/// A rocker (bell crank) turning about a chassis axis, driven by a rod from the suspension.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rocker {
+    /// The rod's joint on the driving part, at design.
+    pub rod_outer: Point3,
+    /// Two points on the rocker's chassis pivot axis; the rocker angle is right-handed about
+    /// `axis[0] → axis[1]`.
+    pub axis: [Point3; 2],
+    /// The rod's joint on the rocker, at design.
+    pub rocker_rod: Point3,
+    /// The damper's joint on the rocker, at design.
+    pub rocker_damper: Point3,
+}
+
+/// How the damper is driven.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive {
+    /// Rod → rocker → damper.
+    Rocker(Rocker),
+    /// The damper's outer joint sits on the driving part.
+    Direct {
+        /// The damper's joint on the driving part, at design.
+        damper_outer: Point3,
+    },
+}
+
+/// The validated `actuation` section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Actuation {
+    pub driven_by: DrivenBy,
+    pub drive: Drive,
+    /// The damper's chassis eye.
+    pub damper_chassis: Point3,
+    /// Coil spring rate on the damper axis, N/mm.
+    pub spring_rate_n_per_mm: Option<Real>,
+    /// Eye-to-eye limits (min, max), mm.
+    pub damper_length: Option<(Real, Real)>,
+    /// Sprung mass on this corner, kg (needs a spring rate).
+    pub sprung_mass_kg: Option<Real>,
+    /// Vertical tyre rate, N/mm (needs a spring rate).
+    pub tyre_rate_n_per_mm: Option<Real>,
+}
+
+impl Actuation {
+    /// The joint on the driving part: the rod's (rocker) or the damper's (direct), at design.
+    pub fn part_joint(&self) -> Point3 {
+        match self.drive {
+            Drive::Rocker(r) => r.rod_outer,
+            Drive::Direct { damper_outer } => damper_outer,
+        }
+    }
+
+    /// The damper's moving eye at design: on the rocker or on the part.
+    pub fn damper_end(&self) -> Point3 {
+        match self.drive {
+            Drive::Rocker(r) => r.rocker_damper,
+            Drive::Direct { damper_outer } => damper_outer,
+        }
+    }
+
+    /// The rocker, when there is one.
+    pub fn rocker(&self) -> Option<&Rocker> {
+        match &self.drive {
+            Drive::Rocker(r) => Some(r),
+            Drive::Direct { .. } => None,
+        }
+    }
+
+    /// Eye-to-eye damper length at design, mm.
+    pub fn design_damper_length(&self) -> Real {
+        (self.damper_end() - self.damper_chassis).norm()
+    }
+
+    /// The actuation points as (key in the design file, design position), in file order.
+    pub fn named_points(&self) -> Vec<(&'static str, Point3)> {
+        let mut v = Vec::new();
+        match self.drive {
+            Drive::Rocker(r) => {
+                v.push(("rod_outer", r.rod_outer));
+                v.push(("rocker_axis[0]", r.axis[0]));
+                v.push(("rocker_axis[1]", r.axis[1]));
+                v.push(("rocker_rod", r.rocker_rod));
+                v.push(("rocker_damper", r.rocker_damper));
+            }
+            Drive::Direct { damper_outer } => v.push(("damper_outer", damper_outer)),
+        }
+        v.push(("damper_chassis", self.damper_chassis));
+        v
+    }
+}
+
+/// Below this the rod is taken as in line with the rocker's arc at design (the dimensionless
+/// discriminant of the rocker equation, `B²/(A² + B²)` there).
+const DEAD_CENTRE_MARGIN: Real = 1e-8;
+
+impl Validator<'_> {
+    pub(super) fn actuation(&self, raw: &RawActuation) -> Result<Actuation, DesignError> {
+        let kind = match raw.kind {
+            RawActuationKind::Rocker => "rocker",
+            RawActuationKind::Direct => "direct",
+        };
+        let need = |key: &str, v: Option<[Real; 3]>| -> Result<Point3, DesignError> {
+            match v {
+                Some(p) => self.point(&format!("actuation.{key}"), p),
+                None => Err(self.error("actuation", format!("missing field `{key}` (`kind: {kind}` needs it)"))),
+            }
+        };
+        let forbid = |key: &str, present: bool| -> Result<(), DesignError> {
+            if present {
+                let instead = if kind == "rocker" { "use `kind: direct`" } else { "use `kind: rocker`" };
+                Err(self.error(&format!("actuation.{key}"), format!("`{key}` does not belong to `kind: {kind}` ({instead}, or remove it)")))
+            } else {
+                Ok(())
+            }
+        };
+        let same = |a: Point3, b: Point3| (a - b).norm() < COINCIDENT_MM;
+        let damper_chassis = self.point("actuation.damper_chassis", raw.damper_chassis)?;
+        let drive = match raw.kind {
+            RawActuationKind::Rocker => {
+                forbid("damper_outer", raw.damper_outer.is_some())?;
+                let rod_outer = need("rod_outer", raw.rod_outer)?;
+                let Some(axis) = raw.rocker_axis else {
+                    return Err(self.error("actuation", "missing field `rocker_axis` (`kind: rocker` needs it)"));
+                };
+                let axis = [self.point("actuation.rocker_axis[0]", axis[0])?, self.point("actuation.rocker_axis[1]", axis[1])?];
+                let rocker_rod = need("rocker_rod", raw.rocker_rod)?;
+                let rocker_damper = need("rocker_damper", raw.rocker_damper)?;
+                if same(axis[0], axis[1]) {
+                    return Err(self.error("actuation.rocker_axis", "its two points coincide: the rocker's pivot axis has zero length"));
+                }
+                let u = (axis[1] - axis[0]).normalize();
+                let off_axis = |p: Point3| {
+                    let v = p - axis[0];
+                    v - u * v.dot(&u)
+                };
+                for (key, p) in [("rocker_rod", rocker_rod), ("rocker_damper", rocker_damper)] {
+                    if off_axis(p).norm() < COINCIDENT_MM {
+                        return Err(self.error(
+                            &format!("actuation.{key}"),
+                            "lies on the rocker's pivot axis (rocker_axis): the rocker has no lever arm there",
+                        ));
+                    }
+                }
+                if same(rod_outer, rocker_rod) {
+                    return Err(self.error("actuation.rocker_rod", "coincides with rod_outer: the rod has zero length"));
+                }
+                if same(rocker_damper, damper_chassis) {
+                    return Err(self.error("actuation.damper_chassis", "coincides with rocker_damper: the damper has zero length"));
+                }
+                // θ = 0 is a root by construction; where the rod is square to the rocker's arc the
+                // two roots meet and the rocker can go either way.
+                let a = off_axis(rocker_rod);
+                let q = (rocker_rod - a) - rod_outer;
+                let (ca, cb) = (2.0 * q.dot(&a), 2.0 * q.dot(&u.cross(&a)));
+                let cc = q.norm_squared() + a.norm_squared() - (rocker_rod - rod_outer).norm_squared();
+                if trig::margin(ca, cb, cc) < DEAD_CENTRE_MARGIN {
+                    return Err(self.error(
+                        "actuation.rocker_rod",
+                        "the linkage cannot close at design: the rod is square to the rocker's arm (a dead centre), so the rocker angle has no unique branch",
+                    ));
+                }
+                Drive::Rocker(Rocker { rod_outer, axis, rocker_rod, rocker_damper })
+            }
+            RawActuationKind::Direct => {
+                for (key, present) in [
+                    ("rod_outer", raw.rod_outer.is_some()),
+                    ("rocker_axis", raw.rocker_axis.is_some()),
+                    ("rocker_rod", raw.rocker_rod.is_some()),
+                    ("rocker_damper", raw.rocker_damper.is_some()),
+                ] {
+                    forbid(key, present)?;
+                }
+                let damper_outer = need("damper_outer", raw.damper_outer)?;
+                if same(damper_outer, damper_chassis) {
+                    return Err(self.error("actuation.damper_chassis", "coincides with damper_outer: the damper has zero length"));
+                }
+                Drive::Direct { damper_outer }
+            }
+        };
+        let driven_by = match raw.driven_by {
+            RawDrivenBy::LowerArm => DrivenBy::LowerArm,
+            RawDrivenBy::UpperArm => DrivenBy::UpperArm,
+            RawDrivenBy::Knuckle => DrivenBy::Knuckle,
+        };
+        let optional_positive = |key: &str, v: Option<Real>| v.map(|v| self.positive(&format!("actuation.{key}"), v)).transpose();
+        let spring = optional_positive("spring_rate_n_per_mm", raw.spring_rate_n_per_mm)?;
+        let mass = optional_positive("sprung_mass_kg", raw.sprung_mass_kg)?;
+        let tyre = optional_positive("tyre_rate_n_per_mm", raw.tyre_rate_n_per_mm)?;
+        for (key, present) in [("sprung_mass_kg", mass.is_some()), ("tyre_rate_n_per_mm", tyre.is_some())] {
+            if present && spring.is_none() {
+                return Err(
+                    self.error(&format!("actuation.{key}"), "needs `spring_rate_n_per_mm`: without a spring there is no wheel rate")
+                );
+            }
+        }
+        let damper_length = match raw.damper_length {
+            None => None,
+            Some([lo, hi]) => {
+                let lo = self.positive("actuation.damper_length[0]", lo)?;
+                let hi = self.positive("actuation.damper_length[1]", hi)?;
+                if lo >= hi {
+                    return Err(self.error("actuation.damper_length", format!("must be [min, max] with min < max (got [{lo}, {hi}])")));
+                }
+                Some((lo, hi))
+            }
+        };
+        Ok(Actuation {
+            driven_by,
+            drive,
+            damper_chassis,
+            spring_rate_n_per_mm: spring,
+            damper_length,
+            sprung_mass_kg: mass,
+            tyre_rate_n_per_mm: tyre,
+        })
+    }
+}
+
+impl super::Design {
+    /// What this design has beyond its axle (for which columns apply).
+    pub fn features(&self) -> crate::kinematics::columns::Features {
+        crate::kinematics::columns::Features::new(self.vehicle.is_some(), self.actuation.as_ref())
+    }
+}
