@@ -10,6 +10,8 @@ use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
 use crate::sweep::Surface;
 use nalgebra::Matrix4;
 
+mod actuation;
+
 /// RGBA, display values in 0–1.
 pub type Rgba = [f32; 4];
 
@@ -34,6 +36,11 @@ pub mod palette {
     pub const AXIS_X: Rgba = [0.85, 0.15, 0.15, 1.0];
     pub const AXIS_Y: Rgba = [0.15, 0.60, 0.20, 1.0];
     pub const AXIS_Z: Rgba = [0.15, 0.30, 0.85, 1.0];
+    pub const ROD: Rgba = [0.42, 0.42, 0.46, 1.0];
+    pub const ROCKER: Rgba = [0.55, 0.27, 0.68, 1.0];
+    pub const DAMPER_BODY: Rgba = [0.25, 0.27, 0.31, 1.0];
+    pub const DAMPER_SHAFT: Rgba = [0.78, 0.80, 0.83, 1.0];
+    pub const SPRING: Rgba = [0.93, 0.76, 0.10, 1.0];
 }
 
 /// What a part is, for legends, tests and ghosting.
@@ -51,6 +58,11 @@ pub enum PartKind {
     Marker,
     Axes,
     Surface,
+    /// The pushrod or pullrod (SPEC §5).
+    Rod,
+    Rocker,
+    Damper,
+    Spring,
 }
 
 /// A primitive shape in vehicle coordinates, mm.
@@ -548,6 +560,7 @@ impl Scene {
                 Shape::Ring { center: w + a.into_inner() * (wd * s), axis: a, radius: rim_r, tube_radius: sz.line * 1.8 },
             );
         }
+        self.add_actuation(design, pose, alpha, mirrored);
     }
 
     /// Contact point, kingpin ground point and the kinematic roll centre (y = 0, at

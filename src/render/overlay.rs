@@ -138,13 +138,16 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     text(img, pad, h - pad - 7 * scale, &note, scale, INK);
 
     // The part key, for the kinds present.
-    let entries: [(PartKind, &str, Rgba); 8] = [
+    let entries: [(PartKind, &str, Rgba); 11] = [
         (PartKind::UpperArm, "upper arm", palette::UPPER_ARM),
         (PartKind::LowerArm, "lower arm", palette::LOWER_ARM),
         (PartKind::TieRod, "tie rod", palette::TIE_ROD),
         (PartKind::Knuckle, "knuckle", palette::KNUCKLE),
         (PartKind::Rack, "rack", palette::RACK),
         (PartKind::KingpinAxis, "kingpin axis", palette::KINGPIN),
+        (PartKind::Rod, "push/pull rod", palette::ROD),
+        (PartKind::Rocker, "rocker", palette::ROCKER),
+        (PartKind::Damper, "damper", palette::DAMPER_BODY),
         (PartKind::Marker, "roll centre", palette::ROLL_CENTER),
         (PartKind::Marker, "contact point", palette::CONTACT),
     ];
