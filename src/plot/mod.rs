@@ -6,6 +6,7 @@
 //! family builds its figures (`travel`, `steer`, `path`, `surface`); `lines` and `surface` draw them;
 //! `style` holds the one palette, the embedded font and the sizes.
 
+mod actuation;
 mod contour;
 mod lines;
 mod path;
@@ -77,6 +78,9 @@ pub enum Chart {
     SurfaceWx,
     SurfaceWy,
     SurfaceWz,
+    MotionRatio,
+    DamperLength,
+    WheelRate,
 }
 
 /// A chart's name, family and one line on what it shows.
@@ -123,6 +127,9 @@ pub static CATALOGUE: &[ChartInfo] = &[
     info!(SurfaceWx, "surface-wx", Surface, "kinematic surface: wheel centre x over the (lambda, rack) grid (front)"),
     info!(SurfaceWy, "surface-wy", Surface, "kinematic surface: wheel centre y over the (lambda, rack) grid (front)"),
     info!(SurfaceWz, "surface-wz", Surface, "kinematic surface: wheel centre z over the (lambda, rack) grid (front)"),
+    info!(MotionRatio, "motion-ratio", Travel, "motion ratio, damper over wheel, against wheel travel (needs actuation)"),
+    info!(DamperLength, "damper-length", Travel, "damper eye-to-eye length against wheel travel, with its limits (needs actuation)"),
+    info!(WheelRate, "wheel-rate", Travel, "wheel rate and ride rate against wheel travel (needs actuation with a spring rate)"),
 ];
 
 impl Chart {
@@ -152,6 +159,9 @@ impl Chart {
     pub fn not_applicable(self, design: &Design) -> Option<String> {
         let front = design.axle == Axle::Front;
         let vehicle = design.vehicle.is_some();
+        if actuation::is_actuation(self) {
+            return actuation::not_applicable(self, design);
+        }
         match self {
             Chart::AntiDive if !front => Some("anti-dive is a front-axle quantity; this is a rear corner (use anti-squat)".into()),
             Chart::AntiSquat if front => Some("anti-squat is a rear-axle quantity; this is a front corner (use anti-dive)".into()),
@@ -316,6 +326,7 @@ pub fn figure(chart: Chart, input: &PlotInput) -> Result<Figure, PlotError> {
         return Err(PlotError::NotApplicable { chart: chart.name(), design: input.main.design.file.clone(), reason });
     }
     Ok(match chart.family() {
+        Family::Travel if actuation::is_actuation(chart) => Figure::Lines(actuation::figure(chart, input)?),
         Family::Travel => Figure::Lines(travel::figure(chart, input)?),
         Family::Steer => Figure::Lines(steer::figure(chart, input)?),
         Family::Path => Figure::Lines(path::figure(chart, input)?),

@@ -289,3 +289,29 @@ fn the_samples_reachable_travel_ends_where_the_reference_rocker_does() {
     assert!(refact::solve(&r, &a, hi + 0.05, 0.0).is_none(), "reference reaches {} past the edge {hi}", hi + 0.05);
     assert!(refact::solve(&r, &a, lo + 0.05, 0.0).is_some());
 }
+
+#[test]
+fn golden_plot_motion_ratio() {
+    crate::plot::golden_chart("plot_motion_ratio_fsae_front", "motion-ratio", "fsae-front", None);
+}
+
+#[test]
+fn golden_plot_damper_length_with_limits() {
+    crate::plot::golden_chart("plot_damper_length_road_front", "damper-length", "road-front", None);
+}
+
+#[test]
+fn golden_plot_wheel_rate_with_baseline() {
+    crate::plot::golden_chart("plot_wheel_rate_fsae_front_vs_road_front", "wheel-rate", "fsae-front", Some("road-front"));
+}
+
+#[test]
+fn actuation_charts_need_an_actuation() {
+    let out = wishbone(&["plot", "designs/fsae-rear.yaml", "--chart", "motion-ratio", "-o", "/dev/null/x.png"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("needs the design's `actuation` section"), "{}", stderr(&out));
+    let list = stdout(&wishbone(&["plot", "--list"]));
+    for name in ["motion-ratio", "damper-length", "wheel-rate"] {
+        assert!(list.contains(name), "{list}");
+    }
+}

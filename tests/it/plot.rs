@@ -43,7 +43,7 @@ fn designs() -> Vec<PathBuf> {
     v
 }
 
-fn golden_chart(golden_name: &str, chart: &str, design: &str, baseline: Option<&str>) {
+pub(crate) fn golden_chart(golden_name: &str, chart: &str, design: &str, baseline: Option<&str>) {
     let chart = Chart::from_name(chart).unwrap();
     let img = plot::render_image(chart, &input(design, baseline), GOLDEN_SIZE).unwrap();
     golden::check(golden_name, &img, TOLERANCE);
