@@ -124,6 +124,8 @@ struct ChartGroup {
     id: &'static str,
     title: &'static str,
     charts: Vec<Img>,
+    /// A table above the charts (the spring-and-damper figures), empty for the others.
+    table: Vec<super::actuation::Row>,
 }
 
 #[derive(Serialize)]
@@ -298,6 +300,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 Group::Steering => "steering",
                 Group::RollAnti => "roll",
                 Group::Surface => "surface",
+                Group::SpringDamper => "spring",
             },
             title: g.title(),
             charts: input
@@ -317,6 +320,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                     }
                 })
                 .collect(),
+            table: if g == Group::SpringDamper { super::actuation::rows(main, input.baseline) } else { Vec::new() },
         })
         .filter(|g| !g.charts.is_empty())
         .collect();

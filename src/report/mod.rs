@@ -17,6 +17,7 @@
 //! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
 //! order threads finish in.
 
+pub mod actuation;
 pub mod html;
 pub mod progress;
 pub mod sheet;
@@ -118,6 +119,8 @@ pub struct Analysis {
     /// (−droop, +bump) and the rack range, mm: the sweeps' spans.
     pub travel_span: (Real, Real),
     pub rack_span: Option<(Real, Real)>,
+    /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
+    pub spring: Option<actuation::SpringDamper>,
 }
 
 impl Analysis {
@@ -164,6 +167,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..])),
         travel_span: (-design.travel.droop, design.travel.bump),
         rack_span: design.rack.map(|r| (r.min, r.max)),
+        spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),
     })
 }
 
@@ -174,10 +178,11 @@ pub enum Group {
     Steering,
     RollAnti,
     Surface,
+    SpringDamper,
 }
 
 impl Group {
-    pub const ALL: [Group; 4] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::Surface];
+    pub const ALL: [Group; 5] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::SpringDamper, Group::Surface];
 
     pub fn title(self) -> &'static str {
         match self {
@@ -185,6 +190,7 @@ impl Group {
             Group::Steering => "Steering",
             Group::RollAnti => "Roll and anti-geometry",
             Group::Surface => "Kinematic surface",
+            Group::SpringDamper => "Spring and damper",
         }
     }
 
@@ -196,6 +202,7 @@ impl Group {
             Group::Steering => &[SteerAngle, Ackermann, SteerRatio, CamberSteer, CasterSteer, ScrubRadius, Trail],
             Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
+            Group::SpringDamper => &[MotionRatio, DamperLength, WheelRate],
         }
     }
 }
@@ -206,6 +213,9 @@ const SHEET_CHARTS: &[Chart] = &[
     Chart::Toe,
     Chart::RollCentre,
     Chart::SteerAngle,
+    // With an actuation (SPEC §5) the sheet shows the spring: these take the last two places.
+    Chart::MotionRatio,
+    Chart::WheelRate,
     Chart::Ackermann,
     Chart::AntiDive,
     Chart::AntiSquat,

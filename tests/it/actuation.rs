@@ -315,3 +315,37 @@ fn actuation_charts_need_an_actuation() {
         assert!(list.contains(name), "{list}");
     }
 }
+
+#[test]
+fn the_report_has_a_spring_and_damper_section() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("r");
+    // --no-3d: the section is charts and a table, no adapter needed.
+    let out = wishbone(&["report", "designs/fsae-front.yaml", "--no-3d", "--quiet", "-o", out_dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let html = std::fs::read_to_string(out_dir.join("index.html")).unwrap();
+    let at = html.find("<h2>Spring and damper</h2>").expect("the section");
+    let section = &html[at..at + html[at..].find("</section>").unwrap()];
+    let (_, corner) = load(&crate::support::root().join("designs/fsae-front.yaml"));
+    let mr = |t: Real| corner.metrics_at(t, 0.0).unwrap().actuation.unwrap().motion_ratio;
+    for (label, v) in [("at full droop (-30 mm)", mr(-30.0)), ("at design", mr(0.0)), ("at full bump (+30 mm)", mr(30.0))] {
+        let row = format!("<td>Motion ratio {label}</td><td class=\"num\">{v:.4}</td>");
+        assert!(section.contains(&row), "missing {row}");
+    }
+    let progression = 100.0 * (mr(30.0) - mr(-30.0)) / mr(0.0);
+    assert!(section.contains(&format!("{progression:.1} %")), "progression {progression}");
+    assert!(section.contains("of the limits 170 … 240 mm"));
+    assert!(section.contains("Ride frequency at design"));
+    for chart in ["motion-ratio", "damper-length", "wheel-rate"] {
+        // (minijinja escapes the `/` of the path.)
+        assert!(section.contains(&format!("charts&#x2f;{chart}.png")), "{chart} not in the section");
+        assert!(out_dir.join(format!("charts/{chart}.png")).is_file());
+    }
+    // A design without an actuation has no such section, and says why its charts are left out.
+    let rear_dir = dir.path().join("rear");
+    let out = wishbone(&["report", "designs/fsae-rear.yaml", "--no-3d", "--quiet", "-o", rear_dir.to_str().unwrap()]);
+    assert!(matches!(out.status.code(), Some(0 | 1)), "{}", stderr(&out));
+    let rear = std::fs::read_to_string(rear_dir.join("index.html")).unwrap();
+    assert!(!rear.contains("<h2>Spring and damper</h2>"));
+    assert!(rear.contains("<code>motion-ratio</code>: it needs the design") && rear.contains("`actuation` section (SPEC §5)"));
+}

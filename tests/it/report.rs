@@ -190,12 +190,13 @@ fn report_writes_every_file_well_formed() {
     for needle in [
         "Sample FSAE front left",
         "designs&#x2f;fsae-front.yaml",
-        "3 of 3 targets met",
+        "4 of 4 targets met",
         "Hardpoints",
         "Ride and bump",
         "Steering",
         "Roll and anti-geometry",
         "Kinematic surface",
+        "Spring and damper",
         "Ghosted extremes",
         "@media print",
     ] {
@@ -206,9 +207,10 @@ fn report_writes_every_file_well_formed() {
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
-    // Lean: a few MB at most.
+    // Lean: a few MB at most (7 MB since the spring-and-damper section's three charts, each in the
+    // page and as a file: 6.46 MB for fsae-front).
     let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 6_000_000, "the report is {total} bytes");
+    assert!(total < 7_000_000, "the report is {total} bytes");
 }
 
 #[test]
