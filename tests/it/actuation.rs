@@ -20,6 +20,41 @@ pub const COLUMNS: &[&str] = &[
     "ride_frequency_hz",
 ];
 
+/// Every SPEC §5 column of `design` against the reference over a travel × rack grid: positions and
+/// angles to 1e-6 mm / deg, the motion ratio and the rates from it to 1e-6 relative. The worst error.
+fn agree_with_reference(what: &str, design: &wishbone::Design, corner: &Corner, travels: &[Real], racks: &[Real]) -> (f64, String) {
+    let a = refact::to_ref(design).expect("an actuation");
+    let r = to_ref(design);
+    let sweep = Sweep::run(corner, travels, racks).unwrap();
+    let present: Vec<_> = sweep.columns.iter().filter(|c| COLUMNS.contains(&c.name)).collect();
+    assert!(present.len() >= 3, "{what}: actuation columns missing from the sweep");
+    let mut worst = (0.0_f64, String::new());
+    for m in &sweep.rows {
+        let q = refact::quantities(&r, &a, m.travel_mm, m.rack_mm)
+            .unwrap_or_else(|| panic!("{what}: reference cannot reach travel {} rack {}", m.travel_mm, m.rack_mm));
+        for c in &present {
+            let ours = c.value(m).unwrap();
+            let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks {}", c.name));
+            let (err, tol) = match c.name {
+                "rocker_deg" | "damper_length_mm" | "damper_compression_mm" => ((ours - theirs).abs(), 1e-6),
+                _ => ((ours - theirs).abs() / theirs.abs().max(1e-3), 1e-6),
+            };
+            assert!(
+                err <= tol,
+                "{what}: {} at travel {} rack {}: closed form {ours}, Newton {theirs} (error {err:e})",
+                c.name,
+                m.travel_mm,
+                m.rack_mm
+            );
+            if err > worst.0 {
+                worst = (err, c.name.to_string());
+            }
+        }
+    }
+    eprintln!("{what}: worst actuation error {:e} ({})", worst.0, worst.1);
+    worst
+}
+
 #[test]
 fn actuation_columns_match_the_newton_reference_on_the_grid() {
     let mut designs = 0;
@@ -29,43 +64,73 @@ fn actuation_columns_match_the_newton_reference_on_the_grid() {
         let Some(a) = refact::to_ref(&design) else { continue };
         designs += 1;
         kinds.insert(a.rocker.is_some());
-        let r = to_ref(&design);
         let travels = linspace(-design.travel.droop, design.travel.bump, 7);
         let racks = match design.rack {
             Some(rk) => vec![rk.min * 2.0 / 3.0, 0.0, rk.max * 2.0 / 3.0],
             None => vec![0.0],
         };
-        let sweep = Sweep::run(&corner, &travels, &racks).unwrap();
-        let present: Vec<_> = sweep.columns.iter().filter(|c| COLUMNS.contains(&c.name)).collect();
-        assert!(present.len() >= 4, "{}: actuation columns missing from the sweep", path.display());
-        let mut worst = (0.0_f64, String::new());
-        for m in &sweep.rows {
-            let q = refact::quantities(&r, &a, m.travel_mm, m.rack_mm)
-                .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
-            for c in &present {
-                let ours = c.value(m).unwrap();
-                let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks {}", c.name));
-                let (err, tol) = match c.name {
-                    "rocker_deg" | "damper_length_mm" | "damper_compression_mm" => ((ours - theirs).abs(), 1e-6),
-                    _ => ((ours - theirs).abs() / theirs.abs().max(1e-3), 1e-6),
-                };
-                assert!(
-                    err <= tol,
-                    "{}: {} at travel {} rack {}: closed form {ours}, Newton {theirs} (error {err:e})",
-                    path.display(),
-                    c.name,
-                    m.travel_mm,
-                    m.rack_mm
-                );
-                if err > worst.0 {
-                    worst = (err, c.name.to_string());
-                }
-            }
-        }
-        eprintln!("{}: worst actuation error {:e} ({})", path.display(), worst.0, worst.1);
+        agree_with_reference(&path.display().to_string(), &design, &corner, &travels, &racks);
     }
     assert!(designs >= 2, "at least two bundled designs carry an actuation");
     assert_eq!(kinds.len(), 2, "the bundled designs cover both a rocker and a direct damper");
+}
+
+/// The sample with its `actuation` section replaced by `section`.
+fn with_actuation(section: &str) -> String {
+    format!("{}actuation:\n{section}", sample_yaml().split("actuation:").next().unwrap())
+}
+
+#[test]
+fn every_driving_part_matches_the_newton_reference() {
+    let cases = [
+        (
+            "pullrod on the upper arm",
+            "  kind: rocker\n  driven_by: upper_arm\n  rod_outer: [-5, 500, 330]\n  rocker_axis: [[40, 230, 140], [-40, 232, 145]]\n  \
+             rocker_rod: [0, 205, 179]\n  rocker_damper: [0, 265, 115]\n  damper_chassis: [0, 40, 120]\n  spring_rate_n_per_mm: 30\n",
+        ),
+        (
+            "pushrod on the knuckle",
+            "  kind: rocker\n  driven_by: knuckle\n  rod_outer: [10, 530, 160]\n  rocker_axis: [[40, 230, 420], [-40, 230, 425]]\n  \
+             rocker_rod: [0, 270, 480]\n  rocker_damper: [0, 185, 490]\n  damper_chassis: [0, 0, 400]\n",
+        ),
+        (
+            "direct damper on the knuckle",
+            "  kind: direct\n  driven_by: knuckle\n  damper_outer: [20, 540, 200]\n  damper_chassis: [10, 470, 470]\n  \
+             spring_rate_n_per_mm: 40\n  sprung_mass_kg: 70\n",
+        ),
+        (
+            "direct damper on the upper arm",
+            "  kind: direct\n  driven_by: upper_arm\n  damper_outer: [0, 480, 330]\n  damper_chassis: [0, 330, 520]\n",
+        ),
+    ];
+    for (what, section) in cases {
+        let (design, corner) = parse(&with_actuation(section));
+        agree_with_reference(what, &design, &corner, &linspace(-30.0, 30.0, 5), &[-20.0, 0.0, 20.0]);
+    }
+}
+
+#[test]
+fn actuation_targets_are_checked_and_need_an_actuation() {
+    let yaml = sample_yaml()
+        .replace("  scrub_radius_mm: [0, 40]", "  motion_ratio: { over: travel, range: [0.85, 1.0] }\n  scrub_radius_mm: [0, 40]");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mr-target.yaml");
+    std::fs::write(&path, &yaml).unwrap();
+    let out = wishbone(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stdout(&out);
+    let line = text.lines().find(|l| l.contains("FAIL  motion_ratio")).unwrap_or_else(|| panic!("{text}"));
+    assert!(line.contains("first outside at travel -30 mm") || line.contains("first outside at travel -1"), "{line}");
+    // Without an actuation section the column does not exist.
+    let bare = yaml.split("actuation:").next().unwrap().to_string();
+    std::fs::write(&path, &bare).unwrap();
+    let out = wishbone(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("targets.motion_ratio: `motion_ratio` is not defined for this design (front axle, no `actuation`)"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 /// Richardson-extrapolated central difference of the closed form's damper length.
