@@ -34,7 +34,46 @@ struct Summary {
     quantities: Ordered<QuantityJson>,
     gains_at_design: Ordered<Option<Real>>,
     sweeps: SweepsJson,
+    /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spring_damper: Option<SpringJson>,
     baseline: Option<BaselineJson>,
+}
+
+#[derive(Serialize)]
+struct AtTravel {
+    droop: Real,
+    design: Real,
+    bump: Real,
+}
+
+#[derive(Serialize)]
+struct SpringJson {
+    motion_ratio: AtTravel,
+    /// Change from full droop to full bump, % of the design value.
+    progression_pct: Real,
+    damper_length_mm: AtTravel,
+    damper_length_range_mm: Range,
+    damper_stroke_used_mm: Real,
+    damper_length_limits_mm: Option<[Real; 2]>,
+    wheel_rate_n_per_mm: Option<Real>,
+    ride_rate_n_per_mm: Option<Real>,
+    ride_frequency_hz: Option<Real>,
+}
+
+fn spring_json(s: &super::actuation::SpringDamper) -> SpringJson {
+    let at = |v: [Real; 3]| AtTravel { droop: n(v[0]), design: n(v[1]), bump: n(v[2]) };
+    SpringJson {
+        motion_ratio: at(s.motion_ratio),
+        progression_pct: n(s.progression_pct()),
+        damper_length_mm: at(s.damper_length),
+        damper_length_range_mm: Range { min: n(s.length_range.0), max: n(s.length_range.1) },
+        damper_stroke_used_mm: n(s.stroke_used()),
+        damper_length_limits_mm: s.limits.map(|(lo, hi)| [n(lo), n(hi)]),
+        wheel_rate_n_per_mm: s.wheel_rate.and_then(finite),
+        ride_rate_n_per_mm: s.ride_rate.and_then(finite),
+        ride_frequency_hz: s.ride_frequency.and_then(finite),
+    }
 }
 
 #[derive(Serialize)]
@@ -74,6 +113,10 @@ struct TargetJson {
     /// The value farthest outside the range, or the design value.
     value: Option<Real>,
     pass: bool,
+    /// A failing travel target: the travel nearest design outside the range (for the damper's
+    /// length, where it runs out of stroke).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first_out_at_travel: Option<Real>,
 }
 
 #[derive(Serialize)]
@@ -175,6 +218,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
                 max: finite(t.max),
                 value: if any { finite(t.worst()) } else { None },
                 pass: t.pass,
+                first_out_at_travel: t.first_out_at_travel.map(n),
             }
         })
         .collect();
@@ -207,6 +251,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
                 held: "travel 0 mm",
             }),
         },
+        spring_damper: main.spring.as_ref().map(spring_json),
         baseline: baseline.map(|b| BaselineJson {
             design: design_json(&b.identity, b),
             quantities: quantities(b),

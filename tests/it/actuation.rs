@@ -406,6 +406,12 @@ fn the_report_has_a_spring_and_damper_section() {
         assert!(section.contains(&format!("charts&#x2f;{chart}.png")), "{chart} not in the section");
         assert!(out_dir.join(format!("charts/{chart}.png")).is_file());
     }
+    // summary.json carries the same figures at full precision.
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap()).unwrap();
+    let sd = &j["spring_damper"];
+    assert_eq!(sd["motion_ratio"]["droop"].as_f64().unwrap(), mr(-30.0));
+    assert_eq!(sd["motion_ratio"]["bump"].as_f64().unwrap(), mr(30.0));
+    assert_eq!(sd["damper_length_limits_mm"], serde_json::json!([170.0, 240.0]));
     // A design without an actuation has no such section, and says why its charts are left out.
     let rear_dir = dir.path().join("rear");
     let out = wishbone(&["report", "designs/fsae-rear.yaml", "--no-3d", "--quiet", "-o", rear_dir.to_str().unwrap()]);
