@@ -280,7 +280,7 @@ fn short_rocker() -> String {
 
 #[test]
 fn a_rocker_dead_centre_bounds_the_reachable_travel() {
-    let (_, free) = parse(&sample_yaml().split("actuation:").next().unwrap().to_string());
+    let (_, free) = parse(sample_yaml().split("actuation:").next().unwrap());
     let (design, corner) = parse(&short_rocker());
     let (free_lo, free_hi) = free.at_rack(0.0).unwrap().travel_range();
     let (lo, hi) = corner.at_rack(0.0).unwrap().travel_range();
@@ -347,7 +347,7 @@ fn the_samples_reachable_travel_ends_where_the_reference_rocker_does() {
     let (design, corner) = load(&crate::support::root().join("designs/fsae-front.yaml"));
     let (r, a) = (to_ref(&design), refact::to_ref(&design).unwrap());
     let (lo, hi) = corner.at_rack(0.0).unwrap().travel_range();
-    let (_, free) = parse(&sample_yaml().split("actuation:").next().unwrap().to_string());
+    let (_, free) = parse(sample_yaml().split("actuation:").next().unwrap());
     let (_, free_hi) = free.at_rack(0.0).unwrap().travel_range();
     assert!(hi < free_hi - 50.0, "the sample's rocker should bound bump well before the arms ({hi} vs {free_hi})");
     assert!(refact::solve(&r, &a, hi - 0.05, 0.0).is_some(), "reference cannot reach {}", hi - 0.05);
