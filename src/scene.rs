@@ -63,6 +63,8 @@ pub enum PartKind {
     Rocker,
     Damper,
     Spring,
+    /// What carries the rod's or damper's joint on its part.
+    Bracket,
 }
 
 /// A primitive shape in vehicle coordinates, mm.

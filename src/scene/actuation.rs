@@ -2,7 +2,7 @@
 //! joints and its pivot axis) and the damper (body, shaft and, with a spring rate, a coil).
 
 use super::{palette, with_alpha, PartKind, Scene, Shape, Sizes};
-use crate::design::Design;
+use crate::design::{Design, DrivenBy};
 use crate::kinematics::Pose;
 use crate::math::{mirror_y, Point3, Real, UnitVector3, Vector3};
 
@@ -20,6 +20,27 @@ impl Scene {
         let c = |col| with_alpha(col, alpha);
         let chassis = m(spec.damper_chassis);
         let end = m(at.damper_end);
+        // A bracket from the part joint to the nearest member of its part (a leg of the arm, or
+        // the knuckle's kingpin line), so that the joint reads as carried by it.
+        let joint = m(at.part_joint);
+        let hp = &design.hardpoints;
+        let (members, color) = match spec.driven_by {
+            DrivenBy::LowerArm => (vec![(hp.lower_front, pose.lower_ball), (hp.lower_rear, pose.lower_ball)], palette::LOWER_ARM),
+            DrivenBy::UpperArm => (vec![(hp.upper_front, pose.upper_ball), (hp.upper_rear, pose.upper_ball)], palette::UPPER_ARM),
+            DrivenBy::Knuckle => (vec![(pose.lower_ball, pose.upper_ball)], palette::KNUCKLE),
+        };
+        let nearest = members
+            .iter()
+            .map(|&(a, b)| {
+                let (a, b) = (m(a), m(b));
+                let d = b - a;
+                let t = ((joint - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+                a + d * t
+            })
+            .min_by(|p, q| (p - joint).norm().total_cmp(&(q - joint).norm()));
+        if let Some(p) = nearest {
+            self.tube(PartKind::Bracket, c(color), p, joint, sz.arm * 0.6);
+        }
         if let (Some(r), Some(rod)) = (spec.rocker(), at.rocker_rod) {
             let rod = m(rod);
             let (a0, a1) = (m(r.axis[0]), m(r.axis[1]));
