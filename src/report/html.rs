@@ -128,6 +128,8 @@ struct ChartGroup {
     charts: Vec<Img>,
     /// A table of coefficients before the charts (the Roll section's); empty for the others.
     table: Vec<CoefficientRow>,
+    /// A table above the charts (the spring-and-damper figures), empty for the others.
+    spring_table: Vec<super::actuation::Row>,
 }
 
 #[derive(Serialize)]
@@ -329,6 +331,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 Group::RollAnti => "roll",
                 Group::Roll => "axle-roll",
                 Group::Surface => "surface",
+                Group::SpringDamper => "spring",
             },
             title: g.title(),
             charts: input
@@ -349,6 +352,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 })
                 .collect(),
             table: if g == Group::Roll { roll_rows(input.roll.0, input.roll.1) } else { Vec::new() },
+            spring_table: if g == Group::SpringDamper { super::actuation::rows(main, input.baseline) } else { Vec::new() },
         })
         .filter(|g| !g.charts.is_empty())
         .collect();

@@ -17,6 +17,7 @@
 //! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
 //! order threads finish in.
 
+pub mod actuation;
 pub mod html;
 pub mod progress;
 pub mod roll;
@@ -124,6 +125,8 @@ pub struct Analysis {
     /// (−droop, +bump) and the rack range, mm: the sweeps' spans.
     pub travel_span: (Real, Real),
     pub rack_span: Option<(Real, Real)>,
+    /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
+    pub spring: Option<actuation::SpringDamper>,
 }
 
 impl Analysis {
@@ -157,7 +160,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
     let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), source };
     let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)));
-    let quantities = columns::for_design(design.axle, design.vehicle.is_some())
+    let quantities = columns::for_features(design.axle, design.features())
         .into_iter()
         .map(|c| Quantity { column: c, design: c.value(&at_design), travel: over(travel, c), rack: rack.and_then(|r| over(r, c)) })
         .collect();
@@ -170,6 +173,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..])),
         travel_span: (-design.travel.droop, design.travel.bump),
         rack_span: design.rack.map(|r| (r.min, r.max)),
+        spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),
     })
 }
 
@@ -182,10 +186,11 @@ pub enum Group {
     /// The axle in roll (SPEC §6).
     Roll,
     Surface,
+    SpringDamper,
 }
 
 impl Group {
-    pub const ALL: [Group; 5] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::Roll, Group::Surface];
+    pub const ALL: [Group; 6] = [Group::RideBump, Group::Steering, Group::RollAnti, Group::SpringDamper, Group::Roll, Group::Surface];
 
     pub fn title(self) -> &'static str {
         match self {
@@ -194,6 +199,7 @@ impl Group {
             Group::RollAnti => "Roll and anti-geometry",
             Group::Roll => "Roll",
             Group::Surface => "Kinematic surface",
+            Group::SpringDamper => "Spring and damper",
         }
     }
 
@@ -206,6 +212,7 @@ impl Group {
             Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
             Group::Roll => &[RollCamber, RollSteer, RollCentrePath],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
+            Group::SpringDamper => &[MotionRatio, DamperLength, WheelRate],
         }
     }
 }
@@ -216,6 +223,9 @@ const SHEET_CHARTS: &[Chart] = &[
     Chart::Toe,
     Chart::RollCentre,
     Chart::SteerAngle,
+    // With an actuation (SPEC §5) the sheet shows the spring: these take the last two places.
+    Chart::MotionRatio,
+    Chart::WheelRate,
     Chart::Ackermann,
     Chart::AntiDive,
     Chart::AntiSquat,

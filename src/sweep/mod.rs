@@ -113,7 +113,7 @@ pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<Stri
 /// as SPEC §3 has it.
 fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     let steers = racks.iter().any(|&r| r != 0.0);
-    columns::for_design(corner.axle, corner.vehicle.is_some()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect()
+    columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect()
 }
 
 /// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of

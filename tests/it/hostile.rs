@@ -437,7 +437,9 @@ fn every_number_written_is_finite_even_at_the_edges_of_reach() {
         if let Some(r) = d.rack {
             runs.push(vec!["sweep".into(), path.clone(), "--rack".into(), format!("{},0,{}", r.min, r.max)]);
         }
-        runs.push(vec!["surface".into(), path.clone(), "--lambda".into(), "-20:20:41".into()]);
+        let (l0, l1) = corner.lambda_range(0.0).unwrap();
+        let lambda = format!("{}:{}:41", l0.to_degrees(), l1.to_degrees());
+        runs.push(vec!["surface".into(), path.clone(), "--lambda".into(), lambda]);
         for args in runs {
             let args: Vec<&str> = args.iter().map(String::as_str).collect();
             let o = run_in(&root(), &args);

@@ -1,5 +1,6 @@
 //! The one integration-test binary: a module per topic.
 
+mod actuation;
 mod agreement;
 mod bad_input;
 mod fuzz;
@@ -10,6 +11,8 @@ mod plot;
 mod properties;
 #[allow(dead_code)]
 mod reference;
+#[allow(dead_code)]
+mod reference_actuation;
 mod reference_roll;
 mod render;
 mod report;

@@ -151,7 +151,8 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["file"], "designs/fsae-front.yaml");
     assert_eq!(j["design"]["sha256"].as_str().unwrap().len(), 64);
     let q = j["quantities"].as_object().unwrap();
-    let expected: Vec<&str> = columns::for_design(wishbone::design::Axle::Front, true).iter().map(|c| c.name).collect();
+    let (sample, _) = crate::support::load(&crate::support::root().join("designs/fsae-front.yaml"));
+    let expected: Vec<&str> = columns::for_features(wishbone::design::Axle::Front, sample.features()).iter().map(|c| c.name).collect();
     assert_eq!(q.keys().map(String::as_str).collect::<Vec<_>>().len(), expected.len());
     for name in &expected {
         let v = &q[*name];
@@ -163,8 +164,9 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
-    assert_eq!(targets["total"], 3);
-    assert_eq!(targets["met"], 3);
+    // The file's three and the damper's stroke limits (SPEC §5).
+    assert_eq!(targets["total"], 4);
+    assert_eq!(targets["met"], 4);
     for r in targets["results"].as_array().unwrap() {
         assert!(r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(), "{r}");
     }
@@ -188,12 +190,13 @@ fn report_writes_every_file_well_formed() {
     for needle in [
         "Sample FSAE front left",
         "designs&#x2f;fsae-front.yaml",
-        "3 of 3 targets met",
+        "4 of 4 targets met",
         "Hardpoints",
         "Ride and bump",
         "Steering",
         "Roll and anti-geometry",
         "Kinematic surface",
+        "Spring and damper",
         "Ghosted extremes",
         "@media print",
     ] {
@@ -204,9 +207,10 @@ fn report_writes_every_file_well_formed() {
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
-    // Lean: a few MB at most (6.2 MB with the Roll section's three charts, each in the page and as a file).
+    // Lean: a few MB at most (about 7 MB with the spring-and-damper and Roll sections' charts, each in the
+    // page and as a file).
     let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 7_000_000, "the report is {total} bytes");
+    assert!(total < 8_000_000, "the report is {total} bytes");
 }
 
 #[test]
