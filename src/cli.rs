@@ -77,7 +77,7 @@ pub enum Command {
     Render(RenderArgs),
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
     #[command(
-        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance 8/0.1% --diff-out diff.png\nTOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255);\nthe images match when at most FRACTION of the pixels differ (0.001 or 0.1%)."
+        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance mean=0.002,p99.99=0.1 --diff-out flip.png\n  wishbone diff expected.png actual.png --metric pixel --tolerance 8/0.1%\nWith --metric flip (the default) each pixel gets NVIDIA's FLIP error (0-1, how visible the change is) and TOLERANCE is mean=M,pQ=E: the mean error at most M and the error at the Q-th percentile at most E (default mean=0.002,p99.99=0.1, the renders' golden tolerance); the diff image is the FLIP error map.\nWith --metric pixel, TOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255); the images match when at most FRACTION of the pixels differ (0.001 or 0.1%; default 8/0.1%)."
     )]
     Diff(DiffArgs),
     /// The design report: a self-contained index.html, a one-page report.png, summary.json, sweep.csv and every image.
@@ -184,6 +184,15 @@ pub struct PlotArgs {
     pub list: bool,
 }
 
+/// The image metric of `wishbone diff`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MetricArg {
+    /// NVIDIA's FLIP: mean and a high percentile of the per-pixel perceptual error.
+    Flip,
+    /// Pixels whose largest channel difference is over a threshold, as a fraction of all.
+    Pixel,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ViewArg {
     /// Orthographic, from ahead.
@@ -239,9 +248,12 @@ pub struct DiffArgs {
     pub expected: PathBuf,
     /// The actual image (PNG).
     pub actual: PathBuf,
-    /// THRESHOLD[/FRACTION]: channel threshold 0-255 and the largest fraction (or %) of pixels that may differ.
-    #[arg(long, default_value = "8/0.1%", value_parser = wishbone::imgdiff::Tolerance::parse)]
-    pub tolerance: wishbone::imgdiff::Tolerance,
+    /// How to compare: FLIP (perceptual error per pixel) or pixel (count of differing pixels).
+    #[arg(long, value_enum, default_value_t = MetricArg::Flip)]
+    pub metric: MetricArg,
+    /// flip: mean=M,pQ=E (mean FLIP error, error at the Q-th percentile); pixel: THRESHOLD[/FRACTION]. See below.
+    #[arg(long)]
+    pub tolerance: Option<String>,
     /// Where the difference image goes when they differ (default: ACTUAL with .diff.png).
     #[arg(long, value_name = "FILE.png")]
     pub diff_out: Option<PathBuf>,
@@ -485,22 +497,42 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
 }
 
 fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
-    use wishbone::imgdiff::{compare, diff_image};
+    use wishbone::imgdiff::{compare, compare_pixels, pixel_diff_image, PixelTolerance, Tolerance};
     let read = |p: &Path| {
         image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input)
     };
+    let bad_tolerance = |e: String| bad_input(anyhow::anyhow!("--tolerance: {e}"));
+    // Parsed before reading the images, so a bad flag is reported whatever the files hold.
+    enum Tol {
+        Flip(Tolerance),
+        Pixel(PixelTolerance),
+    }
+    let tol = match (a.metric, a.tolerance.as_deref()) {
+        (MetricArg::Flip, None) => Tol::Flip(wishbone::imgdiff::DEFAULT_FLIP),
+        (MetricArg::Flip, Some(t)) => Tol::Flip(Tolerance::parse(t).map_err(bad_tolerance)?),
+        (MetricArg::Pixel, None) => Tol::Pixel(PixelTolerance { pixel_threshold: 8, max_differing: 0.001 }),
+        (MetricArg::Pixel, Some(t)) => Tol::Pixel(PixelTolerance::parse(t).map_err(bad_tolerance)?),
+    };
     let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
-    let c = compare(&expected, &actual, &a.tolerance)
-        .map_err(|e| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display())))?;
-    if c.within {
-        println!("match: {}", c.summary(&a.tolerance));
+    let size = |e: wishbone::imgdiff::SizeMismatch| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display()));
+    let (within, summary, img) = match tol {
+        Tol::Flip(t) => {
+            let (c, map) = compare(&expected, &actual, &t).map_err(size)?;
+            (c.within, c.summary(&t), map.to_image())
+        }
+        Tol::Pixel(t) => {
+            let c = compare_pixels(&expected, &actual, &t).map_err(size)?;
+            (c.within, c.summary(&t), pixel_diff_image(&expected, &actual, &t).map_err(size)?)
+        }
+    };
+    if within {
+        println!("match: {summary}");
         return Ok(Outcome::Ok);
     }
     let out = a.diff_out.clone().unwrap_or_else(|| a.actual.with_extension("diff.png"));
-    let img = diff_image(&expected, &actual, &a.tolerance).map_err(|e| bad_input(anyhow::anyhow!("{e}")))?;
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
     wishbone::output::write_bytes_atomic(&out, &png).with_context(|| format!("cannot write {}", out.display())).map_err(bad_input)?;
-    println!("differ: {}; diff image {}", c.summary(&a.tolerance), out.display());
+    println!("differ: {summary}; diff image {}", out.display());
     Ok(Outcome::CheckFailed)
 }
 

@@ -1,28 +1,236 @@
 //! Image comparison for regression tests: the golden tests and `wishbone diff` share it.
 //!
-//! A pixel *differs* when any of its RGBA channels differs by more than `pixel_threshold`; two
-//! images match when at most `max_differing` of their pixels (a fraction, 0..1) differ. The
-//! threshold absorbs the last-bit noise of anti-aliasing; the fraction bounds how much of the
-//! picture may change (an edge that moves by a pixel, a glyph hinted differently).
+//! Two metrics:
+//! - **FLIP** ([`compare`], the default): NVIDIA's perceptual difference (ꟻLIP, through the
+//!   `nv-flip` crate, as wgpu's own image tests use it) gives every pixel an error in 0–1, from
+//!   how visible the change is to a viewer at 67 pixels per degree. Two images match when the
+//!   mean error and the error at a high percentile stay under a [`Tolerance`]. The mean catches
+//!   changes spread over the picture (a background shifted by a few levels, dimmer lighting, a
+//!   camera turned by a degree); the percentile catches small, strong ones (a missing ball joint
+//!   of a hundred pixels), which barely move the mean.
+//! - **pixel** ([`compare_pixels`]): a pixel differs when any RGBA channel differs by more than a
+//!   threshold; at most a fraction of the pixels may differ ([`PixelTolerance`]).
+//!
+//! FLIP compares colour, not coverage: both images are composited over white (the renders' and
+//! the charts' page) before the comparison, so a change in alpha shows as the change in colour
+//! it makes on the page.
 
 use image::{Rgba, RgbaImage};
 
-/// How different two images may be and still match.
+/// Images of different sizes cannot be compared.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("the images differ in size: expected {expected:?}, actual {actual:?}")]
+pub struct SizeMismatch {
+    pub expected: (u32, u32),
+    pub actual: (u32, u32),
+}
+
+fn same_size(expected: &RgbaImage, actual: &RgbaImage) -> Result<(), SizeMismatch> {
+    if expected.dimensions() != actual.dimensions() {
+        return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
+    }
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// FLIP
+// ---------------------------------------------------------------------------------------------
+
+/// How different two images may be under FLIP and still match.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
+    /// Largest mean FLIP error over all pixels (0–1).
+    pub mean: f32,
+    /// The percentile checked, as a fraction (0.9999: the error that all but the worst 0.01 % of
+    /// the pixels stay under).
+    pub percentile: f32,
+    /// Largest FLIP error at `percentile` (0–1).
+    pub at_percentile: f32,
+}
+
+impl Tolerance {
+    /// Identical pictures only (every FLIP error 0).
+    pub const EXACT: Tolerance = Tolerance { mean: 0.0, percentile: 1.0, at_percentile: 0.0 };
+
+    /// Parses `mean=M,pQ=E`, e.g. `mean=0.0005,p99.99=0.2`: a mean error of at most M and an
+    /// error of at most E at the Q-th percentile (Q in percent). Either part may come alone
+    /// (the other is then unbounded).
+    pub fn parse(s: &str) -> Result<Tolerance, String> {
+        let mut tol = Tolerance { mean: 1.0, percentile: 1.0, at_percentile: 1.0 };
+        let mut seen = (false, false);
+        for part in s.split(',').map(str::trim) {
+            let (key, value) = part
+                .split_once('=')
+                .ok_or_else(|| format!("`{part}`: expected mean=ERROR or pPERCENTILE=ERROR (e.g. mean=0.0005,p99.99=0.2)"))?;
+            let value: f32 = value.trim().parse().map_err(|_| format!("`{value}`: a FLIP error is a number 0–1"))?;
+            if !(0.0..=1.0).contains(&value) {
+                return Err(format!("`{part}`: a FLIP error lies between 0 and 1"));
+            }
+            let key = key.trim();
+            if key == "mean" {
+                if seen.0 {
+                    return Err("`mean` is given twice".into());
+                }
+                seen.0 = true;
+                tol.mean = value;
+            } else if let Some(q) = key.strip_prefix('p') {
+                if seen.1 {
+                    return Err("only one percentile may be given".into());
+                }
+                seen.1 = true;
+                let q: f32 = q.parse().map_err(|_| format!("`{key}`: expected pPERCENTILE, e.g. p99.99"))?;
+                if !(0.0..=100.0).contains(&q) {
+                    return Err(format!("`{key}`: the percentile lies between 0 and 100"));
+                }
+                tol.percentile = q / 100.0;
+                tol.at_percentile = value;
+            } else {
+                return Err(format!("`{key}`: expected mean or pPERCENTILE (e.g. p99.99)"));
+            }
+        }
+        Ok(tol)
+    }
+}
+
+/// `wishbone diff`'s FLIP tolerance when none is given: the renders' golden tolerance (see
+/// `tests/it/render.rs` for what it was measured on).
+pub const DEFAULT_FLIP: Tolerance = Tolerance { mean: 0.002, percentile: 0.9999, at_percentile: 0.1 };
+
+impl std::fmt::Display for Tolerance {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "mean={},p{}={}", self.mean, self.percentile * 100.0, self.at_percentile)
+    }
+}
+
+/// The FLIP error of every pixel, row by row from the top left, each 0–1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlipMap {
+    pub width: u32,
+    pub height: u32,
+    pub errors: Vec<f32>,
+}
+
+impl FlipMap {
+    /// The mean error over all pixels.
+    pub fn mean(&self) -> f64 {
+        self.errors.iter().map(|&e| e as f64).sum::<f64>() / self.errors.len().max(1) as f64
+    }
+
+    /// The error at fraction `q` (0–1) of the sorted errors, by nearest rank: the smallest error
+    /// that at least `q` of the pixels do not exceed. (Unweighted, unlike FLIP's own pool.)
+    pub fn percentile(&self, q: f32) -> f32 {
+        if self.errors.is_empty() {
+            return 0.0;
+        }
+        let mut sorted = self.errors.clone();
+        sorted.sort_by(f32::total_cmp);
+        let n = sorted.len();
+        let rank = ((q.clamp(0.0, 1.0) as f64 * n as f64).ceil() as usize).clamp(1, n);
+        sorted[rank - 1]
+    }
+
+    /// The largest error.
+    pub fn max(&self) -> f32 {
+        self.errors.iter().copied().fold(0.0, f32::max)
+    }
+
+    /// The map as a picture, FLIP's magma colours (black: no visible difference; yellow: the
+    /// largest).
+    pub fn to_image(&self) -> RgbaImage {
+        let map = nv_flip::FlipImageFloat::with_data(self.width, self.height, &self.errors);
+        let rgb = map.apply_color_lut(&nv_flip::magma_lut()).to_vec();
+        RgbaImage::from_fn(self.width, self.height, |x, y| {
+            let i = 3 * (y as usize * self.width as usize + x as usize);
+            Rgba([rgb[i], rgb[i + 1], rgb[i + 2], 255])
+        })
+    }
+}
+
+/// RGB of `img` over a white page.
+fn over_white(img: &RgbaImage) -> Vec<u8> {
+    let mut out = Vec::with_capacity(img.width() as usize * img.height() as usize * 3);
+    for p in img.pixels() {
+        let a = p[3] as u32;
+        for c in 0..3 {
+            out.push(((p[c] as u32 * a + 255 * (255 - a) + 127) / 255) as u8);
+        }
+    }
+    out
+}
+
+/// The FLIP error map of `actual` against `expected` (both composited over white).
+pub fn flip(expected: &RgbaImage, actual: &RgbaImage) -> Result<FlipMap, SizeMismatch> {
+    same_size(expected, actual)?;
+    let (w, h) = expected.dimensions();
+    if w == 0 || h == 0 {
+        return Ok(FlipMap { width: w, height: h, errors: Vec::new() });
+    }
+    let e = nv_flip::FlipImageRgb8::with_data(w, h, &over_white(expected));
+    let a = nv_flip::FlipImageRgb8::with_data(w, h, &over_white(actual));
+    let map = nv_flip::flip(e, a, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    Ok(FlipMap { width: w, height: h, errors: map.to_vec() })
+}
+
+/// What a FLIP comparison found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Comparison {
+    pub width: u32,
+    pub height: u32,
+    /// Mean FLIP error.
+    pub mean: f64,
+    /// The error at the tolerance's percentile.
+    pub at_percentile: f32,
+    /// The largest error.
+    pub max: f32,
+    /// Whether it is within the tolerance it was compared with.
+    pub within: bool,
+}
+
+impl Comparison {
+    /// One line for logs and the `diff` command.
+    pub fn summary(&self, tol: &Tolerance) -> String {
+        format!(
+            "FLIP mean {:.6} (allowed {}), p{} {:.4} (allowed {}), max {:.4}, over {}×{} pixels",
+            self.mean,
+            tol.mean,
+            tol.percentile * 100.0,
+            self.at_percentile,
+            tol.at_percentile,
+            self.max,
+            self.width,
+            self.height
+        )
+    }
+}
+
+/// Compares `actual` with `expected` under `tol`; also returns the error map.
+pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<(Comparison, FlipMap), SizeMismatch> {
+    let map = flip(expected, actual)?;
+    let (mean, at_percentile, max) = (map.mean(), map.percentile(tol.percentile), map.max());
+    let within = mean <= tol.mean as f64 && at_percentile <= tol.at_percentile;
+    Ok((Comparison { width: map.width, height: map.height, mean, at_percentile, max, within }, map))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pixel counts
+// ---------------------------------------------------------------------------------------------
+
+/// How different two images may be, pixel by pixel, and still match.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PixelTolerance {
     /// A channel difference above this makes the pixel count as differing (0–255).
     pub pixel_threshold: u8,
     /// Largest fraction of differing pixels that still matches (0–1).
     pub max_differing: f64,
 }
 
-impl Tolerance {
+impl PixelTolerance {
     /// Byte-exact.
-    pub const EXACT: Tolerance = Tolerance { pixel_threshold: 0, max_differing: 0.0 };
+    pub const EXACT: PixelTolerance = PixelTolerance { pixel_threshold: 0, max_differing: 0.0 };
 
     /// Parses `THRESHOLD` or `THRESHOLD/FRACTION`, e.g. `8/0.001` (fraction of pixels, or a
     /// percentage with `%`: `8/0.1%`).
-    pub fn parse(s: &str) -> Result<Tolerance, String> {
+    pub fn parse(s: &str) -> Result<PixelTolerance, String> {
         let (t, f) = s.split_once('/').unwrap_or((s, "0"));
         let pixel_threshold: u8 = t.trim().parse().map_err(|_| format!("`{t}`: the per-pixel threshold is a whole number 0–255"))?;
         let f = f.trim();
@@ -34,13 +242,13 @@ impl Tolerance {
         if !(0.0..=1.0).contains(&max_differing) {
             return Err(format!("`{f}`: the differing-pixel bound must lie between 0 and 1 (0% and 100%)"));
         }
-        Ok(Tolerance { pixel_threshold, max_differing })
+        Ok(PixelTolerance { pixel_threshold, max_differing })
     }
 }
 
-/// What a comparison found.
+/// What a pixel comparison found.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Comparison {
+pub struct PixelComparison {
     pub width: u32,
     pub height: u32,
     /// Pixels over the threshold.
@@ -53,14 +261,14 @@ pub struct Comparison {
     pub within: bool,
 }
 
-impl Comparison {
+impl PixelComparison {
     /// Differing pixels as a fraction of all.
     pub fn differing_fraction(&self) -> f64 {
         self.differing as f64 / (self.width as f64 * self.height as f64).max(1.0)
     }
 
     /// One line for logs and the `diff` command.
-    pub fn summary(&self, tol: &Tolerance) -> String {
+    pub fn summary(&self, tol: &PixelTolerance) -> String {
         format!(
             "{} of {} pixels differ ({:.4}%; allowed {:.4}% over a channel threshold of {}); max channel difference {}, mean {:.4}",
             self.differing,
@@ -74,19 +282,9 @@ impl Comparison {
     }
 }
 
-/// Images of different sizes cannot be compared.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("the images differ in size: expected {expected:?}, actual {actual:?}")]
-pub struct SizeMismatch {
-    pub expected: (u32, u32),
-    pub actual: (u32, u32),
-}
-
-/// Compares `actual` with `expected` under `tol`.
-pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<Comparison, SizeMismatch> {
-    if expected.dimensions() != actual.dimensions() {
-        return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
-    }
+/// Compares `actual` with `expected` pixel by pixel under `tol`.
+pub fn compare_pixels(expected: &RgbaImage, actual: &RgbaImage, tol: &PixelTolerance) -> Result<PixelComparison, SizeMismatch> {
+    same_size(expected, actual)?;
     let (mut differing, mut max, mut sum) = (0u64, 0u8, 0u64);
     for (e, a) in expected.pixels().zip(actual.pixels()) {
         let mut worst = 0u8;
@@ -103,7 +301,7 @@ pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Res
     let (w, h) = expected.dimensions();
     let n = w as u64 * h as u64;
     let limit = (tol.max_differing * n as f64).floor() as u64;
-    Ok(Comparison {
+    Ok(PixelComparison {
         width: w,
         height: h,
         differing,
@@ -113,12 +311,10 @@ pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Res
     })
 }
 
-/// A picture of where two images differ: the expected image faded to grey, differing pixels in
-/// red (over the threshold) or amber (under it but not equal).
-pub fn diff_image(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<RgbaImage, SizeMismatch> {
-    if expected.dimensions() != actual.dimensions() {
-        return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
-    }
+/// A picture of where two images differ pixel by pixel: the expected image faded to grey,
+/// differing pixels in red (over the threshold) or amber (under it but not equal).
+pub fn pixel_diff_image(expected: &RgbaImage, actual: &RgbaImage, tol: &PixelTolerance) -> Result<RgbaImage, SizeMismatch> {
+    same_size(expected, actual)?;
     let mut out = RgbaImage::new(expected.width(), expected.height());
     for ((o, e), a) in out.pixels_mut().zip(expected.pixels()).zip(actual.pixels()) {
         let worst = (0..4).map(|c| e[c].abs_diff(a[c])).max().unwrap_or(0);
@@ -145,20 +341,85 @@ mod tests {
         let mut b = a.clone();
         b.put_pixel(0, 0, Rgba([110, 100, 100, 255]));
         b.put_pixel(1, 0, Rgba([103, 100, 100, 255]));
-        let tol = Tolerance { pixel_threshold: 4, max_differing: 0.01 };
-        let c = compare(&a, &b, &tol).unwrap();
+        let tol = PixelTolerance { pixel_threshold: 4, max_differing: 0.01 };
+        let c = compare_pixels(&a, &b, &tol).unwrap();
         assert_eq!((c.differing, c.max_channel_diff, c.within), (1, 10, true));
-        let strict = Tolerance { pixel_threshold: 4, max_differing: 0.0 };
-        assert!(!compare(&a, &b, &strict).unwrap().within);
-        assert!(compare(&a, &RgbaImage::new(9, 10), &tol).is_err());
+        let strict = PixelTolerance { pixel_threshold: 4, max_differing: 0.0 };
+        assert!(!compare_pixels(&a, &b, &strict).unwrap().within);
+        assert!(compare_pixels(&a, &RgbaImage::new(9, 10), &tol).is_err());
     }
 
     #[test]
-    fn parses_tolerances() {
-        assert_eq!(Tolerance::parse("8/0.001").unwrap(), Tolerance { pixel_threshold: 8, max_differing: 0.001 });
-        assert_eq!(Tolerance::parse("8/0.1%").unwrap().max_differing, 0.001);
-        assert_eq!(Tolerance::parse("0").unwrap(), Tolerance::EXACT);
-        assert!(Tolerance::parse("300").is_err());
-        assert!(Tolerance::parse("3/2").is_err());
+    fn parses_pixel_tolerances() {
+        assert_eq!(PixelTolerance::parse("8/0.001").unwrap(), PixelTolerance { pixel_threshold: 8, max_differing: 0.001 });
+        assert_eq!(PixelTolerance::parse("8/0.1%").unwrap().max_differing, 0.001);
+        assert_eq!(PixelTolerance::parse("0").unwrap(), PixelTolerance::EXACT);
+        assert!(PixelTolerance::parse("300").is_err());
+        assert!(PixelTolerance::parse("3/2").is_err());
+    }
+
+    #[test]
+    fn parses_flip_tolerances() {
+        let t = Tolerance::parse("mean=0.0005,p99.99=0.2").unwrap();
+        assert_eq!(t, Tolerance { mean: 0.0005, percentile: 0.9999, at_percentile: 0.2 });
+        assert_eq!(Tolerance::parse(&t.to_string()).unwrap(), t);
+        assert_eq!(Tolerance::parse("mean=0.01").unwrap(), Tolerance { mean: 0.01, percentile: 1.0, at_percentile: 1.0 });
+        assert_eq!(Tolerance::parse("p50 = 0.1").unwrap().percentile, 0.5);
+        for bad in ["", "0.1", "mean=2", "p101=0.1", "px=0.1", "max=0.1", "mean=0.1,mean=0.2", "p99=0.1,p98=0.1", "mean=x"] {
+            assert!(Tolerance::parse(bad).is_err(), "{bad}");
+        }
+    }
+
+    fn checker(w: u32, h: u32) -> RgbaImage {
+        RgbaImage::from_fn(w, h, |x, y| if (x / 4 + y / 4) % 2 == 0 { Rgba([250, 250, 250, 255]) } else { Rgba([40, 60, 90, 255]) })
+    }
+
+    #[test]
+    fn identical_images_have_no_flip_error() {
+        let a = checker(64, 48);
+        let (c, map) = compare(&a, &a.clone(), &Tolerance::EXACT).unwrap();
+        assert!(c.within, "{}", c.summary(&Tolerance::EXACT));
+        assert_eq!((c.mean, c.max), (0.0, 0.0));
+        assert_eq!(map.errors.len(), 64 * 48);
+        assert!(compare(&a, &checker(64, 47), &Tolerance::EXACT).is_err());
+    }
+
+    #[test]
+    fn flip_sees_a_small_spot_in_the_percentile_and_a_shift_in_the_mean() {
+        let a = RgbaImage::from_pixel(200, 100, Rgba([255, 255, 255, 255]));
+        // A 12 × 12 dark spot (144 px): strong, local.
+        let mut spot = a.clone();
+        for y in 40..52 {
+            for x in 90..102 {
+                spot.put_pixel(x, y, Rgba([30, 30, 30, 255]));
+            }
+        }
+        let m = flip(&a, &spot).unwrap();
+        assert!(m.max() > 0.5, "{}", m.max());
+        assert!(m.percentile(0.999) > 0.5, "{}", m.percentile(0.999));
+        assert!(m.mean() < 0.02, "{}", m.mean());
+        assert_eq!(m.percentile(0.5), 0.0);
+        // The whole page 20 levels darker: weak, everywhere.
+        let grey = RgbaImage::from_pixel(200, 100, Rgba([235, 235, 235, 255]));
+        let g = flip(&a, &grey).unwrap();
+        assert!(g.percentile(0.5) > 0.0 && g.mean() > 0.01, "{} {}", g.percentile(0.5), g.mean());
+        // Transparent over white is white.
+        let clear = RgbaImage::from_pixel(200, 100, Rgba([0, 0, 0, 0]));
+        assert_eq!(flip(&a, &clear).unwrap().max(), 0.0);
+        // The map's picture: dark where equal, bright where the spot was.
+        let img = m.to_image();
+        assert_eq!(img.dimensions(), (200, 100));
+        assert!(img.get_pixel(0, 0).0[..3].iter().all(|&c| c < 16), "{:?}", img.get_pixel(0, 0));
+        assert_ne!(img.get_pixel(95, 45), img.get_pixel(0, 0));
+    }
+
+    #[test]
+    fn percentile_is_nearest_rank() {
+        let m = FlipMap { width: 10, height: 1, errors: (0..10).map(|i| i as f32 / 10.0).rev().collect() };
+        assert_eq!(m.percentile(1.0), 0.9);
+        assert_eq!(m.percentile(0.9), 0.8);
+        assert_eq!(m.percentile(0.91), 0.9);
+        assert_eq!(m.percentile(0.0), 0.0);
+        assert!((m.mean() - 0.45).abs() < 1e-6);
     }
 }

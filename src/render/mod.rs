@@ -7,6 +7,8 @@
 //!
 //! The backend comes from `WGPU_BACKEND` when set (e.g. `vulkan`, `gl`); otherwise Vulkan, then
 //! GL. Without a GPU, Mesa's lavapipe (Debian: `mesa-vulkan-drivers`) is a software Vulkan.
+//! `WISHBONE_ADAPTER=cpu` (or [`Renderer::with_choice`]) takes only a software adapter, so that a
+//! machine with a GPU draws the pixels the golden images hold.
 
 mod overlay;
 pub mod tessellate;
@@ -37,6 +39,8 @@ pub enum RenderError {
     NoAdapter { tried: String, hint: String },
     #[error("the graphics device could not be opened: {0}")]
     Device(String),
+    #[error("WISHBONE_ADAPTER={0}: expected cpu (software adapters only) or any (the default)")]
+    Choice(String),
     #[error("the image size {width}×{height} is not drawable: each side must be 1 … {max} pixels")]
     Size { width: u32, height: u32, max: u32 },
     #[error("reading the picture back from the device failed: {0}")]
@@ -118,7 +122,30 @@ fn backend_name(b: wgpu::Backends) -> String {
     }
 }
 
-fn request_adapter(backends: wgpu::Backends) -> Option<wgpu::Adapter> {
+/// Which adapters the renderer may take.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AdapterChoice {
+    /// wgpu's default choice among the backends tried: a GPU where there is one, else a software one.
+    #[default]
+    Any,
+    /// Only a CPU (software) adapter, e.g. lavapipe or llvmpipe: the same pixels on a machine with a
+    /// GPU as on one without (the tests pin this, as egui_kittest does).
+    Cpu,
+}
+
+impl AdapterChoice {
+    /// From `WISHBONE_ADAPTER`: unset, empty or `any` is [`AdapterChoice::Any`], `cpu` is
+    /// [`AdapterChoice::Cpu`]; another value is `Err` with the value.
+    pub fn from_env() -> Result<AdapterChoice, String> {
+        match std::env::var("WISHBONE_ADAPTER").as_deref() {
+            Err(_) | Ok("") | Ok("any") => Ok(AdapterChoice::Any),
+            Ok("cpu") => Ok(AdapterChoice::Cpu),
+            Ok(other) => Err(other.to_string()),
+        }
+    }
+}
+
+fn request_adapter(backends: wgpu::Backends, choice: AdapterChoice) -> Option<wgpu::Adapter> {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = backends;
     // No validation layers even in debug builds: the same pixels in debug and release.
@@ -127,7 +154,8 @@ fn request_adapter(backends: wgpu::Backends) -> Option<wgpu::Adapter> {
     let instance = wgpu::Instance::new(desc);
     let options = wgpu::RequestAdapterOptions {
         power_preference: wgpu::PowerPreference::default(),
-        force_fallback_adapter: false,
+        // wgpu keeps only adapters of device type Cpu when this is set.
+        force_fallback_adapter: choice == AdapterChoice::Cpu,
         compatible_surface: None,
         apply_limit_buckets: false,
     };
@@ -135,11 +163,32 @@ fn request_adapter(backends: wgpu::Backends) -> Option<wgpu::Adapter> {
 }
 
 impl Renderer {
-    /// Opens a device: the backends in `WGPU_BACKEND` if set, else Vulkan, then GL.
+    /// Opens a device: the backends in `WGPU_BACKEND` if set, else Vulkan, then GL; only a CPU
+    /// adapter when `WISHBONE_ADAPTER=cpu` (see [`AdapterChoice::from_env`]).
     pub fn new() -> Result<Renderer, RenderError> {
+        let choice = AdapterChoice::from_env().map_err(|v| RenderError::Choice(v))?;
+        Renderer::with_choice(choice)
+    }
+
+    /// Opens a device on `backends` only (e.g. to compare Vulkan's pixels with GL's), taking only
+    /// the adapters `choice` allows.
+    pub fn with_backends(backends: wgpu::Backends, choice: AdapterChoice) -> Result<Renderer, RenderError> {
+        let only = if choice == AdapterChoice::Cpu { ", CPU adapters only" } else { "" };
+        let adapter = request_adapter(backends, choice)
+            .ok_or_else(|| RenderError::NoAdapter { tried: format!("{}{only}", backend_name(backends)), hint: String::new() })?;
+        Renderer::with_adapter(adapter)
+    }
+
+    /// Opens a device on the backends of `WGPU_BACKEND` (else Vulkan, then GL), taking only the
+    /// adapters `choice` allows.
+    pub fn with_choice(choice: AdapterChoice) -> Result<Renderer, RenderError> {
+        let only = if choice == AdapterChoice::Cpu { ", CPU adapters only" } else { "" };
         let (adapter, tried) = match wgpu::Backends::from_env() {
-            Some(b) => (request_adapter(b), format!("{} from WGPU_BACKEND", backend_name(b))),
-            None => (request_adapter(wgpu::Backends::VULKAN).or_else(|| request_adapter(wgpu::Backends::GL)), "Vulkan, GL".into()),
+            Some(b) => (request_adapter(b, choice), format!("{} from WGPU_BACKEND{only}", backend_name(b))),
+            None => (
+                request_adapter(wgpu::Backends::VULKAN, choice).or_else(|| request_adapter(wgpu::Backends::GL, choice)),
+                format!("Vulkan, GL{only}"),
+            ),
         };
         let Some(adapter) = adapter else {
             let hint = if std::env::var_os("WGPU_BACKEND").is_some() { "; or unset WGPU_BACKEND".to_string() } else { String::new() };

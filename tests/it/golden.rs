@@ -1,14 +1,16 @@
 //! Golden-image checks shared by the render and chart tests.
 //!
-//! `tests/golden/<name>.png` is the expected image. On a mismatch the test writes
-//! `<name>.new.png` and `<name>.diff.png` beside it and prints the command that blesses it.
+//! `tests/golden/<name>.png` is the expected image, compared with NVIDIA's FLIP under each test's
+//! [`Tolerance`] (a bound on the mean FLIP error and on a high percentile of it; see
+//! `wishbone::imgdiff`). On a mismatch the test writes `<name>.new.png` and `<name>.diff.png` (the
+//! FLIP error map) beside it and prints the command that blesses it.
 //! `UPDATE_GOLDEN=1` blesses failing or missing goldens, `UPDATE_GOLDEN=force` all of them; any
 //! other value is an error. Under `CI` nothing is ever written to the goldens: a mismatch or a
 //! missing golden fails.
 
 use image::RgbaImage;
 use std::path::PathBuf;
-use wishbone::imgdiff::{compare, diff_image, Tolerance};
+use wishbone::imgdiff::{compare, Comparison, Tolerance};
 
 fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join("golden")
@@ -68,7 +70,7 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
     };
     let outcome = compare(&expected, actual, &tol);
     match outcome {
-        Ok(c) if c.within => {
+        Ok((c, _)) if c.within => {
             let _ = std::fs::remove_file(&new_path);
             let _ = std::fs::remove_file(&diff_path);
         }
@@ -76,9 +78,9 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
             save(&path, actual);
             eprintln!("blessed {}", path.display());
         }
-        Ok(c) => {
+        Ok((c, map)) => {
             save(&new_path, actual);
-            save(&diff_path, &diff_image(&expected, actual, &tol).unwrap());
+            save(&diff_path, &map.to_image());
             panic!("{name}: {}\n  actual: {}\n  diff:   {}\n  to bless: {bless}", c.summary(&tol), new_path.display(), diff_path.display());
         }
         Err(e) => {
@@ -86,4 +88,12 @@ pub fn check(name: &str, actual: &RgbaImage, tol: Tolerance) {
             panic!("{name}: {e}\n  actual: {}\n  to bless: {bless}", new_path.display());
         }
     }
+}
+
+/// The FLIP comparison of `actual` with the golden `name` under `tol`, without writing anything:
+/// for the tests that prove a tolerance by breaking a picture.
+pub fn compare_with(name: &str, actual: &RgbaImage, tol: Tolerance) -> Comparison {
+    let path = golden_dir().join(format!("{name}.png"));
+    let expected = image::open(&path).unwrap_or_else(|e| panic!("golden {}: {e}", path.display())).to_rgba8();
+    compare(&expected, actual, &tol).unwrap_or_else(|e| panic!("{name}: {e}")).0
 }

@@ -11,5 +11,6 @@ mod properties;
 mod reference;
 mod render;
 mod report;
+mod tolerance;
 #[allow(dead_code)]
 mod support;

@@ -9,14 +9,20 @@ use std::sync::{Arc, Mutex, OnceLock};
 use wishbone::imgdiff::Tolerance;
 use wishbone::plot::{self, Chart, Family, Figure, Format, PlotError, PlotInput, Subject, CATALOGUE};
 
-/// Charts are drawn on the CPU by plotters and ab_glyph, deterministic for given numbers, so the
-/// goldens are held near-exact: a channel may differ by a few levels (anti-aliasing coverage of a
-/// glyph or line edge rounding differently) on at most 0.1 % of the pixels (a curve moved by a
-/// pixel where another platform's libm rounds a last bit differently).
-const TOLERANCE: Tolerance = Tolerance { pixel_threshold: 8, max_differing: 0.001 };
+/// Golden tolerance (FLIP): a mean error of at most 0.02 and at most 0.15 at the 99.99th
+/// percentile (all but the worst 29 of 640 × 448 pixels). Charts are drawn on the CPU by plotters
+/// and ab_glyph, the same bytes every run; the slack is for another platform's libm and
+/// rasteriser rounding an edge's coverage differently. Measured here (`cargo test --release
+/// --test it -- --ignored measure_flip_charts --nocapture`): every non-white pixel moved by up to
+/// ±4 levels reaches a mean of 0.018 and 0.10 at p99.99; the two heat-map goldens, blessed before
+/// a last-bit change in their colours, differ from today's by one level on 13–18 % of the pixels:
+/// mean 0.008, p99.99 0.032. Broken charts (tolerance.rs proves each fails): the page 20 levels
+/// darker, mean ≥ 0.24; a curve 20 levels darker, p99.99 ≥ 0.25; the design-point markers
+/// removed (≈ 110–140 px), p99.99 ≥ 0.84; a curve moved by one pixel, p99.99 ≥ 0.47.
+pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.02, percentile: 0.9999, at_percentile: 0.15 };
 
 /// Goldens are smaller than the default size to keep the repository light.
-const GOLDEN_SIZE: (u32, u32) = (640, 448);
+pub(crate) const GOLDEN_SIZE: (u32, u32) = (640, 448);
 
 fn design(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("designs").join(format!("{name}.yaml"))
@@ -29,7 +35,7 @@ fn subject(name: &str) -> Arc<Subject> {
     cache.entry(name.to_string()).or_insert_with(|| Arc::new(Subject::load(&design(name)).unwrap())).clone()
 }
 
-fn input(name: &str, baseline: Option<&str>) -> PlotInput {
+pub(crate) fn input(name: &str, baseline: Option<&str>) -> PlotInput {
     PlotInput::new(subject(name), baseline.map(subject))
 }
 

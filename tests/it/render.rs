@@ -10,43 +10,47 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 use wishbone::imgdiff::Tolerance;
-use wishbone::render::{encode_png, Renderer, SHADERS};
+use wishbone::render::{encode_png, AdapterChoice, Renderer, SHADERS};
 use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetric, View};
 
-/// Golden tolerance: a channel difference above 24 makes a pixel differ, and 0.1 % of the pixels
-/// (307 of 640 × 480) may differ. On one machine and backend the renders are byte-identical (tested
-/// below); the slack is for other CPUs and Mesa builds, where antialiased silhouette and grid-line
-/// pixels move by a few levels. Measured here, the same scenes through GL (llvmpipe) instead of
-/// Vulkan (lavapipe) differ in at most 2 pixels beyond 24 (largest channel difference 37), while
-/// changing only the caption under one picture made 3766 pixels differ.
-const TOLERANCE: Tolerance = Tolerance { pixel_threshold: 24, max_differing: 0.001 };
+/// Golden tolerance (FLIP): a mean error of at most 0.002 and at most 0.1 at the 99.99th
+/// percentile (all but the worst 31 of 640 × 480 pixels). On one machine and backend the renders
+/// are byte-identical (tested below); the slack is for other CPUs and Mesa builds. Measured here
+/// (`cargo test --release --test it -- --ignored measure_flip --nocapture`): the same scenes
+/// through GL (llvmpipe) instead of Vulkan (lavapipe) reach a mean of 0.00041 and 0.026 at
+/// p99.99 (max 0.11); a second run, 0. Broken pictures (tolerance.rs proves each fails): the page
+/// 20 levels darker, mean 0.24; every part 20 levels darker, mean ≥ 0.0045 and p99.99 ≥ 0.37;
+/// the camera turned 1°, mean ≥ 0.08; one marker or ball joint removed (30–180 px), mean
+/// 0.0001–0.0005, which only the percentile sees: p99.99 0.14–0.90.
+pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.002, percentile: 0.9999, at_percentile: 0.1 };
 
-const W: u32 = 640;
-const H: u32 = 480;
+pub(crate) const W: u32 = 640;
+pub(crate) const H: u32 = 480;
 
-fn design(name: &str) -> PathBuf {
+pub(crate) fn design(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)
 }
 
-/// One device for every render test in the process.
-fn renderer() -> &'static Renderer {
+/// One device for every render test in the process: the CPU adapter (lavapipe), so that a machine
+/// with a GPU compares like with like.
+pub(crate) fn renderer() -> &'static Renderer {
     static R: OnceLock<Renderer> = OnceLock::new();
     R.get_or_init(|| {
         if std::env::var_os("WGPU_BACKEND").is_none() {
             // Pinned before the first instance is made; nothing else in the tests reads it.
             std::env::set_var("WGPU_BACKEND", "vulkan");
         }
-        Renderer::new().unwrap_or_else(|e| panic!("{e}"))
+        Renderer::with_choice(AdapterChoice::Cpu).unwrap_or_else(|e| panic!("{e}"))
     })
 }
 
-enum Mode {
+pub(crate) enum Mode {
     Pose { travel: f64, rack: f64, mirror: bool },
     Ghost,
     Surface(SurfaceMetric),
 }
 
-fn scene(file: &str, mode: &Mode) -> Scene {
+pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
     let (d, c) = wishbone::load(&design(file)).unwrap();
     match mode {
         Mode::Pose { travel, rack, mirror } => {
@@ -64,7 +68,7 @@ fn draw(file: &str, mode: &Mode, view: View) -> image::RgbaImage {
     renderer().render(&s, &cam, W, H).unwrap()
 }
 
-const DESIGN: Mode = Mode::Pose { travel: 0.0, rack: 0.0, mirror: false };
+pub(crate) const DESIGN: Mode = Mode::Pose { travel: 0.0, rack: 0.0, mirror: false };
 
 #[test]
 fn render_front() {
@@ -139,6 +143,7 @@ fn wishbone() -> Command {
     if std::env::var_os("WGPU_BACKEND").is_none() {
         c.env("WGPU_BACKEND", "vulkan");
     }
+    c.env("WISHBONE_ADAPTER", "cpu");
     c
 }
 
@@ -226,19 +231,39 @@ fn diff_command_exit_statuses() {
     let (code, stdout, _) = diff(&[&p("a.png"), &p("a.png")], &[]);
     assert_eq!(code, Some(0));
     assert_eq!(stdout.lines().count(), 1);
+    assert!(stdout.starts_with("match: FLIP mean 0.000000"), "{stdout}");
 
-    // 20 of 2400 pixels (0.83 %) differ: outside the default 0.1 %, inside 1 %.
+    // --metric pixel: 20 of 2400 pixels (0.83 %) differ: outside the default 0.1 %, inside 1 %.
     let out = p("d.png");
-    let (code, stdout, _) = diff(&[&p("a.png"), &p("b.png")], &["--diff-out", out.to_str().unwrap()]);
+    let (code, stdout, _) = diff(&[&p("a.png"), &p("b.png")], &["--metric", "pixel", "--diff-out", out.to_str().unwrap()]);
     assert_eq!(code, Some(1));
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
     assert!(stdout.contains("20 of 2400 pixels differ"), "{stdout}");
     assert_eq!(image::open(&out).unwrap().to_rgba8().get_pixel(0, 0), &image::Rgba([230, 20, 20, 255]));
-    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/1%"]).0, Some(0));
-    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "255"]).0, Some(0));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--metric", "pixel", "--tolerance", "8/1%"]).0, Some(0));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--metric", "pixel", "--tolerance", "255"]).0, Some(0));
+
+    // FLIP, the default: a red streak of 20 px is far over the renders' p99.99 bound, and the
+    // diff image is the error map (bright on the streak, dark elsewhere).
+    let (code, stdout, _) = diff(&[&p("a.png"), &p("b.png")], &["--diff-out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(stdout.starts_with("differ: FLIP mean") && stdout.contains("p99.99"), "{stdout}");
+    let map = image::open(&out).unwrap().to_rgba8();
+    let luma = |x, y| map.get_pixel(x, y).0[..3].iter().map(|&c| c as u32).sum::<u32>();
+    assert!(luma(5, 0) > 200 && luma(50, 30) < 40, "{} {}", luma(5, 0), luma(50, 30));
+    // Within a looser FLIP bound; a mean bound alone (the streak barely moves the mean).
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "mean=0.5,p99=1"]).0, Some(0));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "mean=0.1"]).0, Some(0));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "mean=0.0001"]).0, Some(1));
     // Without --diff-out the diff image goes beside ACTUAL.
     assert_eq!(diff(&[&p("a.png"), &p("b.png")], &[]).0, Some(1));
     assert!(p("b.diff.png").exists());
+    // A tolerance in the other metric's form is bad input, naming the flag.
+    for (metric, tol) in [("flip", "8/0.1%"), ("pixel", "mean=0.1"), ("flip", "mean=2")] {
+        let (code, _, stderr) = diff(&[&p("a.png"), &p("b.png")], &["--metric", metric, "--tolerance", tol]);
+        assert_eq!(code, Some(2), "{metric} {tol}: {stderr}");
+        assert!(stderr.contains("--tolerance"), "{stderr}");
+    }
 
     for (args, why) in [
         (vec![p("a.png"), p("tall.png")], "differ in size"),
@@ -250,5 +275,5 @@ fn diff_command_exit_statuses() {
         assert_eq!(code, Some(2), "{stderr}");
         assert!(stderr.contains(why), "{stderr}");
     }
-    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--tolerance", "8/300%"]).0, Some(2));
+    assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--metric", "pixel", "--tolerance", "8/300%"]).0, Some(2));
 }

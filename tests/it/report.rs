@@ -371,9 +371,8 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
 // --- reports/ -------------------------------------------------------------------------------
 
 /// Renders and charts may differ by a few anti-aliased pixels on another CPU or Mesa build: the
-/// render goldens' tolerance (a channel over 24 levels on at most 0.1 % of the pixels; see
-/// tests/it/render.rs for the measurement behind it).
-const REPORT_TOLERANCE: Tolerance = Tolerance { pixel_threshold: 24, max_differing: 0.001 };
+/// render goldens' FLIP tolerance (see tests/it/render.rs for the measurement behind it).
+const REPORT_TOLERANCE: Tolerance = crate::render::TOLERANCE;
 
 fn committed_reports() -> Vec<(String, PathBuf)> {
     let mut v: Vec<(String, PathBuf)> = std::fs::read_dir(root().join("designs"))
@@ -406,7 +405,7 @@ fn committed_reports_are_current() {
             let (a, b) = (committed.join(f), fresh.join(f));
             if f.ends_with(".png") {
                 let (ea, eb) = (image::open(&a).unwrap().to_rgba8(), image::open(&b).unwrap().to_rgba8());
-                let c = compare(&ea, &eb, &REPORT_TOLERANCE).unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
+                let (c, _) = compare(&ea, &eb, &REPORT_TOLERANCE).unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
                 assert!(c.within, "reports/{stem}/{f} is not current ({}); run {regenerate}", c.summary(&REPORT_TOLERANCE));
             } else if f == "index.html" {
                 assert!(

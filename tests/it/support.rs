@@ -76,3 +76,22 @@ pub fn stderr(o: &Output) -> String {
 pub fn sample_yaml() -> String {
     std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
 }
+
+/// Whether this run is under CI (`CI` set, and not `false` or `0`).
+pub fn on_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// Skips the calling test for `reason`, visibly: a `SKIPPED <test>: <reason>` line in the plain
+/// `cargo test` output. Under CI a skip is a failure.
+///
+/// Why a direct write: libtest captures what `println!`/`eprintln!` print in a passing test (it
+/// swaps the macros' output), and it has no run-time "ignored"; a write to the process's stderr
+/// handle is not captured, so the line shows in every run, beside the `ok` the harness reports.
+pub fn skip(reason: &str) {
+    let thread = std::thread::current();
+    let test = thread.name().unwrap_or("a test");
+    assert!(!on_ci(), "{test} cannot run under CI: {reason}");
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {reason}");
+}
