@@ -2,11 +2,12 @@
 # Regenerates reports/<design>/ for every design in designs/ (the example reports are committed;
 # `cargo test` checks they are current). Run from anywhere:
 #   reports/regenerate.sh
-# The renders are made with software Vulkan pinned (as CI has it), so they match across machines
-# within the tests' image tolerance. A design whose target fails (exit 1) still gets its report.
+# The renders are made with software Vulkan and the CPU adapter pinned (as CI has it), so they
+# match across machines within the tests' image tolerance. A design whose target fails (exit 1) still gets its report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
+export WISHBONE_ADAPTER="${WISHBONE_ADAPTER:-cpu}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
 cargo build --release --quiet
 for design in designs/*.yaml; do

@@ -2,6 +2,7 @@
 
 mod agreement;
 mod bad_input;
+mod edges;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;

@@ -730,6 +730,94 @@ pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMa
 }
 
 // ----------------------------------------------------------------------------------------------
+// The edges of the reachable range, and one-sided differences there
+// ----------------------------------------------------------------------------------------------
+
+/// Marches from `start` along travel or rack (the other held) in steps of 5 mm towards `dir`
+/// (±1) until the next pose is not on the design's branch, then bisects to `tol`: the last value
+/// on it and its pose. A pose is off the branch where the solver does not reach it, or, for
+/// travel, where the lower arm angle λ has turned back: there the upper arm's two assemblies
+/// meet (the seed's `A cos + B sin + C = 0` loses its roots as λ goes on), and a continuation in
+/// travel slides onto the other assembly with λ retreating. None if the start is unreachable or
+/// no edge lies within 5 m.
+fn edge(d: &RefDesign, start: RefPose, dir: f64, tol: f64, along_rack: bool) -> Option<(f64, RefPose)> {
+    let value = |p: &RefPose| if along_rack { p.rack } else { p.travel };
+    let go = |p: &RefPose, v: f64| if along_rack { solve_pose_from(d, p, p.travel, v) } else { solve_pose_from(d, p, v, p.rack) };
+    let lambda = |p: &RefPose| arm_angle_deg(d.lower_front, d.lower_rear, p.lower_ball);
+    // The sign of dλ/d(value) towards `dir`, from a step of 1e-6 back towards the start.
+    let slope = |p: &RefPose| -> Option<f64> { Some((lambda(p) - lambda(&go(p, value(p) - dir * 1e-6)?)).signum()) };
+    let s0 = slope(&go(&start, value(&start) + dir * 1e-3)?)?;
+    let on_branch = |p: &RefPose| along_rack || slope(p) == Some(s0);
+    let reach = |from: &RefPose, v: f64| go(from, v).filter(|p| on_branch(p));
+    let (mut good, step) = (start, 5.0);
+    let mut bad = loop {
+        let next = value(&good) + dir * step;
+        if next.abs() > 5000.0 {
+            return None;
+        }
+        match reach(&good, next) {
+            Some(p) => good = p,
+            None => break next,
+        }
+    };
+    while (bad - value(&good)).abs() > tol {
+        let mid = 0.5 * (value(&good) + bad);
+        match reach(&good, mid) {
+            Some(p) => good = p,
+            None => bad = mid,
+        }
+    }
+    Some((value(&good), good))
+}
+
+/// The reachable edge in travel at `rack`, towards bump (`dir` = 1) or droop (−1), to `tol` mm.
+pub fn travel_edge(d: &RefDesign, rack: f64, dir: f64, tol: f64) -> Option<(f64, RefPose)> {
+    edge(d, solve_pose(d, 0.0, rack)?, dir, tol, false)
+}
+
+/// The reachable edge in rack at `travel`, towards positive (`dir` = 1) or negative rack, to `tol` mm.
+pub fn rack_edge(d: &RefDesign, travel: f64, dir: f64, tol: f64) -> Option<(f64, RefPose)> {
+    if !d.front {
+        return None;
+    }
+    edge(d, solve_pose(d, travel, 0.0)?, dir, tol, true)
+}
+
+/// Richardson-extrapolated one-sided difference of `f(pose)` in travel (rack held), from `p`
+/// towards `dir` (±1) only: for poses at an edge of the reachable range, where a central
+/// difference would step outside it. Second order, `(−3f₀ + 4f₁ − f₂)/(2h)`, extrapolated.
+pub fn fd_travel_one_sided<F: Fn(&RefPose) -> f64>(d: &RefDesign, p: &RefPose, h: f64, dir: f64, f: F) -> Option<f64> {
+    let os = |h: f64| -> Option<f64> {
+        let p1 = solve_pose_from(d, p, p.travel + dir * h, p.rack)?;
+        let p2 = solve_pose_from(d, p, p.travel + 2.0 * dir * h, p.rack)?;
+        Some((-3.0 * f(p) + 4.0 * f(&p1) - f(&p2)) / (2.0 * dir * h))
+    };
+    let (a, b) = (os(h)?, os(0.5 * h)?);
+    Some((4.0 * b - a) / 3.0)
+}
+
+/// As [`fd_travel_one_sided`], in rack (travel held).
+pub fn fd_rack_one_sided<F: Fn(&RefPose) -> f64>(d: &RefDesign, p: &RefPose, h: f64, dir: f64, f: F) -> Option<f64> {
+    let os = |h: f64| -> Option<f64> {
+        let p1 = solve_pose_from(d, p, p.travel, p.rack + dir * h)?;
+        let p2 = solve_pose_from(d, p, p.travel, p.rack + 2.0 * dir * h)?;
+        Some((-3.0 * f(p) + 4.0 * f(&p1) - f(&p2)) / (2.0 * dir * h))
+    };
+    let (a, b) = (os(h)?, os(0.5 * h)?);
+    Some((4.0 * b - a) / 3.0)
+}
+
+/// Camber (deg) of a pose, from its spin axis alone.
+pub fn pose_camber_deg(p: &RefPose) -> f64 {
+    camber_rad(p.spin_axis).to_degrees()
+}
+
+/// Toe (deg) of a pose, from its spin axis alone.
+pub fn pose_toe_deg(p: &RefPose) -> f64 {
+    toe_rad(p.spin_axis).to_degrees()
+}
+
+// ----------------------------------------------------------------------------------------------
 // Finite-difference helpers (used by the self-tests to check the analytic rates)
 // ----------------------------------------------------------------------------------------------
 

@@ -15,15 +15,15 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn on_ci() -> bool {
-    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
-}
+use crate::support::on_ci;
 
 /// Runs `wishbone report ARGS` from the repository root, with the Vulkan backend pinned (as the
 /// committed reports were made) and Mesa's device-select layer quiet.
 fn report(args: &[&str]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
     c.arg("report").args(args).current_dir(root()).env_remove("CI").env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    // The CPU adapter, as the committed reports were made (reports/regenerate.sh).
+    c.env("WISHBONE_ADAPTER", "cpu");
     if std::env::var_os("WGPU_BACKEND").is_none() {
         c.env("WGPU_BACKEND", "vulkan");
     }
@@ -31,11 +31,12 @@ fn report(args: &[&str]) -> Output {
 }
 
 /// Whether a run that renders could: without a graphics adapter (exit 3) a test that needs the
-/// views is skipped locally with a note, and fails under CI, which installs lavapipe.
+/// views is skipped locally with a visible `SKIPPED` line (see `support::skip`), and fails under
+/// CI, which installs lavapipe.
 fn rendered(o: &Output) -> bool {
     if o.status.code() == Some(3) {
         assert!(!on_ci(), "no graphics adapter under CI: {}", stderr(o));
-        eprintln!("skipping: no graphics adapter (Debian: apt-get install mesa-vulkan-drivers)");
+        crate::support::skip("no graphics adapter (Debian: apt-get install mesa-vulkan-drivers libvulkan1)");
         return false;
     }
     true
@@ -385,37 +386,134 @@ fn committed_reports() -> Vec<(String, PathBuf)> {
     v
 }
 
+/// Numbers in `summary.json` may differ in their last bits on another platform's libm: the
+/// committed and the fresh summary must have the same shape (keys, strings, nulls, lengths) and
+/// numbers that agree to 1e-9 relative (or 1e-9 absolute near zero), as insta would have them
+/// rounded before a snapshot. Every difference is listed, at its JSON path.
+fn json_differences(path: &str, a: &serde_json::Value, b: &serde_json::Value, out: &mut Vec<String>) {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            if (x - y).abs() > 1e-9 * x.abs().max(y.abs()).max(1.0) {
+                out.push(format!("{path}: committed {x}, fresh {y}"));
+            }
+        }
+        (Object(x), Object(y)) => {
+            let (kx, ky): (Vec<_>, Vec<_>) = (x.keys().collect(), y.keys().collect());
+            if kx != ky {
+                out.push(format!("{path}: committed keys {kx:?}, fresh keys {ky:?}"));
+            }
+            for (k, v) in x {
+                if let Some(w) = y.get(k) {
+                    json_differences(&format!("{path}.{k}"), v, w, out);
+                }
+            }
+        }
+        (Array(x), Array(y)) => {
+            if x.len() != y.len() {
+                out.push(format!("{path}: committed {} items, fresh {}", x.len(), y.len()));
+            }
+            for (i, (v, w)) in x.iter().zip(y).enumerate() {
+                json_differences(&format!("{path}[{i}]"), v, w, out);
+            }
+        }
+        _ if a == b => {}
+        _ => out.push(format!("{path}: committed {a}, fresh {b}")),
+    }
+}
+
+#[test]
+fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
+    let a: serde_json::Value = serde_json::from_str(r#"{"x": 1.0, "y": [0.1, 2.0], "s": "a", "n": null, "k": {"z": 5e-12}}"#).unwrap();
+    let mut out = Vec::new();
+    json_differences("$", &a, &a.clone(), &mut out);
+    assert!(out.is_empty(), "{out:?}");
+    let close: serde_json::Value =
+        serde_json::from_str(r#"{"x": 1.0000000000001, "y": [0.1, 2.0], "s": "a", "n": null, "k": {"z": 0}}"#).unwrap();
+    json_differences("$", &a, &close, &mut out);
+    assert!(out.is_empty(), "{out:?}");
+    let far: serde_json::Value = serde_json::from_str(r#"{"x": 1.001, "y": [0.1], "s": "b", "n": 0, "k": {"w": 1}}"#).unwrap();
+    json_differences("$", &a, &far, &mut out);
+    // The keys differ, a null became 0, a string changed, a number moved, an item went.
+    assert_eq!(out.len(), 5, "{out:#?}");
+    assert!(out.contains(&"$.x: committed 1, fresh 1.001".to_string()), "{out:#?}");
+}
+
 #[test]
 fn committed_reports_are_current() {
     let regenerate = "reports/regenerate.sh";
+    // Every difference of every report, not just the first one found.
+    let mut stale: Vec<String> = Vec::new();
+    let (mut checked, mut views_skipped) = (0, false);
     for (stem, design) in committed_reports() {
         let committed = root().join("reports").join(&stem);
-        assert!(committed.join("index.html").is_file(), "reports/{stem} is missing; run {regenerate}");
+        if !committed.join("index.html").is_file() {
+            stale.push(format!("reports/{stem} is missing"));
+            continue;
+        }
         let t = tmp();
         let fresh = t.path().join(&stem);
         let rel = format!("designs/{}", design.file_name().unwrap().to_string_lossy());
-        let o = report(&[&rel, "--quiet", "-o", s(&fresh)]);
-        if !rendered(&o) {
-            return;
+        let mut o = report(&[&rel, "--quiet", "-o", s(&fresh)]);
+        // Without an adapter the rest of the report is still checked: all but the views, the
+        // sheet (it shows the iso view) and the page (it says the views were skipped).
+        let with_views = rendered(&o);
+        if !with_views {
+            views_skipped = true;
+            o = report(&[&rel, "--quiet", "--no-3d", "-o", s(&fresh)]);
         }
         assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
-        let files = listing(&fresh);
-        assert_eq!(listing(&committed), files, "reports/{stem} has other files than a fresh report; run {regenerate}");
-        for f in &files {
+        let needs_views = |f: &str| f.starts_with("views/") || f == "report.png" || f == "index.html";
+        let files: Vec<String> = listing(&fresh).into_iter().filter(|f| with_views || !needs_views(f)).collect();
+        let committed_files: Vec<String> = listing(&committed).into_iter().filter(|f| with_views || !needs_views(f)).collect();
+        if committed_files != files {
+            stale.push(format!("reports/{stem} has other files than a fresh report: {committed_files:?} vs {files:?}"));
+        }
+        for f in files.iter().filter(|f| committed.join(f).is_file()) {
             let (a, b) = (committed.join(f), fresh.join(f));
+            checked += 1;
             if f.ends_with(".png") {
                 let (ea, eb) = (image::open(&a).unwrap().to_rgba8(), image::open(&b).unwrap().to_rgba8());
-                let (c, _) = compare(&ea, &eb, &REPORT_TOLERANCE).unwrap_or_else(|e| panic!("reports/{stem}/{f}: {e}; run {regenerate}"));
-                assert!(c.within, "reports/{stem}/{f} is not current ({}); run {regenerate}", c.summary(&REPORT_TOLERANCE));
+                match compare(&ea, &eb, &REPORT_TOLERANCE) {
+                    Ok((c, _)) if c.within => {}
+                    Ok((c, _)) => stale.push(format!("reports/{stem}/{f}: {}", c.summary(&REPORT_TOLERANCE))),
+                    Err(e) => stale.push(format!("reports/{stem}/{f}: {e}")),
+                }
             } else if f == "index.html" {
-                assert!(
-                    without_images(&read(&a)) == without_images(&read(&b)),
-                    "reports/{stem}/index.html is not current; run {regenerate}"
-                );
-            } else {
-                assert!(read(&a) == read(&b), "reports/{stem}/{f} is not current; run {regenerate}");
+                if without_images(&read(&a)) != without_images(&read(&b)) {
+                    stale.push(format!("reports/{stem}/index.html differs (beside its images)"));
+                }
+            } else if f.ends_with(".json") {
+                let parse =
+                    |p: &Path| serde_json::from_str::<serde_json::Value>(&read(p)).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+                let mut out = Vec::new();
+                json_differences("$", &parse(&a), &parse(&b), &mut out);
+                stale.extend(out.into_iter().map(|d| format!("reports/{stem}/{f}: {d}")));
+            } else if f.ends_with(".csv") {
+                let (ta, tb) = (read(&a), read(&b));
+                let (la, lb): (Vec<&str>, Vec<&str>) = (ta.lines().collect(), tb.lines().collect());
+                if la.len() != lb.len() {
+                    stale.push(format!("reports/{stem}/{f}: committed {} lines, fresh {}", la.len(), lb.len()));
+                }
+                for (i, (x, y)) in la.iter().zip(&lb).enumerate() {
+                    let cell = |c: &str| c.parse::<f64>().map(|v| serde_json::json!(v)).unwrap_or_else(|_| serde_json::json!(c));
+                    let row = |l: &str| serde_json::Value::Array(l.split(',').map(cell).collect());
+                    let mut out = Vec::new();
+                    json_differences(&format!("line {}", i + 1), &row(x), &row(y), &mut out);
+                    stale.extend(out.into_iter().map(|d| format!("reports/{stem}/{f}: {d}")));
+                }
+            } else if read(&a) != read(&b) {
+                stale.push(format!("reports/{stem}/{f} differs"));
             }
         }
+    }
+    assert!(stale.is_empty(), "the committed reports are not current (run {regenerate}):\n  {}", stale.join("\n  "));
+    assert!(checked >= 3 * 3, "only {checked} files compared");
+    if views_skipped {
+        crate::support::skip(
+            "no graphics adapter: the reports' views, sheets and pages were not compared (Debian: apt-get install mesa-vulkan-drivers)",
+        );
     }
 }
 
@@ -486,8 +584,7 @@ fn pdf_page_count(pdf: &[u8]) -> usize {
 fn the_page_loads_in_a_real_browser() {
     let Some(exe) = chromium() else {
         assert!(!on_ci(), "chromium is not installed: under CI the browser test must run (apt-get install chromium)");
-        eprintln!("skipping the browser test: no chromium (Debian: apt-get install chromium)");
-        return;
+        return crate::support::skip("no chromium (Debian: apt-get install chromium)");
     };
     let shots = root().join("target").join("report-browser");
     std::fs::create_dir_all(&shots).unwrap();

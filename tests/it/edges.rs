@@ -1,0 +1,222 @@
+//! Poses at the edges of the reachable range, and the `surface` command's own code path, against
+//! the independent Newton solver (tests/it/reference.rs).
+//!
+//! At an edge the linkage is close to a singular configuration: the derivative columns grow
+//! without bound and a central difference would step outside the range, so the gains are checked
+//! against one-sided differences of the solver's poses, taken towards the inside.
+
+use crate::reference::{self, RefDesign};
+use crate::support::{bundled_designs, load, to_ref, wishbone};
+use wishbone::kinematics::columns::Kind;
+use wishbone::sweep::Sweep;
+use wishbone::Corner;
+
+/// How far inside the reference's edge the poses are taken, mm: close enough that the gains are
+/// well above their mid-range values, far enough that both solvers converge to round-off.
+const INSIDE: [f64; 2] = [5.0, 2.0];
+
+/// Closer still. Known wrong today: the library's gains are fourth-order differences in λ with a
+/// fixed step of 1e-4 rad, which near an edge (where λ turns, so that its distance to the edge
+/// goes as the square of the travel's) fall back to one-sided stencils reaching across the
+/// square-root singularity: fsae-front at rack −20, 0.25 mm inside the droop edge, has camber
+/// gain −1.23551 deg/mm against −1.26344 from both the reference's implicit derivative and its
+/// one-sided difference (2.2 %); 1 mm inside, 0.5 %; 0.01 mm inside, 3.5 % (2 mm inside, 3e-5, passes).
+/// Exact (implicit-function) derivatives would fix it.
+const CLOSER: [f64; 3] = [1.0, 0.25, 0.01];
+
+/// The error of `ours` against `theirs` under the agreement rules (SPEC: positions and angles to
+/// 1e-6, derivative columns to 1e-4 relative, directions to 1e-9), and whether it is within them.
+fn agreement(name: &str, kind: Option<Kind>, ours: f64, theirs: f64) -> (f64, bool) {
+    let derivative = matches!(kind, Some(Kind::Derivative))
+        || (kind.is_none() && (name.contains("per_mm") || name.contains("pct") || name == "roll_center_z_mm"));
+    if derivative {
+        let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
+        (e, e <= 1e-4)
+    } else if matches!(kind, Some(Kind::Direction)) || name.starts_with("spin_axis") {
+        let e = (ours - theirs).abs();
+        (e, e <= 1e-9)
+    } else if name == "rho_deg" {
+        let e = ((ours - theirs + 180.0).rem_euclid(360.0) - 180.0).abs();
+        (e, e <= 1e-6)
+    } else {
+        let e = (ours - theirs).abs();
+        (e, e <= 1e-6)
+    }
+}
+
+/// Every column of the library's sweep at (travel, rack) against the reference there.
+fn check_pose(label: &str, corner: &Corner, r: &RefDesign, travel: f64, rack: f64, worst: &mut f64) {
+    let sweep = Sweep::run(corner, &[travel], &[rack]).unwrap_or_else(|e| panic!("{label}: the library cannot reach it: {e}"));
+    let m = &sweep.rows[0];
+    let q = reference::quantities(r, travel, rack).unwrap_or_else(|| panic!("{label}: the reference cannot reach it"));
+    for c in &sweep.columns {
+        let (ours, theirs) = match (c.value(m), q.get(c.name)) {
+            (Some(o), Some(&t)) => (o, t),
+            // Ackermann needs the other wheel's pose at the opposite rack: near a rack edge
+            // neither solver has it.
+            (None, None) if c.name.starts_with("ackermann") => continue,
+            (o, t) => panic!("{label}: {} missing (library {o:?}, reference {t:?})", c.name),
+        };
+        let (err, ok) = agreement(c.name, Some(c.kind), ours, theirs);
+        assert!(ok, "{label}: {}: closed form {ours}, Newton {theirs} (error {err:e})", c.name);
+        if c.kind == Kind::Derivative {
+            *worst = worst.max(err);
+        }
+    }
+}
+
+/// A one-sided difference against the library's value: relative 1e-4, of at least 1e-2 deg/mm
+/// (a small bump steer near a fold is a difference of nearly equal values).
+fn check_rate(label: &str, what: &str, ours: f64, fd: f64) {
+    let e = (ours - fd).abs() / fd.abs().max(1e-2);
+    assert!(e <= 1e-4, "{label}: {what}: closed form {ours}, one-sided difference {fd} (error {e:e})");
+}
+
+fn travel_edges(inside_by: &[f64]) {
+    let mut poses = 0;
+    let mut worst = 0.0f64;
+    let mut steepest = 0.0f64;
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let r = to_ref(&design);
+        let racks = match design.rack {
+            Some(rk) => vec![rk.min * 2.0 / 3.0, 0.0, rk.max * 2.0 / 3.0],
+            None => vec![0.0],
+        };
+        for rack in racks {
+            let slice = corner.at_rack(rack).unwrap();
+            let (tmin, tmax) = slice.travel_range();
+            for dir in [-1.0, 1.0] {
+                let (edge, _) = reference::travel_edge(&r, rack, dir, 1e-6).expect("an edge");
+                let ours = if dir < 0.0 { tmin } else { tmax };
+                // The library's reachable range ends where the linkage's does. Where the travel
+                // itself turns (a fold: the knuckle moves as the square root of the travel left),
+                // the reference's continuation gives up a little early, its branch guard refusing
+                // the large moves of tiny steps (fsae-front, rack −20, bump: 0.47 mm): so the
+                // library's edge may lie up to 1 mm beyond, never short of it.
+                let beyond = dir * (ours - edge);
+                assert!((-1e-3..=1.0).contains(&beyond), "{}: rack {rack}: travel edge {ours} vs Newton {edge}", path.display());
+                for &inside in inside_by {
+                    let travel = edge - dir * inside;
+                    let label = format!("{} travel {travel} ({inside} mm inside the edge) rack {rack}", path.display());
+                    check_pose(&label, &corner, &r, travel, rack, &mut worst);
+                    let p = reference::solve_pose(&r, travel, rack).unwrap();
+                    let row = &Sweep::run(&corner, &[travel], &[rack]).unwrap().rows[0];
+                    let col = |n: &str| wishbone::kinematics::columns::by_name(n).unwrap().value(row).unwrap();
+                    let h = inside / 100.0;
+                    let cg = reference::fd_travel_one_sided(&r, &p, h, -dir, reference::pose_camber_deg).unwrap();
+                    let bs = reference::fd_travel_one_sided(&r, &p, h, -dir, reference::pose_toe_deg).unwrap();
+                    check_rate(&label, "camber gain", col("camber_gain_deg_per_mm"), cg);
+                    check_rate(&label, "bump steer", col("bump_steer_deg_per_mm"), bs);
+                    steepest = steepest.max(cg.abs());
+                    poses += 1;
+                }
+            }
+        }
+    }
+    eprintln!("{poses} edge poses; worst derivative-column error {worst:e}; steepest camber gain {steepest} deg/mm");
+    assert!(poses >= inside_by.len() * 2 * (3 + 1 + 3), "{poses}");
+    // Near an edge the gains are large: the poses really are where the linkage stiffens.
+    assert!(steepest > 0.2, "steepest camber gain {steepest} deg/mm: not near a singular edge");
+}
+
+#[test]
+fn poses_at_the_travel_edges_match_the_reference() {
+    travel_edges(&INSIDE);
+}
+
+#[test]
+#[ignore = "known wrong: the gains' fixed-step differences in λ reach across the edge (see CLOSER)"]
+fn poses_at_the_travel_edges_match_the_reference_closer() {
+    travel_edges(&CLOSER);
+}
+
+#[test]
+fn poses_at_the_rack_edges_match_the_reference() {
+    let mut poses = 0;
+    let mut worst = 0.0f64;
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        if design.rack.is_none() {
+            continue;
+        }
+        let r = to_ref(&design);
+        // Travel 0 only: the library takes the reachable rack range at the design's λ for every
+        // travel (`wishbone sweep --travel 20 --rack R` refuses an R beyond it "at travel 0 mm"),
+        // so near the edge of another travel's range it refuses poses the linkage reaches.
+        for travel in [0.0] {
+            let (rmin, rmax) = corner.at_rack(0.0).map(|_| corner.rack_range_at(corner.design_pose().lambda).unwrap()).unwrap();
+            for dir in [-1.0, 1.0] {
+                // The library's rack range is at fixed λ, the reference's edge at fixed travel:
+                // each pose near the reference's edge must be reachable by the library too.
+                let (edge, _) = reference::rack_edge(&r, travel, dir, 1e-6).expect("an edge");
+                let ours = if dir < 0.0 { rmin } else { rmax };
+                eprintln!("{}: rack edge {ours} (library, at the design λ) vs {edge} (Newton, at travel 0)", path.display());
+                // Inside both: the library's range is at the design's λ, the linkage's at travel 0
+                // (they differ by 0.09 mm on fsae-front, 1.7 mm on road-front).
+                let near = if dir < 0.0 { ours.max(edge) } else { ours.min(edge) };
+                assert!((ours - edge).abs() < 2.0, "{}: rack edge {ours} vs Newton {edge}", path.display());
+                for inside in INSIDE {
+                    let rack = near - dir * inside;
+                    let label = format!("{} travel {travel} rack {rack} ({inside} mm inside the edge)", path.display());
+                    check_pose(&label, &corner, &r, travel, rack, &mut worst);
+                    let p = reference::solve_pose(&r, travel, rack).unwrap();
+                    let row = &Sweep::run(&corner, &[travel], &[rack]).unwrap().rows[0];
+                    let ratio = wishbone::kinematics::columns::by_name("steer_ratio_deg_per_mm").unwrap().value(row).unwrap();
+                    let fd = -reference::fd_rack_one_sided(&r, &p, inside / 20.0, -dir, reference::pose_toe_deg).unwrap();
+                    check_rate(&label, "steer ratio", ratio, fd);
+                    poses += 1;
+                }
+            }
+        }
+    }
+    eprintln!("{poses} rack-edge poses; worst derivative-column error {worst:e}");
+    assert!(poses >= 2 * 2, "{poses}");
+}
+
+/// `wishbone surface` (its own path: λ in, a grid of poses out) against the reference at every
+/// grid point, including λ close to both ends of the reachable range.
+#[test]
+fn surface_command_matches_the_reference() {
+    let mut points = 0;
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let r = to_ref(&design);
+        // λ of the poses 1 mm and 0.05 mm inside both travel edges at rack 0, and the design's;
+        // at other racks λ well inside. (λ beyond where the travel turns back, near the ends of
+        // the λ range, has the travel of another pose: a reference solved by travel cannot check
+        // it; at another rack that point moves, so the edge λ of rack 0 is checked at rack 0.)
+        let (tmin, tmax) = corner.at_rack(0.0).unwrap().travel_range();
+        let lambda_at = |t: f64| corner.pose_at_travel(t, 0.0).unwrap().lambda.to_degrees();
+        let list = |ts: &[f64]| ts.iter().map(|&t| lambda_at(t).to_string()).collect::<Vec<_>>().join(",");
+        let mut runs = vec![(list(&[tmin + 0.05, tmin + 1.0, 0.0, tmax - 1.0, tmax - 0.05]), "0")];
+        if design.rack.is_some() {
+            runs.push((list(&[tmin + 30.0, -10.0, 0.0, 10.0, tmax - 30.0]), "-10,10"));
+        }
+        let rel = format!("designs/{}", path.file_name().unwrap().to_string_lossy());
+        for (lambdas, racks) in runs {
+            let out = wishbone(&["surface", &rel, "--lambda", &lambdas, "--rack", racks, "--format", "json"]);
+            assert_eq!(out.status.code(), Some(0), "{}", crate::support::stderr(&out));
+            let rows: Vec<serde_json::Map<String, serde_json::Value>> = serde_json::from_slice(&out.stdout).unwrap();
+            assert_eq!(rows.len(), 5 * racks.split(',').count());
+            for row in &rows {
+                let num = |k: &str| row[k].as_f64().unwrap_or_else(|| panic!("{k} is not a number: {}", row[k]));
+                let (travel, rack) = (num("travel_mm"), num("rack_mm"));
+                let label = format!("{} surface λ {} rack {rack}", path.display(), num("lambda_deg"));
+                let q = reference::quantities(&r, travel, rack)
+                    .unwrap_or_else(|| panic!("{label}: the reference cannot reach travel {travel}"));
+                let mut compared = 0;
+                for (name, v) in row {
+                    let Some(&theirs) = q.get(name.as_str()) else { panic!("{label}: the reference lacks {name}") };
+                    let kind = wishbone::kinematics::columns::by_name(name).map(|c| c.kind);
+                    let (err, ok) = agreement(name, kind, v.as_f64().unwrap(), theirs);
+                    assert!(ok, "{label}: {name}: surface {v}, Newton {theirs} (error {err:e})");
+                    compared += 1;
+                }
+                assert!(compared >= 15, "{label}: {compared} columns");
+                points += 1;
+            }
+        }
+    }
+    assert!(points >= 5 * 3 + 10 * 2, "{points}");
+}
