@@ -64,18 +64,61 @@ fn a_missing_file_is_exit_2_naming_it() {
     assert!(stderr(&out).contains("designs/nope.yaml: cannot read the design file"), "{}", stderr(&out));
 }
 
+/// The two numbers of "reachable range A … B" in `message` (units stripped).
+fn range_in(message: &str) -> (f64, f64) {
+    let rest = message.split("reachable range ").nth(1).unwrap_or_else(|| panic!("no range in: {message}"));
+    let num = |t: &str| -> f64 {
+        t.trim().trim_end_matches(|c: char| !c.is_ascii_digit()).parse().unwrap_or_else(|_| panic!("`{t}` in: {message}"))
+    };
+    let mut parts = rest.split('…');
+    let lo = num(parts.next().unwrap());
+    let hi = num(parts.next().unwrap().split_whitespace().next().unwrap());
+    (lo, hi)
+}
+
+/// The reachable ranges the messages give, against the independent solver's edges.
 #[test]
 fn unreachable_poses_give_the_reachable_range() {
+    use crate::reference;
+    let (design, _) = crate::support::load(&crate::support::root().join("designs/fsae-front.yaml"));
+    let r = crate::support::to_ref(&design);
+    let (t_lo, p_lo) = reference::travel_edge(&r, 0.0, -1.0, 1e-7).unwrap();
+    let (t_hi, p_hi) = reference::travel_edge(&r, 0.0, 1.0, 1e-7).unwrap();
+
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--travel", "0,400"]);
     assert_eq!(out.status.code(), Some(2));
     let e = stderr(&out);
-    assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range -306.") && e.contains("… 325."), "{e}");
+    assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range"), "{e}");
+    let (lo, hi) = range_in(&e);
+    // Printed to 0.001 mm; the reference's continuation may stop up to 1 mm short of an edge
+    // where the motion folds (0.11 mm at droop, 0.11 at bump here; see edges.rs), never beyond.
+    assert!((-1e-3..=1.0).contains(&(t_lo - lo)) && (-1e-3..=1.0).contains(&(hi - t_hi)), "{e}: Newton {t_lo} … {t_hi}");
+
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--rack", "200"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("rack 200 mm is outside the reachable range -57.7"), "{}", stderr(&out));
+    let e = stderr(&out);
+    assert!(e.contains("rack 200 mm is outside the reachable range") && e.ends_with("mm at travel 0 mm\n"), "{e}");
+    let (lo, hi) = range_in(&e);
+    let (r_lo, _) = reference::rack_edge(&r, 0.0, -1.0, 1e-7).unwrap();
+    let (r_hi, _) = reference::rack_edge(&r, 0.0, 1.0, 1e-7).unwrap();
+    // The program's range is at the design's λ (the message says travel 0): 0.06 and 0.09 mm
+    // from the linkage's edges at travel 0 on this design. Noted as a defect; bounded here.
+    assert!((lo - r_lo).abs() <= 0.1 && (hi - r_hi).abs() <= 0.1, "{e}: Newton at travel 0: {r_lo} … {r_hi}");
+
     let out = wishbone(&["surface", "designs/fsae-front.yaml", "--lambda", "0,170"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("λ = 170° at rack 0 mm is outside the reachable range"), "{}", stderr(&out));
+    let e = stderr(&out);
+    assert!(e.contains("λ = 170° at rack 0 mm is outside the reachable range"), "{e}");
+    let (lo, hi) = range_in(&e);
+    // λ at the reference's travel edges lies inside the printed range. At droop the λ edge is the
+    // travel edge (λ turns there: 0.054° apart for the reference's 0.11 mm short stop); at bump
+    // the travel peaks at λ ≈ 69° and falls again up to the λ edge, which no solver in travel
+    // reaches, so only the droop end is compared.
+    let lambda = |p: &reference::RefPose| reference::quantities(&r, p.travel, p.rack).unwrap()["lambda_deg"];
+    let (l_lo, l_hi) = (lambda(&p_lo), lambda(&p_hi));
+    assert!(lo < l_lo && l_hi < hi, "{e}: Newton λ {l_lo} … {l_hi} at the travel edges");
+    assert!(l_lo - lo <= 0.1, "{e}: Newton λ {l_lo} at the droop edge");
+
     let out = wishbone(&["sweep", "designs/fsae-rear.yaml", "--rack", "5"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("a rear corner has no rack"), "{}", stderr(&out));

@@ -59,7 +59,11 @@ fn check_lengths(design: &Design, corner: &Corner, p: &Pose) -> Result<(), TestC
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    // A perturbed design that does not parse or assemble is a reject (`prop_assume!`), not a
+    // silent pass: proptest counts rejects and fails the test when they pass `max_global_rejects`.
+    // Perturbations of ±15 mm leave the sample assembling nearly always (measured: none of 500
+    // rejected, `perturbations_mostly_assemble` below); a quarter of the cases is the bound.
+    #![proptest_config(ProptestConfig { cases: 96, max_global_rejects: 24, ..ProptestConfig::default() })]
 
     /// Link lengths hold to 1e-9 mm at every reachable pose, over the whole reachable λ range.
     #[test]
@@ -69,12 +73,19 @@ proptest! {
         fr in prop::collection::vec(0.0..=1.0f64, 6),
     ) {
         let yaml = perturbed(&d);
-        let Ok(design) = Design::parse(&yaml, "perturbed.yaml") else { return Ok(()) };
-        let Ok(corner) = Corner::new(&design) else { return Ok(()) };
+        let design = Design::parse(&yaml, "perturbed.yaml");
+        prop_assume!(design.is_ok(), "does not parse: {}", design.unwrap_err());
+        let design = design.unwrap();
+        let corner = Corner::new(&design);
+        prop_assume!(corner.is_ok(), "does not assemble: {}", corner.unwrap_err());
+        let corner = corner.unwrap();
         let (rmin, rmax) = corner.rack_range_at(corner.design_pose().lambda).unwrap();
         for (a, b) in fl.iter().zip(&fr) {
             let rack = rmin + (rmax - rmin) * b;
-            let Some((lo, hi)) = corner.lambda_range(rack) else { continue };
+            // Every rack of the range at the design λ reaches that λ, so a λ range exists.
+            let range = corner.lambda_range(rack);
+            prop_assert!(range.is_some(), "no λ range at rack {rack} of {rmin} … {rmax}");
+            let (lo, hi) = range.unwrap();
             let lambda = lo + (hi - lo) * a;
             let pose = corner.pose(lambda, rack).unwrap();
             check_lengths(&design, &corner, &pose)?;
@@ -87,6 +98,26 @@ proptest! {
             check_lengths(&design, &corner, &pose)?;
         }
     }
+}
+
+/// The reject bound above is meaningful only if rejects are rare: count them over a fixed,
+/// deterministic set of perturbations of the same size.
+#[test]
+fn perturbations_mostly_assemble() {
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as Real / (1u64 << 53) as Real * 30.0 - 15.0
+    };
+    let (mut rejected, n) = (0, 500);
+    for _ in 0..n {
+        let d: [Real; 24] = std::array::from_fn(|_| next());
+        let ok = Design::parse(&perturbed(&d), "perturbed.yaml").ok().is_some_and(|design| Corner::new(&design).is_ok());
+        rejected += (!ok) as usize;
+    }
+    assert!(rejected * 8 <= n, "{rejected} of {n} perturbed designs do not assemble: the property test's 24-reject bound would fail");
 }
 
 fn parallelogram(camber: Real, toe: Real) -> String {
