@@ -926,9 +926,42 @@ mod tests {
         let (design, corner) = fsae();
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
         let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions { mirror: true, ..Default::default() });
+        // Not `scene.bounds()` against each part's own box (the union holds them by construction):
+        // every vertex the renderer draws must lie in its part's box and the scene's, and each
+        // box must be tight (within 2 % of its diagonal plus 1 mm of the vertices it holds, and a
+        // tube's radius: its box takes in a sphere at each end, its drawing stops at flat caps).
         let b = scene.bounds();
+        let point_box = |p: &Point3| {
+            let mut a = Aabb::empty();
+            a.add(p);
+            a
+        };
         for p in &scene.parts {
-            assert!(b.contains(&p.bounds(), 1e-9), "{:?} outside the scene bounds", p.kind);
+            let mut v = Vec::new();
+            crate::render::tessellate::tessellate(p, &mut v);
+            assert!(!v.is_empty(), "{:?} draws nothing", p.kind);
+            let (pb, mut drawn) = (p.bounds(), Aabb::empty());
+            for q in &v {
+                let x = Point3::new(q.position[0] as Real, q.position[1] as Real, q.position[2] as Real);
+                assert!(pb.contains(&point_box(&x), 1e-3), "{:?}: vertex {x} outside its box {pb:?}", p.kind);
+                assert!(b.contains(&point_box(&x), 1e-3), "{:?}: vertex {x} outside the scene bounds", p.kind);
+                drawn.add(&x);
+            }
+            let caps = match &p.shape {
+                Shape::Tube { radius, .. } | Shape::Cone { radius, .. } => *radius,
+                _ => 0.0,
+            };
+            let slack = caps + 0.02 * pb.diagonal() + 1.0;
+            assert!(drawn.contains(&pb, slack), "{:?}: box {pb:?} is loose about what is drawn {drawn:?}", p.kind);
+        }
+        // And the design's own points, which no part's box was made from.
+        let h = &design.hardpoints;
+        for x in [h.upper_front, h.upper_rear, h.upper_ball, h.lower_front, h.lower_rear, h.lower_ball, h.tie_rod_inner, h.tie_rod_outer] {
+            assert!(b.contains(&point_box(&x), 1e-9), "hardpoint {x} outside the scene bounds");
+        }
+        let w = design.wheel.center;
+        for x in [w + Vector3::z() * design.wheel.radius, w - Vector3::z() * design.wheel.radius] {
+            assert!(b.contains(&point_box(&x), 1.0), "the tyre at {x} is outside the scene bounds");
         }
         // The wheel reaches the ground and the mirror reaches the right side.
         assert!((b.min.z - scene.ground_z).abs() < 20.0);
@@ -948,21 +981,6 @@ mod tests {
         ] {
             assert!(scene.parts.iter().any(|p| p.kind == kind), "no {kind:?}");
         }
-    }
-
-    #[test]
-    fn roll_centre_marker_is_on_the_centreline() {
-        let (design, corner) = fsae();
-        let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
-        let m = corner.metrics(&pose);
-        let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
-        let rc = scene.parts.iter().find_map(|p| match (&p.shape, p.color == palette::ROLL_CENTER) {
-            (Shape::Sphere { center, .. }, true) => Some(*center),
-            _ => None,
-        });
-        let rc = rc.expect("a roll-centre marker");
-        assert_eq!(rc.y, 0.0);
-        assert!((rc.z - (m.contact.z + m.roll_center_z_mm)).abs() < 1e-9);
     }
 
     #[test]

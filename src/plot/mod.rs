@@ -466,8 +466,15 @@ mod tests {
         assert_eq!(Chart::from_name("nope"), None);
     }
 
+    /// The embedded font is registered under the family the charts ask for: text gets a size (a
+    /// family plotters cannot find is an error from `box_size`, and a title would be dropped).
     #[test]
-    fn embedded_font_parses() {
+    fn embedded_font_measures_text() {
+        use plotters::style::{FontDesc, FontFamily, FontStyle};
         style::ensure_font();
+        let font = FontDesc::new(FontFamily::Name(style::FAMILY), 20.0, FontStyle::Normal);
+        let (w, h) = font.box_size("Camber gain").expect("the embedded font measures text");
+        let (w1, _) = font.box_size("C").unwrap();
+        assert!(w > 5 * w1 && (10..=40).contains(&h), "{w}×{h} px (one glyph {w1} px wide)");
     }
 }

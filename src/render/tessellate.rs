@@ -256,33 +256,60 @@ mod tests {
     use super::*;
     use crate::scene::PartKind;
 
-    /// Closed shapes face outward: every triangle's winding normal points away from the centre.
+    /// Closed shapes face outward: every triangle's winding normal points away from the inside of
+    /// the shape (from a point inside it near the triangle to the triangle's centroid). This does
+    /// not trust the vertex normals: `tri_c` orients each triangle by them, so a shape whose normals
+    /// pointed inward would wind inward and still agree with its own normals.
     #[test]
     fn closed_shapes_wind_outward() {
         let c = Point3::new(10.0, 20.0, 30.0);
         let axis = UnitVector3::new_normalize(Vector3::new(0.1, 1.0, 0.05));
+        let plate = [c + Vector3::x() * 50.0, c + Vector3::y() * 50.0, c - Vector3::x() * 50.0 - Vector3::y() * 5.0];
+        let (tyre_r, tyre_ri) = (228.0, 160.0);
         let shapes = [
             Shape::Sphere { center: c, radius: 5.0 },
             Shape::Cuboid { center: c, half: Vector3::new(1.0, 2.0, 3.0) },
             Shape::Tube { a: c - Vector3::x() * 10.0, b: c + Vector3::x() * 10.0, radius: 2.0 },
-            Shape::Tyre { center: c, axis, radius: 228.0, inner_radius: 160.0, width: 180.0 },
-            Shape::Plate {
-                corners: [c + Vector3::x() * 50.0, c + Vector3::y() * 50.0, c - Vector3::x() * 50.0 - Vector3::y() * 5.0],
-                thickness: 4.0,
-            },
+            Shape::Cone { base: c - Vector3::z() * 10.0, tip: c + Vector3::z() * 10.0, radius: 4.0 },
+            Shape::Tyre { center: c, axis, radius: tyre_r, inner_radius: tyre_ri, width: 180.0 },
+            Shape::Plate { corners: plate, thickness: 4.0 },
         ];
         for shape in shapes {
+            assert!(closed(&shape), "{shape:?}");
+            // A point inside the shape near `g`: the centre of a convex shape; for the tyre (an
+            // annulus swept round the axis), the centre of its cross-section nearest `g`.
+            let inside = |g: &Point3| -> Point3 {
+                match &shape {
+                    Shape::Tyre { .. } => {
+                        let a = axis.into_inner();
+                        let radial = ((g - c) - a * (g - c).dot(&a)).normalize();
+                        c + radial * ((tyre_r + tyre_ri) / 2.0)
+                    }
+                    Shape::Plate { corners, .. } => Point3::from((corners[0].coords + corners[1].coords + corners[2].coords) / 3.0),
+                    _ => c,
+                }
+            };
             let part = Part { kind: PartKind::Marker, shape: shape.clone(), color: [1.0; 4] };
             let mut v = Vec::new();
             tessellate(&part, &mut v);
             assert!(!v.is_empty() && v.len() % 3 == 0);
+            let mut faced = 0;
             for t in v.chunks(3) {
-                let p: Vec<Vector3> =
-                    t.iter().map(|q| Vector3::new(q.position[0] as Real, q.position[1] as Real, q.position[2] as Real)).collect();
+                let p: Vec<Point3> =
+                    t.iter().map(|q| Point3::new(q.position[0] as Real, q.position[1] as Real, q.position[2] as Real)).collect();
                 let face = (p[1] - p[0]).cross(&(p[2] - p[0]));
+                if face.norm() < 1e-9 {
+                    continue;
+                }
+                let g = Point3::from((p[0].coords + p[1].coords + p[2].coords) / 3.0);
+                let out = g - inside(&g);
+                assert!(face.normalize().dot(&out.normalize()) > 0.0, "{shape:?}: a triangle at {g} faces inward");
+                // The shading normals agree with the faces too.
                 let n = Vector3::new(t[0].normal[0] as Real, t[0].normal[1] as Real, t[0].normal[2] as Real);
-                assert!(face.norm() < 1e-9 || face.dot(&n) >= -1e-6, "{shape:?}: inward triangle");
+                assert!(face.dot(&n) >= -1e-6, "{shape:?}: a triangle's normal opposes its face");
+                faced += 1;
             }
+            assert!(faced * 10 >= v.len() / 3 * 9, "{shape:?}: only {faced} of {} triangles are not degenerate", v.len() / 3);
         }
     }
 }

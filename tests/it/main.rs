@@ -12,6 +12,7 @@ mod properties;
 mod reference;
 mod render;
 mod report;
+mod scene;
 mod tolerance;
 #[allow(dead_code)]
 mod support;
