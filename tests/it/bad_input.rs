@@ -90,9 +90,9 @@ fn unreachable_poses_give_the_reachable_range() {
     let e = stderr(&out);
     assert!(e.contains("travel 400 mm at rack 0 mm is outside the reachable range"), "{e}");
     let (lo, hi) = range_in(&e);
-    // Printed to 0.001 mm; the reference's continuation may stop up to 1 mm short of an edge
+    // Printed to 0.001 mm; the reference's continuation may stop a little short of an edge
     // where the motion folds (0.11 mm at droop, 0.11 at bump here; see edges.rs), never beyond.
-    assert!((-1e-3..=1.0).contains(&(t_lo - lo)) && (-1e-3..=1.0).contains(&(hi - t_hi)), "{e}: Newton {t_lo} … {t_hi}");
+    assert!((-1e-3..=0.25).contains(&(t_lo - lo)) && (-1e-3..=0.25).contains(&(hi - t_hi)), "{e}: Newton {t_lo} … {t_hi}");
 
     let out = wishbone(&["sweep", "designs/fsae-front.yaml", "--rack", "200"]);
     assert_eq!(out.status.code(), Some(2));
