@@ -13,6 +13,6 @@ mod reference;
 mod render;
 mod report;
 mod scene;
-mod tolerance;
 #[allow(dead_code)]
 mod support;
+mod tolerance;

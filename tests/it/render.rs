@@ -3,7 +3,8 @@
 //!
 //! The renders need a graphics adapter; without a GPU, Mesa's lavapipe (Debian:
 //! `mesa-vulkan-drivers`). The backend is pinned to Vulkan (unless `WGPU_BACKEND` says otherwise)
-//! so that the pixels are the ones the goldens were blessed with.
+//! and the adapter to the CPU one (`AdapterChoice::Cpu`, `WISHBONE_ADAPTER=cpu` for the binary),
+//! so that the pixels are the ones the goldens were blessed with, on a machine with a GPU too.
 
 use crate::golden;
 use std::path::{Path, PathBuf};
