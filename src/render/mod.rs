@@ -166,7 +166,7 @@ impl Renderer {
     /// Opens a device: the backends in `WGPU_BACKEND` if set, else Vulkan, then GL; only a CPU
     /// adapter when `WISHBONE_ADAPTER=cpu` (see [`AdapterChoice::from_env`]).
     pub fn new() -> Result<Renderer, RenderError> {
-        let choice = AdapterChoice::from_env().map_err(|v| RenderError::Choice(v))?;
+        let choice = AdapterChoice::from_env().map_err(RenderError::Choice)?;
         Renderer::with_choice(choice)
     }
 
