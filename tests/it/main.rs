@@ -3,6 +3,7 @@
 mod actuation;
 mod agreement;
 mod bad_input;
+mod edges;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;
@@ -17,5 +18,7 @@ mod reference_roll;
 mod render;
 mod report;
 mod roll;
+mod scene;
 #[allow(dead_code)]
 mod support;
+mod tolerance;

@@ -76,3 +76,62 @@ pub fn stderr(o: &Output) -> String {
 pub fn sample_yaml() -> String {
     std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
 }
+
+/// Whether this run is under CI (`CI` set, and not `false` or `0`).
+pub fn on_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
+}
+
+/// Skips the calling test for `reason`, visibly: a `SKIPPED <test>: <reason>` line in the plain
+/// `cargo test` output. Under CI a skip is a failure.
+///
+/// Why a direct write: libtest captures what `println!`/`eprintln!` print in a passing test (it
+/// swaps the macros' output), and it has no run-time "ignored"; a write to the process's stderr
+/// handle is not captured, so the line shows in every run, beside the `ok` the harness reports.
+pub fn skip(reason: &str) {
+    let thread = std::thread::current();
+    let test = thread.name().unwrap_or("a test");
+    assert!(!on_ci(), "{test} cannot run under CI: {reason}");
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {reason}");
+}
+
+/// A design's text without its `actuation` section (and the targets on its columns).
+pub fn without_actuation(yaml: &str) -> String {
+    const ACTUATION_COLUMNS: [&str; 7] =
+        ["rocker_deg", "damper_length", "damper_compression", "motion_ratio", "wheel_rate", "ride_rate", "ride_frequency"];
+    let mut out = String::new();
+    let mut skipping = false;
+    for line in yaml.lines() {
+        if line.starts_with("  ") && ACTUATION_COLUMNS.iter().any(|c| line.trim_start().starts_with(c)) {
+            continue;
+        }
+        if line.starts_with("actuation:") {
+            skipping = true;
+            continue;
+        }
+        if skipping && !line.starts_with(' ') && !line.starts_with('#') && !line.is_empty() {
+            skipping = false;
+        }
+        if !skipping {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Every bundled design's linkage without its spring and damper (for the tests whose reference
+/// solves the arms, knuckle and tie rod alone; `actuation.rs` checks the rocker's own edges): the
+/// path it came from, the design and its corner.
+pub fn bundled_linkages() -> Vec<(PathBuf, Design, Corner)> {
+    bundled_designs()
+        .into_iter()
+        .map(|p| {
+            let text = without_actuation(&std::fs::read_to_string(&p).unwrap());
+            let d = Design::parse(&text, &p.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
+            let c = Corner::new(&d).unwrap_or_else(|e| panic!("{e}"));
+            (p, d, c)
+        })
+        .collect()
+}
