@@ -75,35 +75,37 @@ pub enum Command {
     Check(CheckArgs),
     /// Every SPEC §3 column at each (rack, travel) pose, rows ordered by rack then travel.
     #[command(
-        after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
+        after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 \\\n      -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
     )]
     Sweep(SweepArgs),
     /// The axle in roll (SPEC §6): the corner and its mirror in equal and opposite travel, one row per (rack, roll angle).
     #[command(
-        after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
+        after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 \\\n      -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
     )]
     Roll(RollArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
-    #[command(after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack -30:30:121 -o surface.csv")]
+    #[command(
+        after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack \\\n      -30:30:121 -o surface.csv"
+    )]
     Surface(SurfaceArgs),
     /// One 2D chart of a corner (PNG or SVG by the extension of -o); --list names every chart.
     #[command(
-        after_help = "Examples:\n  wishbone plot --list\n  wishbone plot designs/fsae-front.yaml --chart camber -o camber.png\n  wishbone plot designs/fsae-front.yaml --chart steer-angle --baseline designs/road-front.yaml -o steer.svg"
+        after_help = "Examples:\n  wishbone plot --list\n  wishbone plot designs/fsae-front.yaml --chart camber -o camber.png\n  wishbone plot designs/fsae-front.yaml --chart steer-angle \\\n      --baseline designs/road-front.yaml -o steer.svg"
     )]
     Plot(PlotArgs),
     /// A headless 3D picture of the linkage (wgpu; software Vulkan works): PNG.
     #[command(
-        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --roll 2 -o roll.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
+        after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 \\\n      --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --roll 2 \\\n      -o roll.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 \\\n      -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
     )]
     Render(RenderArgs),
     /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
     #[command(
-        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance mean=0.002,p99.99=0.1 --diff-out flip.png\n  wishbone diff expected.png actual.png --metric pixel --tolerance 8/0.1%\nWith --metric flip (the default) each pixel gets NVIDIA's FLIP error (0-1, how visible the change is) and TOLERANCE is mean=M,pQ=E: the mean error at most M and the error at the Q-th percentile at most E (default mean=0.002,p99.99=0.1, the renders' golden tolerance); the diff image is the FLIP error map.\nWith --metric pixel, TOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255); the images match when at most FRACTION of the pixels differ (0.001 or 0.1%; default 8/0.1%)."
+        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance mean=0.002,p99.99=0.1 \\\n      --diff-out flip.png\n  wishbone diff expected.png actual.png --metric pixel --tolerance 8/0.1%\nWith --metric flip (the default) each pixel gets NVIDIA's FLIP error (0-1, how visible the change is) and TOLERANCE is mean=M,pQ=E: the mean error at most M and the error at the Q-th percentile at most E (default mean=0.002,p99.99=0.1, the renders' golden tolerance); the diff image is the FLIP error map.\nWith --metric pixel, TOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255); the images match when at most FRACTION of the pixels differ (0.001 or 0.1%; default 8/0.1%)."
     )]
     Diff(DiffArgs),
     /// The design report: a self-contained index.html, a one-page report.png, summary.json, sweep.csv and every image.
     #[command(
-        after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d)."
+        after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml \\\n      --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d)."
     )]
     Report(ReportArgs),
 }

@@ -20,10 +20,11 @@ pub struct TargetResult {
 }
 
 impl TargetResult {
-    /// The value that matters: the one farthest outside the range, or the design value.
+    /// The value that matters: the extreme nearest its limit, or the one farthest beyond it.
     pub fn worst(&self) -> Real {
+        // The extreme with the smaller margin to its limit (a negative margin: outside the range).
         let t = &self.target;
-        if self.min < t.min || (self.max <= t.max && (t.min - self.min).abs() >= (self.max - t.max).abs()) {
+        if self.min - t.min <= t.max - self.max {
             self.min
         } else {
             self.max
@@ -68,4 +69,26 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
             TargetResult { target: t.clone(), min, max, pass, first_out_at_travel }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(min: Real, max: Real, range: (Real, Real)) -> TargetResult {
+        let target = Target { quantity: "toe_deg", scope: TargetScope::Travel, min: range.0, max: range.1 };
+        TargetResult { pass: min >= range.0 && max <= range.1, target, min, max, first_out_at_travel: None }
+    }
+
+    #[test]
+    fn worst_is_the_value_nearest_its_limit() {
+        // Toe over travel in [-0.1, 0.1]: −0.024 … 0 — the −0.024 is 0.076 from its limit, 0 is 0.1 away.
+        assert_eq!(result(-0.024, 0.0, (-0.1, 0.1)).worst(), -0.024);
+        assert_eq!(result(0.0, 0.09, (-0.1, 0.1)).worst(), 0.09);
+        // Outside: the one beyond its limit, the farther beyond when both are.
+        assert_eq!(result(-0.2, 0.05, (-0.1, 0.1)).worst(), -0.2);
+        assert_eq!(result(-0.15, 0.3, (-0.1, 0.1)).worst(), 0.3);
+        // At design (min = max): that value.
+        assert_eq!(result(12.0, 12.0, (0.0, 40.0)).worst(), 12.0);
+    }
 }

@@ -7,6 +7,7 @@ mod edges;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;
+mod help;
 mod hostile;
 mod plot;
 mod properties;
