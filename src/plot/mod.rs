@@ -15,6 +15,7 @@ pub mod scale;
 mod steer;
 pub mod style;
 mod surface;
+pub mod text;
 mod travel;
 
 pub use lines::{Band, LineChart, Series};
@@ -396,7 +397,7 @@ pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError>
     let (bw, bh) = (w * k, h * k);
     let mut buf = vec![255u8; bw as usize * bh as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (bw, bh)).into_drawing_area();
+        let root = text::GlyphText(BitMapBackend::with_buffer(&mut buf, (bw, bh))).into_drawing_area();
         paint(&root, fig, size, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
     let mut out = vec![0u8; w as usize * h as usize * 3];

@@ -25,7 +25,7 @@ const FAIL: RGBColor = RGBColor(190, 30, 30);
 const RULE: RGBColor = RGBColor(200, 200, 200);
 const STRIPE: RGBColor = RGBColor(244, 245, 247);
 
-type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
 
 fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) {
     // Drawing into a memory buffer does not fail; a glyph the font lacks is skipped.
@@ -58,7 +58,7 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
     let row2 = MARGIN + TITLE_H + GAP;
     let charts_top = row2 + ISO_SIZE.1 as i32 + GAP;
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        let root = crate::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         title_block(&root, main, baseline, right);
         if iso.is_none() {
             rect(&root, MARGIN, row2, MARGIN + ISO_SIZE.0 as i32, row2 + ISO_SIZE.1 as i32, STRIPE);

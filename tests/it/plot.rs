@@ -260,3 +260,21 @@ fn cli_bad_requests_exit_2_with_a_reason() {
     }
     assert!(!Path::new(o).exists(), "nothing is written on failure");
 }
+
+/// The numbers people read on the sheet and the charts, drawn through the charts' text path: a
+/// golden that shows (and fails on) glyphs placed without their side bearings ("-0.031 2").
+#[test]
+fn text_strip_golden() {
+    use plotters::prelude::*;
+    wishbone::plot::style::ensure_font();
+    let (w, h) = (520u32, 60u32);
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = wishbone::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
+        let style = TextStyle::from((wishbone::plot::style::FAMILY, 22.0).into_font()).color(&BLACK);
+        root.draw_text("-0.0312  30.10  1111  sha256 1a1b0c11", &style, (8, 18)).unwrap();
+    }
+    let rgb = image::RgbImage::from_raw(w, h, buf).unwrap();
+    let img = image::DynamicImage::ImageRgb8(rgb).to_rgba8();
+    golden::check("plot_text_strip", &img, TOLERANCE);
+}
