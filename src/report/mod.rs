@@ -159,7 +159,14 @@ fn extremes(values: impl Iterator<Item = Real>) -> Option<(Real, Real)> {
 pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&Sweep>) -> Result<Analysis, ReportError> {
     let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), source };
     let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
-    let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)));
+    // Angles are shown continuous with the design value (ρ runs through ±180° on some designs: its
+    // range over the rack is −174 … −186°, not −179.8 … 179.4°).
+    let unwrap = |c: &Column, v: Real| match (c.kind, c.value(&at_design)) {
+        // Whole turns only, so an angle that does not wrap keeps every bit.
+        (columns::Kind::Angle, Some(d)) if (v - d).abs() > 180.0 => v - 360.0 * ((v - d) / 360.0).round(),
+        _ => v,
+    };
+    let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)).map(|v| unwrap(c, v)));
     let quantities = columns::for_features(design.axle, design.features())
         .into_iter()
         .map(|c| Quantity { column: c, design: c.value(&at_design), travel: over(travel, c), rack: rack.and_then(|r| over(r, c)) })
@@ -520,6 +527,22 @@ mod tests {
         assert_eq!(fixed(-0.0001, "deg"), "0.000");
         assert_eq!(fixed(-1.5, "deg"), "-1.500");
         assert_eq!(fixed(12.345, "mm"), "12.35");
+    }
+
+    #[test]
+    fn angle_ranges_are_continuous_with_the_design() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
+        let (design, corner) = crate::load(&path).unwrap();
+        let (travel, rack) = (Sweep::travel(&corner, &design).unwrap(), Sweep::rack(&corner, &design).unwrap().unwrap());
+        let a = analyse(&design, &corner, &travel, Some(&rack)).unwrap();
+        let rho = a.quantity("rho_deg").unwrap();
+        let (d, (lo, hi)) = (rho.design.unwrap(), rho.rack.unwrap());
+        // ρ passes −180° over the rack on this design: shown as one interval through the design value.
+        assert!(lo < -180.0 && lo <= d && d <= hi && hi - lo < 180.0, "ρ over rack {lo} … {hi}, design {d}");
+        // An angle that does not wrap keeps its exact values.
+        let camber = a.quantity("camber_deg").unwrap();
+        let raw = travel.values("camber_deg").unwrap();
+        assert_eq!(camber.travel.unwrap().0, raw.iter().copied().fold(f64::INFINITY, f64::min));
     }
 
     #[test]
