@@ -665,66 +665,9 @@ impl RackSlice<'_> {
             let best = ends.iter().min_by(|x, y| x.1 .0.abs().total_cmp(&y.1 .0.abs())).expect("two ends");
             return Ok(best.1 .1);
         };
-        let (mut a, mut b) = (w[0].0, w[1].0);
-        let (mut fa, mut fb) = (w[0].1 .0, w[1].1 .0);
-        // Brent's method (Brent 1973, as in Numerical Recipes' zbrent).
-        let mut c = a;
-        let mut fc = fa;
-        let mut d = b - a;
-        let mut e = d;
-        for _ in 0..200 {
-            if fb.signum() == fc.signum() {
-                c = a;
-                fc = fa;
-                d = b - a;
-                e = d;
-            }
-            if fc.abs() < fb.abs() {
-                a = b;
-                b = c;
-                c = a;
-                fa = fb;
-                fb = fc;
-                fc = fa;
-            }
-            let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
-            let m = 0.5 * (c - b);
-            if m.abs() <= tol || fb == 0.0 {
-                break;
-            }
-            if e.abs() >= tol && fa.abs() > fb.abs() {
-                let s = fb / fa;
-                let (mut p, mut q);
-                if a == c {
-                    p = 2.0 * m * s;
-                    q = 1.0 - s;
-                } else {
-                    let qq = fa / fc;
-                    let r = fb / fc;
-                    p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                    q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-                }
-                if p > 0.0 {
-                    q = -q;
-                } else {
-                    p = -p;
-                }
-                if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                    e = d;
-                    d = p / q;
-                } else {
-                    d = m;
-                    e = d;
-                }
-            } else {
-                d = m;
-                e = d;
-            }
-            a = b;
-            fa = fb;
-            b += if d.abs() > tol { d } else { tol.copysign(m) };
-            fb = f(b)?.0;
-        }
+        let (a, b) = (w[0].0, w[1].0);
+        let (fa, fb) = (w[0].1 .0, w[1].1 .0);
+        let b = super::roots::brent(a, b, fa, fb, |l| f(l).map(|r| r.0))?;
         self.corner.pose(b, self.rack)
     }
 }

@@ -6,6 +6,7 @@ mod corner;
 pub mod frames;
 mod metrics;
 pub mod roll;
+mod roots;
 pub mod trig;
 
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};

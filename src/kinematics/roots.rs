@@ -1,0 +1,77 @@
+//! One-dimensional root finding on the closed form.
+
+use crate::math::Real;
+
+/// A root of `f` in [a, b] with f(a) = fa and f(b) = fb of opposite signs, by Brent's method
+/// (Brent 1973, as in Numerical Recipes' zbrent) to full precision.
+pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: impl Fn(Real) -> Result<Real, E>) -> Result<Real, E> {
+    let mut c = a;
+    let mut fc = fa;
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 {
+            break;
+        }
+        if e.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = d;
+            }
+        } else {
+            d = m;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b)?;
+    }
+    Ok(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::brent;
+
+    #[test]
+    fn brent_finds_a_root_to_full_precision() {
+        let r = brent(0.0, 2.0, -2.0, 2.0, |x: f64| Ok::<_, ()>(x * x - 2.0)).unwrap();
+        assert!((r - 2f64.sqrt()).abs() <= 4.0 * f64::EPSILON, "{r}");
+    }
+}
