@@ -401,34 +401,8 @@ impl Corner {
         if !self.reachable(lambda0, rack) {
             return None;
         }
-        let edge = |dir: Real| {
-            let step = 1.0_f64.to_radians();
-            let mut good = lambda0;
-            let mut bad = None;
-            let steps = (LAMBDA_SEARCH / step).ceil() as usize;
-            for i in 1..=steps {
-                let x = lambda0 + dir * (i as Real * step).min(LAMBDA_SEARCH);
-                if self.reachable(x, rack) {
-                    good = x;
-                } else {
-                    bad = Some(x);
-                    break;
-                }
-            }
-            let Some(mut bad) = bad else { return good };
-            for _ in 0..80 {
-                let mid = 0.5 * (good + bad);
-                if mid == good || mid == bad {
-                    break;
-                }
-                if self.reachable(mid, rack) {
-                    good = mid;
-                } else {
-                    bad = mid;
-                }
-            }
-            good
-        };
+        let step = 1.0_f64.to_radians();
+        let edge = |dir: Real| super::roots::edge(lambda0, dir, step, LAMBDA_SEARCH, |x| self.reachable(x, rack));
         Some((edge(-1.0), edge(1.0)))
     }
 
@@ -444,34 +418,9 @@ impl Corner {
             return None;
         }
         let limit = 4.0 * self.tie_rod_length + 4.0 * self.steer_radius;
-        let edge = |dir: Real| {
-            // A twentieth of the steering arm, but never more than 400 steps to the limit.
-            let step = (self.steer_radius / 20.0).max(limit / 400.0);
-            let (mut good, mut bad) = (0.0, None);
-            let steps = (limit / step).ceil() as usize;
-            for i in 1..=steps {
-                let x = dir * i as Real * step;
-                if ok(x) {
-                    good = x;
-                } else {
-                    bad = Some(x);
-                    break;
-                }
-            }
-            let Some(mut bad) = bad else { return good };
-            for _ in 0..80 {
-                let mid = 0.5 * (good + bad);
-                if mid == good || mid == bad {
-                    break;
-                }
-                if ok(mid) {
-                    good = mid;
-                } else {
-                    bad = mid;
-                }
-            }
-            good
-        };
+        // A twentieth of the steering arm, but never more than 400 steps to the limit.
+        let step = (self.steer_radius / 20.0).max(limit / 400.0);
+        let edge = |dir: Real| super::roots::edge(0.0, dir, step, limit, ok);
         Some((edge(-1.0), edge(1.0)))
     }
 

@@ -65,9 +65,49 @@ pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: 
     Ok(b)
 }
 
+/// The edge of the interval where `ok` holds, going from `start` (where it holds) in direction
+/// `dir` (±1): stepping by `step` at most `limit` far, then bisecting the first failing step to
+/// full precision. Returns the last point where `ok` holds (`start + dir·limit` if it never fails).
+pub(crate) fn edge(start: Real, dir: Real, step: Real, limit: Real, ok: impl Fn(Real) -> bool) -> Real {
+    let mut good = start;
+    let mut bad = None;
+    let steps = (limit / step).ceil() as usize;
+    for i in 1..=steps {
+        let x = start + dir * (i as Real * step).min(limit);
+        if ok(x) {
+            good = x;
+        } else {
+            bad = Some(x);
+            break;
+        }
+    }
+    let Some(mut bad) = bad else { return good };
+    for _ in 0..80 {
+        let mid = 0.5 * (good + bad);
+        if mid == good || mid == bad {
+            break;
+        }
+        if ok(mid) {
+            good = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    good
+}
+
 #[cfg(test)]
 mod tests {
     use super::brent;
+
+    #[test]
+    fn edge_is_found_to_full_precision() {
+        let e = super::edge(0.0, 1.0, 0.3, 10.0, |x| x <= 2.0_f64.sqrt());
+        assert_eq!(e, 2.0_f64.sqrt());
+        let e = super::edge(1.0, -1.0, 0.25, 5.0, |x| x >= -0.7);
+        assert_eq!(e, -0.7);
+        assert_eq!(super::edge(0.0, 1.0, 0.3, 1.0, |_| true), 1.0, "never fails: the limit");
+    }
 
     #[test]
     fn brent_finds_a_root_to_full_precision() {
