@@ -78,6 +78,9 @@ struct TargetRow {
     value: String,
     worst: String,
     baseline: Option<String>,
+    /// Whether the baseline meets the same target (with `--baseline`).
+    baseline_status: Option<&'static str>,
+    baseline_class: &'static str,
 }
 
 #[derive(Serialize)]
@@ -267,15 +270,21 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                 _ if t.min == t.max => format!("{} {unit}", fixed(t.min, unit)),
                 _ => format!("{} … {} {unit}", fixed(t.min, unit), fixed(t.max, unit)),
             };
-            // The baseline's values over the same scope, for comparison.
-            let baseline = base.map(|b| match b.quantity(t.target.quantity) {
-                None => "—".to_string(),
-                Some(q) => match t.target.scope {
-                    crate::design::TargetScope::Design => q.design.map_or("—".into(), |v| format!("{} {unit}", fixed(v, unit))),
-                    crate::design::TargetScope::Travel => range(q.travel, unit),
-                    crate::design::TargetScope::Rack => range(q.rack, unit),
-                },
+            // The baseline's values over the same scope, for comparison, and whether they meet the
+            // same target (a comparison shows which design fails what).
+            let base_extremes = base.map(|b| {
+                b.quantity(t.target.quantity).and_then(|q| match t.target.scope {
+                    crate::design::TargetScope::Design => q.design.map(|v| (v, v)),
+                    crate::design::TargetScope::Travel => q.travel,
+                    crate::design::TargetScope::Rack => q.rack,
+                })
             });
+            let baseline = base_extremes.map(|e| match e {
+                Some((lo, hi)) if lo == hi => format!("{} {unit}", fixed(lo, unit)).trim_end().to_string(),
+                Some(r) => format!("{} {unit}", range(Some(r), unit)).trim_end().to_string(),
+                None => "—".into(),
+            });
+            let baseline_pass = base_extremes.flatten().map(|(lo, hi)| lo >= t.target.min && hi <= t.target.max);
             TargetRow {
                 status: if t.pass { "PASS" } else { "FAIL" },
                 class: if t.pass { "pass" } else { "fail" },
@@ -286,6 +295,8 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                 value: value.trim_end().to_string(),
                 worst: if any { format!("{} {unit}", fixed(t.worst(), unit)).trim_end().to_string() } else { "—".into() },
                 baseline,
+                baseline_status: baseline_pass.map(|p| if p { "PASS" } else { "FAIL" }),
+                baseline_class: baseline_pass.map_or("", |p| if p { "pass" } else { "fail" }),
             }
         })
         .collect()

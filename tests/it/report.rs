@@ -333,6 +333,18 @@ fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
     assert_eq!(html2.matches("<tr class=\"moved\">").count(), 9);
     assert!(html2.contains("Road car front left (17 in)"));
     assert!(html2.contains("delta changed"), "changed metrics marked");
+    // The baseline is judged by the same targets, with units: the road car's damper (333–447 mm)
+    // is far outside the sample's 170–240 mm limits, and its 40.55 mm scrub just beyond 0 … 40 mm.
+    let targets = &html2[html2.find("<section id=\"targets\"").unwrap()..];
+    let targets = &targets[..targets.find("</section>").unwrap()];
+    let row =
+        |q: &str| targets.lines().find(|l| l.contains(&format!("<code>{q}</code>"))).unwrap_or_else(|| panic!("no {q} row")).to_string();
+    let damper = row("damper_length_mm");
+    assert!(damper.contains("col-baseline\"><span class=\"badge fail\">FAIL</span>") && damper.contains(" mm</td></tr>"), "{damper}");
+    let scrub = row("scrub_radius_mm");
+    assert!(scrub.contains("col-baseline\"><span class=\"badge fail\">FAIL</span> 40.55 mm</td></tr>"), "{scrub}");
+    // The nearly identical baseline of the first comparison passes them.
+    assert!(html.contains("col-baseline\"><span class=\"badge pass\">PASS</span>"), "a baseline pass is marked too");
     // Every chart overlays both designs: the charts differ from the report without a baseline.
     let plain = t.path().join("plain");
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&plain)]);
