@@ -1,11 +1,12 @@
 //! Every quantity of SPEC §3 at a pose, with exactly its definition and sign.
 //!
-//! Derivatives with respect to travel hold the rack: along the seed's λ at fixed rack,
-//! d/dtravel = (d/dλ) / (dW_z/dλ), by fourth-order central differences of the closed form (one-sided
-//! second order at the edge of the reachable range).
+//! Derivatives with respect to travel hold the rack, those with respect to the rack hold the travel:
+//! both exact, from the velocity analysis of the closed form (src/kinematics/velocity.rs), not by
+//! re-solving the pose.
 
 use super::actuation::{ActuationMetrics, PartRates};
 use super::corner::{Corner, Pose, PoseError};
+use super::velocity::{camber_rate_deg, toe_rate_deg};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
 
@@ -96,42 +97,6 @@ pub struct Metrics {
     pub actuation: Option<ActuationMetrics>,
 }
 
-/// Finite-difference weights: (offset in steps, weight); divide by the step.
-const CENTRAL: [(Real, Real); 4] = [(-2.0, 1.0 / 12.0), (-1.0, -8.0 / 12.0), (1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)];
-const FORWARD: [(Real, Real); 3] = [(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)];
-const BACKWARD: [(Real, Real); 3] = [(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)];
-
-/// Poses around a pose along one coordinate, with the weights of a first derivative.
-struct Stencil {
-    poses: Vec<(Real, Pose)>,
-}
-
-impl Stencil {
-    /// Around `x` with step `h`, posing by `at`; falls back to one-sided stencils near an edge.
-    fn new(x: Real, h: Real, at: impl Fn(Real) -> Option<Pose>) -> Option<Stencil> {
-        for scheme in [&CENTRAL[..], &FORWARD[..], &BACKWARD[..]] {
-            let poses: Option<Vec<(Real, Pose)>> = scheme.iter().map(|&(o, w)| at(x + o * h).map(|p| (w / h, p))).collect();
-            if let Some(poses) = poses {
-                return Some(Stencil { poses });
-            }
-        }
-        None
-    }
-
-    fn d(&self, f: impl Fn(&Pose) -> Real) -> Real {
-        self.poses.iter().map(|(w, p)| w * f(p)).sum()
-    }
-
-    fn dv(&self, f: impl Fn(&Pose) -> Vector3) -> Vector3 {
-        self.poses.iter().map(|(w, p)| f(p) * *w).sum()
-    }
-}
-
-/// λ step for travel derivatives (rad) and rack step (mm): small enough that the fourth-order
-/// truncation is far below 1e-8 relative, large enough that rounding is too.
-const H_LAMBDA: Real = 1e-4;
-const H_RACK: Real = 1e-2;
-
 impl Metrics {
     /// The same metrics labelled with the travel that was asked for: W_z is solved to it to the
     /// last bit, but W_z − W_z(design) in floating point may differ from it in the last digits
@@ -149,12 +114,6 @@ impl Corner {
         Ok(self.metrics(&pose).at_travel(travel))
     }
 
-    /// Heading angle (rad, positive to the left) of the left wheel at (travel, rack).
-    fn heading_rad_at(&self, travel: Real, rack: Real) -> Result<Real, PoseError> {
-        let a = self.pose_at_travel(travel, rack)?.spin_axis;
-        Ok(-a.x.atan2(a.y))
-    }
-
     /// Every quantity at a pose.
     pub fn metrics(&self, pose: &Pose) -> Metrics {
         let g = ground(pose, self.radius);
@@ -168,30 +127,22 @@ impl Corner {
         let kp_at_w = pose.lower_ball + k * ((pose.wheel_center.z - pose.lower_ball.z) / k.z);
         let trail = (g.kingpin_ground - g.contact).dot(&g.heading);
 
-        // Along λ, rack held.
-        let along = Stencil::new(pose.lambda, H_LAMBDA, |l| self.pose(l, pose.rack).ok());
-        let p_design = pose.knuckle.inverse_transform_point(&g.contact);
-        let (camber_gain, bump_steer, v_contact, v_wheel) = match &along {
-            Some(s) => {
-                let dz = s.d(|p| p.wheel_center.z);
-                (
-                    s.d(|p| camber_deg(&p.spin_axis)) / dz,
-                    s.d(|p| toe_deg(&p.spin_axis)) / dz,
-                    s.dv(|p| p.knuckle_point(p_design).coords) / dz,
-                    s.dv(|p| p.wheel_center.coords) / dz,
-                )
+        // Exact rates (src/kinematics/velocity.rs): along the travel with the rack held, and along
+        // the rack with the travel held.
+        let rates = self.rates(pose);
+        let a = pose.spin_axis.into_inner();
+        let (camber_gain, bump_steer, v_contact, v_wheel) = match &rates {
+            Some(r) => {
+                let da = r.travel.direction(&a);
+                (camber_rate_deg(&a, &da), toe_rate_deg(&a, &da), r.travel.point(g.contact), r.travel.point(pose.wheel_center))
             }
             None => (0.0, 0.0, Vector3::z(), Vector3::z()),
         };
         let roll_center = g.contact.y * v_contact.y / v_contact.z;
 
         let actuation = self.actuation().zip(pose.actuation).map(|(linkage, at)| {
-            let rates = match &along {
-                Some(s) => {
-                    let dz = s.d(|p| p.wheel_center.z);
-                    let joint = linkage.part_joint0();
-                    PartRates { lambda: 1.0 / dz, tau: s.d(|p| p.tau) / dz, knuckle_joint: s.dv(|p| p.knuckle_point(joint).coords) / dz }
-                }
+            let rates = match &rates {
+                Some(r) => PartRates { lambda: r.travel.lambda, tau: r.travel.tau, knuckle_joint: r.travel.point(at.part_joint) },
                 None => PartRates::default(),
             };
             linkage.metrics(&at, &rates)
@@ -206,20 +157,11 @@ impl Corner {
             _ => (None, None),
         };
 
-        let steer_ratio = (self.axle == Axle::Front).then(|| {
-            // d steer/d rack at fixed travel = ∂s/∂r − ∂s/∂λ · (∂W_z/∂r)/(∂W_z/∂λ).
-            let across = Stencil::new(pose.rack, H_RACK, |r| self.pose(pose.lambda, r).ok());
-            match (&along, across) {
-                (Some(al), Some(ac)) => {
-                    let steer = |p: &Pose| -toe_deg(&p.spin_axis);
-                    ac.d(steer) - al.d(steer) * ac.d(|p| p.wheel_center.z) / al.d(|p| p.wheel_center.z)
-                }
-                _ => 0.0,
-            }
-        });
+        // d steer / d rack at fixed travel, steer = toe(design) − toe.
+        let steer_ratio = (self.axle == Axle::Front).then(|| rates.map_or(0.0, |r| -toe_rate_deg(&a, &r.rack.direction(&a))));
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => self.ackermann_pct(travel, pose.rack, 2.0 * g0.contact.y / v.wheelbase),
+            (Axle::Front, Some(v)) => self.ackermann_pct(pose, travel, 2.0 * g0.contact.y / v.wheelbase),
             _ => None,
         };
 
@@ -261,11 +203,10 @@ impl Corner {
     }
 
     /// v = dP/d travel (rack held) of the knuckle point P that sits at the contact point in `pose`:
-    /// the velocity `roll_center_z_mm` uses, by the same stencil; `None` where λ has no stencil.
+    /// the velocity `roll_center_z_mm` uses, exact (src/kinematics/velocity.rs); `None` where the
+    /// travel does not drive the linkage.
     pub fn contact_velocity(&self, pose: &Pose) -> Option<Vector3> {
-        let s = Stencil::new(pose.lambda, H_LAMBDA, |l| self.pose(l, pose.rack).ok())?;
-        let p_design = pose.knuckle.inverse_transform_point(&ground(pose, self.radius).contact);
-        Some(s.dv(|p| p.knuckle_point(p_design).coords) / s.d(|p| p.wheel_center.z))
+        Some(self.rates(pose)?.travel.point(ground(pose, self.radius).contact))
     }
 
     /// The front-view instant centre from the arm planes (each holds its pivot axis and ball
@@ -289,34 +230,48 @@ impl Corner {
         (ic_z - c.z) * (-c.y) / (ic_y - c.y)
     }
 
-    /// Ackermann % at (travel, rack); `track_over_wheelbase` = 2·C_y(design) / wheelbase.
+    /// Ackermann % at `pose` (at wheel travel `travel`); `track_over_wheelbase` = 2·C_y(design) / wheelbase.
     ///
     /// Steer angles are the wheels' heading change from rack 0 *at the same travel*, so that bump
     /// steer (equal and opposite on the two sides) is not mistaken for steering. The right wheel is
     /// the mirror of the left at −rack, so its steer (positive turning left) is −δ_L(−rack). At
     /// rack 0 the ratio is 0/0 and we give its limit, 100 · δ_L″ / (δ_L′² · track/wheelbase)
-    /// (radians, derivatives along the rack, travel held).
-    fn ackermann_pct(&self, travel: Real, rack: Real, track_over_wheelbase: Real) -> Option<Real> {
-        let straight = self.heading_rad_at(travel, 0.0).ok()?;
-        let steer = |r: Real| self.heading_rad_at(travel, r).ok().map(|h| h - straight);
-        let limit = || {
-            let h = 0.05;
-            let (sp, s0, sm) = (steer(h)?, steer(0.0)?, steer(-h)?);
-            let d1 = (sp - sm) / (2.0 * h);
-            let d2 = (sp - 2.0 * s0 + sm) / (h * h);
+    /// (radians, derivatives along the rack, travel held): δ_L′ is exact, δ_L″ the central
+    /// difference of the exact δ_L′ at ±[`H_ACKERMANN`] (truncation ~(h/r)² ≈ 1e-8 relative).
+    fn ackermann_pct(&self, pose: &Pose, travel: Real, track_over_wheelbase: Real) -> Option<Real> {
+        let rack = pose.rack;
+        let heading = |p: &Pose| {
+            let a = p.spin_axis;
+            -a.x.atan2(a.y)
+        };
+        // d heading / d rack at fixed travel, rad/mm.
+        let slope = |p: &Pose| {
+            let a = p.spin_axis.into_inner();
+            self.rates(p).map(|r| -toe_rate_deg(&a, &r.rack.direction(&a)).to_radians())
+        };
+        let limit = |p0: &Pose| {
+            let h = H_ACKERMANN;
+            let d1 = slope(p0)?;
+            let (pp, pm) = (self.pose_at_travel(travel, h).ok()?, self.pose_at_travel(travel, -h).ok()?);
+            let d2 = (slope(&pp)? - slope(&pm)?) / (2.0 * h);
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
         if rack.abs() < 1e-9 {
-            return limit();
+            return limit(pose);
         }
-        let left = steer(rack)?;
-        let right = -steer(-rack)?;
+        let p0 = self.pose_at_travel(travel, 0.0).ok()?;
+        let straight = heading(&p0);
+        let left = heading(pose) - straight;
+        let right = -(heading(&self.pose_at_travel(travel, -rack).ok()?) - straight);
         let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
         let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;
         if den.abs() < 1e-12 {
-            return limit();
+            return limit(&p0);
         }
         Some(100.0 * (inner - outer) / den)
     }
 }
+
+/// The rack step (mm) of Ackermann's second derivative at rack 0.
+const H_ACKERMANN: Real = 1e-2;

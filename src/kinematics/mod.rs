@@ -7,6 +7,7 @@ pub mod frames;
 mod metrics;
 pub mod roll;
 pub mod trig;
+pub mod velocity;
 
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};
