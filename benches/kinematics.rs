@@ -48,6 +48,27 @@ fn sweep(c: &mut Criterion) {
         let racks = linspace(-30.0, 30.0, 61);
         b.iter(|| Sweep::run(&corner, &[0.0], black_box(&racks)).unwrap())
     });
+    // One pose with every column (exact derivatives; Ackermann's partner poses included), on one
+    // core: the per-pose cost of a sweep.
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("one pose, every column (rack 10)", |b| {
+        let mut i = 0usize;
+        b.iter(|| {
+            i = (i + 1) % travel.len();
+            corner.metrics_at(black_box(travel[i] * 0.1), black_box(10.0)).unwrap()
+        })
+    });
+    g.bench_function("one pose, every column (rack 0)", |b| {
+        let mut i = 0usize;
+        b.iter(|| {
+            i = (i + 1) % travel.len();
+            corner.metrics_at(black_box(travel[i] * 0.1), black_box(0.0)).unwrap()
+        })
+    });
+    g.sample_size(10);
+    let (tt, rr) = (linspace(-30.0, 30.0, 10001), linspace(-20.0, 20.0, 11));
+    g.throughput(Throughput::Elements((tt.len() * rr.len()) as u64));
+    g.bench_function("110011-pose sweep, every column (rayon)", |b| b.iter(|| Sweep::run(&corner, black_box(&tt), &rr).unwrap()));
     g.finish();
 }
 

@@ -68,6 +68,8 @@ struct SliceBounds {
     lambda_hi: Real,
     wz_lo: Real,
     wz_hi: Real,
+    /// W_z at the design λ (NaN where unreachable at this rack).
+    wz_design: Real,
 }
 
 /// A memo of slice bounds keyed by the rack's bits; a clone starts empty.
@@ -313,15 +315,10 @@ impl Corner {
 
     /// Stage 2: the knuckle at `rack` for the arms `arms`; `None` where the tie rod cannot reach.
     pub fn knuckle(&self, arms: &ArmPose, rack: Real) -> Option<Pose> {
-        let (t, radial) = self.steering_radial(arms, rack)?;
+        let (t, radial, knuckle) = self.knuckle_motion(arms, rack)?;
+        let rotation = knuckle.rotation;
         let rho = 2.0 * t.atan();
         let wct = arms.ko + radial * self.steer_radius;
-        let k = arms.kingpin.into_inner();
-        let tc = knuckle_axes(&k, &radial);
-        // Design → pose: p ↦ KO + TC·TC0ᵀ (p − KO0).
-        let rotation = Rotation3::from_matrix_unchecked(tc * self.tc0.transpose());
-        let translation = arms.ko.coords - rotation * self.ko0.coords;
-        let knuckle = KnuckleMotion::from_parts(Translation3::from(translation), rotation);
         // A pose where the rod cannot reach the rocker is outside the reachable range.
         let actuation = match &self.actuation {
             Some(l) => Some(l.solve(arms.lambda, arms.tau, &knuckle)?),
@@ -342,6 +339,26 @@ impl Corner {
             knuckle,
             actuation,
         })
+    }
+
+    /// ρ(λ, rack) as t = tan(ρ/2), the unit steering radius and the knuckle's motion from design.
+    fn knuckle_motion(&self, arms: &ArmPose, rack: Real) -> Option<(Real, Vector3, KnuckleMotion)> {
+        let (t, radial) = self.steering_radial(arms, rack)?;
+        let k = arms.kingpin.into_inner();
+        let tc = knuckle_axes(&k, &radial);
+        // Design → pose: p ↦ KO + TC·TC0ᵀ (p − KO0).
+        let rotation = Rotation3::from_matrix_unchecked(tc * self.tc0.transpose());
+        let translation = arms.ko.coords - rotation * self.ko0.coords;
+        Some((t, radial, KnuckleMotion::from_parts(Translation3::from(translation), rotation)))
+    }
+
+    /// W_z at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the pose (ρ, the
+    /// spin axis, the actuation): the travel solver's objective. NaN where the closed form has no
+    /// root.
+    fn wheel_z(&self, lambda: Real, rack: Real) -> Real {
+        self.try_arms(lambda)
+            .and_then(|a| self.knuckle_motion(&a, rack))
+            .map_or(Real::NAN, |(_, _, knuckle)| (knuckle * self.wheel_center0).z)
     }
 
     /// ρ(λ, rack) as t = tan(ρ/2), and the unit steering radius (WCT − KO)/r in the vehicle frame.
@@ -506,7 +523,15 @@ impl Corner {
                 b
             }
         };
-        Ok(RackSlice { corner: self, rack, lambda_lo: b.lambda_lo, lambda_hi: b.lambda_hi, wz_lo: b.wz_lo, wz_hi: b.wz_hi })
+        Ok(RackSlice {
+            corner: self,
+            rack,
+            lambda_lo: b.lambda_lo,
+            lambda_hi: b.lambda_hi,
+            wz_lo: b.wz_lo,
+            wz_hi: b.wz_hi,
+            wz_design: b.wz_design,
+        })
     }
 
     fn slice_bounds(&self, rack: Real) -> Result<SliceBounds, PoseError> {
@@ -599,7 +624,8 @@ impl Corner {
             [a, b, x1, x2, prev.0].into_iter().filter(|&l| wz(l).is_finite()).fold(prev.0, |best, l| if g(l) > g(best) { l } else { best })
         };
         let (a, b) = (walk(lo), walk(hi));
-        Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b) })
+        let wz_design = self.wheel_z(self.design_pose.lambda, rack);
+        Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b), wz_design })
     }
 
     /// The pose at wheel travel `travel` (W_z − W_z at design, mm) and `rack`.
@@ -623,6 +649,7 @@ pub struct RackSlice<'a> {
     lambda_hi: Real,
     wz_lo: Real,
     wz_hi: Real,
+    wz_design: Real,
 }
 
 impl RackSlice<'_> {
@@ -631,6 +658,39 @@ impl RackSlice<'_> {
         let z0 = self.corner.design_wheel_z();
         let (a, b) = (self.wz_lo - z0, self.wz_hi - z0);
         (a.min(b), a.max(b))
+    }
+
+    /// The pose at `travel` from a guess of its λ and of dλ/dW_z there: secant steps from the guess
+    /// to full precision (a handful of W_z evaluations where Brent's method takes a dozen), falling
+    /// back to [`RackSlice::pose_at_travel`] whenever a step leaves the slice or fails to converge.
+    pub fn pose_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Pose, PoseError> {
+        let target = self.corner.design_wheel_z() + travel;
+        let (lo, hi) = (self.lambda_lo, self.lambda_hi);
+        let inside = |l: Real| l.is_finite() && lo <= l && l <= hi;
+        let f = |l: Real| self.corner.wheel_z(l, self.rack) - target;
+        let (mut x, mut fx) = (guess, if inside(guess) { f(guess) } else { Real::NAN });
+        let mut slope = dlambda_dz;
+        for _ in 0..12 {
+            if !fx.is_finite() || !slope.is_finite() {
+                break;
+            }
+            if fx == 0.0 {
+                return self.corner.pose(x, self.rack);
+            }
+            let next = x - fx * slope;
+            if !inside(next) {
+                break;
+            }
+            let fnext = f(next);
+            if (next - x).abs() <= 4.0 * Real::EPSILON * x.abs().max(1.0) {
+                // Converged: the better of the last two.
+                let best = if fnext.abs() <= fx.abs() { next } else { x };
+                return self.corner.pose(best, self.rack);
+            }
+            slope = (next - x) / (fnext - fx);
+            (x, fx) = (next, fnext);
+        }
+        self.pose_at_travel(travel)
     }
 
     /// The pose at `travel`: λ solved by Brent's method on the closed form, to full precision.
@@ -645,28 +705,36 @@ impl RackSlice<'_> {
             return Err(PoseError::Travel { travel, rack: self.rack, min, max });
         }
         let target = self.corner.design_wheel_z() + travel;
-        let f = |l: Real| match self.corner.pose(l, self.rack) {
-            Ok(p) => Ok((p.wheel_center.z - target, p)),
-            Err(e) => Err(e),
+        // W_z alone (bit for bit the pose's) while searching; the whole pose only at the end. λ
+        // inside the slice is reachable, so a failure there is the pose's own error.
+        let f = |l: Real| {
+            let z = self.corner.wheel_z(l, self.rack);
+            if z.is_nan() {
+                self.corner.pose(l, self.rack).map(|p| p.wheel_center.z - target)
+            } else {
+                Ok(z - target)
+            }
         };
         // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
+        // W_z at the ends and at λ₀ is the slice's, found once.
         let lambda0 = self.corner.design_pose.lambda;
         let (lo, hi) = (self.lambda_lo, self.lambda_hi);
-        let mut ends = vec![(lo, f(lo)?), (hi, f(hi)?)];
+        let known = |l: Real, z: Real| if z.is_nan() { f(l) } else { Ok(z - target) };
+        let mut ends = vec![(lo, known(lo, self.wz_lo)?), (hi, known(hi, self.wz_hi)?)];
         if lo < lambda0 && lambda0 < hi {
-            ends.insert(1, (lambda0, f(lambda0)?));
+            ends.insert(1, (lambda0, known(lambda0, self.wz_design)?));
         }
-        if let Some((_, (_, p))) = ends.iter().find(|(_, (v, _))| *v == 0.0) {
-            return Ok(*p);
+        if let Some((l, _)) = ends.iter().find(|(_, v)| *v == 0.0) {
+            return self.corner.pose(*l, self.rack);
         }
         // The sub-bracket where W_z − target changes sign; none only within `slack` of an edge,
         // where the nearest of the points is the pose.
-        let Some(w) = ends.windows(2).find(|w| w[0].1 .0.signum() != w[1].1 .0.signum()) else {
-            let best = ends.iter().min_by(|x, y| x.1 .0.abs().total_cmp(&y.1 .0.abs())).expect("two ends");
-            return Ok(best.1 .1);
+        let Some(w) = ends.windows(2).find(|w| w[0].1.signum() != w[1].1.signum()) else {
+            let best = ends.iter().min_by(|x, y| x.1.abs().total_cmp(&y.1.abs())).expect("two ends");
+            return self.corner.pose(best.0, self.rack);
         };
         let (mut a, mut b) = (w[0].0, w[1].0);
-        let (mut fa, mut fb) = (w[0].1 .0, w[1].1 .0);
+        let (mut fa, mut fb) = (w[0].1, w[1].1);
         // Brent's method (Brent 1973, as in Numerical Recipes' zbrent).
         let mut c = a;
         let mut fc = fa;
@@ -723,7 +791,7 @@ impl RackSlice<'_> {
             a = b;
             fa = fb;
             b += if d.abs() > tol { d } else { tol.copysign(m) };
-            fb = f(b)?.0;
+            fb = f(b)?;
         }
         self.corner.pose(b, self.rack)
     }

@@ -6,7 +6,7 @@
 
 use super::actuation::{ActuationMetrics, PartRates};
 use super::corner::{Corner, Pose, PoseError};
-use super::velocity::{camber_rate_deg, toe_rate_deg};
+use super::velocity::{camber_rate_deg, toe_rate_deg, PoseRates};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
 
@@ -161,7 +161,7 @@ impl Corner {
         let steer_ratio = (self.axle == Axle::Front).then(|| rates.map_or(0.0, |r| -toe_rate_deg(&a, &r.rack.direction(&a))));
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => self.ackermann_pct(pose, travel, 2.0 * g0.contact.y / v.wheelbase),
+            (Axle::Front, Some(v)) => self.ackermann_pct(pose, rates.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase),
             _ => None,
         };
 
@@ -238,7 +238,7 @@ impl Corner {
     /// rack 0 the ratio is 0/0 and we give its limit, 100 · δ_L″ / (δ_L′² · track/wheelbase)
     /// (radians, derivatives along the rack, travel held): δ_L′ is exact, δ_L″ the central
     /// difference of the exact δ_L′ at ±[`H_ACKERMANN`] (truncation ~(h/r)² ≈ 1e-8 relative).
-    fn ackermann_pct(&self, pose: &Pose, travel: Real, track_over_wheelbase: Real) -> Option<Real> {
+    fn ackermann_pct(&self, pose: &Pose, rates: Option<&PoseRates>, travel: Real, track_over_wheelbase: Real) -> Option<Real> {
         let rack = pose.rack;
         let heading = |p: &Pose| {
             let a = p.spin_axis;
@@ -249,20 +249,34 @@ impl Corner {
             let a = p.spin_axis.into_inner();
             self.rates(p).map(|r| -toe_rate_deg(&a, &r.rack.direction(&a)).to_radians())
         };
+        // The pose at (travel, r) from `from` (at the same travel): a first-order guess of its λ
+        // by the exact rates, then secant steps (RackSlice::pose_at_travel_from).
+        let at = |from: &Pose, r: Real| -> Option<Pose> {
+            let own;
+            let rates = match rates.filter(|_| std::ptr::eq(from, pose)) {
+                Some(known) => known,
+                None => {
+                    own = self.rates(from)?;
+                    &own
+                }
+            };
+            let guess = from.lambda + rates.rack.lambda * (r - from.rack);
+            self.at_rack(r).ok()?.pose_at_travel_from(travel, guess, rates.travel.lambda).ok()
+        };
         let limit = |p0: &Pose| {
             let h = H_ACKERMANN;
             let d1 = slope(p0)?;
-            let (pp, pm) = (self.pose_at_travel(travel, h).ok()?, self.pose_at_travel(travel, -h).ok()?);
+            let (pp, pm) = (at(p0, h)?, at(p0, -h)?);
             let d2 = (slope(&pp)? - slope(&pm)?) / (2.0 * h);
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
         if rack.abs() < 1e-9 {
             return limit(pose);
         }
-        let p0 = self.pose_at_travel(travel, 0.0).ok()?;
+        let p0 = at(pose, 0.0)?;
         let straight = heading(&p0);
         let left = heading(pose) - straight;
-        let right = -(heading(&self.pose_at_travel(travel, -rack).ok()?) - straight);
+        let right = -(heading(&at(&p0, -rack)?) - straight);
         let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
         let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;
