@@ -19,6 +19,7 @@
 
 pub mod actuation;
 pub mod html;
+pub mod palette;
 pub mod progress;
 pub mod roll;
 pub mod sheet;
@@ -295,7 +296,13 @@ impl Report {
 
 /// PNG bytes of an RGB image, no metadata. Adaptive filtering at the default deflate level:
 /// measured on fsae-front, the best level saved 2 % of the bytes and cost 0.75 s of the 3 s budget.
+///
+/// A picture of at most 256 colours (most charts) is written as a palette PNG instead
+/// ([`palette::encode`]): the same pixels in fewer bytes.
 pub fn encode_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
+    if let Some(png) = palette::encode(img) {
+        return Ok(png);
+    }
     use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     use image::ImageEncoder;
     let mut out = Vec::new();
@@ -387,7 +394,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                 .map(|&(group, chart)| {
                     let fig = plot::figure(chart, &input)?;
                     let img = plot::render_rgb(&fig, CHART_SIZE)?;
-                    let png = encode_png(&img)?;
+                    let png = match palette::encode_quantized(&img) {
+                        Some(png) => png,
+                        None => encode_png(&img)?,
+                    };
                     progress.advance();
                     Ok(ChartImage { chart, group, png })
                 })

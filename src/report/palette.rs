@@ -1,0 +1,129 @@
+//! Indexed-colour PNGs: a picture with at most 256 distinct colours written as a palette and one
+//! byte a pixel, the same pixels (lossless) in a fraction of the RGB encoding's bytes.
+//!
+//! The palette is in order of first appearance (row by row), so the same picture gives the same
+//! bytes. A picture with more colours gets `None` from [`encode`]; [`encode_quantized`] (charts
+//! only) keeps the 256 commonest colours and draws the rest as their nearest.
+
+use image::RgbImage;
+use std::collections::HashMap;
+
+/// The palette PNG of `img`, or `None` when it has more than 256 colours.
+pub fn encode(img: &RgbImage) -> Option<Vec<u8>> {
+    let mut index: HashMap<[u8; 3], u8> = HashMap::with_capacity(256);
+    let mut palette: Vec<u8> = Vec::with_capacity(768);
+    let mut indices: Vec<u8> = Vec::with_capacity(img.as_raw().len() / 3);
+    let mut last: Option<([u8; 3], u8)> = None;
+    for px in img.as_raw().chunks_exact(3) {
+        let rgb = [px[0], px[1], px[2]];
+        // Runs of one colour are the rule in a chart: skip the hash for them.
+        let i = match last {
+            Some((c, i)) if c == rgb => i,
+            _ => {
+                let i = match index.get(&rgb) {
+                    Some(&i) => i,
+                    None => {
+                        let n = index.len();
+                        if n == 256 {
+                            return None;
+                        }
+                        index.insert(rgb, n as u8);
+                        palette.extend_from_slice(&rgb);
+                        n as u8
+                    }
+                };
+                last = Some((rgb, i));
+                i
+            }
+        };
+        indices.push(i);
+    }
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, img.width(), img.height());
+    enc.set_color(png::ColorType::Indexed);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_palette(palette);
+    enc.set_compression(png::Compression::Balanced);
+    let mut w = enc.write_header().ok()?;
+    w.write_image_data(&indices).ok()?;
+    w.finish().ok()?;
+    Some(out)
+}
+
+/// A palette PNG of a chart with at most 256 colours: its 256 most frequent colours kept (the inks,
+/// the paper and the commonest antialiasing blends), every other colour — a rare edge blend — drawn
+/// as its nearest kept colour (squared RGB distance; ties to the more frequent). Deterministic: the
+/// palette is ordered by count, then by colour.
+pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
+    if let Some(png) = encode(img) {
+        return Some(png);
+    }
+    let mut counts: HashMap<[u8; 3], u32> = HashMap::new();
+    // Counted a run at a time (a chart is mostly runs of one colour).
+    let mut run: Option<([u8; 3], u32)> = None;
+    for px in img.as_raw().chunks_exact(3) {
+        let rgb = [px[0], px[1], px[2]];
+        match &mut run {
+            Some((c, n)) if *c == rgb => *n += 1,
+            _ => {
+                if let Some((c, n)) = run.replace((rgb, 1)) {
+                    *counts.entry(c).or_insert(0) += n;
+                }
+            }
+        }
+    }
+    if let Some((c, n)) = run {
+        *counts.entry(c).or_insert(0) += n;
+    }
+    let mut out = img.clone();
+    let mut last: Option<([u8; 3], [u8; 3])> = None;
+    let mut by_count: Vec<([u8; 3], u32)> = counts.into_iter().collect();
+    by_count.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+    let kept: Vec<[u8; 3]> = by_count.iter().take(256).map(|c| c.0).collect();
+    let nearest = |c: [u8; 3]| -> [u8; 3] {
+        let d = |k: &[u8; 3]| (0..3).map(|i| (c[i] as i32 - k[i] as i32).pow(2)).sum::<i32>();
+        // `min_by_key` keeps the first of equals: the more frequent colour.
+        *kept.iter().min_by_key(|k| d(k)).expect("a colour")
+    };
+    let map: HashMap<[u8; 3], [u8; 3]> = by_count.iter().skip(256).map(|&(c, _)| (c, nearest(c))).collect();
+    for px in out.chunks_exact_mut(3) {
+        let rgb = [px[0], px[1], px[2]];
+        let k = match last {
+            Some((c, k)) if c == rgb => k,
+            _ => {
+                let k = map.get(&rgb).copied().unwrap_or(rgb);
+                last = Some((rgb, k));
+                k
+            }
+        };
+        px.copy_from_slice(&k);
+    }
+    encode(&out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn few_colours_round_trip_exactly_and_many_do_not_qualify() {
+        let img = RgbImage::from_fn(64, 40, |x, y| image::Rgb([(x % 4 * 60) as u8, (y % 3 * 80) as u8, 200]));
+        let png = encode(&img).expect("12 colours");
+        let back = image::load_from_memory(&png).unwrap().to_rgb8();
+        assert_eq!(back.as_raw(), img.as_raw());
+        assert_eq!(encode(&img), Some(png), "the same bytes again");
+        let many = RgbImage::from_fn(64, 64, |x, y| image::Rgb([x as u8 * 4, y as u8 * 4, 0]));
+        assert_eq!(encode(&many), None, "4096 colours");
+        // Quantized: at most 256 colours, each pixel drawn in the nearest of them.
+        let q = image::load_from_memory(&encode_quantized(&many).unwrap()).unwrap().to_rgb8();
+        let kept: std::collections::HashSet<[u8; 3]> = q.pixels().map(|p| p.0).collect();
+        assert!(kept.len() <= 256 && kept.len() > 200, "{} colours", kept.len());
+        let d = |a: [u8; 3], b: [u8; 3]| (0..3).map(|i| (a[i] as i32 - b[i] as i32).pow(2)).sum::<i32>();
+        for (a, b) in q.pixels().zip(many.pixels()) {
+            assert!(kept.iter().all(|&k| d(a.0, b.0) <= d(k, b.0)), "{a:?} for {b:?}");
+            if kept.contains(&b.0) {
+                assert_eq!(a, b, "a kept colour stays");
+            }
+        }
+    }
+}
