@@ -314,8 +314,9 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                     caption: v.caption.clone(),
                     file: format!("views/{}.png", v.name),
                     src: data_uri(png),
-                    width: v.image.width() / 2,
-                    height: v.image.height() / 2,
+                    // Shown at the size it was rendered (views::VIEW_SIZE).
+                    width: v.image.width(),
+                    height: v.image.height(),
                 })
                 .collect(),
             None,

@@ -10,9 +10,10 @@ use crate::render::{RenderError, Renderer};
 use crate::scene::{self, Camera, Scene, SceneOptions, SurfaceMetric, View};
 use image::RgbaImage;
 
-/// Pixel size of every view: the page shows it at half size (520 CSS px), 2 device px per CSS px,
-/// like the charts. The full-size file is a click away (the page links each picture to it).
-pub const VIEW_SIZE: (u32, u32) = (1040, 832);
+/// Pixel size of every view: the size the page shows it at (520 CSS px), so the page carries no
+/// pixels it throws away (issue 13: a quarter of the bytes of the 2× picture). The file is the same
+/// picture, a click away (the page links each picture to it); `wishbone render` makes any size.
+pub const VIEW_SIZE: (u32, u32) = (520, 416);
 
 /// One rendered view of the corner.
 #[derive(Debug, Clone)]
