@@ -8,6 +8,7 @@ mod metrics;
 pub mod roll;
 mod roots;
 pub mod trig;
+pub mod velocity;
 
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};
