@@ -71,7 +71,9 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Validate a design, print its design-position table and check its targets (exit 1 when one fails).
-    #[command(after_help = "Example:\n  wishbone check designs/fsae-front.yaml")]
+    #[command(
+        after_help = "Examples:\n  wishbone check designs/fsae-front.yaml\n  wishbone check designs/fsae-front.yaml --junit targets.xml"
+    )]
     Check(CheckArgs),
     /// Every SPEC §3 column at each (rack, travel) pose, rows ordered by rack then travel.
     #[command(
@@ -112,6 +114,9 @@ pub enum Command {
 pub struct CheckArgs {
     /// The design file (YAML, SPEC §2).
     pub design: PathBuf,
+    /// Also write the targets as JUnit XML to FILE (one test case per target, for CI's test reporters).
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
 }
 
 /// Where and how a table is written.
@@ -487,6 +492,11 @@ fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     }
     let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
     let failed = results.iter().filter(|r| !r.pass).count();
+    if let Some(path) = &a.junit {
+        use wishbone::report::junit;
+        let xml = junit::to_xml(&junit::Suite { name: &design.name, file: &design.file, sha256: &design.content_hash() }, &results);
+        output::write_bytes(path, &Inputs::new([&a.design]), xml.as_bytes()).map_err(output_failure)?;
+    }
     if results.is_empty() {
         let _ = writeln!(out, "\nNo targets.");
     } else {

@@ -12,6 +12,8 @@
 //! - `report.png`: the one-page sheet (A4 portrait at 150 dpi);
 //! - `summary.json`: the numbers, at full precision;
 //! - `sweep.csv`: the default travel sweep at rack 0 (the same rows as `wishbone sweep DESIGN`);
+//! - `targets.xml`: the targets as JUnit XML, one test case each, for CI's test reporters ([`junit`]);
+//! - `summary.md`: GitHub-flavoured Markdown for a job summary or a pull-request comment ([`markdown`]);
 //! - `views/<view>.png` and `charts/<chart>.png`: every image the page shows, as its own file.
 //!
 //! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
@@ -19,6 +21,8 @@
 
 pub mod actuation;
 pub mod html;
+pub mod junit;
+pub mod markdown;
 pub mod progress;
 pub mod roll;
 pub mod sheet;
@@ -425,6 +429,9 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         roll: (&roll_main, roll_base.as_ref()),
     })?;
     let summary = summary::to_json(&main, base_analysis.as_ref());
+    let id = &main.identity;
+    let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &main.targets);
+    let summary_md = markdown::render(&main, base_analysis.as_ref(), markdown::Links { glb: false });
     progress.advance();
 
     let mut files = vec![
@@ -432,6 +439,8 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         OutFile { path: "report.png".into(), bytes: sheet_png },
         OutFile { path: "summary.json".into(), bytes: summary.into_bytes() },
         OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
+        OutFile { path: "targets.xml".into(), bytes: targets_xml.into_bytes() },
+        OutFile { path: "summary.md".into(), bytes: summary_md.into_bytes() },
     ];
     if let Views::Rendered(v) = &views {
         files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));

@@ -3,6 +3,7 @@
 mod actuation;
 mod agreement;
 mod bad_input;
+mod ci;
 mod edges;
 mod fuzz;
 #[allow(dead_code)]

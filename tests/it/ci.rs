@@ -1,0 +1,285 @@
+//! CI-native outputs (issue 14): `targets.xml` (JUnit) read back by real JUnit readers (quick-xml
+//! here, Python's `junitparser` where `.ci/run` installed it), `summary.md` parsed as GitHub-flavoured
+//! Markdown (pulldown-cmark) and snapshotted, `check --junit` agreeing with the report's file.
+
+use crate::support::{on_ci, root, skip, stderr, wishbone};
+use quick_xml::events::Event;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::Builder::new().prefix("wishbone-ci-test-").tempdir().unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A JUnit document as a reader sees it.
+#[derive(Debug, Default)]
+pub struct Junit {
+    /// Attributes of the root `testsuites`.
+    pub root: BTreeMap<String, String>,
+    /// Attributes of each `testsuite`.
+    pub suites: Vec<BTreeMap<String, String>>,
+    pub properties: BTreeMap<String, String>,
+    pub cases: Vec<Case>,
+}
+
+#[derive(Debug, Default, Clone)]
+pub struct Case {
+    pub name: String,
+    pub classname: String,
+    /// The `failure` element's `message`, when there is one.
+    pub failure: Option<String>,
+    pub failure_text: String,
+    pub system_out: String,
+}
+
+/// Parses JUnit XML with quick-xml (a well-formedness error is a panic naming it).
+pub fn parse_junit(xml: &str) -> Junit {
+    let mut r = quick_xml::Reader::from_str(xml);
+    r.config_mut().check_end_names = true;
+    let mut j = Junit::default();
+    let mut stack: Vec<String> = Vec::new();
+    let attrs = |e: &quick_xml::events::BytesStart| -> BTreeMap<String, String> {
+        e.attributes()
+            .map(|a| {
+                let a = a.expect("a well-formed attribute");
+                (String::from_utf8(a.key.as_ref().to_vec()).unwrap(), a.unescape_value().expect("an escaped value").into_owned())
+            })
+            .collect()
+    };
+    loop {
+        let ev = r.read_event().unwrap_or_else(|e| panic!("targets.xml is not well-formed at {}: {e}", r.buffer_position()));
+        match ev {
+            Event::Start(ref e) | Event::Empty(ref e) => {
+                let name = String::from_utf8(e.name().as_ref().to_vec()).unwrap();
+                let a = attrs(e);
+                match name.as_str() {
+                    "testsuites" => j.root = a,
+                    "testsuite" => j.suites.push(a),
+                    "property" => {
+                        j.properties.insert(a["name"].clone(), a["value"].clone());
+                    }
+                    "testcase" => j.cases.push(Case {
+                        name: a.get("name").cloned().unwrap_or_default(),
+                        classname: a.get("classname").cloned().unwrap_or_default(),
+                        ..Default::default()
+                    }),
+                    "failure" => j.cases.last_mut().expect("a failure inside a testcase").failure = Some(a["message"].clone()),
+                    _ => {}
+                }
+                if matches!(ev, Event::Start(_)) {
+                    stack.push(name);
+                }
+            }
+            Event::Text(t) => {
+                let text = t.unescape().unwrap().into_owned();
+                match stack.last().map(String::as_str) {
+                    Some("failure") => j.cases.last_mut().unwrap().failure_text.push_str(&text),
+                    Some("system-out") => j.cases.last_mut().unwrap().system_out.push_str(&text),
+                    _ => assert!(text.trim().is_empty(), "stray text {text:?}"),
+                }
+            }
+            Event::End(_) => {
+                stack.pop();
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    assert!(stack.is_empty(), "unclosed elements {stack:?}");
+    j
+}
+
+#[test]
+fn check_junit_is_read_back_with_the_counts_and_the_failure() {
+    let t = tmp();
+    let xml_path = t.path().join("targets.xml");
+    let o = wishbone(&["check", "tests/data/impossible-target.yaml", "--junit", s(&xml_path)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let xml = std::fs::read_to_string(&xml_path).unwrap();
+    let j = parse_junit(&xml);
+    assert_eq!(j.root["tests"], "3");
+    assert_eq!(j.root["failures"], "1");
+    assert_eq!(j.suites.len(), 1);
+    assert_eq!((j.suites[0]["tests"].as_str(), j.suites[0]["failures"].as_str()), ("3", "1"));
+    assert_eq!(j.properties["file"], "tests/data/impossible-target.yaml");
+    assert_eq!(j.properties["sha256"].len(), 64);
+    // One test case per target, in file order.
+    let names: Vec<&str> = j.cases.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["camber_gain_deg_per_mm over design", "toe_deg over travel", "camber_deg over design"]);
+    assert_eq!(j.cases[1].classname, "wishbone.impossible-target.travel");
+    assert!(j.cases[..2].iter().all(|c| c.failure.is_none()));
+    let msg = j.cases[2].failure.as_deref().expect("the camber target fails");
+    // The library's own number, to the displayed digits: camber at design is −1.5 deg.
+    let (d, c) = crate::support::load(&root().join("tests/data/impossible-target.yaml"));
+    let camber = c.metrics_at(0.0, 0.0).unwrap().camber_deg;
+    assert!(
+        msg.starts_with(&format!("camber_deg over design: found {} deg, required [5, 6] deg", wishbone::report::display(camber))),
+        "{msg}"
+    );
+    assert!(msg.contains(&format!("{} deg below the minimum", wishbone::report::display(5.0 - camber))), "{msg}");
+    assert_eq!(j.cases[2].failure_text, msg);
+    assert!(j.cases[1].system_out.starts_with("PASS: found "), "{}", j.cases[1].system_out);
+    assert!(j.cases[1].system_out.ends_with("required [-0.1, 0.1] deg"), "{}", j.cases[1].system_out);
+    assert_eq!(j.properties["design"], d.name);
+
+    // Same inputs, same bytes; a passing design writes no failure.
+    let again = t.path().join("again.xml");
+    wishbone(&["check", "tests/data/impossible-target.yaml", "--junit", s(&again)]);
+    assert_eq!(std::fs::read(&again).unwrap(), xml.as_bytes());
+    let ok = t.path().join("ok.xml");
+    let o = wishbone(&["check", "designs/fsae-front.yaml", "--junit", s(&ok)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = parse_junit(&std::fs::read_to_string(&ok).unwrap());
+    let (fd, fc) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let n = wishbone::sweep::evaluate_targets(&fd, &fc).unwrap().len();
+    assert!(n >= 3);
+    assert_eq!((j.root["tests"].clone(), j.root["failures"].as_str()), (n.to_string(), "0"));
+    assert_eq!(j.cases.len(), n);
+    assert!(j.cases.iter().all(|c| c.failure.is_none()));
+
+    // Never over the input; a bad path is exit 2 with the path named.
+    let o = wishbone(&["check", "designs/fsae-front.yaml", "--junit", "designs/fsae-front.yaml"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("refusing to write over the input"), "{}", stderr(&o));
+    let o = wishbone(&["check", "designs/fsae-front.yaml", "--junit", s(&t.path().join("no/such/dir/t.xml"))]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+#[test]
+fn junit_escapes_what_a_design_name_holds() {
+    let t = tmp();
+    let yaml = crate::support::sample_yaml().replacen("name:", "name: \"<b>&'x\\u0001\" #", 1);
+    let design = t.path().join("odd.yaml");
+    std::fs::write(&design, yaml).unwrap();
+    let out = t.path().join("t.xml");
+    let o = wishbone(&["check", s(&design), "--junit", s(&out)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let j = parse_junit(&std::fs::read_to_string(&out).unwrap());
+    assert_eq!(j.properties["design"], "<b>&'x", "escaped, and the control character left out");
+}
+
+/// Runs Python's `junitparser` (installed by `.ci/run`) on `path`: (tests, failures, [(name, message)]).
+fn junitparser(path: &Path) -> Option<(usize, usize, Vec<(String, Option<String>)>)> {
+    let script = r#"
+import json, sys
+from junitparser import JUnitXml, Failure
+xml = JUnitXml.fromfile(sys.argv[1])
+cases = []
+for suite in xml:
+    for case in suite:
+        msgs = [r.message for r in case.result if isinstance(r, Failure)]
+        cases.append([case.name, msgs[0] if msgs else None])
+print(json.dumps({"tests": xml.tests, "failures": xml.failures, "cases": cases}))
+"#;
+    let have = std::process::Command::new("python3").args(["-c", "import junitparser"]).output();
+    if !have.is_ok_and(|o| o.status.success()) {
+        skip("Python's junitparser is not installed (.ci/run installs it: python3 -m pip install junitparser)");
+        return None;
+    }
+    let o = std::process::Command::new("python3").args(["-c", script, s(path)]).output().unwrap();
+    assert!(o.status.success(), "junitparser: {}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let cases =
+        v["cases"].as_array().unwrap().iter().map(|c| (c[0].as_str().unwrap().to_string(), c[1].as_str().map(str::to_string))).collect();
+    Some((v["tests"].as_u64().unwrap() as usize, v["failures"].as_u64().unwrap() as usize, cases))
+}
+
+#[test]
+fn report_targets_xml_is_read_by_junitparser_and_matches_check() {
+    let t = tmp();
+    let dir = t.path().join("r");
+    let o = wishbone(&["report", "tests/data/impossible-target.yaml", "--no-3d", "--quiet", "-o", s(&dir)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let xml_path = dir.join("targets.xml");
+    let check_xml = t.path().join("check.xml");
+    wishbone(&["check", "tests/data/impossible-target.yaml", "--junit", s(&check_xml)]);
+    assert_eq!(std::fs::read(&xml_path).unwrap(), std::fs::read(&check_xml).unwrap(), "report and check write the same JUnit");
+    let j = parse_junit(&std::fs::read_to_string(&xml_path).unwrap());
+    let Some((tests, failures, cases)) = junitparser(&xml_path) else { return };
+    assert_eq!((tests, failures), (3, 1));
+    assert_eq!(cases.len(), j.cases.len());
+    for ((name, msg), c) in cases.iter().zip(&j.cases) {
+        assert_eq!(name, &c.name);
+        assert_eq!(msg, &c.failure);
+    }
+}
+
+/// A Markdown document's structure as a reader sees it: headings, paragraphs' text, tables (rows of
+/// cells) and links, one line each.
+pub fn markdown_outline(md: &str) -> String {
+    use pulldown_cmark::{Event as E, Options, Parser, Tag, TagEnd};
+    let mut out = String::new();
+    let mut text = String::new();
+    let mut row: Vec<String> = Vec::new();
+    for ev in Parser::new_ext(md, Options::ENABLE_TABLES) {
+        match ev {
+            E::Start(Tag::Link { dest_url, .. }) => {
+                out.push_str(&format!("link {dest_url}\n"));
+            }
+            E::Text(t) => text.push_str(&t),
+            E::Code(t) => text.push_str(&format!("`{t}`")),
+            E::SoftBreak | E::HardBreak => text.push(' '),
+            E::End(TagEnd::Heading(level)) => out.push_str(&format!("{level:?} {}\n", std::mem::take(&mut text))),
+            E::End(TagEnd::Paragraph) => out.push_str(&format!("p {}\n", std::mem::take(&mut text))),
+            E::End(TagEnd::Item) => out.push_str(&format!("item {}\n", std::mem::take(&mut text))),
+            E::End(TagEnd::TableCell) => row.push(std::mem::take(&mut text)),
+            E::End(TagEnd::TableHead) | E::End(TagEnd::TableRow) => {
+                out.push_str(&format!("row {}\n", std::mem::take(&mut row).join(" | ")))
+            }
+            E::Start(Tag::Table(align)) => out.push_str(&format!("table {} columns\n", align.len())),
+            E::Html(h) | E::InlineHtml(h) => panic!("summary.md holds raw HTML: {h}"),
+            _ => {}
+        }
+    }
+    out
+}
+
+#[test]
+fn summary_md_parses_as_gfm_and_matches_its_snapshot() {
+    let t = tmp();
+    let dir = t.path().join("r");
+    let o = wishbone(&["report", "designs/fsae-front.yaml", "--baseline", "designs/road-front.yaml", "--no-3d", "--quiet", "-o", s(&dir)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    let outline = markdown_outline(&md);
+    // Every relative link names a file of the folder.
+    for line in outline.lines().filter_map(|l| l.strip_prefix("link ")) {
+        assert!(dir.join(line).is_file(), "summary.md links {line}, which the folder lacks");
+    }
+    assert!(outline.contains("link index.html\n") && outline.contains("link report.png\n") && outline.contains("link targets.xml\n"));
+    // The targets table: a header and one row per target, each with its mark.
+    let rows: Vec<&str> = outline.lines().filter(|l| l.starts_with("row ✅") || l.starts_with("row ❌")).collect();
+    let (fd, fc) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    assert_eq!(rows.len(), wishbone::sweep::evaluate_targets(&fd, &fc).unwrap().len(), "{outline}");
+    // The key metrics with the baseline and the delta: camber's delta is the difference of the two designs'.
+    let (_, a) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let (_, b) = crate::support::load(&root().join("designs/road-front.yaml"));
+    let (ca, cb) = (a.metrics_at(0.0, 0.0).unwrap().camber_deg, b.metrics_at(0.0, 0.0).unwrap().camber_deg);
+    let camber_row = outline.lines().find(|l| l.contains("`camber_deg`")).expect("a camber row");
+    let cells: Vec<&str> = camber_row.trim_start_matches("row ").split(" | ").collect();
+    let num = |c: &str| c.parse::<f64>().unwrap();
+    assert!((num(cells[1]) - ca).abs() <= 0.0005 && (num(cells[2]) - cb).abs() <= 0.0005, "{camber_row}");
+    assert!((num(cells[3]) - (ca - cb)).abs() <= 0.0011, "{camber_row}");
+
+    // The snapshot: the document's structure; UPDATE_SNAPSHOTS=1 rewrites it.
+    let snap = root().join("tests/data/summary-md-fsae-front-vs-road-front.txt");
+    let outline = outline.replace(&crate::support::load(&root().join("designs/fsae-front.yaml")).0.content_hash(), "SHA256");
+    let outline = outline.replace(env!("CARGO_PKG_VERSION"), "VERSION");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&snap, &outline).unwrap();
+    }
+    let want = std::fs::read_to_string(&snap).unwrap_or_default();
+    assert_eq!(outline, want, "summary.md's structure changed (UPDATE_SNAPSHOTS=1 to accept):\n{outline}");
+
+    // Without a baseline: no baseline columns.
+    let dir2 = t.path().join("r2");
+    let o = wishbone(&["report", "designs/fsae-front.yaml", "--no-3d", "--quiet", "-o", s(&dir2)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let plain = markdown_outline(&std::fs::read_to_string(dir2.join("summary.md")).unwrap());
+    assert!(plain.contains("row Quantity | Design | Unit\n"), "{plain}");
+    assert!(!plain.contains("Baseline"));
+}
