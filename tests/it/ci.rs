@@ -283,3 +283,164 @@ fn summary_md_parses_as_gfm_and_matches_its_snapshot() {
     assert!(plain.contains("row Quantity | Design | Unit\n"), "{plain}");
     assert!(!plain.contains("Baseline"));
 }
+
+/// The fenced ```yaml block that follows the line `marker` in the README, parsed.
+fn readme_yaml(marker: &str) -> serde_yaml::Value {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let at = readme.find(marker).unwrap_or_else(|| panic!("the README has no `{marker}`"));
+    let rest = &readme[at..];
+    let start = rest.find("```yaml\n").expect("a yaml block after the marker") + "```yaml\n".len();
+    let end = rest[start..].find("```").unwrap() + start;
+    serde_yaml::from_str(&rest[start..end]).unwrap_or_else(|e| panic!("the README's {marker} snippet is not YAML: {e}"))
+}
+
+/// A scratch checkout for a recipe: `designs/` (fsae-front.yaml replaced by `design`), and a `bin/`
+/// with the binary under test as `wishbone`.
+fn checkout(design: &str) -> tempfile::TempDir {
+    let t = tmp();
+    std::fs::create_dir_all(t.path().join("designs")).unwrap();
+    for e in std::fs::read_dir(root().join("designs")).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, t.path().join("designs").join(p.file_name().unwrap())).unwrap();
+    }
+    std::fs::copy(root().join(design), t.path().join("designs/fsae-front.yaml")).unwrap();
+    std::fs::create_dir(t.path().join("bin")).unwrap();
+    std::os::unix::fs::symlink(env!("CARGO_BIN_EXE_wishbone"), t.path().join("bin/wishbone")).unwrap();
+    t
+}
+
+/// The lines of a script that a test can run: `apt-get update` is left out, each `apt-get install`
+/// is checked (its packages must be installed: `.ci/run` installs them) and left out, and
+/// `cargo install … wishbone` is left out (the binary under test is on PATH).
+fn runnable(script: &str) -> String {
+    let mut out = String::new();
+    for line in script.lines() {
+        let l = line.trim().trim_start_matches("sudo ");
+        if l.starts_with("apt-get update") {
+            continue;
+        }
+        if let Some(args) = l.strip_prefix("apt-get install") {
+            let packages: Vec<&str> = args.split_whitespace().filter(|a| !a.starts_with('-')).collect();
+            assert_eq!(packages, ["mesa-vulkan-drivers", "libvulkan1"], "the recipe installs the two Debian packages");
+            let ci = std::fs::read_to_string(root().join(".ci/run")).unwrap();
+            for p in packages {
+                assert!(ci.contains(p), ".ci/run does not install {p}, which the README's recipe needs");
+                let o = std::process::Command::new("dpkg").args(["-s", p]).output();
+                if !o.is_ok_and(|o| o.status.success()) {
+                    skip(&format!("the Debian package {p} is not installed"));
+                }
+            }
+            continue;
+        }
+        if l.starts_with("cargo install") {
+            assert!(l.ends_with(" wishbone"), "{l}");
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+/// Runs `script` as a CI runner's bash does (`-eo pipefail`) in `dir`: the exit status and stdout.
+fn sh(dir: &Path, script: &str, env: &[(&str, &Path)]) -> (i32, String) {
+    let path = format!("{}:{}", dir.join("bin").display(), std::env::var("PATH").unwrap_or_default());
+    let mut c = std::process::Command::new("bash");
+    c.args(["--noprofile", "--norc", "-eo", "pipefail", "-c", script]).current_dir(dir).env("PATH", path).env_remove("CI");
+    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    let o = c.output().unwrap();
+    (o.status.code().unwrap_or(-1), String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr))
+}
+
+/// Plays the README's GitHub Actions job: (the job's exit status, the job summary written).
+fn github_job(dir: &Path) -> Option<(i32, String)> {
+    let wf = readme_yaml("GitHub Actions (");
+    let steps = wf["jobs"]["report"]["steps"].as_sequence().expect("jobs.report.steps");
+    let summary = dir.join("step-summary.md");
+    std::fs::write(&summary, "").unwrap();
+    let mut failed = 0;
+    let (mut uploaded, mut reported) = (false, false);
+    for step in steps {
+        let always = step["if"].as_str() == Some("always()");
+        if failed != 0 && !always {
+            continue;
+        }
+        if let Some(uses) = step["uses"].as_str() {
+            if uses.starts_with("actions/checkout") {
+                continue;
+            }
+            let with = &step["with"];
+            if uses.starts_with("actions/upload-artifact") {
+                let p = dir.join(with["path"].as_str().unwrap());
+                assert!(p.join("index.html").is_file() && p.join("summary.md").is_file(), "the artifact's folder is a report");
+                uploaded = true;
+            } else if uses.starts_with("mikepenz/action-junit-report") {
+                let p = dir.join(with["report_paths"].as_str().unwrap());
+                let j = parse_junit(&std::fs::read_to_string(&p).unwrap());
+                assert!(!j.cases.is_empty());
+                reported = true;
+            } else {
+                panic!("the recipe uses {uses}, which this test does not know");
+            }
+            continue;
+        }
+        let script = runnable(step["run"].as_str().expect("a run step"));
+        let (code, out) = sh(dir, &script, &[("GITHUB_STEP_SUMMARY", &summary)]);
+        if step["name"].as_str() == Some("Report") && std::fs::read_to_string(dir.join("report-status")).is_ok_and(|s| s.trim() == "3") {
+            assert!(!on_ci(), "no graphics adapter under CI: {out}");
+            skip("no graphics adapter (Debian: apt-get install mesa-vulkan-drivers libvulkan1)");
+            return None;
+        }
+        if code != 0 {
+            failed = code;
+        }
+    }
+    assert!(uploaded && reported, "the artifact and the test report are always published");
+    Some((failed, std::fs::read_to_string(&summary).unwrap()))
+}
+
+/// Plays the README's GitLab CI job: (its exit status, its log).
+fn gitlab_job(dir: &Path) -> (i32, String) {
+    let ci = readme_yaml("GitLab CI (");
+    let job = &ci["suspension-report"];
+    let lines = |k: &str| job[k].as_sequence().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect::<Vec<_>>().join("\n");
+    let script = runnable(&format!("{}\n{}", lines("before_script"), lines("script")));
+    let (code, log) = sh(dir, &script, &[]);
+    assert_eq!(job["artifacts"]["when"].as_str(), Some("always"));
+    for p in job["artifacts"]["paths"].as_sequence().unwrap() {
+        assert!(dir.join(p.as_str().unwrap()).join("index.html").is_file(), "the artifact's folder is a report");
+    }
+    let junit = dir.join(job["artifacts"]["reports"]["junit"].as_str().unwrap());
+    assert!(!parse_junit(&std::fs::read_to_string(junit).unwrap()).cases.is_empty());
+    (code, log)
+}
+
+#[test]
+fn the_readme_ci_recipes_run() {
+    // A design that meets its targets: the jobs pass and the summary is the report's summary.md.
+    let t = checkout("designs/fsae-front.yaml");
+    let Some((code, summary)) = github_job(t.path()) else { return };
+    assert_eq!(code, 0, "{summary}");
+    assert_eq!(summary, std::fs::read_to_string(t.path().join("report/summary.md")).unwrap());
+    assert!(t.path().join("report/views/iso.png").is_file(), "the recipe's report has its 3D views");
+    let t = checkout("designs/fsae-front.yaml");
+    let (code, log) = gitlab_job(t.path());
+    assert_eq!(code, 0, "{log}");
+    assert!(log.contains("# wishbone report: "), "the job's log shows the summary: {log}");
+
+    // One that misses a target: both jobs fail with 1, after publishing the report and its summary.
+    let t = checkout("tests/data/impossible-target.yaml");
+    let (code, summary) = github_job(t.path()).unwrap();
+    assert_eq!(code, 1);
+    assert!(summary.contains("❌ **2 of 3 targets met**"), "{summary}");
+    let t = checkout("tests/data/impossible-target.yaml");
+    let (code, log) = gitlab_job(t.path());
+    assert_eq!(code, 1, "{log}");
+    assert!(log.contains("❌ fail"), "{log}");
+}
