@@ -108,6 +108,23 @@ pub enum Command {
         after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d)."
     )]
     Report(ReportArgs),
+    /// The corner as binary glTF 2.0 (.glb) with the bump and steer motions as animations, for any 3D viewer.
+    #[command(
+        after_help = "Examples:\n  wishbone export designs/fsae-front.yaml -o corner.glb\n  wishbone export designs/fsae-front.yaml --mirror -o axle.glb\nglTF is metres, +Y up, +Z forward: a design point (x, y, z) mm is (y, z, x) / 1000 in the file. Nodes and materials are named after the parts (upper_arm, knuckle, wheel, …); the animations are `bump` and (front) `steer`."
+    )]
+    Export(ExportArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// Add the mirrored right corner (the whole axle; its nodes are named right_…).
+    #[arg(long)]
+    pub mirror: bool,
+    /// The .glb to write (atomically).
+    #[arg(short, long, value_name = "FILE.glb")]
+    pub output: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -425,6 +442,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Render(a) => render(&a),
         Command::Diff(a) => diff(&a),
         Command::Report(a) => report(&a),
+        Command::Export(a) => export(&a),
     }
 }
 
@@ -634,4 +652,14 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
     let (met, total) = (r.main.targets_met(), r.main.targets.len());
     progress.finish(&format!("{} written; {met} of {total} targets met", a.output.display()));
     Ok(if r.all_targets_met() { Outcome::Ok } else { Outcome::CheckFailed })
+}
+
+fn export(a: &ExportArgs) -> Result<Outcome, Failure> {
+    if !a.output.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb")) {
+        return Err(bad_input(anyhow::anyhow!("{}: the output must end in .glb (binary glTF)", a.output.display())));
+    }
+    let (design, corner) = load(&a.design)?;
+    let bytes = wishbone::export::gltf::export(&design, &corner, a.mirror).map_err(bad_input)?;
+    output::write_bytes(&a.output, &Inputs::new([&a.design]), &bytes).map_err(output_failure)?;
+    Ok(Outcome::Ok)
 }

@@ -12,6 +12,7 @@
 //! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
 
 pub mod design;
+pub mod export;
 pub mod font;
 pub mod imgdiff;
 pub mod kinematics;

@@ -14,6 +14,7 @@
 //! - `sweep.csv`: the default travel sweep at rack 0 (the same rows as `wishbone sweep DESIGN`);
 //! - `targets.xml`: the targets as JUnit XML, one test case each, for CI's test reporters ([`junit`]);
 //! - `summary.md`: GitHub-flavoured Markdown for a job summary or a pull-request comment ([`markdown`]);
+//! - `corner.glb`: the linkage as binary glTF 2.0 with the bump and steer motions ([`crate::export::gltf`]);
 //! - `views/<view>.png` and `charts/<chart>.png`: every image the page shows, as its own file.
 //!
 //! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
@@ -431,7 +432,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let summary = summary::to_json(&main, base_analysis.as_ref());
     let id = &main.identity;
     let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &main.targets);
-    let summary_md = markdown::render(&main, base_analysis.as_ref(), markdown::Links { glb: false });
+    let summary_md = markdown::render(&main, base_analysis.as_ref(), markdown::Links { glb: true });
+    let glb = crate::export::gltf::export(&main_design, &main_corner, false).map_err(|e| match e {
+        crate::export::gltf::ExportError::Pose { file, source } => ReportError::Pose { file, source },
+    })?;
     progress.advance();
 
     let mut files = vec![
@@ -441,6 +445,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
         OutFile { path: "targets.xml".into(), bytes: targets_xml.into_bytes() },
         OutFile { path: "summary.md".into(), bytes: summary_md.into_bytes() },
+        OutFile { path: "corner.glb".into(), bytes: glb },
     ];
     if let Views::Rendered(v) = &views {
         files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));

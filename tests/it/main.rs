@@ -5,6 +5,7 @@ mod agreement;
 mod bad_input;
 mod ci;
 mod edges;
+mod export;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;

@@ -137,6 +137,9 @@ fn report_writes_every_file_well_formed() {
         "report.png",
         "summary.json",
         "sweep.csv",
+        "targets.xml",
+        "summary.md",
+        "corner.glb",
         "views/iso.png",
         "views/ghosted.png",
         "views/surface.png",
@@ -506,6 +509,10 @@ fn committed_reports_are_current() {
                     let mut out = Vec::new();
                     json_differences(&format!("line {}", i + 1), &row(x), &row(y), &mut out);
                     stale.extend(out.into_iter().map(|d| format!("reports/{stem}/{f}: {d}")));
+                }
+            } else if f.ends_with(".glb") {
+                if std::fs::read(&a).unwrap() != std::fs::read(&b).unwrap() {
+                    stale.push(format!("reports/{stem}/{f} differs"));
                 }
             } else if read(&a) != read(&b) {
                 stale.push(format!("reports/{stem}/{f} differs"));

@@ -1,0 +1,539 @@
+//! `wishbone export DESIGN -o corner.glb`: the corner as binary glTF 2.0, with the bump and steer
+//! motions as animations of its nodes, for Blender, the three.js editor or any glTF viewer.
+//!
+//! Written by hand with serde_json (the JSON chunk) and little-endian floats (the BIN chunk): the
+//! document is small and fixed in form, and the `gltf-json` crate would add a derive-heavy
+//! dependency for what a few `json!` objects say. serde_json's maps are ordered by key, so the same
+//! design gives the same bytes.
+//!
+//! Units and axes: glTF is metres, +Y up, +Z forward, +X left; the design is mm, x forward, y left,
+//! z up (SPEC §1). A design point (x, y, z) mm is the glTF point (y, z, x) / 1000 — a proper rotation,
+//! nothing mirrored.
+//!
+//! Nodes, each a rigid body with its own mesh and material (named alike, in the report's palette),
+//! its geometry at the design position: `chassis` (the pickups), `upper_arm`, `lower_arm`,
+//! `knuckle` (with its ball joints), `wheel` (the tyre), `rim`, `tie_rod`, and for a front corner
+//! `rack` and `rack_housing`; with an actuation `rod` and `rocker` (a rocker design),
+//! `damper_body` and `damper_shaft`. All are children of `corner` (`axle` with `--mirror`, where
+//! the right corner's nodes are named `right_…`). Every moving node's motion is exact at each
+//! keyframe: the arms and the rocker turn about their chassis axes, the knuckle, wheel and rim move
+//! as the knuckle does, the tie rod and the rod follow their two joints, the damper's body turns
+//! about its chassis eye and its shaft follows its moving eye, the rack slides.
+//!
+//! Animations: `bump` (0 → full bump → full droop → 0 travel at rack 0, 2 s) and, front only,
+//! `steer` (0 → rack max → rack min → 0 at design travel, 2 s), each with a rotation and a
+//! translation channel per moving node, sampled at [`KEYFRAMES`] poses and interpolated linearly.
+
+use super::there_and_back;
+use crate::design::{Axle, Design};
+use crate::kinematics::{Corner, Pose, PoseError};
+use crate::math::{mirror_y, Point3, Real, Vector3};
+use crate::render::tessellate::{tessellate, Vertex};
+use crate::scene::{palette, Part, PartKind, Rgba, Shape};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
+use serde_json::{json, Value};
+
+/// Poses sampled per animation (the last equals the first, so the loop is seamless).
+pub const KEYFRAMES: usize = 49;
+/// Seconds per animation cycle.
+pub const CYCLE_S: Real = 2.0;
+
+/// Why no glTF could be made.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    #[error("{file}: {source}")]
+    Pose { file: String, source: PoseError },
+}
+
+/// A point of the linkage that a body's motion follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Anchor {
+    UpperFront,
+    UpperRear,
+    LowerFront,
+    LowerRear,
+    UpperBall,
+    LowerBall,
+    TieRodOuter,
+    TieRodInner,
+    PartJoint,
+    RockerRod,
+    DamperEnd,
+    DamperChassis,
+    RockerAxis0,
+    RockerAxis1,
+}
+
+/// How a body moves from its design position.
+#[derive(Debug, Clone, Copy)]
+enum Motion {
+    Static,
+    /// Rigidly with three of its points.
+    Frame([Anchor; 3]),
+    /// About the first point, keeping the line to the second.
+    Link(Anchor, Anchor),
+    /// Translated with one point.
+    Slide(Anchor),
+}
+
+struct Body {
+    name: &'static str,
+    color: Rgba,
+    double_sided: bool,
+    parts: Vec<Shape>,
+    motion: Motion,
+}
+
+fn at(design: &Design, pose: &Pose, a: Anchor) -> Point3 {
+    let hp = &design.hardpoints;
+    let act = design.actuation.as_ref();
+    let ap = pose.actuation.as_ref();
+    let rocker = act.and_then(|s| s.rocker());
+    match a {
+        Anchor::UpperFront => hp.upper_front,
+        Anchor::UpperRear => hp.upper_rear,
+        Anchor::LowerFront => hp.lower_front,
+        Anchor::LowerRear => hp.lower_rear,
+        Anchor::UpperBall => pose.upper_ball,
+        Anchor::LowerBall => pose.lower_ball,
+        Anchor::TieRodOuter => pose.tie_rod_outer,
+        Anchor::TieRodInner => pose.tie_rod_inner,
+        Anchor::PartJoint => ap.map_or(Point3::origin(), |p| p.part_joint),
+        Anchor::RockerRod => ap.and_then(|p| p.rocker_rod).unwrap_or(Point3::origin()),
+        Anchor::DamperEnd => ap.map_or(Point3::origin(), |p| p.damper_end),
+        Anchor::DamperChassis => act.map_or(Point3::origin(), |s| s.damper_chassis),
+        Anchor::RockerAxis0 => rocker.map_or(Point3::origin(), |r| r.axis[0]),
+        Anchor::RockerAxis1 => rocker.map_or(Point3::origin(), |r| r.axis[1]),
+    }
+}
+
+/// Drawn sizes, mm, scaled with the wheel as the renders scale them.
+fn scale(design: &Design) -> Real {
+    (design.wheel.radius / 228.0).clamp(0.5, 3.0)
+}
+
+/// The bodies of the corner at `pose` (the design pose), in node order.
+fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
+    use Anchor::*;
+    let s = scale(design);
+    let (arm, tie, ball, pickup, knuckle) = (7.0 * s, 5.5 * s, 12.0 * s, 9.0 * s, 9.0 * s);
+    let hp = &design.hardpoints;
+    let (kd, ku, wct, rat, w) = (pose.lower_ball, pose.upper_ball, pose.tie_rod_outer, pose.tie_rod_inner, pose.wheel_center);
+    let a = pose.spin_axis;
+    let tube = |a: Point3, b: Point3, radius: Real| Shape::Tube { a, b, radius };
+    let sphere = |center: Point3, radius: Real| Shape::Sphere { center, radius };
+    let mut chassis: Vec<Shape> = [hp.upper_front, hp.upper_rear, hp.lower_front, hp.lower_rear]
+        .into_iter()
+        .map(|p| Shape::Cuboid { center: p, half: Vector3::repeat(pickup) })
+        .collect();
+    let root = w - a.into_inner() * (design.wheel.width * 0.28);
+    let flange = w - a.into_inner() * (design.wheel.width * 0.08);
+    let arm_root = kd + (ku - kd) * 0.25;
+    let knuckle_parts = vec![
+        Shape::Plate { corners: [kd, ku, root], thickness: knuckle * 1.2 },
+        tube(kd, ku, knuckle),
+        tube(kd, root, knuckle),
+        tube(ku, root, knuckle),
+        tube(arm_root, wct, knuckle * 0.8),
+        tube(root, flange, knuckle * 1.4),
+        tube(flange - a.into_inner() * 5.0, flange + a.into_inner() * 5.0, design.wheel.radius * 0.16),
+        sphere(kd, ball),
+        sphere(ku, ball),
+        sphere(wct, ball),
+    ];
+    let (r, wd) = (design.wheel.radius, design.wheel.width);
+    let rim_r = r * 0.70;
+    let knuckle_frame = Motion::Frame([LowerBall, UpperBall, TieRodOuter]);
+    let mut out = vec![
+        Body {
+            name: "upper_arm",
+            color: palette::UPPER_ARM,
+            double_sided: false,
+            parts: vec![tube(hp.upper_front, ku, arm), tube(hp.upper_rear, ku, arm)],
+            motion: Motion::Frame([UpperFront, UpperRear, UpperBall]),
+        },
+        Body {
+            name: "lower_arm",
+            color: palette::LOWER_ARM,
+            double_sided: false,
+            parts: vec![tube(hp.lower_front, kd, arm), tube(hp.lower_rear, kd, arm)],
+            motion: Motion::Frame([LowerFront, LowerRear, LowerBall]),
+        },
+        Body { name: "knuckle", color: palette::KNUCKLE, double_sided: false, parts: knuckle_parts, motion: knuckle_frame },
+        Body {
+            name: "wheel",
+            color: palette::TYRE,
+            double_sided: false,
+            parts: vec![Shape::Tyre { center: w, axis: a, radius: r, inner_radius: rim_r, width: wd }],
+            motion: knuckle_frame,
+        },
+        Body {
+            name: "rim",
+            color: palette::RIM_FLANGE,
+            double_sided: true,
+            parts: [-0.46, 0.46]
+                .into_iter()
+                .map(|k| Shape::Ring { center: w + a.into_inner() * (wd * k), axis: a, radius: rim_r, tube_radius: 1.8 * 1.6 * s })
+                .chain(std::iter::once(Shape::Shell { center: w, axis: a, radius: rim_r, width: wd * 0.92 }))
+                .collect(),
+            motion: knuckle_frame,
+        },
+        Body {
+            name: "tie_rod",
+            color: palette::TIE_ROD,
+            double_sided: false,
+            parts: vec![tube(rat, wct, tie), sphere(rat, ball)],
+            motion: Motion::Link(TieRodInner, TieRodOuter),
+        },
+    ];
+    match design.axle {
+        Axle::Front => {
+            let at0 = corner.design_pose().tie_rod_inner;
+            let max = design.rack.map_or(0.0, |r| r.max.max(0.0));
+            let end = Point3::new(at0.x, (at0.y - max - 2.0 * ball).max(0.0), at0.z);
+            let centre = Point3::new(at0.x, 0.0, at0.z);
+            out.push(Body {
+                name: "rack",
+                color: palette::RACK,
+                double_sided: false,
+                parts: vec![tube(centre, rat, arm * 0.9)],
+                motion: Motion::Slide(TieRodInner),
+            });
+            out.push(Body {
+                name: "rack_housing",
+                color: palette::RACK_HOUSING,
+                double_sided: false,
+                parts: vec![tube(centre, end, arm * 2.0)],
+                motion: Motion::Static,
+            });
+        }
+        Axle::Rear => chassis.push(Shape::Cuboid { center: rat, half: Vector3::repeat(pickup) }),
+    }
+    if let (Some(spec), Some(ap)) = (design.actuation.as_ref(), pose.actuation.as_ref()) {
+        let (chassis_eye, end) = (spec.damper_chassis, ap.damper_end);
+        if let (Some(rk), Some(rod)) = (spec.rocker(), ap.rocker_rod) {
+            let u = (rk.axis[1] - rk.axis[0]).normalize();
+            let mid = Point3::from((rod.coords + end.coords) / 2.0);
+            let pivot = rk.axis[0] + u * (mid - rk.axis[0]).dot(&u);
+            out.push(Body {
+                name: "rod",
+                color: palette::ROD,
+                double_sided: false,
+                parts: vec![tube(ap.part_joint, rod, tie * 0.9), sphere(ap.part_joint, ball * 0.75), sphere(rod, ball * 0.75)],
+                motion: Motion::Link(PartJoint, RockerRod),
+            });
+            out.push(Body {
+                name: "rocker",
+                color: palette::ROCKER,
+                double_sided: false,
+                parts: vec![
+                    Shape::Plate { corners: [pivot, rod, end], thickness: knuckle },
+                    tube(pivot, rod, knuckle * 0.7),
+                    tube(pivot, end, knuckle * 0.7),
+                ],
+                motion: Motion::Frame([RockerAxis0, RockerAxis1, RockerRod]),
+            });
+        }
+        let length0 = spec.design_damper_length();
+        let dir = (end - chassis_eye) / length0.max(1e-9);
+        let body_r = arm * 1.5;
+        out.push(Body {
+            name: "damper_body",
+            color: palette::DAMPER_BODY,
+            double_sided: false,
+            parts: vec![
+                tube(chassis_eye + dir * (body_r * 0.8), chassis_eye + dir * (0.55 * length0), body_r),
+                sphere(chassis_eye, body_r * 0.75),
+            ],
+            motion: Motion::Link(DamperChassis, DamperEnd),
+        });
+        out.push(Body {
+            name: "damper_shaft",
+            color: palette::DAMPER_SHAFT,
+            double_sided: false,
+            parts: vec![tube(end - dir * (0.6 * length0), end, arm * 0.55), sphere(end, body_r * 0.75)],
+            motion: Motion::Link(DamperEnd, DamperChassis),
+        });
+        chassis.push(Shape::Cuboid { center: chassis_eye, half: Vector3::repeat(pickup * 0.8) });
+    }
+    out.insert(0, Body { name: "chassis", color: palette::CHASSIS, double_sided: false, parts: chassis, motion: Motion::Static });
+    out
+}
+
+/// Design mm (x forward, y left, z up) → glTF (X left, Y up, Z forward), without the unit change.
+fn axes() -> Matrix3<Real> {
+    Matrix3::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0)
+}
+
+/// A design point, mm, as a glTF point, m.
+pub fn to_gltf(p: &Point3) -> [f32; 3] {
+    let g = axes() * p.coords * 1e-3;
+    [g.x as f32, g.y as f32, g.z as f32]
+}
+
+/// The rigid motion (rotation, translation), design frame, that takes `body` from `design_pose` to `pose`.
+fn motion(design: &Design, body: &Body, design_pose: &Pose, pose: &Pose, mirrored: bool) -> (Rotation3<Real>, Vector3) {
+    let p = |pose: &Pose, a: Anchor| {
+        let q = at(design, pose, a);
+        if mirrored {
+            mirror_y(q)
+        } else {
+            q
+        }
+    };
+    let frame = |a: Point3, b: Point3, c: Point3| {
+        let e1 = (b - a).normalize();
+        let e2 = ((c - a) - e1 * (c - a).dot(&e1)).normalize();
+        Matrix3::from_columns(&[e1, e2, e1.cross(&e2)])
+    };
+    match body.motion {
+        Motion::Static => (Rotation3::identity(), Vector3::zeros()),
+        Motion::Frame([a, b, c]) => {
+            let f0 = frame(p(design_pose, a), p(design_pose, b), p(design_pose, c));
+            let f1 = frame(p(pose, a), p(pose, b), p(pose, c));
+            let r = Rotation3::from_matrix_unchecked(f1 * f0.transpose());
+            (r, p(pose, a) - r * p(design_pose, a))
+        }
+        Motion::Link(a, b) => {
+            let d0 = p(design_pose, b) - p(design_pose, a);
+            let d1 = p(pose, b) - p(pose, a);
+            let r = Rotation3::rotation_between(&d0, &d1).unwrap_or_else(Rotation3::identity);
+            (r, p(pose, a) - r * p(design_pose, a))
+        }
+        Motion::Slide(a) => (Rotation3::identity(), p(pose, a) - p(design_pose, a)),
+    }
+}
+
+/// sRGB display value → linear (glTF's baseColorFactor is linear).
+fn linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The binary buffer and the JSON arrays that describe it, built together.
+#[derive(Default)]
+struct Builder {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+}
+
+impl Builder {
+    /// Adds `data` (floats, `components` to an element) as a buffer view and an accessor; returns the accessor.
+    fn floats(&mut self, data: &[f32], components: usize, kind: &str, target: Option<u32>, bounds: bool) -> usize {
+        let offset = self.bin.len();
+        for v in data {
+            self.bin.extend_from_slice(&v.to_le_bytes());
+        }
+        let mut view = json!({ "buffer": 0, "byteOffset": offset, "byteLength": data.len() * 4 });
+        if let Some(t) = target {
+            view["target"] = json!(t);
+        }
+        self.views.push(view);
+        let count = data.len() / components;
+        let mut acc = json!({ "bufferView": self.views.len() - 1, "componentType": 5126, "count": count, "type": kind });
+        if bounds {
+            let (mut lo, mut hi) = (vec![f32::INFINITY; components], vec![f32::NEG_INFINITY; components]);
+            for e in data.chunks(components) {
+                for (i, v) in e.iter().enumerate() {
+                    lo[i] = lo[i].min(*v);
+                    hi[i] = hi[i].max(*v);
+                }
+            }
+            acc["min"] = json!(lo);
+            acc["max"] = json!(hi);
+        }
+        self.accessors.push(acc);
+        self.accessors.len() - 1
+    }
+}
+
+impl Builder {
+    /// Adds triangle indices (u16 where they fit, else u32) as an element-array view and an accessor.
+    fn indices(&mut self, index: &[u32]) -> usize {
+        let offset = self.bin.len();
+        let small = index.iter().all(|&i| i <= u16::MAX as u32);
+        for &i in index {
+            if small {
+                self.bin.extend_from_slice(&(i as u16).to_le_bytes());
+            } else {
+                self.bin.extend_from_slice(&i.to_le_bytes());
+            }
+        }
+        let length = self.bin.len() - offset;
+        self.bin.resize(self.bin.len() + (4 - self.bin.len() % 4) % 4, 0);
+        self.views.push(json!({ "buffer": 0, "byteOffset": offset, "byteLength": length, "target": 34963 }));
+        let component = if small { 5123 } else { 5125 };
+        self.accessors
+            .push(json!({ "bufferView": self.views.len() - 1, "componentType": component, "count": index.len(), "type": "SCALAR" }));
+        self.accessors.len() - 1
+    }
+}
+
+/// One animation: its name and the (travel, rack) of each keyframe.
+struct Clip {
+    name: &'static str,
+    poses: Vec<(Real, Real)>,
+}
+
+/// The .glb bytes of the corner (`mirror`: the whole axle).
+pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>, ExportError> {
+    let err = |source: PoseError| ExportError::Pose { file: design.file.clone(), source };
+    let design_pose = corner.design_pose().clone();
+    let bodies = bodies(design, corner, &design_pose);
+    let mut clips = vec![Clip {
+        name: "bump",
+        poses: there_and_back(-design.travel.droop, design.travel.bump, KEYFRAMES).into_iter().map(|t| (t, 0.0)).collect(),
+    }];
+    if let (Axle::Front, Some(r)) = (design.axle, design.rack) {
+        clips.push(Clip { name: "steer", poses: there_and_back(r.min, r.max, KEYFRAMES).into_iter().map(|x| (0.0, x)).collect() });
+    }
+    let sides: &[bool] = if mirror { &[false, true] } else { &[false] };
+
+    let mut b = Builder::default();
+    let (mut meshes, mut materials, mut nodes) = (Vec::new(), Vec::new(), Vec::new());
+    let c = axes();
+    for body in &bodies {
+        let [r, g, bl, _] = body.color;
+        materials.push(json!({
+            "name": body.name,
+            "doubleSided": body.double_sided,
+            "pbrMetallicRoughness": { "baseColorFactor": [linear(r), linear(g), linear(bl), 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.6 }
+        }));
+    }
+    // Meshes: one per body and side, at design, in glTF coordinates.
+    let mut mesh_of = Vec::new();
+    for &mirrored in sides {
+        for (i, body) in bodies.iter().enumerate() {
+            let mut verts: Vec<Vertex> = Vec::new();
+            for shape in &body.parts {
+                tessellate(&Part { kind: PartKind::Chassis, shape: shape.clone(), color: body.color }, &mut verts);
+            }
+            if mirrored {
+                // Mirrored in y: flip each triangle's winding with its points.
+                for t in verts.chunks_mut(3) {
+                    t.swap(1, 2);
+                }
+            }
+            let (mut pos, mut nrm) = (Vec::with_capacity(verts.len() * 3), Vec::with_capacity(verts.len() * 3));
+            for v in &verts {
+                let m = if mirrored { -1.0 } else { 1.0 };
+                let p = Point3::new(v.position[0] as Real, m * v.position[1] as Real, v.position[2] as Real);
+                pos.extend_from_slice(&to_gltf(&p));
+                let n = c * Vector3::new(v.normal[0] as Real, m * v.normal[1] as Real, v.normal[2] as Real);
+                let n = n.normalize();
+                nrm.extend_from_slice(&[n.x as f32, n.y as f32, n.z as f32]);
+            }
+            // Shared vertices once (the tessellation repeats each at every triangle that meets there).
+            let (mut upos, mut unrm, mut index) = (Vec::new(), Vec::new(), Vec::with_capacity(verts.len()));
+            let mut seen: std::collections::HashMap<[u32; 6], u32> = std::collections::HashMap::new();
+            for (p, n) in pos.chunks(3).zip(nrm.chunks(3)) {
+                let key = [p[0].to_bits(), p[1].to_bits(), p[2].to_bits(), n[0].to_bits(), n[1].to_bits(), n[2].to_bits()];
+                let k = *seen.entry(key).or_insert_with(|| {
+                    upos.extend_from_slice(p);
+                    unrm.extend_from_slice(n);
+                    (upos.len() / 3 - 1) as u32
+                });
+                index.push(k);
+            }
+            let pa = b.floats(&upos, 3, "VEC3", Some(34962), true);
+            let na = b.floats(&unrm, 3, "VEC3", Some(34962), false);
+            let ia = b.indices(&index);
+            let name = if mirrored { format!("right_{}", body.name) } else { body.name.to_string() };
+            meshes.push(json!({
+                "name": name,
+                "primitives": [{ "attributes": { "POSITION": pa, "NORMAL": na }, "indices": ia, "material": i, "mode": 4 }]
+            }));
+            mesh_of.push((name, mirrored, i));
+        }
+    }
+    for (k, (name, _, _)) in mesh_of.iter().enumerate() {
+        nodes.push(json!({ "name": name, "mesh": k }));
+    }
+    let root = nodes.len();
+    nodes.push(json!({ "name": if mirror { "axle" } else { "corner" }, "children": (0..root).collect::<Vec<_>>() }));
+
+    // Animations: every pose solved once, then each moving node's rotation and translation.
+    let mut animations = Vec::new();
+    for clip in &clips {
+        let times: Vec<f32> = (0..clip.poses.len()).map(|k| (CYCLE_S * k as Real / (clip.poses.len() - 1) as Real) as f32).collect();
+        let input = b.floats(&times, 1, "SCALAR", None, true);
+        let poses: Vec<(Pose, Pose)> = clip
+            .poses
+            .iter()
+            .map(|&(t, x)| Ok((corner.pose_at_travel(t, x)?, corner.pose_at_travel(t, -x)?)))
+            .collect::<Result<_, PoseError>>()
+            .map_err(err)?;
+        let (mut samplers, mut channels) = (Vec::new(), Vec::new());
+        for (node, (_, mirrored, i)) in mesh_of.iter().enumerate() {
+            let body = &bodies[*i];
+            if matches!(body.motion, Motion::Static) {
+                continue;
+            }
+            let (mut rot, mut tr): (Vec<f32>, Vec<f32>) = (Vec::new(), Vec::new());
+            let mut last: Option<UnitQuaternion<Real>> = None;
+            for (left, right) in &poses {
+                let pose = if *mirrored { right } else { left };
+                let (r, t) = motion(design, body, &design_pose, pose, *mirrored);
+                let rg = Rotation3::from_matrix_unchecked(c * r.matrix() * c.transpose());
+                let mut q = UnitQuaternion::from_rotation_matrix(&rg);
+                // Successive quaternions in one hemisphere, so the interpolation takes the short way.
+                if last.is_some_and(|l| l.coords.dot(&q.coords) < 0.0) {
+                    q = UnitQuaternion::new_unchecked(-q.into_inner());
+                }
+                last = Some(q);
+                rot.extend(q.coords.iter().map(|v| *v as f32));
+                let tg = c * t * 1e-3;
+                tr.extend([tg.x as f32, tg.y as f32, tg.z as f32]);
+            }
+            for (path, data, kind) in [("rotation", &rot, "VEC4"), ("translation", &tr, "VEC3")] {
+                let output = b.floats(data, if kind == "VEC4" { 4 } else { 3 }, kind, None, false);
+                samplers.push(json!({ "input": input, "output": output, "interpolation": "LINEAR" }));
+                channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": node, "path": path } }));
+            }
+        }
+        animations.push(json!({ "name": clip.name, "samplers": samplers, "channels": channels }));
+    }
+
+    let doc = json!({
+        "asset": {
+            "version": "2.0",
+            "generator": format!("wishbone {}", crate::report::VERSION),
+            "extras": { "design": design.name, "file": design.file, "sha256": design.content_hash(), "units": "metres; glTF X = design y (left), Y = z (up), Z = x (forward)" }
+        },
+        "scene": 0,
+        "scenes": [{ "name": design.name, "nodes": [root] }],
+        "nodes": nodes,
+        "meshes": meshes,
+        "materials": materials,
+        "accessors": b.accessors,
+        "bufferViews": b.views,
+        "buffers": [{ "byteLength": b.bin.len() }],
+        "animations": animations,
+    });
+    Ok(glb(&serde_json::to_vec(&doc).expect("JSON of plain values"), &b.bin))
+}
+
+/// A GLB container: the 12-byte header, the JSON chunk padded with spaces and the BIN chunk padded
+/// with zeros, each to 4 bytes.
+pub fn glb(json: &[u8], bin: &[u8]) -> Vec<u8> {
+    let pad = |n: usize| (4 - n % 4) % 4;
+    let (jl, bl) = (json.len() + pad(json.len()), bin.len() + pad(bin.len()));
+    let total = 12 + 8 + jl + 8 + bl;
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(jl as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(json);
+    out.resize(out.len() + pad(json.len()), b' ');
+    out.extend_from_slice(&(bl as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(bin);
+    out.resize(out.len() + pad(bin.len()), 0);
+    out
+}
