@@ -113,6 +113,42 @@ pub enum Command {
         after_help = "Examples:\n  wishbone export designs/fsae-front.yaml -o corner.glb\n  wishbone export designs/fsae-front.yaml --mirror -o axle.glb\nglTF is metres, +Y up, +Z forward: a design point (x, y, z) mm is (y, z, x) / 1000 in the file. Nodes and materials are named after the parts (upper_arm, knuckle, wheel, …); the animations are `bump` and (front) `steer`."
     )]
     Export(ExportArgs),
+    /// The linkage moving through its travel, rack or roll and back, as a looping animated PNG (APNG).
+    #[command(
+        after_help = "Examples:\n  wishbone animate designs/fsae-front.yaml --motion bump -o bump.png\n  wishbone animate designs/fsae-front.yaml --motion steer --view top --frames 32 --size 640x480 -o steer.png\n  wishbone animate designs/fsae-front.yaml --motion roll -o roll.png\nThe design pose is drawn translucent under the moving one; each frame's caption gives its travel, rack or roll angle. One loop takes 2.4 s. Without a graphics adapter this exits 3."
+    )]
+    Animate(AnimateArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MotionArg {
+    /// Travel 0 → full bump → full droop → 0 (rack 0).
+    Bump,
+    /// Rack 0 → max → min → 0 (design travel; front only).
+    Steer,
+    /// The whole axle (SPEC §6) rolled 0 → +3° → −3° → 0, from ahead by default.
+    Roll,
+}
+
+#[derive(Debug, Args)]
+pub struct AnimateArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// The motion.
+    #[arg(long, value_enum)]
+    pub motion: MotionArg,
+    /// Frames per loop, 2 … 240.
+    #[arg(long, default_value_t = 24, value_parser = clap::value_parser!(u16).range(2..=240))]
+    pub frames: u16,
+    /// Which view (default: iso; front for --motion roll).
+    #[arg(long, value_enum)]
+    pub view: Option<ViewArg>,
+    /// Frame size in pixels, WIDTHxHEIGHT.
+    #[arg(long, value_name = "WxH", default_value = "480x360", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// The APNG to write (atomically).
+    #[arg(short, long, value_name = "FILE.png")]
+    pub output: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -443,6 +479,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Diff(a) => diff(&a),
         Command::Report(a) => report(&a),
         Command::Export(a) => export(&a),
+        Command::Animate(a) => animate(&a),
     }
 }
 
@@ -661,5 +698,33 @@ fn export(a: &ExportArgs) -> Result<Outcome, Failure> {
     let (design, corner) = load(&a.design)?;
     let bytes = wishbone::export::gltf::export(&design, &corner, a.mirror).map_err(bad_input)?;
     output::write_bytes(&a.output, &Inputs::new([&a.design]), &bytes).map_err(output_failure)?;
+    Ok(Outcome::Ok)
+}
+
+fn animate(a: &AnimateArgs) -> Result<Outcome, Failure> {
+    use wishbone::animate::{self, AnimateError, Motion, Request};
+    use wishbone::scene::View;
+    let (design, corner) = load(&a.design)?;
+    let motion = match a.motion {
+        MotionArg::Bump => Motion::Bump,
+        MotionArg::Steer => Motion::Steer,
+        MotionArg::Roll => Motion::Roll,
+    };
+    let view = match a.view.unwrap_or(if motion == Motion::Roll { ViewArg::Front } else { ViewArg::Iso }) {
+        ViewArg::Front => View::Front,
+        ViewArg::Side => View::Side,
+        ViewArg::Top => View::Top,
+        ViewArg::Iso => View::Iso,
+    };
+    // The design's own faults first (a rear corner has no steer), then the machine's.
+    animate::values(&design, motion, 2).map_err(bad_input)?;
+    let renderer = wishbone::render::Renderer::new().map_err(environment)?;
+    let req = Request { motion, frames: a.frames as usize, view, size: a.size, cycle_s: 2.4 };
+    let png = animate::animate(&renderer, &design, &corner, &req).map_err(|e| match e {
+        AnimateError::Render(wishbone::render::RenderError::Size { .. }) => bad_input(e),
+        AnimateError::Render(_) | AnimateError::Encode(_) => environment(e),
+        e => bad_input(e),
+    })?;
+    output::write_bytes(&a.output, &Inputs::new([&a.design]), &png).map_err(output_failure)?;
     Ok(Outcome::Ok)
 }

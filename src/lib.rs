@@ -11,6 +11,7 @@
 //! Conventions (SPEC §1): ISO 8855 body axes, x forward, y left, z up; mm and degrees at the edges
 //! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
 
+pub mod animate;
 pub mod design;
 pub mod export;
 pub mod font;

@@ -29,6 +29,8 @@ pub struct PageInput<'a> {
     pub skipped_charts: &'a [(Chart, String)],
     /// The roll coefficients of the design and of the baseline.
     pub roll: (&'a super::roll::RollSummary, Option<&'a super::roll::RollSummary>),
+    /// The motion animations (APNG) shown beside the views.
+    pub animations: &'a [super::Animation],
 }
 
 #[derive(Serialize)]
@@ -44,6 +46,7 @@ struct Page {
     key_metrics: Vec<MetricRow>,
     all_metrics: Vec<MetricRow>,
     views: Vec<Img>,
+    animations: Vec<Img>,
     views_skipped: Option<String>,
     groups: Vec<ChartGroup>,
     skipped_charts: Vec<Skipped>,
@@ -379,6 +382,21 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         key_metrics: metric_rows(main, input.baseline, Some(KEY_METRICS)),
         all_metrics: metric_rows(main, input.baseline, None),
         views,
+        animations: input
+            .animations
+            .iter()
+            .map(|a| {
+                let b64 = base64::engine::general_purpose::STANDARD.encode(&a.apng);
+                Img {
+                    title: a.title.to_string(),
+                    caption: a.caption.clone(),
+                    file: format!("animations/{}.png", a.name),
+                    src: Value::from_safe_string(format!("data:image/apng;base64,{b64}")),
+                    width: a.size.0,
+                    height: a.size.1,
+                }
+            })
+            .collect(),
         views_skipped,
         groups,
         skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),

@@ -15,6 +15,7 @@
 //! - `targets.xml`: the targets as JUnit XML, one test case each, for CI's test reporters ([`junit`]);
 //! - `summary.md`: GitHub-flavoured Markdown for a job summary or a pull-request comment ([`markdown`]);
 //! - `corner.glb`: the linkage as binary glTF 2.0 with the bump and steer motions ([`crate::export::gltf`]);
+//! - `animations/bump.png`, `animations/steer.png` (front): the motions as looping APNGs, also in the page;
 //! - `views/<view>.png` and `charts/<chart>.png`: every image the page shows, as its own file.
 //!
 //! Same inputs, same bytes: nothing in the folder depends on the time, the machine's paths or the
@@ -276,6 +277,56 @@ pub enum Views {
     Skipped(String),
 }
 
+/// A motion animation of the page (APNG): `bump` and, front only, `steer`.
+#[derive(Debug, Clone)]
+pub struct Animation {
+    /// File stem under `animations/`.
+    pub name: &'static str,
+    pub title: &'static str,
+    pub caption: String,
+    pub apng: Vec<u8>,
+    /// Pixels (shown at this size).
+    pub size: (u32, u32),
+}
+
+/// The page's animations: frames per loop and pixel size, chosen for the report's size budget
+/// (about 170 kB a motion for the FSAE corner, and a third more again as base64 in the page).
+pub const ANIMATION_FRAMES: usize = 12;
+pub const ANIMATION_SIZE: (u32, u32) = (320, 240);
+
+/// The bump and (front) steer animations, drawn on `renderer`.
+pub fn animations(renderer: &crate::render::Renderer, design: &Design, corner: &Corner) -> Result<Vec<Animation>, ReportError> {
+    use crate::animate::{self, AnimateError, Motion, Request};
+    let mut motions = vec![Motion::Bump];
+    if design.axle == Axle::Front && design.rack.is_some() {
+        motions.push(Motion::Steer);
+    }
+    motions
+        .into_iter()
+        .map(|motion| {
+            let req = Request { motion, frames: ANIMATION_FRAMES, view: crate::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
+            let apng = animate::animate(renderer, design, corner, &req).map_err(|e| match e {
+                AnimateError::Pose { file, source } => ReportError::Pose { file, source },
+                e => ReportError::Render(e.to_string()),
+            })?;
+            let (title, caption) = match motion {
+                Motion::Bump => ("Bump, animated", format!(
+                    "The travel sweep there and back, 0 → +{} → −{} → 0 mm at rack 0, {ANIMATION_FRAMES} frames a 2.4 s loop; the design pose ghosted.",
+                    display(design.travel.bump), display(design.travel.droop)
+                )),
+                _ => ("Steer, animated", {
+                    let r = design.rack.expect("front with a rack");
+                    format!(
+                        "The rack sweep there and back, 0 → {} → {} → 0 mm at design travel, {ANIMATION_FRAMES} frames a 2.4 s loop; the design pose ghosted.",
+                        display(r.max), display(r.min)
+                    )
+                }),
+            };
+            Ok(Animation { name: motion.name(), title, caption, apng, size: ANIMATION_SIZE })
+        })
+        .collect()
+}
+
 /// A file of the report folder: its path relative to the folder, and its bytes.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutFile {
@@ -368,9 +419,9 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest.
     let (views, charts) = rayon::join(
-        || -> Result<(Views, Option<image::RgbImage>), ReportError> {
+        || -> Result<(Views, Option<image::RgbImage>, Vec<Animation>), ReportError> {
             let Some(r) = &renderer else {
-                return Ok((Views::Skipped("the report was made with --no-3d".into()), None));
+                return Ok((Views::Skipped("the report was made with --no-3d".into()), None, Vec::new()));
             };
             progress.step("3D views");
             let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
@@ -383,7 +434,8 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                     Ok((v, png))
                 })
                 .collect::<Result<Vec<_>, ReportError>>()?;
-            Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso))))
+            let anims = animations(r.renderer(), &main_design, &main_corner)?;
+            Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso)), anims))
         },
         || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
             progress.step("charts");
@@ -404,7 +456,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
             Ok((page, small))
         },
     );
-    let (views, sheet_iso) = views?;
+    let (views, sheet_iso, anims) = views?;
     let (charts, sheet_chart_images) = charts?;
 
     progress.step("sheet");
@@ -428,6 +480,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         charts: &charts,
         skipped_charts: &skipped_charts,
         roll: (&roll_main, roll_base.as_ref()),
+        animations: &anims,
     })?;
     let summary = summary::to_json(&main, base_analysis.as_ref());
     let id = &main.identity;
@@ -450,6 +503,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     if let Views::Rendered(v) = &views {
         files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));
     }
+    files.extend(anims.iter().map(|a| OutFile { path: format!("animations/{}.png", a.name), bytes: a.apng.clone() }));
     files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
     Ok(Report { main, baseline: base_analysis, files })
 }

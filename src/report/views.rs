@@ -49,6 +49,11 @@ impl ViewRenderer {
         Renderer::new().map(|renderer| ViewRenderer { renderer }).map_err(|e| ViewError::NoAdapter(e.to_string()))
     }
 
+    /// The renderer itself (the report's animations draw on the same device).
+    pub fn renderer(&self) -> &Renderer {
+        &self.renderer
+    }
+
     /// "llvmpipe (Vulkan, Cpu)": what drew the views, for logs.
     pub fn adapter(&self) -> String {
         let i = self.renderer.info();

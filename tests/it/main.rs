@@ -2,6 +2,7 @@
 
 mod actuation;
 mod agreement;
+mod animate;
 mod bad_input;
 mod ci;
 mod edges;

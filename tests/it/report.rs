@@ -97,7 +97,7 @@ fn embedded_pngs(html: &str) -> Vec<Vec<u8>> {
 fn without_images(html: &str) -> String {
     let mut out = String::with_capacity(html.len() / 8);
     let mut rest = html;
-    while let Some(i) = rest.find("data:image/png;base64,") {
+    while let Some(i) = rest.find("data:image/png;base64,").or_else(|| rest.find("data:image/apng;base64,")) {
         out.push_str(&rest[..i]);
         out.push_str("data:…");
         let after = &rest[i..];
@@ -115,7 +115,8 @@ fn assert_self_contained(html: &str) {
     for tag in ["<img ", "<source ", "<iframe", "<object", "<embed"] {
         for (i, _) in html.match_indices(tag) {
             let tail = &html[i..(i + 200).min(html.len())];
-            assert!(tag != "<img " || tail.contains("src=\"data:image/png;base64,"), "an image not inlined: {tail}");
+            let inlined = tail.contains("src=\"data:image/png;base64,") || tail.contains("src=\"data:image/apng;base64,");
+            assert!(tag != "<img " || inlined, "an image not inlined: {tail}");
             assert!(tag == "<img ", "index.html contains {tag}");
         }
     }
@@ -140,6 +141,8 @@ fn report_writes_every_file_well_formed() {
         "targets.xml",
         "summary.md",
         "corner.glb",
+        "animations/bump.png",
+        "animations/steer.png",
         "views/iso.png",
         "views/ghosted.png",
         "views/surface.png",
@@ -238,6 +241,7 @@ fn a_failing_target_exits_1_with_the_report_written_failure_first() {
     // --no-3d: the page says the renders were skipped, and there are no view files.
     assert!(html.contains("3D views were not rendered"));
     assert!(!dir.join("views").exists());
+    assert!(!dir.join("animations").exists(), "no animations without the 3D renders");
     assert!(stderr(&o).contains("wishbone report:"), "plain progress lines when stderr is not a terminal");
 }
 

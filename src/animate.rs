@@ -1,0 +1,287 @@
+//! `wishbone animate`: the linkage moving through its travel (bump), its rack (steer) or the axle's
+//! roll, there and back, as a looping animated PNG (APNG, the `png` crate's animation support).
+//!
+//! Every frame is drawn by one [`Renderer`] (one device) with one camera, framed on the motion's
+//! extremes so nothing moves out of the picture; the design pose is ghosted (translucent) under the
+//! moving one, and a caption gives the frame's travel, rack or roll angle. The frames share one
+//! 256-colour palette (an indexed PNG is a third of the size of an RGB one for these pictures, with
+//! their white ground and few hues), built from every frame's pixels, so the same inputs give the
+//! same bytes.
+
+use crate::design::{Axle, Design};
+use crate::export::there_and_back;
+use crate::font::dejavu_sans;
+use crate::kinematics::{Corner, PoseError, RollError};
+use crate::math::Real;
+use crate::render::{RenderError, Renderer};
+use crate::scene::{Camera, PartKind, Scene, SceneOptions, View};
+use ab_glyph::{point, Font, PxScale, ScaleFont};
+use image::RgbaImage;
+
+/// The motion shown.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Motion {
+    /// Travel 0 → full bump → full droop → 0, at rack 0.
+    Bump,
+    /// Rack 0 → max → min → 0, at design travel (front only).
+    Steer,
+    /// The axle (SPEC §6) at roll 0 → +3° → −3° → 0, rack 0, both corners from ahead.
+    Roll,
+}
+
+impl Motion {
+    pub fn name(self) -> &'static str {
+        match self {
+            Motion::Bump => "bump",
+            Motion::Steer => "steer",
+            Motion::Roll => "roll",
+        }
+    }
+}
+
+/// The roll motion's extreme, degrees (as `wishbone roll`'s default range).
+pub const ROLL_DEG: Real = 3.0;
+
+/// Why no animation could be made.
+#[derive(Debug, thiserror::Error)]
+pub enum AnimateError {
+    #[error("{file}: {source}")]
+    Pose { file: String, source: PoseError },
+    #[error("{file}: {source}")]
+    Roll { file: String, source: RollError },
+    #[error("{file}: --motion steer needs a front corner with a `rack` range")]
+    NoSteer { file: String },
+    #[error("{0}")]
+    Render(#[from] RenderError),
+    #[error("encoding the animated PNG failed: {0}")]
+    Encode(String),
+}
+
+/// What to draw.
+#[derive(Debug, Clone, Copy)]
+pub struct Request {
+    pub motion: Motion,
+    /// Frames per loop (at least 2).
+    pub frames: usize,
+    pub view: View,
+    pub size: (u32, u32),
+    /// One loop, seconds.
+    pub cycle_s: Real,
+}
+
+/// The motion's value at each frame (travel or rack mm, roll degrees): there and back, the frame
+/// after the last being the first again.
+pub fn values(design: &Design, motion: Motion, frames: usize) -> Result<Vec<Real>, AnimateError> {
+    let (lo, hi) = match motion {
+        Motion::Bump => (-design.travel.droop, design.travel.bump),
+        Motion::Steer => match (design.axle, design.rack) {
+            (Axle::Front, Some(r)) => (r.min, r.max),
+            _ => return Err(AnimateError::NoSteer { file: design.file.clone() }),
+        },
+        Motion::Roll => (-ROLL_DEG, ROLL_DEG),
+    };
+    let mut v = there_and_back(lo, hi, frames.max(2) + 1);
+    v.pop();
+    Ok(v)
+}
+
+/// The caption of a frame.
+pub fn caption(motion: Motion, v: Real) -> String {
+    let v = v + 0.0; // no "-0.0"
+    match motion {
+        Motion::Bump => format!("bump: travel {v:+.1} mm"),
+        Motion::Steer => format!("steer: rack {v:+.1} mm"),
+        Motion::Roll => format!("roll: {v:+.2}°"),
+    }
+}
+
+/// The scene of one frame: the pose at `v`, and (when `ghost`) the design pose translucent.
+fn scene_at(design: &Design, corner: &Corner, motion: Motion, v: Real) -> Result<Scene, AnimateError> {
+    let pose_err = |source| AnimateError::Pose { file: design.file.clone(), source };
+    Ok(match motion {
+        Motion::Bump | Motion::Steer => {
+            let (t, r) = if motion == Motion::Bump { (v, 0.0) } else { (0.0, v) };
+            let pose = corner.pose_at_travel(t, r).map_err(pose_err)?;
+            Scene::from_pose(design, corner, &pose, SceneOptions::default())
+        }
+        Motion::Roll => {
+            let p = corner.roll_point(v, 0.0).map_err(|source| AnimateError::Roll { file: design.file.clone(), source })?;
+            Scene::rolled(design, corner, &p, SceneOptions { mirror: true, ..Default::default() })
+        }
+    })
+}
+
+/// The moving parts of `ghost`, translucent, added to `scene`.
+fn add_ghost(scene: &mut Scene, ghost: &Scene) {
+    for p in &ghost.parts {
+        let moves = !matches!(p.kind, PartKind::Chassis | PartKind::Rack | PartKind::Marker | PartKind::Axes | PartKind::Surface);
+        if moves {
+            let mut q = p.clone();
+            q.color[3] *= 0.28;
+            scene.parts.push(q);
+        }
+    }
+}
+
+/// Every frame of the animation, RGBA, with its caption drawn.
+pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Request) -> Result<Vec<RgbaImage>, AnimateError> {
+    let values = values(design, req.motion, req.frames)?;
+    let (w, h) = req.size;
+    let ghost = scene_at(design, corner, req.motion, 0.0)?;
+    // One camera for every frame, framed on the extremes and the design pose.
+    let (lo, hi) = values.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let mut framing = ghost.clone();
+    for v in [lo, hi] {
+        framing.parts.extend(scene_at(design, corner, req.motion, v)?.parts);
+    }
+    let camera = Camera::for_scene(req.view, &framing, w, h);
+    values
+        .iter()
+        .map(|&v| {
+            let mut scene = scene_at(design, corner, req.motion, v)?;
+            if v != 0.0 {
+                add_ghost(&mut scene, &ghost);
+            }
+            let mut img = renderer.render(&scene, &camera, w, h)?;
+            draw_caption(&mut img, &caption(req.motion, v));
+            Ok(img)
+        })
+        .collect()
+}
+
+/// Draws `s` at the bottom left, dark on a white band.
+fn draw_caption(img: &mut RgbaImage, s: &str) {
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    let size = (h as f32 / 16.0).clamp(10.0, 40.0);
+    let scale = PxScale::from(size);
+    let font = dejavu_sans();
+    let f = font.as_scaled(scale);
+    let band = (size * 1.5).ceil() as i64;
+    for y in (h - band).max(0)..h {
+        for x in 0..w {
+            let p = img.get_pixel_mut(x as u32, y as u32);
+            for k in 0..3 {
+                p[k] = ((p[k] as u32 + 3 * 255) / 4) as u8;
+            }
+        }
+    }
+    let baseline = (h - band / 2) as f32 + size * 0.36;
+    let mut caret = size * 0.5;
+    let mut prev = None;
+    for ch in s.chars() {
+        let id = f.glyph_id(ch);
+        if let Some(p) = prev {
+            caret += f.kern(p, id);
+        }
+        let glyph = id.with_scale_and_position(scale, point(caret, baseline));
+        caret += f.h_advance(id);
+        prev = Some(id);
+        let Some(outline) = font.outline_glyph(glyph) else { continue };
+        let b = outline.px_bounds();
+        outline.draw(|gx, gy, coverage| {
+            let (x, y) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
+            if x < 0 || y < 0 || x >= w || y >= h || coverage <= 0.0 {
+                return;
+            }
+            let p = img.get_pixel_mut(x as u32, y as u32);
+            let a = coverage.min(1.0);
+            for k in 0..3 {
+                p[k] = (p[k] as f32 * (1.0 - a) + 30.0 * a).round() as u8;
+            }
+        });
+    }
+}
+
+/// One palette for every frame: the 256 most common colours at 5 bits a channel (ties by colour),
+/// each the mean of its pixels; every pixel then takes its nearest entry.
+fn palette(frames: &[RgbaImage]) -> (Vec<[u8; 3]>, Vec<u8>) {
+    let bin = |p: &image::Rgba<u8>| ((p[0] as usize >> 3) << 10) | ((p[1] as usize >> 3) << 5) | (p[2] as usize >> 3);
+    let mut count = vec![0u64; 1 << 15];
+    let mut sum = vec![[0u64; 3]; 1 << 15];
+    for f in frames {
+        for p in f.pixels() {
+            let b = bin(p);
+            count[b] += 1;
+            for k in 0..3 {
+                sum[b][k] += p[k] as u64;
+            }
+        }
+    }
+    let mut bins: Vec<usize> = (0..count.len()).filter(|&b| count[b] > 0).collect();
+    bins.sort_by(|&a, &b| count[b].cmp(&count[a]).then(a.cmp(&b)));
+    bins.truncate(256);
+    let pal: Vec<[u8; 3]> = bins.iter().map(|&b| [0, 1, 2].map(|k| ((sum[b][k] + count[b] / 2) / count[b]) as u8)).collect();
+    // The nearest entry for every bin's centre.
+    let lut: Vec<u8> = (0..1usize << 15)
+        .map(|b| {
+            let c = [((b >> 10) & 31) * 8 + 4, ((b >> 5) & 31) * 8 + 4, (b & 31) * 8 + 4];
+            let d = |p: &[u8; 3]| (0..3).map(|k| (p[k] as i64 - c[k] as i64).pow(2)).sum::<i64>();
+            (0..pal.len()).min_by_key(|&i| (d(&pal[i]), i)).unwrap_or(0) as u8
+        })
+        .collect();
+    let _ = bin;
+    (pal, lut)
+}
+
+/// The frames as one looping APNG, indexed colour; each frame shows for `cycle_s / frames`.
+pub fn encode(frames: &[RgbaImage], cycle_s: Real) -> Result<Vec<u8>, AnimateError> {
+    let enc_err = |e: png::EncodingError| AnimateError::Encode(e.to_string());
+    let first = frames.first().ok_or_else(|| AnimateError::Encode("no frames".into()))?;
+    let (w, h) = first.dimensions();
+    let (pal, lut) = palette(frames);
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_color(png::ColorType::Indexed);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_palette(pal.iter().flatten().copied().collect::<Vec<u8>>());
+        enc.set_compression(png::Compression::High);
+        enc.set_animated(frames.len() as u32, 0).map_err(enc_err)?;
+        let delay_ms = ((cycle_s * 1000.0 / frames.len() as Real).round() as u16).max(1);
+        enc.set_frame_delay(delay_ms, 1000).map_err(enc_err)?;
+        let mut writer = enc.write_header().map_err(enc_err)?;
+        let mut prev: Option<Vec<u8>> = None;
+        for f in frames {
+            let index: Vec<u8> =
+                f.pixels().map(|p| lut[((p[0] as usize >> 3) << 10) | ((p[1] as usize >> 3) << 5) | (p[2] as usize >> 3)]).collect();
+            // After the first, a frame is the rectangle that changed (drawn over the one before:
+            // dispose none, blend source); the camera is fixed, so the legend, grid and chassis stay.
+            let (x0, y0, x1, y1) = match &prev {
+                None => (0, 0, w, h),
+                Some(p) => changed(p, &index, w, h),
+            };
+            writer.reset_frame_position().map_err(enc_err)?;
+            writer.set_frame_dimension(x1 - x0, y1 - y0).map_err(enc_err)?;
+            writer.set_frame_position(x0, y0).map_err(enc_err)?;
+            let rect: Vec<u8> = (y0..y1).flat_map(|y| index[(y * w + x0) as usize..(y * w + x1) as usize].iter().copied()).collect();
+            writer.write_image_data(&rect).map_err(enc_err)?;
+            prev = Some(index);
+        }
+        writer.finish().map_err(enc_err)?;
+    }
+    Ok(out)
+}
+
+/// The smallest rectangle (x0, y0, x1, y1), end exclusive, holding every pixel where `a` and `b`
+/// differ (one pixel at the origin when none does).
+fn changed(a: &[u8], b: &[u8], w: u32, h: u32) -> (u32, u32, u32, u32) {
+    let (mut x0, mut y0, mut x1, mut y1) = (w, h, 0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y * w + x) as usize;
+            if a[i] != b[i] {
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x + 1), y1.max(y + 1));
+            }
+        }
+    }
+    if x1 == 0 {
+        (0, 0, 1, 1)
+    } else {
+        (x0, y0, x1, y1)
+    }
+}
+
+/// The animation of `req` as APNG bytes.
+pub fn animate(renderer: &Renderer, design: &Design, corner: &Corner, req: &Request) -> Result<Vec<u8>, AnimateError> {
+    encode(&frames(renderer, design, corner, req)?, req.cycle_s)
+}

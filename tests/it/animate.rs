@@ -1,0 +1,179 @@
+//! `wishbone animate`: the APNG decoded (frame count, delays, loop, every frame full size), its
+//! first and middle frames against goldens, the captions' values, and bad requests.
+
+use crate::golden;
+use crate::render::TOLERANCE;
+use crate::support::{on_ci, root, skip, stderr};
+use image::RgbaImage;
+use std::process::{Command, Output};
+
+fn animate(args: &[&str]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    c.arg("animate").args(args).current_dir(root()).env_remove("CI").env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    c.env("WISHBONE_ADAPTER", "cpu");
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    c.output().unwrap()
+}
+
+/// A decoded APNG: (frames, plays: 0 = for ever, each frame's delay in seconds, the frames).
+pub fn decode_apng(bytes: &[u8]) -> (u32, u32, Vec<f64>, Vec<RgbaImage>) {
+    let mut dec = png::Decoder::new(std::io::Cursor::new(bytes));
+    dec.set_transformations(png::Transformations::EXPAND);
+    let mut r = dec.read_info().expect("a PNG");
+    let actl = r.info().animation_control.expect("an animated PNG (acTL)");
+    let (w, h) = (r.info().width, r.info().height);
+    let (mut delays, mut frames) = (Vec::new(), Vec::new());
+    // Composited as a player does: each frame's rectangle over the canvas (dispose none, blend source).
+    let mut canvas = image::RgbImage::new(w, h);
+    for k in 0..actl.num_frames {
+        let mut buf = vec![0; r.output_buffer_size().unwrap()];
+        let out = r.next_frame(&mut buf).expect("a frame");
+        let fc = r.info().frame_control.expect("an fcTL per frame");
+        if k == 0 {
+            assert_eq!((fc.width, fc.height, fc.x_offset, fc.y_offset), (w, h, 0, 0), "the first frame is the whole picture");
+        }
+        assert_eq!((fc.dispose_op, fc.blend_op), (png::DisposeOp::None, png::BlendOp::Source));
+        let den = if fc.delay_den == 0 { 100 } else { fc.delay_den };
+        delays.push(fc.delay_num as f64 / den as f64);
+        assert_eq!(out.color_type, png::ColorType::Rgb, "indexed, expanded to RGB");
+        assert_eq!((out.width, out.height), (fc.width, fc.height));
+        let rect = image::RgbImage::from_raw(fc.width, fc.height, buf[..out.buffer_size()].to_vec()).unwrap();
+        image::imageops::replace(&mut canvas, &rect, fc.x_offset as i64, fc.y_offset as i64);
+        frames.push(image::DynamicImage::ImageRgb8(canvas.clone()).to_rgba8());
+    }
+    (actl.num_frames, actl.num_plays, delays, frames)
+}
+
+fn rendered(o: &Output) -> bool {
+    if o.status.code() == Some(3) {
+        assert!(!on_ci(), "no graphics adapter under CI: {}", stderr(o));
+        skip("no graphics adapter (Debian: apt-get install mesa-vulkan-drivers libvulkan1)");
+        return false;
+    }
+    true
+}
+
+#[test]
+fn bump_apng_decodes_loops_and_matches_its_goldens() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("bump.png");
+    let o = animate(&["designs/fsae-front.yaml", "--motion", "bump", "--frames", "12", "--size", "400x300", "-o", out.to_str().unwrap()]);
+    if !rendered(&o) {
+        return;
+    }
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let bytes = std::fs::read(&out).unwrap();
+    let (n, plays, delays, frames) = decode_apng(&bytes);
+    assert_eq!((n, plays), (12, 0), "12 frames, looping for ever");
+    assert_eq!(frames.len(), 12);
+    assert!(delays.iter().all(|d| (d - 0.2).abs() < 1e-9), "2.4 s a loop: {delays:?}");
+    assert!(frames.iter().all(|f| f.dimensions() == (400, 300)));
+    // The linkage moves: consecutive frames differ; the loop closes (the frame after the last is the first).
+    for w in frames.windows(2) {
+        assert!(w[0] != w[1], "two consecutive frames are the same picture");
+    }
+    golden::check("animate_bump_first", &frames[0], TOLERANCE);
+    // Frame 3 of 12 is full bump (0 → bump → droop → 0).
+    golden::check("animate_bump_full_bump", &frames[3], TOLERANCE);
+    // Frame 9 is full droop.
+    golden::check("animate_bump_full_droop", &frames[9], TOLERANCE);
+
+    // Same inputs, same bytes.
+    let again = t.path().join("again.png");
+    animate(&["designs/fsae-front.yaml", "--motion", "bump", "--frames", "12", "--size", "400x300", "-o", again.to_str().unwrap()]);
+    assert_eq!(std::fs::read(&again).unwrap(), bytes);
+}
+
+#[test]
+fn steer_and_roll_apngs_and_bad_requests() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("steer.png");
+    let o = animate(&["designs/fsae-front.yaml", "--motion", "steer", "--frames", "8", "--size", "240x180", "-o", out.to_str().unwrap()]);
+    if !rendered(&o) {
+        return;
+    }
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let (n, _, delays, _) = decode_apng(&std::fs::read(&out).unwrap());
+    assert_eq!(n, 8);
+    assert!(delays.iter().all(|d| (d - 0.3).abs() < 1e-9), "{delays:?}");
+    let roll = t.path().join("roll.png");
+    let o = animate(&["designs/fsae-front.yaml", "--motion", "roll", "--frames", "4", "--size", "240x180", "-o", roll.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(decode_apng(&std::fs::read(&roll).unwrap()).0, 4);
+
+    // A rear corner cannot steer; bad frame counts and sizes are usage errors; nothing is written.
+    let bad = t.path().join("bad.png");
+    let o = animate(&["designs/fsae-rear.yaml", "--motion", "steer", "-o", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("designs/fsae-rear.yaml") && stderr(&o).contains("front corner"), "{}", stderr(&o));
+    for args in [["--frames", "1"], ["--frames", "9999"], ["--size", "0x10"]] {
+        let mut a = vec!["designs/fsae-front.yaml", "--motion", "bump", "-o", bad.to_str().unwrap()];
+        a.extend(args);
+        assert_eq!(animate(&a).status.code(), Some(2), "{args:?}");
+    }
+    assert!(!bad.exists());
+}
+
+#[test]
+fn captions_and_values_go_there_and_back() {
+    let (d, _) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let v = wishbone::animate::values(&d, wishbone::animate::Motion::Bump, 12).unwrap();
+    assert_eq!(v.len(), 12);
+    assert_eq!(v[0], 0.0);
+    assert_eq!(v[3], d.travel.bump);
+    assert_eq!(v[9], -d.travel.droop);
+    assert_eq!(wishbone::animate::caption(wishbone::animate::Motion::Bump, -0.0), "bump: travel +0.0 mm");
+    assert_eq!(wishbone::animate::caption(wishbone::animate::Motion::Steer, -12.5), "steer: rack -12.5 mm");
+}
+
+#[test]
+fn the_report_page_plays_the_bump_and_steer_animations() {
+    use base64::Engine;
+    let t = tempfile::tempdir().unwrap();
+    let dir = t.path().join("r");
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    c.args(["report", "designs/fsae-front.yaml", "--quiet", "-o", dir.to_str().unwrap()]).current_dir(root()).env_remove("CI");
+    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    let o = c.output().unwrap();
+    if !rendered(&o) {
+        return;
+    }
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    let prefix = "src=\"data:image/apng;base64,";
+    let embedded: Vec<Vec<u8>> = html
+        .match_indices(prefix)
+        .map(|(i, _)| {
+            let rest = &html[i + prefix.len()..];
+            base64::engine::general_purpose::STANDARD.decode(&rest[..rest.find('"').unwrap()]).unwrap()
+        })
+        .collect();
+    assert_eq!(embedded.len(), 2, "bump and steer in the page");
+    for (bytes, name) in embedded.iter().zip(["bump", "steer"]) {
+        assert_eq!(bytes, &std::fs::read(dir.join(format!("animations/{name}.png"))).unwrap(), "{name}: the page's is the file's");
+        let (n, plays, delays, frames) = decode_apng(bytes);
+        assert_eq!((n as usize, plays), (wishbone::report::ANIMATION_FRAMES, 0));
+        assert!(delays.iter().all(|d| (d - 0.2).abs() < 1e-9));
+        assert_eq!(frames[0].dimensions(), wishbone::report::ANIMATION_SIZE);
+        assert!(bytes.len() < 250_000, "{name}: {} bytes", bytes.len());
+    }
+    // Beside the still views, in the views section.
+    let views = html.find("<section id=\"views\">").unwrap();
+    let end = views + html[views..].find("</section>").unwrap();
+    assert!(html[views..end].contains("Bump, animated") && html[views..end].contains("Steer, animated"));
+    // A rear corner has no steer.
+    let rear = t.path().join("rear");
+    let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
+    c.args(["report", "designs/fsae-rear.yaml", "--quiet", "-o", rear.to_str().unwrap()]).current_dir(root()).env_remove("CI");
+    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    assert!(matches!(c.output().unwrap().status.code(), Some(0 | 1)));
+    assert!(rear.join("animations/bump.png").is_file() && !rear.join("animations/steer.png").exists());
+}
