@@ -122,12 +122,15 @@ fn an_output_that_is_an_input_is_refused_and_the_input_kept() {
     symlink("d.yaml", dir.join("alias.yaml")).unwrap();
     std::fs::hard_link(&design, dir.join("hard.yaml")).unwrap();
     std::fs::hard_link(&design, dir.join("baseline.svg")).unwrap();
+    std::fs::hard_link(&design, dir.join("hard.glb")).unwrap();
     for (args, what) in [
         (vec!["sweep", "d.yaml", "-o", "d.yaml"], "sweep -o DESIGN"),
         (vec!["sweep", "d.yaml", "-o", "alias.yaml"], "sweep -o a link to DESIGN"),
         (vec!["sweep", "d.yaml", "-o", "hard.yaml"], "sweep -o a hard link to DESIGN"),
         (vec!["surface", "d.yaml", "--lambda", "-1:1:3", "-o", "./d.yaml"], "surface -o DESIGN"),
         (vec!["plot", "d.yaml", "--chart", "camber", "--baseline", "baseline.svg", "-o", "baseline.svg"], "plot -o BASELINE"),
+        (vec!["check", "d.yaml", "--junit", "alias.yaml"], "check --junit DESIGN"),
+        (vec!["export", "d.yaml", "-o", "hard.glb"], "export -o a hard link to DESIGN"),
     ] {
         let o = run_in(dir, &args);
         assert_code(&o, 2, what);
@@ -512,6 +515,9 @@ fn each_error_is_said_once() {
         vec!["plot", "bad.yaml", "--chart", "camber"],
         vec!["check", "bad.yaml"],
         vec!["render", "bad.yaml", "-o", "x.png"],
+        vec!["check", "bad.yaml", "--junit", "t.xml"],
+        vec!["export", "bad.yaml", "-o", "x.glb"],
+        vec!["animate", "bad.yaml", "--motion", "bump", "-o", "x.png"],
     ] {
         let o = run_in(dir, &args);
         assert_code(&o, 2, &format!("{args:?}"));
