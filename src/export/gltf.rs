@@ -382,7 +382,7 @@ struct Clip {
 /// The .glb bytes of the corner (`mirror`: the whole axle).
 pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>, ExportError> {
     let err = |source: PoseError| ExportError::Pose { file: design.file.clone(), source };
-    let design_pose = corner.design_pose().clone();
+    let design_pose = *corner.design_pose();
     let bodies = bodies(design, corner, &design_pose);
     let mut clips = vec![Clip {
         name: "bump",

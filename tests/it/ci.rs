@@ -162,8 +162,11 @@ fn junit_escapes_what_a_design_name_holds() {
     assert_eq!(j.properties["design"], "<b>&'x", "escaped, and the control character left out");
 }
 
-/// Runs Python's `junitparser` (installed by `.ci/run`) on `path`: (tests, failures, [(name, message)]).
-fn junitparser(path: &Path) -> Option<(usize, usize, Vec<(String, Option<String>)>)> {
+/// What `junitparser` read: (tests, failures, [(case name, failure message)]).
+type JunitCounts = (usize, usize, Vec<(String, Option<String>)>);
+
+/// Runs Python's `junitparser` (installed by `.ci/run`) on `path`.
+fn junitparser(path: &Path) -> Option<JunitCounts> {
     let script = r#"
 import json, sys
 from junitparser import JUnitXml, Failure
