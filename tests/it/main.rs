@@ -2,8 +2,11 @@
 
 mod actuation;
 mod agreement;
+mod animate;
 mod bad_input;
+mod ci;
 mod edges;
+mod export;
 mod fuzz;
 #[allow(dead_code)]
 mod golden;
