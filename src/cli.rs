@@ -106,6 +106,42 @@ pub enum Command {
         after_help = "Examples:\n  wishbone report designs/fsae-front.yaml -o report\n  wishbone report designs/fsae-front.yaml --baseline designs/road-front.yaml -o compare\n  wishbone report designs/fsae-rear.yaml --no-3d --quiet -o rear\nExit status: 0 all targets met, 1 a target failed (the report is still written), 2 bad input, 3 no graphics adapter (use --no-3d)."
     )]
     Report(ReportArgs),
+    /// Which hardpoint to move (SPEC §7): d quantity / d coordinate for every coordinate of every point of the file.
+    #[command(
+        after_help = "Examples:\n  wishbone sensitivity designs/fsae-front.yaml\n  wishbone sensitivity designs/fsae-rear.yaml --format json -o sens.json\nColumns: point, axis, quantity, unit, per_mm (quantity units per mm of the coordinate; empty where the move breaks the linkage).\nMethod: Richardson-extrapolated central differences of re-solved designs (steps 1, 0.5, 0.25 mm)."
+    )]
+    Sensitivity(SensitivityArgs),
+    /// Move the named coordinates (each within ±--limit mm) so every target is met and --minimize COLUMN is flattest over travel.
+    #[command(
+        after_help = "Examples:\n  wishbone tune designs/fsae-front.yaml --free tie_rod_inner.z --minimize toe_deg -o tuned.yaml\n  wishbone tune designs/road-front.yaml --free tie_rod_inner.y,tie_rod_inner.z --limit 5 -o tuned.yaml\nTUNED.yaml is the input with only those numbers rewritten (comments and layout kept).\nExit status: 0 every target met, 1 a target still fails (the file is still written), 2 bad input."
+    )]
+    Tune(TuneArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SensitivityArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// The coordinates to move: POINT.AXIS[,POINT.AXIS…], POINT as `wishbone sensitivity` names it (e.g. tie_rod_inner.z, wheel.center.x, actuation.rod_outer.y).
+    #[arg(long, value_name = "POINT.AXIS,…", required = true)]
+    pub free: Vec<String>,
+    /// The largest move of each coordinate from the file's value, mm.
+    #[arg(long, value_name = "MM", default_value_t = 10.0, allow_hyphen_values = true)]
+    pub limit: Real,
+    /// A column of `wishbone sweep` to make as flat as possible over the design's travel sweep (e.g. toe_deg).
+    #[arg(long, value_name = "COLUMN")]
+    pub minimize: Option<String>,
+    /// The tuned design file to write (atomically; never over the input).
+    #[arg(short, long, value_name = "TUNED.yaml")]
+    pub output: PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -356,7 +392,7 @@ pub fn load(path: &Path) -> Result<(Design, Corner), Failure> {
 }
 
 /// Writes a table to `-o FILE` (whole or not at all, never over one of `inputs`) or stdout.
-fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
+pub fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
     let write = |w: &mut dyn Write| match out.format {
         Format::Csv => write_csv(table, w),
         Format::Json => write_json(table, w),
@@ -420,6 +456,8 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Render(a) => render(&a),
         Command::Diff(a) => diff(&a),
         Command::Report(a) => report(&a),
+        Command::Sensitivity(a) => crate::tune_cli::sensitivity(&a),
+        Command::Tune(a) => crate::tune_cli::tune(&a),
     }
 }
 

@@ -22,6 +22,7 @@ pub mod render;
 pub mod report;
 pub mod scene;
 pub mod sweep;
+pub mod tune;
 
 pub use design::{Design, DesignError};
 pub use kinematics::{Corner, Metrics, Pose, PoseError};

@@ -3,6 +3,7 @@
 //! line and column.
 
 mod actuation;
+pub mod edit;
 mod locate;
 mod raw;
 

@@ -300,10 +300,15 @@ impl Corner {
         let straight = self.heading_rad_at(travel, 0.0).ok()?;
         let steer = |r: Real| self.heading_rad_at(travel, r).ok().map(|h| h - straight);
         let limit = || {
-            let h = 0.05;
-            let (sp, s0, sm) = (steer(h)?, steer(0.0)?, steer(-h)?);
-            let d1 = (sp - sm) / (2.0 * h);
-            let d2 = (sp - 2.0 * s0 + sm) / (h * h);
+            // Central differences at h and h/2, Richardson-extrapolated (O(h⁴)): a step of 1 mm
+            // keeps the rounding of δ″ near 1e-16/h² (the design sensitivities difference this
+            // value again); 0.05 mm where ±1 mm of rack is out of reach.
+            let s0 = steer(0.0)?;
+            let diffs = |h: Real| Some(((steer(h)? - steer(-h)?) / (2.0 * h), (steer(h)? - 2.0 * s0 + steer(-h)?) / (h * h)));
+            let (d1, d2) = match (diffs(1.0), diffs(0.5)) {
+                (Some((a1, a2)), Some((b1, b2))) => ((4.0 * b1 - a1) / 3.0, (4.0 * b2 - a2) / 3.0),
+                _ => diffs(0.05)?,
+            };
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
         if rack.abs() < 1e-9 {

@@ -6,6 +6,7 @@ mod corner;
 pub mod frames;
 mod metrics;
 pub mod roll;
+pub mod sensitivity;
 pub mod trig;
 
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};

@@ -19,6 +19,7 @@ mod render;
 mod report;
 mod roll;
 mod scene;
+mod sensitivity;
 #[allow(dead_code)]
 mod support;
 mod tolerance;

@@ -1,0 +1,309 @@
+//! Which hardpoint to move (SPEC §7): the derivative of each design-position quantity with respect
+//! to each coordinate of each point of the design file, everything else held.
+//!
+//! Method: Richardson-extrapolated central differences of re-solved designs. For a coordinate x the
+//! design is rebuilt with x ± h (a [`Corner`] re-solves in microseconds) and the quantity taken at
+//! the new design position; D(h) = (q(x+h) − q(x−h)) / 2h has an error series in h², h⁴, … (q is
+//! smooth in x wherever the linkage assembles), so the Richardson table on h, h/2, h/4 cancels the
+//! h² and h⁴ terms and leaves O(h⁶). With h = 1 mm on links of 100 mm and more that truncation is
+//! about 1e-12 relative; the rounding noise of the quantities (≈1e-12 relative: the travel
+//! derivatives inside them are 4th-order stencils in λ) grows by 1/h to ≈1e-11. The table's last
+//! two diagonal entries differ by an estimate of the error, [`Sensitivity::error_estimate`].
+
+use super::columns::{self, Column};
+use super::Corner;
+use crate::design::{Design, Drive};
+use crate::math::{Point3, Real};
+use std::io::{self, Write};
+
+/// The design-position quantities of SPEC §7, in output order (those that apply to a design).
+pub const QUANTITIES: &[&str] = &[
+    "camber_gain_deg_per_mm",
+    "bump_steer_deg_per_mm",
+    "roll_center_z_mm",
+    "caster_deg",
+    "kpi_deg",
+    "scrub_radius_mm",
+    "trail_mm",
+    "kingpin_offset_wc_mm",
+    "anti_dive_pct",
+    "anti_squat_pct",
+    "ackermann_pct",
+    "steer_ratio_deg_per_mm",
+    "motion_ratio",
+];
+
+/// The first step of the Richardson table, mm.
+pub const STEP_MM: Real = 1.0;
+/// The first step for `ackermann_pct`, mm: that quantity is itself a second difference along the
+/// rack of poses solved to their travel, so it carries rounding near 1e-8 relative; a longer step
+/// divides it less (the O(h⁶) truncation at 4 mm is still ≈1e-9 relative).
+pub const ACKERMANN_STEP_MM: Real = 4.0;
+
+/// The first step of the table for a quantity.
+pub fn step_mm(quantity: &Column) -> Real {
+    if quantity.name == "ackermann_pct" {
+        ACKERMANN_STEP_MM
+    } else {
+        STEP_MM
+    }
+}
+/// Levels of the table: steps h, h/2, h/4.
+const LEVELS: usize = 3;
+
+/// One coordinate of one point of the design file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Coordinate {
+    /// The point as `sensitivity` names it: a hardpoint's name (`tie_rod_inner`), `wheel.center`,
+    /// or an actuation point as `actuation.rod_outer`, `actuation.rocker_axis[0]`.
+    pub point: String,
+    /// 0, 1, 2 for x, y, z.
+    pub axis: usize,
+}
+
+impl Coordinate {
+    /// `x`, `y` or `z`.
+    pub fn axis_name(&self) -> &'static str {
+        ["x", "y", "z"][self.axis]
+    }
+
+    /// The dotted key of the point in the design file (`hardpoints.tie_rod_inner`, `wheel.center`,
+    /// `actuation.rocker_axis[1]`) — what `design::locate` and the editor take.
+    pub fn key(&self) -> String {
+        if self.point.contains('.') {
+            self.point.clone()
+        } else {
+            format!("hardpoints.{}", self.point)
+        }
+    }
+
+    /// `POINT.AXIS`, as `tune --free` takes it.
+    pub fn label(&self) -> String {
+        format!("{}.{}", self.point, self.axis_name())
+    }
+}
+
+/// Every point of the design file that `sensitivity` moves, in file order: the hardpoints, the wheel
+/// centre, then the actuation points when there are any.
+pub fn points(design: &Design) -> Vec<String> {
+    let mut v: Vec<String> = design.hardpoints.named().iter().map(|(n, _)| n.to_string()).collect();
+    v.push("wheel.center".into());
+    if let Some(a) = &design.actuation {
+        v.extend(a.named_points().iter().map(|(n, _)| format!("actuation.{n}")));
+    }
+    v
+}
+
+/// Every coordinate, in file order of the points, then x, y, z.
+pub fn coordinates(design: &Design) -> Vec<Coordinate> {
+    points(design).into_iter().flat_map(|point| (0..3).map(move |axis| Coordinate { point: point.clone(), axis })).collect()
+}
+
+/// The point called `name` (as in [`points`]) of a design, to read or move.
+pub fn point_mut<'a>(design: &'a mut Design, name: &str) -> Option<&'a mut Point3> {
+    let h = &mut design.hardpoints;
+    Some(match name {
+        "upper_front" => &mut h.upper_front,
+        "upper_rear" => &mut h.upper_rear,
+        "upper_ball" => &mut h.upper_ball,
+        "lower_front" => &mut h.lower_front,
+        "lower_rear" => &mut h.lower_rear,
+        "lower_ball" => &mut h.lower_ball,
+        "tie_rod_inner" => &mut h.tie_rod_inner,
+        "tie_rod_outer" => &mut h.tie_rod_outer,
+        "wheel.center" => &mut design.wheel.center,
+        other => {
+            let a = design.actuation.as_mut()?;
+            let rest = other.strip_prefix("actuation.")?;
+            match (rest, &mut a.drive) {
+                ("damper_chassis", _) => &mut a.damper_chassis,
+                ("damper_outer", Drive::Direct { damper_outer }) => damper_outer,
+                ("rod_outer", Drive::Rocker(r)) => &mut r.rod_outer,
+                ("rocker_axis[0]", Drive::Rocker(r)) => &mut r.axis[0],
+                ("rocker_axis[1]", Drive::Rocker(r)) => &mut r.axis[1],
+                ("rocker_rod", Drive::Rocker(r)) => &mut r.rocker_rod,
+                ("rocker_damper", Drive::Rocker(r)) => &mut r.rocker_damper,
+                _ => return None,
+            }
+        }
+    })
+}
+
+/// The value of a coordinate in a design.
+pub fn get(design: &Design, c: &Coordinate) -> Option<Real> {
+    let mut d = design.clone();
+    point_mut(&mut d, &c.point).map(|p| p[c.axis])
+}
+
+/// The design with one coordinate set to `value`.
+pub fn with_coordinate(design: &Design, c: &Coordinate, value: Real) -> Option<Design> {
+    let mut d = design.clone();
+    point_mut(&mut d, &c.point)?[c.axis] = value;
+    Some(d)
+}
+
+/// The quantities of [`QUANTITIES`] that apply to a design, as columns.
+pub fn quantities(design: &Design) -> Vec<&'static Column> {
+    QUANTITIES.iter().filter_map(|n| columns::by_name(n)).filter(|c| c.applies_to(design.axle, design.features())).collect()
+}
+
+/// The quantities at the design position of a design (moved or not); `None` when it does not
+/// assemble. Entries are `None` where a quantity is undefined there.
+pub fn design_values(design: &Design, quantities: &[&Column]) -> Option<Vec<Option<Real>>> {
+    let corner = Corner::new(design).ok()?;
+    // A moved design must still reach its own travel and rack sweeps, as a loaded one does.
+    crate::sweep::check_design_ranges(design, &corner).ok()?;
+    let m = corner.metrics(corner.design_pose());
+    Some(quantities.iter().map(|c| c.value(&m)).collect())
+}
+
+/// The unit of a derivative of a quantity in `unit` per mm of a coordinate.
+pub fn unit_per_mm(unit: &str) -> String {
+    match unit {
+        "" => "1/mm".into(),
+        u if u.contains('/') => format!("({u})/mm"),
+        u => format!("{u}/mm"),
+    }
+}
+
+/// One derivative: d quantity / d coordinate.
+#[derive(Debug, Clone)]
+pub struct Sensitivity {
+    pub coordinate: Coordinate,
+    pub quantity: &'static Column,
+    /// Quantity units per mm; `None` where a move of the coordinate breaks the linkage (or the
+    /// quantity is undefined near the design).
+    pub per_mm: Option<Real>,
+    /// |last − previous| diagonal entry of the Richardson table: an estimate of the error.
+    pub error_estimate: Option<Real>,
+}
+
+/// Central difference of re-solved designs at step `h`, for every quantity: `None` entries where
+/// a move breaks the linkage.
+pub fn central_difference(design: &Design, c: &Coordinate, h: Real, quantities: &[&Column]) -> Vec<Option<Real>> {
+    let x = get(design, c).unwrap_or(0.0);
+    let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values(&d, quantities));
+    match (at(x + h), at(x - h)) {
+        (Some(p), Some(m)) => p.iter().zip(&m).map(|(p, m)| Some(((*p)? - (*m)?) / (2.0 * h))).collect(),
+        _ => vec![None; quantities.len()],
+    }
+}
+
+/// The Richardson table's diagonal value and error estimate from central differences at h, h/2, …
+/// (`d[k]` at step h/2^k).
+pub fn richardson(d: &[Real]) -> (Real, Real) {
+    let mut prev: Vec<Real> = d.to_vec();
+    let mut diag = vec![d[0]];
+    for j in 1..d.len() {
+        let f = (4.0 as Real).powi(j as i32);
+        let next: Vec<Real> = (1..prev.len()).map(|k| prev[k] + (prev[k] - prev[k - 1]) / (f - 1.0)).collect();
+        diag.push(*next.last().unwrap_or(&prev[prev.len() - 1]));
+        prev = next;
+    }
+    let n = diag.len();
+    let best = diag[n - 1];
+    let err = if n > 1 { (diag[n - 1] - diag[n - 2]).abs() } else { Real::NAN };
+    (best, err)
+}
+
+/// Every sensitivity of a design: rows in file order of the points, then axis, then quantity.
+pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
+    use rayon::prelude::*;
+    let qs = quantities(design);
+    let coords = coordinates(design);
+    let per_coord: Vec<Vec<Sensitivity>> = coords
+        .par_iter()
+        .map(|c| {
+            let table = |h0: Real| -> Vec<Vec<Option<Real>>> {
+                (0..LEVELS).map(|k| central_difference(design, c, h0 / (1u32 << k) as Real, &qs)).collect()
+            };
+            let levels = table(STEP_MM);
+            let long = if qs.iter().any(|q| step_mm(q) != STEP_MM) { table(ACKERMANN_STEP_MM) } else { Vec::new() };
+            qs.iter()
+                .enumerate()
+                .map(|(j, q)| {
+                    let rows = if step_mm(q) == STEP_MM { &levels } else { &long };
+                    let d: Option<Vec<Real>> = rows.iter().map(|l| l[j]).collect();
+                    let (per_mm, error_estimate) = match d {
+                        Some(d) => {
+                            let (v, e) = richardson(&d);
+                            (Some(v).filter(|v| v.is_finite()), Some(e).filter(|e| e.is_finite()))
+                        }
+                        None => (None, None),
+                    };
+                    Sensitivity { coordinate: c.clone(), quantity: q, per_mm, error_estimate }
+                })
+                .collect()
+        })
+        .collect();
+    per_coord.into_iter().flatten().collect()
+}
+
+/// The CSV and JSON columns of `wishbone sensitivity`.
+pub const HEADER: [&str; 5] = ["point", "axis", "quantity", "unit", "per_mm"];
+
+/// CSV: `point,axis,quantity,unit,per_mm`, an empty `per_mm` where a move breaks the linkage.
+pub fn write_csv(rows: &[Sensitivity], w: &mut dyn Write) -> io::Result<()> {
+    let mut s = HEADER.join(",");
+    s.push('\n');
+    for r in rows {
+        s.push_str(&csv_field(&r.coordinate.point));
+        s.push(',');
+        s.push_str(r.coordinate.axis_name());
+        s.push(',');
+        s.push_str(r.quantity.name);
+        s.push(',');
+        s.push_str(&csv_field(&unit_per_mm(r.quantity.unit)));
+        s.push(',');
+        if let Some(v) = r.per_mm {
+            crate::sweep::format_number(v, &mut s);
+        }
+        s.push('\n');
+    }
+    w.write_all(s.as_bytes())
+}
+
+/// A CSV field, quoted when it holds a comma or a quote.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// JSON: an array of objects with the CSV's keys, `null` where a move breaks the linkage.
+pub fn write_json(rows: &[Sensitivity], w: &mut dyn Write) -> io::Result<()> {
+    let mut s = String::from("[\n");
+    for (i, r) in rows.iter().enumerate() {
+        let text = |v: &str| serde_json::to_string(v).unwrap_or_else(|_| "\"\"".into());
+        s.push_str(&format!(
+            "  {{\"point\": {}, \"axis\": \"{}\", \"quantity\": \"{}\", \"unit\": {}, \"per_mm\": ",
+            text(&r.coordinate.point),
+            r.coordinate.axis_name(),
+            r.quantity.name,
+            text(&unit_per_mm(r.quantity.unit))
+        ));
+        match r.per_mm {
+            Some(v) => crate::sweep::format_number(v, &mut s),
+            None => s.push_str("null"),
+        }
+        s.push_str(if i + 1 == rows.len() { "}\n" } else { "},\n" });
+    }
+    s.push_str("]\n");
+    w.write_all(s.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::richardson;
+
+    #[test]
+    fn richardson_cancels_even_powers() {
+        // D(h) = 1 + h² + h⁴ (a central difference's series): the table gives 1 exactly.
+        let d: Vec<f64> = [1.0, 0.5, 0.25].iter().map(|h: &f64| 1.0 + h * h + h.powi(4)).collect();
+        let (v, e) = richardson(&d);
+        assert!((v - 1.0).abs() < 1e-14, "{v}");
+        assert!(e < 0.1);
+    }
+}

@@ -1,0 +1,314 @@
+//! SPEC §7 `wishbone sensitivity`: every derivative against the independent Newton solver's
+//! quantities on moved designs (Richardson-extrapolated central differences computed here, on the
+//! reference), the O(h²) convergence of plain central differences, and the command's table.
+
+use crate::reference::{self, RefDesign};
+use crate::support::{bundled_designs, load, root, stderr, stdout, to_ref, wishbone};
+use std::collections::BTreeMap;
+use wishbone::design::Design;
+use wishbone::kinematics::sensitivity::{self, Coordinate};
+
+/// The reference design's point called `name` (as `sensitivity` names it), or `None` for the
+/// actuation points (the reference of SPEC §3 has no rocker).
+fn ref_point<'a>(r: &'a mut RefDesign, name: &str) -> Option<&'a mut [f64; 3]> {
+    Some(match name {
+        "upper_front" => &mut r.upper_front,
+        "upper_rear" => &mut r.upper_rear,
+        "upper_ball" => &mut r.upper_ball,
+        "lower_front" => &mut r.lower_front,
+        "lower_rear" => &mut r.lower_rear,
+        "lower_ball" => &mut r.lower_ball,
+        "tie_rod_inner" => &mut r.tie_rod_inner,
+        "tie_rod_outer" => &mut r.tie_rod_outer,
+        "wheel.center" => &mut r.wheel_center,
+        _ => return None,
+    })
+}
+
+/// The reference's design-position quantities with one coordinate moved by `dx`.
+fn ref_quantities(r: &RefDesign, c: &Coordinate, dx: f64) -> Option<BTreeMap<&'static str, f64>> {
+    let mut moved = r.clone();
+    ref_point(&mut moved, &c.point)?[c.axis] += dx;
+    reference::quantities(&moved, 0.0, 0.0)
+}
+
+/// d quantity / d coordinate on the reference: central differences at 1, 1/2, 1/4 mm, Richardson
+/// extrapolated (written out here, independent of the library's table).
+fn ref_derivative(r: &RefDesign, c: &Coordinate, q: &str) -> Option<f64> {
+    // The reference's Ackermann is a second difference along the rack too: a longer step.
+    let h0 = if q == "ackermann_pct" { 4.0 } else { 1.0 };
+    let d = |h: f64| -> Option<f64> { Some((ref_quantities(r, c, h)?.get(q)? - ref_quantities(r, c, -h)?.get(q)?) / (2.0 * h)) };
+    let (d1, d2, d4) = (d(h0)?, d(h0 / 2.0)?, d(h0 / 4.0)?);
+    let (r1, r2) = ((4.0 * d2 - d1) / 3.0, (4.0 * d4 - d2) / 3.0);
+    Some((16.0 * r2 - r1) / 15.0)
+}
+
+#[test]
+fn every_sensitivity_matches_the_newton_solution_of_moved_designs() {
+    let mut worst_overall = (0.0f64, String::new());
+    let mut worst_ackermann = (0.0f64, String::new());
+    let mut checked = 0;
+    for path in bundled_designs() {
+        let (design, _) = load(&path);
+        let r = to_ref(&design);
+        let rows = sensitivity::sensitivities(&design);
+        // Per quantity, the largest sensitivity: a derivative that is zero in theory (caster by a
+        // chassis pivot's x) is judged against it.
+        let mut scale: BTreeMap<&str, f64> = BTreeMap::new();
+        let mut pairs = Vec::new();
+        for s in &rows {
+            if s.quantity.name == "motion_ratio" || s.coordinate.point.starts_with("actuation.") {
+                continue; // checked against re-solved designs in `motion_ratio_sensitivities_…`
+            }
+            // The sample in full; the other designs on the knuckle's points (the Newton solves are slow).
+            let knuckle = ["upper_ball", "lower_ball", "tie_rod_inner", "tie_rod_outer", "wheel.center"];
+            if !path.ends_with("fsae-front.yaml") && !knuckle.contains(&s.coordinate.point.as_str()) {
+                continue;
+            }
+            let theirs = ref_derivative(&r, &s.coordinate, s.quantity.name)
+                .unwrap_or_else(|| panic!("{}: the reference cannot move {}", path.display(), s.coordinate.label()));
+            let ours = s.per_mm.unwrap_or_else(|| panic!("{}: {} by {} is empty", path.display(), s.quantity.name, s.coordinate.label()));
+            let e = scale.entry(s.quantity.name).or_insert(0.0);
+            *e = e.max(theirs.abs());
+            pairs.push((s, ours, theirs));
+        }
+        for (s, ours, theirs) in pairs {
+            let floor = 1e-2 * scale[s.quantity.name];
+            let rel = (ours - theirs).abs() / theirs.abs().max(floor);
+            let what = format!("{}: d {} / d {}: ours {ours:e}, Newton {theirs:e}", path.display(), s.quantity.name, s.coordinate.label());
+            // Ackermann is a second difference along the rack in both solvers, each with its own
+            // truncation and rounding near 1e-8 relative: 2e-6 for it, 1e-6 for the rest.
+            let tol = if s.quantity.name == "ackermann_pct" { 2e-6 } else { 1e-6 };
+            assert!(rel <= tol, "{what}: relative error {rel:e}");
+            let slot = if s.quantity.name == "ackermann_pct" { &mut worst_ackermann } else { &mut worst_overall };
+            if rel > slot.0 {
+                *slot = (rel, what);
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 500, "only {checked} derivatives checked");
+    eprintln!("sensitivity vs Newton: {checked} derivatives, worst relative error {:e} ({})", worst_overall.0, worst_overall.1);
+    eprintln!("  ackermann_pct: worst {:e} ({})", worst_ackermann.0, worst_ackermann.1);
+}
+
+#[test]
+fn the_richardson_error_estimates_are_below_1e_6_relative() {
+    for path in bundled_designs() {
+        let (design, _) = load(&path);
+        let rows = sensitivity::sensitivities(&design);
+        let mut scale: BTreeMap<&str, f64> = BTreeMap::new();
+        for s in &rows {
+            let e = scale.entry(s.quantity.name).or_insert(0.0);
+            *e = e.max(s.per_mm.unwrap().abs());
+        }
+        for s in &rows {
+            let v = s.per_mm.unwrap();
+            let err = s.error_estimate.unwrap();
+            assert!(
+                err <= 1e-6 * v.abs().max(1e-2 * scale[s.quantity.name]),
+                "{}: d {} / d {} = {v:e} has an error estimate {err:e}",
+                path.display(),
+                s.quantity.name,
+                s.coordinate.label()
+            );
+        }
+    }
+}
+
+/// The motion ratio (SPEC §5) and the actuation points: against plain central differences of
+/// re-solved designs at a small step, which carry their own O(h²) error (bounded here by h²·scale).
+#[test]
+fn motion_ratio_sensitivities_match_small_step_differences() {
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let rows = sensitivity::sensitivities(&design);
+    let qs = sensitivity::quantities(&design);
+    let mr = qs.iter().position(|q| q.name == "motion_ratio").expect("fsae-front has an actuation");
+    let mut n = 0;
+    for s in rows.iter().filter(|s| s.quantity.name == "motion_ratio" || s.coordinate.point.starts_with("actuation.")) {
+        let j = qs.iter().position(|q| q.name == s.quantity.name).unwrap();
+        let d = |h: f64| sensitivity::central_difference(&design, &s.coordinate, h, &qs)[j].unwrap();
+        // Two plain differences, extrapolated once by hand: O(h⁴) at h = 0.2 mm is ≈1e-10 relative.
+        let plain = (4.0 * d(0.1) - d(0.2)) / 3.0;
+        let ours = s.per_mm.unwrap();
+        let scale = rows.iter().filter(|r| r.quantity.name == s.quantity.name).map(|r| r.per_mm.unwrap().abs()).fold(0.0, f64::max);
+        assert!(
+            (ours - plain).abs() <= 1e-6 * plain.abs().max(1e-2 * scale),
+            "d {} / d {}: {ours:e} vs {plain:e}",
+            s.quantity.name,
+            s.coordinate.label()
+        );
+        n += 1;
+        let _ = mr;
+    }
+    assert!(n > 50, "{n}");
+}
+
+/// Plain central differences converge to the extrapolated value at O(h²): halving h quarters the
+/// error, wherever the error is well above rounding.
+#[test]
+fn central_differences_converge_at_second_order() {
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let qs = sensitivity::quantities(&design);
+    let rows = sensitivity::sensitivities(&design);
+    let mut ratios = Vec::new();
+    let mut scale: BTreeMap<&str, f64> = BTreeMap::new();
+    for s in &rows {
+        let e = scale.entry(s.quantity.name).or_insert(0.0);
+        *e = e.max(s.per_mm.unwrap().abs());
+    }
+    for c in sensitivity::coordinates(&design) {
+        let ds: Vec<Vec<Option<f64>>> = [4.0, 2.0, 1.0].iter().map(|h| sensitivity::central_difference(&design, &c, *h, &qs)).collect();
+        for (j, q) in qs.iter().enumerate() {
+            let best = rows.iter().find(|s| s.coordinate == c && s.quantity.name == q.name).unwrap().per_mm.unwrap();
+            let errs: Vec<f64> = ds.iter().map(|d| (d[j].unwrap() - best).abs()).collect();
+            // Only where the h = 1 mm error is far above the rounding of the quantities.
+            if errs[2] > 1e-6 * best.abs() && errs[2] > 1e-7 * scale[q.name] {
+                ratios.push((errs[0] / errs[1], errs[1] / errs[2], format!("d {} / d {}", q.name, c.label())));
+            }
+        }
+    }
+    assert!(ratios.len() > 60, "only {} derivatives with a visible truncation error", ratios.len());
+    let mut good = 0;
+    for (r1, r2, what) in &ratios {
+        // The ratio tends to 4 as h → 0; at 4 mm the h⁴ term still shows, so the second is closer.
+        assert!((2.5..=6.0).contains(r2), "{what}: error ratio {r2} between h = 2 and 1 mm (expected ≈ 4)");
+        if (3.5..=4.5).contains(r2) && (r1 - 4.0).abs() >= (r2 - 4.0).abs() - 0.05 {
+            good += 1;
+        }
+    }
+    assert!(good * 10 >= ratios.len() * 9, "{good} of {} converge as h²", ratios.len());
+}
+
+/// The design with one coordinate moved, through the library (for the table test below).
+fn moved(design: &Design, c: &Coordinate, dx: f64) -> Design {
+    let x = sensitivity::get(design, c).unwrap();
+    sensitivity::with_coordinate(design, c, x + dx).unwrap()
+}
+
+#[test]
+fn the_table_lists_every_point_axis_and_quantity_in_file_order() {
+    let out = wishbone(&["sensitivity", "designs/fsae-front.yaml"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("point,axis,quantity,unit,per_mm"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let points = [
+        "upper_front",
+        "upper_rear",
+        "upper_ball",
+        "lower_front",
+        "lower_rear",
+        "lower_ball",
+        "tie_rod_inner",
+        "tie_rod_outer",
+        "wheel.center",
+        "actuation.rod_outer",
+        "actuation.rocker_axis[0]",
+        "actuation.rocker_axis[1]",
+        "actuation.rocker_rod",
+        "actuation.rocker_damper",
+        "actuation.damper_chassis",
+    ];
+    let quantities = [
+        "camber_gain_deg_per_mm",
+        "bump_steer_deg_per_mm",
+        "roll_center_z_mm",
+        "caster_deg",
+        "kpi_deg",
+        "scrub_radius_mm",
+        "trail_mm",
+        "kingpin_offset_wc_mm",
+        "anti_dive_pct",
+        "ackermann_pct",
+        "steer_ratio_deg_per_mm",
+        "motion_ratio",
+    ];
+    assert_eq!(rows.len(), points.len() * 3 * quantities.len());
+    let mut i = 0;
+    for p in points {
+        for a in ["x", "y", "z"] {
+            for q in quantities {
+                assert_eq!((rows[i][0], rows[i][1], rows[i][2]), (p, a, q), "row {i}");
+                let v: f64 = rows[i][4].parse().unwrap_or_else(|_| panic!("row {i}: {:?}", rows[i]));
+                assert!(v.is_finite());
+                i += 1;
+            }
+        }
+    }
+    assert_eq!(rows[0][3], "(deg/mm)/mm");
+    // A row's number is the derivative: moving that coordinate by 0.01 mm changes the quantity by
+    // about 0.01 × per_mm.
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let c = Coordinate { point: "tie_rod_inner".into(), axis: 2 };
+    let row = rows.iter().find(|r| r[0] == "tie_rod_inner" && r[1] == "z" && r[2] == "bump_steer_deg_per_mm").unwrap();
+    let per_mm: f64 = row[4].parse().unwrap();
+    let q = |d: &Design| {
+        let corner = wishbone::Corner::new(d).unwrap();
+        corner.metrics(corner.design_pose()).bump_steer_deg_per_mm
+    };
+    let slope = (q(&moved(&design, &c, 0.01)) - q(&moved(&design, &c, -0.01))) / 0.02;
+    assert!((slope - per_mm).abs() <= 1e-6 * per_mm.abs(), "{slope} vs {per_mm}");
+}
+
+#[test]
+fn json_has_the_same_rows_and_a_rear_corner_its_own_quantities() {
+    let csv = stdout(&wishbone(&["sensitivity", "designs/fsae-rear.yaml"]));
+    let out = wishbone(&["sensitivity", "designs/fsae-rear.yaml", "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let arr = json.as_array().unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(arr.len(), rows.len());
+    for (o, line) in arr.iter().zip(&rows) {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(o["point"], f[0]);
+        assert_eq!(o["axis"], f[1]);
+        assert_eq!(o["quantity"], f[2]);
+        assert_eq!(o["unit"], f[3]);
+        // (serde_json's float parsing may be off by an ulp: compare to a few.)
+        let (a, b) = (o["per_mm"].as_f64().unwrap(), f[4].parse::<f64>().unwrap());
+        assert!((a - b).abs() <= 4.0 * f64::EPSILON * b.abs(), "{a} vs {b}");
+    }
+    let names: std::collections::BTreeSet<&str> = arr.iter().map(|o| o["quantity"].as_str().unwrap()).collect();
+    assert!(names.contains("anti_squat_pct"));
+    for absent in ["anti_dive_pct", "ackermann_pct", "steer_ratio_deg_per_mm"] {
+        assert!(!names.contains(absent), "a rear corner has no {absent}");
+    }
+    // The same inputs give the same bytes.
+    assert_eq!(stdout(&wishbone(&["sensitivity", "designs/fsae-rear.yaml", "--format", "json"])), stdout(&out));
+}
+
+#[test]
+fn a_move_that_breaks_the_linkage_is_empty() {
+    // The sample with its bump travel 0.2 mm short of the linkage's reach: a 1 mm move of a point
+    // that shortens the reach leaves the moved design unable to reach its own sweep.
+    let (_, corner) = load(&root().join("designs/fsae-front.yaml"));
+    let (_, reach) = corner.at_rack(0.0).unwrap().travel_range();
+    let yaml = crate::support::sample_yaml()
+        .replace("travel: { bump: 30, droop: 30 }", &format!("travel: {{ bump: {}, droop: 30 }}", reach - 0.2));
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("edge.yaml");
+    std::fs::write(&path, &yaml).unwrap();
+    let (design, _) = load(&path);
+    let rows = sensitivity::sensitivities(&design);
+    let empty: Vec<String> = rows.iter().filter(|r| r.per_mm.is_none()).map(|r| r.coordinate.label()).collect();
+    assert!(!empty.is_empty(), "no move reaches past the edge");
+    assert!(rows.iter().filter(|r| r.per_mm.is_some()).count() > rows.len() / 3, "{empty:?}");
+    // In the table: an empty cell in CSV, null in JSON, on the same rows.
+    let csv = stdout(&wishbone(&["sensitivity", path.to_str().unwrap()]));
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout(&wishbone(&["sensitivity", path.to_str().unwrap(), "--format", "json"]))).unwrap();
+    for ((line, o), r) in csv.lines().skip(1).zip(json.as_array().unwrap()).zip(&rows) {
+        assert_eq!(line.ends_with(','), r.per_mm.is_none(), "{line}");
+        assert_eq!(o["per_mm"].is_null(), r.per_mm.is_none(), "{o}");
+    }
+}
+
+#[test]
+fn a_bad_file_is_exit_2() {
+    let out = wishbone(&["sensitivity", "tests/data/bad/actuation-missing-key.yaml"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("actuation-missing-key.yaml"));
+}
