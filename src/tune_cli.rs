@@ -48,14 +48,14 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
     if t.after.targets.is_empty() {
         let _ = writeln!(out, "\nNo targets.");
     } else {
-        let _ = writeln!(out, "\nTargets\n  {:<28} {:<24} {:<30} {}", "quantity", "range", "before", "after");
+        let _ = writeln!(out, "\nTargets\n  {:<28} {:<28} {:<30} {}", "quantity", "range", "before", "after");
         let span = |min: f64, max: f64| if min == max { display(min) } else { format!("{} … {}", display(min), display(max)) };
         for (b, f) in t.before.targets.iter().zip(&t.after.targets) {
             let tg = &f.target;
             let pass = |p: bool| if p { "PASS" } else { "FAIL" };
             let _ = writeln!(
                 out,
-                "  {:<28} {:<24} {:<30} {}",
+                "  {:<28} {:<28} {:<30} {}",
                 tg.quantity,
                 format!("[{}, {}] over {}", display(tg.min), display(tg.max), tg.scope.as_str()),
                 format!("{} {}", pass(b.pass), span(b.min, b.max)),

@@ -23,3 +23,4 @@ mod sensitivity;
 #[allow(dead_code)]
 mod support;
 mod tolerance;
+mod tune;
