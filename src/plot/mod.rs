@@ -12,6 +12,7 @@ mod lines;
 mod path;
 mod roll;
 pub mod scale;
+pub mod sensitivity;
 mod steer;
 pub mod style;
 mod surface;

@@ -29,6 +29,8 @@ pub struct PageInput<'a> {
     pub skipped_charts: &'a [(Chart, String)],
     /// The roll coefficients of the design and of the baseline.
     pub roll: (&'a super::roll::RollSummary, Option<&'a super::roll::RollSummary>),
+    /// What moves what (SPEC §7): each quantity's strongest levers and the heat map's PNG.
+    pub levers: (&'a [super::sensitivity::Levers], &'a [u8]),
 }
 
 #[derive(Serialize)]
@@ -50,6 +52,8 @@ struct Page {
     sweep_note: String,
     /// Whether the design has a rack sweep (front): the tables' "over rack" column.
     has_rack: bool,
+    levers: Vec<super::sensitivity::Levers>,
+    levers_chart: Img,
 }
 
 #[derive(Serialize)]
@@ -384,6 +388,18 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),
         sweep_note,
         has_rack: main.rack_span.is_some(),
+        levers: input.levers.0.to_vec(),
+        levers_chart: {
+            let (w, h) = png_size(input.levers.1);
+            Img {
+                title: "what-moves-what".into(),
+                caption: "|d quantity / d coordinate| for every coordinate of every point, each column scaled to its largest".into(),
+                file: super::sensitivity::CHART_FILE.into(),
+                src: data_uri(input.levers.1),
+                width: w / 2,
+                height: h / 2,
+            }
+        },
     };
     let mut env = Environment::new();
     env.add_template("report.html", TEMPLATE).map_err(template_error)?;

@@ -21,6 +21,7 @@ pub mod actuation;
 pub mod html;
 pub mod progress;
 pub mod roll;
+pub mod sensitivity;
 pub mod sheet;
 pub mod summary;
 pub mod views;
@@ -416,6 +417,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     };
     let skipped_charts: Vec<(Chart, String)> =
         Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
+    // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map.
+    let sens_rows = crate::kinematics::sensitivity::sensitivities(&main_design);
+    let levers = sensitivity::levers(&sens_rows);
+    let sens_png = encode_png(&plot::sensitivity::heat_map(&sens_rows, sensitivity::CHART_SIZE)?)?;
     let page = html::render(&html::PageInput {
         main: &main,
         baseline: base_analysis.as_ref(),
@@ -423,6 +428,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         charts: &charts,
         skipped_charts: &skipped_charts,
         roll: (&roll_main, roll_base.as_ref()),
+        levers: (&levers, &sens_png),
     })?;
     let summary = summary::to_json(&main, base_analysis.as_ref());
     progress.advance();
@@ -437,6 +443,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));
     }
     files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
+    files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: sens_png });
     Ok(Report { main, baseline: base_analysis, files })
 }
 

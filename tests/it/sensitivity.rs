@@ -312,3 +312,39 @@ fn a_bad_file_is_exit_2() {
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("actuation-missing-key.yaml"));
 }
+
+#[test]
+fn the_report_says_what_moves_what() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = wishbone(&["report", "designs/fsae-front.yaml", "--no-3d", "--quiet", "-o", out.to_str().unwrap()]);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(page.contains("<h2>What moves what</h2>"));
+    let png = image::open(out.join("charts/what-moves-what.png")).unwrap();
+    assert!(png.width() >= 800 && png.height() >= 800);
+    // The strongest lever of each quantity is the largest |per_mm| of the table.
+    let csv = stdout(&wishbone(&["sensitivity", "designs/fsae-front.yaml"]));
+    let mut best: BTreeMap<String, (f64, String, String)> = BTreeMap::new();
+    for line in csv.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let v: f64 = f[4].parse().unwrap();
+        let e = best.entry(f[2].to_string()).or_insert((0.0, String::new(), String::new()));
+        if v.abs() > e.0.abs() {
+            *e = (v, f[0].to_string(), f[1].to_string());
+        }
+    }
+    let section = &page[page.find("id=\"what-moves-what\"").unwrap()..];
+    for (q, (v, point, axis)) in &best {
+        let verb = match axis.as_str() {
+            "x" => format!("move {point} forward"),
+            "y" => format!("move {point} outboard"),
+            _ => format!("raise {point}"),
+        };
+        let row = section.split("<tr>").find(|r| r.contains(&format!("<code>{q}</code>"))).unwrap_or_else(|| panic!("no row for {q}"));
+        let first = row.split("<td>").nth(2).unwrap();
+        let sign = if *v < 0.0 { "−" } else { "+" };
+        assert!(first.starts_with(&format!("{verb} by 1 mm → {sign}")), "{q}: {first}");
+    }
+    assert!(section.contains("raise tie_rod_inner by 1 mm → +0.00237 °&#x2f;mm per mm"), "bump steer's lever");
+}
