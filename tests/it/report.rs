@@ -337,7 +337,8 @@ fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
     let plain = t.path().join("plain");
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&plain)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    for f in listing(&plain).iter().filter(|f| f.starts_with("charts/")) {
+    // (What moves what is the design's own sensitivities: it has no baseline to overlay.)
+    for f in listing(&plain).iter().filter(|f| f.starts_with("charts/") && *f != wishbone::report::sensitivity::CHART_FILE) {
         assert!(std::fs::read(plain.join(f)).unwrap() != std::fs::read(dir2.join(f)).unwrap(), "{f} shows no baseline");
     }
 }
