@@ -29,7 +29,11 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
     let (design, _corner) = load(&a.design)?;
     let job = wishbone::tune::job(&design, &a.free, a.limit, a.minimize.as_deref())
         .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-    let t = wishbone::tune::tune(&design, &job).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+    // A design error already names the file; the others get it in front.
+    let t = wishbone::tune::tune(&design, &job).map_err(|e| match e {
+        wishbone::tune::TuneError::Design(d) => bad_input(d),
+        e => bad_input(anyhow::anyhow!("{}: {e}", design.file)),
+    })?;
     output::write_bytes(&a.output, &Inputs::new([&a.design]), t.text.as_bytes()).map_err(output_failure)?;
 
     let mut out = String::new();
