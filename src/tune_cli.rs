@@ -52,11 +52,13 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
     if t.after.targets.is_empty() {
         let _ = writeln!(out, "\nNo targets.");
     } else {
-        let _ = writeln!(out, "\nTargets\n  {:<28} {:<28} {:<30} {}", "quantity", "range", "before", "after");
+        let _ = writeln!(out, "\nTargets\n  {:<28} {:<28} {:<30} after", "quantity", "range", "before");
         let span = |min: f64, max: f64| if min == max { display(min) } else { format!("{} … {}", display(min), display(max)) };
         for (b, f) in t.before.targets.iter().zip(&t.after.targets) {
             let tg = &f.target;
             let pass = |p: bool| if p { "PASS" } else { "FAIL" };
+            // The cells are composed first so that each pads as one.
+            #[allow(clippy::format_in_format_args)]
             let _ = writeln!(
                 out,
                 "  {:<28} {:<28} {:<30} {}",
