@@ -120,6 +120,16 @@ pub enum Command {
         after_help = "Examples:\n  wishbone animate designs/fsae-front.yaml --motion bump -o bump.png\n  wishbone animate designs/fsae-front.yaml --motion steer --view top \\\n      --frames 32 --size 640x480 -o steer.png\n  wishbone animate designs/fsae-front.yaml --motion roll -o roll.png\nThe design pose is drawn translucent under the moving one; each frame's caption gives its travel, rack or roll angle. One loop takes 2.4 s. Without a graphics adapter this exits 3."
     )]
     Animate(AnimateArgs),
+    /// Which hardpoint to move (SPEC §7): d quantity / d coordinate for every coordinate of every point of the file.
+    #[command(
+        after_help = "Examples:\n  wishbone sensitivity designs/fsae-front.yaml\n  wishbone sensitivity designs/fsae-rear.yaml --format json -o sens.json\nColumns: point, axis, quantity, unit, per_mm (quantity units per mm of the coordinate; empty where the move breaks the linkage).\nMethod: Richardson-extrapolated central differences of re-solved designs (steps 1, 0.5, 0.25 mm)."
+    )]
+    Sensitivity(SensitivityArgs),
+    /// Move the named coordinates (each within ±--limit mm) so every target is met and --minimize COLUMN is flattest over travel.
+    #[command(
+        after_help = "Examples:\n  wishbone tune designs/fsae-front.yaml --free tie_rod_inner.z \\\n      --minimize toe_deg -o tuned.yaml\n  wishbone tune designs/road-front.yaml \\\n      --free tie_rod_inner.y,tie_rod_inner.z --limit 5 -o tuned.yaml\nTUNED.yaml is the input with only those numbers rewritten (comments and layout kept).\nExit status: 0 every target met, 1 a target still fails (the file is still written), 2 bad input."
+    )]
+    Tune(TuneArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -162,6 +172,32 @@ pub struct ExportArgs {
     pub mirror: bool,
     /// The .glb to write (atomically).
     #[arg(short, long, value_name = "FILE.glb")]
+    pub output: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct SensitivityArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    #[command(flatten)]
+    pub out: TableOut,
+}
+
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    /// The design file (YAML, SPEC §2).
+    pub design: PathBuf,
+    /// The coordinates to move: POINT.AXIS[,POINT.AXIS…], POINT as `wishbone sensitivity` names it (e.g. tie_rod_inner.z, wheel.center.x, actuation.rod_outer.y).
+    #[arg(long, value_name = "POINT.AXIS,…", required = true)]
+    pub free: Vec<String>,
+    /// The largest move of each coordinate from the file's value, mm.
+    #[arg(long, value_name = "MM", default_value_t = 10.0, allow_hyphen_values = true)]
+    pub limit: Real,
+    /// A column of `wishbone sweep` to make as flat as possible over the design's travel sweep (e.g. toe_deg).
+    #[arg(long, value_name = "COLUMN")]
+    pub minimize: Option<String>,
+    /// The tuned design file to write (atomically; never over the input).
+    #[arg(short, long, value_name = "TUNED.yaml")]
     pub output: PathBuf,
 }
 
@@ -416,7 +452,7 @@ pub fn load(path: &Path) -> Result<(Design, Corner), Failure> {
 }
 
 /// Writes a table to `-o FILE` (whole or not at all, never over one of `inputs`) or stdout.
-fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
+pub fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
     let write = |w: &mut dyn Write| match out.format {
         Format::Csv => write_csv(table, w),
         Format::Json => write_json(table, w),
@@ -482,6 +518,8 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Report(a) => report(&a),
         Command::Export(a) => export(&a),
         Command::Animate(a) => animate(&a),
+        Command::Sensitivity(a) => crate::tune_cli::sensitivity(&a),
+        Command::Tune(a) => crate::tune_cli::tune(&a),
     }
 }
 

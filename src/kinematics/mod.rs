@@ -7,6 +7,7 @@ pub mod frames;
 mod metrics;
 pub mod roll;
 mod roots;
+pub mod sensitivity;
 pub mod trig;
 pub mod velocity;
 

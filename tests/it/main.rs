@@ -23,6 +23,8 @@ mod render;
 mod report;
 mod roll;
 mod scene;
+mod sensitivity;
 #[allow(dead_code)]
 mod support;
 mod tolerance;
+mod tune;
