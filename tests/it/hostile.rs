@@ -39,23 +39,7 @@ fn names(dir: &Path) -> Vec<String> {
     v
 }
 
-/// Every file under `dir`, relative, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    fn walk(base: &Path, d: &Path, out: &mut Vec<String>) {
-        for e in std::fs::read_dir(d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(base, &p, out);
-            } else {
-                out.push(p.strip_prefix(base).unwrap().to_string_lossy().into_owned());
-            }
-        }
-    }
-    let mut v = Vec::new();
-    walk(dir, dir, &mut v);
-    v.sort();
-    v
-}
+use crate::support::listing;
 
 fn assert_code(o: &Output, code: i32, what: &str) {
     assert_eq!(o.status.code(), Some(code), "{what}: exit {:?}\n{}", o.status.code(), stderr(o));

@@ -12,33 +12,7 @@ use crate::reference::{self, RefDesign, RefPose};
 use std::collections::BTreeMap;
 use wishbone::design::{Design, Drive, DrivenBy};
 
-type V3 = [f64; 3];
-type M3 = [[f64; 3]; 3];
-
-fn add(a: V3, b: V3) -> V3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn scale(a: V3, s: f64) -> V3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: V3, b: V3) -> V3 {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-fn norm(a: V3) -> f64 {
-    dot(a, a).sqrt()
-}
-fn unit(a: V3) -> V3 {
-    scale(a, 1.0 / norm(a))
-}
-fn mat_vec(m: &M3, v: V3) -> V3 {
-    [dot(m[0], v), dot(m[1], v), dot(m[2], v)]
-}
+use crate::reference::{add, cross, dot, mat_vec, norm, scale, sub, unit, M3, V3};
 
 /// The rotation matrix (rows) of angle `angle` about the unit axis `u`: I + sin·[u]× + (1 − cos)·[u]×².
 fn rotation(u: V3, angle: f64) -> M3 {
