@@ -10,12 +10,11 @@
 
 use crate::design::{Axle, Design};
 use crate::export::there_and_back;
-use crate::font::dejavu_sans;
 use crate::kinematics::{Corner, PoseError, RollError};
 use crate::math::Real;
 use crate::render::{RenderError, Renderer};
 use crate::scene::{Camera, PartKind, Scene, SceneOptions, View};
-use ab_glyph::{point, Font, PxScale, ScaleFont};
+use ab_glyph::PxScale;
 use image::RgbaImage;
 
 /// The motion shown.
@@ -154,8 +153,6 @@ fn draw_caption(img: &mut RgbaImage, s: &str) {
     let (w, h) = (img.width() as i64, img.height() as i64);
     let size = (h as f32 / 16.0).clamp(10.0, 40.0);
     let scale = PxScale::from(size);
-    let font = dejavu_sans();
-    let f = font.as_scaled(scale);
     let band = (size * 1.5).ceil() as i64;
     for y in (h - band).max(0)..h {
         for x in 0..w {
@@ -166,30 +163,7 @@ fn draw_caption(img: &mut RgbaImage, s: &str) {
         }
     }
     let baseline = (h - band / 2) as f32 + size * 0.36;
-    let mut caret = size * 0.5;
-    let mut prev = None;
-    for ch in s.chars() {
-        let id = f.glyph_id(ch);
-        if let Some(p) = prev {
-            caret += f.kern(p, id);
-        }
-        let glyph = id.with_scale_and_position(scale, point(caret, baseline));
-        caret += f.h_advance(id);
-        prev = Some(id);
-        let Some(outline) = font.outline_glyph(glyph) else { continue };
-        let b = outline.px_bounds();
-        outline.draw(|gx, gy, coverage| {
-            let (x, y) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
-            if x < 0 || y < 0 || x >= w || y >= h || coverage <= 0.0 {
-                return;
-            }
-            let p = img.get_pixel_mut(x as u32, y as u32);
-            let a = coverage.min(1.0);
-            for k in 0..3 {
-                p[k] = (p[k] as f32 * (1.0 - a) + 30.0 * a).round() as u8;
-            }
-        });
-    }
+    crate::font::draw_text(img, s, scale, (size * 0.5, baseline), [30, 30, 30]);
 }
 
 /// One palette for every frame: the 256 most common colours at 5 bits a channel (ties by colour),

@@ -11,6 +11,47 @@ pub fn dejavu_sans() -> &'static ab_glyph::FontRef<'static> {
     FONT.get_or_init(|| ab_glyph::FontRef::try_from_slice(DEJAVU_SANS).expect("the embedded DejaVu Sans font parses"))
 }
 
+/// The outlined glyphs of `text` on one line: the pen starts at `origin.0`, the baseline is at
+/// `origin.1`, each glyph placed by its advance and the kerning before it (a glyph without an
+/// outline, a space, only moves the pen). Each glyph's `px_bounds` place its ink.
+pub fn layout(text: &str, scale: ab_glyph::PxScale, origin: (f32, f32)) -> Vec<ab_glyph::OutlinedGlyph> {
+    use ab_glyph::{Font, ScaleFont};
+    let font = dejavu_sans();
+    let f = font.as_scaled(scale);
+    let mut caret = origin.0;
+    let mut prev = None;
+    let mut out = Vec::new();
+    for ch in text.chars() {
+        let id = f.glyph_id(ch);
+        if let Some(p) = prev {
+            caret += f.kern(p, id);
+        }
+        prev = Some(id);
+        out.extend(font.outline_glyph(id.with_scale_and_position(scale, ab_glyph::point(caret, origin.1))));
+        caret += f.h_advance(id);
+    }
+    out
+}
+
+/// Blends `text` (laid out as [`layout`]) into `img` in `color`, anti-aliased by coverage.
+pub fn draw_text(img: &mut image::RgbaImage, text: &str, scale: ab_glyph::PxScale, origin: (f32, f32), color: [u8; 3]) {
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    for outline in layout(text, scale, origin) {
+        let b = outline.px_bounds();
+        outline.draw(|gx, gy, coverage| {
+            let (x, y) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
+            if x < 0 || y < 0 || x >= w || y >= h || coverage <= 0.0 {
+                return;
+            }
+            let p = img.get_pixel_mut(x as u32, y as u32);
+            let a = coverage.min(1.0);
+            for k in 0..3 {
+                p[k] = (p[k] as f32 * (1.0 - a) + color[k] as f32 * a).round() as u8;
+            }
+        });
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

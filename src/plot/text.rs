@@ -6,7 +6,7 @@
 //! draws text itself with the embedded DejaVu Sans: pen advances, kerning and each glyph's own
 //! bounds, with plotters' anchors, rotation and vertical placement kept, so layouts do not move.
 
-use ab_glyph::{point, Font, PxScale, ScaleFont};
+use ab_glyph::PxScale;
 use plotters_backend::text_anchor::{HPos, VPos};
 use plotters_backend::{BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind};
 
@@ -16,24 +16,11 @@ pub struct GlyphText<B>(pub B);
 /// Every ink pixel of `text` at `size` px, with the pen starting at x = 0 and plotters' vertical
 /// placement (the glyph's top at `size / 2 + bounds.min.y` below the origin): (x, y, coverage).
 pub fn glyph_pixels(text: &str, size: f64) -> Vec<(i32, i32, f32)> {
-    let font = crate::font::dejavu_sans();
-    let scaled = font.as_scaled(PxScale::from(size as f32));
     let mut out = Vec::new();
-    let mut caret = 0f32;
-    let mut prev = None;
-    for c in text.chars() {
-        let id = font.glyph_id(c);
-        if let Some(p) = prev {
-            caret += scaled.kern(p, id);
-        }
-        prev = Some(id);
-        let glyph = id.with_scale_and_position(PxScale::from(size as f32), point(caret, 0.0));
-        if let Some(q) = font.outline_glyph(glyph) {
-            let r = q.px_bounds();
-            let (x0, y0) = (r.min.x as i32, (size as f32 / 2.0 + r.min.y) as i32);
-            q.draw(|x, y, v| out.push((x0 + x as i32, y0 + y as i32, v)));
-        }
-        caret += scaled.h_advance(id);
+    for q in crate::font::layout(text, PxScale::from(size as f32), (0.0, 0.0)) {
+        let r = q.px_bounds();
+        let (x0, y0) = (r.min.x as i32, (size as f32 / 2.0 + r.min.y) as i32);
+        q.draw(|x, y, v| out.push((x0 + x as i32, y0 + y as i32, v)));
     }
     out
 }
@@ -137,7 +124,7 @@ impl<B: DrawingBackend> DrawingBackend for GlyphText<B> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use ab_glyph::Font;
+    use ab_glyph::{Font, ScaleFont};
 
     /// The leftmost ink column of each glyph of `text` drawn alone at its pen position.
     fn ink_left(text: &str, size: f64) -> i32 {

@@ -4,7 +4,7 @@
 
 use crate::font::dejavu_sans;
 use crate::scene::{colormap, palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
-use ab_glyph::{point, Font, PxScale, ScaleFont};
+use ab_glyph::{Font, PxScale, ScaleFont};
 use image::{Rgba as Px, RgbaImage};
 
 const INK: Px<u8> = Px([40, 40, 44, 255]);
@@ -57,34 +57,7 @@ fn text_width(s: &str, scale: i64) -> i64 {
 
 /// Draws `s` anti-aliased with its capitals' tops at `y` (cap height ≈ 7·scale px).
 fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
-    let font = dejavu_sans();
-    let f = font.as_scaled(font_scale(scale));
-    let baseline = y as f32 + 7.0 * scale as f32;
-    let mut caret = x as f32;
-    let mut prev = None;
-    let (w, h) = (img.width() as i64, img.height() as i64);
-    for ch in s.chars() {
-        let id = f.glyph_id(ch);
-        if let Some(p) = prev {
-            caret += f.kern(p, id);
-        }
-        let glyph = id.with_scale_and_position(font_scale(scale), point(caret, baseline));
-        caret += f.h_advance(id);
-        prev = Some(id);
-        let Some(outline) = font.outline_glyph(glyph) else { continue };
-        let b = outline.px_bounds();
-        outline.draw(|gx, gy, coverage| {
-            let (px_x, px_y) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
-            if px_x < 0 || px_y < 0 || px_x >= w || px_y >= h || coverage <= 0.0 {
-                return;
-            }
-            let p = img.get_pixel_mut(px_x as u32, px_y as u32);
-            let a = coverage.min(1.0);
-            for k in 0..3 {
-                p[k] = (p[k] as f32 * (1.0 - a) + c[k] as f32 * a).round() as u8;
-            }
-        });
-    }
+    crate::font::draw_text(img, s, font_scale(scale), (x as f32, y as f32 + 7.0 * scale as f32), [c[0], c[1], c[2]]);
 }
 
 /// A number for a legend: about three significant figures.
