@@ -1,5 +1,5 @@
-//! Criterion benchmarks of the closed form: the (λ, rack) surface per point (single thread and
-//! rayon), a 61-point travel sweep with every metric, and CSV formatting of a large surface.
+//! Criterion benchmarks of the closed form: the (λ, rack) surface per point (one and two threads
+//! and rayon), a 61-point travel sweep with every metric, and CSV of a large surface.
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::path::Path;
@@ -29,9 +29,14 @@ fn surface(c: &mut Criterion) {
     });
     g.sample_size(10);
     g.throughput(Throughput::Elements(1_000_000));
+    // A million points: the time in ms is the time a point in ns (issue 13: ≤ 40 on one core, ≥ 1.9×
+    // faster on two).
     g.bench_function("1000x1000 grid (rayon)", |b| b.iter(|| Surface::compute(&corner, &lambdas, &racks).unwrap()));
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-    g.bench_function("1000x1000 grid (1 thread)", |b| b.iter(|| one.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap())));
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let name = format!("1000x1000 grid ({threads} thread{})", if threads == 1 { "" } else { "s" });
+        g.bench_function(name, |b| b.iter(|| pool.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap())));
+    }
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {
         b.iter_batched(|| Vec::with_capacity(300 << 20), |mut out| write_csv(&s, &mut out).unwrap(), BatchSize::LargeInput)

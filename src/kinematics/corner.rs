@@ -101,6 +101,24 @@ pub struct ArmPose {
     ko: Point3,
 }
 
+impl ArmPose {
+    /// ΣTK and its origin KO.
+    pub(crate) fn kingpin_frame(&self) -> (&Matrix3<Real>, Point3) {
+        (&self.tk, self.ko)
+    }
+}
+
+/// The constants of [`Corner::wheel`]: RAT at rack 0, r, Lt, ρ's branch, W_TC and a_TC.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SteeringConstants {
+    pub tie_rod_inner: Point3,
+    pub steer_radius: Real,
+    pub tie_rod_length: Real,
+    pub rho_branch: Real,
+    pub w_tc: Vector3,
+    pub a_tc: Vector3,
+}
+
 /// A complete pose of the corner at (λ, rack).
 #[derive(Debug, Clone, Copy)]
 pub struct Pose {
@@ -381,6 +399,19 @@ impl Corner {
             wheel_center: arms.ko + in_tc(&self.w_tc),
             spin_axis: UnitVector3::new_unchecked(in_tc(&self.a_tc)),
         })
+    }
+
+    /// What [`Corner::wheel`] holds fixed, for the surface's vectorised copy of it
+    /// (`sweep::surface`), which repeats its arithmetic over many λ at once.
+    pub(crate) fn steering_constants(&self) -> SteeringConstants {
+        SteeringConstants {
+            tie_rod_inner: self.tie_rod_inner,
+            steer_radius: self.steer_radius,
+            tie_rod_length: self.tie_rod_length,
+            rho_branch: self.rho_branch,
+            w_tc: self.w_tc,
+            a_tc: self.a_tc,
+        }
     }
 
     /// The pose at (λ, rack): the seed's W(λ, rack) surface.

@@ -2,9 +2,10 @@
 
 use super::table::Table;
 use crate::design::Axle;
-use crate::kinematics::{camber_deg, caster_deg, kpi_deg, toe_deg, ArmPose, Corner, PoseError, LAMBDA_SEARCH};
+use crate::kinematics::{caster_deg, kpi_deg, toe_deg, ArmPose, Corner, PoseError, LAMBDA_SEARCH};
 use crate::math::{deg, rad, Point3, Real, Vector3};
 use rayon::prelude::*;
+use wide::{f64x4, CmpGe, CmpLt};
 
 /// One grid point of the surface.
 #[derive(Debug, Clone, Copy, Default)]
@@ -46,31 +47,128 @@ pub const SURFACE_COLUMNS: [&str; 16] = [
 
 /// The surface on a λ × rack grid; points ordered by rack, then λ.
 ///
-/// Stored compactly (what depends on λ alone once per λ; travel and steer derived on reading), so
-/// a million-point grid costs half the memory traffic it would as [`SurfacePoint`]s.
+/// Stored compactly (what depends on λ alone once per λ; travel and steer derived on reading), and
+/// by column within each rack's row, as the vectorised kernel writes it.
 #[derive(Debug, Clone)]
 pub struct Surface {
     pub lambdas_deg: Vec<Real>,
     pub racks: Vec<Real>,
     /// Per λ: τ, caster, KPI (degrees).
     per_lambda: Vec<[Real; 3]>,
-    cells: Vec<Cell>,
+    /// Per rack, [`CELL_COLUMNS`] columns of one value per λ, one after the other.
+    cells: Vec<Real>,
     z0: Real,
     toe0: Real,
 }
 
-/// What depends on both λ and rack.
-#[derive(Debug, Clone, Copy, Default)]
-struct Cell {
-    rho_deg: Real,
-    wheel_center: Point3,
-    spin_axis: Vector3,
-    camber_deg: Real,
-    toe_deg: Real,
+/// What depends on both λ and rack, in the order of the columns of a row of `Surface::cells`:
+/// ρ, W, the spin axis, camber and toe.
+const CELL_COLUMNS: usize = 9;
+const RHO: usize = 0;
+const W: usize = 1;
+const A: usize = 4;
+const CAMBER: usize = 7;
+const TOE: usize = 8;
+
+/// How many λ the kernel solves side by side.
+const LANES: usize = 4;
+
+/// Stage 1 at [`LANES`] λ side by side (structure of arrays): ΣTK's x and y axes, k (its z), KO.
+#[derive(Debug, Clone, Copy)]
+struct ArmLanes {
+    tk_x: [f64x4; 3],
+    tk_y: [f64x4; 3],
+    k: [f64x4; 3],
+    ko: [f64x4; 3],
+}
+
+impl ArmLanes {
+    /// Up to [`LANES`] arm poses; a short chunk repeats its last pose (solved, never written).
+    fn new(chunk: &[ArmPose]) -> ArmLanes {
+        let lane = |f: &dyn Fn(&ArmPose) -> Real| f64x4::new(std::array::from_fn(|i| f(&chunk[i.min(chunk.len() - 1)])));
+        let col = |c: usize| -> [f64x4; 3] { std::array::from_fn(|r| lane(&|a| a.kingpin_frame().0[(r, c)])) };
+        ArmLanes { tk_x: col(0), tk_y: col(1), k: col(2), ko: std::array::from_fn(|r| lane(&|a| a.kingpin_frame().1[r])) }
+    }
+}
+
+/// [`Corner::wheel`]'s constants: RAT at rack 0, r, Lt, ρ's branch, W_TC and a_TC.
+struct Steering {
+    tie_rod_inner: Point3,
+    steer_radius: Real,
+    tie_rod_length: Real,
+    rho_branch: Real,
+    w_tc: Vector3,
+    a_tc: Vector3,
+}
+
+/// Stage 2 of the seed ([`Corner::wheel`] and the angles of [`crate::kinematics::camber_deg`] and [`toe_deg`]) for one
+/// rack over every λ, [`LANES`] at a time, with the same operations in the same order: ρ by the
+/// half-angle substitution, cos ρ and sin ρ rationally from t = tan(ρ/2), then ΣTC. Only the three
+/// output angles (ρ, camber, toe) take an inverse trigonometric function, a vectorised one
+/// (`wide`, after Agner Fog's vector class library) where the scalar path calls libm's. `row`
+/// holds [`CELL_COLUMNS`] columns of `n` values; an unreachable point is NaN in each. Returns
+/// whether every point was reachable.
+fn wheel_row(arms: &[ArmLanes], c: &Steering, rack: Real, n: usize, row: &mut [Real]) -> bool {
+    let s = f64x4::splat;
+    let (zero, one, two) = (s(0.0), s(1.0), s(2.0));
+    let (m2r, rr, ltlt) = (s(-2.0 * c.steer_radius), s(c.steer_radius * c.steer_radius), s(c.tie_rod_length * c.tie_rod_length));
+    let sigma = s(c.rho_branch);
+    let rounding = s(-4.0 * Real::EPSILON);
+    // RAT moved by the rack.
+    let rat = [s(c.tie_rod_inner.x + 0.0), s(c.tie_rod_inner.y + rack), s(c.tie_rod_inner.z + 0.0)];
+    let (w_tc, a_tc) = (c.w_tc.map(s), c.a_tc.map(s));
+    let mut reachable = true;
+    for (b, a) in arms.iter().enumerate() {
+        // ρ: AA cos ρ + BB sin ρ + CC = 0 with q = ΣTKᵀ (RAT − KO) (eq. 3.17).
+        let v = [rat[0] - a.ko[0], rat[1] - a.ko[1], rat[2] - a.ko[2]];
+        let dot = |e: &[f64x4; 3]| e[0] * v[0] + e[1] * v[1] + e[2] * v[2];
+        let (qx, qy, qz) = (dot(&a.tk_x), dot(&a.tk_y), dot(&a.k));
+        let (aa, bb, cc) = (m2r * qx, m2r * qy, rr + (qx * qx + qy * qy + qz * qz) - ltlt);
+        // trig::solve_half_angle.
+        let r2 = aa * aa + bb * bb;
+        let d = r2 - cc * cc;
+        let mut ok = d.is_finite() & !d.cmp_lt(rounding * r2);
+        let d = d.cmp_lt(zero).blend(zero, d);
+        let root = sigma * d.sqrt();
+        let (den1, den2) = (cc - aa, -bb - root);
+        let t = den1.abs().cmp_ge(den2.abs()).blend((-bb + root) / den1, (aa + cc) / den2);
+        ok = ok & !t.is_nan();
+        // trig::cos_sin_of_half_angle: t = ±∞ is ρ = π.
+        let half = t * t;
+        let dd = one + half;
+        let pi = t.is_nan() | t.abs().cmp_ge(s(1e150));
+        let (cos, sin) = (pi.blend(s(-1.0), (one - half) / dd), pi.blend(zero, (two * t) / dd));
+        // ΣTC: x along the steering radius, z = k, y = z × x (eq. 3.19, 3.20).
+        let x: [f64x4; 3] = std::array::from_fn(|i| a.tk_x[i] * cos + a.tk_y[i] * sin);
+        let z = &a.k;
+        let y = [z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]];
+        let in_tc = |p: &nalgebra::Vector3<f64x4>, i: usize| x[i] * p.x + y[i] * p.y + z[i] * p.z;
+        let spin: [f64x4; 3] = std::array::from_fn(|i| in_tc(&a_tc, i));
+        let values: [f64x4; CELL_COLUMNS] = [
+            (two * t.atan()).to_degrees(),
+            a.ko[0] + in_tc(&w_tc, 0),
+            a.ko[1] + in_tc(&w_tc, 1),
+            a.ko[2] + in_tc(&w_tc, 2),
+            spin[0],
+            spin[1],
+            spin[2],
+            (-spin[2].max(s(-1.0)).min(one).asin()).to_degrees(),
+            spin[0].atan2(spin[1]).to_degrees(),
+        ];
+        let first = b * LANES;
+        let m = LANES.min(n - first);
+        reachable &= ok.move_mask() & ((1 << m) - 1) == (1 << m) - 1;
+        for (j, v) in values.iter().enumerate() {
+            let v = ok.blend(*v, s(Real::NAN)).to_array();
+            row[j * n + first..j * n + first + m].copy_from_slice(&v[..m]);
+        }
+    }
+    reachable
 }
 
 impl Surface {
-    /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack.
+    /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack, for
+    /// [`LANES`] λ at a time.
     pub fn compute(corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<Surface, PoseError> {
         if let Some(&rack) = racks.iter().find(|&&r| corner.axle == Axle::Rear && r != 0.0) {
             return Err(PoseError::RackOnRear { rack });
@@ -110,26 +208,11 @@ impl Surface {
                 }
             })
         })?;
+        let poses: Vec<ArmPose> = arms.iter().map(|(a, _, _)| *a).collect();
+        let cells = solve_grid(corner, &poses, racks);
         let n_lambda = arms.len();
-        let unreachable = std::sync::atomic::AtomicBool::new(false);
-        let cell = |i: usize| {
-            let Some(w) = corner.wheel(&arms[i % n_lambda].0, racks[i / n_lambda]) else {
-                unreachable.store(true, std::sync::atomic::Ordering::Relaxed);
-                return Cell::default();
-            };
-            Cell {
-                rho_deg: deg(w.rho),
-                wheel_center: w.wheel_center,
-                spin_axis: w.spin_axis.into_inner(),
-                camber_deg: camber_deg(&w.spin_axis),
-                toe_deg: toe_deg(&w.spin_axis),
-            }
-        };
-        let mut cells = Vec::new();
-        (0..n_lambda * racks.len()).into_par_iter().map(cell).collect_into_vec(&mut cells);
-        if unreachable.into_inner() {
+        if let Some(i) = cells.as_ref().err() {
             // A grid point beyond the reachable interval: name it, with the range.
-            let i = (0..cells.len()).find(|&i| corner.wheel(&arms[i % n_lambda].0, racks[i / n_lambda]).is_none()).unwrap_or(0);
             let (rack, lambda) = (racks[i / n_lambda], arms[i % n_lambda].0.lambda);
             return Err(corner.pose(lambda, rack).err().unwrap_or(PoseError::Lambda {
                 lambda_deg: deg(lambda),
@@ -139,36 +222,43 @@ impl Surface {
             }));
         }
         let per_lambda = arms.iter().map(|(a, caster, kpi)| [deg(a.tau), *caster, *kpi]).collect();
-        Ok(Surface { lambdas_deg: lambdas_deg.to_vec(), racks: racks.to_vec(), per_lambda, cells, z0, toe0 })
+        Ok(Surface { lambdas_deg: lambdas_deg.to_vec(), racks: racks.to_vec(), per_lambda, cells: cells.unwrap_or_default(), z0, toe0 })
     }
 
     /// The number of grid points.
     pub fn len(&self) -> usize {
-        self.cells.len()
+        self.lambdas_deg.len() * self.racks.len()
     }
 
     /// Whether the grid is empty.
     pub fn is_empty(&self) -> bool {
-        self.cells.is_empty()
+        self.len() == 0
+    }
+
+    /// Cell column `j` of point `i`.
+    fn cell(&self, i: usize, j: usize) -> Real {
+        let n = self.lambdas_deg.len();
+        self.cells[(i / n) * CELL_COLUMNS * n + j * n + i % n]
     }
 
     /// Point `i` in output order (by rack, then λ).
     pub fn point(&self, i: usize) -> SurfacePoint {
         let n = self.lambdas_deg.len();
         let (il, ir) = (i % n, i / n);
-        let c = &self.cells[i];
+        let c = |j: usize| self.cell(i, j);
         let [tau_deg, caster_deg, kpi_deg] = self.per_lambda[il];
+        let wheel_center = Point3::new(c(W), c(W + 1), c(W + 2));
         SurfacePoint {
             lambda_deg: self.lambdas_deg[il],
             rack_mm: self.racks[ir],
             tau_deg,
-            rho_deg: c.rho_deg,
-            wheel_center: c.wheel_center,
-            travel_mm: c.wheel_center.z - self.z0,
-            spin_axis: c.spin_axis,
-            camber_deg: c.camber_deg,
-            toe_deg: c.toe_deg,
-            steer_deg: self.toe0 - c.toe_deg,
+            rho_deg: c(RHO),
+            wheel_center,
+            travel_mm: wheel_center.z - self.z0,
+            spin_axis: Vector3::new(c(A), c(A + 1), c(A + 2)),
+            camber_deg: c(CAMBER),
+            toe_deg: c(TOE),
+            steer_deg: self.toe0 - c(TOE),
             caster_deg,
             kpi_deg,
         }
@@ -185,12 +275,50 @@ impl Surface {
     }
 }
 
+/// Stage 2 over the grid (by rack, then λ), a rack's row per task: the cells, or the index of the
+/// first point the tie rod cannot reach.
+fn solve_grid(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> Result<Vec<Real>, usize> {
+    let n = arms.len();
+    let (cells, all) = solve_cells(corner, arms, racks);
+    if all {
+        return Ok(cells);
+    }
+    let row = cells.chunks(CELL_COLUMNS * n).position(|r| r[..n].iter().any(|v| v.is_nan())).unwrap_or(0);
+    let il = cells[row * CELL_COLUMNS * n..][..n].iter().position(|v| v.is_nan()).unwrap_or(0);
+    Err(row * n + il)
+}
+
+/// The cells of every (rack, λ), NaN where unreachable, and whether every point was reachable.
+fn solve_cells(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> (Vec<Real>, bool) {
+    let n = arms.len();
+    if n == 0 || racks.is_empty() {
+        return (Vec::new(), true);
+    }
+    let lanes: Vec<ArmLanes> = arms.chunks(LANES).map(ArmLanes::new).collect();
+    let c = corner.steering_constants();
+    let constants = Steering {
+        tie_rod_inner: c.tie_rod_inner,
+        steer_radius: c.steer_radius,
+        tie_rod_length: c.tie_rod_length,
+        rho_branch: c.rho_branch,
+        w_tc: c.w_tc,
+        a_tc: c.a_tc,
+    };
+    let mut cells = vec![0.0; CELL_COLUMNS * n * racks.len()];
+    let all = cells
+        .par_chunks_mut(CELL_COLUMNS * n)
+        .zip(racks.par_iter())
+        .map(|(row, &rack)| wheel_row(&lanes, &constants, rack, n, row))
+        .reduce(|| true, |a, b| a && b);
+    (cells, all)
+}
+
 impl Table for Surface {
     fn header(&self) -> Vec<&'static str> {
         SURFACE_COLUMNS.to_vec()
     }
     fn len(&self) -> usize {
-        self.cells.len()
+        Surface::len(self)
     }
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
         let p = self.point(i);
@@ -215,5 +343,75 @@ impl Table for Surface {
             ]
             .map(Some),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::camber_deg;
+
+    /// The distance of `a` from `b` in units of the last place of `scale` (the column's magnitude).
+    fn ulps(a: Real, b: Real, scale: Real) -> Real {
+        (a - b).abs() / (scale * Real::EPSILON)
+    }
+
+    /// The vectorised kernel against the scalar closed form ([`Corner::wheel`], the metrics' angle
+    /// functions) at every point of grids that run up to and beyond the reachable edges, in λ and
+    /// in rack: equal to rounding where reachable, NaN in every column where not.
+    #[test]
+    fn kernel_matches_the_scalar_closed_form_to_rounding() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
+        let (mut compared, mut unreachable, mut worst) = (0, 0, [0.0_f64; CELL_COLUMNS]);
+        for name in ["fsae-front", "fsae-rear", "road-front"] {
+            let (_, corner) = crate::load(&dir.join(format!("{name}.yaml"))).unwrap();
+            let l0 = corner.design_pose().lambda;
+            let racks: Vec<Real> = match corner.axle {
+                Axle::Rear => vec![0.0],
+                Axle::Front => {
+                    let (lo, hi) = corner.rack_range_at(l0).unwrap();
+                    vec![lo * 1.02, lo, lo * 0.5, 0.0, 7.3, hi * 0.9, hi, hi + 1e-9, hi * 1.02]
+                }
+            };
+            for &rack in &racks {
+                // λ from just beyond to just inside both edges at this rack (at rack 0's edges
+                // where this rack has none), 37 values (not a multiple of the lanes).
+                let (lo, hi) = corner.lambda_range(rack).or(corner.lambda_range(0.0)).unwrap();
+                let mut lambdas: Vec<Real> = (0..29).map(|i| lo + (hi - lo) * i as Real / 28.0).collect();
+                for edge in [lo, hi] {
+                    let out = if edge == lo { -1.0 } else { 1.0 };
+                    lambdas.extend([1e-3, 1e-9, 0.0, -1e-12].map(|d| edge + out * d * (1.0 + edge.abs())));
+                }
+                let arms: Vec<ArmPose> = lambdas.iter().filter_map(|&l| corner.arms(l).ok()).collect();
+                let (cells, _) = solve_cells(&corner, &arms, &[rack]);
+                let n = arms.len();
+                for (il, a) in arms.iter().enumerate() {
+                    let got: Vec<Real> = (0..CELL_COLUMNS).map(|j| cells[j * n + il]).collect();
+                    let Some(w) = corner.wheel(a, rack) else {
+                        assert!(got.iter().all(|v| v.is_nan()), "{name} rack {rack} λ {}: unreachable, got {got:?}", a.lambda);
+                        unreachable += 1;
+                        continue;
+                    };
+                    let (c, p) = (w.wheel_center, w.spin_axis);
+                    let want = [deg(w.rho), c.x, c.y, c.z, p.x, p.y, p.z, camber_deg(&p), toe_deg(&p)];
+                    // ρ and the angles are in degrees (scale 180); W in mm (its norm); a is a unit vector.
+                    let scales = [180.0, c.coords.norm(), c.coords.norm(), c.coords.norm(), 1.0, 1.0, 1.0, 180.0, 180.0];
+                    for j in 0..CELL_COLUMNS {
+                        let e = ulps(got[j], want[j], scales[j]);
+                        worst[j] = worst[j].max(e);
+                        assert!(
+                            e <= if matches!(j, RHO | CAMBER | TOE) { 1.0 } else { 2.0 },
+                            "{name} rack {rack} λ {}: column {j}: kernel {}, scalar {} ({e} ulps)",
+                            a.lambda,
+                            got[j],
+                            want[j]
+                        );
+                    }
+                    compared += 1;
+                }
+            }
+        }
+        eprintln!("{compared} points compared, {unreachable} unreachable; worst ulps by column {worst:?}");
+        assert!(compared > 200 && unreachable > 10, "{compared} {unreachable}");
     }
 }
