@@ -1,9 +1,9 @@
 //! Criterion benchmarks of the closed form: the (λ, rack) surface per point (one and two threads
-//! and rayon), a 61-point travel sweep with every metric, and CSV of a large surface.
+//! and rayon), a 61-point travel sweep with every metric, and CSV and Parquet of a large surface.
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::path::Path;
-use wishbone::sweep::{linspace, write_csv, Surface, Sweep};
+use wishbone::sweep::{linspace, write_csv, write_parquet, Surface, Sweep};
 
 fn corner() -> (wishbone::Design, wishbone::Corner) {
     wishbone::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml")).unwrap()
@@ -40,6 +40,9 @@ fn surface(c: &mut Criterion) {
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {
         b.iter_batched(|| Vec::with_capacity(300 << 20), |mut out| write_csv(&s, &mut out).unwrap(), BatchSize::LargeInput)
+    });
+    g.bench_function("1000x1000 grid to Parquet (rayon)", |b| {
+        b.iter_batched(|| Vec::with_capacity(150 << 20), |mut out| write_parquet(&s, &[], &mut out).unwrap(), BatchSize::LargeInput)
     });
     g.finish();
 }

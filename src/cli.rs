@@ -87,7 +87,7 @@ pub enum Command {
     Roll(RollArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(
-        after_help = "Example:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack \\\n      -30:30:121 -o surface.csv"
+        after_help = "Examples:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack \\\n      -30:30:121 -o surface.csv\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:1000 --rack \\\n      -30:30:1000 --format parquet -o surface.parquet"
     )]
     Surface(SurfaceArgs),
     /// One 2D chart of a corner (PNG or SVG by the extension of -o); --list names every chart.
@@ -229,6 +229,40 @@ pub enum Format {
     Json,
 }
 
+/// Where and how a table of numbers (sweep, surface, roll) is written.
+#[derive(Debug, Args)]
+pub struct DataOut {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = DataFormat::Csv)]
+    pub format: DataFormat,
+    /// Write to FILE (atomically: whole or not at all) instead of stdout (required for parquet).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+impl DataOut {
+    /// Parquet is a binary file whose footer readers seek to: a file, never stdout.
+    pub fn check(&self) -> Result<(), Failure> {
+        if self.format == DataFormat::Parquet && self.output.is_none() {
+            return Err(bad_input(anyhow::anyhow!(
+                "--format parquet needs -o FILE (Parquet is a binary file; it is not written to stdout)"
+            )));
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DataFormat {
+    /// Comma-separated, one header line.
+    Csv,
+    /// An array of objects, keys in column order.
+    Json,
+    /// Apache Parquet: a DOUBLE column per CSV column (null where the CSV cell is empty), the units,
+    /// design name and SHA-256 in the file's key-value metadata; to -o FILE only.
+    Parquet,
+}
+
 #[derive(Debug, Args)]
 pub struct SweepArgs {
     /// The design file (YAML, SPEC §2).
@@ -240,7 +274,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub rack: Option<Values>,
     #[command(flatten)]
-    pub out: TableOut,
+    pub out: DataOut,
 }
 
 #[derive(Debug, Args)]
@@ -254,7 +288,7 @@ pub struct RollArgs {
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub rack: Option<Values>,
     #[command(flatten)]
-    pub out: TableOut,
+    pub out: DataOut,
 }
 
 #[derive(Debug, Args)]
@@ -268,7 +302,7 @@ pub struct SurfaceArgs {
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
     pub rack: Option<Values>,
     #[command(flatten)]
-    pub out: TableOut,
+    pub out: DataOut,
 }
 
 #[derive(Debug, Args)]
@@ -451,12 +485,16 @@ pub fn load(path: &Path) -> Result<(Design, Corner), Failure> {
     wishbone::load(path).map_err(bad_input)
 }
 
-/// Writes a table to `-o FILE` (whole or not at all, never over one of `inputs`) or stdout.
-pub fn emit(table: &dyn Table, out: &TableOut, inputs: &Inputs) -> Result<(), Failure> {
+/// Writes a table of `design` to `-o FILE` (whole or not at all, never over one of `inputs`) or
+/// stdout (not Parquet: a binary file whose footer readers seek to).
+pub fn emit(table: &dyn Table, out: &DataOut, design: &Design, inputs: &Inputs) -> Result<(), Failure> {
+    let metadata = [("wishbone.design.name", design.name.clone()), ("wishbone.design.sha256", design.content_hash())];
     let write = |w: &mut dyn Write| match out.format {
-        Format::Csv => write_csv(table, w),
-        Format::Json => write_json(table, w),
+        DataFormat::Csv => write_csv(table, w),
+        DataFormat::Json => write_json(table, w),
+        DataFormat::Parquet => sweep::write_parquet(table, &metadata, w),
     };
+    out.check()?;
     match &out.output {
         Some(path) => output::write_file(path, inputs, write).map_err(output_failure),
         None => {
@@ -479,6 +517,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
     match cli.command {
         Command::Check(a) => check(&a),
         Command::Sweep(a) => {
+            a.out.check()?;
             let (design, corner) = load(&a.design)?;
             let travel = a.travel.map_or_else(|| sweep::default_travel(&design), |v| v.0);
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
@@ -486,10 +525,11 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
                 return Err(bad_input(anyhow::anyhow!(m)));
             }
             let s = SweepStream::new(&corner, &travel, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-            emit(&s, &a.out, &Inputs::new([&a.design]))?;
+            emit(&s, &a.out, &design, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
         Command::Surface(a) => {
+            a.out.check()?;
             let (design, corner) = load(&a.design)?;
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
             if let Some(m) =
@@ -498,10 +538,11 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
                 return Err(bad_input(anyhow::anyhow!(m)));
             }
             let s = Surface::compute(&corner, &a.lambda.0, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-            emit(&s, &a.out, &Inputs::new([&a.design]))?;
+            emit(&s, &a.out, &design, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
         Command::Roll(a) => {
+            a.out.check()?;
             let (design, corner) = load(&a.design)?;
             let roll = a.roll.map_or_else(sweep::default_roll, |v| v.0);
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
@@ -509,7 +550,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
                 return Err(bad_input(anyhow::anyhow!(m)));
             }
             let s = sweep::RollSweep::run(&corner, &roll, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
-            emit(&s, &a.out, &Inputs::new([&a.design]))?;
+            emit(&s, &a.out, &design, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
         Command::Plot(a) => plot(&a),

@@ -1,10 +1,12 @@
 //! Travel and rack sweeps, the seed's (λ, rack) surface, and the design targets.
 
+mod parquet;
 mod roll;
 mod surface;
 mod table;
 mod targets;
 
+pub use self::parquet::{unit_of, write_parquet};
 pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{format_number, write_csv, write_json, Table};

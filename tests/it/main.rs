@@ -12,6 +12,7 @@ mod fuzz;
 mod golden;
 mod help;
 mod hostile;
+mod parquet;
 mod plot;
 mod properties;
 #[allow(dead_code)]
