@@ -9,6 +9,11 @@ fn corner() -> (wishbone::Design, wishbone::Corner) {
     wishbone::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml")).unwrap()
 }
 
+/// The calling thread's time on a CPU so far, ns (the first field of Linux's schedstat).
+fn on_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+}
+
 fn surface(c: &mut Criterion) {
     let (_, corner) = corner();
     let (lo, hi) = corner.lambda_range(0.0).unwrap();
@@ -36,6 +41,22 @@ fn surface(c: &mut Criterion) {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         let name = format!("1000x1000 grid ({threads} thread{})", if threads == 1 { "" } else { "s" });
         g.bench_function(name, |b| b.iter(|| pool.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap())));
+    }
+    // The same on one thread, timed by the thread's own time on a CPU (Linux's schedstat) rather
+    // than the wall clock, so that the figure holds on a machine shared with other work.
+    if on_cpu_ns().is_some() {
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        g.bench_function("1000x1000 grid (1 thread, on-CPU time)", |b| {
+            b.iter_custom(|iters| {
+                one.install(|| {
+                    let start = on_cpu_ns().unwrap();
+                    for _ in 0..iters {
+                        black_box(Surface::compute(&corner, &lambdas, &racks).unwrap());
+                    }
+                    std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
+                })
+            })
+        });
     }
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {

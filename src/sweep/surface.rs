@@ -131,7 +131,9 @@ fn wheel_row(arms: &[ArmLanes], c: &Steering, rack: Real, n: usize, row: &mut [R
         let d = d.cmp_lt(zero).blend(zero, d);
         let root = sigma * d.sqrt();
         let (den1, den2) = (cc - aa, -bb - root);
-        let t = den1.abs().cmp_ge(den2.abs()).blend((-bb + root) / den1, (aa + cc) / den2);
+        // The form with the larger denominator, chosen before the one division.
+        let use_den1 = den1.abs().cmp_ge(den2.abs());
+        let t = use_den1.blend(-bb + root, aa + cc) / use_den1.blend(den1, den2);
         ok = ok & !t.is_nan();
         // trig::cos_sin_of_half_angle: t = ±∞ is ρ = π.
         let half = t * t;
@@ -160,7 +162,13 @@ fn wheel_row(arms: &[ArmLanes], c: &Steering, rack: Real, n: usize, row: &mut [R
         reachable &= ok.move_mask() & ((1 << m) - 1) == (1 << m) - 1;
         for (j, v) in values.iter().enumerate() {
             let v = ok.blend(*v, s(Real::NAN)).to_array();
-            row[j * n + first..j * n + first + m].copy_from_slice(&v[..m]);
+            let out = &mut row[j * n + first..j * n + first + m];
+            // A whole block as one fixed-size store (a slice copy of a variable length is a call
+            // to memcpy: a third of the time, measured).
+            match <&mut [Real; LANES]>::try_from(&mut *out) {
+                Ok(block) => *block = v,
+                Err(_) => out.copy_from_slice(&v[..m]),
+            }
         }
     }
     reachable
