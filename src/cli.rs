@@ -5,10 +5,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use wishbone::design::Design;
-use wishbone::kinematics::columns;
 use wishbone::math::Real;
 use wishbone::output::{self, Inputs, OutputError};
-use wishbone::sweep::{self, evaluate_targets, write_csv, write_json, Surface, SweepStream, Table};
+use wishbone::sweep::{self, write_csv, write_json, Surface, SweepStream, Table};
 use wishbone::Corner;
 
 /// How a command ended, as SPEC §4's exit status.
@@ -550,82 +549,16 @@ fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
     Ok(Outcome::Ok)
 }
 
-/// Significant-figure display for tables people read (CSV/JSON keep full precision).
-pub fn display(v: Real) -> String {
-    if v.abs() < 1e-12 {
-        return "0".into();
-    }
-    let mag = v.abs().log10().floor() as i32;
-    let decimals = (5 - mag).clamp(0, 9) as usize;
-    let s = format!("{:.*}", decimals, v);
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
+pub use wishbone::format::display;
 
 fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     let (design, corner) = load(&a.design)?;
-    let pose_err = |e: wishbone::PoseError| bad_input(anyhow::anyhow!("{}: {e}", design.file));
-    let m = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
-    let mut out = String::new();
-    use std::fmt::Write as _;
-    let _ = writeln!(out, "{} — {} ({} axle)", design.name, design.file, design.axle.as_str());
-    let _ = writeln!(out, "sha256 {}", design.content_hash());
-    let slice = corner.at_rack(0.0).map_err(pose_err)?;
-    let (tmin, tmax) = slice.travel_range();
-    let _ = write!(out, "reachable travel at rack 0: {} … {} mm", display(tmin), display(tmax));
-    if let Some((rmin, rmax)) = corner.rack_range_at(corner.design_pose().lambda).filter(|_| design.rack.is_some()) {
-        let _ = write!(out, "; reachable rack at design: {} … {} mm", display(rmin), display(rmax));
-    }
-    let _ = writeln!(out, "\n\nDesign position");
-    for c in columns::for_features(design.axle, design.features()) {
-        // A quantity undefined at this pose (e.g. a derivative at a turning point) says so.
-        let v = c.value(&m).map_or_else(|| "undefined".to_string(), display);
-        let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, v, c.unit, c.label);
-    }
-    let results = evaluate_targets(&design, &corner).map_err(pose_err)?;
-    let failed = results.iter().filter(|r| !r.pass).count();
+    let c = wishbone::check::check(&design, &corner).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
     if let Some(path) = &a.junit {
-        use wishbone::report::junit;
-        let xml = junit::to_xml(&junit::Suite { name: &design.name, file: &design.file, sha256: &design.content_hash() }, &results);
-        output::write_bytes(path, &Inputs::new([&a.design]), xml.as_bytes()).map_err(output_failure)?;
+        output::write_bytes(path, &Inputs::new([&a.design]), c.junit.as_bytes()).map_err(output_failure)?;
     }
-    if results.is_empty() {
-        let _ = writeln!(out, "\nNo targets.");
-    } else {
-        let _ = writeln!(out, "\nTargets: {} of {} met", results.len() - failed, results.len());
-        let mut sorted: Vec<_> = results.iter().collect();
-        sorted.sort_by_key(|r| r.pass);
-        for r in sorted {
-            let t = &r.target;
-            let value = if r.min == r.max { display(r.min) } else { format!("{} … {}", display(r.min), display(r.max)) };
-            let _ = write!(
-                out,
-                "  {}  {:<28} {:>22}  in [{}, {}] over {}",
-                if r.pass { "PASS" } else { "FAIL" },
-                t.quantity,
-                value,
-                display(t.min),
-                display(t.max),
-                t.scope.as_str()
-            );
-            match r.first_out_at_travel {
-                Some(at) if t.quantity == "damper_length_mm" => {
-                    let _ = writeln!(out, "; the damper runs out of stroke at travel {} mm", display(at));
-                }
-                Some(at) => {
-                    let _ = writeln!(out, "; first outside at travel {} mm", display(at));
-                }
-                None => {
-                    let _ = writeln!(out);
-                }
-            }
-        }
-    }
-    print_out(&out)?;
-    Ok(if failed > 0 { Outcome::CheckFailed } else { Outcome::Ok })
+    print_out(&c.text)?;
+    Ok(if c.failed() > 0 { Outcome::CheckFailed } else { Outcome::Ok })
 }
 
 fn render(a: &RenderArgs) -> Result<Outcome, Failure> {

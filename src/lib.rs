@@ -8,13 +8,21 @@
 //! and lengths) → [`kinematics::Pose`]s by (λ, rack) or by (travel, rack) → [`kinematics::Metrics`]
 //! (every SPEC §3 quantity) → [`sweep::Sweep`]s and the [`sweep::Surface`].
 //!
+//! The column catalogue, [`columns`], is a leaf that the design (target validation) and the
+//! kinematics (each column's value at a pose, [`Metrics::get`]) both use: code names a column by
+//! its typed id [`columns::Col`], users by its SPEC name ([`columns::by_name`]). Numbers for
+//! people go through [`format`]; `wishbone check` is [`check::check`].
+//!
 //! Conventions (SPEC §1): ISO 8855 body axes, x forward, y left, z up; mm and degrees at the edges
 //! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
 
 pub mod animate;
+pub mod check;
+pub mod columns;
 pub mod design;
 pub mod export;
 pub mod font;
+pub mod format;
 pub mod imgdiff;
 pub mod kinematics;
 pub mod math;
@@ -24,6 +32,7 @@ pub mod render;
 pub mod report;
 pub mod scene;
 pub mod sweep;
+pub mod trig;
 pub mod tune;
 
 pub use design::{Design, DesignError};

@@ -175,7 +175,7 @@ fn residuals(design: &Design, job: &TuneJob, flat_scale: Real) -> Option<Vec<Rea
             TargetScope::Travel => &travel[..],
             TargetScope::Rack => &rack[..],
         };
-        let column = columns::by_name(t.quantity)?;
+        let column = t.col;
         let width = if t.max > t.min { t.max - t.min } else { 1.0 };
         for m in rows {
             let v = column.value(m)?;

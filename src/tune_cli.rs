@@ -4,6 +4,7 @@ use crate::cli::{bad_input, display, environment, load, output_failure, print_ou
 use anyhow::Context;
 use std::fmt::Write as _;
 use std::io::Write;
+use wishbone::format::span;
 use wishbone::kinematics::sensitivity;
 use wishbone::output::{self, Inputs};
 
@@ -53,7 +54,7 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
         let _ = writeln!(out, "\nNo targets.");
     } else {
         let _ = writeln!(out, "\nTargets\n  {:<28} {:<28} {:<30} after", "quantity", "range", "before");
-        let span = |min: f64, max: f64| if min == max { display(min) } else { format!("{} … {}", display(min), display(max)) };
+        let span = |min, max| span(min, max, display);
         for (b, f) in t.before.targets.iter().zip(&t.after.targets) {
             let tg = &f.target;
             let pass = |p: bool| if p { "PASS" } else { "FAIL" };

@@ -4,8 +4,9 @@
 
 use super::raw::{RawActuation, RawActuationKind, RawDrivenBy};
 use super::{DesignError, Validator, COINCIDENT_MM};
-use crate::kinematics::trig;
+use crate::columns::Features;
 use crate::math::{Point3, Real};
+use crate::trig;
 
 /// The suspension part that drives the rod (rocker) or the damper (direct).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -250,7 +251,20 @@ impl Validator<'_> {
 
 impl super::Design {
     /// What this design has beyond its axle (for which columns apply).
-    pub fn features(&self) -> crate::kinematics::columns::Features {
-        crate::kinematics::columns::Features::new(self.vehicle.is_some(), self.actuation.as_ref())
+    pub fn features(&self) -> Features {
+        Features::new(self.vehicle.is_some(), self.actuation.as_ref())
+    }
+}
+
+impl Features {
+    /// The features of a design with or without `vehicle`, and its `actuation` section if any.
+    pub fn new(vehicle: bool, actuation: Option<&Actuation>) -> Features {
+        Features {
+            vehicle,
+            actuation: actuation.is_some(),
+            rocker: actuation.is_some_and(|a| a.rocker().is_some()),
+            spring: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some()),
+            mass: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some() && a.sprung_mass_kg.is_some()),
+        }
     }
 }

@@ -10,31 +10,12 @@ mod raw;
 pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
 pub use locate::locate;
 
-use crate::kinematics::columns;
+pub use crate::columns::Axle;
+use crate::columns::{self, Col, Features};
 use crate::math::{point, Point3, Real};
 use raw::{RawAxle, RawDesign};
 use std::fmt;
 use std::path::Path;
-
-/// Whether the corner is steered.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Axle {
-    /// Steered: the tie rod's inner joint rides on the rack (2 DOF: λ and rack).
-    Front,
-    /// The tie rod's inner joint is fixed to the chassis (1 DOF: λ).
-    Rear,
-}
-
-impl Axle {
-    /// `front` or `rear`, as in the design file.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Axle::Front => "front",
-            Axle::Rear => "rear",
-        }
-    }
-}
 
 /// The eight hardpoints at design (static) position, mm.
 #[derive(Debug, Clone, PartialEq)]
@@ -124,6 +105,16 @@ pub enum TargetScope {
 }
 
 impl TargetScope {
+    /// How a target's scope reads in a sentence: `at design`, `over travel`, `over rack`.
+    pub fn text(self) -> &'static str {
+        match self {
+            TargetScope::Design => "at design",
+            TargetScope::Travel => "over travel",
+            TargetScope::Rack => "over rack",
+        }
+    }
+
+    /// `design`, `travel` or `rack`, as in the design file's `over`.
     pub fn as_str(self) -> &'static str {
         match self {
             TargetScope::Design => "design",
@@ -136,7 +127,9 @@ impl TargetScope {
 /// A design target: `quantity` (a SPEC §3 column) must lie in `[min, max]` over `scope`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Target {
+    /// The column's name (`col.name()`), for messages.
     pub quantity: &'static str,
+    pub col: Col,
     pub scope: TargetScope,
     pub min: Real,
     pub max: Real,
@@ -497,7 +490,7 @@ impl Validator<'_> {
         };
 
         let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
-        let features = columns::Features::new(vehicle.is_some(), actuation.as_ref());
+        let features = Features::new(vehicle.is_some(), actuation.as_ref());
 
         let mut targets = Vec::new();
         for (name, t) in raw.targets.map(|t| t.0).unwrap_or_default() {
@@ -530,11 +523,11 @@ impl Validator<'_> {
             if min > max {
                 return Err(self.error(&key, format!("range [{min}, {max}] is empty: min must not exceed max")));
             }
-            targets.push(Target { quantity: column.name, scope, min, max });
+            targets.push(Target { quantity: column.name, col: column.id, scope, min, max });
         }
         // The damper's stroke limits are a target over the travel sweep (SPEC §5).
         if let Some((min, max)) = actuation.and_then(|a| a.damper_length) {
-            targets.push(Target { quantity: "damper_length_mm", scope: TargetScope::Travel, min, max });
+            targets.push(Target { quantity: Col::DamperLength.name(), col: Col::DamperLength, scope: TargetScope::Travel, min, max });
         }
 
         Ok(Design {

@@ -10,27 +10,27 @@
 //! derivatives inside them are 4th-order stencils in λ) grows by 1/h to ≈1e-11. The table's last
 //! two diagonal entries differ by an estimate of the error, [`Sensitivity::error_estimate`].
 
-use super::columns::{self, Column};
+use super::columns::{Col, Column};
 use super::Corner;
 use crate::design::{Design, Drive};
 use crate::math::{Point3, Real};
 use std::io::{self, Write};
 
 /// The design-position quantities of SPEC §7, in output order (those that apply to a design).
-pub const QUANTITIES: &[&str] = &[
-    "camber_gain_deg_per_mm",
-    "bump_steer_deg_per_mm",
-    "roll_center_z_mm",
-    "caster_deg",
-    "kpi_deg",
-    "scrub_radius_mm",
-    "trail_mm",
-    "kingpin_offset_wc_mm",
-    "anti_dive_pct",
-    "anti_squat_pct",
-    "ackermann_pct",
-    "steer_ratio_deg_per_mm",
-    "motion_ratio",
+pub const QUANTITIES: &[Col] = &[
+    Col::CamberGain,
+    Col::BumpSteer,
+    Col::RollCenterZ,
+    Col::Caster,
+    Col::Kpi,
+    Col::ScrubRadius,
+    Col::Trail,
+    Col::KingpinOffsetWc,
+    Col::AntiDive,
+    Col::AntiSquat,
+    Col::Ackermann,
+    Col::SteerRatio,
+    Col::MotionRatio,
 ];
 
 /// The first step of the Richardson table, mm.
@@ -42,7 +42,7 @@ pub const ACKERMANN_STEP_MM: Real = 4.0;
 
 /// The first step of the table for a quantity.
 pub fn step_mm(quantity: &Column) -> Real {
-    if quantity.name == "ackermann_pct" {
+    if quantity.id == Col::Ackermann {
         ACKERMANN_STEP_MM
     } else {
         STEP_MM
@@ -144,7 +144,7 @@ pub fn with_coordinate(design: &Design, c: &Coordinate, value: Real) -> Option<D
 
 /// The quantities of [`QUANTITIES`] that apply to a design, as columns.
 pub fn quantities(design: &Design) -> Vec<&'static Column> {
-    QUANTITIES.iter().filter_map(|n| columns::by_name(n)).filter(|c| c.applies_to(design.axle, design.features())).collect()
+    QUANTITIES.iter().map(|q| q.column()).filter(|c| c.applies_to(design.axle, design.features())).collect()
 }
 
 /// The quantities at the design position of a design (moved or not); `None` when it does not

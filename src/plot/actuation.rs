@@ -6,6 +6,7 @@ use super::lines::LineChart;
 use super::scale::Fit;
 use super::travel::{bands, column_desc, series, Curve};
 use super::{subtitle, Chart, PlotError, PlotInput};
+use crate::columns::Col;
 use crate::design::{Design, TargetScope};
 
 /// Whether `chart` is one of this file's.
@@ -27,23 +28,23 @@ pub(super) fn not_applicable(chart: Chart, design: &Design) -> Option<String> {
 pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
     let one = |column| vec![Curve { column, name: "", dashed: false }];
     let (title, curves, min_span) = match chart {
-        Chart::MotionRatio => ("Motion ratio vs wheel travel", one("motion_ratio"), 0.1),
-        Chart::DamperLength => ("Damper length vs wheel travel", one("damper_length_mm"), 20.0),
+        Chart::MotionRatio => ("Motion ratio vs wheel travel", one(Col::MotionRatio), 0.1),
+        Chart::DamperLength => ("Damper length vs wheel travel", one(Col::DamperLength), 20.0),
         Chart::WheelRate => (
             "Wheel rate vs wheel travel",
             if input.main.design.actuation.is_some_and(|a| a.tyre_rate_n_per_mm.is_some()) {
                 vec![
-                    Curve { column: "wheel_rate_n_per_mm", name: "wheel rate", dashed: false },
-                    Curve { column: "ride_rate_n_per_mm", name: "ride rate (with the tyre)", dashed: true },
+                    Curve { column: Col::WheelRate, name: "wheel rate", dashed: false },
+                    Curve { column: Col::RideRate, name: "ride rate (with the tyre)", dashed: true },
                 ]
             } else {
-                one("wheel_rate_n_per_mm")
+                one(Col::WheelRate)
             },
             5.0,
         ),
         _ => unreachable!("not an actuation chart: {chart:?}"),
     };
-    let series = series(input, chart, &curves, |s| s.travel(), "travel_mm")?;
+    let series = series(input, chart, &curves, |s| s.travel(), Col::Travel)?;
     let d = &input.main.design;
     let x_span = d.travel.bump + d.travel.droop;
     let y_desc = match chart {

@@ -22,7 +22,9 @@ mod travel;
 pub use lines::{Band, LineChart, Series};
 pub use surface::HeatMap;
 
+use crate::columns::Col;
 use crate::design::{Axle, Design, DesignError, TargetScope};
+use crate::format::shortest;
 use crate::kinematics::{Corner, PoseError, RollError};
 use crate::sweep::{RollSweep, Sweep};
 use image::{ImageEncoder, RgbImage, RgbaImage};
@@ -289,18 +291,13 @@ impl Subject {
 
     /// The design's targets on `quantity` that a chart over `scope` shows (the sweep's own scope
     /// and the design position, which every sweep passes through).
-    fn bands(&self, quantity: &str, scope: TargetScope, unit: &str) -> Vec<(TargetScope, f64, f64, String)> {
+    fn bands(&self, quantity: Col, scope: TargetScope, unit: &str) -> Vec<(TargetScope, f64, f64, String)> {
         self.design
             .targets
             .iter()
-            .filter(|t| t.quantity == quantity && (t.scope == scope || t.scope == TargetScope::Design))
+            .filter(|t| t.col == quantity && (t.scope == scope || t.scope == TargetScope::Design))
             .map(|t| {
-                let where_ = match t.scope {
-                    TargetScope::Design => "at design",
-                    TargetScope::Travel => "over travel",
-                    TargetScope::Rack => "over rack",
-                };
-                let label = format!("target {where_}: {} … {} {unit}", number(t.min), number(t.max));
+                let label = format!("target {}: {} … {} {unit}", t.scope.text(), shortest(t.min), shortest(t.max));
                 (t.scope, t.min, t.max, label)
             })
             .collect()
@@ -463,13 +460,6 @@ pub fn draw(chart: Chart, input: &PlotInput, size: (u32, u32), format: Format) -
         Format::Png => encode_png(&render_rgb(&fig, size).map_err(|e| name_draw_error(e, chart))?),
         Format::Svg => Ok(render_svg(&fig, size).map_err(|e| name_draw_error(e, chart))?.into_bytes()),
     }
-}
-
-/// A number as short as it reads back (target limits come from the design file as written).
-fn number(v: f64) -> String {
-    let mut s = String::new();
-    crate::sweep::format_number(v, &mut s);
-    s
 }
 
 /// The "y [unit]" axis description of a catalogue column.

@@ -5,16 +5,17 @@
 use super::lines::{LineChart, Series};
 use super::scale::Fit;
 use super::{subtitle, Chart, PlotError, PlotInput};
+use crate::columns::RollCol;
 use crate::sweep::RollSweep;
 
 /// The (x, y) points of two roll-sweep columns, dropping rows where either is undefined.
-fn points(sweep: &RollSweep, x: &str, y: &str) -> Vec<(f64, f64)> {
-    let (xs, ys) = (sweep.values(x).expect("a roll column"), sweep.values(y).expect("a roll column"));
+fn points(sweep: &RollSweep, x: RollCol, y: RollCol) -> Vec<(f64, f64)> {
+    let (xs, ys) = (sweep.column(x), sweep.column(y));
     xs.into_iter().zip(ys).filter_map(|(x, y)| Some((x?, y?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect()
 }
 
 /// The design position: the row at roll 0.
-fn at_zero_roll(sweep: &RollSweep, pts: &[(f64, f64)], x: &str, y: &str) -> Option<(f64, f64)> {
+fn at_zero_roll(sweep: &RollSweep, pts: &[(f64, f64)], x: RollCol, y: RollCol) -> Option<(f64, f64)> {
     let row = sweep.rows.iter().find(|p| p.roll_deg == 0.0)?;
     let one = RollSweep { rows: vec![*row] };
     let p = points(&one, x, y).first().copied();
@@ -23,22 +24,22 @@ fn at_zero_roll(sweep: &RollSweep, pts: &[(f64, f64)], x: &str, y: &str) -> Opti
 
 pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
     // (title, y description, curves (column, name, dashed), min y span, x column, x description)
-    let (title, y_desc, curves, min_span): (&str, &str, &[(&str, &str, bool)], f64) = match chart {
+    let (title, y_desc, curves, min_span): (&str, &str, &[(RollCol, &str, bool)], f64) = match chart {
         Chart::RollCamber => (
             "Camber to the ground vs roll",
             "Camber to the ground, top outboard + [deg]",
-            &[("camber_ground_left_deg", "left wheel", false), ("camber_ground_right_deg", "right wheel", true)],
+            &[(RollCol::CamberGroundLeft, "left wheel", false), (RollCol::CamberGroundRight, "right wheel", true)],
             1.0,
         ),
-        Chart::RollSteer => ("Roll steer vs roll", "Roll steer (mean steer), left + [deg]", &[("roll_steer_deg", "", false)], 0.1),
+        Chart::RollSteer => ("Roll steer vs roll", "Roll steer (mean steer), left + [deg]", &[(RollCol::RollSteer, "", false)], 0.1),
         Chart::RollCentrePath => {
-            ("Roll-centre path in roll", "Roll-centre height above the ground line [mm]", &[("roll_center_height_mm", "", false)], 20.0)
+            ("Roll-centre path in roll", "Roll-centre height above the ground line [mm]", &[(RollCol::RollCenterHeight, "", false)], 20.0)
         }
         _ => unreachable!("not a roll chart: {chart:?}"),
     };
     let (x_col, x_desc, x_fit) = match chart {
-        Chart::RollCentrePath => ("roll_center_y_mm", "Roll-centre lateral position, left + [mm]", Fit::new(20.0)),
-        _ => ("roll_deg", "Roll angle, body's left side up + [deg]", Fit::exact(1.0)),
+        Chart::RollCentrePath => (RollCol::RollCenterY, "Roll-centre lateral position, left + [mm]", Fit::new(20.0)),
+        _ => (RollCol::Roll, "Roll angle, body's left side up + [deg]", Fit::exact(1.0)),
     };
     let subjects = input.subjects(chart);
     let several = subjects.len() > 1;

@@ -102,12 +102,7 @@ fn clean(v: f64, step: f64) -> f64 {
 
 /// A tick label: fixed decimals, a true minus sign avoided (ASCII hyphen reads fine in DejaVu).
 pub fn label(v: f64, decimals: usize) -> String {
-    let s = format!("{:.*}", decimals, v);
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
-        format!("{:.*}", decimals, 0.0)
-    } else {
-        s
-    }
+    crate::format::decimals(v, decimals)
 }
 
 /// The smallest and largest finite value of an iterator.

@@ -4,6 +4,7 @@ use super::lines::{LineChart, Series};
 use super::scale::Fit;
 use super::travel::{self, Curve};
 use super::{subtitle, Chart, PlotError, PlotInput};
+use crate::columns::Col;
 use crate::design::{Design, TargetScope};
 use crate::kinematics::{Corner, PoseError};
 use crate::sweep::{default_rack, Sweep};
@@ -35,24 +36,24 @@ impl SteerSweep {
 struct Spec {
     title: &'static str,
     y_desc: &'static str,
-    column: &'static str,
+    column: Col,
     min_span: f64,
 }
 
 fn spec(chart: Chart) -> Spec {
     match chart {
         Chart::SteerAngle => {
-            Spec { title: "Steer angle vs rack travel", y_desc: "Steer angle, left turn + [deg]", column: "steer_deg", min_span: 2.0 }
+            Spec { title: "Steer angle vs rack travel", y_desc: "Steer angle, left turn + [deg]", column: Col::Steer, min_span: 2.0 }
         }
-        Chart::Ackermann => Spec { title: "Ackermann vs rack travel", y_desc: "", column: "ackermann_pct", min_span: 10.0 },
+        Chart::Ackermann => Spec { title: "Ackermann vs rack travel", y_desc: "", column: Col::Ackermann, min_span: 10.0 },
         Chart::SteerRatio => Spec {
             title: "Steering ratio vs rack travel",
             y_desc: "Steer angle per rack travel [deg/mm]",
-            column: "steer_ratio_deg_per_mm",
+            column: Col::SteerRatio,
             min_span: 0.02,
         },
-        Chart::CamberSteer => Spec { title: "Camber under steer", y_desc: "", column: "camber_deg", min_span: 1.0 },
-        Chart::CasterSteer => Spec { title: "Caster under steer", y_desc: "", column: "caster_deg", min_span: 1.0 },
+        Chart::CamberSteer => Spec { title: "Camber under steer", y_desc: "", column: Col::Camber, min_span: 1.0 },
+        Chart::CasterSteer => Spec { title: "Caster under steer", y_desc: "", column: Col::Caster, min_span: 1.0 },
         _ => unreachable!("not a steering chart: {chart:?}"),
     }
 }
@@ -63,7 +64,7 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
     let series = if chart == Chart::SteerAngle {
         steer_series(input, chart)?
     } else {
-        travel::series(input, chart, &curves, |s| Ok(&s.steer()?.left), "rack_mm")?
+        travel::series(input, chart, &curves, |s| Ok(&s.steer()?.left), Col::Rack)?
     };
     let (lo, hi) = input.main.design.rack_range();
     Ok(LineChart {
@@ -86,7 +87,7 @@ fn steer_series(input: &PlotInput, chart: Chart) -> Result<Vec<Series>, PlotErro
     let mut out = Vec::new();
     for (s, color) in subjects {
         let st = s.steer()?;
-        let left = travel::points(&st.left, "rack_mm", "steer_deg");
+        let left = travel::points(&st.left, Col::Rack, Col::Steer);
         let name = |side: &str| if several { format!("{side} — {}", s.label()) } else { side.to_string() };
         out.push(Series { label: name("left wheel"), design_point: travel::at_zero(&left), points: left, color, dashed: false });
         let right: Vec<(f64, f64)> = st.right.clone();

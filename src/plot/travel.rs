@@ -3,18 +3,18 @@
 use super::lines::{Band, LineChart, Series};
 use super::scale::Fit;
 use super::{desc, subtitle, Chart, PlotError, PlotInput, Subject};
+use crate::columns::Col;
 use crate::design::TargetScope;
-use crate::kinematics::columns;
 use crate::sweep::Sweep;
 
 /// One curve of a chart: a column and, on charts with several, its legend name.
 pub(super) struct Curve {
-    pub column: &'static str,
+    pub column: Col,
     pub name: &'static str,
     pub dashed: bool,
 }
 
-const fn curve(column: &'static str) -> Curve {
+const fn curve(column: Col) -> Curve {
     Curve { column, name: "", dashed: false }
 }
 
@@ -31,36 +31,35 @@ pub(super) struct Spec {
 fn spec(chart: Chart) -> Spec {
     let one = |title, column, min_span| Spec { title, y_desc: "", curves: vec![curve(column)], min_span };
     match chart {
-        Chart::Camber => one("Camber vs wheel travel", "camber_deg", 1.0),
-        Chart::Toe => Spec { y_desc: "Toe, toe-in + [deg]", ..one("Toe vs wheel travel (bump steer)", "toe_deg", 0.5) },
-        Chart::Caster => one("Caster vs wheel travel", "caster_deg", 1.0),
-        Chart::Kpi => one("Kingpin inclination vs wheel travel", "kpi_deg", 1.0),
-        Chart::ScrubRadius => one("Scrub radius vs wheel travel", "scrub_radius_mm", 10.0),
+        Chart::Camber => one("Camber vs wheel travel", Col::Camber, 1.0),
+        Chart::Toe => Spec { y_desc: "Toe, toe-in + [deg]", ..one("Toe vs wheel travel (bump steer)", Col::Toe, 0.5) },
+        Chart::Caster => one("Caster vs wheel travel", Col::Caster, 1.0),
+        Chart::Kpi => one("Kingpin inclination vs wheel travel", Col::Kpi, 1.0),
+        Chart::ScrubRadius => one("Scrub radius vs wheel travel", Col::ScrubRadius, 10.0),
         Chart::Trail => {
-            Spec { y_desc: "Trail at the ground, along the heading [mm]", ..one("Trail (ground) vs wheel travel", "trail_mm", 10.0) }
+            Spec { y_desc: "Trail at the ground, along the heading [mm]", ..one("Trail (ground) vs wheel travel", Col::Trail, 10.0) }
         }
         Chart::RollCentre => Spec {
             title: "Roll-centre height vs wheel travel",
             y_desc: "Roll-centre height above ground [mm]",
             curves: vec![
-                Curve { column: "roll_center_z_mm", name: "kinematic", dashed: false },
-                Curve { column: "roll_center_geometric_z_mm", name: "geometric estimate", dashed: true },
+                Curve { column: Col::RollCenterZ, name: "kinematic", dashed: false },
+                Curve { column: Col::RollCenterGeometricZ, name: "geometric estimate", dashed: true },
             ],
             min_span: 20.0,
         },
-        Chart::HalfTrack => one("Half-track change vs wheel travel", "half_track_change_mm", 10.0),
-        Chart::WheelbaseChange => one("Wheelbase change vs wheel travel", "wheelbase_change_mm", 10.0),
-        Chart::CamberGain => one("Camber gain vs wheel travel", "camber_gain_deg_per_mm", 0.02),
-        Chart::AntiDive => one("Anti-dive vs wheel travel", "anti_dive_pct", 10.0),
-        Chart::AntiSquat => one("Anti-squat vs wheel travel", "anti_squat_pct", 10.0),
+        Chart::HalfTrack => one("Half-track change vs wheel travel", Col::HalfTrackChange, 10.0),
+        Chart::WheelbaseChange => one("Wheelbase change vs wheel travel", Col::WheelbaseChange, 10.0),
+        Chart::CamberGain => one("Camber gain vs wheel travel", Col::CamberGain, 0.02),
+        Chart::AntiDive => one("Anti-dive vs wheel travel", Col::AntiDive, 10.0),
+        Chart::AntiSquat => one("Anti-squat vs wheel travel", Col::AntiSquat, 10.0),
         _ => unreachable!("not a travel chart: {chart:?}"),
     }
 }
 
 /// (x, y) points of `column` against `x_column` over a sweep, dropping poses where it is undefined.
-pub(super) fn points(sweep: &Sweep, x_column: &str, column: &str) -> Vec<(f64, f64)> {
-    let (xc, yc) = (columns::by_name(x_column).expect("known column"), columns::by_name(column).expect("known column"));
-    sweep.rows.iter().filter_map(|m| Some((xc.value(m)?, yc.value(m)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect()
+pub(super) fn points(sweep: &Sweep, x_column: Col, column: Col) -> Vec<(f64, f64)> {
+    sweep.rows.iter().filter_map(|m| Some((m.get(x_column)?, m.get(column)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect()
 }
 
 /// The value at the design position (x = 0), when the sweep passes through it.
@@ -74,7 +73,7 @@ pub(super) fn series(
     chart: Chart,
     curves: &[Curve],
     sweep_of: impl Fn(&Subject) -> Result<&Sweep, PlotError>,
-    x_column: &str,
+    x_column: Col,
 ) -> Result<Vec<Series>, PlotError> {
     let subjects = input.subjects(chart);
     let several = subjects.len() > 1;
@@ -98,8 +97,7 @@ pub(super) fn series(
 pub(super) fn bands(input: &PlotInput, curves: &[Curve], scope: TargetScope, x_span: f64) -> Vec<Band> {
     let mut out = Vec::new();
     for c in curves {
-        let unit = columns::by_name(c.column).map(|c| c.unit).unwrap_or("");
-        for (sc, min, max, label) in input.main.bands(c.column, scope, unit) {
+        for (sc, min, max, label) in input.main.bands(c.column, scope, c.column.unit()) {
             // A target at design is a short bar around x = 0; a sweep target spans the chart.
             let x = (sc == TargetScope::Design).then(|| (-0.04 * x_span, 0.04 * x_span));
             out.push(Band { label, y: (min, max), x });
@@ -109,17 +107,16 @@ pub(super) fn bands(input: &PlotInput, curves: &[Curve], scope: TargetScope, x_s
 }
 
 /// The y description of a single-column chart: the catalogue's label and unit.
-pub(super) fn column_desc(spec_desc: &str, column: &str) -> String {
+pub(super) fn column_desc(spec_desc: &str, column: Col) -> String {
     if !spec_desc.is_empty() {
         return spec_desc.to_string();
     }
-    let c = columns::by_name(column).expect("known column");
-    desc(c.label, c.unit)
+    desc(column.label(), column.unit())
 }
 
 pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
     let sp = spec(chart);
-    let series = series(input, chart, &sp.curves, |s| s.travel(), "travel_mm")?;
+    let series = series(input, chart, &sp.curves, |s| s.travel(), Col::Travel)?;
     let d = &input.main.design;
     let x_span = d.travel.bump + d.travel.droop;
     Ok(LineChart {

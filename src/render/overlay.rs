@@ -3,6 +3,7 @@
 //! (rasterised on the CPU, so the same pixels on every machine).
 
 use crate::font::dejavu_sans;
+use crate::format::{legend as number, shortest as fmt_mm};
 use crate::scene::{colormap, palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
 use ab_glyph::{Font, PxScale, ScaleFont};
 use image::{Rgba as Px, RgbaImage};
@@ -58,25 +59,6 @@ fn text_width(s: &str, scale: i64) -> i64 {
 /// Draws `s` anti-aliased with its capitals' tops at `y` (cap height ≈ 7·scale px).
 fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
     crate::font::draw_text(img, s, font_scale(scale), (x as f32, y as f32 + 7.0 * scale as f32), [c[0], c[1], c[2]]);
-}
-
-/// A number for a legend: about three significant figures.
-fn number(v: f64) -> String {
-    let a = v.abs();
-    let s = if a >= 100.0 {
-        format!("{v:.0}")
-    } else if a >= 10.0 {
-        format!("{v:.1}")
-    } else if a >= 1.0 {
-        format!("{v:.2}")
-    } else {
-        format!("{v:.3}")
-    };
-    if s.starts_with('-') && s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
 }
 
 /// The part key, the scale note (naming the grid lines drawn) and the legend.
@@ -231,11 +213,3 @@ fn grid_labels(img: &mut RgbaImage, grid: &GridPlane, camera: &Camera, scale: i6
 }
 
 const LABEL: Px<u8> = Px([95, 98, 104, 255]);
-
-fn fmt_mm(v: f64) -> String {
-    if v.fract() == 0.0 {
-        format!("{v:.0}")
-    } else {
-        format!("{v}")
-    }
-}

@@ -11,8 +11,9 @@
 //! rectangles each.
 
 use super::summary::moved;
-use super::{display, fixed, range_text, scope_text, Analysis, ChartImage, Group, ReportError, Views, KEY_METRICS, VERSION};
-use crate::kinematics::columns;
+use super::{display, fixed, range_text, Analysis, ChartImage, Group, ReportError, Views, KEY_METRICS, VERSION};
+use crate::columns::Col;
+use crate::format::span;
 use crate::plot::Chart;
 use base64::Engine;
 use minijinja::{Environment, Value};
@@ -236,16 +237,16 @@ fn range(r: Option<(f64, f64)>, unit: &str) -> String {
     r.map_or_else(|| "—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)))
 }
 
-fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[&str]>) -> Vec<MetricRow> {
+fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[Col]>) -> Vec<MetricRow> {
     let quantities: Vec<_> = match names {
-        Some(n) => n.iter().filter_map(|k| main.quantity(k)).collect(),
+        Some(n) => n.iter().filter_map(|&k| main.quantity(k)).collect(),
         None => main.quantities.iter().collect(),
     };
     quantities
         .into_iter()
         .map(|q| {
             let unit = q.column.unit;
-            let bv = base.and_then(|b| b.quantity(q.column.name)).and_then(|bq| bq.design);
+            let bv = base.and_then(|b| b.quantity(q.column.id)).and_then(|bq| bq.design);
             let delta = match (q.design, bv) {
                 (Some(a), Some(b)) => Some(a - b),
                 _ => None,
@@ -269,26 +270,20 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
     main.targets_failures_first()
         .into_iter()
         .map(|t| {
-            let c = columns::by_name(t.target.quantity);
-            let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
+            let (label, unit) = (t.target.col.label(), t.target.col.unit());
             let any = t.min.is_finite();
-            let value = match () {
-                _ if !any => "no value".to_string(),
-                _ if t.min == t.max => format!("{} {unit}", fixed(t.min, unit)),
-                _ => format!("{} … {} {unit}", fixed(t.min, unit), fixed(t.max, unit)),
-            };
+            let value = if any { format!("{} {unit}", span(t.min, t.max, |v| fixed(v, unit))) } else { "no value".to_string() };
             // The baseline's values over the same scope, for comparison, and whether they meet the
             // same target (a comparison shows which design fails what).
             let base_extremes = base.map(|b| {
-                b.quantity(t.target.quantity).and_then(|q| match t.target.scope {
+                b.quantity(t.target.col).and_then(|q| match t.target.scope {
                     crate::design::TargetScope::Design => q.design.map(|v| (v, v)),
                     crate::design::TargetScope::Travel => q.travel,
                     crate::design::TargetScope::Rack => q.rack,
                 })
             });
             let baseline = base_extremes.map(|e| match e {
-                Some((lo, hi)) if lo == hi => format!("{} {unit}", fixed(lo, unit)).trim_end().to_string(),
-                Some(r) => format!("{} {unit}", range(Some(r), unit)).trim_end().to_string(),
+                Some((lo, hi)) => format!("{} {unit}", span(lo, hi, |v| fixed(v, unit))).trim_end().to_string(),
                 None => "—".into(),
             });
             let baseline_pass = base_extremes.flatten().map(|(lo, hi)| lo >= t.target.min && hi <= t.target.max);
@@ -297,7 +292,7 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                 class: if t.pass { "pass" } else { "fail" },
                 label,
                 quantity: t.target.quantity,
-                scope: scope_text(t.target.scope),
+                scope: t.target.scope.text(),
                 range: range_text(t.target.min, t.target.max, unit),
                 value: value.trim_end().to_string(),
                 worst: if any { format!("{} {unit}", fixed(t.worst(), unit)).trim_end().to_string() } else { "—".into() },

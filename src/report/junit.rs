@@ -11,7 +11,9 @@
 //! Written by `wishbone report` (in the folder) and `wishbone check --junit FILE`.
 
 use super::{display, VERSION};
-use crate::kinematics::columns;
+use crate::columns::Col;
+use crate::design::Target;
+use crate::format::span;
 use crate::sweep::TargetResult;
 use std::fmt::Write as _;
 
@@ -50,27 +52,30 @@ pub fn case_name(r: &TargetResult) -> String {
 /// What was found over the target's scope: the design value, or `min … max` over a sweep; `undefined`
 /// where the quantity has no value over the scope.
 pub fn found_text(r: &TargetResult) -> String {
-    let unit = columns::by_name(r.target.quantity).map_or("", |c| c.unit);
-    let v = if !r.min.is_finite() || !r.max.is_finite() {
-        "undefined".to_string()
-    } else if r.min == r.max {
-        display(r.min)
-    } else {
-        format!("{} … {}", display(r.min), display(r.max))
-    };
+    let unit = r.target.col.unit();
+    let v = if !r.min.is_finite() || !r.max.is_finite() { "undefined".to_string() } else { span(r.min, r.max, display) };
     format!("{v} {unit}").trim_end().to_string()
 }
 
 /// The required range, `[min, max] unit`.
 pub fn required_text(r: &TargetResult) -> String {
-    let unit = columns::by_name(r.target.quantity).map_or("", |c| c.unit);
+    let unit = r.target.col.unit();
     format!("[{}, {}] {unit}", display(r.target.min), display(r.target.max)).trim_end().to_string()
+}
+
+/// What the travel nearest design at which a target is outside its range means, before the number.
+pub fn first_out_words(t: &Target) -> &'static str {
+    if t.col == Col::DamperLength {
+        "the damper runs out of stroke at travel"
+    } else {
+        "first outside at travel"
+    }
 }
 
 /// One line on a failing target: what is outside and by how much.
 pub fn failure_text(r: &TargetResult) -> String {
     let t = &r.target;
-    let unit = columns::by_name(t.quantity).map_or("", |c| c.unit);
+    let unit = t.col.unit();
     let mut s = format!("{}: found {}, required {}", case_name(r), found_text(r), required_text(r));
     if r.min.is_finite() && r.max.is_finite() {
         if r.min < t.min {
@@ -81,8 +86,7 @@ pub fn failure_text(r: &TargetResult) -> String {
         }
     }
     if let Some(at) = r.first_out_at_travel {
-        let what = if t.quantity == "damper_length_mm" { "the damper runs out of stroke at travel" } else { "first outside at travel" };
-        let _ = write!(s, "; {what} {} mm", display(at));
+        let _ = write!(s, "; {} {} mm", first_out_words(t), display(at));
     }
     s
 }

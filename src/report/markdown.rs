@@ -7,7 +7,7 @@
 //! the design files (names, paths) is escaped so it cannot break the tables or add markup. The same
 //! inputs give the same bytes.
 
-use super::{fixed, junit, scope_text, Analysis, KEY_METRICS, VERSION};
+use super::{fixed, junit, Analysis, KEY_METRICS, VERSION};
 use std::fmt::Write as _;
 
 /// Inline text from a design file, with Markdown's punctuation escaped (`|` too, for tables) and
@@ -60,7 +60,7 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
                 "| {} | `{}` | {} | {} | {} |",
                 if r.pass { "✅ pass" } else { "❌ fail" },
                 r.target.quantity,
-                scope_text(r.target.scope),
+                r.target.scope.text(),
                 escape(&junit::found_text(r)),
                 escape(&junit::required_text(r)),
             );
@@ -73,7 +73,7 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
         None => m.push_str("| Quantity | Design | Unit |\n| --- | ---: | --- |\n"),
         Some(_) => m.push_str("| Quantity | Design | Baseline | Δ | Unit |\n| --- | ---: | ---: | ---: | --- |\n"),
     }
-    for q in KEY_METRICS.iter().filter_map(|k| main.quantity(k)) {
+    for q in KEY_METRICS.iter().filter_map(|&k| main.quantity(k)) {
         let unit = q.column.unit;
         let text = |v: Option<f64>| v.map_or_else(|| "—".to_string(), |v| fixed(v, unit));
         let label = format!("{} (`{}`)", escape(q.column.label), q.column.name);
@@ -82,7 +82,7 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
                 let _ = writeln!(m, "| {label} | {} | {} |", text(q.design), escape(unit));
             }
             Some(b) => {
-                let bv = b.quantity(q.column.name).and_then(|bq| bq.design);
+                let bv = b.quantity(q.column.id).and_then(|bq| bq.design);
                 let delta = match (q.design, bv) {
                     (Some(a), Some(b)) => {
                         let d = fixed(a - b, unit);

@@ -33,8 +33,8 @@ pub mod sheet;
 pub mod summary;
 pub mod views;
 
-use crate::design::{Axle, Design, DesignError, TargetScope};
-use crate::kinematics::columns::{self, Column};
+use crate::columns::{self, Col, Column};
+use crate::design::{Axle, Design, DesignError};
 use crate::kinematics::{Corner, Metrics, PoseError, RollError};
 use crate::math::{Point3, Real};
 use crate::output::Inputs;
@@ -138,9 +138,9 @@ pub struct Analysis {
 }
 
 impl Analysis {
-    /// The quantity called `name`, if it applies to the design.
-    pub fn quantity(&self, name: &str) -> Option<&Quantity> {
-        self.quantities.iter().find(|q| q.column.name == name)
+    /// The quantity of column `col`, if it applies to the design.
+    pub fn quantity(&self, col: Col) -> Option<&Quantity> {
+        self.quantities.iter().find(|q| q.column.id == col)
     }
 
     /// How many targets pass.
@@ -251,24 +251,23 @@ const SHEET_CHARTS: &[Chart] = &[
     Chart::Kpi,
 ];
 
-/// The rows of the key-metric table (page and sheet), by column name; those that do not apply are
-/// left out.
-pub const KEY_METRICS: &[&str] = &[
-    "camber_deg",
-    "toe_deg",
-    "caster_deg",
-    "kpi_deg",
-    "scrub_radius_mm",
-    "trail_mm",
-    "kingpin_offset_wc_mm",
-    "camber_gain_deg_per_mm",
-    "bump_steer_deg_per_mm",
-    "roll_center_z_mm",
-    "roll_center_geometric_z_mm",
-    "anti_dive_pct",
-    "anti_squat_pct",
-    "ackermann_pct",
-    "steer_ratio_deg_per_mm",
+/// The rows of the key-metric table (page and sheet); those that do not apply are left out.
+pub const KEY_METRICS: &[Col] = &[
+    Col::Camber,
+    Col::Toe,
+    Col::Caster,
+    Col::Kpi,
+    Col::ScrubRadius,
+    Col::Trail,
+    Col::KingpinOffsetWc,
+    Col::CamberGain,
+    Col::BumpSteer,
+    Col::RollCenterZ,
+    Col::RollCenterGeometricZ,
+    Col::AntiDive,
+    Col::AntiSquat,
+    Col::Ackermann,
+    Col::SteerRatio,
 ];
 
 /// A chart as the page shows it.
@@ -556,51 +555,11 @@ pub fn write_entries<'a>(
     crate::output::write_folder(dir, &Inputs::default(), entries)
 }
 
-/// Significant-figure text for prose (captions, notes): at most 6 significant digits.
-pub fn display(v: Real) -> String {
-    if v.abs() < 1e-12 {
-        return "0".into();
-    }
-    let mag = v.abs().log10().floor() as i32;
-    let decimals = (5 - mag).clamp(0, 9) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
-
-/// A table value at a fixed number of decimals for its unit, so columns line up.
-pub fn fixed(v: Real, unit: &str) -> String {
-    let decimals = match unit {
-        "mm" => 2,
-        "deg" => 3,
-        "deg/mm" => 4,
-        "%" => 1,
-        _ => 4,
-    };
-    let s = format!("{v:.decimals$}");
-    // No "-0.000".
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
+pub use crate::format::{display, fixed};
 
 /// `[min, max]` with the unit, for target ranges.
 pub fn range_text(min: Real, max: Real, unit: &str) -> String {
     format!("{} … {} {unit}", display(min), display(max)).trim_end().to_string()
-}
-
-/// How a target's scope reads in a sentence.
-pub fn scope_text(s: TargetScope) -> &'static str {
-    match s {
-        TargetScope::Design => "at design",
-        TargetScope::Travel => "over travel",
-        TargetScope::Rack => "over rack",
-    }
 }
 
 #[cfg(test)]
@@ -608,25 +567,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn fixed_has_no_negative_zero() {
-        assert_eq!(fixed(-0.0001, "deg"), "0.000");
-        assert_eq!(fixed(-1.5, "deg"), "-1.500");
-        assert_eq!(fixed(12.345, "mm"), "12.35");
-    }
-
-    #[test]
     fn angle_ranges_are_continuous_with_the_design() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
         let (design, corner) = crate::load(&path).unwrap();
         let (travel, rack) = (Sweep::travel(&corner, &design).unwrap(), Sweep::rack(&corner, &design).unwrap().unwrap());
         let a = analyse(&design, &corner, &travel, Some(&rack)).unwrap();
-        let rho = a.quantity("rho_deg").unwrap();
+        let rho = a.quantity(Col::Rho).unwrap();
         let (d, (lo, hi)) = (rho.design.unwrap(), rho.rack.unwrap());
         // ρ passes −180° over the rack on this design: shown as one interval through the design value.
         assert!(lo < -180.0 && lo <= d && d <= hi && hi - lo < 180.0, "ρ over rack {lo} … {hi}, design {d}");
         // An angle that does not wrap keeps its exact values.
-        let camber = a.quantity("camber_deg").unwrap();
-        let raw = travel.values("camber_deg").unwrap();
+        let camber = a.quantity(Col::Camber).unwrap();
+        let raw = travel.values(Col::Camber).unwrap();
         assert_eq!(camber.travel.unwrap().0, raw.iter().copied().fold(f64::INFINITY, f64::min));
     }
 
@@ -635,13 +587,6 @@ mod tests {
         for c in Chart::all() {
             let n = Group::ALL.iter().filter(|g| g.charts().contains(&c)).count();
             assert_eq!(n, 1, "{}", c.name());
-        }
-    }
-
-    #[test]
-    fn key_metrics_are_catalogue_columns() {
-        for k in KEY_METRICS {
-            assert!(columns::by_name(k).is_some(), "{k}");
         }
     }
 }

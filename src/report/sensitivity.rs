@@ -2,8 +2,8 @@
 //! the three coordinate moves with the most effect, in an engineer's words, beside a heat map of
 //! every |derivative| (each quantity scaled to its largest).
 
+use crate::format::signed;
 use crate::kinematics::sensitivity::Sensitivity;
-use crate::math::Real;
 
 /// The chart's file in the report folder.
 pub const CHART_FILE: &str = "charts/what-moves-what.png";
@@ -27,17 +27,6 @@ fn phrase(point: &str, axis: usize) -> String {
         0 => format!("move {point} forward"),
         1 => format!("move {point} outboard"),
         _ => format!("raise {point}"),
-    }
-}
-
-/// A signed number to 3 significant figures, with a true minus sign.
-fn signed(v: Real) -> String {
-    let decimals = (2 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
-    let s = format!("{v:.decimals$}");
-    match s.strip_prefix('-') {
-        Some(rest) => format!("−{rest}"),
-        None if v > 0.0 => format!("+{s}"),
-        None => s,
     }
 }
 
@@ -78,12 +67,12 @@ pub fn levers(rows: &[Sensitivity]) -> Vec<Levers> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::columns;
+    use crate::columns::Col;
     use crate::kinematics::sensitivity::Coordinate;
 
     #[test]
     fn the_three_largest_in_words() {
-        let q = columns::by_name("bump_steer_deg_per_mm").unwrap();
+        let q = Col::BumpSteer.column();
         let row = |p: &str, axis, v| Sensitivity {
             coordinate: Coordinate { point: p.into(), axis },
             quantity: q,

@@ -3,7 +3,8 @@
 //! six charts. Text is drawn with plotters in the charts' embedded font, so the sheet has the same
 //! pixels on every machine; the pictures are pasted in after.
 
-use super::{fixed, range_text, scope_text, Analysis, KEY_METRICS, VERSION};
+use super::{fixed, range_text, Analysis, KEY_METRICS, VERSION};
+use crate::format::span;
 use crate::plot::style;
 use image::RgbImage;
 use plotters::prelude::*;
@@ -120,19 +121,12 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
     const MAX_ROWS: usize = 6;
     let sorted = main.targets_failures_first();
     for t in sorted.iter().take(MAX_ROWS) {
-        let c = crate::kinematics::columns::by_name(t.target.quantity);
-        let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
+        let (label, unit) = (t.target.col.label(), t.target.col.unit());
         let (mark, color) = if t.pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
         rect(root, x, y - 1, x + 44, y + ROW - 3, color);
         text(root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center);
-        text(root, &clip(&format!("{label} {}", scope_text(t.target.scope)), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left);
-        let value = if !t.min.is_finite() {
-            "no value".to_string()
-        } else if t.min == t.max {
-            fixed(t.min, unit)
-        } else {
-            format!("{} … {}", fixed(t.min, unit), fixed(t.max, unit))
-        };
+        text(root, &clip(&format!("{label} {}", t.target.scope.text()), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left);
+        let value = if !t.min.is_finite() { "no value".to_string() } else { span(t.min, t.max, |v| fixed(v, unit)) };
         text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right);
         text(
             root,
@@ -170,7 +164,7 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
     let mut y = y + ROW;
     let range =
         |r: Option<(f64, f64)>, unit: &str| r.map_or("—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)));
-    for (i, q) in KEY_METRICS.iter().filter_map(|k| main.quantity(k)).enumerate() {
+    for (i, q) in KEY_METRICS.iter().filter_map(|&k| main.quantity(k)).enumerate() {
         if i % 2 == 0 {
             rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE);
         }
@@ -180,7 +174,7 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
         let design = q.design.map_or("—".to_string(), |v| fixed(v, unit));
         let cells = match baseline {
             Some(b) => {
-                let bv = b.quantity(q.column.name).and_then(|bq| bq.design);
+                let bv = b.quantity(q.column.id).and_then(|bq| bq.design);
                 let delta = match (q.design, bv) {
                     (Some(a), Some(b)) => fixed(a - b, unit),
                     _ => "—".into(),

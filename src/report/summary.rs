@@ -3,6 +3,7 @@
 //! in declaration order; maps are written from ordered lists).
 
 use super::{Analysis, Identity, VERSION};
+use crate::columns::Col;
 use crate::math::Real;
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
@@ -207,7 +208,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
         .targets_failures_first()
         .into_iter()
         .map(|t| {
-            let unit = crate::kinematics::columns::by_name(t.target.quantity).map_or("", |c| c.unit);
+            let unit = t.target.col.unit();
             let any = t.min.is_finite();
             TargetJson {
                 quantity: t.target.quantity,
@@ -222,9 +223,9 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
             }
         })
         .collect();
-    let gains = ["camber_gain_deg_per_mm", "bump_steer_deg_per_mm", "steer_ratio_deg_per_mm"]
+    let gains = [Col::CamberGain, Col::BumpSteer, Col::SteerRatio]
         .iter()
-        .filter_map(|&g| main.quantity(g).map(|q| (g, q.design.and_then(finite))))
+        .filter_map(|&g| main.quantity(g).map(|q| (g.name(), q.design.and_then(finite))))
         .collect();
     let summary = Summary {
         wishbone_version: VERSION,

@@ -11,8 +11,8 @@ pub use table::{format_number, write_csv, write_json, Table};
 
 pub use targets::{evaluate_targets, targets_over, TargetResult};
 
+use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design, DesignError};
-use crate::kinematics::columns::{self, Column};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
 use rayon::prelude::*;
@@ -113,7 +113,7 @@ pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<Stri
 /// as SPEC §3 has it.
 fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     let steers = racks.iter().any(|&r| r != 0.0);
-    columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect()
+    columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.id != Col::Ackermann || steers).collect()
 }
 
 /// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of
@@ -183,10 +183,9 @@ impl Sweep {
         (design.axle == Axle::Front).then(|| Sweep::run(corner, &[0.0], &default_rack(design)))
     }
 
-    /// The values of column `name`, one per row (`None` where it does not apply).
-    pub fn values(&self, name: &str) -> Option<Vec<Real>> {
-        let c = columns::by_name(name)?;
-        self.rows.iter().map(|m| c.value(m)).collect()
+    /// The values of column `col`, one per row (`None` where it does not apply).
+    pub fn values(&self, col: Col) -> Option<Vec<Real>> {
+        self.rows.iter().map(|m| m.get(col)).collect()
     }
 }
 

@@ -1,28 +1,10 @@
 //! The roll sweep (SPEC §6): one row per (rack, roll angle), rows ordered by rack then roll.
 
 use super::{linspace, Table};
+pub use crate::columns::{RollCol, ROLL_COLUMNS};
 use crate::kinematics::{Corner, RollError, RollPoint};
 use crate::math::Real;
 use rayon::prelude::*;
-
-/// The columns of `wishbone roll`, in output order.
-pub const ROLL_COLUMNS: [&str; 15] = [
-    "roll_deg",
-    "rack_mm",
-    "travel_left_mm",
-    "travel_right_mm",
-    "camber_ground_left_deg",
-    "camber_ground_right_deg",
-    "toe_left_deg",
-    "toe_right_deg",
-    "roll_steer_deg",
-    "roll_center_y_mm",
-    "roll_center_height_mm",
-    "track_mm",
-    "roll_camber_left_deg_per_deg",
-    "roll_camber_right_deg_per_deg",
-    "roll_steer_deg_per_deg",
-];
 
 /// The default roll angles: −3° … 3° in 61 steps.
 pub fn default_roll() -> Vec<Real> {
@@ -60,31 +42,39 @@ impl RollSweep {
         Ok(RollSweep { rows })
     }
 
-    /// The values of a column, by name (`None` in a row where it is undefined).
+    /// The values of a column, one per row (`None` in a row where it is undefined).
+    pub fn column(&self, col: RollCol) -> Vec<Option<Real>> {
+        self.rows.iter().map(|p| p.get(col)).collect()
+    }
+
+    /// The values of a column, by its name (`None` for a name that is not a roll column).
     pub fn values(&self, name: &str) -> Option<Vec<Option<Real>>> {
-        let j = ROLL_COLUMNS.iter().position(|c| *c == name)?;
-        Some(self.rows.iter().map(|p| row_values(p)[j]).collect())
+        let col = RollCol::ALL.into_iter().find(|c| c.name() == name)?;
+        Some(self.column(col))
     }
 }
 
-fn row_values(p: &RollPoint) -> [Option<Real>; 15] {
-    [
-        Some(p.roll_deg),
-        Some(p.rack_mm),
-        Some(p.travel_left_mm),
-        Some(p.travel_right_mm),
-        Some(p.camber_ground_left_deg),
-        Some(p.camber_ground_right_deg),
-        Some(p.toe_left_deg),
-        Some(p.toe_right_deg),
-        Some(p.roll_steer_deg),
-        p.roll_center_y_mm(),
-        p.roll_center_height_mm,
-        Some(p.track_mm),
-        Some(p.roll_camber_left_deg_per_deg),
-        Some(p.roll_camber_right_deg_per_deg),
-        Some(p.roll_steer_deg_per_deg),
-    ]
+impl RollPoint {
+    /// The value of roll column `col` at this point (`None` where it is undefined).
+    pub fn get(&self, col: RollCol) -> Option<Real> {
+        match col {
+            RollCol::Roll => Some(self.roll_deg),
+            RollCol::Rack => Some(self.rack_mm),
+            RollCol::TravelLeft => Some(self.travel_left_mm),
+            RollCol::TravelRight => Some(self.travel_right_mm),
+            RollCol::CamberGroundLeft => Some(self.camber_ground_left_deg),
+            RollCol::CamberGroundRight => Some(self.camber_ground_right_deg),
+            RollCol::ToeLeft => Some(self.toe_left_deg),
+            RollCol::ToeRight => Some(self.toe_right_deg),
+            RollCol::RollSteer => Some(self.roll_steer_deg),
+            RollCol::RollCenterY => self.roll_center_y_mm(),
+            RollCol::RollCenterHeight => self.roll_center_height_mm,
+            RollCol::Track => Some(self.track_mm),
+            RollCol::RollCamberLeft => Some(self.roll_camber_left_deg_per_deg),
+            RollCol::RollCamberRight => Some(self.roll_camber_right_deg_per_deg),
+            RollCol::RollSteerRate => Some(self.roll_steer_deg_per_deg),
+        }
+    }
 }
 
 impl Table for RollSweep {
@@ -95,6 +85,7 @@ impl Table for RollSweep {
         self.rows.len()
     }
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
-        out.extend(row_values(&self.rows[i]));
+        let p = &self.rows[i];
+        out.extend(RollCol::ALL.map(|c| p.get(c)));
     }
 }

@@ -1,6 +1,7 @@
 //! The seed's kinematic surface: W, the spin axis and the wheel angles over a (λ, rack) grid.
 
 use super::table::Table;
+use crate::columns::Col;
 use crate::design::Axle;
 use crate::kinematics::{camber_deg, caster_deg, kpi_deg, toe_deg, ArmPose, Corner, PoseError, LAMBDA_SEARCH};
 use crate::math::{deg, rad, Point3, Real, Vector3};
@@ -24,24 +25,24 @@ pub struct SurfacePoint {
     pub kpi_deg: Real,
 }
 
-/// Column names of the surface, in output order.
+/// Column names of the surface (catalogue columns), in output order.
 pub const SURFACE_COLUMNS: [&str; 16] = [
-    "lambda_deg",
-    "rack_mm",
-    "tau_deg",
-    "rho_deg",
-    "wheel_center_x_mm",
-    "wheel_center_y_mm",
-    "wheel_center_z_mm",
-    "travel_mm",
-    "spin_axis_x",
-    "spin_axis_y",
-    "spin_axis_z",
-    "camber_deg",
-    "toe_deg",
-    "steer_deg",
-    "caster_deg",
-    "kpi_deg",
+    Col::Lambda.name(),
+    Col::Rack.name(),
+    Col::Tau.name(),
+    Col::Rho.name(),
+    Col::WheelCenterX.name(),
+    Col::WheelCenterY.name(),
+    Col::WheelCenterZ.name(),
+    Col::Travel.name(),
+    Col::SpinAxisX.name(),
+    Col::SpinAxisY.name(),
+    Col::SpinAxisZ.name(),
+    Col::Camber.name(),
+    Col::Toe.name(),
+    Col::Steer.name(),
+    Col::Caster.name(),
+    Col::Kpi.name(),
 ];
 
 /// The surface on a λ × rack grid; points ordered by rack, then λ.

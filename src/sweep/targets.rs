@@ -2,7 +2,6 @@
 
 use super::{default_rack, default_travel, Sweep};
 use crate::design::{Design, Target, TargetScope};
-use crate::kinematics::columns;
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
 
@@ -53,7 +52,7 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
                 TargetScope::Travel => travel,
                 TargetScope::Rack => rack,
             };
-            let column = columns::by_name(t.quantity).expect("validated target name");
+            let column = t.col;
             let values: Vec<Real> = rows.iter().filter_map(|m| column.value(m)).collect();
             let min = values.iter().copied().fold(Real::INFINITY, Real::min);
             let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
@@ -74,9 +73,10 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::columns::Col;
 
     fn result(min: Real, max: Real, range: (Real, Real)) -> TargetResult {
-        let target = Target { quantity: "toe_deg", scope: TargetScope::Travel, min: range.0, max: range.1 };
+        let target = Target { quantity: Col::Toe.name(), col: Col::Toe, scope: TargetScope::Travel, min: range.0, max: range.1 };
         TargetResult { pass: min >= range.0 && max <= range.1, target, min, max, first_out_at_travel: None }
     }
 

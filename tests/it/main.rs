@@ -8,15 +8,12 @@ mod ci;
 mod edges;
 mod export;
 mod fuzz;
-#[allow(dead_code)]
 mod golden;
 mod help;
 mod hostile;
 mod plot;
 mod properties;
-#[allow(dead_code)]
 mod reference;
-#[allow(dead_code)]
 mod reference_actuation;
 mod reference_roll;
 mod render;
@@ -24,7 +21,6 @@ mod report;
 mod roll;
 mod scene;
 mod sensitivity;
-#[allow(dead_code)]
 mod support;
 mod tolerance;
 mod tune;

@@ -111,17 +111,13 @@ pub fn part_joint(d: &RefDesign, a: &RefActuation, p: &RefPose) -> V3 {
 pub struct RefActuationPose {
     /// θ, rad (rocker only).
     pub theta: Option<f64>,
-    pub joint: V3,
-    pub rocker_rod: Option<V3>,
     pub damper_end: V3,
-    /// |f| at convergence, mm².
-    pub residual: f64,
 }
 
 /// Solves the rocker for the part joint at `e` by Newton's method from `theta0` (rad).
 pub fn solve_rocker(a: &RefActuation, e: V3, theta0: f64) -> Option<RefActuationPose> {
     let Some(r) = a.rocker else {
-        return Some(RefActuationPose { theta: None, joint: e, rocker_rod: None, damper_end: e, residual: 0.0 });
+        return Some(RefActuationPose { theta: None, damper_end: e });
     };
     let o = r.axis[0];
     let u = unit(sub(r.axis[1], r.axis[0]));
@@ -145,14 +141,9 @@ pub fn solve_rocker(a: &RefActuation, e: V3, theta0: f64) -> Option<RefActuation
     }
     let b = at(theta, r.rod);
     let w = sub(b, e);
+    // |f| at convergence, mm².
     let residual = (dot(w, w) - lr * lr).abs();
-    (residual < 1e-9).then(|| RefActuationPose {
-        theta: Some(theta),
-        joint: e,
-        rocker_rod: Some(b),
-        damper_end: at(theta, r.damper),
-        residual,
-    })
+    (residual < 1e-9).then(|| RefActuationPose { theta: Some(theta), damper_end: at(theta, r.damper) })
 }
 
 /// The reference corner pose and actuation at (travel, rack), continued in θ from the design in

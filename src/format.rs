@@ -1,0 +1,141 @@
+//! Numbers for people: the check and tune tables, summary.md, the JUnit messages, the sheet, the
+//! page, chart and render legends. One place decides rounding and signs, so the same value reads
+//! the same everywhere. (CSV and JSON keep full precision: `sweep::format_number`.)
+
+use crate::math::Real;
+
+/// `v` at `decimals` decimals, never `-0.00` (a value that rounds to zero reads as zero).
+pub fn decimals(v: Real, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
+/// At most 6 significant digits, trailing zeros dropped: prose (captions, notes) and the tables of
+/// `check`, `tune` and the JUnit messages.
+pub fn display(v: Real) -> String {
+    if v.abs() < 1e-12 {
+        return "0".into();
+    }
+    let mag = v.abs().log10().floor() as i32;
+    let s = format!("{v:.*}", (5 - mag).clamp(0, 9) as usize);
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// A table value at a fixed number of decimals for its unit, so columns line up.
+pub fn fixed(v: Real, unit: &str) -> String {
+    let d = match unit {
+        "mm" => 2,
+        "deg" => 3,
+        "deg/mm" => 4,
+        "%" => 1,
+        _ => 4,
+    };
+    decimals(v, d)
+}
+
+/// About three significant figures, for a legend: 123, 12.3, 1.23, 0.123.
+pub fn legend(v: Real) -> String {
+    let a = v.abs();
+    let d = if a >= 100.0 {
+        0
+    } else if a >= 10.0 {
+        1
+    } else if a >= 1.0 {
+        2
+    } else {
+        3
+    };
+    decimals(v, d)
+}
+
+/// The shortest text that reads back as `v` (a limit as the design file wrote it, a grid spacing).
+pub fn shortest(v: Real) -> String {
+    let mut s = String::new();
+    crate::sweep::format_number(v, &mut s);
+    s
+}
+
+/// Three significant figures with an explicit sign and a true minus (`+1.23`, `−0.0456`).
+pub fn signed(v: Real) -> String {
+    let d = if v == 0.0 { 0 } else { (2 - v.abs().log10().floor() as i32).clamp(0, 12) as usize };
+    let s = decimals(v, d);
+    match s.strip_prefix('-') {
+        Some(rest) => format!("−{rest}"),
+        None if v > 0.0 => format!("+{s}"),
+        None => s,
+    }
+}
+
+/// What was found over a target's scope: the one value (the design position, or a sweep where it
+/// does not change) or `min … max`, each number by `number`.
+pub fn span(min: Real, max: Real, number: impl Fn(Real) -> String) -> String {
+    if min == max {
+        number(min)
+    } else {
+        format!("{} … {}", number(min), number(max))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_negative_zero() {
+        assert_eq!(decimals(-0.0001, 3), "0.000");
+        assert_eq!(decimals(-0.0, 0), "0");
+        assert_eq!(decimals(-1.5, 3), "-1.500");
+        assert_eq!(fixed(-0.0001, "deg"), "0.000");
+        assert_eq!(fixed(12.345, "mm"), "12.35");
+        assert_eq!(fixed(0.5, "%"), "0.5");
+        assert_eq!(legend(-0.0002), "0.000");
+        assert_eq!(shortest(-0.0), "0");
+        assert_eq!(signed(-0.0), "0");
+    }
+
+    #[test]
+    fn display_keeps_six_significant_digits() {
+        assert_eq!(display(0.0), "0");
+        assert_eq!(display(1e-13), "0");
+        assert_eq!(display(123.456789), "123.457");
+        assert_eq!(display(-0.0123456789), "-0.0123457");
+        assert_eq!(display(2.5), "2.5");
+        assert_eq!(display(40.0), "40");
+        assert_eq!(display(1234567.0), "1234567");
+    }
+
+    #[test]
+    fn legend_has_about_three_figures() {
+        assert_eq!(legend(123.4), "123");
+        assert_eq!(legend(12.34), "12.3");
+        assert_eq!(legend(-1.234), "-1.23");
+        assert_eq!(legend(0.1234), "0.123");
+    }
+
+    #[test]
+    fn shortest_reads_back() {
+        assert_eq!(shortest(10.0), "10");
+        assert_eq!(shortest(2.5), "2.5");
+        assert_eq!(shortest(0.1), "0.1");
+    }
+
+    #[test]
+    fn signed_has_a_sign_and_a_true_minus() {
+        assert_eq!(signed(0.01234), "+0.0123");
+        assert_eq!(signed(-1.234), "−1.23");
+        assert_eq!(signed(123.4), "+123");
+    }
+
+    #[test]
+    fn span_is_one_value_or_a_range() {
+        assert_eq!(span(1.0, 1.0, display), "1");
+        assert_eq!(span(-1.5, 2.0, |v| fixed(v, "mm")), "-1.50 … 2.00");
+    }
+}
