@@ -399,7 +399,7 @@ pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError>
         paint(&root, fig, size, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
     let mut out = vec![0u8; w as usize * h as usize * 3];
-    let n = (k * k) as u32;
+    let n = k * k;
     for y in 0..h as usize {
         for x in 0..w as usize {
             for c in 0..3 {

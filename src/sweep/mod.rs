@@ -105,7 +105,7 @@ pub const MAX_SURFACE_POINTS: usize = 10_000_000;
 
 /// A grid of `a × b` values that is larger than `max`, as a message; `None` when it fits.
 pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<String> {
-    let n = a.checked_mul(b).unwrap_or(usize::MAX);
+    let n = a.saturating_mul(b);
     (n > max).then(|| format!("{what} would have {a} × {b} = {n} points; at most {max} in one run (split the range)"))
 }
 

@@ -582,7 +582,7 @@ mod whole_files {
     /// spellings, wrong types, nesting.
     fn value() -> impl Strategy<Value = Value> {
         let leaf = prop_oneof![
-            (-1e6..1e6f64).prop_map(|v| Value::from(v)),
+            (-1e6..1e6f64).prop_map(Value::from),
             prop::sample::select(vec![0.0, -0.0, 1e-300, -1e-300, 1e5, 1e6, 1e9, 1e300, -1e300, f64::MAX, f64::MIN_POSITIVE])
                 .prop_map(Value::from),
             prop::sample::select(vec![".nan", ".inf", "-.inf", "1e999", "0x10", "", "~", "front", "rear", "travel", "rack"])

@@ -109,6 +109,9 @@ fn orthonormalise(m: &M3) -> M3 {
 }
 
 /// Dense solve with partial pivoting; None when (numerically) singular.
+// Gaussian elimination reads row `col` while it writes row `r`: indices say that plainly; and
+// `!(amax > 0.0)` is meant to catch a NaN pivot too.
+#[allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 fn solve_n<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
     let mut amax = 0.0f64;
     for row in a.iter() {
@@ -351,6 +354,8 @@ fn inf_norm6(f: &[f64; 6]) -> f64 {
 }
 
 /// Newton from (r, t) to the pose at (travel, rack).  Returns (R, t, max |residual|).
+// `!(fn_new < fn_)`: a NaN residual counts as no better.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn newton(d: &RefDesign, r0: &M3, t0: V3, travel: f64, rack: f64) -> Option<(M3, V3, f64)> {
     let mut r = *r0;
     let mut t = t0;
@@ -711,12 +716,11 @@ pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMa
         if let Some(s) = steer_rate_rack(d, &p) {
             ins(&mut m, "steer_ratio_deg_per_mm", s.to_degrees());
         }
-        if d.vehicle.is_some() {
+        if let Some(v) = d.vehicle.as_ref() {
             if let Some(ack) = ackermann_pct(d, travel_mm, rack_mm) {
                 ins(&mut m, "ackermann_pct", ack);
             }
             if rack_mm != 0.0 {
-                let v = d.vehicle.as_ref().unwrap();
                 let track = 2.0 * c0[1];
                 if let Some(pr) = solve_pose(d, travel_mm, -rack_mm) {
                     let dl = steer_rad(d, &p);
