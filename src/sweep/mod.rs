@@ -13,8 +13,8 @@ pub use table::{format_number, write_csv, write_json, Table};
 
 pub use targets::{evaluate_targets, targets_over, TargetResult};
 
+use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design, DesignError};
-use crate::kinematics::columns::{self, Column};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
 use rayon::prelude::*;
@@ -107,7 +107,7 @@ pub const MAX_SURFACE_POINTS: usize = 10_000_000;
 
 /// A grid of `a × b` values that is larger than `max`, as a message; `None` when it fits.
 pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<String> {
-    let n = a.checked_mul(b).unwrap_or(usize::MAX);
+    let n = a.saturating_mul(b);
     (n > max).then(|| format!("{what} would have {a} × {b} = {n} points; at most {max} in one run (split the range)"))
 }
 
@@ -115,7 +115,7 @@ pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<Stri
 /// as SPEC §3 has it.
 fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     let steers = racks.iter().any(|&r| r != 0.0);
-    columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.name != "ackermann_pct" || steers).collect()
+    columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.id != Col::Ackermann || steers).collect()
 }
 
 /// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of
@@ -185,10 +185,9 @@ impl Sweep {
         (design.axle == Axle::Front).then(|| Sweep::run(corner, &[0.0], &default_rack(design)))
     }
 
-    /// The values of column `name`, one per row (`None` where it does not apply).
-    pub fn values(&self, name: &str) -> Option<Vec<Real>> {
-        let c = columns::by_name(name)?;
-        self.rows.iter().map(|m| c.value(m)).collect()
+    /// The values of column `col`, one per row (`None` where it does not apply).
+    pub fn values(&self, col: Col) -> Option<Vec<Real>> {
+        self.rows.iter().map(|m| m.get(col)).collect()
     }
 }
 
