@@ -1,0 +1,126 @@
+//! A picture of the corner as plain geometry: pose → tubes, spheres, plates, the wheel, markers and
+//! the camera that frames them. Pure: no wgpu, no files, no environment; `render` draws it.
+//!
+//! Vehicle axes (SPEC §1): x forward, y left, z up, mm. Colours are display RGB in 0–1 with an alpha
+//! (`< 1` draws the part translucent, after every opaque part).
+//!
+//! The parts: `shapes` (what a part is and its box), `palette`, the builders (`corner`: a pose,
+//! its ghosts and the axle in roll; `surface`: the kinematic surface; `actuation`), `colormap`,
+//! `camera` (the views and their framing) and `grid` (the millimetre grid behind the parts).
+
+use crate::design::Design;
+use crate::math::{Point3, Real};
+
+mod actuation;
+mod camera;
+mod colormap;
+mod corner;
+mod grid;
+pub mod palette;
+mod shapes;
+mod surface;
+
+pub use camera::{Camera, Projection, View};
+pub use colormap::colormap;
+pub use grid::{grid_for, GridPlane};
+pub use shapes::{Aabb, Part, PartKind, Shape};
+pub use surface::{default_surface, SurfaceMetric};
+
+/// RGBA, display values in 0–1.
+pub type Rgba = [f32; 4];
+
+/// A colour scale drawn beside the picture: what the surface's colours mean.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Legend {
+    /// e.g. `camber, deg`.
+    pub title: String,
+    pub min: Real,
+    pub max: Real,
+}
+
+/// What to draw besides the corner itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneOptions {
+    /// Add the right corner, mirrored in y = 0 (posed at −rack, as the rack moves both ends alike).
+    pub mirror: bool,
+    /// Contact point, roll centre and kingpin ground point.
+    pub markers: bool,
+    /// The x-y-z triad.
+    pub axes: bool,
+}
+
+impl Default for SceneOptions {
+    fn default() -> Self {
+        SceneOptions { mirror: false, markers: true, axes: true }
+    }
+}
+
+/// Everything to draw, in vehicle coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    pub parts: Vec<Part>,
+    /// The ground: the horizontal plane through the contact point at the drawn pose, z in mm.
+    pub ground_z: Real,
+    /// A colour scale, for the surface mode.
+    pub legend: Option<Legend>,
+    /// Grid spacing, mm: minor and major lines.
+    pub grid: (Real, Real),
+    /// The height a backdrop grid counts z from, and what it is (for the note under the picture).
+    pub z_datum: (Real, &'static str),
+}
+
+/// Sizes of the drawn parts, mm, scaled with the wheel (an FSAE 13" wheel is 1).
+#[derive(Debug, Clone, Copy)]
+struct Sizes {
+    arm: Real,
+    tie_rod: Real,
+    ball: Real,
+    pickup: Real,
+    knuckle: Real,
+    line: Real,
+    marker: Real,
+}
+
+impl Sizes {
+    fn of(design: &Design) -> Sizes {
+        let s = (design.wheel.radius / 228.0).clamp(0.5, 3.0);
+        Sizes { arm: 7.0 * s, tie_rod: 5.5 * s, ball: 12.0 * s, pickup: 9.0 * s, knuckle: 9.0 * s, line: 1.6 * s, marker: 8.0 * s }
+    }
+}
+
+fn with_alpha(c: Rgba, a: f32) -> Rgba {
+    [c[0], c[1], c[2], c[3] * a]
+}
+
+impl Scene {
+    /// An empty scene with its ground at `ground_z`.
+    pub fn new(ground_z: Real) -> Scene {
+        Scene { parts: Vec::new(), ground_z, legend: None, grid: (10.0, 100.0), z_datum: (ground_z, "the ground") }
+    }
+
+    pub fn push(&mut self, kind: PartKind, color: Rgba, shape: Shape) {
+        self.parts.push(Part { kind, shape, color });
+    }
+
+    fn tube(&mut self, kind: PartKind, color: Rgba, a: Point3, b: Point3, radius: Real) {
+        if (b - a).norm() > 1e-9 {
+            self.push(kind, color, Shape::Tube { a, b, radius });
+        }
+    }
+
+    /// A dashed thin line.
+    fn dashed(&mut self, kind: PartKind, color: Rgba, a: Point3, b: Point3, radius: Real, dash: Real) {
+        let len = (b - a).norm();
+        let n = ((len / (2.0 * dash)).round() as usize).max(1);
+        let step = (b - a) / (2 * n - 1) as Real;
+        for i in 0..n {
+            let s = a + step * (2 * i) as Real;
+            self.tube(kind, color, s, s + step, radius);
+        }
+    }
+
+    /// A box containing every part.
+    pub fn bounds(&self) -> Aabb {
+        self.parts.iter().fold(Aabb::empty(), |b, p| b.union(&p.bounds()))
+    }
+}

@@ -1,0 +1,144 @@
+//! The seed's kinematic surface as a picture: W over the (λ, rack) grid, coloured by a metric.
+
+use super::{colormap, palette, Aabb, Legend, PartKind, Rgba, Scene, Shape, Sizes};
+use crate::design::{Axle, Design};
+use crate::kinematics::{Corner, PoseError};
+use crate::math::{Point3, Real};
+use crate::sweep::Surface;
+
+/// Which quantity colours the surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SurfaceMetric {
+    Camber,
+    Toe,
+    Travel,
+}
+
+impl SurfaceMetric {
+    pub fn name(self) -> &'static str {
+        match self {
+            SurfaceMetric::Camber => "camber",
+            SurfaceMetric::Toe => "toe",
+            SurfaceMetric::Travel => "travel",
+        }
+    }
+
+    pub fn unit(self) -> &'static str {
+        match self {
+            SurfaceMetric::Travel => "mm",
+            _ => "deg",
+        }
+    }
+
+    fn value(self, p: &crate::sweep::SurfacePoint) -> Real {
+        match self {
+            SurfaceMetric::Camber => p.camber_deg,
+            SurfaceMetric::Toe => p.toe_deg,
+            SurfaceMetric::Travel => p.travel_mm,
+        }
+    }
+}
+
+impl Scene {
+    /// The seed's kinematic surface: W over the λ × rack grid as a shaded mesh coloured by
+    /// `metric` (a polyline where there is one rack value), with its legend and the design W.
+    pub fn surface(design: &Design, corner: &Corner, surface: &Surface, metric: SurfaceMetric) -> Scene {
+        let sz = Sizes::of(design);
+        let (nl, nr) = (surface.lambdas_deg.len(), surface.racks.len());
+        let values: Vec<Real> = surface.points().map(|p| metric.value(&p)).collect();
+        let (lo, hi) = values.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        let (lo, hi) = if hi - lo < 1e-9 { (lo - 0.5, hi + 0.5) } else { (lo, hi) };
+        let color = |v: Real| colormap(((v - lo) / (hi - lo)) as f32);
+        let design_w = corner.design_pose().wheel_center;
+        let mut lowest = Real::INFINITY;
+        surface.points().for_each(|p| lowest = lowest.min(p.wheel_center.z));
+        // The grid sits a little below the surface so that it reads as a floor under it.
+        let mut scene = Scene::new(lowest - 10.0);
+        scene.grid = (1.0, 10.0);
+        scene.z_datum = (design_w.z, "the design wheel centre");
+        let span = {
+            let mut b = Aabb::empty();
+            surface.points().for_each(|p| b.add(&p.wheel_center));
+            b.diagonal().max(1.0)
+        };
+        let line_r = span * 0.0025;
+        if nl >= 2 && nr >= 2 {
+            let positions: Vec<Point3> = surface.points().map(|p| p.wheel_center).collect();
+            let colors: Vec<Rgba> = values.iter().map(|&v| color(v)).collect();
+            let mut triangles = Vec::with_capacity(2 * (nl - 1) * (nr - 1));
+            let idx = |il: usize, ir: usize| (ir * nl + il) as u32;
+            for ir in 0..nr - 1 {
+                for il in 0..nl - 1 {
+                    triangles.push([idx(il, ir), idx(il + 1, ir), idx(il + 1, ir + 1)]);
+                    triangles.push([idx(il, ir), idx(il + 1, ir + 1), idx(il, ir + 1)]);
+                }
+            }
+            scene.push(PartKind::Surface, [1.0; 4], Shape::Mesh { positions, colors, triangles });
+            // Iso-lines of the grid: about eight each way, plus the edges.
+            let every = |n: usize| ((n - 1) / 8).max(1);
+            let dark = [0.15, 0.15, 0.15, 1.0];
+            for ir in (0..nr).step_by(every(nr)).chain([nr - 1]) {
+                for il in 0..nl - 1 {
+                    scene.tube(PartKind::Surface, dark, surface.at(il, ir).wheel_center, surface.at(il + 1, ir).wheel_center, line_r);
+                }
+            }
+            for il in (0..nl).step_by(every(nl)).chain([nl - 1]) {
+                for ir in 0..nr - 1 {
+                    scene.tube(PartKind::Surface, dark, surface.at(il, ir).wheel_center, surface.at(il, ir + 1).wheel_center, line_r);
+                }
+            }
+        } else {
+            let line: Vec<_> = (0..nr).flat_map(|ir| (0..nl).map(move |il| (il, ir))).collect();
+            for w in line.windows(2) {
+                let (p, q) = (surface.at(w[0].0, w[0].1), surface.at(w[1].0, w[1].1));
+                let c = color((metric.value(&p) + metric.value(&q)) / 2.0);
+                scene.tube(PartKind::Surface, c, p.wheel_center, q.wheel_center, span * 0.012);
+                scene.push(PartKind::Surface, c, Shape::Sphere { center: q.wheel_center, radius: span * 0.012 });
+            }
+        }
+        scene.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: design_w, radius: span * 0.015 });
+        scene.add_axes(span * 0.01);
+        scene.legend = Some(Legend { title: format!("{}, {}", metric.name(), metric.unit()), min: lo, max: hi });
+        let _ = sz;
+        scene
+    }
+}
+
+/// The surface a render shows by default: λ from full droop to full bump (41 values) by the
+/// design's rack range (21 values; rack 0 alone for a rear corner).
+pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, PoseError> {
+    let (lo, hi) = crate::sweep::travel_lambda_span(design, corner)?;
+    let lambdas = crate::sweep::linspace(lo.to_degrees(), hi.to_degrees(), 41);
+    let racks = match (design.axle, design.rack) {
+        (Axle::Front, Some(r)) => crate::sweep::linspace(r.min, r.max, 21),
+        _ => vec![0.0],
+    };
+    Surface::compute(corner, &lambdas, &racks)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::*;
+    use crate::kinematics::Corner;
+    use crate::math::Real;
+    use crate::sweep::Surface;
+
+    fn fsae() -> (Design, Corner) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
+        crate::load(&path).unwrap()
+    }
+
+    #[test]
+    fn surface_scene_is_a_coloured_mesh_with_a_legend() {
+        let (design, corner) = fsae();
+        let (l0, l1) = corner.lambda_range(0.0).unwrap();
+        let lambdas: Vec<Real> = (0..9).map(|i| crate::math::deg(l0 + (l1 - l0) * (0.2 + 0.6 * i as Real / 8.0))).collect();
+        let racks = vec![-20.0, -10.0, 0.0, 10.0, 20.0];
+        let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
+        let scene = Scene::surface(&design, &corner, &s, SurfaceMetric::Camber);
+        let legend = scene.legend.clone().unwrap();
+        assert!(legend.min < legend.max);
+        assert!(scene.parts.iter().any(|p| matches!(&p.shape, Shape::Mesh { triangles, .. } if triangles.len() == 2 * 8 * 4)));
+    }
+
+}
