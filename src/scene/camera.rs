@@ -266,5 +266,4 @@ mod tests {
         assert!(Camera::frame(View::Top, &b, 640, 480).project(&fore).y > 0.1);
         assert!(Camera::frame(View::Top, &b, 640, 480).project(&left).x < -0.1);
     }
-
 }

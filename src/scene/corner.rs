@@ -297,5 +297,4 @@ mod tests {
         let rear = Scene::ghosted(&rd, &rc, rc.design_pose(), SceneOptions::default()).unwrap();
         assert_eq!(count(&rear, PartKind::LowerArm), 4, "a rear corner ghosts bump and droop only");
     }
-
 }

@@ -140,5 +140,4 @@ mod tests {
         assert!(legend.min < legend.max);
         assert!(scene.parts.iter().any(|p| matches!(&p.shape, Shape::Mesh { triangles, .. } if triangles.len() == 2 * 8 * 4)));
     }
-
 }
