@@ -6,6 +6,15 @@ use crate::design::{Axle, Design};
 use crate::kinematics::{ground, Corner, Pose, PoseError, RollPoint};
 use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
 
+/// The kinematic roll centre's height above the contact point C, mm: the SPEC's `roll_center_z_mm`
+/// from the velocity v of the knuckle point at C (the line from C normal to v meets y = 0 at
+/// C_y·v_y/v_z above C), without the other metrics (Ackermann's root solves among them). Where the
+/// travel does not drive the linkage, v is taken as vertical, as the metrics do.
+fn roll_center_height(corner: &Corner, pose: &Pose, contact: &Point3) -> Real {
+    let v = corner.contact_velocity(pose).unwrap_or_else(Vector3::z);
+    contact.y * v.y / v.z
+}
+
 impl Scene {
     /// The corner at `pose`: chassis pickups, arms, ball joints, knuckle, tie rod, rack, kingpin
     /// axis, wheel, and (with `options`) markers, axes and the mirrored right corner.
@@ -176,14 +185,13 @@ impl Scene {
     fn add_markers(&mut self, design: &Design, corner: &Corner, pose: &Pose) {
         let sz = Sizes::of(design);
         let g = ground(pose, corner.radius);
-        let metrics = corner.metrics(pose);
         let c = g.contact;
         self.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: c, radius: sz.marker });
         let (h, l) = (g.heading * 40.0, g.lateral * 40.0);
         self.tube(PartKind::Marker, palette::CONTACT, c - h, c + h, sz.line * 1.2);
         self.tube(PartKind::Marker, palette::CONTACT, c - l, c + l, sz.line * 1.2);
         self.push(PartKind::Marker, palette::KINGPIN, Shape::Sphere { center: g.kingpin_ground, radius: sz.marker * 0.6 });
-        let rc = Point3::new(c.x, 0.0, c.z + metrics.roll_center_z_mm);
+        let rc = Point3::new(c.x, 0.0, c.z + roll_center_height(corner, pose, &c));
         if rc.coords.iter().all(|v| v.is_finite()) && (rc - c).norm() < 20.0 * design.wheel.radius {
             self.push(PartKind::Marker, palette::ROLL_CENTER, Shape::Sphere { center: rc, radius: sz.marker * 1.2 });
             self.dashed(PartKind::Marker, palette::ROLL_CENTER, c, rc, sz.line, 10.0);
@@ -296,5 +304,36 @@ mod tests {
         let (rd, rc) = crate::load(&path).unwrap();
         let rear = Scene::ghosted(&rd, &rc, rc.design_pose(), SceneOptions::default()).unwrap();
         assert_eq!(count(&rear, PartKind::LowerArm), 4, "a rear corner ghosts bump and droop only");
+    }
+
+    /// The marker's roll centre is the metrics' (to the last bit) over travel and rack, found
+    /// without running them; and on both axles.
+    #[test]
+    fn markers_place_the_roll_centre_where_the_metrics_do() {
+        let mut checked = 0;
+        for file in ["fsae-front.yaml", "fsae-rear.yaml", "road-front.yaml"] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(file);
+            let (design, corner) = crate::load(&path).unwrap();
+            let racks: &[Real] = if design.rack.is_some() { &[-15.0, 0.0, 15.0] } else { &[0.0] };
+            for travel in [-design.travel.droop, -10.0, 0.0, 10.0, design.travel.bump] {
+                for &rack in racks {
+                    let pose = corner.pose_at_travel(travel, rack).unwrap();
+                    let c = crate::kinematics::ground(&pose, corner.radius).contact;
+                    let want = Point3::new(c.x, 0.0, c.z + corner.metrics(&pose).roll_center_z_mm);
+                    let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
+                    let got: Vec<Point3> = scene
+                        .parts
+                        .iter()
+                        .filter_map(|p| match (&p.shape, p.color == palette::ROLL_CENTER) {
+                            (Shape::Sphere { center, .. }, true) => Some(*center),
+                            _ => None,
+                        })
+                        .collect();
+                    assert_eq!(got, vec![want], "{file} at travel {travel}, rack {rack}");
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 35);
     }
 }
