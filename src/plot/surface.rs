@@ -128,28 +128,10 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<HeatMap, PlotErr
     })
 }
 
-/// Viridis (perceptually uniform, colour-blind safe), sampled at nine stops.
-const VIRIDIS: [(u8, u8, u8); 9] = [
-    (68, 1, 84),
-    (71, 44, 122),
-    (59, 81, 139),
-    (44, 113, 142),
-    (33, 144, 141),
-    (39, 173, 129),
-    (92, 200, 99),
-    (170, 220, 50),
-    (253, 231, 37),
-];
-
-/// The colour of `t` in 0..1.
-pub fn colormap(t: f64) -> RGBColor {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
-    let x = t * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
-    let f = x - i as f64;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    let mix = |p: u8, q: u8| (p as f64 + f * (q as f64 - p as f64)).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+/// The colour of `t` in 0..1: the renders' viridis (`scene::colormap`).
+fn colormap(t: f64) -> RGBColor {
+    let [r, g, b] = crate::scene::colormap_rgb8(t);
+    RGBColor(r, g, b)
 }
 
 /// An axis over exactly `lo ..= hi` (a grid's extent), ticks at round values inside it.

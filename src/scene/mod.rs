@@ -21,7 +21,7 @@ mod shapes;
 mod surface;
 
 pub use camera::{Camera, Projection, View};
-pub use colormap::colormap;
+pub use colormap::{colormap, colormap_rgb8};
 pub use grid::{grid_for, GridPlane};
 pub use shapes::{Aabb, Part, PartKind, Shape};
 pub use surface::{default_surface, SurfaceMetric};
