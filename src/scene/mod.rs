@@ -9,7 +9,7 @@
 //! `camera` (the views and their framing) and `grid` (the millimetre grid behind the parts).
 
 use crate::design::Design;
-use crate::math::{Point3, Real};
+use crate::math::{Point3, Real, Vector3};
 
 mod actuation;
 mod camera;
@@ -24,7 +24,7 @@ pub use camera::{Camera, Projection, View};
 pub use colormap::{colormap, colormap_rgb8};
 pub use grid::{grid_for, GridPlane};
 pub use shapes::{Aabb, Part, PartKind, Shape};
-pub use surface::{default_surface, SurfaceMetric};
+pub use surface::{default_surface, surface_lambda_span, SurfaceMetric};
 
 /// RGBA, display values in 0–1.
 pub type Rgba = [f32; 4];
@@ -67,6 +67,21 @@ pub struct Scene {
     pub grid: (Real, Real),
     /// The height a backdrop grid counts z from, and what it is (for the note under the picture).
     pub z_datum: (Real, &'static str),
+    /// Axes drawn on the parts themselves (the surface's λ and rack), ticked by the overlay.
+    pub edge_axes: Vec<EdgeAxis>,
+}
+
+/// A parameter's axis along an edge of a part (λ or rack along the surface's edges): the overlay
+/// projects it with the camera and writes round tick values and the title beside it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EdgeAxis {
+    /// e.g. `λ, deg`.
+    pub title: String,
+    /// The parameter at each point of an edge, increasing.
+    pub values: Vec<Real>,
+    /// The edges it may be drawn along, each its points at `values` and the direction away from the
+    /// part there (where ticks and labels go); the overlay takes the one whose labels fit best.
+    pub edges: Vec<(Vec<Point3>, Vector3)>,
 }
 
 /// Sizes of the drawn parts, mm, scaled with the wheel (an FSAE 13" wheel is 1).
@@ -95,7 +110,7 @@ fn with_alpha(c: Rgba, a: f32) -> Rgba {
 impl Scene {
     /// An empty scene with its ground at `ground_z`.
     pub fn new(ground_z: Real) -> Scene {
-        Scene { parts: Vec::new(), ground_z, legend: None, grid: (10.0, 100.0), z_datum: (ground_z, "the ground") }
+        Scene { parts: Vec::new(), ground_z, legend: None, grid: (10.0, 100.0), z_datum: (ground_z, "the ground"), edge_axes: Vec::new() }
     }
 
     pub fn push(&mut self, kind: PartKind, color: Rgba, shape: Shape) {

@@ -1,9 +1,9 @@
 //! The seed's kinematic surface as a picture: W over the (λ, rack) grid, coloured by a metric.
 
-use super::{colormap, palette, Aabb, Legend, PartKind, Rgba, Scene, Shape, Sizes};
+use super::{colormap, palette, Aabb, EdgeAxis, Legend, PartKind, Rgba, Scene, Shape, Sizes};
 use crate::design::{Axle, Design};
 use crate::kinematics::{Corner, PoseError};
-use crate::math::{Point3, Real};
+use crate::math::{Point3, Real, Vector3};
 use crate::sweep::Surface;
 
 /// Which quantity colours the surface.
@@ -99,21 +99,87 @@ impl Scene {
         scene.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: design_w, radius: span * 0.015 });
         scene.add_axes(span * 0.01);
         scene.legend = Some(Legend { title: format!("{}, {}", metric.name(), metric.unit()), min: lo, max: hi });
+        scene.edge_axes = edge_axes(surface);
         let _ = sz;
         scene
     }
 }
 
-/// The surface a render shows by default: λ from full droop to full bump (41 values) by the
-/// design's rack range (21 values; rack 0 alone for a rear corner).
+/// The surface's own axes: λ along the edges at the first and last rack, rack along the edges at
+/// the first and last λ, each pointing away from the opposite edge. A single row (one rack) is a
+/// line: λ along it, ticked on either side of it (across it and the wheel's axle direction, y).
+fn edge_axes(surface: &Surface) -> Vec<EdgeAxis> {
+    let (nl, nr) = (surface.lambdas_deg.len(), surface.racks.len());
+    if nl == 0 || nr == 0 || nl * nr < 2 {
+        return Vec::new();
+    }
+    let w = |il: usize, ir: usize| surface.at(il, ir).wheel_center;
+    let mean = |pts: &[Point3]| Point3::from(pts.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / pts.len() as Real);
+    let away = |from: &[Point3], to: &[Point3]| (mean(to) - mean(from)).try_normalize(1e-12).unwrap_or_else(Vector3::x);
+    let lambda_edge = |ir: usize| (0..nl).map(|il| w(il, ir)).collect::<Vec<_>>();
+    let rack_edge = |il: usize| (0..nr).map(|ir| w(il, ir)).collect::<Vec<_>>();
+    if nr == 1 || nl == 1 {
+        // One line: the parameter that varies along it, ticked on either side.
+        let (title, values, line) = if nr == 1 {
+            ("λ, deg", surface.lambdas_deg.clone(), lambda_edge(0))
+        } else {
+            ("rack, mm", surface.racks.clone(), rack_edge(0))
+        };
+        let across = (line[line.len() - 1] - line[0]).cross(&Vector3::y()).try_normalize(1e-12).unwrap_or_else(Vector3::x);
+        return vec![EdgeAxis { title: title.into(), values, edges: vec![(line.clone(), across), (line, -across)] }];
+    }
+    let (first, last) = (lambda_edge(0), lambda_edge(nr - 1));
+    let lambda = EdgeAxis {
+        title: "λ, deg".into(),
+        values: surface.lambdas_deg.clone(),
+        edges: vec![(first.clone(), away(&last, &first)), (last.clone(), away(&first, &last))],
+    };
+    let (first, last) = (rack_edge(0), rack_edge(nl - 1));
+    let rack = EdgeAxis {
+        title: "rack, mm".into(),
+        values: surface.racks.clone(),
+        edges: vec![(first.clone(), away(&last, &first)), (last.clone(), away(&first, &last))],
+    };
+    vec![lambda, rack]
+}
+
+/// The λ range (rad) of the surface over `racks`: the 2D surface charts' (src/plot/surface.rs),
+/// full droop to full bump with a tenth of that (at least 0.1°) either side, kept a hair inside
+/// what the linkage reaches at every rack (where the closed form is still well conditioned).
+pub fn surface_lambda_span(design: &Design, corner: &Corner, racks: &[Real]) -> Result<(Real, Real), PoseError> {
+    let (a, b) = crate::sweep::travel_lambda_span(design, corner)?;
+    let margin = 0.1 * (b - a).max(crate::math::rad(1.0));
+    let (mut lo, mut hi) = (a - margin, b + margin);
+    for &r in racks {
+        match corner.lambda_range(r) {
+            Some((rlo, rhi)) => {
+                lo = lo.max(rlo + 1e-6);
+                hi = hi.min(rhi - 1e-6);
+            }
+            None => {
+                let lambda0 = corner.design_pose().lambda;
+                return Err(corner.pose(lambda0, r).err().unwrap_or(PoseError::NotFinite { what: "rack" }));
+            }
+        }
+    }
+    Ok((lo, hi))
+}
+
+/// The surface a render shows by default: the 2D surface charts' λ range
+/// ([`surface_lambda_span`], 41 values) by the design's rack range (21 values; rack 0 alone for a
+/// rear corner).
 pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, PoseError> {
-    let (lo, hi) = crate::sweep::travel_lambda_span(design, corner)?;
-    let lambdas = crate::sweep::linspace(lo.to_degrees(), hi.to_degrees(), 41);
+    use crate::sweep::linspace;
     let racks = match (design.axle, design.rack) {
-        (Axle::Front, Some(r)) => crate::sweep::linspace(r.min, r.max, 21),
+        (Axle::Front, Some(r)) => linspace(r.min, r.max, 21),
         _ => vec![0.0],
     };
-    Surface::compute(corner, &lambdas, &racks)
+    // The span is clamped over the charts' 61 racks (src/plot/surface.rs `GRID`), of which these
+    // 21 are every third, so that the two pictures cover the same λ.
+    let (r0, r1) = design.rack_range();
+    let chart_racks = if r1 > r0 { linspace(r0, r1, 61) } else { vec![0.0] };
+    let (lo, hi) = surface_lambda_span(design, corner, &chart_racks)?;
+    Surface::compute(corner, &linspace(crate::math::deg(lo), crate::math::deg(hi), 41), &racks)
 }
 
 #[cfg(test)]

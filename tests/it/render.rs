@@ -140,6 +140,23 @@ fn render_surface_travel() {
     golden::check("render_surface_travel", &img, TOLERANCE);
 }
 
+/// The 3D surface view spans the λ range of the 2D surface charts, to the last bit, and the
+/// design's rack range.
+#[test]
+fn surface_view_spans_the_surface_charts_lambda_range() {
+    for name in ["fsae-front", "road-front"] {
+        let (d, c) = wishbone::load(&design(&format!("{name}.yaml"))).unwrap();
+        let s = default_surface(&d, &c).unwrap();
+        let wishbone::plot::Figure::Heat(chart) =
+            wishbone::plot::figure(wishbone::plot::Chart::SurfaceCamber, &crate::plot::input(name, None)).unwrap()
+        else {
+            panic!("the camber surface chart is not a heat map")
+        };
+        assert_eq!((s.lambdas_deg[0], *s.lambdas_deg.last().unwrap()), (chart.xs[0], *chart.xs.last().unwrap()), "{name}: λ");
+        assert_eq!((s.racks[0], *s.racks.last().unwrap()), (chart.ys[0], *chart.ys.last().unwrap()), "{name}: rack");
+    }
+}
+
 #[test]
 fn render_is_byte_identical_in_one_process() {
     let a = encode_png(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso)).unwrap();

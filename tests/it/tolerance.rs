@@ -298,6 +298,30 @@ fn renders_without_a_marker_fail() {
     }
 }
 
+/// The surface views' own axes (λ and rack tick values, tick marks and titles drawn at the
+/// surface's edges): a picture without them, or without either one, fails its golden.
+#[test]
+fn surface_renders_without_their_axis_labels_fail() {
+    let mut tried = 0;
+    for (name, file, mode, view) in render_cases().into_iter().filter(|c| c.0.starts_with("render_surface")) {
+        let s = scene(file, &mode);
+        let cam = Camera::for_scene(view, &s, W, H);
+        assert!(!s.edge_axes.is_empty(), "{name} has no axes of its own");
+        let mut broken = vec![("without its axis labels", Scene { edge_axes: Vec::new(), ..s.clone() })];
+        for i in 0..s.edge_axes.len() {
+            let mut b = s.clone();
+            let gone = b.edge_axes.remove(i);
+            broken.push((if gone.title.starts_with('λ') { "without its λ axis" } else { "without its rack axis" }, b));
+        }
+        for (what, b) in broken {
+            assert_fails(name, what, &draw_with(renderer(), &b, &cam));
+            tried += 1;
+        }
+    }
+    // Three pictures without labels, two λ axes, two rack axes and the rear line's λ.
+    assert_eq!(tried, 8);
+}
+
 /// Every ball joint of the front and side views removed in turn: each one that shows (25 px or
 /// more) must fail, and at least one of them is of the 100–250 px the tolerance is meant for.
 #[test]
