@@ -99,8 +99,8 @@ impl ViewRenderer {
             let surface = scene::default_surface(design, corner).map_err(pose_err)?;
             let s = Scene::surface(design, corner, &surface, SurfaceMetric::Camber);
             let image = self.frame(&s, View::Iso, "surface")?;
-            let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid, full droop to full bump \
-                           by the rack's range, coloured by camber."
+            let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid of the surface charts (full \
+                           droop to full bump and a tenth more either side, by the rack's range), coloured by camber."
                 .to_string();
             out.push(ViewImage { name: "surface", title: "Kinematic surface", caption, image });
             done("surface");
