@@ -14,9 +14,10 @@ use wishbone::plot::{self, Chart, Family, Figure, Format, PlotError, PlotInput, 
 /// and ab_glyph, the same bytes every run; the slack is for another platform's libm and
 /// rasteriser rounding an edge's coverage differently. Measured here (`cargo test --release
 /// --test it -- --ignored measure_flip_charts --nocapture`): every non-white pixel moved by up to
-/// ±4 levels reaches a mean of 0.018 and 0.10 at p99.99; the two heat-map goldens, blessed before
-/// a last-bit change in their colours, differ from today's by one level on 13–18 % of the pixels:
-/// mean 0.008, p99.99 0.032. Broken charts (tolerance.rs proves each fails): the page 20 levels
+/// ±4 levels reaches a mean of 0.018 and 0.10 at p99.99; the two heat maps drawn with the renders'
+/// viridis instead of their old 8-bit table of it (one or two levels on 39–46 % of the pixels)
+/// reached a mean of 0.019–0.023 and 0.07 at p99.99 against their old goldens, so those were
+/// re-blessed. Broken charts (tolerance.rs proves each fails): the page 20 levels
 /// darker, mean ≥ 0.24; a curve 20 levels darker, p99.99 ≥ 0.25; the design-point markers
 /// removed (≈ 110–140 px), p99.99 ≥ 0.84; a curve moved by one pixel, p99.99 ≥ 0.47.
 pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.02, percentile: 0.9999, at_percentile: 0.15 };
