@@ -15,22 +15,36 @@ pub fn dejavu_sans() -> &'static ab_glyph::FontRef<'static> {
 /// `origin.1`, each glyph placed by its advance and the kerning before it (a glyph without an
 /// outline, a space, only moves the pen). Each glyph's `px_bounds` place its ink.
 pub fn layout(text: &str, scale: ab_glyph::PxScale, origin: (f32, f32)) -> Vec<ab_glyph::OutlinedGlyph> {
-    use ab_glyph::{Font, ScaleFont};
     let font = dejavu_sans();
-    let f = font.as_scaled(scale);
-    let mut caret = origin.0;
-    let mut prev = None;
     let mut out = Vec::new();
+    pen(text, scale, origin.0, |id, caret| {
+        out.extend(ab_glyph::Font::outline_glyph(font, id.with_scale_and_position(scale, ab_glyph::point(caret, origin.1))))
+    });
+    out
+}
+
+/// The advance width of `text` on one line, as [`layout`] places it (kerning included).
+pub fn width(text: &str, scale: ab_glyph::PxScale) -> f32 {
+    pen(text, scale, 0.0, |_, _| {})
+}
+
+/// Walks the pen over `text` from `start`: calls `glyph(id, caret)` where each glyph starts (after
+/// the kerning before it) and returns where the pen ends.
+fn pen(text: &str, scale: ab_glyph::PxScale, start: f32, mut glyph: impl FnMut(ab_glyph::GlyphId, f32)) -> f32 {
+    use ab_glyph::{Font, ScaleFont};
+    let f = dejavu_sans().as_scaled(scale);
+    let mut caret = start;
+    let mut prev = None;
     for ch in text.chars() {
         let id = f.glyph_id(ch);
         if let Some(p) = prev {
             caret += f.kern(p, id);
         }
         prev = Some(id);
-        out.extend(font.outline_glyph(id.with_scale_and_position(scale, ab_glyph::point(caret, origin.1))));
+        glyph(id, caret);
         caret += f.h_advance(id);
     }
-    out
+    caret
 }
 
 /// Blends `text` (laid out as [`layout`]) into `img` in `color`, anti-aliased by coverage.
