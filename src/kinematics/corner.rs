@@ -361,6 +361,14 @@ impl Corner {
             .map_or(Real::NAN, |(_, _, knuckle)| (knuckle * self.wheel_center0).z)
     }
 
+    /// The spin axis at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the
+    /// pose; `None` where the closed form has no root.
+    pub(crate) fn spin_axis_at(&self, lambda: Real, rack: Real) -> Option<Vector3> {
+        let arms = self.try_arms(lambda)?;
+        let (_, _, knuckle) = self.knuckle_motion(&arms, rack)?;
+        Some(knuckle.rotation * self.spin_axis0.into_inner())
+    }
+
     /// ρ(λ, rack) as t = tan(ρ/2), and the unit steering radius (WCT − KO)/r in the vehicle frame.
     fn steering_radial(&self, arms: &ArmPose, rack: Real) -> Option<(Real, Vector3)> {
         let (aa, bb, cc) = self.rho_coefficients(arms, rack);
@@ -613,6 +621,12 @@ impl RackSlice<'_> {
     /// to full precision (a handful of W_z evaluations where Brent's method takes a dozen), falling
     /// back to [`RackSlice::pose_at_travel`] whenever a step leaves the slice or fails to converge.
     pub fn pose_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Pose, PoseError> {
+        let lambda = self.lambda_at_travel_from(travel, guess, dlambda_dz)?;
+        self.corner.pose(lambda, self.rack)
+    }
+
+    /// λ at `travel`, as [`RackSlice::pose_at_travel_from`] finds it, without the rest of the pose.
+    pub fn lambda_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Real, PoseError> {
         let target = self.corner.design_wheel_z() + travel;
         let (lo, hi) = (self.lambda_lo, self.lambda_hi);
         let inside = |l: Real| l.is_finite() && lo <= l && l <= hi;
@@ -624,7 +638,7 @@ impl RackSlice<'_> {
                 break;
             }
             if fx == 0.0 {
-                return self.corner.pose(x, self.rack);
+                return Ok(x);
             }
             let next = x - fx * slope;
             if !inside(next) {
@@ -633,17 +647,22 @@ impl RackSlice<'_> {
             let fnext = f(next);
             if (next - x).abs() <= 4.0 * Real::EPSILON * x.abs().max(1.0) {
                 // Converged: the better of the last two.
-                let best = if fnext.abs() <= fx.abs() { next } else { x };
-                return self.corner.pose(best, self.rack);
+                return Ok(if fnext.abs() <= fx.abs() { next } else { x });
             }
             slope = (next - x) / (fnext - fx);
             (x, fx) = (next, fnext);
         }
-        self.pose_at_travel(travel)
+        self.lambda_at_travel(travel)
     }
 
     /// The pose at `travel`: λ solved by Brent's method on the closed form, to full precision.
     pub fn pose_at_travel(&self, travel: Real) -> Result<Pose, PoseError> {
+        let lambda = self.lambda_at_travel(travel)?;
+        self.corner.pose(lambda, self.rack)
+    }
+
+    /// λ at `travel`, as [`RackSlice::pose_at_travel`] finds it.
+    pub fn lambda_at_travel(&self, travel: Real) -> Result<Real, PoseError> {
         if !travel.is_finite() {
             return Err(PoseError::NotFinite { what: "travel" });
         }
@@ -674,18 +693,17 @@ impl RackSlice<'_> {
             ends.insert(1, (lambda0, known(lambda0, self.wz_design)?));
         }
         if let Some((l, _)) = ends.iter().find(|(_, v)| *v == 0.0) {
-            return self.corner.pose(*l, self.rack);
+            return Ok(*l);
         }
         // The sub-bracket where W_z − target changes sign; none only within `slack` of an edge,
         // where the nearest of the points is the pose.
         let Some(w) = ends.windows(2).find(|w| w[0].1.signum() != w[1].1.signum()) else {
             let best = ends.iter().min_by(|x, y| x.1.abs().total_cmp(&y.1.abs())).expect("two ends");
-            return self.corner.pose(best.0, self.rack);
+            return Ok(best.0);
         };
         let (a, b) = (w[0].0, w[1].0);
         let (fa, fb) = (w[0].1, w[1].1);
-        let b = super::roots::brent(a, b, fa, fb, f)?;
-        self.corner.pose(b, self.rack)
+        super::roots::brent(a, b, fa, fb, f)
     }
 }
 

@@ -6,7 +6,7 @@
 
 use super::actuation::{ActuationMetrics, PartRates};
 use super::corner::{Corner, Pose, PoseError};
-use super::velocity::{camber_rate_deg, toe_rate_deg, PoseRates};
+use super::velocity::{camber_rate_deg, toe_curvature_deg, toe_rate_deg, PoseRates, RackCurvature};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
 
@@ -129,7 +129,13 @@ impl Corner {
 
         // Exact rates (src/kinematics/velocity.rs): along the travel with the rack held, and along
         // the rack with the travel held.
-        let rates = self.rates(pose);
+        // Ackermann needs the curvature along the rack too: the same factored equations.
+        let steers_with_vehicle = self.axle == Axle::Front && self.vehicle.is_some();
+        let along_rack = if steers_with_vehicle { self.rates_along_rack(pose) } else { None };
+        let rates = match along_rack {
+            Some((r, _)) => Some(r),
+            None => self.rates(pose),
+        };
         let a = pose.spin_axis.into_inner();
         let (camber_gain, bump_steer, v_contact, v_wheel) = match &rates {
             Some(r) => {
@@ -161,7 +167,7 @@ impl Corner {
         let steer_ratio = (self.axle == Axle::Front).then(|| rates.map_or(0.0, |r| -toe_rate_deg(&a, &r.rack.direction(&a))));
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => self.ackermann_pct(pose, rates.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase),
+            (Axle::Front, Some(v)) => self.ackermann_pct(pose, along_rack.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase),
             _ => None,
         };
 
@@ -236,56 +242,49 @@ impl Corner {
     /// steer (equal and opposite on the two sides) is not mistaken for steering. The right wheel is
     /// the mirror of the left at −rack, so its steer (positive turning left) is −δ_L(−rack). At
     /// rack 0 the ratio is 0/0 and we give its limit, 100 · δ_L″ / (δ_L′² · track/wheelbase)
-    /// (radians, derivatives along the rack, travel held): δ_L′ is exact, δ_L″ the central
-    /// difference of the exact δ_L′ at ±[`H_ACKERMANN`] (truncation ~(h/r)² ≈ 1e-8 relative).
-    fn ackermann_pct(&self, pose: &Pose, rates: Option<&PoseRates>, travel: Real, track_over_wheelbase: Real) -> Option<Real> {
+    /// (radians, derivatives along the rack, travel held), both exact: δ_L′ from the velocity
+    /// analysis, δ_L″ from the acceleration analysis ([`Corner::rates_along_rack`]).
+    fn ackermann_pct(
+        &self,
+        pose: &Pose,
+        along_rack: Option<&(PoseRates, RackCurvature)>,
+        travel: Real,
+        track_over_wheelbase: Real,
+    ) -> Option<Real> {
         let rack = pose.rack;
-        let heading = |p: &Pose| {
-            let a = p.spin_axis;
-            -a.x.atan2(a.y)
-        };
-        // d heading / d rack at fixed travel, rad/mm.
-        let slope = |p: &Pose| {
-            let a = p.spin_axis.into_inner();
-            self.rates(p).map(|r| -toe_rate_deg(&a, &r.rack.direction(&a)).to_radians())
-        };
-        // The pose at (travel, r) from `from` (at the same travel): a first-order guess of its λ
-        // by the exact rates, then secant steps (RackSlice::pose_at_travel_from).
-        let at = |from: &Pose, r: Real| -> Option<Pose> {
-            let own;
-            let rates = match rates.filter(|_| std::ptr::eq(from, pose)) {
-                Some(known) => known,
-                None => {
-                    own = self.rates(from)?;
-                    &own
-                }
-            };
-            let guess = from.lambda + rates.rack.lambda * (r - from.rack);
-            self.at_rack(r).ok()?.pose_at_travel_from(travel, guess, rates.travel.lambda).ok()
-        };
-        let limit = |p0: &Pose| {
-            let h = H_ACKERMANN;
-            let d1 = slope(p0)?;
-            let (pp, pm) = (at(p0, h)?, at(p0, -h)?);
-            let d2 = (slope(&pp)? - slope(&pm)?) / (2.0 * h);
+        let heading = |a: &Vector3| -a.x.atan2(a.y);
+        let limit = |a: &Vector3, (rates, curvature): &(PoseRates, RackCurvature)| {
+            let da = rates.rack.direction(a);
+            let d1 = -toe_rate_deg(a, &da).to_radians();
+            let d2 = -toe_curvature_deg(a, &da, &curvature.direction(&rates.rack, a)).to_radians();
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
+        let a = pose.spin_axis.into_inner();
+        let (rates, curvature) = along_rack?;
         if rack.abs() < 1e-9 {
-            return limit(pose);
+            return limit(&a, along_rack?);
         }
-        let p0 = at(pose, 0.0)?;
-        let straight = heading(&p0);
-        let left = heading(pose) - straight;
-        let right = -(heading(&at(&p0, -rack)?) - straight);
+        // The partner poses at (travel, r): λ guessed to second order along the rack from this
+        // pose (exact λ′ and λ″), then secant steps (RackSlice::lambda_at_travel_from); only
+        // their spin axes are needed.
+        let partner = |r: Real| -> Option<(Real, Vector3)> {
+            let dr = r - rack;
+            let guess = pose.lambda + rates.rack.lambda * dr + 0.5 * curvature.lambda * dr * dr;
+            let lambda = self.at_rack(r).ok()?.lambda_at_travel_from(travel, guess, rates.travel.lambda).ok()?;
+            Some((lambda, self.spin_axis_at(lambda, r)?))
+        };
+        let (lambda0, a0) = partner(0.0)?;
+        let straight = heading(&a0);
+        let left = heading(&a) - straight;
+        let right = -(heading(&partner(-rack)?.1) - straight);
         let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
         let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;
         if den.abs() < 1e-12 {
-            return limit(&p0);
+            let p0 = self.pose(lambda0, 0.0).ok()?;
+            return limit(&p0.spin_axis.into_inner(), &self.rates_along_rack(&p0)?);
         }
         Some(100.0 * (inner - outer) / den)
     }
 }
 
-/// The rack step (mm) of Ackermann's second derivative at rack 0.
-const H_ACKERMANN: Real = 1e-2;

@@ -74,14 +74,65 @@ fn cross_matrix_rows(u: &Vector3) -> [[Real; 3]; 3] {
     [[0.0, -u.z, u.y], [u.z, 0.0, -u.x], [-u.y, u.x, 0.0]]
 }
 
+/// The second derivatives of a pose along the rack with the travel held: the acceleration
+/// analysis, the velocity equations differentiated once more along the motion (see
+/// [`Corner::rates_along_rack`]).
+#[derive(Debug, Clone, Copy)]
+pub struct RackCurvature {
+    /// d²λ/drack², rad/mm².
+    pub lambda: Real,
+    /// d²τ/drack², rad/mm².
+    pub tau: Real,
+    /// dω/drack, rad/mm²: the knuckle's angular acceleration along the rack.
+    pub omega: Vector3,
+}
+
+/// d²/dt² of toe = atan2(a_x, a_y), degrees per unit input², from the direction's first and
+/// second rates.
+pub fn toe_curvature_deg(a: &Vector3, da: &Vector3, dda: &Vector3) -> Real {
+    let n = a.y * da.x - a.x * da.y;
+    let d = a.x * a.x + a.y * a.y;
+    let dn = a.y * dda.x - a.x * dda.y;
+    let dd = 2.0 * (a.x * da.x + a.y * da.y);
+    ((dn * d - n * dd) / (d * d)).to_degrees()
+}
+
+/// The five velocity equations of a pose (module docs), factored once for every input.
+struct VelocitySystem {
+    lu: nalgebra::LU<Real, nalgebra::U5, nalgebra::U5>,
+    kd: Point3,
+    /// x̂_D, x̂_U: the pivot axes.
+    x_d: Vector3,
+    x_u: Vector3,
+    t_d: Vector3,
+    t_u: Vector3,
+    /// WCT − KD, WCT − RAT, W − KD.
+    r: Vector3,
+    w: Vector3,
+    wc: Vector3,
+}
+
+impl VelocitySystem {
+    fn solve(&self, b: Vector5<Real>) -> Option<Rates> {
+        let x = self.lu.solve(&b)?;
+        x.iter().all(|v| v.is_finite()).then(|| Rates {
+            lambda: x[0],
+            tau: x[1],
+            omega: Vector3::new(x[2], x[3], x[4]),
+            lower_ball: self.t_d * x[0],
+            kd: self.kd,
+        })
+    }
+}
+
 impl Corner {
-    /// The exact rates of `pose` (see the module docs); `None` where the velocity equations are
-    /// singular (travel or rack does not drive the linkage there: a turning point of the travel).
-    pub fn rates(&self, pose: &Pose) -> Option<PoseRates> {
+    fn velocity_system(&self, pose: &Pose) -> VelocitySystem {
         let (upper, lower) = self.arm_frames();
         let kd = pose.lower_ball;
-        let t_d = lower.axes.column(0).cross(&(kd - lower.origin));
-        let t_u = upper.axes.column(0).cross(&(pose.upper_ball - upper.origin));
+        let x_d: Vector3 = lower.axes.column(0).into_owned();
+        let x_u: Vector3 = upper.axes.column(0).into_owned();
+        let t_d = x_d.cross(&(kd - lower.origin));
+        let t_u = x_u.cross(&(pose.upper_ball - upper.origin));
         let u = pose.upper_ball - kd;
         let r = pose.tie_rod_outer - kd;
         let w = pose.tie_rod_outer - pose.tie_rod_inner;
@@ -106,19 +157,54 @@ impl Corner {
             m[(3, 2 + j)] = rw[j];
             m[(4, 2 + j)] = wz[j];
         }
-        let lu = m.lu();
-        let solve = |b: Vector5<Real>| {
-            let x = lu.solve(&b)?;
-            x.iter().all(|v| v.is_finite()).then(|| Rates {
-                lambda: x[0],
-                tau: x[1],
-                omega: Vector3::new(x[2], x[3], x[4]),
-                lower_ball: t_d * x[0],
-                kd,
-            })
-        };
-        let travel = solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
-        let rack = solve(Vector5::new(0.0, 0.0, 0.0, w.y, 0.0))?;
+        VelocitySystem { lu: m.lu(), kd, x_d, x_u, t_d, t_u, r, w, wc }
+    }
+
+    /// The exact rates of `pose` (see the module docs); `None` where the velocity equations are
+    /// singular (travel or rack does not drive the linkage there: a turning point of the travel).
+    pub fn rates(&self, pose: &Pose) -> Option<PoseRates> {
+        let sys = self.velocity_system(pose);
+        let travel = sys.solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
+        let rack = sys.solve(Vector5::new(0.0, 0.0, 0.0, sys.w.y, 0.0))?;
         Some(PoseRates { travel, rack })
+    }
+
+    /// The rates of `pose` and its second derivatives along the rack (travel held), exact.
+    ///
+    /// Differentiating the velocity equations once more along the motion (rack'' = 0, and the
+    /// travel held, so ẑ·a_W = 0) gives the same matrix acting on (λ'', τ'', ω'), with the terms
+    /// quadratic in the rates on the right: with v_KD = t_D λ', v_KU = t_U τ', t_D' = x̂_D × v_KD,
+    /// t_U' = x̂_U × v_KU and every knuckle vector e turning as e' = ω × e (plus the rack's ŷ for
+    /// WCT − RAT),
+    /// - `t_U τ'' − t_D λ'' + u × ω' = −(t_U' τ' − t_D' λ' + (ω × u) × ω)`,
+    /// - `(w·t_D) λ'' + (r × w)·ω' = −|w'|² − w·(t_D' λ' + ω × (ω × r))`, w' = v_KD + ω × r − ŷ,
+    /// - `(t_D)_z λ'' + (wc × ẑ)·ω' = −ẑ·(t_D' λ' + ω × (ω × wc))`.
+    ///
+    /// A knuckle direction a then has a'' = ω' × a + ω × (ω × a).
+    pub fn rates_along_rack(&self, pose: &Pose) -> Option<(PoseRates, RackCurvature)> {
+        let sys = self.velocity_system(pose);
+        let travel = sys.solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
+        let rack = sys.solve(Vector5::new(0.0, 0.0, 0.0, sys.w.y, 0.0))?;
+        let (dl, dt, om) = (rack.lambda, rack.tau, rack.omega);
+        let v_kd = sys.t_d * dl;
+        let v_ku = sys.t_u * dt;
+        let dt_d = sys.x_d.cross(&v_kd);
+        let dt_u = sys.x_u.cross(&v_ku);
+        let du = v_ku - v_kd;
+        let q = -(dt_u * dt - dt_d * dl + du.cross(&om));
+        let dw = v_kd + om.cross(&sys.r) - Vector3::y();
+        let q3 = -dw.norm_squared() - sys.w.dot(&(dt_d * dl + om.cross(&om.cross(&sys.r))));
+        let q4 = -(dt_d * dl + om.cross(&om.cross(&sys.wc))).z;
+        let x = sys.lu.solve(&Vector5::new(q.x, q.y, q.z, q3, q4))?;
+        let curvature = RackCurvature { lambda: x[0], tau: x[1], omega: Vector3::new(x[2], x[3], x[4]) };
+        (x.iter().all(|v| v.is_finite())).then_some((PoseRates { travel, rack }, curvature))
+    }
+}
+
+impl RackCurvature {
+    /// The second derivative along the rack of a knuckle direction that is `a` in the pose, whose
+    /// rates along the rack are `rates`.
+    pub fn direction(&self, rates: &Rates, a: &Vector3) -> Vector3 {
+        self.omega.cross(a) + rates.omega.cross(&rates.omega.cross(a))
     }
 }

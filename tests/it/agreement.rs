@@ -126,3 +126,62 @@ fn sweep_command_prints_every_column_for_21_poses() {
         }
     }
 }
+
+/// The exact second derivatives along the rack (the acceleration analysis, which gives Ackermann's
+/// rack-0 limit) against the Newton solution: the spin axis's a″ and the steer's δ″ by
+/// Richardson-extrapolated central differences of the reference's poses and of its exact δ′, at
+/// steps small enough that their truncation (O(h⁴)) is far below the tolerance.
+#[test]
+fn second_derivatives_along_the_rack_match_the_newton_solution() {
+    use wishbone::kinematics::velocity::toe_curvature_deg;
+    let mut worst = (0.0f64, String::new());
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let Some(rk) = design.rack else { continue };
+        let r = to_ref(&design);
+        for travel in linspace(-design.travel.droop, design.travel.bump, 5) {
+            for rack in [0.0, rk.max / 2.0, rk.min / 3.0] {
+                let pose = corner.pose_at_travel(travel, rack).unwrap();
+                let (rates, curvature) = corner.rates_along_rack(&pose).unwrap();
+                let a = pose.spin_axis.into_inner();
+                let da = rates.rack.direction(&a);
+                let dda = curvature.direction(&rates.rack, &a);
+                let p0 = reference::solve_pose(&r, travel, rack).unwrap();
+                let at = |h: f64| reference::solve_pose_from(&r, &p0, travel, rack + h).unwrap();
+                // a″ by the second central difference, extrapolated.
+                let second = |h: f64| {
+                    let (p, m) = (at(h), at(-h));
+                    [0, 1, 2].map(|i| (p.spin_axis[i] - 2.0 * p0.spin_axis[i] + m.spin_axis[i]) / (h * h))
+                };
+                let (s1, s2) = (second(0.5), second(0.25));
+                let want_dda = [0, 1, 2].map(|i| (4.0 * s2[i] - s1[i]) / 3.0);
+                let scale = dda.norm().max(1e-9);
+                for i in 0..3 {
+                    let e = (dda[i] - want_dda[i]).abs() / scale;
+                    assert!(e <= 1e-7, "{}: a″[{i}] at travel {travel} rack {rack}: {} vs {} (rel {e:e})", path.display(), dda[i], want_dda[i]);
+                }
+                // δ″ = −toe″ by central differences of the reference's exact δ′, extrapolated.
+                let d1 = |h: f64| {
+                    let (p, m) = (at(h), at(-h));
+                    (reference::steer_rate_rack(&r, &p).unwrap() - reference::steer_rate_rack(&r, &m).unwrap()) / (2.0 * h)
+                };
+                let want = (4.0 * d1(0.25) - d1(0.5)) / 3.0;
+                let ours = -toe_curvature_deg(&a, &da, &dda).to_radians();
+                let e = (ours - want).abs() / want.abs().max(1e-9);
+                assert!(e <= 1e-7, "{}: δ″ at travel {travel} rack {rack}: {ours} vs {want} (rel {e:e})", path.display());
+                if e > worst.0 {
+                    worst = (e, format!("{} δ″ at travel {travel} rack {rack}", path.display()));
+                }
+                // Ackermann's rack-0 limit is built from them: against the reference's own limit
+                // (Richardson on steps of 1 and 0.5 mm, good to about 1e-6 relative).
+                if rack == 0.0 && design.vehicle.is_some() {
+                    let ours = corner.metrics(&pose).ackermann_pct.unwrap();
+                    let theirs = reference::ackermann_pct(&r, travel, 0.0).unwrap();
+                    let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
+                    assert!(e <= 1e-5, "{}: ackermann_pct at travel {travel} rack 0: {ours} vs {theirs} (rel {e:e})", path.display());
+                }
+            }
+        }
+    }
+    eprintln!("worst δ″ error {:e} ({})", worst.0, worst.1);
+}

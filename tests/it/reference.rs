@@ -508,7 +508,7 @@ fn steer_rad(d: &RefDesign, p: &RefPose) -> f64 {
 }
 
 /// d steer / d rack (rad/mm) at a pose.
-fn steer_rate_rack(d: &RefDesign, p: &RefPose) -> Option<f64> {
+pub fn steer_rate_rack(d: &RefDesign, p: &RefPose) -> Option<f64> {
     let tw = twist_rack(d, p)?;
     Some(-toe_rate(p.spin_axis, tw.axis_rate(p.spin_axis)))
 }
