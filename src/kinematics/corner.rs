@@ -70,6 +70,59 @@ struct SliceBounds {
     wz_hi: Real,
     /// W_z at the design λ (NaN where unreachable at this rack).
     wz_design: Real,
+    knots: Knots,
+}
+
+/// Knot intervals of a [`RackSlice`] each side of the design λ: the travel solver's brackets.
+const KNOTS_EACH_SIDE: usize = 16;
+
+/// (λ, W_z) at knots evenly spaced in λ across a slice's monotonic branch, the design λ among them
+/// where it lies inside, with dW_z/dλ there: a travel's root is bracketed between two neighbours,
+/// and Newton starts from the cubic Hermite interpolant of λ(W_z) between them.
+#[derive(Debug, Clone, Copy)]
+struct Knots {
+    n: usize,
+    at: [(Real, Real); 2 * KNOTS_EACH_SIDE + 1],
+    slope: [Real; 2 * KNOTS_EACH_SIDE + 1],
+}
+
+impl Knots {
+    fn new(lo: Real, hi: Real, lambda0: Real, wz: impl Fn(Real) -> Option<(Real, Real)>) -> Knots {
+        let mut k = Knots { n: 0, at: [(Real::NAN, Real::NAN); 2 * KNOTS_EACH_SIDE + 1], slope: [Real::NAN; 2 * KNOTS_EACH_SIDE + 1] };
+        let mut push = |l: Real| {
+            let (z, dz) = wz(l).unwrap_or((Real::NAN, Real::NAN));
+            k.at[k.n] = (l, z);
+            k.slope[k.n] = dz;
+            k.n += 1;
+        };
+        let m = KNOTS_EACH_SIDE as Real;
+        if lo < lambda0 && lambda0 < hi {
+            (0..KNOTS_EACH_SIDE).for_each(|i| push(lo + (lambda0 - lo) * (i as Real / m)));
+            push(lambda0);
+            (1..=KNOTS_EACH_SIDE).for_each(|i| push(if i == KNOTS_EACH_SIDE { hi } else { lambda0 + (hi - lambda0) * (i as Real / m) }));
+        } else {
+            let n = 2.0 * m;
+            (0..=2 * KNOTS_EACH_SIDE).for_each(|i| push(if i == 2 * KNOTS_EACH_SIDE { hi } else { lo + (hi - lo) * (i as Real / n) }));
+        }
+        k
+    }
+
+    fn as_slice(&self) -> &[(Real, Real)] {
+        &self.at[..self.n]
+    }
+
+    /// λ at W_z = `z` between knots i − 1 and i by the cubic Hermite interpolant of the inverse
+    /// λ(W_z) (slopes 1/(dW_z/dλ)); `None` where it is not finite or leaves the bracket (near a
+    /// turning point of W_z, where dλ/dW_z is unbounded).
+    fn guess(&self, i: usize, z: Real) -> Option<Real> {
+        let ((l0, z0), (l1, z1)) = (self.at[i - 1], self.at[i]);
+        let h = z1 - z0;
+        let s = (z - z0) / h;
+        let (m0, m1) = (h / self.slope[i - 1], h / self.slope[i]);
+        let (s2, s3) = (s * s, s * s * s);
+        let l = (2.0 * s3 - 3.0 * s2 + 1.0) * l0 + (s3 - 2.0 * s2 + s) * m0 + (3.0 * s2 - 2.0 * s3) * l1 + (s3 - s2) * m1;
+        (l.is_finite() && l > l0.min(l1) && l < l0.max(l1)).then_some(l)
+    }
 }
 
 /// A memo of slice bounds keyed by the rack's bits; a clone starts empty.
@@ -305,8 +358,12 @@ impl Corner {
     fn try_arms(&self, lambda: Real) -> Option<ArmPose> {
         let kd = self.lower.ball_at(lambda);
         let (a, b, c) = self.tau_coefficients(kd);
-        let tau = trig::solve(a, b, c, self.tau_branch)?;
-        let ku = self.upper.ball_at(tau);
+        // KU from cos τ, sin τ of the half angle (eq. 3.7), without a trigonometric call.
+        let t = trig::solve_half_angle(a, b, c, self.tau_branch)?;
+        let tau = 2.0 * t.atan();
+        let (ct, st) = trig::cos_sin_of_half_angle(t);
+        let lu = self.upper.length;
+        let ku = self.upper.origin + self.upper.axes * Vector3::new(0.0, lu * ct, lu * st);
         let k = UnitVector3::new_normalize(ku - kd);
         let tk = kingpin_axes(&k);
         let ko = kd + k.into_inner() * self.ko_offset;
@@ -359,6 +416,44 @@ impl Corner {
         self.try_arms(lambda)
             .and_then(|a| self.knuckle_motion(&a, rack))
             .map_or(Real::NAN, |(_, _, knuckle)| (knuckle * self.wheel_center0).z)
+    }
+
+    /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit), and dW_z/dλ with the rack
+    /// held, exact: the closed form differentiated along λ (the implicit-function theorem on its
+    /// two constraints). With t_D = x̂_D × (KD − O_D) = dKD/dλ and t_U = x̂_U × (KU − O_U):
+    /// |KU − KD| = d gives τ′ = (u·t_D)/(u·t_U), u = KU − KD; the kingpin k turns at
+    /// k′ = (u′ − k (k·u′))/|u|, u′ = t_U τ′ − t_D, carrying ΣTK (y = unit(k × x̂), x = y × k) and
+    /// KO′ = t_D + s k′; |WCT − RAT| = Lt gives ρ′ = −(w·g)/(r w·e), w = WCT − RAT, with g the
+    /// rate of WCT at ρ held and e = k × radial its rate per unit ρ; then W = KO + ΣTC·W_TC.
+    /// `None` where the closed form has no root.
+    fn wheel_z_slope(&self, lambda: Real, rack: Real) -> Option<(Real, Real)> {
+        let arms = self.try_arms(lambda)?;
+        let (_, radial, knuckle) = self.knuckle_motion(&arms, rack)?;
+        let z = (knuckle * self.wheel_center0).z;
+        let (kd, ku) = (arms.lower_ball, arms.upper_ball);
+        let t_d = self.lower.axes.column(0).cross(&(kd - self.lower.origin));
+        let t_u = self.upper.axes.column(0).cross(&(ku - self.upper.origin));
+        let u = ku - kd;
+        let dtau = u.dot(&t_d) / u.dot(&t_u);
+        let du = t_u * dtau - t_d;
+        let k = arms.kingpin.into_inner();
+        let dk = (du - k * k.dot(&du)) / u.norm();
+        let (xk, yk): (Vector3, Vector3) = (arms.tk.column(0).into_owned(), arms.tk.column(1).into_owned());
+        let m = k.cross(&Vector3::x());
+        let dm = dk.cross(&Vector3::x());
+        let dy = (dm - yk * yk.dot(&dm)) / m.norm();
+        let dx = dy.cross(&k) + yk.cross(&dk);
+        let dko = t_d + dk * self.ko_offset;
+        let (c, s) = (radial.dot(&xk), radial.dot(&yk));
+        let e = k.cross(&radial);
+        let r = self.steer_radius;
+        let w = arms.ko + radial * r - (self.tie_rod_inner + Vector3::new(0.0, rack, 0.0));
+        let turn = dx * c + dy * s;
+        let drho = -w.dot(&(dko + turn * r)) / (r * w.dot(&e));
+        let dradial = turn + e * drho;
+        let wtc = &self.w_tc;
+        let dwz = dko.z + dradial.z * wtc.x + (dk.cross(&radial) + k.cross(&dradial)).z * wtc.y + dk.z * wtc.z;
+        Some((z, dwz))
     }
 
     /// The spin axis at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the
@@ -488,6 +583,7 @@ impl Corner {
             wz_lo: b.wz_lo,
             wz_hi: b.wz_hi,
             wz_design: b.wz_design,
+            knots: b.knots,
         })
     }
 
@@ -582,7 +678,8 @@ impl Corner {
         };
         let (a, b) = (walk(lo), walk(hi));
         let wz_design = self.wheel_z(self.design_pose.lambda, rack);
-        Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b), wz_design })
+        let knots = Knots::new(a, b, self.design_pose.lambda, |l| self.wheel_z_slope(l, rack));
+        Ok(SliceBounds { lambda_lo: a, lambda_hi: b, wz_lo: wz(a), wz_hi: wz(b), wz_design, knots })
     }
 
     /// The pose at wheel travel `travel` (W_z − W_z at design, mm) and `rack`.
@@ -607,6 +704,7 @@ pub struct RackSlice<'a> {
     wz_lo: Real,
     wz_hi: Real,
     wz_design: Real,
+    knots: Knots,
 }
 
 impl RackSlice<'_> {
@@ -683,6 +781,29 @@ impl RackSlice<'_> {
                 Ok(z - target)
             }
         };
+        // The knots bracket the root (the design λ is one, which gives the design pose exactly at
+        // travel 0, rack 0); Newton's method with the exact dW_z/dλ, kept inside the bracket (a
+        // bisection step wherever Newton's would leave it), finishes in two or three steps, and
+        // Brent's method on what is left of the bracket should anything be non-finite on the way.
+        let newton = |l: Real| self.corner.wheel_z_slope(l, self.rack).map(|(z, dz)| (z - target, dz));
+        let knots = self.knots.as_slice();
+        if knots.len() >= 2 && knots.iter().all(|(_, z)| z.is_finite()) {
+            let at = |i: usize| (knots[i].0, knots[i].1 - target);
+            // A knot within rounding of the target is the root (so the travel range's own ends,
+            // W_z − W_z(design) + W_z(design) a rounding off W_z, give the edges themselves).
+            if let Some(&(l, _)) = knots.iter().find(|(_, z)| (*z - target).abs() <= 2.0 * Real::EPSILON * target.abs()) {
+                return Ok(l);
+            }
+            // W_z is monotonic on the slice: the first knot past the target ends the bracket.
+            let s0 = at(0).1.signum();
+            let Some(i) = (1..knots.len()).find(|&i| at(i).1.signum() != s0) else {
+                // Within `slack` of an edge: the nearer end.
+                let (first, last) = (at(0), at(knots.len() - 1));
+                return Ok(if first.1.abs() <= last.1.abs() { first.0 } else { last.0 });
+            };
+            let ((a, fa), (b, fb)) = (at(i - 1), at(i));
+            return super::roots::newton_bracketed(a, b, fa, fb, self.knots.guess(i, target), newton).map_or_else(|(a, b, fa, fb)| super::roots::brent(a, b, fa, fb, f), Ok);
+        }
         // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
         // W_z at the ends and at λ₀ is the slice's, found once.
         let lambda0 = self.corner.design_pose.lambda;
@@ -703,7 +824,7 @@ impl RackSlice<'_> {
         };
         let (a, b) = (w[0].0, w[1].0);
         let (fa, fb) = (w[0].1, w[1].1);
-        super::roots::brent(a, b, fa, fb, f)
+        super::roots::newton_bracketed(a, b, fa, fb, None, newton).map_or_else(|(a, b, fa, fb)| super::roots::brent(a, b, fa, fb, f), Ok)
     }
 }
 
@@ -724,5 +845,33 @@ fn placeholder_pose(design: &Design) -> Pose {
         spin_axis: UnitVector3::new_unchecked(Vector3::y()),
         knuckle: KnuckleMotion::identity(),
         actuation: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    /// dW_z/dλ (rack held) against the velocity analysis, which solves the linkage's five velocity
+    /// equations together instead of chaining the closed form (dλ/dW_z is its travel rate).
+    #[test]
+    fn the_wheel_centre_slope_is_the_velocity_analysis() {
+        for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
+            let (_, corner) = crate::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap();
+            let racks: &[f64] = if corner.axle == crate::design::Axle::Rear { &[0.0] } else { &[-15.0, 0.0, 12.0] };
+            for &rack in racks {
+                let (lo, hi) = corner.lambda_range(rack).unwrap();
+                for i in 1..10 {
+                    let lambda = lo + (hi - lo) * i as f64 / 10.0;
+                    let pose = corner.pose(lambda, rack).unwrap();
+                    let (z, dz) = corner.wheel_z_slope(lambda, rack).unwrap();
+                    assert_eq!(z.to_bits(), pose.wheel_center.z.to_bits(), "{name}: W_z to the bit");
+                    let Some(rates) = corner.rates(&pose) else { continue };
+                    let want = 1.0 / rates.travel.lambda;
+                    let e = (dz - want).abs() / want.abs();
+                    assert!(e <= 1e-9, "{name} rack {rack} λ {lambda}: dW_z/dλ {dz} vs {want} (rel {e:e})");
+                }
+            }
+        }
     }
 }

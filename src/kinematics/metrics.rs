@@ -260,13 +260,13 @@ impl Corner {
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
         let a = pose.spin_axis.into_inner();
-        let (rates, curvature) = along_rack?;
         if rack.abs() < 1e-9 {
             return limit(&a, along_rack?);
         }
         // The partner poses at (travel, r): λ guessed to second order along the rack from this
         // pose (exact λ′ and λ″), then secant steps (RackSlice::lambda_at_travel_from); only
         // their spin axes are needed.
+        let (rates, curvature) = along_rack?;
         let partner = |r: Real| -> Option<(Real, Vector3)> {
             let dr = r - rack;
             let guess = pose.lambda + rates.rack.lambda * dr + 0.5 * curvature.lambda * dr * dr;

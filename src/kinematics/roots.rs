@@ -65,6 +65,51 @@ pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: 
     Ok(b)
 }
 
+/// A root of `f` in [a, b] with f(a) = fa and f(b) = fb of opposite signs, by Newton's method
+/// safeguarded by bisection (Numerical Recipes' rtsafe), `f` giving the value and the derivative.
+/// Starts from `start` (or the secant point of the bracket); stops when a step no longer moves the iterate (to
+/// a few ulps) and returns whichever of the last two has the smaller |f|. `Err` gives back the
+/// bracket reached when `f` stops being finite (or fails to converge), for another method to
+/// finish.
+pub(crate) fn newton_bracketed(
+    mut a: Real,
+    mut b: Real,
+    mut fa: Real,
+    fb: Real,
+    start: Option<Real>,
+    f: impl Fn(Real) -> Option<(Real, Real)>,
+) -> Result<Real, (Real, Real, Real, Real)> {
+    let mut fb = fb;
+    let mut x = start.unwrap_or_else(|| a - fa * (b - a) / (fb - fa));
+    if !(x > a.min(b) && x < a.max(b)) {
+        x = 0.5 * (a + b);
+    }
+    let Some((mut fx, mut dfx)) = f(x).filter(|(v, d)| v.is_finite() && d.is_finite()) else { return Err((a, b, fa, fb)) };
+    for _ in 0..100 {
+        if fx == 0.0 {
+            return Ok(x);
+        }
+        if fx.signum() == fa.signum() {
+            (a, fa) = (x, fx);
+        } else {
+            (b, fb) = (x, fx);
+        }
+        let mut next = x - fx / dfx;
+        if !(next > a.min(b) && next < a.max(b)) {
+            next = 0.5 * (a + b);
+        }
+        if next == x || next == a || next == b {
+            return Ok(x);
+        }
+        let Some((fn_, dfn)) = f(next).filter(|(v, d)| v.is_finite() && d.is_finite()) else { return Err((a, b, fa, fb)) };
+        if (next - x).abs() <= 4.0 * Real::EPSILON * x.abs().max(1.0) {
+            return Ok(if fn_.abs() <= fx.abs() { next } else { x });
+        }
+        (x, fx, dfx) = (next, fn_, dfn);
+    }
+    Err((a, b, fa, fb))
+}
+
 /// The edge of the interval where `ok` holds, going from `start` (where it holds) in direction
 /// `dir` (±1): stepping by `step` at most `limit` far, then bisecting the first failing step to
 /// full precision. Returns the last point where `ok` holds (`start + dir·limit` if it never fails).
@@ -107,6 +152,19 @@ mod tests {
         let e = super::edge(1.0, -1.0, 0.25, 5.0, |x| x >= -0.7);
         assert_eq!(e, -0.7);
         assert_eq!(super::edge(0.0, 1.0, 0.3, 1.0, |_| true), 1.0, "never fails: the limit");
+    }
+
+    #[test]
+    fn newton_finds_a_root_to_full_precision() {
+        let f = |x: f64| Some((x * x - 2.0, 2.0 * x));
+        let r = super::newton_bracketed(0.0, 2.0, -2.0, 2.0, None, f).unwrap();
+        assert!((r - 2f64.sqrt()).abs() <= 2.0 * f64::EPSILON, "{r}");
+        // A Newton step out of the bracket (a flat start) bisects instead.
+        let g = |x: f64| Some((x.powi(3) - 0.001, 3.0 * x * x));
+        let r = super::newton_bracketed(-1.0, 1.0, -1.001, 0.999, Some(0.9), g).unwrap();
+        assert!((r - 0.1).abs() <= 4.0 * f64::EPSILON, "{r}");
+        // Non-finite on the way: the bracket comes back.
+        assert!(super::newton_bracketed(0.0, 2.0, -2.0, 2.0, None, |_| None).is_err());
     }
 
     #[test]
