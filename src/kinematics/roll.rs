@@ -10,8 +10,9 @@
 //! argument, so φ(−s) = −φ(s) bit for bit). A point with φ < 0 is solved at (−φ, −rack) and its
 //! sides swapped, so that φ ↦ −φ swaps left and right exactly.
 //!
-//! The d/dφ coefficients are (dq/ds)/(dφ/ds) by fourth-order central differences in s (one-sided
-//! second order at the edge of the reachable range).
+//! The d/dφ coefficients are (dq/ds)/(dφ/ds), exact from the corner's travel rates (by
+//! fourth-order central differences in s, one-sided second order at the edge of the reachable
+//! range, only where the travel does not drive a side).
 
 use super::corner::{Corner, Pose, PoseError, RackSlice};
 use super::metrics::{ground, toe_deg};
@@ -234,7 +235,10 @@ impl RollSlice<'_> {
         let (camber_l, camber_r, steer) = x.angles();
         let n = Vector3::new(0.0, x.roll.sin(), x.roll.cos());
         let roll_center = self.roll_center(&x);
-        let (dl, dr, ds) = self.coefficients(s)?;
+        let (dl, dr, ds) = match self.exact_coefficients(&x) {
+            Some(c) => c,
+            None => self.coefficients(s)?,
+        };
         Ok(RollPoint {
             roll_deg,
             rack_mm: self.rack,
@@ -274,7 +278,49 @@ impl RollSlice<'_> {
         Some(((bl * vr.z - vl.z * br) / det, (vl.y * br - vr.y * bl) / det))
     }
 
-    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at s.
+    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at the two sides `x`, exact: the
+    /// ratio of their rates along s to φ's, from the corner's exact travel rates
+    /// (src/kinematics/velocity.rs) — the left corner moves at −1 mm of travel per mm of s, the
+    /// right at +1. The contact point C = W − R·unit(ẑ − a a_z) moves at v_W − R·(g′ − ĝ(ĝ·g′))/|g|,
+    /// g = ẑ − a a_z, g′ = −(a′ a_z + a a′_z); φ = atan2(Δz, Δy) then turns at
+    /// (Δy Δz′ − Δz Δy′)/(Δy² + Δz²); a ground camber −asin(a·n), n = (0, sin φ, cos φ), at
+    /// −(a′·n + a·n′)/√(1 − (a·n)²). `None` where the travel does not drive a side (a turning point
+    /// of its travel: the differences of [`RollSlice::coefficients`] are used there).
+    fn exact_coefficients(&self, x: &Sides) -> Option<(Real, Real, Real)> {
+        let radius = self.corner.radius;
+        // (C, dC/ds, a, da/ds) of one wheel, unmirrored, for travel moving at `dir` per unit s.
+        let side = |p: &Pose, dir: Real| {
+            let r = self.corner.rates(p)?.travel;
+            let a = p.spin_axis.into_inner();
+            let da = r.direction(&a) * dir;
+            let g = Vector3::z() - a * a.z;
+            let gn = g.norm();
+            let gu = g / gn;
+            let dg = -(da * a.z + a * da.z);
+            let dc = r.point(p.wheel_center) * dir - (dg - gu * gu.dot(&dg)) * (radius / gn);
+            Some((dc, a, da))
+        };
+        let (dcl, al, dal) = side(&x.left, -1.0)?;
+        let (dcr_u, ar_u, dar_u) = side(&x.right_unmirrored, 1.0)?;
+        let dcr = mirror_y_vec(dcr_u);
+        let (ar, dar) = (mirror_y_vec(ar_u), mirror_y_vec(dar_u));
+        let (cl, cr) = (x.contact_left, x.contact_right);
+        let (dz, dy) = (cr.z - cl.z, cl.y - cr.y);
+        let (ddz, ddy) = (dcr.z - dcl.z, dcl.y - dcr.y);
+        let dphi = (dy * ddz - dz * ddy) / (dy * dy + dz * dz);
+        let n = Vector3::new(0.0, x.roll.sin(), x.roll.cos());
+        let dn = Vector3::new(0.0, x.roll.cos(), -x.roll.sin()) * dphi;
+        let camber_rate = |a: &Vector3, da: &Vector3| {
+            let an = a.dot(&n);
+            -(da.dot(&n) + a.dot(&dn)) / (1.0 - an * an).sqrt()
+        };
+        let toe_rate = |a: &Vector3, da: &Vector3| (a.y * da.x - a.x * da.y) / (a.x * a.x + a.y * a.y);
+        let steer = 0.5 * (toe_rate(&ar_u, &dar_u) - toe_rate(&al, &dal));
+        let c = (camber_rate(&al, &dal) / dphi, camber_rate(&ar, &dar) / dphi, steer / dphi);
+        (c.0.is_finite() && c.1.is_finite() && c.2.is_finite()).then_some(c)
+    }
+
+    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at s, by differences in s.
     ///
     /// The central stencil sums differences q(s + oh) − q(s − oh): at the self-mirrored point
     /// (s = 0, rack 0) the left coefficient is then exactly minus the right one.

@@ -389,3 +389,31 @@ fn every_committed_report_has_the_roll_section() {
         }
     }
 }
+
+/// The d/dφ coefficients are exact (the corners' travel rates): against the reference's
+/// Richardson-extrapolated differences in φ they agree far inside SPEC §3's 1e-4, to 1e-7 relative.
+#[test]
+fn roll_coefficients_are_exact() {
+    let mut worst = (0.0f64, String::new());
+    for path in bundled_designs() {
+        let (design, corner) = load(&path);
+        let r = to_ref(&design);
+        let racks = if design.rack.is_some() { vec![0.0, 7.0] } else { vec![0.0] };
+        for rack in racks {
+            for roll in [-2.0, 0.0, 0.7, 2.6] {
+                let p = corner.roll_point(roll, rack).unwrap();
+                let q = roll_quantities(&r, roll, rack).unwrap();
+                let ours = RollSweep { rows: vec![p] };
+                for name in ["roll_camber_left_deg_per_deg", "roll_camber_right_deg_per_deg", "roll_steer_deg_per_deg"] {
+                    let (a, b) = (ours.values(name).unwrap()[0].unwrap(), q[name].unwrap());
+                    let e = (a - b).abs() / b.abs().max(1e-3);
+                    assert!(e <= 1e-7, "{}: {name} at roll {roll} rack {rack}: {a} vs reference {b} (rel {e:e})", path.display());
+                    if e > worst.0 {
+                        worst = (e, format!("{} {name} at roll {roll} rack {rack}", path.display()));
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("worst d/dφ error {:e} ({})", worst.0, worst.1);
+}
