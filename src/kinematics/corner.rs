@@ -753,7 +753,8 @@ impl RackSlice<'_> {
         self.lambda_at_travel(travel)
     }
 
-    /// The pose at `travel`: λ solved by Brent's method on the closed form, to full precision.
+    /// The pose at `travel`: λ solved on the closed form to full precision (Newton's method with the
+    /// exact dW_z/dλ between the slice's knots; Brent's method as the fallback).
     pub fn pose_at_travel(&self, travel: Real) -> Result<Pose, PoseError> {
         let lambda = self.lambda_at_travel(travel)?;
         self.corner.pose(lambda, self.rack)
