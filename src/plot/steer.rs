@@ -89,7 +89,7 @@ fn steer_series(input: &PlotInput, chart: Chart) -> Result<Vec<Series>, PlotErro
         let left = travel::points(&st.left, "rack_mm", "steer_deg");
         let name = |side: &str| if several { format!("{side} — {}", s.label()) } else { side.to_string() };
         out.push(Series { label: name("left wheel"), design_point: travel::at_zero(&left), points: left, color, dashed: false });
-        let right: Vec<(f64, f64)> = st.right.clone();
+        let right: Vec<(f64, f64)> = travel::unwrap_angles(st.right.clone());
         out.push(Series {
             label: name("right wheel (mirrored)"),
             design_point: travel::at_zero(&right),

@@ -57,10 +57,31 @@ fn spec(chart: Chart) -> Spec {
     }
 }
 
-/// (x, y) points of `column` against `x_column` over a sweep, dropping poses where it is undefined.
+/// (x, y) points of `column` against `x_column` over a sweep, dropping poses where it is undefined;
+/// an angle continuous with the design ([`unwrap_angles`]).
 pub(super) fn points(sweep: &Sweep, x_column: &str, column: &str) -> Vec<(f64, f64)> {
     let (xc, yc) = (columns::by_name(x_column).expect("known column"), columns::by_name(column).expect("known column"));
-    sweep.rows.iter().filter_map(|m| Some((xc.value(m)?, yc.value(m)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect()
+    let pts: Vec<(f64, f64)> =
+        sweep.rows.iter().filter_map(|m| Some((xc.value(m)?, yc.value(m)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+    if yc.kind == columns::Kind::Angle {
+        unwrap_angles(pts)
+    } else {
+        pts
+    }
+}
+
+/// Angles (deg) shown continuous with the design, as the tables show them (issue 12: ρ runs
+/// through ±180° over the rack on some designs, and a chart of it jumped by 360°): each value by
+/// whole turns to within 180° of the value at the design position (x = 0; the first point when the
+/// sweep misses it). A value already within 180° keeps every bit.
+pub(super) fn unwrap_angles(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    let Some(d) = at_zero(&pts).or(pts.first().copied()).map(|p| p.1) else { return pts };
+    for p in &mut pts {
+        if (p.1 - d).abs() > 180.0 {
+            p.1 -= 360.0 * ((p.1 - d) / 360.0).round();
+        }
+    }
+    pts
 }
 
 /// The value at the design position (x = 0), when the sweep passes through it.
@@ -133,4 +154,21 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
         series,
         zero_lines: true,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_are_continuous_with_the_design() {
+        // ρ near −180° at design, wrapping to +179° at one end of the rack.
+        let pts = vec![(-30.0, 179.0), (-10.0, -179.9), (0.0, -179.5), (30.0, -170.25)];
+        let u = unwrap_angles(pts.clone());
+        assert_eq!(u[0], (-30.0, 179.0 - 360.0));
+        assert_eq!(&u[1..], &pts[1..], "values within 180° of the design keep every bit");
+        // Several turns away still comes back; no design point: the first point anchors.
+        assert_eq!(unwrap_angles(vec![(5.0, 10.0), (6.0, 10.0 + 720.5)]), vec![(5.0, 10.0), (6.0, 10.5)]);
+        assert!(unwrap_angles(Vec::new()).is_empty());
+    }
 }
