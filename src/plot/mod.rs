@@ -372,11 +372,11 @@ fn check_size((w, h): (u32, u32)) -> Result<(), PlotError> {
 fn paint<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     fig: &Figure,
-    size: (u32, u32),
+    sizes: style::Sizes,
     supersample: u32,
     bitmap: bool,
 ) -> lines::DrawResult<(), DB> {
-    let sz = style::Sizes::for_chart(size.0, size.1).scaled(supersample);
+    let sz = sizes.scaled(supersample);
     match fig {
         Figure::Lines(c) => lines::draw(root, c, &sz)?,
         Figure::Heat(h) => surface::draw(root, h, &sz, bitmap)?,
@@ -391,6 +391,12 @@ const SUPERSAMPLE: u32 = 2;
 
 /// Draws a figure into an RGB image of `size` px.
 pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError> {
+    render_rgb_with(fig, size, style::Sizes::for_chart(size.0, size.1))
+}
+
+/// Draws a figure into an RGB image of `size` px with the type and line sizes `sizes` (the
+/// report's charts: drawn at the size the page shows them, with type sized for that slot).
+pub fn render_rgb_with(fig: &Figure, size: (u32, u32), sizes: style::Sizes) -> Result<RgbImage, PlotError> {
     check_size(size)?;
     style::ensure_font();
     let (w, h) = size;
@@ -399,7 +405,7 @@ pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError>
     let mut buf = vec![255u8; bw as usize * bh as usize * 3];
     {
         let root = text::GlyphText(BitMapBackend::with_buffer(&mut buf, (bw, bh))).into_drawing_area();
-        paint(&root, fig, size, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+        paint(&root, fig, sizes, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
     let mut out = vec![0u8; w as usize * h as usize * 3];
     let n = (k * k) as u32;
@@ -427,7 +433,8 @@ pub fn render_svg(fig: &Figure, size: (u32, u32)) -> Result<String, PlotError> {
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, size).into_drawing_area();
-        paint(&root, fig, size, 1, false).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+        paint(&root, fig, style::Sizes::for_chart(size.0, size.1), 1, false)
+            .map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
     }
     Ok(s)
 }

@@ -25,6 +25,11 @@ fn shade(v: Option<Real>) -> RGBColor {
 /// The heat map as an RGB image of `size` px. `labels` are the quantities' short names, in the
 /// order of `rows`' quantities.
 pub fn heat_map(rows: &[Sensitivity], size: (u32, u32)) -> Result<RgbImage, PlotError> {
+    heat_map_with(rows, size, Sizes::for_chart(size.0, size.1))
+}
+
+/// [`heat_map`] with the type sizes `s` (the report's: sized for the slot the page shows it in).
+pub fn heat_map_with(rows: &[Sensitivity], size: (u32, u32), s: Sizes) -> Result<RgbImage, PlotError> {
     style::ensure_font();
     let err = |e: &dyn std::fmt::Display| PlotError::Draw { chart: "what-moves-what", message: e.to_string() };
     let mut quantities: Vec<&'static str> = Vec::new();
@@ -46,19 +51,17 @@ pub fn heat_map(rows: &[Sensitivity], size: (u32, u32)) -> Result<RgbImage, Plot
         .map(|q| rows.iter().filter(|r| r.quantity.name == *q).filter_map(|r| r.per_mm).map(Real::abs).fold(0.0, Real::max))
         .collect();
     let (w, h) = size;
-    let s = Sizes::for_chart(w, h);
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        // Glyphs placed as the font says (plotters' own text drops the side bearings: "lo wer").
+        let root = super::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         root.fill(&style::BACKGROUND).map_err(|e| err(&e))?;
         let font = |px: f64| (style::FAMILY, px).into_font().color(&style::TEXT);
         let title_h = (s.title * 2.4) as i32;
-        root.draw(&Text::new(
-            "What moves what: |d quantity / d coordinate|, each column scaled to its largest",
-            (12, 10),
-            font(s.title * 0.8),
-        ))
-        .map_err(|e| err(&e))?;
+        // Two lines, so the title fits the page's 520 px slot.
+        root.draw(&Text::new("What moves what: |d quantity / d coordinate|", (12, 8), font(s.title * 0.8))).map_err(|e| err(&e))?;
+        let second = font(s.subtitle).color(&style::SUBTLE_TEXT);
+        root.draw(&Text::new("each column scaled to its largest", (12, 10 + (s.title * 0.95) as i32), second)).map_err(|e| err(&e))?;
         let left = (s.tick * 11.0) as i32;
         let top = title_h + (s.tick * 9.0) as i32;
         let (cw, ch) =

@@ -365,8 +365,9 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                         caption: info.description.to_string(),
                         file: format!("charts/{}.png", info.name),
                         src: data_uri(&c.png),
-                        width: w / 2,
-                        height: h / 2,
+                        // Shown at the size it was drawn (CHART_SIZE).
+                        width: w,
+                        height: h,
                     }
                 })
                 .collect(),
@@ -426,8 +427,8 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 caption: "|d quantity / d coordinate| for every coordinate of every point, each column scaled to its largest".into(),
                 file: super::sensitivity::CHART_FILE.into(),
                 src: data_uri(input.levers.1),
-                width: w / 2,
-                height: h / 2,
+                width: w,
+                height: h,
             }
         },
     };

@@ -49,9 +49,17 @@ use std::sync::Arc;
 /// The wishbone version written into every report.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// Chart size on the page, px: shown at half size (520 CSS px), so 2 device px per CSS px; the
-/// plot style scales its fonts with the size, so the chart reads as the 800 × 560 default.
-pub const CHART_SIZE: (u32, u32) = (1040, 728);
+/// Chart size on the page, px: the size it is shown at (520 CSS px wide, one pixel a CSS px), so
+/// the page carries no pixels it throws away (issue 13: a quarter of the bytes of the 2× chart).
+pub const CHART_SIZE: (u32, u32) = (520, 364);
+
+/// The type of the page's charts, px (ab_glyph's scale: ascent to descent, about 1.16 em), sized
+/// for the 520 px slot rather than scaled down with the chart (issue 12: the 2× chart shown at half
+/// size had its tick labels at 10 px, 7 px digits): about the 800 × 560 default's type, so tick
+/// labels read at 12–13 CSS px, as the page's small print.
+pub fn chart_sizes() -> plot::style::Sizes {
+    plot::style::Sizes { title: 20.0, subtitle: 14.0, axis_desc: 15.0, tick: 15.0, legend: 14.0, line: 2, marker: 5, px: 1 }
+}
 
 /// What to report on.
 #[derive(Debug, Clone)]
@@ -358,6 +366,17 @@ impl Report {
     }
 }
 
+/// A chart's PNG: [`palette::encode_quantized`] (a chart of more than 256 colours drawn in its
+/// 256 commonest, greys first), else [`encode_png`]. Charts only: tried on the 3D views and the
+/// sheet, it drew the views' rarer shades (the colour ramp's yellows, the red axis arrow) as
+/// greys and browns.
+pub fn encode_chart_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
+    match palette::encode_quantized(img) {
+        Some(png) => Ok(png),
+        None => encode_png(img),
+    }
+}
+
 /// PNG bytes of an RGB image, no metadata. Adaptive filtering at the default deflate level:
 /// measured on fsae-front, the best level saved 2 % of the bytes and cost 0.75 s of the 3 s budget.
 ///
@@ -432,53 +451,57 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let input = PlotInput { main: main_subject, baseline: base_subject };
     let sheet_charts: Vec<Chart> = SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(6).collect();
 
-    // The views (one device, frame after frame) on one thread while the charts draw on the rest.
-    let (views, charts) = rayon::join(
-        || -> Result<(Views, Option<image::RgbImage>, Vec<Animation>), ReportError> {
-            let Some(r) = &renderer else {
-                return Ok((Views::Skipped("the report was made with --no-3d".into()), None, Vec::new()));
-            };
-            progress.step("3D views");
-            let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
-            let sheet_iso = r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?;
-            progress.advance();
-            let encoded = imgs
-                .into_par_iter()
-                .map(|v| {
-                    let png = encode_png(&to_rgb(&v.image))?;
-                    Ok((v, png))
-                })
-                .collect::<Result<Vec<_>, ReportError>>()?;
-            let anims = animations(r.renderer(), &main_design, &main_corner)?;
-            Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso)), anims))
-        },
-        || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
-            progress.step("charts");
-            let page = charts_wanted
-                .par_iter()
-                .map(|&(group, chart)| {
-                    let fig = plot::figure(chart, &input)?;
-                    let img = plot::render_rgb(&fig, CHART_SIZE)?;
-                    let png = match palette::encode_quantized(&img) {
-                        Some(png) => png,
-                        None => encode_png(&img)?,
+    // The views (one device, frame after frame) on one thread while the charts draw on the rest,
+    // and What moves what (SPEC §7: some hundreds of re-solved designs, the report's largest cost)
+    // beside them, so no core waits for another stage.
+    let ((views, charts), sens_rows) = rayon::join(
+        || {
+            rayon::join(
+                || -> Result<(Views, Option<image::RgbImage>, Vec<Animation>), ReportError> {
+                    let Some(r) = &renderer else {
+                        return Ok((Views::Skipped("the report was made with --no-3d".into()), None, Vec::new()));
                     };
+                    progress.step("3D views");
+                    let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
+                    let sheet_iso = r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?;
                     progress.advance();
-                    Ok(ChartImage { chart, group, png })
-                })
-                .collect::<Result<Vec<_>, ReportError>>()?;
-            let small = sheet_charts
-                .par_iter()
-                .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
-                .collect::<Result<Vec<_>, ReportError>>()?;
-            Ok((page, small))
+                    let encoded = imgs
+                        .into_par_iter()
+                        .map(|v| {
+                            let png = encode_png(&to_rgb(&v.image))?;
+                            Ok((v, png))
+                        })
+                        .collect::<Result<Vec<_>, ReportError>>()?;
+                    let anims = animations(r.renderer(), &main_design, &main_corner)?;
+                    Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso)), anims))
+                },
+                || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
+                    progress.step("charts");
+                    let page = charts_wanted
+                        .par_iter()
+                        .map(|&(group, chart)| {
+                            let fig = plot::figure(chart, &input)?;
+                            let img = plot::render_rgb_with(&fig, CHART_SIZE, chart_sizes())?;
+                            let png = encode_chart_png(&img)?;
+                            progress.advance();
+                            Ok(ChartImage { chart, group, png })
+                        })
+                        .collect::<Result<Vec<_>, ReportError>>()?;
+                    let small = sheet_charts
+                        .par_iter()
+                        .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
+                        .collect::<Result<Vec<_>, ReportError>>()?;
+                    Ok((page, small))
+                },
+            )
         },
+        || crate::kinematics::sensitivity::sensitivities(&main_design),
     );
     let (views, sheet_iso, anims) = views?;
     let (charts, sheet_chart_images) = charts?;
 
     progress.step("sheet");
-    let sheet_img = sheet::compose(&main, base_analysis.as_ref(), sheet_iso.as_ref(), &sheet_chart_images);
+    let sheet_img = sheet::compose(&main, base_analysis.as_ref(), sheet_iso.as_ref(), &sheet_chart_images)?;
     let sheet_png = encode_png(&sheet_img)?;
     progress.advance();
 
@@ -492,9 +515,12 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let skipped_charts: Vec<(Chart, String)> =
         Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
     // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map.
-    let sens_rows = crate::kinematics::sensitivity::sensitivities(&main_design);
     let levers = sensitivity::levers(&sens_rows);
-    let sens_png = encode_png(&plot::sensitivity::heat_map(&sens_rows, sensitivity::CHART_SIZE)?)?;
+    let sens_png = encode_png(&plot::sensitivity::heat_map_with(
+        &sens_rows,
+        sensitivity::chart_size(sens_coordinates(&sens_rows)),
+        sensitivity::chart_sizes(),
+    )?)?;
     let page = html::render(&html::PageInput {
         main: &main,
         baseline: base_analysis.as_ref(),
@@ -530,6 +556,14 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
     files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: sens_png });
     Ok(Report { main, baseline: base_analysis, files })
+}
+
+/// How many coordinates (rows of the heat map) the sensitivities cover.
+fn sens_coordinates(rows: &[crate::kinematics::sensitivity::Sensitivity]) -> usize {
+    let mut keys: Vec<String> = rows.iter().map(|r| r.coordinate.label()).collect();
+    keys.sort();
+    keys.dedup();
+    keys.len()
 }
 
 fn view_error(e: views::ViewError) -> ReportError {

@@ -50,10 +50,17 @@ pub fn encode(img: &RgbImage) -> Option<Vec<u8>> {
     Some(out)
 }
 
-/// A palette PNG of a chart with at most 256 colours: its 256 most frequent colours kept (the inks,
-/// the paper and the commonest antialiasing blends), every other colour — a rare edge blend — drawn
-/// as its nearest kept colour (squared RGB distance; ties to the more frequent). Deterministic: the
-/// palette is ordered by count, then by colour.
+/// How many palette entries [`encode_quantized`] keeps for greys (r = g = b) before any other
+/// colour: the text and its antialiasing on white are greys, and on a heat map at the size the
+/// page shows it they are rarer than the colour ramp's shades, which took every entry and drew
+/// the tick labels green.
+pub const GREYS: usize = 64;
+
+/// A palette PNG of a picture with at most 256 colours: the [`GREYS`] most frequent greys and then
+/// the most frequent other colours kept (the inks, the paper and the commonest antialiasing
+/// blends), every other colour — a rare edge blend, a fine step of a shade — drawn as its nearest
+/// kept colour (squared RGB distance; ties to the more frequent). Deterministic: the palette is
+/// ordered by count, then by colour.
 pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     if let Some(png) = encode(img) {
         return Some(png);
@@ -79,13 +86,18 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     let mut last: Option<([u8; 3], [u8; 3])> = None;
     let mut by_count: Vec<([u8; 3], u32)> = counts.into_iter().collect();
     by_count.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
-    let kept: Vec<[u8; 3]> = by_count.iter().take(256).map(|c| c.0).collect();
+    let grey = |c: &[u8; 3]| c[0] == c[1] && c[1] == c[2];
+    let greys: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(grey).take(GREYS).collect();
+    let others = by_count.iter().map(|c| c.0).filter(|c| !greys.contains(c)).take(256 - greys.len());
+    let kept_set: std::collections::HashSet<[u8; 3]> = greys.iter().copied().chain(others).collect();
+    // In count order, so `min_by_key` below breaks ties to the more frequent.
+    let kept: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(|c| kept_set.contains(c)).collect();
     let nearest = |c: [u8; 3]| -> [u8; 3] {
         let d = |k: &[u8; 3]| (0..3).map(|i| (c[i] as i32 - k[i] as i32).pow(2)).sum::<i32>();
         // `min_by_key` keeps the first of equals: the more frequent colour.
         *kept.iter().min_by_key(|k| d(k)).expect("a colour")
     };
-    let map: HashMap<[u8; 3], [u8; 3]> = by_count.iter().skip(256).map(|&(c, _)| (c, nearest(c))).collect();
+    let map: HashMap<[u8; 3], [u8; 3]> = by_count.iter().filter(|(c, _)| !kept_set.contains(c)).map(|&(c, _)| (c, nearest(c))).collect();
     for px in out.chunks_exact_mut(3) {
         let rgb = [px[0], px[1], px[2]];
         let k = match last {
@@ -124,6 +136,21 @@ mod tests {
             if kept.contains(&b.0) {
                 assert_eq!(a, b, "a kept colour stays");
             }
+        }
+    }
+
+    /// Rare greys (text on a colour ramp) keep their shade rather than turning into the ramp's.
+    #[test]
+    fn greys_are_kept_before_commoner_colours() {
+        // 4096 shades of green, 4 pixels each, and 32 greys of 1 pixel each.
+        let img = RgbImage::from_fn(128, 129, |x, y| match (x, y) {
+            (x, 128) if x < 32 => image::Rgb([(x * 8) as u8; 3]),
+            (_, 128) => image::Rgb([0, 100, 30]),
+            _ => image::Rgb([(x / 2 * 4) as u8, 100 + (y / 2) as u8, 30]),
+        });
+        let q = image::load_from_memory(&encode_quantized(&img).unwrap()).unwrap().to_rgb8();
+        for x in 0..32 {
+            assert_eq!(q.get_pixel(x, 128), img.get_pixel(x, 128), "grey {x}");
         }
     }
 }

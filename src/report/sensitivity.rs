@@ -7,8 +7,17 @@ use crate::math::Real;
 
 /// The chart's file in the report folder.
 pub const CHART_FILE: &str = "charts/what-moves-what.png";
-/// The chart's size, px (shown at half size, as the other charts).
-pub const CHART_SIZE: (u32, u32) = (1040, 1400);
+/// The chart's size, px, for `coordinates` rows: shown at this size, as the other charts; 520 px
+/// wide and 18 px a row (so the row labels read at 11.5 px) below 200 px of title and heads.
+pub fn chart_size(coordinates: usize) -> (u32, u32) {
+    (520, 200 + 18 * coordinates.max(1) as u32)
+}
+
+/// The chart's type: 11.5 px row labels (18 px rows), 12 px column heads, a 16 px title (issue
+/// 12: the 2× chart shown at half size read at 7 px).
+pub fn chart_sizes() -> crate::plot::style::Sizes {
+    crate::plot::style::Sizes { tick: 16.0, title: 20.0, ..super::chart_sizes() }
+}
 
 /// One quantity's strongest levers.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

@@ -3,7 +3,7 @@
 //! six charts. Text is drawn with plotters in the charts' embedded font, so the sheet has the same
 //! pixels on every machine; the pictures are pasted in after.
 
-use super::{fixed, range_text, scope_text, Analysis, KEY_METRICS, VERSION};
+use super::{fixed, range_text, scope_text, Analysis, ReportError, KEY_METRICS, VERSION};
 use crate::plot::style;
 use image::RgbImage;
 use plotters::prelude::*;
@@ -27,14 +27,23 @@ const STRIPE: RGBColor = RGBColor(244, 245, 247);
 
 type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
 
-fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) {
-    // Drawing into a memory buffer does not fail; a glyph the font lacks is skipped.
-    let style = TextStyle::from((style::FAMILY, size).into_font()).color(&color).pos(Pos::new(h, VPos::Top));
-    let _ = root.draw_text(s, &style, (x, y));
+/// A drawing error of the sheet, as text (the backend's error types differ by backend).
+type Drawn = Result<(), String>;
+
+fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
+    text_in(root, style::FAMILY, s, x, y, size, color, h)
 }
 
-fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) {
-    let _ = root.draw(&Rectangle::new([(x0, y0), (x1, y1)], color.filled()));
+/// [`text`] in the font `family` (a family plotters does not know is an error, not a blank).
+#[allow(clippy::too_many_arguments)]
+fn text_in(root: &Area, family: &str, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
+    // A glyph the font lacks is skipped; anything else that fails is reported, never swallowed.
+    let style = TextStyle::from((family, size).into_font()).color(&color).pos(Pos::new(h, VPos::Top));
+    root.draw_text(s, &style, (x, y)).map_err(|e| format!("text {s:?}: {e}"))
+}
+
+fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) -> Drawn {
+    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], color.filled())).map_err(|e| format!("a rectangle: {e}"))
 }
 
 /// Shortens `s` to `max` characters with an ellipsis.
@@ -49,28 +58,30 @@ fn clip(s: &str, max: usize) -> String {
 }
 
 /// Composes the sheet from the analysis, the iso view (`None`: renders were skipped) and up to six
-/// charts of [`CHART_SIZE`].
-pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbImage>, charts: &[RgbImage]) -> RgbImage {
+/// charts of [`CHART_SIZE`]. A failure to draw (text the font cannot lay out, say) is an error,
+/// not a sheet with a blank where the text was.
+pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbImage>, charts: &[RgbImage]) -> Result<RgbImage, ReportError> {
     style::ensure_font();
     let (w, h) = SIZE;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     let right = w as i32 - MARGIN;
     let row2 = MARGIN + TITLE_H + GAP;
     let charts_top = row2 + ISO_SIZE.1 as i32 + GAP;
-    {
+    let drawn = (|| -> Drawn {
         let root = crate::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
-        title_block(&root, main, baseline, right);
+        title_block(&root, main, baseline, right)?;
         if iso.is_none() {
-            rect(&root, MARGIN, row2, MARGIN + ISO_SIZE.0 as i32, row2 + ISO_SIZE.1 as i32, STRIPE);
+            rect(&root, MARGIN, row2, MARGIN + ISO_SIZE.0 as i32, row2 + ISO_SIZE.1 as i32, STRIPE)?;
             let cx = MARGIN + ISO_SIZE.0 as i32 / 2;
-            text(&root, "3D views not rendered", cx, row2 + 190, 18.0, style::SUBTLE_TEXT, HPos::Center);
-            text(&root, "(report made with --no-3d)", cx, row2 + 216, 14.0, style::SUBTLE_TEXT, HPos::Center);
+            text(&root, "3D views not rendered", cx, row2 + 190, 18.0, style::SUBTLE_TEXT, HPos::Center)?;
+            text(&root, "(report made with --no-3d)", cx, row2 + 216, 14.0, style::SUBTLE_TEXT, HPos::Center)?;
         }
         let x = MARGIN + ISO_SIZE.0 as i32 + 24;
-        let y = targets_table(&root, main, x, row2, right);
-        metrics_table(&root, main, baseline, x, y + 10, right);
-        let _ = root.present();
-    }
+        let y = targets_table(&root, main, x, row2, right)?;
+        metrics_table(&root, main, baseline, x, y + 10, right)?;
+        root.present().map_err(|e| e.to_string())
+    })();
+    drawn.map_err(|message| ReportError::Encode { what: "report.png".into(), message: format!("drawing the sheet: {message}") })?;
     let mut img = RgbImage::from_raw(w, h, buf).expect("buffer sized w × h × 3");
     if let Some(iso) = iso {
         image::imageops::replace(&mut img, iso, MARGIN as i64, row2 as i64);
@@ -82,10 +93,10 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
         let y = charts_top as i64 + row * (CHART_SIZE.1 as i64 + 8);
         image::imageops::replace(&mut img, c, x, y);
     }
-    img
+    Ok(img)
 }
 
-fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right: i32) {
+fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right: i32) -> Drawn {
     let id = &main.identity;
     let (met, total) = (main.targets_met(), main.targets.len());
     let (verdict, color) = match total {
@@ -95,27 +106,27 @@ fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right:
     };
     // The verdict box, top right.
     let bw = 300;
-    rect(root, right - bw, MARGIN, right, MARGIN + 50, color);
-    text(root, &verdict, right - bw / 2, MARGIN + 13, 22.0, RGBColor(255, 255, 255), HPos::Center);
+    rect(root, right - bw, MARGIN, right, MARGIN + 50, color)?;
+    text(root, &verdict, right - bw / 2, MARGIN + 13, 22.0, RGBColor(255, 255, 255), HPos::Center)?;
 
-    text(root, &clip(&id.name, 44), MARGIN, MARGIN - 2, 32.0, style::TEXT, HPos::Left);
+    text(root, &clip(&id.name, 44), MARGIN, MARGIN - 2, 32.0, style::TEXT, HPos::Left)?;
     let line = format!("{}  ·  {} axle  ·  wishbone {VERSION}", id.file, id.axle.as_str());
-    text(root, &clip(&line, 96), MARGIN, MARGIN + 42, 15.0, style::SUBTLE_TEXT, HPos::Left);
-    text(root, &format!("sha256 {}", id.sha256), MARGIN, MARGIN + 62, 13.0, style::SUBTLE_TEXT, HPos::Left);
+    text(root, &clip(&line, 96), MARGIN, MARGIN + 42, 15.0, style::SUBTLE_TEXT, HPos::Left)?;
+    text(root, &format!("sha256 {}", id.sha256), MARGIN, MARGIN + 62, 13.0, style::SUBTLE_TEXT, HPos::Left)?;
     if let Some(b) = baseline {
         let line = format!("baseline: {} ({}, sha256 {}…)", b.identity.name, b.identity.file, &b.identity.sha256[..12]);
-        text(root, &clip(&line, 110), MARGIN, MARGIN + 81, 13.0, style::BASELINE, HPos::Left);
+        text(root, &clip(&line, 110), MARGIN, MARGIN + 81, 13.0, style::BASELINE, HPos::Left)?;
     }
-    rect(root, MARGIN, MARGIN + TITLE_H - 2, right, MARGIN + TITLE_H, RULE);
+    rect(root, MARGIN, MARGIN + TITLE_H - 2, right, MARGIN + TITLE_H, RULE)
 }
 
 /// The targets, failures first; returns the y below the table.
-fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i32 {
-    text(root, "Targets", x, y, 17.0, style::TEXT, HPos::Left);
+fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Result<i32, String> {
+    text(root, "Targets", x, y, 17.0, style::TEXT, HPos::Left)?;
     let mut y = y + 26;
     if main.targets.is_empty() {
-        text(root, "The design sets no targets.", x, y, 13.0, style::SUBTLE_TEXT, HPos::Left);
-        return y + ROW;
+        text(root, "The design sets no targets.", x, y, 13.0, style::SUBTLE_TEXT, HPos::Left)?;
+        return Ok(y + ROW);
     }
     const MAX_ROWS: usize = 6;
     let sorted = main.targets_failures_first();
@@ -123,9 +134,9 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
         let c = crate::kinematics::columns::by_name(t.target.quantity);
         let (label, unit) = c.map_or((t.target.quantity, ""), |c| (c.label, c.unit));
         let (mark, color) = if t.pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
-        rect(root, x, y - 1, x + 44, y + ROW - 3, color);
-        text(root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center);
-        text(root, &clip(&format!("{label} {}", scope_text(t.target.scope)), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left);
+        rect(root, x, y - 1, x + 44, y + ROW - 3, color)?;
+        text(root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center)?;
+        text(root, &clip(&format!("{label} {}", scope_text(t.target.scope)), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left)?;
         let value = if !t.min.is_finite() {
             "no value".to_string()
         } else if t.min == t.max {
@@ -133,7 +144,7 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
         } else {
             format!("{} … {}", fixed(t.min, unit), fixed(t.max, unit))
         };
-        text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right);
+        text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right)?;
         text(
             root,
             &format!("in {}", range_text(t.target.min, t.target.max, unit)),
@@ -142,18 +153,18 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> i3
             12.0,
             style::SUBTLE_TEXT,
             HPos::Left,
-        );
+        )?;
         y += ROW;
     }
     if sorted.len() > MAX_ROWS {
-        text(root, &format!("+ {} more in index.html", sorted.len() - MAX_ROWS), x + 52, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left);
+        text(root, &format!("+ {} more in index.html", sorted.len() - MAX_ROWS), x + 52, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
         y += ROW;
     }
-    y
+    Ok(y)
 }
 
-fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i32, y: i32, right: i32) {
-    text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left);
+fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i32, y: i32, right: i32) -> Drawn {
+    text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left)?;
     let y = y + 26;
     let (c1, c2, c3) = (right - 300, right - 150, right);
     // Columns, right-aligned at these x: with a baseline, design | baseline | Δ; else the value
@@ -165,18 +176,18 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
         (false, false) => vec![("at design", c2), ("over travel", c3)],
     };
     for (h, cx) in &heads {
-        text(root, h, *cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right);
+        text(root, h, *cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
     }
     let mut y = y + ROW;
     let range =
         |r: Option<(f64, f64)>, unit: &str| r.map_or("—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)));
     for (i, q) in KEY_METRICS.iter().filter_map(|k| main.quantity(k)).enumerate() {
         if i % 2 == 0 {
-            rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE);
+            rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE)?;
         }
         let unit = q.column.unit;
         let label = if unit.is_empty() { q.column.label.to_string() } else { format!("{} [{unit}]", q.column.label) };
-        text(root, &clip(&label, 42), x, y, 13.0, style::TEXT, HPos::Left);
+        text(root, &clip(&label, 42), x, y, 13.0, style::TEXT, HPos::Left)?;
         let design = q.design.map_or("—".to_string(), |v| fixed(v, unit));
         let cells = match baseline {
             Some(b) => {
@@ -191,8 +202,25 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
             None => vec![design, range(q.travel, unit)],
         };
         for (s, (_, cx)) in cells.iter().zip(&heads) {
-            text(root, s, *cx, y, 13.0, style::TEXT, HPos::Right);
+            text(root, s, *cx, y, 13.0, style::TEXT, HPos::Right)?;
         }
         y += ROW;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 12: a draw error reaches the caller (it was `let _ =`, and the sheet came out blank).
+    #[test]
+    fn draw_errors_are_returned() {
+        style::ensure_font();
+        let mut buf = vec![255u8; 64 * 32 * 3];
+        let root = crate::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (64, 32))).into_drawing_area();
+        assert!(text(&root, "ok", 2, 2, 12.0, style::TEXT, HPos::Left).is_ok());
+        let e = text_in(&root, "no-such-family", "lost", 2, 2, 12.0, style::TEXT, HPos::Left).expect_err("an unknown font fails");
+        assert!(e.contains("lost"), "{e}");
     }
 }

@@ -198,10 +198,10 @@ fn report_writes_every_file_well_formed() {
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
-    // Lean: a few MB at most (about 7 MB with the spring-and-damper and Roll sections' charts, each in the
-    // page and as a file).
+    // Lean: 3.4 MB for the FSAE corner, every picture in the page and as a file, since the charts
+    // are drawn at the size the page shows them (4.2 MB before; issue 13 asks for 2 MB).
     let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 8_000_000, "the report is {total} bytes");
+    assert!(total < 3_600_000, "the report is {total} bytes");
 }
 
 #[test]
@@ -573,7 +573,9 @@ const PROBE: &str = r#"<script>
     var fetched = performance.getEntriesByType("resource").map(function (r) { return r.name; });
     var pre = document.createElement("pre");
     pre.id = "wishbone-check";
-    pre.textContent = JSON.stringify({ images: imgs.length, broken: broken, errors: errors, fetched: fetched });
+    // Each picture's pixel width and the CSS px it is shown at (the type's size on screen).
+    var shown = imgs.map(function (i) { return [i.alt, i.naturalWidth, i.getBoundingClientRect().width]; });
+    pre.textContent = JSON.stringify({ images: imgs.length, broken: broken, errors: errors, fetched: fetched, shown: shown });
     document.body.appendChild(pre);
   });
 })();
@@ -609,7 +611,12 @@ fn the_page_loads_in_a_real_browser() {
         let alone = tmp();
         let probe_page = alone.path().join("index.html");
         std::fs::write(&probe_page, html.replacen("<head>", &format!("<head>\n{PROBE}"), 1)).unwrap();
-        let (dom, log) = run_chromium(&exe, &probe_page, &["--virtual-time-budget=10000", "--dump-dom"]);
+        // At 100 % zoom in a 1280 px window, a normal desktop screen.
+        let (dom, log) = run_chromium(
+            &exe,
+            &probe_page,
+            &["--virtual-time-budget=10000", "--window-size=1280,2000", "--force-device-scale-factor=1", "--dump-dom"],
+        );
         let start = dom
             .find("<pre id=\"wishbone-check\">")
             .unwrap_or_else(|| panic!("reports/{stem}: the probe did not run; chromium said:\n{log}"));
@@ -621,6 +628,25 @@ fn the_page_loads_in_a_real_browser() {
         assert_eq!(found["errors"], serde_json::json!([]), "reports/{stem}: errors on the page");
         assert_eq!(found["fetched"], serde_json::json!([]), "reports/{stem}: the page fetched something");
         assert!(!log.contains("Uncaught"), "reports/{stem}: {log}");
+
+        // Issue 12: the text of the charts and the views reads at the page's small-print size on
+        // screen. Each is shown at no less than its own pixel size (a 2× picture at half size put
+        // the chart ticks at 10 px, 7 px digits), so its type is the size it was drawn at: the
+        // charts' ticks at `chart_sizes().tick`, the heat map's rows at 0.72 × its tick.
+        let ticks = wishbone::report::chart_sizes().tick;
+        let heat_rows = 0.72 * wishbone::report::sensitivity::chart_sizes().tick;
+        assert!(ticks >= 14.0 && heat_rows >= 11.0, "chart type {ticks} px, heat-map rows {heat_rows} px");
+        let shown = found["shown"].as_array().unwrap();
+        assert!(shown.len() == found["images"].as_u64().unwrap() as usize, "reports/{stem}: {found}");
+        for img in shown {
+            let (alt, natural, css) = (img[0].as_str().unwrap(), img[1].as_f64().unwrap(), img[2].as_f64().unwrap());
+            let scale = css / natural;
+            assert!(scale >= 0.98, "reports/{stem}: `{alt}` ({natural} px) is shown at {css:.0} CSS px: its text at {scale:.2}× its size");
+            if alt.starts_with("chart ") {
+                let px = scale * if alt == "chart what-moves-what" { heat_rows } else { ticks };
+                assert!(px >= 11.0, "reports/{stem}: `{alt}`'s labels at {px:.1} px on screen");
+            }
+        }
 
         // The shipped page itself, as a reviewer sees it.
         let shot = shots.join(format!("{stem}.png"));
