@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Wall time of `wishbone report designs/fsae-front.yaml -o DIR` in a release build, with software
-# Vulkan pinned as CI has it: the median and best of N runs (default 5), in seconds. Exits 1 when
-# the median is over the 3 s budget (issue 5). Run: benches/report.sh   or   N=10 benches/report.sh
+# Vulkan pinned as CI has it: the median and best of N runs (default 5), in seconds, the CPU time
+# of the last run, the load it ran under and the folder's size. Exits 1 when the median is over the
+# 0.6 s budget or the folder over 2 MB (issue 13). Run: benches/report.sh   or   N=10 benches/report.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
@@ -11,10 +12,13 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 n="${N:-5}"
 times=()
+load_before=$(cut -d' ' -f1 /proc/loadavg)
 for _ in $(seq "$n"); do
   start=$(date +%s%N)
   status=0
-  target/release/wishbone report designs/fsae-front.yaml -o "$out/report" --quiet || status=$?
+  TIMEFORMAT='%U %S'
+  { time target/release/wishbone report designs/fsae-front.yaml -o "$out/report" --quiet 2>"$out/stderr" || status=$?; } 2>"$out/cpu"
+  [ "$status" -le 1 ] || cat "$out/stderr" >&2
   end=$(date +%s%N)
   [ "$status" -le 1 ] || { echo "benches/report.sh: wishbone report failed (exit $status)" >&2; exit "$status"; }
   times+=($(( (end - start) / 1000000 )))
@@ -22,6 +26,10 @@ done
 sorted=($(printf '%s\n' "${times[@]}" | sort -n))
 median=${sorted[$(( (n - 1) / 2 ))]}
 best=${sorted[0]}
-printf 'wishbone report designs/fsae-front.yaml: median %d.%03d s, best %d.%03d s over %d runs (%s cores; budget 3 s)\n' \
-  $((median / 1000)) $((median % 1000)) $((best / 1000)) $((best % 1000)) "$n" "$(nproc)"
-[ "$median" -le 3000 ]
+cpu=$(awk '{ printf "%.2f", $1 + $2 }' "$out/cpu")
+bytes=$(find "$out/report" -type f -printf '%s\n' | awk '{ s += $1 } END { print s }')
+page=$(stat -c %s "$out/report/index.html")
+printf 'wishbone report designs/fsae-front.yaml: median %d.%03d s, best %d.%03d s over %d runs, %s s CPU (%s cores, load %s; budget 0.6 s)\n' \
+  $((median / 1000)) $((median % 1000)) $((best / 1000)) $((best % 1000)) "$n" "$cpu" "$(nproc)" "$load_before"
+printf 'report folder: %d bytes (index.html %d bytes; budget 2 MB)\n' "$bytes" "$page"
+[ "$median" -le 600 ] && [ "$bytes" -le 2000000 ]
