@@ -111,7 +111,12 @@ pub fn draw_header<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &Header
     root.draw(&Text::new(h.title.clone(), (left, y), font(sz.title, &style::TEXT)))?;
     y += (sz.title * 1.25) as i32;
     if !h.subtitle.is_empty() {
-        root.draw(&Text::new(h.subtitle.clone(), (left, y), font(sz.subtitle, &style::SUBTLE_TEXT)))?;
+        // A long subtitle (a long design name, the path charts' design W) is set smaller to fit
+        // the width rather than run off the edge; the rows below keep their places.
+        let room = (w as i32 - 2 * left).max(1) as f64;
+        let wide = root.estimate_text_size(&h.subtitle, &font(sz.subtitle, &style::SUBTLE_TEXT)).map_or(0.0, |(tw, _)| tw as f64);
+        let size = if wide > room { (sz.subtitle * room / wide).floor() } else { sz.subtitle };
+        root.draw(&Text::new(h.subtitle.clone(), (left, y), font(size, &style::SUBTLE_TEXT)))?;
         y += (sz.subtitle * 1.4) as i32;
     }
     if !h.legend.is_empty() {

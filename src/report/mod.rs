@@ -50,15 +50,17 @@ use std::sync::Arc;
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Chart size on the page, px: the size it is shown at (520 CSS px wide, one pixel a CSS px), so
-/// the page carries no pixels it throws away (issue 13: a quarter of the bytes of the 2× chart).
-pub const CHART_SIZE: (u32, u32) = (520, 364);
+/// the page carries no pixels it throws away (issue 13: about a third of the bytes of the 2×
+/// chart); a little taller than 800 × 560's shape, so the longest y-axis descriptions fit beside
+/// the plot at the slot's type.
+pub const CHART_SIZE: (u32, u32) = (520, 390);
 
 /// The type of the page's charts, px (ab_glyph's scale: ascent to descent, about 1.16 em), sized
 /// for the 520 px slot rather than scaled down with the chart (issue 12: the 2× chart shown at half
 /// size had its tick labels at 10 px, 7 px digits): about the 800 × 560 default's type, so tick
 /// labels read at 12–13 CSS px, as the page's small print.
 pub fn chart_sizes() -> plot::style::Sizes {
-    plot::style::Sizes { title: 20.0, subtitle: 14.0, axis_desc: 15.0, tick: 15.0, legend: 14.0, line: 2, marker: 5, px: 1 }
+    plot::style::Sizes { title: 20.0, subtitle: 14.0, axis_desc: 14.0, tick: 15.0, legend: 14.0, line: 2, marker: 5, px: 1 }
 }
 
 /// What to report on.

@@ -322,7 +322,8 @@ fn the_report_says_what_moves_what() {
     let page = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(page.contains("<h2>What moves what</h2>"));
     let png = image::open(out.join("charts/what-moves-what.png")).unwrap();
-    assert!(png.width() >= 800 && png.height() >= 800);
+    // Drawn at the 520 px the page shows it at, 18 px a coordinate row.
+    assert!(png.width() == 520 && png.height() >= 800, "{} × {}", png.width(), png.height());
     // The strongest lever of each quantity is the largest |per_mm| of the table.
     let csv = stdout(&wishbone(&["sensitivity", "designs/fsae-front.yaml"]));
     let mut best: BTreeMap<String, (f64, String, String)> = BTreeMap::new();
