@@ -718,6 +718,60 @@ impl Corner {
         self.at_rack(rack)?.pose_at_travel(travel)
     }
 
+    /// The first of `racks` at which [`Corner::pose_at_travel`] finds no pose at `travel`, or
+    /// `None` when it finds one at every rack. The racks are walked out from 0 in both directions
+    /// and each solved by Newton's method on W_z from the previous rack's λ (continuation, a few
+    /// W_z evaluations a rack) while dW_z/dλ keeps the sign it has at the design, i.e. on the
+    /// design's monotonic branch, the way from λ₀ to the root sampled for reach and that sign (as a
+    /// rack slice spans the branch around λ₀); where that fails to settle, the rack gets the full search of
+    /// [`Corner::pose_at_travel`] (a rack slice: its reach and both turning points of W_z, some
+    /// hundreds of evaluations), as does every later rack of that walk.
+    pub fn first_rack_without_travel(&self, travel: Real, racks: &[Real]) -> Option<Real> {
+        let target = self.design_wheel_z() + travel;
+        let lambda0 = self.design_pose.lambda;
+        let sign0 = self.wheel_z_slope(lambda0, 0.0).map_or(0.0, |(_, s)| s.signum());
+        let quick = |guess: Real, rack: Real| -> Option<Real> {
+            if sign0 == 0.0 || self.check_rack(rack).is_err() {
+                return None;
+            }
+            let mut l = guess;
+            for _ in 0..30 {
+                let (z, slope) = self.wheel_z_slope(l, rack)?;
+                if slope.signum() != sign0 || !z.is_finite() {
+                    return None;
+                }
+                let f = z - target;
+                if f.abs() <= 1e-9 {
+                    // On the slice's branch: λ₀ → root reachable and W_z monotonic on the way
+                    // (sampled; a slice is the interval around λ₀).
+                    let on_branch = (0..=16).all(|i| {
+                        let x = lambda0 + (l - lambda0) * (i as Real / 16.0);
+                        self.wheel_z_slope(x, rack).is_some_and(|(_, s)| s.signum() == sign0)
+                    });
+                    return (on_branch && self.reachable(l, rack)).then_some(l);
+                }
+                l -= f / slope;
+            }
+            None
+        };
+        let mut up: Vec<Real> = racks.iter().copied().filter(|r| *r >= 0.0).collect();
+        let mut down: Vec<Real> = racks.iter().copied().filter(|r| *r < 0.0).collect();
+        up.sort_by(|a, b| a.total_cmp(b));
+        down.sort_by(|a, b| b.total_cmp(a));
+        let mut bad = Vec::new();
+        for walk in [up, down] {
+            let mut guess = Some(lambda0);
+            for rack in walk {
+                guess = guess.and_then(|g| quick(g, rack));
+                if guess.is_none() && self.pose_at_travel(travel, rack).is_err() {
+                    bad.push(rack);
+                }
+            }
+        }
+        // The first in the caller's order, as a loop over `racks` would have met it.
+        racks.iter().copied().find(|r| bad.iter().any(|b| b.to_bits() == r.to_bits()))
+    }
+
     /// W_z at design.
     pub fn design_wheel_z(&self) -> Real {
         self.design_pose.wheel_center.z
@@ -883,6 +937,25 @@ fn placeholder_pose(design: &Design) -> Pose {
 #[cfg(test)]
 mod tests {
     use std::path::Path;
+
+    /// The continuation check of the rack range says what a full search at every rack says: the
+    /// first rack without a pose at the travel, in the caller's order, across and beyond reach.
+    #[test]
+    fn the_rack_continuation_agrees_with_the_full_search() {
+        for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
+            let (_, corner) = crate::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap();
+            let rear = corner.axle == crate::design::Axle::Rear;
+            let spans: &[(f64, f64)] = if rear { &[(0.0, 0.0)] } else { &[(-20.0, 20.0), (-90.0, 40.0), (-30.0, 120.0), (-200.0, 200.0)] };
+            for &travel in &[0.0, 25.0, -40.0] {
+                for &(lo, hi) in spans {
+                    let racks = crate::sweep::linspace(lo, hi, if rear { 1 } else { 61 });
+                    let want = racks.iter().copied().find(|&r| corner.pose_at_travel(travel, r).is_err());
+                    let got = corner.first_rack_without_travel(travel, &racks);
+                    assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{name} travel {travel} racks {lo} … {hi}");
+                }
+            }
+        }
+    }
 
     /// dW_z/dλ (rack held) against the velocity analysis, which solves the linkage's five velocity
     /// equations together instead of chaining the closed form (dλ/dW_z is its travel rate).

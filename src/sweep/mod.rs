@@ -68,8 +68,8 @@ pub fn check_design_ranges(design: &Design, corner: &Corner) -> Result<(), Desig
         }
     }
     if let Some(r) = design.rack {
-        for rack in default_rack(design) {
-            if corner.pose_at_travel(0.0, rack).is_err() {
+        if let Some(rack) = corner.first_rack_without_travel(0.0, &default_rack(design)) {
+            {
                 let reach = corner.rack_range_at(corner.design_pose().lambda).unwrap_or((0.0, 0.0));
                 return Err(design.error_at(
                     "rack.travel",
