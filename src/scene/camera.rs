@@ -222,14 +222,9 @@ impl Camera {
 #[cfg(test)]
 mod tests {
     use super::super::*;
+    use super::super::test_design::fsae;
     use super::MARGIN;
-    use crate::kinematics::Corner;
     use crate::math::Point3;
-
-    fn fsae() -> (Design, Corner) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        crate::load(&path).unwrap()
-    }
 
     #[test]
     fn every_camera_frames_every_part() {

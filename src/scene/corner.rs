@@ -218,13 +218,8 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use crate::kinematics::Corner;
+    use super::super::test_design::fsae;
     use crate::math::{Point3, Real, Vector3};
-
-    fn fsae() -> (Design, Corner) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        crate::load(&path).unwrap()
-    }
 
     #[test]
     fn bounds_contain_every_part() {

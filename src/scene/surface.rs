@@ -185,14 +185,9 @@ pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, Pose
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use crate::kinematics::Corner;
+    use super::super::test_design::fsae;
     use crate::math::Real;
     use crate::sweep::Surface;
-
-    fn fsae() -> (Design, Corner) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        crate::load(&path).unwrap()
-    }
 
     #[test]
     fn surface_scene_is_a_coloured_mesh_with_a_legend() {
