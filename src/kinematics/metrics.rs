@@ -287,4 +287,3 @@ impl Corner {
         Some(100.0 * (inner - outer) / den)
     }
 }
-

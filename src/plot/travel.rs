@@ -60,8 +60,12 @@ fn spec(chart: Chart) -> Spec {
 /// (x, y) points of `column` against `x_column` over a sweep, dropping poses where it is undefined;
 /// an angle continuous with the design ([`unwrap_angles`]).
 pub(super) fn points(sweep: &Sweep, x_column: Col, column: Col) -> Vec<(f64, f64)> {
-    let pts: Vec<(f64, f64)> =
-        sweep.rows.iter().filter_map(|m| Some((m.get(x_column)?, m.get(column)?))).filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+    let pts: Vec<(f64, f64)> = sweep
+        .rows
+        .iter()
+        .filter_map(|m| Some((m.get(x_column)?, m.get(column)?)))
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .collect();
     if column.column().kind == crate::columns::Kind::Angle {
         unwrap_angles(pts)
     } else {

@@ -158,7 +158,13 @@ fn second_derivatives_along_the_rack_match_the_newton_solution() {
                 let scale = dda.norm().max(1e-9);
                 for i in 0..3 {
                     let e = (dda[i] - want_dda[i]).abs() / scale;
-                    assert!(e <= 1e-7, "{}: a″[{i}] at travel {travel} rack {rack}: {} vs {} (rel {e:e})", path.display(), dda[i], want_dda[i]);
+                    assert!(
+                        e <= 1e-7,
+                        "{}: a″[{i}] at travel {travel} rack {rack}: {} vs {} (rel {e:e})",
+                        path.display(),
+                        dda[i],
+                        want_dda[i]
+                    );
                 }
                 // δ″ = −toe″ by central differences of the reference's exact δ′, extrapolated.
                 let d1 = |h: f64| {
