@@ -87,8 +87,7 @@ mod tests {
 
     #[test]
     fn the_text_has_every_column_at_design_and_every_target() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        let (design, corner) = crate::load(&path).unwrap();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let c = check(&design, &corner).unwrap();
         let m = corner.metrics_at(0.0, 0.0).unwrap();
         for col in columns::for_features(design.axle, design.features()) {

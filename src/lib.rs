@@ -48,3 +48,9 @@ pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
     sweep::check_design_ranges(&design, &corner)?;
     Ok((design, corner))
 }
+
+/// A bundled design (`designs/NAME`), loaded: the unit tests' sample designs.
+#[cfg(test)]
+pub(crate) fn bundled(name: &str) -> (Design, Corner) {
+    load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap()
+}

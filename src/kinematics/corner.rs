@@ -800,15 +800,9 @@ impl RackSlice<'_> {
         (a.min(b), a.max(b))
     }
 
-    /// The pose at `travel` from a guess of its λ and of dλ/dW_z there: secant steps from the guess
-    /// to full precision (a handful of W_z evaluations where Brent's method takes a dozen), falling
-    /// back to [`RackSlice::pose_at_travel`] whenever a step leaves the slice or fails to converge.
-    pub fn pose_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Pose, PoseError> {
-        let lambda = self.lambda_at_travel_from(travel, guess, dlambda_dz)?;
-        self.corner.pose(lambda, self.rack)
-    }
-
-    /// λ at `travel`, as [`RackSlice::pose_at_travel_from`] finds it, without the rest of the pose.
+    /// λ at `travel` from a guess of its λ and of dλ/dW_z there: secant steps from the guess to
+    /// full precision (a handful of W_z evaluations where Brent's method takes a dozen), falling
+    /// back to [`RackSlice::lambda_at_travel`] whenever a step leaves the slice or fails to converge.
     pub fn lambda_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Real, PoseError> {
         let target = self.corner.design_wheel_z() + travel;
         let (lo, hi) = (self.lambda_lo, self.lambda_hi);
@@ -888,7 +882,8 @@ impl RackSlice<'_> {
                 return Ok(if first.1.abs() <= last.1.abs() { first.0 } else { last.0 });
             };
             let ((a, fa), (b, fb)) = (at(i - 1), at(i));
-            return super::roots::newton_bracketed(a, b, fa, fb, self.knots.guess(i, target), newton).map_or_else(|(a, b, fa, fb)| super::roots::brent(a, b, fa, fb, f), Ok);
+            return super::roots::newton_bracketed(a, b, fa, fb, self.knots.guess(i, target), newton)
+                .map_or_else(|(a, b, fa, fb)| super::roots::brent(a, b, fa, fb, f), Ok);
         }
         // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
         // W_z at the ends and at λ₀ is the slice's, found once.
@@ -936,14 +931,12 @@ fn placeholder_pose(design: &Design) -> Pose {
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
-
     /// The continuation check of the rack range says what a full search at every rack says: the
     /// first rack without a pose at the travel, in the caller's order, across and beyond reach.
     #[test]
     fn the_rack_continuation_agrees_with_the_full_search() {
         for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
-            let (_, corner) = crate::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap();
+            let (_, corner) = crate::bundled(name);
             let rear = corner.axle == crate::design::Axle::Rear;
             let spans: &[(f64, f64)] = if rear { &[(0.0, 0.0)] } else { &[(-20.0, 20.0), (-90.0, 40.0), (-30.0, 120.0), (-200.0, 200.0)] };
             for &travel in &[0.0, 25.0, -40.0] {
@@ -962,7 +955,7 @@ mod tests {
     #[test]
     fn the_wheel_centre_slope_is_the_velocity_analysis() {
         for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
-            let (_, corner) = crate::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap();
+            let (_, corner) = crate::bundled(name);
             let racks: &[f64] = if corner.axle == crate::design::Axle::Rear { &[0.0] } else { &[-15.0, 0.0, 12.0] };
             for &rack in racks {
                 let (lo, hi) = corner.lambda_range(rack).unwrap();

@@ -113,6 +113,13 @@ struct VelocitySystem {
 }
 
 impl VelocitySystem {
+    /// The rates along the travel (rack held) and along the rack (travel held).
+    fn pose_rates(&self) -> Option<PoseRates> {
+        let travel = self.solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
+        let rack = self.solve(Vector5::new(0.0, 0.0, 0.0, self.w.y, 0.0))?;
+        Some(PoseRates { travel, rack })
+    }
+
     fn solve(&self, b: Vector5<Real>) -> Option<Rates> {
         let x = self.lu.solve(&b)?;
         x.iter().all(|v| v.is_finite()).then(|| Rates {
@@ -163,10 +170,7 @@ impl Corner {
     /// The exact rates of `pose` (see the module docs); `None` where the velocity equations are
     /// singular (travel or rack does not drive the linkage there: a turning point of the travel).
     pub fn rates(&self, pose: &Pose) -> Option<PoseRates> {
-        let sys = self.velocity_system(pose);
-        let travel = sys.solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
-        let rack = sys.solve(Vector5::new(0.0, 0.0, 0.0, sys.w.y, 0.0))?;
-        Some(PoseRates { travel, rack })
+        self.velocity_system(pose).pose_rates()
     }
 
     /// The rates of `pose` and its second derivatives along the rack (travel held), exact.
@@ -183,9 +187,8 @@ impl Corner {
     /// A knuckle direction a then has a'' = ω' × a + ω × (ω × a).
     pub fn rates_along_rack(&self, pose: &Pose) -> Option<(PoseRates, RackCurvature)> {
         let sys = self.velocity_system(pose);
-        let travel = sys.solve(Vector5::new(0.0, 0.0, 0.0, 0.0, 1.0))?;
-        let rack = sys.solve(Vector5::new(0.0, 0.0, 0.0, sys.w.y, 0.0))?;
-        let (dl, dt, om) = (rack.lambda, rack.tau, rack.omega);
+        let rates = sys.pose_rates()?;
+        let (dl, dt, om) = (rates.rack.lambda, rates.rack.tau, rates.rack.omega);
         let v_kd = sys.t_d * dl;
         let v_ku = sys.t_u * dt;
         let dt_d = sys.x_d.cross(&v_kd);
@@ -197,7 +200,7 @@ impl Corner {
         let q4 = -(dt_d * dl + om.cross(&om.cross(&sys.wc))).z;
         let x = sys.lu.solve(&Vector5::new(q.x, q.y, q.z, q3, q4))?;
         let curvature = RackCurvature { lambda: x[0], tau: x[1], omega: Vector3::new(x[2], x[3], x[4]) };
-        (x.iter().all(|v| v.is_finite())).then_some((PoseRates { travel, rack }, curvature))
+        (x.iter().all(|v| v.is_finite())).then_some((rates, curvature))
     }
 }
 

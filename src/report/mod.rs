@@ -604,8 +604,7 @@ mod tests {
 
     #[test]
     fn angle_ranges_are_continuous_with_the_design() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        let (design, corner) = crate::load(&path).unwrap();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let (travel, rack) = (Sweep::travel(&corner, &design).unwrap(), Sweep::rack(&corner, &design).unwrap().unwrap());
         let a = analyse(&design, &corner, &travel, Some(&rack)).unwrap();
         let rho = a.quantity(Col::Rho).unwrap();

@@ -125,7 +125,7 @@ mod tests {
     use super::super::{PartKind, Scene, SceneOptions, Shape};
 
     fn load(name: &str) -> (crate::Design, crate::Corner) {
-        crate::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(name)).unwrap()
+        crate::bundled(name)
     }
 
     fn count(s: &Scene, k: PartKind) -> usize {

@@ -222,13 +222,12 @@ impl Camera {
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use super::super::test_design::fsae;
     use super::MARGIN;
     use crate::math::Point3;
 
     #[test]
     fn every_camera_frames_every_part() {
-        let (design, corner) = fsae();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
         let scene = Scene::ghosted(&design, &corner, &pose, SceneOptions::default()).unwrap();
         for view in View::ALL {

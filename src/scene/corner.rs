@@ -218,12 +218,11 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use super::super::test_design::fsae;
     use crate::math::{Point3, Real, Vector3};
 
     #[test]
     fn bounds_contain_every_part() {
-        let (design, corner) = fsae();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let pose = corner.pose_at_travel(0.0, 0.0).unwrap();
         let scene = Scene::from_pose(&design, &corner, &pose, SceneOptions { mirror: true, ..Default::default() });
         // Not `scene.bounds()` against each part's own box (the union holds them by construction):
@@ -285,7 +284,7 @@ mod tests {
 
     #[test]
     fn ghosts_are_translucent_and_complete() {
-        let (design, corner) = fsae();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let pose = *corner.design_pose();
         let plain = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
         let ghosted = Scene::ghosted(&design, &corner, &pose, SceneOptions::default()).unwrap();
@@ -295,8 +294,7 @@ mod tests {
         assert!(ghosted.parts.len() > plain.parts.len());
         // The design pose itself stays opaque.
         assert!(plain.parts.iter().filter(|p| p.kind == PartKind::UpperArm).all(|p| !p.translucent()));
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-rear.yaml");
-        let (rd, rc) = crate::load(&path).unwrap();
+        let (rd, rc) = crate::bundled("fsae-rear.yaml");
         let rear = Scene::ghosted(&rd, &rc, rc.design_pose(), SceneOptions::default()).unwrap();
         assert_eq!(count(&rear, PartKind::LowerArm), 4, "a rear corner ghosts bump and droop only");
     }
@@ -307,8 +305,7 @@ mod tests {
     fn markers_place_the_roll_centre_where_the_metrics_do() {
         let mut checked = 0;
         for file in ["fsae-front.yaml", "fsae-rear.yaml", "road-front.yaml"] {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs").join(file);
-            let (design, corner) = crate::load(&path).unwrap();
+            let (design, corner) = crate::bundled(file);
             let racks: &[Real] = if design.rack.is_some() { &[-15.0, 0.0, 15.0] } else { &[0.0] };
             for travel in [-design.travel.droop, -10.0, 0.0, 10.0, design.travel.bump] {
                 for &rack in racks {

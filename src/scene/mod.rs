@@ -139,12 +139,3 @@ impl Scene {
         self.parts.iter().fold(Aabb::empty(), |b, p| b.union(&p.bounds()))
     }
 }
-
-/// The sample design, for the scene modules' tests.
-#[cfg(test)]
-mod test_design {
-    pub(super) fn fsae() -> (crate::Design, crate::kinematics::Corner) {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml");
-        crate::load(&path).unwrap()
-    }
-}

@@ -185,13 +185,12 @@ pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, Pose
 #[cfg(test)]
 mod tests {
     use super::super::*;
-    use super::super::test_design::fsae;
     use crate::math::Real;
     use crate::sweep::Surface;
 
     #[test]
     fn surface_scene_is_a_coloured_mesh_with_a_legend() {
-        let (design, corner) = fsae();
+        let (design, corner) = crate::bundled("fsae-front.yaml");
         let (l0, l1) = corner.lambda_range(0.0).unwrap();
         let lambdas: Vec<Real> = (0..9).map(|i| crate::math::deg(l0 + (l1 - l0) * (0.2 + 0.6 * i as Real / 8.0))).collect();
         let racks = vec![-20.0, -10.0, 0.0, 10.0, 20.0];

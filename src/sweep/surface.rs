@@ -3,7 +3,7 @@
 use super::table::Table;
 use crate::columns::Col;
 use crate::design::Axle;
-use crate::kinematics::{caster_deg, kpi_deg, toe_deg, ArmPose, Corner, PoseError, LAMBDA_SEARCH};
+use crate::kinematics::{caster_deg, kpi_deg, toe_deg, ArmPose, Corner, PoseError, SteeringConstants, LAMBDA_SEARCH};
 use crate::math::{deg, rad, Point3, Real, Vector3};
 use rayon::prelude::*;
 use wide::{f64x4, CmpGe, CmpLt};
@@ -92,16 +92,6 @@ impl ArmLanes {
     }
 }
 
-/// [`Corner::wheel`]'s constants: RAT at rack 0, r, Lt, ρ's branch, W_TC and a_TC.
-struct Steering {
-    tie_rod_inner: Point3,
-    steer_radius: Real,
-    tie_rod_length: Real,
-    rho_branch: Real,
-    w_tc: Vector3,
-    a_tc: Vector3,
-}
-
 /// Stage 2 of the seed ([`Corner::wheel`] and the angles of [`crate::kinematics::camber_deg`] and [`toe_deg`]) for one
 /// rack over every λ, [`LANES`] at a time, with the same operations in the same order: ρ by the
 /// half-angle substitution, cos ρ and sin ρ rationally from t = tan(ρ/2), then ΣTC. Only the three
@@ -109,7 +99,7 @@ struct Steering {
 /// (`wide`, after Agner Fog's vector class library) where the scalar path calls libm's. `row`
 /// holds [`CELL_COLUMNS`] columns of `n` values; an unreachable point is NaN in each. Returns
 /// whether every point was reachable.
-fn wheel_row(arms: &[ArmLanes], c: &Steering, rack: Real, n: usize, row: &mut [Real]) -> bool {
+fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row: &mut [Real]) -> bool {
     let s = f64x4::splat;
     let (zero, one, two) = (s(0.0), s(1.0), s(2.0));
     let (m2r, rr, ltlt) = (s(-2.0 * c.steer_radius), s(c.steer_radius * c.steer_radius), s(c.tie_rod_length * c.tie_rod_length));
@@ -304,15 +294,7 @@ fn solve_cells(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> (Vec<Real>,
         return (Vec::new(), true);
     }
     let lanes: Vec<ArmLanes> = arms.chunks(LANES).map(ArmLanes::new).collect();
-    let c = corner.steering_constants();
-    let constants = Steering {
-        tie_rod_inner: c.tie_rod_inner,
-        steer_radius: c.steer_radius,
-        tie_rod_length: c.tie_rod_length,
-        rho_branch: c.rho_branch,
-        w_tc: c.w_tc,
-        a_tc: c.a_tc,
-    };
+    let constants = corner.steering_constants();
     let mut cells = vec![0.0; CELL_COLUMNS * n * racks.len()];
     let all = cells
         .par_chunks_mut(CELL_COLUMNS * n)
@@ -370,10 +352,9 @@ mod tests {
     /// in rack: equal to rounding where reachable, NaN in every column where not.
     #[test]
     fn kernel_matches_the_scalar_closed_form_to_rounding() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("designs");
         let (mut compared, mut unreachable, mut worst) = (0, 0, [0.0_f64; CELL_COLUMNS]);
         for name in ["fsae-front", "fsae-rear", "road-front"] {
-            let (_, corner) = crate::load(&dir.join(format!("{name}.yaml"))).unwrap();
+            let (_, corner) = crate::bundled(&format!("{name}.yaml"));
             let l0 = corner.design_pose().lambda;
             let racks: Vec<Real> = match corner.axle {
                 Axle::Rear => vec![0.0],
