@@ -590,8 +590,6 @@ fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {
     Ok(Outcome::Ok)
 }
 
-pub use wishbone::format::display;
-
 fn check(a: &CheckArgs) -> Result<Outcome, Failure> {
     let (design, corner) = load(&a.design)?;
     let c = wishbone::check::check(&design, &corner).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;

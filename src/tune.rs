@@ -18,9 +18,9 @@
 //! takes microseconds). A trial step where the linkage does not assemble gets a large residual,
 //! so the trust region shrinks away from it.
 
+use crate::columns::{self, Column};
 use crate::design::edit::{self, Edit};
 use crate::design::{Design, DesignError, TargetScope};
-use crate::kinematics::columns::{self, Column};
 use crate::kinematics::sensitivity::{self, Coordinate};
 use crate::kinematics::Corner;
 use crate::math::Real;

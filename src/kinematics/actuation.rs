@@ -18,10 +18,10 @@
 //! the upper, or the knuckle point's velocity), with λ' = 1/(dW_z/dλ) from the corner.
 
 use super::frames::ArmFrame;
-use super::trig;
 use super::KnuckleMotion;
 use crate::design::{Actuation, DrivenBy};
 use crate::math::{deg, Point3, Real, UnitVector3, Vector3};
+use crate::trig;
 
 /// A pivot axis: a point on it and its direction.
 #[derive(Debug, Clone, Copy)]
@@ -238,7 +238,7 @@ impl RockerGeometry {
 
 impl super::Corner {
     /// What this corner has beyond its axle (for which columns apply).
-    pub fn features(&self) -> super::columns::Features {
-        super::columns::Features::new(self.vehicle.is_some(), self.actuation().map(|l| &l.spec))
+    pub fn features(&self) -> crate::columns::Features {
+        crate::columns::Features::new(self.vehicle.is_some(), self.actuation().map(|l| &l.spec))
     }
 }

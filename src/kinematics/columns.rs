@@ -1,10 +1,8 @@
 //! The value of each catalogue column at a pose ([`Metrics::get`]); the catalogue itself (names,
-//! units, labels, which designs a column applies to) is the leaf module [`crate::columns`],
-//! re-exported here.
-
-pub use crate::columns::*;
+//! units, labels, which designs a column applies to) is the leaf module [`crate::columns`].
 
 use super::metrics::Metrics;
+use crate::columns::{Col, Column};
 use crate::math::Real;
 
 impl Metrics {

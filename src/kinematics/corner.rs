@@ -10,9 +10,9 @@
 
 use super::actuation::{ActuationPose, Linkage};
 use super::frames::{kingpin_axes, knuckle_axes, ArmFrame};
-use super::trig;
 use crate::design::{Axle, Design, DesignError, Vehicle};
 use crate::math::{deg, Matrix3, Point3, Real, Rotation3, UnitVector3, Vector3};
+use crate::trig;
 use nalgebra::{IsometryMatrix3, Translation3};
 
 /// The rigid motion of the knuckle from its design position to a pose.

@@ -10,9 +10,6 @@ mod roots;
 pub mod sensitivity;
 pub mod velocity;
 
-/// The half-angle solution of `A cos θ + B sin θ + C = 0` (a leaf: the design's validation uses it too).
-pub use crate::trig;
-
 pub(crate) use corner::SteeringConstants;
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};

@@ -10,8 +10,8 @@
 //! derivatives inside them are 4th-order stencils in λ) grows by 1/h to ≈1e-11. The table's last
 //! two diagonal entries differ by an estimate of the error, [`Sensitivity::error_estimate`].
 
-use super::columns::{Col, Column};
 use super::Corner;
+use crate::columns::{Col, Column};
 use crate::design::{Design, Drive};
 use crate::math::{Point3, Real};
 use std::io::{self, Write};

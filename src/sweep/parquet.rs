@@ -113,7 +113,7 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::columns::ALL;
+    use crate::columns::ALL;
     use crate::sweep::SURFACE_COLUMNS;
 
     #[test]

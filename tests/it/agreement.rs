@@ -4,7 +4,7 @@
 
 use crate::reference;
 use crate::support::{bundled_designs, load, to_ref};
-use wishbone::kinematics::columns::Kind;
+use wishbone::columns::Kind;
 use wishbone::sweep::{linspace, Sweep};
 
 #[test]

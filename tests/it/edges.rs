@@ -7,7 +7,7 @@
 
 use crate::reference::{self, RefDesign};
 use crate::support::{bundled_designs, bundled_linkages, load, to_ref, wishbone};
-use wishbone::kinematics::columns::Kind;
+use wishbone::columns::Kind;
 use wishbone::sweep::Sweep;
 use wishbone::Corner;
 
@@ -108,7 +108,7 @@ fn travel_edges(inside_by: &[f64]) {
                     check_pose(&label, &corner, &r, travel, rack, &mut worst);
                     let p = reference::solve_pose(&r, travel, rack).unwrap();
                     let row = &Sweep::run(&corner, &[travel], &[rack]).unwrap().rows[0];
-                    let col = |n: &str| wishbone::kinematics::columns::by_name(n).unwrap().value(row).unwrap();
+                    let col = |n: &str| wishbone::columns::by_name(n).unwrap().value(row).unwrap();
                     let h = inside / 100.0;
                     let cg = reference::fd_travel_one_sided(&r, &p, h, -dir, reference::pose_camber_deg);
                     let bs = reference::fd_travel_one_sided(&r, &p, h, -dir, reference::pose_toe_deg);
@@ -179,7 +179,7 @@ fn poses_at_the_rack_edges_match_the_reference() {
                     check_pose(&label, &corner, &r, travel, rack, &mut worst);
                     let p = reference::solve_pose(&r, travel, rack).unwrap();
                     let row = &Sweep::run(&corner, &[travel], &[rack]).unwrap().rows[0];
-                    let ratio = wishbone::kinematics::columns::by_name("steer_ratio_deg_per_mm").unwrap().value(row).unwrap();
+                    let ratio = wishbone::columns::by_name("steer_ratio_deg_per_mm").unwrap().value(row).unwrap();
                     let fd = -reference::fd_rack_one_sided(&r, &p, inside / 20.0, -dir, reference::pose_toe_deg).unwrap();
                     check_rate(&label, "steer ratio", ratio, fd);
                     poses += 1;
@@ -225,7 +225,7 @@ fn surface_command_matches_the_reference() {
                 let mut compared = 0;
                 for (name, v) in row {
                     let Some(&theirs) = q.get(name.as_str()) else { panic!("{label}: the reference lacks {name}") };
-                    let kind = wishbone::kinematics::columns::by_name(name).map(|c| c.kind);
+                    let kind = wishbone::columns::by_name(name).map(|c| c.kind);
                     let (err, ok) = agreement(name, kind, v.as_f64().unwrap(), theirs);
                     assert!(ok, "{label}: {name}: surface {v}, Newton {theirs} (error {err:e})");
                     compared += 1;

@@ -399,9 +399,9 @@ fn assert_all_finite_csv(text: &str, what: &str) {
     for (n, line) in lines.enumerate() {
         for (h, cell) in header.iter().zip(line.split(',')) {
             if cell.is_empty() {
-                let col = wishbone::kinematics::columns::by_name(h);
+                let col = wishbone::columns::by_name(h);
                 assert!(
-                    col.is_some_and(|c| c.kind == wishbone::kinematics::columns::Kind::Derivative),
+                    col.is_some_and(|c| c.kind == wishbone::columns::Kind::Derivative),
                     "{what}: row {n}: {h} is empty but is always defined"
                 );
                 continue;

@@ -8,8 +8,8 @@
 use base64::Engine;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use wishbone::columns;
 use wishbone::imgdiff::{compare, Tolerance};
-use wishbone::kinematics::columns;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
