@@ -4,9 +4,10 @@
 //! Every frame is drawn by one [`Renderer`] (one device) with one camera, framed on the motion's
 //! extremes so nothing moves out of the picture; the design pose is ghosted (translucent) under the
 //! moving one, and a caption gives the frame's travel, rack or roll angle. The frames share one
-//! 256-colour palette (an indexed PNG is a third of the size of an RGB one for these pictures, with
-//! their white ground and few hues), built from every frame's pixels, so the same inputs give the
-//! same bytes.
+//! palette of 255 colours chosen from every frame's pixels ([`crate::quantize`]; an indexed PNG is
+//! a third of the size of an RGB one for these pictures) and a transparent index: each frame after
+//! the first is the rectangle that changed, its unchanged pixels transparent over the frame before.
+//! The same inputs give the same bytes.
 
 use crate::design::{Axle, Design};
 use crate::export::there_and_back;
@@ -148,7 +149,8 @@ pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Reque
         .collect()
 }
 
-/// Draws `s` at the bottom left, dark on a white band.
+/// Draws `s` at the bottom left, dark on a white band (opaque: the view's own caption, the grid's
+/// size, is under it, and showed through a translucent band as a second line of text).
 fn draw_caption(img: &mut RgbaImage, s: &str) {
     let (w, h) = (img.width() as i64, img.height() as i64);
     let size = (h as f32 / 16.0).clamp(10.0, 40.0);
@@ -156,78 +158,78 @@ fn draw_caption(img: &mut RgbaImage, s: &str) {
     let band = (size * 1.5).ceil() as i64;
     for y in (h - band).max(0)..h {
         for x in 0..w {
-            let p = img.get_pixel_mut(x as u32, y as u32);
-            for k in 0..3 {
-                p[k] = ((p[k] as u32 + 3 * 255) / 4) as u8;
-            }
+            *img.get_pixel_mut(x as u32, y as u32) = image::Rgba([255, 255, 255, 255]);
         }
     }
     let baseline = (h - band / 2) as f32 + size * 0.36;
     crate::font::draw_text(img, s, scale, (size * 0.5, baseline), [30, 30, 30]);
 }
 
-/// One palette for every frame: the 256 most common colours at 5 bits a channel (ties by colour),
-/// each the mean of its pixels; every pixel then takes its nearest entry.
-fn palette(frames: &[RgbaImage]) -> (Vec<[u8; 3]>, Vec<u8>) {
-    let bin = |p: &image::Rgba<u8>| ((p[0] as usize >> 3) << 10) | ((p[1] as usize >> 3) << 5) | (p[2] as usize >> 3);
-    let mut count = vec![0u64; 1 << 15];
-    let mut sum = vec![[0u64; 3]; 1 << 15];
-    for f in frames {
-        for p in f.pixels() {
-            let b = bin(p);
-            count[b] += 1;
-            for k in 0..3 {
-                sum[b][k] += p[k] as u64;
-            }
-        }
+/// One palette for every frame: [`crate::quantize`] over all their pixels, in [`COLOURS`].
+fn palette(frames: &[RgbaImage]) -> crate::quantize::Quantized {
+    let mut rgb = Vec::with_capacity(frames.iter().map(|f| f.as_raw().len() / 4 * 3).sum());
+    for p in frames.iter().flat_map(|f| f.as_raw().chunks_exact(4)) {
+        rgb.extend_from_slice(&p[..3]);
     }
-    let mut bins: Vec<usize> = (0..count.len()).filter(|&b| count[b] > 0).collect();
-    bins.sort_by(|&a, &b| count[b].cmp(&count[a]).then(a.cmp(&b)));
-    bins.truncate(256);
-    let pal: Vec<[u8; 3]> = bins.iter().map(|&b| [0, 1, 2].map(|k| ((sum[b][k] + count[b] / 2) / count[b]) as u8)).collect();
-    // The nearest entry for every bin's centre.
-    let lut: Vec<u8> = (0..1usize << 15)
-        .map(|b| {
-            let c = [((b >> 10) & 31) * 8 + 4, ((b >> 5) & 31) * 8 + 4, (b & 31) * 8 + 4];
-            let d = |p: &[u8; 3]| (0..3).map(|k| (p[k] as i64 - c[k] as i64).pow(2)).sum::<i64>();
-            (0..pal.len()).min_by_key(|&i| (d(&pal[i]), i)).unwrap_or(0) as u8
-        })
-        .collect();
-    let _ = bin;
-    (pal, lut)
+    crate::quantize::quantize(&rgb, COLOURS)
 }
+
+/// The colours of an animation: moving, at its small size, 64 look as the views' 256 do (the
+/// tyre's shading a step coarser), and the fsae-front animations take 153 kB instead of 199 kB.
+const COLOURS: usize = 64;
+
+/// The transparent index (after the palette's [`COLOURS`]): after the first frame, a pixel the
+/// same as in the frame before.
+const UNCHANGED: u8 = COLOURS as u8;
 
 /// The frames as one looping APNG, indexed colour; each frame shows for `cycle_s / frames`.
 pub fn encode(frames: &[RgbaImage], cycle_s: Real) -> Result<Vec<u8>, AnimateError> {
     let enc_err = |e: png::EncodingError| AnimateError::Encode(e.to_string());
     let first = frames.first().ok_or_else(|| AnimateError::Encode("no frames".into()))?;
     let (w, h) = first.dimensions();
-    let (pal, lut) = palette(frames);
+    if frames.iter().any(|f| f.dimensions() != (w, h)) {
+        return Err(AnimateError::Encode("frames of different sizes".into()));
+    }
+    let q = palette(frames);
+    let mut pal = q.palette.concat();
+    pal.resize(3 * (UNCHANGED as usize + 1), 255);
+    let mut trns = vec![255u8; UNCHANGED as usize + 1];
+    trns[UNCHANGED as usize] = 0;
+    let n = (w * h) as usize;
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, w, h);
         enc.set_color(png::ColorType::Indexed);
         enc.set_depth(png::BitDepth::Eight);
-        enc.set_palette(pal.iter().flatten().copied().collect::<Vec<u8>>());
+        enc.set_palette(pal);
+        enc.set_trns(trns);
         enc.set_compression(png::Compression::High);
+        enc.set_filter(png::Filter::NoFilter);
         enc.set_animated(frames.len() as u32, 0).map_err(enc_err)?;
         let delay_ms = ((cycle_s * 1000.0 / frames.len() as Real).round() as u16).max(1);
         enc.set_frame_delay(delay_ms, 1000).map_err(enc_err)?;
         let mut writer = enc.write_header().map_err(enc_err)?;
-        let mut prev: Option<Vec<u8>> = None;
-        for f in frames {
-            let index: Vec<u8> =
-                f.pixels().map(|p| lut[((p[0] as usize >> 3) << 10) | ((p[1] as usize >> 3) << 5) | (p[2] as usize >> 3)]).collect();
-            // After the first, a frame is the rectangle that changed (drawn over the one before:
-            // dispose none, blend source); the camera is fixed, so the legend, grid and chassis stay.
-            let (x0, y0, x1, y1) = match &prev {
+        let mut prev: Option<&[u8]> = None;
+        for index in q.index.chunks_exact(n) {
+            // After the first, a frame is the rectangle that changed, drawn over the one before
+            // (dispose none, blend over) with its unchanged pixels transparent; the camera is
+            // fixed, so the legend, grid and chassis stay.
+            let (x0, y0, x1, y1) = match prev {
                 None => (0, 0, w, h),
-                Some(p) => changed(p, &index, w, h),
+                Some(p) => changed(p, index, w, h),
             };
             writer.reset_frame_position().map_err(enc_err)?;
             writer.set_frame_dimension(x1 - x0, y1 - y0).map_err(enc_err)?;
             writer.set_frame_position(x0, y0).map_err(enc_err)?;
-            let rect: Vec<u8> = (y0..y1).flat_map(|y| index[(y * w + x0) as usize..(y * w + x1) as usize].iter().copied()).collect();
+            writer.set_blend_op(if prev.is_some() { png::BlendOp::Over } else { png::BlendOp::Source }).map_err(enc_err)?;
+            let rect: Vec<u8> = (y0..y1)
+                .flat_map(|y| {
+                    ((y * w + x0) as usize..(y * w + x1) as usize).map(|i| match prev {
+                        Some(p) if p[i] == index[i] => UNCHANGED,
+                        _ => index[i],
+                    })
+                })
+                .collect();
             writer.write_image_data(&rect).map_err(enc_err)?;
             prev = Some(index);
         }

@@ -28,6 +28,7 @@ pub mod kinematics;
 pub mod math;
 pub mod output;
 pub mod plot;
+pub mod quantize;
 pub mod render;
 pub mod report;
 pub mod scene;

@@ -367,12 +367,24 @@ impl Report {
     }
 }
 
-/// A chart's PNG: [`palette::encode_quantized`] (a chart of more than 256 colours drawn in its
-/// 256 commonest, greys first), else [`encode_png`]. Charts only: tried on the 3D views and the
-/// sheet, it drew the views' rarer shades (the colour ramp's yellows, the red axis arrow) as
-/// greys and browns.
-pub fn encode_chart_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
-    match palette::encode_quantized(img) {
+/// A chart's PNG. A line chart in [`palette::LINE_CHART_COLOURS`] ([`palette::encode_reduced`]);
+/// a heat map (many shades of its colour ramp) by [`palette::encode_quantized`], its 256
+/// commonest colours, greys first, else [`encode_png`].
+pub fn encode_chart_png(img: &image::RgbImage, fig: &plot::Figure) -> Result<Vec<u8>, ReportError> {
+    let png = match fig {
+        plot::Figure::Lines(_) => palette::encode_reduced(img, palette::LINE_CHART_COLOURS),
+        plot::Figure::Heat(_) => palette::encode_quantized(img),
+    };
+    match png {
+        Some(png) => Ok(png),
+        None => encode_png(img),
+    }
+}
+
+/// A rendered picture's PNG (a 3D view, the sheet, the What moves what heat map):
+/// [`palette::encode_reduced`] in 256 colours, else [`encode_png`].
+pub fn encode_render_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
+    match palette::encode_reduced(img, 256) {
         Some(png) => Ok(png),
         None => encode_png(img),
     }
@@ -469,7 +481,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                     let encoded = imgs
                         .into_par_iter()
                         .map(|v| {
-                            let png = encode_png(&to_rgb(&v.image))?;
+                            let png = encode_render_png(&to_rgb(&v.image))?;
                             Ok((v, png))
                         })
                         .collect::<Result<Vec<_>, ReportError>>()?;
@@ -483,7 +495,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                         .map(|&(group, chart)| {
                             let fig = plot::figure(chart, &input)?;
                             let img = plot::render_rgb_with(&fig, CHART_SIZE, chart_sizes())?;
-                            let png = encode_chart_png(&img)?;
+                            let png = encode_chart_png(&img, &fig)?;
                             progress.advance();
                             Ok(ChartImage { chart, group, png })
                         })
@@ -503,7 +515,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
 
     progress.step("sheet");
     let sheet_img = sheet::compose(&main, base_analysis.as_ref(), sheet_iso.as_ref(), &sheet_chart_images)?;
-    let sheet_png = encode_png(&sheet_img)?;
+    let sheet_png = encode_render_png(&sheet_img)?;
     progress.advance();
 
     progress.step("page and summary");
@@ -517,7 +529,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
     // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map.
     let levers = sensitivity::levers(&sens_rows);
-    let sens_png = encode_png(&plot::sensitivity::heat_map_with(
+    let sens_png = encode_render_png(&plot::sensitivity::heat_map_with(
         &sens_rows,
         sensitivity::chart_size(sens_coordinates(&sens_rows)),
         sensitivity::chart_sizes(),

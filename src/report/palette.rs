@@ -38,17 +38,44 @@ pub fn encode(img: &RgbImage) -> Option<Vec<u8>> {
         };
         indices.push(i);
     }
+    write_indexed(img.width(), img.height(), &palette, &indices)
+}
+
+/// A palette PNG of `w × h` pixels: `palette` as packed RGB, one index a pixel.
+fn write_indexed(w: u32, h: u32, palette: &[u8], indices: &[u8]) -> Option<Vec<u8>> {
     let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, img.width(), img.height());
+    let mut enc = png::Encoder::new(&mut out, w, h);
     enc.set_color(png::ColorType::Indexed);
     enc.set_depth(png::BitDepth::Eight);
-    enc.set_palette(palette);
+    enc.set_palette(palette.to_vec());
     enc.set_compression(png::Compression::Balanced);
+    // No filter: on palette pictures the byte-difference filters only scramble the runs (measured
+    // on fsae-front: 11 % fewer bytes than adaptive filtering for the charts, 17 % for the views).
+    enc.set_filter(png::Filter::NoFilter);
     let mut w = enc.write_header().ok()?;
-    w.write_image_data(&indices).ok()?;
+    w.write_image_data(indices).ok()?;
     w.finish().ok()?;
     Some(out)
 }
+
+/// A palette PNG of `img` in at most `colours` colours (1 ..= 256) that [`crate::quantize`]
+/// chooses for it: lossless when it has no more; else its shading within a few levels, its rare
+/// far colours (legend swatches, inks) kept as entries of their own. The 3D views and the sheet
+/// take 256 (about 40 % of the RGB encoding's bytes), line charts [`LINE_CHART_COLOURS`].
+pub fn encode_reduced(img: &RgbImage, colours: usize) -> Option<Vec<u8>> {
+    if colours == 256 {
+        if let Some(png) = encode(img) {
+            return Some(png);
+        }
+    }
+    let q = crate::quantize::quantize(img.as_raw(), colours);
+    write_indexed(img.width(), img.height(), &q.palette.concat(), &q.index)
+}
+
+/// The colours of a line chart's PNG: its inks, its paper and their antialiasing blends. At the
+/// size the page shows the charts, 64 look the same as the 256 of the supersampled drawing, and
+/// the fsae-front charts take 349 kB instead of 400 kB (the heat maps keep their 256).
+pub const LINE_CHART_COLOURS: usize = 64;
 
 /// How many palette entries [`encode_quantized`] keeps for greys (r = g = b) before any other
 /// colour: the text and its antialiasing on white are greys, and on a heat map at the size the

@@ -25,22 +25,33 @@ pub fn decode_apng(bytes: &[u8]) -> (u32, u32, Vec<f64>, Vec<RgbaImage>) {
     let actl = r.info().animation_control.expect("an animated PNG (acTL)");
     let (w, h) = (r.info().width, r.info().height);
     let (mut delays, mut frames) = (Vec::new(), Vec::new());
-    // Composited as a player does: each frame's rectangle over the canvas (dispose none, blend source).
+    // Composited as a player does: each frame's rectangle over the canvas (dispose none); the
+    // first replaces it (blend source), the rest are drawn over it (blend over), their
+    // transparent pixels (unchanged since the frame before) leaving the canvas as it was.
     let mut canvas = image::RgbImage::new(w, h);
     for k in 0..actl.num_frames {
         let mut buf = vec![0; r.output_buffer_size().unwrap()];
         let out = r.next_frame(&mut buf).expect("a frame");
         let fc = r.info().frame_control.expect("an fcTL per frame");
-        if k == 0 {
+        let blend = if k == 0 {
             assert_eq!((fc.width, fc.height, fc.x_offset, fc.y_offset), (w, h, 0, 0), "the first frame is the whole picture");
-        }
-        assert_eq!((fc.dispose_op, fc.blend_op), (png::DisposeOp::None, png::BlendOp::Source));
+            png::BlendOp::Source
+        } else {
+            png::BlendOp::Over
+        };
+        assert_eq!((fc.dispose_op, fc.blend_op), (png::DisposeOp::None, blend));
         let den = if fc.delay_den == 0 { 100 } else { fc.delay_den };
         delays.push(fc.delay_num as f64 / den as f64);
-        assert_eq!(out.color_type, png::ColorType::Rgb, "indexed, expanded to RGB");
+        assert_eq!(out.color_type, png::ColorType::Rgba, "indexed with a transparent entry, expanded to RGBA");
         assert_eq!((out.width, out.height), (fc.width, fc.height));
-        let rect = image::RgbImage::from_raw(fc.width, fc.height, buf[..out.buffer_size()].to_vec()).unwrap();
-        image::imageops::replace(&mut canvas, &rect, fc.x_offset as i64, fc.y_offset as i64);
+        for (i, px) in buf[..out.buffer_size()].chunks_exact(4).enumerate() {
+            let (x, y) = (fc.x_offset + i as u32 % fc.width, fc.y_offset + i as u32 / fc.width);
+            match px[3] {
+                255 => canvas.put_pixel(x, y, image::Rgb([px[0], px[1], px[2]])),
+                0 => assert_eq!(blend, png::BlendOp::Over, "a transparent pixel in the first frame at ({x}, {y})"),
+                a => panic!("partly transparent ({a}) at ({x}, {y})"),
+            }
+        }
         frames.push(image::DynamicImage::ImageRgb8(canvas.clone()).to_rgba8());
     }
     (actl.num_frames, actl.num_plays, delays, frames)
