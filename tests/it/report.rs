@@ -448,6 +448,18 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
     assert!(out.contains(&"$.x: committed 1, fresh 1.001".to_string()), "{out:#?}");
 }
 
+/// Issue 13's budget: each committed report folder (every file of it) is at most 2 MB, so the
+/// repository and a CI artifact stay light. The reports of before (3.4 MB with RGB views) fail it.
+#[test]
+fn committed_reports_are_at_most_2_mb_each() {
+    for (stem, _) in committed_reports() {
+        let dir = root().join("reports").join(&stem);
+        let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
+        assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
+        assert!(bytes <= 2_000_000, "reports/{stem} takes {bytes} bytes, over the 2 MB budget");
+    }
+}
+
 #[test]
 fn committed_reports_are_current() {
     let regenerate = "reports/regenerate.sh";
