@@ -400,12 +400,19 @@ impl Renderer {
             contents: bytemuck::cast_slice(&grid_vertices),
             usage: wgpu::BufferUsages::VERTEX,
         });
+        let (unique, indices) = tessellate::weld(&vertices);
         let mesh_buffer = (!vertices.is_empty()).then(|| {
-            self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            let vb = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("mesh"),
-                contents: bytemuck::cast_slice(&vertices),
+                contents: bytemuck::cast_slice(&unique),
                 usage: wgpu::BufferUsages::VERTEX,
-            })
+            });
+            let ib = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh indices"),
+                contents: bytemuck::cast_slice(&indices),
+                usage: wgpu::BufferUsages::INDEX,
+            });
+            (vb, ib)
         });
 
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
@@ -439,15 +446,16 @@ impl Renderer {
             pass.set_pipeline(&self.grid);
             pass.set_vertex_buffer(0, grid_buffer.slice(..));
             pass.draw(0..grid_vertices.len() as u32, 0..1);
-            if let Some(buf) = &mesh_buffer {
+            if let Some((buf, ib)) = &mesh_buffer {
                 pass.set_vertex_buffer(0, buf.slice(..));
+                pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
                 if opaque_end > 0 {
                     pass.set_pipeline(&self.opaque);
-                    pass.draw(0..opaque_end, 0..1);
+                    pass.draw_indexed(0..opaque_end, 0, 0..1);
                 }
                 for (closed, start, end) in runs {
                     pass.set_pipeline(if closed { &self.glass } else { &self.glass_open });
-                    pass.draw(start..end, 0..1);
+                    pass.draw_indexed(start..end, 0, 0..1);
                 }
             }
         }

@@ -17,6 +17,26 @@ pub struct Vertex {
     pub color: [f32; 4],
 }
 
+/// The distinct vertices of a triangle list and, for each vertex of the list, its index among
+/// them: the same triangles drawn indexed, so the device shades a vertex shared by several
+/// triangles once (a tube's or a sphere's grid shares each vertex among six).
+pub fn weld(vertices: &[Vertex]) -> (Vec<Vertex>, Vec<u32>) {
+    let mut seen: rustc_hash::FxHashMap<[u32; 10], u32> = rustc_hash::FxHashMap::default();
+    seen.reserve(vertices.len() / 4);
+    let mut unique = Vec::with_capacity(vertices.len() / 4);
+    let indices = vertices
+        .iter()
+        .map(|v| {
+            let key: [u32; 10] = bytemuck::cast(*v);
+            *seen.entry(key).or_insert_with(|| {
+                unique.push(*v);
+                (unique.len() - 1) as u32
+            })
+        })
+        .collect();
+    (unique, indices)
+}
+
 /// Segments around a tube, a sphere's meridians, a wheel's circumference.
 const TUBE_SEGMENTS: usize = 16;
 const SPHERE_SEGMENTS: usize = 20;
@@ -255,6 +275,27 @@ fn revolve(o: &mut Out, center: &Point3, axis: &UnitVector3, steps: usize, profi
 mod tests {
     use super::*;
     use crate::scene::PartKind;
+
+    /// Welding keeps every triangle (each index gives back its vertex, bit for bit) and shares
+    /// the vertices a sphere's and a tube's grids repeat: well under half as many remain.
+    #[test]
+    fn welding_keeps_the_triangles_and_shares_the_vertices() {
+        let c = Point3::new(1.0, 2.0, 3.0);
+        let mut v = Vec::new();
+        for shape in [Shape::Sphere { center: c, radius: 5.0 }, Shape::Tube { a: c, b: c + Vector3::x() * 10.0, radius: 2.0 }] {
+            tessellate(&Part { kind: PartKind::Knuckle, color: [0.5, 0.5, 0.5, 1.0], shape }, &mut v);
+        }
+        let (unique, indices) = weld(&v);
+        assert_eq!(indices.len(), v.len());
+        for (k, &i) in indices.iter().enumerate() {
+            assert_eq!(bytemuck::bytes_of(&unique[i as usize]), bytemuck::bytes_of(&v[k]), "vertex {k}");
+        }
+        let mut keys: Vec<[u32; 10]> = unique.iter().map(|u| bytemuck::cast(*u)).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), unique.len(), "no vertex twice");
+        assert!(unique.len() * 3 < v.len(), "{} of {} vertices", unique.len(), v.len());
+    }
 
     /// Closed shapes face outward: every triangle's winding normal points away from the inside of
     /// the shape (from a point inside it near the triangle to the triangle's centroid). This does

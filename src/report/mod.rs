@@ -312,21 +312,35 @@ pub struct Animation {
 pub const ANIMATION_FRAMES: usize = 12;
 pub const ANIMATION_SIZE: (u32, u32) = (320, 240);
 
-/// The bump and (front) steer animations, drawn on `renderer`.
+/// The bump and (front) steer animations, drawn on `renderer`: one motion's frames are encoded
+/// on another thread while the next motion's are drawn.
 pub fn animations(renderer: &crate::render::Renderer, design: &Design, corner: &Corner) -> Result<Vec<Animation>, ReportError> {
     use crate::animate::{self, AnimateError, Motion, Request};
     let mut motions = vec![Motion::Bump];
     if design.axle == Axle::Front && design.rack.is_some() {
         motions.push(Motion::Steer);
     }
+    let anim_err = |e: AnimateError| match e {
+        AnimateError::Pose { file, source } => ReportError::Pose { file, source },
+        e => ReportError::Render(e.to_string()),
+    };
+    let requests: Vec<Request> = motions
+        .iter()
+        .map(|&motion| Request { motion, frames: ANIMATION_FRAMES, view: crate::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 })
+        .collect();
+    let mut encoded: Vec<Option<Result<Vec<u8>, AnimateError>>> = (0..requests.len()).map(|_| None).collect();
+    rayon::scope(|s| -> Result<(), ReportError> {
+        for (req, slot) in requests.iter().zip(encoded.iter_mut()) {
+            let frames = animate::frames(renderer, design, corner, req).map_err(anim_err)?;
+            s.spawn(move |_| *slot = Some(animate::encode(&frames, req.cycle_s)));
+        }
+        Ok(())
+    })?;
     motions
         .into_iter()
-        .map(|motion| {
-            let req = Request { motion, frames: ANIMATION_FRAMES, view: crate::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
-            let apng = animate::animate(renderer, design, corner, &req).map_err(|e| match e {
-                AnimateError::Pose { file, source } => ReportError::Pose { file, source },
-                e => ReportError::Render(e.to_string()),
-            })?;
+        .zip(encoded)
+        .map(|(motion, apng)| {
+            let apng = apng.expect("every motion was encoded").map_err(anim_err)?;
             let (title, caption) = match motion {
                 Motion::Bump => ("Bump, animated", format!(
                     "The travel sweep there and back, 0 → +{} → −{} → 0 mm at rack 0, {ANIMATION_FRAMES} frames a 2.4 s loop; the design pose ghosted.",
@@ -478,14 +492,19 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                     let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
                     let sheet_iso = r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?;
                     progress.advance();
-                    let encoded = imgs
-                        .into_par_iter()
-                        .map(|v| {
-                            let png = encode_render_png(&to_rgb(&v.image))?;
-                            Ok((v, png))
-                        })
-                        .collect::<Result<Vec<_>, ReportError>>()?;
-                    let anims = animations(r.renderer(), &main_design, &main_corner)?;
+                    // This thread draws the animations while the others encode the views.
+                    let (anims, encoded) = rayon::join(
+                        || animations(r.renderer(), &main_design, &main_corner),
+                        || {
+                            imgs.into_par_iter()
+                                .map(|v| {
+                                    let png = encode_render_png(&to_rgb(&v.image))?;
+                                    Ok((v, png))
+                                })
+                                .collect::<Result<Vec<_>, ReportError>>()
+                        },
+                    );
+                    let (encoded, anims) = (encoded?, anims?);
                     Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso)), anims))
                 },
                 || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
