@@ -14,6 +14,8 @@ use crate::design::{Axle, Design, DesignError, Vehicle};
 use crate::math::{deg, Matrix3, Point3, Real, Rotation3, UnitVector3, Vector3};
 use crate::trig;
 use nalgebra::{IsometryMatrix3, Translation3};
+use std::hash::{BuildHasherDefault, Hasher};
+use std::sync::Arc;
 
 /// The rigid motion of the knuckle from its design position to a pose.
 pub type KnuckleMotion = IsometryMatrix3<Real>;
@@ -125,9 +127,28 @@ impl Knots {
     }
 }
 
-/// A memo of slice bounds keyed by the rack's bits; a clone starts empty.
+/// A memo of slice bounds keyed by the rack's bits; a clone starts empty. A hit hands out the
+/// bounds shared (the knots are some 800 bytes).
 #[derive(Debug, Default)]
-struct SliceCache(std::sync::Mutex<std::collections::HashMap<u64, SliceBounds>>);
+struct SliceCache(std::sync::Mutex<std::collections::HashMap<u64, Arc<SliceBounds>, BuildHasherDefault<BitsHasher>>>);
+
+/// Hashes a rack's bits (a `u64`) with one multiplication, mixing them into the low bits as well
+/// as the high ones (the default SipHash is most of the cost of a cache hit).
+#[derive(Debug, Default)]
+struct BitsHasher(u64);
+
+impl Hasher for BitsHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        bytes.iter().for_each(|&b| self.write_u64(self.0 ^ u64::from(b)));
+    }
+    fn write_u64(&mut self, x: u64) {
+        let m = u128::from(x ^ self.0) * 0x9e37_79b9_7f4a_7c15;
+        self.0 = (m >> 64) as u64 ^ m as u64;
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
 
 impl Clone for SliceCache {
     fn clone(&self) -> Self {
@@ -374,18 +395,24 @@ impl Corner {
 
     /// Stage 1 without the error report (which searches the reachable range, through this).
     fn try_arms(&self, lambda: Real) -> Option<ArmPose> {
+        let (t, arms) = self.try_joints(lambda)?;
+        Some(ArmPose { tau: 2.0 * t.atan(), ..arms })
+    }
+
+    /// Stage 1 but τ itself: t = tan(τ/2) and the arm pose with `tau` NaN. KU and the kingpin need
+    /// only cos τ and sin τ, so the W_z searches (and the spin axis) skip τ's inverse tangent.
+    fn try_joints(&self, lambda: Real) -> Option<(Real, ArmPose)> {
         let kd = self.lower.ball_at(lambda);
         let (a, b, c) = self.tau_coefficients(kd);
         // KU from cos τ, sin τ of the half angle (eq. 3.7), without a trigonometric call.
         let t = trig::solve_half_angle(a, b, c, self.tau_branch)?;
-        let tau = 2.0 * t.atan();
         let (ct, st) = trig::cos_sin_of_half_angle(t);
         let lu = self.upper.length;
         let ku = self.upper.origin + self.upper.axes * Vector3::new(0.0, lu * ct, lu * st);
         let k = UnitVector3::new_normalize(ku - kd);
         let tk = kingpin_axes(&k);
         let ko = kd + k.into_inner() * self.ko_offset;
-        Some(ArmPose { lambda, tau, lower_ball: kd, upper_ball: ku, kingpin: k, tk, ko })
+        Some((t, ArmPose { lambda, tau: Real::NAN, lower_ball: kd, upper_ball: ku, kingpin: k, tk, ko }))
     }
 
     /// Stage 2: the knuckle at `rack` for the arms `arms`; `None` where the tie rod cannot reach.
@@ -431,9 +458,29 @@ impl Corner {
     /// spin axis, the actuation): the travel solver's objective. NaN where the closed form has no
     /// root.
     fn wheel_z(&self, lambda: Real, rack: Real) -> Real {
-        self.try_arms(lambda)
-            .and_then(|a| self.knuckle_motion(&a, rack))
-            .map_or(Real::NAN, |(_, _, knuckle)| (knuckle * self.wheel_center0).z)
+        self.try_joints(lambda).and_then(|(_, a)| Some(self.wheel_z_of(&a, &self.steering_radial(&a, rack)?.1))).unwrap_or(Real::NAN)
+    }
+
+    /// `(knuckle * W0).z` of [`Corner::knuckle_motion`]'s motion, to the bit, from its third row
+    /// alone: the rotation ΣTC·ΣTC0ᵀ and `translation = KO − R·KO0` summed in nalgebra's order (a
+    /// product's column j is column 0 of the left factor times the right's element (0, j), plus
+    /// column 1 times (1, j), plus column 2 times (2, j)).
+    fn wheel_z_of(&self, arms: &ArmPose, radial: &Vector3) -> Real {
+        let k = arms.kingpin.into_inner();
+        // Row 2 of ΣTC = [radial, k × radial, k].
+        let tc2 = [radial.z, k.cross(radial).z, k.z];
+        let t0 = &self.tc0;
+        let r2: [Real; 3] = std::array::from_fn(|j| tc2[0] * t0[(j, 0)] + tc2[1] * t0[(j, 1)] + tc2[2] * t0[(j, 2)]);
+        let apply = |p: &Point3| r2[0] * p.x + r2[1] * p.y + r2[2] * p.z;
+        apply(&self.wheel_center0) + (arms.ko.z - apply(&self.ko0))
+    }
+
+    /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit) and the spin axis as
+    /// [`Corner::spin_axis_at`] gives it: what a partner pose's secant steps need at each point.
+    fn wheel_z_spin(&self, lambda: Real, rack: Real) -> Option<(Real, Vector3)> {
+        let (_, arms) = self.try_joints(lambda)?;
+        let (_, _, knuckle) = self.knuckle_motion(&arms, rack)?;
+        Some(((knuckle * self.wheel_center0).z, knuckle.rotation * self.spin_axis0.into_inner()))
     }
 
     /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit), and dW_z/dλ with the rack
@@ -445,9 +492,9 @@ impl Corner {
     /// rate of WCT at ρ held and e = k × radial its rate per unit ρ; then W = KO + ΣTC·W_TC.
     /// `None` where the closed form has no root.
     fn wheel_z_slope(&self, lambda: Real, rack: Real) -> Option<(Real, Real)> {
-        let arms = self.try_arms(lambda)?;
-        let (_, radial, knuckle) = self.knuckle_motion(&arms, rack)?;
-        let z = (knuckle * self.wheel_center0).z;
+        let (_, arms) = self.try_joints(lambda)?;
+        let (_, radial) = self.steering_radial(&arms, rack)?;
+        let z = self.wheel_z_of(&arms, &radial);
         let (kd, ku) = (arms.lower_ball, arms.upper_ball);
         let t_d = self.lower.axes.column(0).cross(&(kd - self.lower.origin));
         let t_u = self.upper.axes.column(0).cross(&(ku - self.upper.origin));
@@ -477,9 +524,7 @@ impl Corner {
     /// The spin axis at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the
     /// pose; `None` where the closed form has no root.
     pub(crate) fn spin_axis_at(&self, lambda: Real, rack: Real) -> Option<Vector3> {
-        let arms = self.try_arms(lambda)?;
-        let (_, _, knuckle) = self.knuckle_motion(&arms, rack)?;
-        Some(knuckle.rotation * self.spin_axis0.into_inner())
+        self.wheel_z_spin(lambda, rack).map(|(_, a)| a)
     }
 
     /// ρ(λ, rack) as t = tan(ρ/2), and the unit steering radius (WCT − KO)/r in the vehicle frame.
@@ -592,30 +637,21 @@ impl Corner {
     pub fn at_rack(&self, rack: Real) -> Result<RackSlice<'_>, PoseError> {
         self.check_rack(rack)?;
         let key = (rack + 0.0).to_bits();
-        let cached = self.slices.0.lock().ok().and_then(|m| m.get(&key).copied());
-        let b = match cached {
+        let cached = self.slices.0.lock().ok().and_then(|m| m.get(&key).cloned());
+        let bounds = match cached {
             Some(b) => b,
             None => {
-                let b = self.slice_bounds(rack)?;
+                let b = Arc::new(self.slice_bounds(rack)?);
                 if let Ok(mut m) = self.slices.0.lock() {
                     if m.len() > 4096 {
                         m.clear();
                     }
-                    m.insert(key, b);
+                    m.insert(key, b.clone());
                 }
                 b
             }
         };
-        Ok(RackSlice {
-            corner: self,
-            rack,
-            lambda_lo: b.lambda_lo,
-            lambda_hi: b.lambda_hi,
-            wz_lo: b.wz_lo,
-            wz_hi: b.wz_hi,
-            wz_design: b.wz_design,
-            knots: b.knots,
-        })
+        Ok(RackSlice { corner: self, rack, bounds })
     }
 
     fn slice_bounds(&self, rack: Real) -> Result<SliceBounds, PoseError> {
@@ -780,56 +816,55 @@ impl Corner {
 
 /// The corner at a fixed rack, with the λ interval on which W_z(λ) is monotonic, so that a wheel
 /// travel has exactly one pose.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct RackSlice<'a> {
     corner: &'a Corner,
     pub rack: Real,
-    lambda_lo: Real,
-    lambda_hi: Real,
-    wz_lo: Real,
-    wz_hi: Real,
-    wz_design: Real,
-    knots: Knots,
+    bounds: Arc<SliceBounds>,
 }
 
 impl RackSlice<'_> {
     /// The reachable travel at this rack (min, max), mm.
     pub fn travel_range(&self) -> (Real, Real) {
         let z0 = self.corner.design_wheel_z();
-        let (a, b) = (self.wz_lo - z0, self.wz_hi - z0);
+        let (a, b) = (self.bounds.wz_lo - z0, self.bounds.wz_hi - z0);
         (a.min(b), a.max(b))
     }
 
-    /// λ at `travel` from a guess of its λ and of dλ/dW_z there: secant steps from the guess to
-    /// full precision (a handful of W_z evaluations where Brent's method takes a dozen), falling
-    /// back to [`RackSlice::lambda_at_travel`] whenever a step leaves the slice or fails to converge.
-    pub fn lambda_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Result<Real, PoseError> {
+    /// λ at `travel` and the spin axis there, from a guess of its λ and of dλ/dW_z there: secant
+    /// steps from the guess to full precision (a handful of W_z evaluations where Brent's method
+    /// takes a dozen), falling back to [`RackSlice::lambda_at_travel`] whenever a step leaves the
+    /// slice or fails to converge. The spin axis is the one [`Corner::pose`] gives at that λ (each
+    /// step evaluates it with W_z, so the answer costs no evaluation of its own); `None` where
+    /// there is no pose.
+    pub fn wheel_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Option<(Real, Vector3)> {
         let target = self.corner.design_wheel_z() + travel;
-        let (lo, hi) = (self.lambda_lo, self.lambda_hi);
+        let (lo, hi) = (self.bounds.lambda_lo, self.bounds.lambda_hi);
         let inside = |l: Real| l.is_finite() && lo <= l && l <= hi;
-        let f = |l: Real| self.corner.wheel_z(l, self.rack) - target;
-        let (mut x, mut fx) = (guess, if inside(guess) { f(guess) } else { Real::NAN });
+        let f = |l: Real| self.corner.wheel_z_spin(l, self.rack).map_or((Real::NAN, None), |(z, a)| (z - target, Some(a)));
+        let (mut x, (mut fx, mut ax)) = (guess, if inside(guess) { f(guess) } else { (Real::NAN, None) });
         let mut slope = dlambda_dz;
         for _ in 0..12 {
             if !fx.is_finite() || !slope.is_finite() {
                 break;
             }
             if fx == 0.0 {
-                return Ok(x);
+                return Some((x, ax?));
             }
             let next = x - fx * slope;
             if !inside(next) {
                 break;
             }
-            let fnext = f(next);
+            let (fnext, anext) = f(next);
             if (next - x).abs() <= 4.0 * Real::EPSILON * x.abs().max(1.0) {
                 // Converged: the better of the last two.
-                return Ok(if fnext.abs() <= fx.abs() { next } else { x });
+                return if fnext.abs() <= fx.abs() { Some((next, anext?)) } else { Some((x, ax?)) };
             }
             slope = (next - x) / (fnext - fx);
-            (x, fx) = (next, fnext);
+            (x, fx, ax) = (next, fnext, anext);
         }
-        self.lambda_at_travel(travel)
+        let lambda = self.lambda_at_travel(travel).ok()?;
+        Some((lambda, self.corner.spin_axis_at(lambda, self.rack)?))
     }
 
     /// The pose at `travel`: λ solved on the closed form to full precision (Newton's method with the
@@ -866,7 +901,7 @@ impl RackSlice<'_> {
         // bisection step wherever Newton's would leave it), finishes in two or three steps, and
         // Brent's method on what is left of the bracket should anything be non-finite on the way.
         let newton = |l: Real| self.corner.wheel_z_slope(l, self.rack).map(|(z, dz)| (z - target, dz));
-        let knots = self.knots.as_slice();
+        let knots = self.bounds.knots.as_slice();
         if knots.len() >= 2 && knots.iter().all(|(_, z)| z.is_finite()) {
             let at = |i: usize| (knots[i].0, knots[i].1 - target);
             // A knot within rounding of the target is the root (so the travel range's own ends,
@@ -882,17 +917,17 @@ impl RackSlice<'_> {
                 return Ok(if first.1.abs() <= last.1.abs() { first.0 } else { last.0 });
             };
             let ((a, fa), (b, fb)) = (at(i - 1), at(i));
-            return super::roots::newton_bracketed(a, b, fa, fb, self.knots.guess(i, target), newton)
+            return super::roots::newton_bracketed(a, b, fa, fb, self.bounds.knots.guess(i, target), newton)
                 .map_or_else(|(a, b, fa, fb)| super::roots::brent(a, b, fa, fb, f), Ok);
         }
         // The design λ splits the bracket (and gives the design pose exactly at travel 0, rack 0).
         // W_z at the ends and at λ₀ is the slice's, found once.
         let lambda0 = self.corner.design_pose.lambda;
-        let (lo, hi) = (self.lambda_lo, self.lambda_hi);
+        let (lo, hi) = (self.bounds.lambda_lo, self.bounds.lambda_hi);
         let known = |l: Real, z: Real| if z.is_nan() { f(l) } else { Ok(z - target) };
-        let mut ends = vec![(lo, known(lo, self.wz_lo)?), (hi, known(hi, self.wz_hi)?)];
+        let mut ends = vec![(lo, known(lo, self.bounds.wz_lo)?), (hi, known(hi, self.bounds.wz_hi)?)];
         if lo < lambda0 && lambda0 < hi {
-            ends.insert(1, (lambda0, known(lambda0, self.wz_design)?));
+            ends.insert(1, (lambda0, known(lambda0, self.bounds.wz_design)?));
         }
         if let Some((l, _)) = ends.iter().find(|(_, v)| *v == 0.0) {
             return Ok(*l);
@@ -948,6 +983,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The travel solver's W_z (its own arithmetic, from the motion's third row) is the pose's W_z
+    /// to the bit, across and beyond the reachable λ at several racks.
+    #[test]
+    fn the_solver_wheel_z_is_the_pose_wheel_z_to_the_bit() {
+        let mut compared = 0;
+        for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
+            let (_, corner) = crate::bundled(name);
+            let racks: &[f64] = if corner.axle == crate::design::Axle::Rear { &[0.0] } else { &[-31.0, -15.0, -0.7, 0.0, 3.3, 12.0, 29.5] };
+            for &rack in racks {
+                let (lo, hi) = corner.lambda_range(rack).unwrap();
+                for i in 0..=400 {
+                    let lambda = lo - 0.01 + (hi - lo + 0.02) * i as f64 / 400.0;
+                    let z = corner.wheel_z(lambda, rack);
+                    match corner.try_pose(lambda, rack) {
+                        Some(p) => {
+                            assert_eq!(z.to_bits(), p.wheel_center.z.to_bits(), "{name} rack {rack} λ {lambda}");
+                            let (zs, a) = corner.wheel_z_spin(lambda, rack).unwrap();
+                            assert_eq!(zs.to_bits(), z.to_bits());
+                            assert_eq!(a.map(f64::to_bits), p.spin_axis.into_inner().map(f64::to_bits));
+                            compared += 1;
+                        }
+                        // Beyond reach: no W_z, or the actuation alone cannot close.
+                        None => assert!(z.is_nan() || corner.actuation().is_some(), "{name} rack {rack} λ {lambda}: {z}"),
+                    }
+                }
+            }
+        }
+        assert!(compared > 5000, "{compared}");
     }
 
     /// dW_z/dλ (rack held) against the velocity analysis, which solves the linkage's five velocity

@@ -264,14 +264,13 @@ impl Corner {
             return limit(&a, along_rack?);
         }
         // The partner poses at (travel, r): λ guessed to second order along the rack from this
-        // pose (exact λ′ and λ″), then secant steps (RackSlice::lambda_at_travel_from); only
+        // pose (exact λ′ and λ″), then secant steps (RackSlice::wheel_at_travel_from); only
         // their spin axes are needed.
         let (rates, curvature) = along_rack?;
         let partner = |r: Real| -> Option<(Real, Vector3)> {
             let dr = r - rack;
             let guess = pose.lambda + rates.rack.lambda * dr + 0.5 * curvature.lambda * dr * dr;
-            let lambda = self.at_rack(r).ok()?.lambda_at_travel_from(travel, guess, rates.travel.lambda).ok()?;
-            Some((lambda, self.spin_axis_at(lambda, r)?))
+            self.at_rack(r).ok()?.wheel_at_travel_from(travel, guess, rates.travel.lambda)
         };
         let (lambda0, a0) = partner(0.0)?;
         let straight = heading(&a0);

@@ -63,7 +63,7 @@ impl Sides {
 }
 
 /// The axle at one rack position: s bounded so that both wheels are within the linkage's reach.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct RollSlice<'a> {
     corner: &'a Corner,
     pub rack: Real,
