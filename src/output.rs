@@ -209,9 +209,9 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
                     break tmp;
                 }
             };
-            let mut w = BufWriter::new(tmp);
+            let mut w = BufWriter::new(SyncAhead::new(tmp));
             write(&mut w).map_err(io_err)?;
-            let tmp = w.into_inner().map_err(|e| io_err(e.into_error()))?;
+            let tmp = w.into_inner().map_err(|e| io_err(e.into_error()))?.finish();
             // Keep an existing file's permissions; a new one is 0644 (tempfile creates 0600).
             let mode = existing.map_or(0o644, |m| m.permissions().mode() & 0o7777);
             tmp.as_file().set_permissions(fs::Permissions::from_mode(mode)).map_err(io_err)?;
@@ -219,6 +219,78 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
             tmp.persist(&real).map_err(|e| io_err(plain(e.error)))?;
             Ok(())
         }
+    }
+}
+
+/// Bytes written between two requests to flush the file to disk ahead of the final sync.
+const SYNC_AHEAD_BYTES: u64 = 16 << 20;
+
+/// A temporary file that a helper thread flushes to disk (`fdatasync`) every
+/// [`SYNC_AHEAD_BYTES`] while it is still being written, so that the final `sync_all` before the
+/// rename waits for the last stretch only, not for all of a large output: the disk works while the
+/// rows are being computed. Durability is unchanged (the final sync still comes before the
+/// rename); the helper's own errors are left to that sync to report.
+struct SyncAhead {
+    file: tempfile::NamedTempFile,
+    unsynced: u64,
+    helper: Option<SyncHelper>,
+}
+
+/// The helper thread and its queue of one request; dropping it lets the thread finish and waits.
+struct SyncHelper {
+    requests: Option<std::sync::mpsc::SyncSender<()>>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Drop for SyncHelper {
+    fn drop(&mut self) {
+        drop(self.requests.take());
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+impl SyncAhead {
+    fn new(file: tempfile::NamedTempFile) -> SyncAhead {
+        // Without a second handle (or a thread) the file is simply synced at the end.
+        let helper = file.as_file().try_clone().ok().and_then(|clone| {
+            let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
+            let thread = std::thread::Builder::new()
+                .name("wishbone-sync".into())
+                .spawn(move || {
+                    for () in rx {
+                        let _ = clone.sync_data();
+                    }
+                })
+                .ok()?;
+            Some(SyncHelper { requests: Some(tx), thread: Some(thread) })
+        });
+        SyncAhead { file, unsynced: 0, helper }
+    }
+
+    /// The file, once the helper has finished.
+    fn finish(self) -> tempfile::NamedTempFile {
+        drop(self.helper);
+        self.file
+    }
+}
+
+impl Write for SyncAhead {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.file.write(buf)?;
+        self.unsynced += n as u64;
+        if self.unsynced >= SYNC_AHEAD_BYTES {
+            // A sync already pending covers these bytes too.
+            if let Some(tx) = self.helper.as_ref().and_then(|h| h.requests.as_ref()) {
+                let _ = tx.try_send(());
+            }
+            self.unsynced = 0;
+        }
+        Ok(n)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.file.flush()
     }
 }
 

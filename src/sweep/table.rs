@@ -39,33 +39,52 @@ fn format_number_ryu(v: Real, out: &mut String) {
     out.push_str(s.strip_suffix(".0").unwrap_or(s));
 }
 
-const CHUNK: usize = 4096;
+/// Rows a task formats at a time (about a megabyte of CSV for a sweep).
+const CHUNK: usize = 1024;
 
 /// Formats rows in parallel, a batch of chunks at a time, and writes them in order: memory stays
-/// bounded by the batch however large the table.
+/// bounded by a few batches however large the table. The calling thread only writes: a producer
+/// thread has the pool format the next batch meanwhile, so that neither waits for the other, and the
+/// written chunks' buffers go back to it to be filled again (no fresh pages to fault in).
 fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>], &mut String, bool) + Sync) -> io::Result<()> {
     let n = t.len();
     let n_chunks = n.div_ceil(CHUNK);
     let batch = 8 * rayon::current_num_threads().max(1);
-    for first in (0..n_chunks).step_by(batch) {
-        let chunks: Vec<String> = (first..(first + batch).min(n_chunks))
-            .into_par_iter()
-            .map(|c| {
-                let mut s = String::with_capacity(CHUNK * 64);
-                let mut row = Vec::new();
-                for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                    row.clear();
-                    t.row(i, &mut row);
-                    line(&row, &mut s, i + 1 == n);
-                }
-                s
-            })
-            .collect();
-        for s in chunks {
-            w.write_all(s.as_bytes())?;
+    let fill = |c: usize, mut s: String| {
+        let mut row = Vec::new();
+        for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+            row.clear();
+            t.row(i, &mut row);
+            line(&row, &mut s, i + 1 == n);
         }
-    }
-    Ok(())
+        s
+    };
+    // One batch formatted ahead of the one being written.
+    let (full_tx, full_rx) = std::sync::mpsc::sync_channel::<Vec<String>>(1);
+    let (empty_tx, empty_rx) = std::sync::mpsc::channel::<String>();
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            for first in (0..n_chunks).step_by(batch) {
+                let end = (first + batch).min(n_chunks);
+                let mut spare: Vec<String> = empty_rx.try_iter().take(end - first).collect();
+                spare.resize_with(end - first, String::new);
+                let chunks: Vec<String> = spare.into_par_iter().zip(first..end).map(|(s, c)| fill(c, s)).collect();
+                // The writer stopped (an error): so do we.
+                if full_tx.send(chunks).is_err() {
+                    return;
+                }
+            }
+        });
+        for chunks in full_rx {
+            for mut s in chunks {
+                w.write_all(s.as_bytes())?;
+                s.clear();
+                // The producer may be done; the buffer is then simply dropped.
+                let _ = empty_tx.send(s);
+            }
+        }
+        Ok(())
+    })
 }
 
 /// CSV: a header line of column names, then one line per row.
