@@ -5,7 +5,7 @@
 //! re-solving the pose.
 
 use super::actuation::{ActuationMetrics, PartRates};
-use super::corner::{Corner, Pose, PoseError};
+use super::corner::{Corner, Pose, PoseError, RackSlice};
 use super::velocity::{camber_rate_deg, toe_curvature_deg, toe_rate_deg, PoseRates, RackCurvature};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
@@ -107,6 +107,13 @@ impl Metrics {
     }
 }
 
+/// Ackermann's partner slices of a rack: rack 0 (`None` where unreachable) and −rack.
+#[derive(Debug, Clone)]
+pub(crate) struct PartnerSlices<'a> {
+    pub straight: Option<RackSlice<'a>>,
+    pub opposite: Option<RackSlice<'a>>,
+}
+
 impl Corner {
     /// Every quantity at wheel travel `travel` (mm) and `rack` (mm).
     pub fn metrics_at(&self, travel: Real, rack: Real) -> Result<Metrics, PoseError> {
@@ -116,6 +123,13 @@ impl Corner {
 
     /// Every quantity at a pose.
     pub fn metrics(&self, pose: &Pose) -> Metrics {
+        self.metrics_with(pose, None)
+    }
+
+    /// [`Corner::metrics`] with Ackermann's partner slices (rack 0 and −rack) at hand, as a sweep
+    /// holds them, instead of looked up (the cache's lock is shared by every thread); the same
+    /// numbers to the bit.
+    pub(crate) fn metrics_with(&self, pose: &Pose, partners: Option<&PartnerSlices<'_>>) -> Metrics {
         let g = ground(pose, self.radius);
         let design = self.design_pose();
         let g0 = ground(design, self.radius);
@@ -167,7 +181,7 @@ impl Corner {
         let steer_ratio = (self.axle == Axle::Front).then(|| rates.map_or(0.0, |r| -toe_rate_deg(&a, &r.rack.direction(&a))));
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => self.ackermann_pct(pose, along_rack.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase),
+            (Axle::Front, Some(v)) => self.ackermann_pct(pose, along_rack.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase, partners),
             _ => None,
         };
 
@@ -250,6 +264,7 @@ impl Corner {
         along_rack: Option<&(PoseRates, RackCurvature)>,
         travel: Real,
         track_over_wheelbase: Real,
+        partners: Option<&PartnerSlices<'_>>,
     ) -> Option<Real> {
         let rack = pose.rack;
         let heading = |a: &Vector3| -a.x.atan2(a.y);
@@ -267,15 +282,18 @@ impl Corner {
         // pose (exact λ′ and λ″), then secant steps (RackSlice::wheel_at_travel_from); only
         // their spin axes are needed.
         let (rates, curvature) = along_rack?;
-        let partner = |r: Real| -> Option<(Real, Vector3)> {
+        let partner = |r: Real, given: Option<&Option<RackSlice<'_>>>| -> Option<(Real, Vector3)> {
             let dr = r - rack;
             let guess = pose.lambda + rates.rack.lambda * dr + 0.5 * curvature.lambda * dr * dr;
-            self.at_rack(r).ok()?.wheel_at_travel_from(travel, guess, rates.travel.lambda)
+            match given {
+                Some(slice) => slice.as_ref()?.wheel_at_travel_from(travel, guess, rates.travel.lambda),
+                None => self.at_rack(r).ok()?.wheel_at_travel_from(travel, guess, rates.travel.lambda),
+            }
         };
-        let (lambda0, a0) = partner(0.0)?;
+        let (lambda0, a0) = partner(0.0, partners.map(|p| &p.straight))?;
         let straight = heading(&a0);
         let left = heading(&a) - straight;
-        let right = -(heading(&partner(-rack)?.1) - straight);
+        let right = -(heading(&partner(-rack, partners.map(|p| &p.opposite))?.1) - straight);
         let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
         let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;

@@ -15,7 +15,7 @@ pub use targets::{evaluate_targets, targets_over, TargetResult};
 
 use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design, DesignError};
-use crate::kinematics::{Corner, Metrics, PoseError};
+use crate::kinematics::{Corner, Metrics, PartnerSlices, PoseError};
 use crate::math::Real;
 use rayon::prelude::*;
 
@@ -118,6 +118,18 @@ fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.id != Col::Ackermann || steers).collect()
 }
 
+/// Ackermann's partner slices of each rack (front with a vehicle, rack ≠ 0), found once for a
+/// whole sweep.
+fn partner_slices<'a>(corner: &'a Corner, racks: &[Real]) -> Vec<Option<PartnerSlices<'a>>> {
+    let ackermann = corner.axle == Axle::Front && corner.vehicle.is_some();
+    racks
+        .iter()
+        .map(|&r| {
+            (ackermann && r.abs() >= 1e-9).then(|| PartnerSlices { straight: corner.at_rack(0.0).ok(), opposite: corner.at_rack(-r).ok() })
+        })
+        .collect()
+}
+
 /// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of
 /// millions of poses needs no more memory than a batch of rows. Every pose is checked reachable
 /// before the first row is written.
@@ -125,6 +137,8 @@ pub struct SweepStream<'a> {
     corner: &'a Corner,
     columns: Vec<&'static Column>,
     slices: Vec<crate::kinematics::RackSlice<'a>>,
+    /// Per rack, Ackermann's partner slices (front with a vehicle, rack ≠ 0).
+    partners: Vec<Option<PartnerSlices<'a>>>,
     travels: Vec<Real>,
 }
 
@@ -138,7 +152,13 @@ impl<'a> SweepStream<'a> {
         if !travels.is_empty() {
             slices.par_iter().try_for_each(|s| s.pose_at_travel(lo).and(s.pose_at_travel(hi)).map(|_| ()))?;
         }
-        Ok(SweepStream { corner, columns: sweep_columns(corner, racks), slices, travels: travels.to_vec() })
+        Ok(SweepStream {
+            corner,
+            columns: sweep_columns(corner, racks),
+            slices,
+            partners: partner_slices(corner, racks),
+            travels: travels.to_vec(),
+        })
     }
 }
 
@@ -150,11 +170,11 @@ impl Table for SweepStream<'_> {
         self.slices.len() * self.travels.len()
     }
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
-        let (slice, t) = (&self.slices[i / self.travels.len()], self.travels[i % self.travels.len()]);
+        let (rack, t) = (i / self.travels.len(), self.travels[i % self.travels.len()]);
         // Checked reachable in `new`; a pose that still fails writes empty cells, never a guess.
-        match slice.pose_at_travel(t) {
+        match self.slices[rack].pose_at_travel(t) {
             Ok(p) => {
-                let m = self.corner.metrics(&p).at_travel(t);
+                let m = self.corner.metrics_with(&p, self.partners[rack].as_ref()).at_travel(t);
                 out.extend(self.columns.iter().map(|c| c.value(&m)));
             }
             Err(_) => out.extend(self.columns.iter().map(|_| None)),
@@ -168,9 +188,13 @@ impl Sweep {
     pub fn run(corner: &Corner, travels: &[Real], racks: &[Real]) -> Result<Sweep, PoseError> {
         let columns = sweep_columns(corner, racks);
         let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
+        let partners = partner_slices(corner, racks);
         let rows = slices
             .par_iter()
-            .flat_map_iter(|slice| travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics(&p).at_travel(t))))
+            .zip(&partners)
+            .flat_map_iter(|(slice, partners)| {
+                travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics_with(&p, partners.as_ref()).at_travel(t)))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Sweep { columns, rows })
     }
