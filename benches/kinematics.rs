@@ -58,6 +58,28 @@ fn surface(c: &mut Criterion) {
             })
         });
     }
+    // The same into a surface of the same size, reusing its 72 MB of cells (Surface::recompute):
+    // the solve without the page faults of fresh memory, which the figures above include.
+    let mut reused = Surface::compute(&corner, &lambdas, &racks).unwrap();
+    if on_cpu_ns().is_some() {
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        g.bench_function("1000x1000 grid (1 thread, on-CPU time, cells reused)", |b| {
+            b.iter_custom(|iters| {
+                one.install(|| {
+                    let start = on_cpu_ns().unwrap();
+                    for _ in 0..iters {
+                        reused.recompute(&corner, &lambdas, &racks).unwrap();
+                    }
+                    std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
+                })
+            })
+        });
+    }
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let name = format!("1000x1000 grid ({threads} thread{}, cells reused)", if threads == 1 { "" } else { "s" });
+        g.bench_function(name, |b| b.iter(|| pool.install(|| reused.recompute(&corner, &lambdas, &racks).unwrap())));
+    }
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {
         b.iter_batched(|| Vec::with_capacity(300 << 20), |mut out| write_csv(&s, &mut out).unwrap(), BatchSize::LargeInput)

@@ -125,7 +125,7 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
         // The form with the larger denominator, chosen before the one division.
         let use_den1 = den1.abs().cmp_ge(den2.abs());
         let t = use_den1.blend(-bb + root, aa + cc) / use_den1.blend(den1, den2);
-        ok = ok & !t.is_nan();
+        ok &= !t.is_nan();
         // trig::cos_sin_of_half_angle: t = ±∞ is ρ = π.
         let half = t * t;
         let dd = one + half;
@@ -169,6 +169,20 @@ impl Surface {
     /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack, for
     /// [`LANES`] λ at a time.
     pub fn compute(corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<Surface, PoseError> {
+        Surface::compute_reusing(corner, lambdas_deg, racks, Vec::new())
+    }
+
+    /// [`Surface::compute`] into this surface, reusing its cells' memory: the same numbers, without
+    /// the page faults of fresh memory (a 1000 × 1000 grid is 72 MB of cells, whose first touch
+    /// costs the kernel's time as much as solving them does) when surfaces of a size are computed
+    /// one after another. On an error the surface is left empty.
+    pub fn recompute(&mut self, corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<(), PoseError> {
+        let cells = std::mem::take(&mut self.cells);
+        *self = Surface::compute_reusing(corner, lambdas_deg, racks, cells)?;
+        Ok(())
+    }
+
+    fn compute_reusing(corner: &Corner, lambdas_deg: &[Real], racks: &[Real], buffer: Vec<Real>) -> Result<Surface, PoseError> {
         if let Some(&rack) = racks.iter().find(|&&r| corner.axle == Axle::Rear && r != 0.0) {
             return Err(PoseError::RackOnRear { rack });
         }
@@ -208,7 +222,7 @@ impl Surface {
             })
         })?;
         let poses: Vec<ArmPose> = arms.iter().map(|(a, _, _)| *a).collect();
-        let cells = solve_grid(corner, &poses, racks);
+        let cells = solve_grid(corner, &poses, racks, buffer);
         let n_lambda = arms.len();
         if let Some(i) = cells.as_ref().err() {
             // A grid point beyond the reachable interval: name it, with the range.
@@ -276,9 +290,9 @@ impl Surface {
 
 /// Stage 2 over the grid (by rack, then λ), a rack's row per task: the cells, or the index of the
 /// first point the tie rod cannot reach.
-fn solve_grid(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> Result<Vec<Real>, usize> {
+fn solve_grid(corner: &Corner, arms: &[ArmPose], racks: &[Real], buffer: Vec<Real>) -> Result<Vec<Real>, usize> {
     let n = arms.len();
-    let (cells, all) = solve_cells(corner, arms, racks);
+    let (cells, all) = solve_cells(corner, arms, racks, buffer);
     if all {
         return Ok(cells);
     }
@@ -287,15 +301,20 @@ fn solve_grid(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> Result<Vec<R
     Err(row * n + il)
 }
 
-/// The cells of every (rack, λ), NaN where unreachable, and whether every point was reachable.
-fn solve_cells(corner: &Corner, arms: &[ArmPose], racks: &[Real]) -> (Vec<Real>, bool) {
+/// The cells of every (rack, λ), NaN where unreachable, and whether every point was reachable, in
+/// `buffer`'s memory (every cell is written, so what it held does not matter; an empty buffer is
+/// fresh zeroed memory, which the kernel faults in as it writes).
+fn solve_cells(corner: &Corner, arms: &[ArmPose], racks: &[Real], buffer: Vec<Real>) -> (Vec<Real>, bool) {
     let n = arms.len();
     if n == 0 || racks.is_empty() {
         return (Vec::new(), true);
     }
     let lanes: Vec<ArmLanes> = arms.chunks(LANES).map(ArmLanes::new).collect();
     let constants = corner.steering_constants();
-    let mut cells = vec![0.0; CELL_COLUMNS * n * racks.len()];
+    let len = CELL_COLUMNS * n * racks.len();
+    let mut cells = if buffer.capacity() >= len { buffer } else { vec![0.0; len] };
+    cells.truncate(len);
+    cells.resize(len, 0.0);
     let all = cells
         .par_chunks_mut(CELL_COLUMNS * n)
         .zip(racks.par_iter())
@@ -347,6 +366,22 @@ mod tests {
         (a - b).abs() / (scale * Real::EPSILON)
     }
 
+    /// A surface recomputed in another's memory (larger, holding other numbers) is the freshly
+    /// computed one to the bit.
+    #[test]
+    fn a_recomputed_surface_is_the_fresh_one() {
+        let (_, corner) = crate::bundled("fsae-front.yaml");
+        let l0 = deg(corner.design_pose().lambda);
+        let (lambdas, racks) = (crate::sweep::linspace(l0 - 5.0, l0 + 5.0, 37), crate::sweep::linspace(-20.0, 20.0, 9));
+        let mut reused = Surface::compute(&corner, &crate::sweep::linspace(l0 - 6.0, l0 + 3.0, 50), &racks).unwrap();
+        reused.recompute(&corner, &lambdas, &racks).unwrap();
+        let fresh = Surface::compute(&corner, &lambdas, &racks).unwrap();
+        assert_eq!(reused.cells.len(), fresh.cells.len());
+        assert!(reused.cells.iter().zip(&fresh.cells).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert_eq!(reused.len(), fresh.len());
+        assert_eq!(format!("{:?}", reused.point(100)), format!("{:?}", fresh.point(100)));
+    }
+
     /// The vectorised kernel against the scalar closed form ([`Corner::wheel`], the metrics' angle
     /// functions) at every point of grids that run up to and beyond the reachable edges, in λ and
     /// in rack: equal to rounding where reachable, NaN in every column where not.
@@ -373,7 +408,7 @@ mod tests {
                     lambdas.extend([1e-3, 1e-9, 0.0, -1e-12].map(|d| edge + out * d * (1.0 + edge.abs())));
                 }
                 let arms: Vec<ArmPose> = lambdas.iter().filter_map(|&l| corner.arms(l).ok()).collect();
-                let (cells, _) = solve_cells(&corner, &arms, &[rack]);
+                let (cells, _) = solve_cells(&corner, &arms, &[rack], Vec::new());
                 let n = arms.len();
                 for (il, a) in arms.iter().enumerate() {
                     let got: Vec<Real> = (0..CELL_COLUMNS).map(|j| cells[j * n + il]).collect();
