@@ -253,20 +253,30 @@ impl Drop for SyncHelper {
 
 impl SyncAhead {
     fn new(file: tempfile::NamedTempFile) -> SyncAhead {
-        // Without a second handle (or a thread) the file is simply synced at the end.
-        let helper = file.as_file().try_clone().ok().and_then(|clone| {
-            let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
-            let thread = std::thread::Builder::new()
-                .name("wishbone-sync".into())
-                .spawn(move || {
-                    for () in rx {
-                        let _ = clone.sync_data();
-                    }
-                })
-                .ok()?;
-            Some(SyncHelper { requests: Some(tx), thread: Some(thread) })
-        });
-        SyncAhead { file, unsynced: 0, helper }
+        SyncAhead { file, unsynced: 0, helper: None }
+    }
+
+    /// Asks the helper (started with the first request: a small file never needs one) to sync.
+    /// Without a second handle or a thread the file is simply synced at the end.
+    fn request_sync(&mut self) {
+        if self.helper.is_none() {
+            self.helper = self.file.as_file().try_clone().ok().and_then(|clone| {
+                let (tx, rx) = std::sync::mpsc::sync_channel::<()>(1);
+                let thread = std::thread::Builder::new()
+                    .name("wishbone-sync".into())
+                    .spawn(move || {
+                        for () in rx {
+                            let _ = clone.sync_data();
+                        }
+                    })
+                    .ok()?;
+                Some(SyncHelper { requests: Some(tx), thread: Some(thread) })
+            });
+        }
+        // A sync already pending covers these bytes too.
+        if let Some(tx) = self.helper.as_ref().and_then(|h| h.requests.as_ref()) {
+            let _ = tx.try_send(());
+        }
     }
 
     /// The file, once the helper has finished.
@@ -281,10 +291,7 @@ impl Write for SyncAhead {
         let n = self.file.write(buf)?;
         self.unsynced += n as u64;
         if self.unsynced >= SYNC_AHEAD_BYTES {
-            // A sync already pending covers these bytes too.
-            if let Some(tx) = self.helper.as_ref().and_then(|h| h.requests.as_ref()) {
-                let _ = tx.try_send(());
-            }
+            self.request_sync();
             self.unsynced = 0;
         }
         Ok(n)
