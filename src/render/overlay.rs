@@ -210,7 +210,7 @@ const LABEL: Px<u8> = Px([95, 98, 104, 255]);
 /// divides the span into about `intervals`, and the decimals their labels need.
 fn round_ticks(lo: f64, hi: f64, intervals: usize) -> (Vec<f64>, usize) {
     use crate::plot::scale::{decimals_for, nice_step};
-    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+    if !lo.is_finite() || !hi.is_finite() || hi <= lo {
         return (Vec::new(), 0);
     }
     let step = nice_step(hi - lo, intervals);
@@ -342,7 +342,7 @@ mod tests {
     #[test]
     fn ticks_are_round_values_inside_the_range() {
         assert_eq!(round_ticks(-2.88, 0.875, 5), (vec![-2.0, -1.0, 0.0], 0));
-        assert_eq!(round_ticks(-4.76, 6.28, 5), (vec![-4.0, -2.0, 0.0, 2.0, 4.0, 6.0], 0));
+        assert_eq!(round_ticks(-4.76, 6.3, 5), (vec![-4.0, -2.0, 0.0, 2.0, 4.0, 6.0], 0));
         assert_eq!(round_ticks(-30.0, 30.0, 6), (vec![-30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0], 0));
         let (t, d) = round_ticks(0.013, 0.071, 5);
         assert_eq!((t.len(), d), (6, 2));
