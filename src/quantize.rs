@@ -36,10 +36,10 @@ fn stats(e: &[Entry]) -> (u64, [f64; 3], f64) {
     let (mut n, mut s, mut s2) = (0u64, [0f64; 3], 0f64);
     for x in e {
         n += x.n;
-        for k in 0..3 {
-            let v = x.rgb[k] as f64 * x.n as f64;
-            s[k] += v;
-            s2 += v * x.rgb[k] as f64;
+        for (sk, &c) in s.iter_mut().zip(&x.rgb) {
+            let v = c as f64 * x.n as f64;
+            *sk += v;
+            s2 += v * c as f64;
         }
     }
     (n, s, s2 - (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) / n.max(1) as f64)
@@ -63,8 +63,8 @@ fn split(e: &mut [Entry]) -> usize {
     for i in 0..e.len() - 1 {
         let x = e[i];
         ln += x.n;
-        for c in 0..3 {
-            ls[c] += x.rgb[c] as f64 * x.n as f64;
+        for (l, &c) in ls.iter_mut().zip(&x.rgb) {
+            *l += c as f64 * x.n as f64;
         }
         ls2 += sq(&x);
         if e[i + 1].rgb[k] == x.rgb[k] {
