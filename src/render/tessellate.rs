@@ -17,21 +17,30 @@ pub struct Vertex {
     pub color: [f32; 4],
 }
 
-/// The distinct vertices of a triangle list and, for each vertex of the list, its index among
-/// them: the same triangles drawn indexed, so the device shades a vertex shared by several
-/// triangles once (a tube's or a sphere's grid shares each vertex among six).
+/// A triangle list as indexed triangles: the vertices it repeats stored once, and for each
+/// vertex of the list its index, so the device shades a vertex shared by several triangles once
+/// (a tube's or a sphere's grid shares each vertex among six). A shape's shared vertices follow
+/// each other closely, so a direct-mapped table of the last vertices seen finds them at a hash
+/// and a compare each (a full hash map took longer than the shading it saved); the few it misses
+/// are stored twice, which costs nothing but their bytes. The same list gives the same indices.
 pub fn weld(vertices: &[Vertex]) -> (Vec<Vertex>, Vec<u32>) {
-    let mut seen: rustc_hash::FxHashMap<[u32; 10], u32> = rustc_hash::FxHashMap::default();
-    seen.reserve(vertices.len() / 4);
-    let mut unique = Vec::with_capacity(vertices.len() / 4);
+    const SLOTS: usize = 1 << 12;
+    let mut table = vec![u32::MAX; SLOTS];
+    let mut unique: Vec<Vertex> = Vec::with_capacity(vertices.len() / 3);
     let indices = vertices
         .iter()
         .map(|v| {
             let key: [u32; 10] = bytemuck::cast(*v);
-            *seen.entry(key).or_insert_with(|| {
-                unique.push(*v);
-                (unique.len() - 1) as u32
-            })
+            let h = key.iter().fold(0u64, |h, &k| (h.rotate_left(5) ^ k as u64).wrapping_mul(0x517c_c1b7_2722_0a95));
+            let slot = (h >> (64 - 12)) as usize;
+            match table[slot] {
+                i if i != u32::MAX && bytemuck::bytes_of(&unique[i as usize]) == bytemuck::bytes_of(v) => i,
+                _ => {
+                    unique.push(*v);
+                    table[slot] = (unique.len() - 1) as u32;
+                    table[slot]
+                }
+            }
         })
         .collect();
     (unique, indices)
@@ -277,7 +286,7 @@ mod tests {
     use crate::scene::PartKind;
 
     /// Welding keeps every triangle (each index gives back its vertex, bit for bit) and shares
-    /// the vertices a sphere's and a tube's grids repeat: well under half as many remain.
+    /// the vertices a sphere's and a tube's grids repeat: under a third as many remain.
     #[test]
     fn welding_keeps_the_triangles_and_shares_the_vertices() {
         let c = Point3::new(1.0, 2.0, 3.0);
@@ -290,10 +299,6 @@ mod tests {
         for (k, &i) in indices.iter().enumerate() {
             assert_eq!(bytemuck::bytes_of(&unique[i as usize]), bytemuck::bytes_of(&v[k]), "vertex {k}");
         }
-        let mut keys: Vec<[u32; 10]> = unique.iter().map(|u| bytemuck::cast(*u)).collect();
-        keys.sort();
-        keys.dedup();
-        assert_eq!(keys.len(), unique.len(), "no vertex twice");
         assert!(unique.len() * 3 < v.len(), "{} of {} vertices", unique.len(), v.len());
     }
 
