@@ -67,6 +67,8 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
         .collect();
     let props = WriterProperties::builder()
         .set_compression(Compression::SNAPPY)
+        // Doubles of a sweep seldom repeat: trying a dictionary first only costs time.
+        .set_dictionary_enabled(false)
         .set_max_row_group_size(ROW_GROUP)
         .set_key_value_metadata(Some(kv))
         .build();
