@@ -4,8 +4,8 @@
 //! Every frame is drawn by one [`Renderer`] (one device) with one camera, framed on the motion's
 //! extremes so nothing moves out of the picture; the design pose is ghosted (translucent) under the
 //! moving one, and a caption gives the frame's travel, rack or roll angle. The frames share one
-//! palette of 255 colours chosen from every frame's pixels ([`crate::quantize`]; an indexed PNG is
-//! a third of the size of an RGB one for these pictures) and a transparent index: each frame after
+//! palette of [`COLOURS`] colours chosen from every frame's pixels ([`crate::quantize`]; an indexed
+//! PNG is a third of the size of an RGB one for these pictures) and a transparent index: each frame after
 //! the first is the rectangle that changed, its unchanged pixels transparent over the frame before.
 //! The same inputs give the same bytes.
 

@@ -478,36 +478,51 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let input = PlotInput { main: main_subject, baseline: base_subject };
     let sheet_charts: Vec<Chart> = SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(6).collect();
 
+    // The handout sheet (report.png): its charts, the iso view (if drawn) and the tables.
+    let make_sheet = |iso: Option<&image::RgbImage>| -> Result<Vec<u8>, ReportError> {
+        progress.step("sheet");
+        let small = sheet_charts
+            .par_iter()
+            .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
+            .collect::<Result<Vec<_>, ReportError>>()?;
+        let png = encode_render_png(&sheet::compose(&main, base_analysis.as_ref(), iso, &small)?)?;
+        progress.advance();
+        Ok(png)
+    };
+
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
-    // and What moves what (SPEC §7: some hundreds of re-solved designs, the report's largest cost)
-    // beside them, so no core waits for another stage.
+    // and What moves what (SPEC §7: some hundreds of re-solved designs) beside them, so no core
+    // waits for another stage.
     let ((views, charts), sens_rows) = rayon::join(
         || {
             rayon::join(
-                || -> Result<(Views, Option<image::RgbImage>, Vec<Animation>), ReportError> {
+                || -> Result<(Views, Vec<u8>, Vec<Animation>), ReportError> {
                     let Some(r) = &renderer else {
-                        return Ok((Views::Skipped("the report was made with --no-3d".into()), None, Vec::new()));
+                        return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new()));
                     };
                     progress.step("3D views");
                     let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
-                    let sheet_iso = r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?;
+                    let sheet_iso = to_rgb(&r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?);
                     progress.advance();
-                    // This thread draws the animations while the others encode the views.
-                    let (anims, encoded) = rayon::join(
+                    // This thread draws the animations while the others encode the views and
+                    // make the sheet.
+                    let (anims, rest) = rayon::join(
                         || animations(r.renderer(), &main_design, &main_corner),
-                        || {
-                            imgs.into_par_iter()
+                        || -> Result<_, ReportError> {
+                            let encoded = imgs
+                                .into_par_iter()
                                 .map(|v| {
                                     let png = encode_render_png(&to_rgb(&v.image))?;
                                     Ok((v, png))
                                 })
-                                .collect::<Result<Vec<_>, ReportError>>()
+                                .collect::<Result<Vec<_>, ReportError>>()?;
+                            Ok((encoded, make_sheet(Some(&sheet_iso))?))
                         },
                     );
-                    let (encoded, anims) = (encoded?, anims?);
-                    Ok((Views::Rendered(encoded), Some(to_rgb(&sheet_iso)), anims))
+                    let ((encoded, sheet_png), anims) = (rest?, anims?);
+                    Ok((Views::Rendered(encoded), sheet_png, anims))
                 },
-                || -> Result<(Vec<ChartImage>, Vec<image::RgbImage>), ReportError> {
+                || -> Result<Vec<ChartImage>, ReportError> {
                     progress.step("charts");
                     let page = charts_wanted
                         .par_iter()
@@ -519,23 +534,14 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                             Ok(ChartImage { chart, group, png })
                         })
                         .collect::<Result<Vec<_>, ReportError>>()?;
-                    let small = sheet_charts
-                        .par_iter()
-                        .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
-                        .collect::<Result<Vec<_>, ReportError>>()?;
-                    Ok((page, small))
+                    Ok(page)
                 },
             )
         },
         || crate::kinematics::sensitivity::sensitivities(&main_design),
     );
-    let (views, sheet_iso, anims) = views?;
-    let (charts, sheet_chart_images) = charts?;
-
-    progress.step("sheet");
-    let sheet_img = sheet::compose(&main, base_analysis.as_ref(), sheet_iso.as_ref(), &sheet_chart_images)?;
-    let sheet_png = encode_render_png(&sheet_img)?;
-    progress.advance();
+    let (views, sheet_png, anims) = views?;
+    let charts = charts?;
 
     progress.step("page and summary");
     let roll_of = |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), source });

@@ -92,26 +92,10 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     if let Some(png) = encode(img) {
         return Some(png);
     }
-    let mut counts: HashMap<[u8; 3], u32> = HashMap::new();
-    // Counted a run at a time (a chart is mostly runs of one colour).
-    let mut run: Option<([u8; 3], u32)> = None;
-    for px in img.as_raw().chunks_exact(3) {
-        let rgb = [px[0], px[1], px[2]];
-        match &mut run {
-            Some((c, n)) if *c == rgb => *n += 1,
-            _ => {
-                if let Some((c, n)) = run.replace((rgb, 1)) {
-                    *counts.entry(c).or_insert(0) += n;
-                }
-            }
-        }
-    }
-    if let Some((c, n)) = run {
-        *counts.entry(c).or_insert(0) += n;
-    }
+    let counts = crate::quantize::colour_counts(img.as_raw());
     let mut out = img.clone();
     let mut last: Option<([u8; 3], [u8; 3])> = None;
-    let mut by_count: Vec<([u8; 3], u32)> = counts.into_iter().collect();
+    let mut by_count: Vec<([u8; 3], u64)> = counts.into_iter().collect();
     by_count.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
     let grey = |c: &[u8; 3]| c[0] == c[1] && c[1] == c[2];
     let greys: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(grey).take(GREYS).collect();
