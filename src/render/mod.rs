@@ -61,6 +61,25 @@ pub struct AdapterInfo {
     pub samples: u32,
 }
 
+/// A scene's geometry on the device ([`Renderer::upload`]), drawn by [`Renderer::render_mesh`].
+pub struct Mesh<'s> {
+    /// The scene uploaded (its grid, legend and translucent parts' depths are per frame).
+    scene: &'s Scene,
+    /// The welded vertices (`None`: the scene has no parts).
+    vertices: Option<wgpu::Buffer>,
+    /// The welded indices of every part, in scene order.
+    indices: Vec<u32>,
+    /// Each part's range of `indices`.
+    parts: Vec<(u32, u32)>,
+}
+
+impl<'s> Mesh<'s> {
+    /// The scene it holds.
+    pub fn scene(&self) -> &'s Scene {
+        self.scene
+    }
+}
+
 /// The offscreen targets for one image size.
 struct Target {
     width: u32,
@@ -339,6 +358,35 @@ impl Renderer {
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
     /// with the scene's legend and a scale note drawn over it.
     pub fn render(&self, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
+        self.render_mesh(&self.upload(scene), camera, width, height)
+    }
+
+    /// `scene`'s geometry on the device, for [`Renderer::render_mesh`] to draw through any
+    /// number of cameras: every part tessellated once (in scene order), welded
+    /// ([`tessellate::weld`]) and uploaded once; each part's range of indices is kept, so that a
+    /// frame orders the translucent parts for its own camera.
+    pub fn upload<'s>(&self, scene: &'s Scene) -> Mesh<'s> {
+        let mut soup: Vec<Vertex> = Vec::new();
+        let mut parts = Vec::with_capacity(scene.parts.len());
+        for part in &scene.parts {
+            let start = soup.len() as u32;
+            tessellate(part, &mut soup);
+            parts.push((start, soup.len() as u32));
+        }
+        let (unique, indices) = tessellate::weld(&soup);
+        let vertices = (!unique.is_empty()).then(|| {
+            self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh"),
+                contents: bytemuck::cast_slice(&unique),
+                usage: wgpu::BufferUsages::VERTEX,
+            })
+        });
+        Mesh { scene, vertices, indices, parts }
+    }
+
+    /// Draws an uploaded scene ([`Renderer::upload`]) as [`Renderer::render`] draws the scene.
+    pub fn render_mesh(&self, mesh: &Mesh<'_>, camera: &Camera, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
+        let scene = mesh.scene;
         if width == 0 || height == 0 || width > self.max_side || height > self.max_side {
             return Err(RenderError::Size { width, height, max: self.max_side });
         }
@@ -364,20 +412,23 @@ impl Renderer {
         let grid = grid_for(scene, camera);
         let (grid_vertices, minor_shown) = grid_lines(&grid, camera, height);
 
-        let mut vertices: Vec<Vertex> = Vec::new();
-        for part in scene.parts.iter().filter(|p| !p.translucent()) {
-            tessellate(part, &mut vertices);
+        // The frame's indices: the opaque parts in scene order, then the translucent ones far
+        // first (ties keep scene order, so the order is total and the same every time), in runs
+        // of one pipeline (closed or open).
+        let mut indices: Vec<u32> = Vec::with_capacity(mesh.indices.len());
+        let range = |i: usize| &mesh.indices[mesh.parts[i].0 as usize..mesh.parts[i].1 as usize];
+        for (i, _) in scene.parts.iter().enumerate().filter(|(_, p)| !p.translucent()) {
+            indices.extend_from_slice(range(i));
         }
-        let opaque_end = vertices.len() as u32;
+        let opaque_end = indices.len() as u32;
         let depth_of = |p: &crate::scene::Part| (p.centroid() - camera.eye).dot(&camera.forward);
         let mut glass: Vec<_> = scene.parts.iter().enumerate().filter(|(_, p)| p.translucent()).map(|(i, p)| (depth_of(p), i, p)).collect();
-        // Far first; ties keep scene order, so the order is total and the same every time.
         glass.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let mut runs: Vec<(bool, u32, u32)> = Vec::new();
-        for (_, _, part) in glass {
-            let start = vertices.len() as u32;
-            tessellate(part, &mut vertices);
-            let end = vertices.len() as u32;
+        for (_, i, part) in glass {
+            let start = indices.len() as u32;
+            indices.extend_from_slice(range(i));
+            let end = indices.len() as u32;
             match runs.last_mut() {
                 Some(r) if r.0 == closed(&part.shape) && r.2 == start => r.2 = end,
                 _ => runs.push((closed(&part.shape), start, end)),
@@ -400,20 +451,17 @@ impl Renderer {
             contents: bytemuck::cast_slice(&grid_vertices),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let (unique, indices) = tessellate::weld(&vertices);
-        let mesh_buffer = (!vertices.is_empty()).then(|| {
-            let vb = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("mesh"),
-                contents: bytemuck::cast_slice(&unique),
-                usage: wgpu::BufferUsages::VERTEX,
-            });
-            let ib = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("mesh indices"),
-                contents: bytemuck::cast_slice(&indices),
-                usage: wgpu::BufferUsages::INDEX,
-            });
-            (vb, ib)
-        });
+        let mesh_buffer = match (&mesh.vertices, indices.is_empty()) {
+            (Some(vb), false) => {
+                let ib = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("mesh indices"),
+                    contents: bytemuck::cast_slice(&indices),
+                    usage: wgpu::BufferUsages::INDEX,
+                });
+                Some((vb, ib))
+            }
+            _ => None,
+        };
 
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         {

@@ -501,8 +501,9 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                         return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new()));
                     };
                     progress.step("3D views");
-                    let imgs = r.render_all(&main_design, &main_corner, |_| progress.advance()).map_err(view_error)?;
-                    let sheet_iso = to_rgb(&r.iso(&main_design, &main_corner, sheet::ISO_SIZE).map_err(view_error)?);
+                    let (imgs, sheet_iso) =
+                        r.render_all(&main_design, &main_corner, sheet::ISO_SIZE, |_| progress.advance()).map_err(view_error)?;
+                    let sheet_iso = to_rgb(&sheet_iso);
                     progress.advance();
                     // This thread draws the animations while the others encode the views and
                     // make the sheet.

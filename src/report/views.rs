@@ -6,7 +6,7 @@
 
 use crate::design::{Axle, Design};
 use crate::kinematics::{Corner, PoseError};
-use crate::render::{RenderError, Renderer};
+use crate::render::{Mesh, RenderError, Renderer};
 use crate::scene::{self, Camera, Scene, SceneOptions, SurfaceMetric, View};
 use image::RgbaImage;
 
@@ -62,13 +62,22 @@ impl ViewRenderer {
     }
 
     /// The views of `design` in page order: front, side, top, iso (design position), ghosted
-    /// extremes (iso) and, front only, the kinematic surface coloured by camber (iso).
-    /// `done` is called after each frame (for progress).
-    pub fn render_all(&self, design: &Design, corner: &Corner, mut done: impl FnMut(&'static str)) -> Result<Vec<ViewImage>, ViewError> {
+    /// extremes (iso) and, front only, the kinematic surface coloured by camber (iso); and the
+    /// iso view at design again at `sheet_size` (the sheet's: smaller, with the overlay text at
+    /// its own 1× scale rather than a downscaled one). The five pictures of the design position
+    /// are drawn from one upload of its scene. `done` is called after each view (for progress).
+    pub fn render_all(
+        &self,
+        design: &Design,
+        corner: &Corner,
+        sheet_size: (u32, u32),
+        mut done: impl FnMut(&'static str),
+    ) -> Result<(Vec<ViewImage>, RgbaImage), ViewError> {
         let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), source };
         let pose = *corner.design_pose();
         let options = SceneOptions { mirror: false, markers: true, axes: true };
         let at_design = Scene::from_pose(design, corner, &pose, options);
+        let at_design = self.renderer.upload(&at_design);
         let mut out = Vec::new();
         for (view, name, title, caption) in [
             (View::Front, "front", "Front view", "From ahead, orthographic: camber, KPI, scrub radius and the roll centre."),
@@ -76,10 +85,11 @@ impl ViewRenderer {
             (View::Top, "top", "Top view", "From above, orthographic: the arms' pivot axes, the tie rod and the rack."),
             (View::Iso, "iso", "Iso view", "From ahead, outboard and above, in perspective."),
         ] {
-            let image = self.frame(&at_design, view, name)?;
+            let image = self.frame(&at_design, view, name, VIEW_SIZE)?;
             out.push(ViewImage { name, title, caption: caption.to_string(), image });
             done(name);
         }
+        let sheet_iso = self.frame(&at_design, View::Iso, "iso", sheet_size)?;
 
         let ghosted = Scene::ghosted(design, corner, &pose, options).map_err(pose_err)?;
         let lock = match (design.axle, design.rack) {
@@ -91,38 +101,26 @@ impl ViewRenderer {
             super::display(design.travel.bump),
             super::display(design.travel.droop),
         );
-        let image = self.frame(&ghosted, View::Iso, "ghosted")?;
+        let image = self.frame(&self.renderer.upload(&ghosted), View::Iso, "ghosted", VIEW_SIZE)?;
         out.push(ViewImage { name: "ghosted", title: "Ghosted extremes", caption, image });
         done("ghosted");
 
         if design.axle == Axle::Front {
             let surface = scene::default_surface(design, corner).map_err(pose_err)?;
             let s = Scene::surface(design, corner, &surface, SurfaceMetric::Camber);
-            let image = self.frame(&s, View::Iso, "surface")?;
+            let image = self.frame(&self.renderer.upload(&s), View::Iso, "surface", VIEW_SIZE)?;
             let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid of the surface charts (full \
                            droop to full bump and a tenth more either side, by the rack's range), coloured by camber."
                 .to_string();
             out.push(ViewImage { name: "surface", title: "Kinematic surface", caption, image });
             done("surface");
         }
-        Ok(out)
+        Ok((out, sheet_iso))
     }
 
-    /// The iso view at design at another size (the sheet's: smaller, with the overlay text at
-    /// its own 1× scale rather than a downscaled 2×).
-    pub fn iso(&self, design: &Design, corner: &Corner, size: (u32, u32)) -> Result<RgbaImage, ViewError> {
-        let options = SceneOptions { mirror: false, markers: true, axes: true };
-        let scene = Scene::from_pose(design, corner, corner.design_pose(), options);
-        self.frame_sized(&scene, View::Iso, "iso", size)
-    }
-
-    fn frame(&self, scene: &Scene, view: View, name: &'static str) -> Result<RgbaImage, ViewError> {
-        self.frame_sized(scene, view, name, VIEW_SIZE)
-    }
-
-    fn frame_sized(&self, scene: &Scene, view: View, name: &'static str, (w, h): (u32, u32)) -> Result<RgbaImage, ViewError> {
-        let camera = Camera::for_scene(view, scene, w, h);
-        self.renderer.render(scene, &camera, w, h).map_err(|e| match e {
+    fn frame(&self, mesh: &Mesh<'_>, view: View, name: &'static str, (w, h): (u32, u32)) -> Result<RgbaImage, ViewError> {
+        let camera = Camera::for_scene(view, mesh.scene(), w, h);
+        self.renderer.render_mesh(mesh, &camera, w, h).map_err(|e| match e {
             RenderError::NoAdapter { .. } | RenderError::Device(_) => ViewError::NoAdapter(e.to_string()),
             e => ViewError::Render { view: name, message: e.to_string() },
         })
