@@ -2,8 +2,9 @@
 //! byte a pixel, the same pixels (lossless) in a fraction of the RGB encoding's bytes.
 //!
 //! The palette is in order of first appearance (row by row), so the same picture gives the same
-//! bytes. A picture with more colours gets `None` from [`encode`]; [`encode_quantized`] (charts
-//! only) keeps the 256 commonest colours and draws the rest as their nearest.
+//! bytes. A picture with more colours gets `None` from [`encode`]; [`encode_reduced`] draws it in
+//! the colours [`crate::quantize`] chooses (the 3D pictures, line charts), and [`encode_quantized`]
+//! (heat maps) keeps the 256 commonest colours, greys first, and draws the rest as their nearest.
 
 use image::RgbImage;
 use std::collections::HashMap;
