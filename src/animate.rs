@@ -261,3 +261,57 @@ fn changed(a: &[u8], b: &[u8], w: u32, h: u32) -> (u32, u32, u32, u32) {
 pub fn animate(renderer: &Renderer, design: &Design, corner: &Corner, req: &Request) -> Result<Vec<u8>, AnimateError> {
     encode(&frames(renderer, design, corner, req)?, req.cycle_s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Frames of few colours come back exactly, composited as a player does (each frame's
+    /// rectangle over the canvas, its transparent pixels leaving it as it was); after the first,
+    /// a frame is only the rectangle that changed, with the unchanged pixels in it transparent.
+    #[test]
+    fn frames_come_back_exactly_and_only_changes_are_sent() {
+        let frame = |k: u32| {
+            RgbaImage::from_fn(40, 30, |x, y| {
+                let moving = (5 + 3 * k..11 + 3 * k).contains(&x) && (10..16).contains(&y);
+                let still = (30..36).contains(&x) && (2..8).contains(&y);
+                image::Rgba(if moving {
+                    [200, 30, 40, 255]
+                } else if still || (x + y) % 7 == 0 {
+                    [20, 60, 200, 255]
+                } else {
+                    [255, 255, 255, 255]
+                })
+            })
+        };
+        let frames: Vec<RgbaImage> = (0..4).map(frame).collect();
+        let bytes = encode(&frames, 1.0).unwrap();
+        let mut dec = png::Decoder::new(std::io::Cursor::new(&bytes));
+        dec.set_transformations(png::Transformations::EXPAND);
+        let mut r = dec.read_info().unwrap();
+        let mut canvas = RgbaImage::new(40, 30);
+        for (k, want) in frames.iter().enumerate() {
+            let mut buf = vec![0; r.output_buffer_size().unwrap()];
+            let out = r.next_frame(&mut buf).unwrap();
+            let fc = r.info().frame_control.unwrap();
+            let mut transparent = 0;
+            for (i, px) in buf[..out.buffer_size()].chunks_exact(4).enumerate() {
+                let (x, y) = (fc.x_offset + i as u32 % fc.width, fc.y_offset + i as u32 / fc.width);
+                if px[3] == 0 {
+                    transparent += 1;
+                } else {
+                    canvas.put_pixel(x, y, image::Rgba([px[0], px[1], px[2], 255]));
+                }
+            }
+            assert_eq!(&canvas, want, "frame {k}");
+            if k == 0 {
+                assert_eq!((fc.width, fc.height, transparent), (40, 30, 0));
+            } else {
+                // The square moved 3 px: a 9 × 6 rectangle, of which the pixels the square
+                // covers in both frames (and the background between) are sent transparent.
+                assert_eq!((fc.x_offset, fc.y_offset, fc.width, fc.height), (5 + 3 * (k as u32 - 1), 10, 9, 6), "frame {k}");
+                assert!(transparent > 0, "frame {k}");
+            }
+        }
+    }
+}
