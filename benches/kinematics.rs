@@ -37,48 +37,38 @@ fn surface(c: &mut Criterion) {
     // A million points: the time in ms is the time a point in ns (issue 13: ≤ 40 on one core, ≥ 1.9×
     // faster on two).
     g.bench_function("1000x1000 grid (rayon)", |b| b.iter(|| Surface::compute(&corner, &lambdas, &racks).unwrap()));
-    for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        let name = format!("1000x1000 grid ({threads} thread{})", if threads == 1 { "" } else { "s" });
-        g.bench_function(name, |b| b.iter(|| pool.install(|| Surface::compute(&corner, &lambdas, &racks).unwrap())));
-    }
-    // The same on one thread, timed by the thread's own time on a CPU (Linux's schedstat) rather
-    // than the wall clock, so that the figure holds on a machine shared with other work.
-    if on_cpu_ns().is_some() {
-        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        g.bench_function("1000x1000 grid (1 thread, on-CPU time)", |b| {
-            b.iter_custom(|iters| {
-                one.install(|| {
-                    let start = on_cpu_ns().unwrap();
-                    for _ in 0..iters {
-                        black_box(Surface::compute(&corner, &lambdas, &racks).unwrap());
-                    }
-                    std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
-                })
-            })
-        });
-    }
-    // The same into a surface of the same size, reusing its 72 MB of cells (Surface::recompute):
-    // the solve without the page faults of fresh memory, which the figures above include.
+    // Fresh cells (Surface::compute), then the same into a surface of the same size reusing its
+    // 72 MB of cells (Surface::recompute): the solve without the page faults of fresh memory.
     let mut reused = Surface::compute(&corner, &lambdas, &racks).unwrap();
-    if on_cpu_ns().is_some() {
-        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        g.bench_function("1000x1000 grid (1 thread, on-CPU time, cells reused)", |b| {
-            b.iter_custom(|iters| {
-                one.install(|| {
-                    let start = on_cpu_ns().unwrap();
-                    for _ in 0..iters {
-                        reused.recompute(&corner, &lambdas, &racks).unwrap();
-                    }
-                    std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
+    for (cells, suffix) in [(false, ""), (true, ", cells reused")] {
+        let mut solve = || {
+            if cells {
+                reused.recompute(&corner, &lambdas, &racks).unwrap();
+            } else {
+                black_box(Surface::compute(&corner, &lambdas, &racks).unwrap());
+            }
+        };
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let name = format!("1000x1000 grid ({threads} thread{}{suffix})", if threads == 1 { "" } else { "s" });
+            g.bench_function(name, |b| b.iter(|| pool.install(&mut solve)));
+        }
+        // On one thread, timed by the thread's own time on a CPU (Linux's schedstat) rather than
+        // the wall clock, so that the figure holds on a machine shared with other work.
+        if on_cpu_ns().is_some() {
+            let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+            g.bench_function(format!("1000x1000 grid (1 thread, on-CPU time{suffix})"), |b| {
+                b.iter_custom(|iters| {
+                    one.install(|| {
+                        let start = on_cpu_ns().unwrap();
+                        for _ in 0..iters {
+                            solve();
+                        }
+                        std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
+                    })
                 })
-            })
-        });
-    }
-    for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        let name = format!("1000x1000 grid ({threads} thread{}, cells reused)", if threads == 1 { "" } else { "s" });
-        g.bench_function(name, |b| b.iter(|| pool.install(|| reused.recompute(&corner, &lambdas, &racks).unwrap())));
+            });
+        }
     }
     let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
     g.bench_function("1000x1000 grid to CSV (rayon)", |b| {
