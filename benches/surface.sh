@@ -2,7 +2,7 @@
 # The 1000 × 1000 surface of issue 13 as a whole process, to a file, in CSV and in Parquet:
 #   wishbone surface designs/fsae-front.yaml --lambda L0:L1:1000 --rack -30:30:1000 [--format parquet] -o FILE
 # (λ spans ±0.15 rad about the design, as the criterion benchmark's grid), the median and best
-# wall time of N runs each (default 5), the CPU time (user + sys) of the median run, the file's size
+# wall time of N runs each (default 5), the median CPU time (user + sys), the file's size
 # and the machine's load average, which matters on a shared machine.
 # Run: bash benches/surface.sh   or   N=10 bash benches/surface.sh
 set -euo pipefail
@@ -14,24 +14,12 @@ n="${N:-5}"
 # The design λ (degrees): the surface's λ at rack 0, travel 0.
 l0=$(target/release/wishbone sweep designs/fsae-front.yaml --travel 0 | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "lambda_deg") c = i } NR == 2 { print $c }')
 lambda=$(awk -v l="$l0" 'BEGIN { d = 0.15 * 180 / 3.141592653589793; printf "%.12g:%.12g:1000", l - d, l + d }')
+source benches/timing.sh
 for format in csv parquet; do
-  walls=()
-  cpus=()
-  for _ in $(seq "$n"); do
-    start=$(date +%s%N)
-    /usr/bin/env time -f '%U %S' -o "$out/time" target/release/wishbone surface designs/fsae-front.yaml \
-      --lambda "$lambda" --rack -30:30:1000 --format "$format" -o "$out/surface.$format"
-    end=$(date +%s%N)
-    walls+=($(( (end - start) / 1000000 )))
-    cpus+=($(awk '{printf "%d", ($1 + $2) * 1000}' "$out/time"))
-  done
-  sorted=($(printf '%s\n' "${walls[@]}" | sort -n))
-  median=${sorted[$(( (n - 1) / 2 ))]}
-  best=${sorted[0]}
-  cpu_sorted=($(printf '%s\n' "${cpus[@]}" | sort -n))
-  cpu=${cpu_sorted[$(( (n - 1) / 2 ))]}
+  time_runs "$n" target/release/wishbone surface designs/fsae-front.yaml \
+    --lambda "$lambda" --rack -30:30:1000 --format "$format" -o "$out/surface.$format"
   printf '1000 x 1000 surface to %-7s %11d bytes (%6.1f MB): median %d.%03d s wall, best %d.%03d s, median CPU %d.%03d s over %d runs; %s cores, load %s\n' \
     "$format:" "$(stat -c %s "$out/surface.$format")" "$(echo "$(stat -c %s "$out/surface.$format") / 1000000" | bc -l)" \
-    $((median / 1000)) $((median % 1000)) $((best / 1000)) $((best % 1000)) $((cpu / 1000)) $((cpu % 1000)) "$n" "$(nproc)" \
+    $((median_ms / 1000)) $((median_ms % 1000)) $((best_ms / 1000)) $((best_ms % 1000)) $((cpu_ms / 1000)) $((cpu_ms % 1000)) "$n" "$(nproc)" \
     "$(cut -d' ' -f1-3 /proc/loadavg)"
 done
