@@ -476,7 +476,7 @@ impl Corner {
     }
 
     /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit) and the spin axis as
-    /// [`Corner::spin_axis_at`] gives it: what a partner pose's secant steps need at each point.
+    /// [`Corner::spin_axis_at`] gives it, from one evaluation of the closed form.
     fn wheel_z_spin(&self, lambda: Real, rack: Real) -> Option<(Real, Vector3)> {
         let (_, arms) = self.try_joints(lambda)?;
         let (_, _, knuckle) = self.knuckle_motion(&arms, rack)?;
@@ -831,40 +831,9 @@ impl RackSlice<'_> {
         (a.min(b), a.max(b))
     }
 
-    /// λ at `travel` and the spin axis there, from a guess of its λ and of dλ/dW_z there: secant
-    /// steps from the guess to full precision (a handful of W_z evaluations where Brent's method
-    /// takes a dozen), falling back to [`RackSlice::lambda_at_travel`] whenever a step leaves the
-    /// slice or fails to converge. The spin axis is the one [`Corner::pose`] gives at that λ (each
-    /// step evaluates it with W_z, so the answer costs no evaluation of its own); `None` where
-    /// there is no pose.
-    pub fn wheel_at_travel_from(&self, travel: Real, guess: Real, dlambda_dz: Real) -> Option<(Real, Vector3)> {
-        let target = self.corner.design_wheel_z() + travel;
-        let (lo, hi) = (self.bounds.lambda_lo, self.bounds.lambda_hi);
-        let inside = |l: Real| l.is_finite() && lo <= l && l <= hi;
-        let f = |l: Real| self.corner.wheel_z_spin(l, self.rack).map_or((Real::NAN, None), |(z, a)| (z - target, Some(a)));
-        let (mut x, (mut fx, mut ax)) = (guess, if inside(guess) { f(guess) } else { (Real::NAN, None) });
-        let mut slope = dlambda_dz;
-        for _ in 0..12 {
-            if !fx.is_finite() || !slope.is_finite() {
-                break;
-            }
-            if fx == 0.0 {
-                return Some((x, ax?));
-            }
-            let next = x - fx * slope;
-            if !inside(next) {
-                break;
-            }
-            let (fnext, anext) = f(next);
-            if (next - x).abs() <= 4.0 * Real::EPSILON * x.abs().max(1.0) {
-                // Converged: the better of the last two.
-                return if fnext.abs() <= fx.abs() { Some((next, anext?)) } else { Some((x, ax?)) };
-            }
-            slope = (next - x) / (fnext - fx);
-            (x, fx, ax) = (next, fnext, anext);
-        }
-        let lambda = self.lambda_at_travel(travel).ok()?;
-        Some((lambda, self.corner.spin_axis_at(lambda, self.rack)?))
+    /// The corner this is a slice of.
+    pub(crate) fn corner(&self) -> &Corner {
+        self.corner
     }
 
     /// The pose at `travel`: λ solved on the closed form to full precision (Newton's method with the

@@ -107,18 +107,57 @@ impl Metrics {
     }
 }
 
-/// Ackermann's partner slices of a rack: rack 0 (`None` where unreachable) and −rack.
-#[derive(Debug, Clone)]
-pub(crate) struct PartnerSlices<'a> {
-    pub straight: Option<RackSlice<'a>>,
-    pub opposite: Option<RackSlice<'a>>,
+/// One of Ackermann's partner wheels at a travel: λ as [`RackSlice::pose_at_travel`] finds it
+/// there (so that a sweep's own row at that rack is the same pose to the bit), and its heading
+/// −atan2(a_x, a_y), rad.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PartnerWheel {
+    pub lambda: Real,
+    pub heading: Real,
+}
+
+/// Ackermann's partner wheels of a pose at (travel, rack): at rack 0 and at −rack, `None` where
+/// there is no pose. Each depends only on (travel, its rack), never on where a solve started, so
+/// that a sweep can take them from a table ([`crate::sweep`]) and get the numbers
+/// [`Corner::metrics_at`] gives, to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Partners {
+    pub straight: Option<PartnerWheel>,
+    pub opposite: Option<PartnerWheel>,
+}
+
+/// The wheel's heading −atan2(a_x, a_y) (rad) for spin axis `a`.
+fn heading(a: &Vector3) -> Real {
+    -a.x.atan2(a.y)
+}
+
+impl RackSlice<'_> {
+    /// This slice's wheel at `travel` as an Ackermann partner; `None` where there is no pose.
+    pub(crate) fn partner_wheel(&self, travel: Real) -> Option<PartnerWheel> {
+        let lambda = self.lambda_at_travel(travel).ok()?;
+        let a = self.corner().spin_axis_at(lambda, self.rack)?;
+        Some(PartnerWheel { lambda, heading: heading(&a) })
+    }
 }
 
 impl Corner {
     /// Every quantity at wheel travel `travel` (mm) and `rack` (mm).
     pub fn metrics_at(&self, travel: Real, rack: Real) -> Result<Metrics, PoseError> {
         let pose = self.pose_at_travel(travel, rack)?;
-        Ok(self.metrics(&pose).at_travel(travel))
+        let partners = self.needs_partners(rack).then(|| self.partners_at(travel, rack));
+        Ok(self.metrics_with(&pose, partners.as_ref()).at_travel(travel))
+    }
+
+    /// Whether a pose at `rack` has an Ackermann % that needs partner wheels (front with a
+    /// vehicle, rack ≠ 0).
+    pub(crate) fn needs_partners(&self, rack: Real) -> bool {
+        self.axle == Axle::Front && self.vehicle.is_some() && rack.abs() >= 1e-9
+    }
+
+    /// Ackermann's partner wheels at (travel, rack), solved.
+    pub(crate) fn partners_at(&self, travel: Real, rack: Real) -> Partners {
+        let wheel = |r: Real| self.at_rack(r).ok()?.partner_wheel(travel);
+        Partners { straight: wheel(0.0), opposite: wheel(-rack) }
     }
 
     /// Every quantity at a pose.
@@ -126,10 +165,9 @@ impl Corner {
         self.metrics_with(pose, None)
     }
 
-    /// [`Corner::metrics`] with Ackermann's partner slices (rack 0 and −rack) at hand, as a sweep
-    /// holds them, instead of looked up (the cache's lock is shared by every thread); the same
-    /// numbers to the bit.
-    pub(crate) fn metrics_with(&self, pose: &Pose, partners: Option<&PartnerSlices<'_>>) -> Metrics {
+    /// [`Corner::metrics`] with Ackermann's partner wheels (rack 0 and −rack) at hand, as a sweep
+    /// holds them; solved at the pose's travel where `None` (and the pose needs them).
+    pub(crate) fn metrics_with(&self, pose: &Pose, partners: Option<&Partners>) -> Metrics {
         let g = ground(pose, self.radius);
         let design = self.design_pose();
         let g0 = ground(design, self.radius);
@@ -143,9 +181,9 @@ impl Corner {
 
         // Exact rates (src/kinematics/velocity.rs): along the travel with the rack held, and along
         // the rack with the travel held.
-        // Ackermann needs the curvature along the rack too: the same factored equations.
-        let steers_with_vehicle = self.axle == Axle::Front && self.vehicle.is_some();
-        let along_rack = if steers_with_vehicle { self.rates_along_rack(pose) } else { None };
+        // Ackermann at rack 0 needs the curvature along the rack too: the same factored equations.
+        let limit_of_ackermann = self.axle == Axle::Front && self.vehicle.is_some() && !self.needs_partners(pose.rack);
+        let along_rack = if limit_of_ackermann { self.rates_along_rack(pose) } else { None };
         let rates = match along_rack {
             Some((r, _)) => Some(r),
             None => self.rates(pose),
@@ -181,7 +219,18 @@ impl Corner {
         let steer_ratio = (self.axle == Axle::Front).then(|| rates.map_or(0.0, |r| -toe_rate_deg(&a, &r.rack.direction(&a))));
 
         let ackermann = match (self.axle, vehicle) {
-            (Axle::Front, Some(v)) => self.ackermann_pct(pose, along_rack.as_ref(), travel, 2.0 * g0.contact.y / v.wheelbase, partners),
+            (Axle::Front, Some(v)) => {
+                let solved;
+                let partners = match partners {
+                    Some(p) => Some(p),
+                    None if self.needs_partners(pose.rack) => {
+                        solved = self.partners_at(travel, pose.rack);
+                        Some(&solved)
+                    }
+                    None => None,
+                };
+                self.ackermann_pct(pose, along_rack.as_ref(), 2.0 * g0.contact.y / v.wheelbase, partners)
+            }
             _ => None,
         };
 
@@ -250,7 +299,8 @@ impl Corner {
         (ic_z - c.z) * (-c.y) / (ic_y - c.y)
     }
 
-    /// Ackermann % at `pose` (at wheel travel `travel`); `track_over_wheelbase` = 2·C_y(design) / wheelbase.
+    /// Ackermann % at `pose`; `track_over_wheelbase` = 2·C_y(design) / wheelbase; `partners`, the
+    /// partner wheels at the pose's travel, are needed at rack ≠ 0.
     ///
     /// Steer angles are the wheels' heading change from rack 0 *at the same travel*, so that bump
     /// steer (equal and opposite on the two sides) is not mistaken for steering. The right wheel is
@@ -262,12 +312,9 @@ impl Corner {
         &self,
         pose: &Pose,
         along_rack: Option<&(PoseRates, RackCurvature)>,
-        travel: Real,
         track_over_wheelbase: Real,
-        partners: Option<&PartnerSlices<'_>>,
+        partners: Option<&Partners>,
     ) -> Option<Real> {
-        let rack = pose.rack;
-        let heading = |a: &Vector3| -a.x.atan2(a.y);
         let limit = |a: &Vector3, (rates, curvature): &(PoseRates, RackCurvature)| {
             let da = rates.rack.direction(a);
             let d1 = -toe_rate_deg(a, &da).to_radians();
@@ -275,30 +322,15 @@ impl Corner {
             Some(100.0 * d2 / (d1 * d1 * track_over_wheelbase))
         };
         let a = pose.spin_axis.into_inner();
-        if rack.abs() < 1e-9 {
-            return limit(&a, along_rack?);
-        }
-        // The partner poses at (travel, r): λ guessed to second order along the rack from this
-        // pose (exact λ′ and λ″), then secant steps (RackSlice::wheel_at_travel_from); only
-        // their spin axes are needed.
-        let (rates, curvature) = along_rack?;
-        let partner = |r: Real, given: Option<&Option<RackSlice<'_>>>| -> Option<(Real, Vector3)> {
-            let dr = r - rack;
-            let guess = pose.lambda + rates.rack.lambda * dr + 0.5 * curvature.lambda * dr * dr;
-            match given {
-                Some(slice) => slice.as_ref()?.wheel_at_travel_from(travel, guess, rates.travel.lambda),
-                None => self.at_rack(r).ok()?.wheel_at_travel_from(travel, guess, rates.travel.lambda),
-            }
-        };
-        let (lambda0, a0) = partner(0.0, partners.map(|p| &p.straight))?;
-        let straight = heading(&a0);
-        let left = heading(&a) - straight;
-        let right = -(heading(&partner(-rack, partners.map(|p| &p.opposite))?.1) - straight);
+        let Some(partners) = partners else { return limit(&a, along_rack?) };
+        let straight = partners.straight?;
+        let left = heading(&a) - straight.heading;
+        let right = -(partners.opposite?.heading - straight.heading);
         let (inner, outer) = if left + right >= 0.0 { (left, right) } else { (-right, -left) };
         let ideal = outer.sin().atan2(outer.cos() - outer.sin() * track_over_wheelbase);
         let den = ideal - outer;
         if den.abs() < 1e-12 {
-            let p0 = self.pose(lambda0, 0.0).ok()?;
+            let p0 = self.pose(straight.lambda, 0.0).ok()?;
             return limit(&p0.spin_axis.into_inner(), &self.rates_along_rack(&p0)?);
         }
         Some(100.0 * (inner - outer) / den)

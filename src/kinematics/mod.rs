@@ -12,6 +12,6 @@ pub mod velocity;
 
 pub(crate) use corner::SteeringConstants;
 pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
-pub(crate) use metrics::PartnerSlices;
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};
+pub(crate) use metrics::{PartnerWheel, Partners};
 pub use roll::{RollError, RollPoint, RollSlice};

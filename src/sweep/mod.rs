@@ -15,7 +15,7 @@ pub use targets::{evaluate_targets, targets_over, TargetResult};
 
 use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design, DesignError};
-use crate::kinematics::{Corner, Metrics, PartnerSlices, PoseError};
+use crate::kinematics::{Corner, Metrics, PartnerWheel, Partners, PoseError, RackSlice};
 use crate::math::Real;
 use rayon::prelude::*;
 
@@ -118,16 +118,81 @@ fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.id != Col::Ackermann || steers).collect()
 }
 
-/// Ackermann's partner slices of each rack (front with a vehicle, rack ≠ 0), found once for a
-/// whole sweep.
-fn partner_slices<'a>(corner: &'a Corner, racks: &[Real]) -> Vec<Option<PartnerSlices<'a>>> {
-    let ackermann = corner.axle == Axle::Front && corner.vehicle.is_some();
-    racks
-        .iter()
-        .map(|&r| {
-            (ackermann && r.abs() >= 1e-9).then(|| PartnerSlices { straight: corner.at_rack(0.0).ok(), opposite: corner.at_rack(-r).ok() })
-        })
-        .collect()
+/// The most entries (rack × travel) of a sweep's [`PartnerTable`] (16 bytes each): a larger sweep
+/// solves each pose's partners where it needs them, which gives the same numbers.
+const MAX_PARTNER_ENTRIES: usize = 1 << 21;
+
+/// Ackermann's partner wheels of a whole sweep (front with a vehicle, some rack ≠ 0), solved once:
+/// rack 0 and each −rack at every travel of the sweep, in parallel. Where the rack grid is
+/// symmetric, the −rack wheels are the sweep's own poses, so every row also takes its own λ from
+/// here: the travel is solved once per pose, not three times.
+struct PartnerTable {
+    /// The racks solved (bits of `rack + 0.0`, so −0 is 0), in the order of `wheels`.
+    racks: Vec<u64>,
+    /// λ and heading per (rack, travel), rack-major; NaN λ where there is no pose.
+    wheels: Vec<(Real, Real)>,
+    travels: usize,
+}
+
+impl PartnerTable {
+    /// The table for `travels × racks`, or `None` where no pose needs partners or it would be
+    /// larger than [`MAX_PARTNER_ENTRIES`].
+    fn new(corner: &Corner, travels: &[Real], racks: &[Real]) -> Option<PartnerTable> {
+        let mut wanted: Vec<u64> = racks.iter().filter(|&&r| corner.needs_partners(r)).flat_map(|&r| [0.0, -r]).map(key).collect();
+        wanted.sort_unstable();
+        wanted.dedup();
+        if wanted.is_empty() || wanted.len().saturating_mul(travels.len()) > MAX_PARTNER_ENTRIES {
+            return None;
+        }
+        let slices: Vec<Option<RackSlice<'_>>> = wanted.par_iter().map(|&r| corner.at_rack(Real::from_bits(r)).ok()).collect();
+        let wheels = (0..wanted.len() * travels.len())
+            .into_par_iter()
+            .map(|i| {
+                let wheel = slices[i / travels.len()].as_ref().and_then(|s| s.partner_wheel(travels[i % travels.len()]));
+                wheel.map_or((Real::NAN, Real::NAN), |w| (w.lambda, w.heading))
+            })
+            .collect();
+        Some(PartnerTable { racks: wanted, wheels, travels: travels.len() })
+    }
+
+    /// The wheel at (rack, travel index), `None` where there is no pose; `Err` where the table
+    /// does not hold that rack.
+    fn wheel(&self, rack: Real, t: usize) -> Result<Option<PartnerWheel>, ()> {
+        let i = self.racks.binary_search(&key(rack)).map_err(|_| ())?;
+        let (lambda, heading) = self.wheels[i * self.travels + t];
+        Ok((!lambda.is_nan()).then_some(PartnerWheel { lambda, heading }))
+    }
+
+    /// The partners of the pose at (rack, travel index), where the pose needs them.
+    fn partners(&self, rack: Real, t: usize) -> Option<Partners> {
+        Some(Partners { straight: self.wheel(0.0, t).ok()?, opposite: self.wheel(-rack, t).ok()? })
+    }
+}
+
+/// The bits of a rack value, −0 as 0.
+fn key(rack: Real) -> u64 {
+    (rack + 0.0).to_bits()
+}
+
+/// The metrics of the pose at (`slice`'s rack, `travels[t]`), its own λ and its partners taken from
+/// `table` where it holds them: the numbers [`Corner::metrics_at`] gives, to the bit.
+fn metrics_in_sweep(
+    corner: &Corner,
+    slice: &RackSlice<'_>,
+    table: Option<&PartnerTable>,
+    travels: &[Real],
+    t: usize,
+) -> Result<Metrics, PoseError> {
+    let (rack, travel) = (slice.rack, travels[t]);
+    let known = table.and_then(|tab| tab.wheel(rack, t).ok().flatten());
+    let pose = match known {
+        Some(w) => corner.pose(w.lambda, rack)?,
+        None => slice.pose_at_travel(travel)?,
+    };
+    let partners = corner
+        .needs_partners(rack)
+        .then(|| table.and_then(|tab| tab.partners(rack, t)).unwrap_or_else(|| corner.partners_at(travel, rack)));
+    Ok(corner.metrics_with(&pose, partners.as_ref()).at_travel(travel))
 }
 
 /// A sweep solved as it is written: each row is computed when the writer asks for it, so a sweep of
@@ -136,9 +201,9 @@ fn partner_slices<'a>(corner: &'a Corner, racks: &[Real]) -> Vec<Option<PartnerS
 pub struct SweepStream<'a> {
     corner: &'a Corner,
     columns: Vec<&'static Column>,
-    slices: Vec<crate::kinematics::RackSlice<'a>>,
-    /// Per rack, Ackermann's partner slices (front with a vehicle, rack ≠ 0).
-    partners: Vec<Option<PartnerSlices<'a>>>,
+    slices: Vec<RackSlice<'a>>,
+    /// Ackermann's partner wheels and the rows' own λ, where the sweep steers.
+    table: Option<PartnerTable>,
     travels: Vec<Real>,
 }
 
@@ -156,7 +221,7 @@ impl<'a> SweepStream<'a> {
             corner,
             columns: sweep_columns(corner, racks),
             slices,
-            partners: partner_slices(corner, racks),
+            table: PartnerTable::new(corner, travels, racks),
             travels: travels.to_vec(),
         })
     }
@@ -170,13 +235,10 @@ impl Table for SweepStream<'_> {
         self.slices.len() * self.travels.len()
     }
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
-        let (rack, t) = (i / self.travels.len(), self.travels[i % self.travels.len()]);
+        let (rack, t) = (i / self.travels.len(), i % self.travels.len());
         // Checked reachable in `new`; a pose that still fails writes empty cells, never a guess.
-        match self.slices[rack].pose_at_travel(t) {
-            Ok(p) => {
-                let m = self.corner.metrics_with(&p, self.partners[rack].as_ref()).at_travel(t);
-                out.extend(self.columns.iter().map(|c| c.value(&m)));
-            }
+        match metrics_in_sweep(self.corner, &self.slices[rack], self.table.as_ref(), &self.travels, t) {
+            Ok(m) => out.extend(self.columns.iter().map(|c| c.value(&m))),
             Err(_) => out.extend(self.columns.iter().map(|_| None)),
         }
     }
@@ -188,13 +250,11 @@ impl Sweep {
     pub fn run(corner: &Corner, travels: &[Real], racks: &[Real]) -> Result<Sweep, PoseError> {
         let columns = sweep_columns(corner, racks);
         let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;
-        let partners = partner_slices(corner, racks);
+        let table = PartnerTable::new(corner, travels, racks);
+        let table = table.as_ref();
         let rows = slices
             .par_iter()
-            .zip(&partners)
-            .flat_map_iter(|(slice, partners)| {
-                travels.iter().map(move |&t| slice.pose_at_travel(t).map(|p| corner.metrics_with(&p, partners.as_ref()).at_travel(t)))
-            })
+            .flat_map_iter(|slice| (0..travels.len()).map(move |t| metrics_in_sweep(corner, slice, table, travels, t)))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Sweep { columns, rows })
     }

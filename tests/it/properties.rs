@@ -200,3 +200,37 @@ fn design_pose_reproduces_the_hardpoints() {
         assert_eq!(m.travel_mm, 0.0);
     }
 }
+
+/// A steered sweep takes Ackermann's partner wheels (rack 0 and −rack at each travel) and its
+/// rows' own λ from one table solved up front, where `metrics_at` solves each pose alone: both
+/// must give the same numbers to the bit, in memory and streamed, whether −rack is one of the
+/// sweep's racks (−8, 8) or not (−3, 5), and at rack 0 (the limit). Fails when a partner is taken
+/// at the wrong rack or travel, or a row's λ from the wrong slice.
+#[test]
+fn a_steered_sweep_gives_metrics_at_to_the_bit() {
+    use wishbone::sweep::{SweepStream, Table};
+    for path in crate::support::bundled_designs() {
+        let (_, corner) = crate::support::load(&path);
+        if corner.axle != wishbone::design::Axle::Front || corner.vehicle.is_none() {
+            continue;
+        }
+        let (travels, racks) = ([-20.0, -7.5, 0.0, 3.25, 15.0], [-8.0, -3.0, 0.0, 5.0, 8.0]);
+        let sweep = wishbone::Sweep::run(&corner, &travels, &racks).unwrap();
+        let stream = SweepStream::new(&corner, &travels, &racks).unwrap();
+        assert_eq!(stream.len(), travels.len() * racks.len());
+        let mut streamed = Vec::new();
+        for (i, m) in sweep.rows.iter().enumerate() {
+            let (r, t) = (racks[i / travels.len()], travels[i % travels.len()]);
+            let alone = corner.metrics_at(t, r).unwrap();
+            streamed.clear();
+            stream.row(i, &mut streamed);
+            for (c, s) in sweep.columns.iter().zip(&streamed) {
+                let bits = |v: Option<Real>| v.map(Real::to_bits);
+                let want = bits(c.value(&alone));
+                assert_eq!(bits(c.value(m)), want, "{}: {} at travel {t}, rack {r}", path.display(), c.name);
+                assert_eq!(bits(*s), want, "{} streamed: {} at travel {t}, rack {r}", path.display(), c.name);
+            }
+            assert!(r == 0.0 || m.ackermann_pct.is_some_and(Real::is_finite), "{}: rack {r}", path.display());
+        }
+    }
+}
