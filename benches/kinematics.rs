@@ -3,7 +3,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use std::path::Path;
-use wishbone::sweep::{linspace, write_csv, write_parquet, Surface, Sweep};
+use wishbone::sweep::{linspace, write_csv, write_parquet, Surface, Sweep, SweepStream, Table};
 
 fn corner() -> (wishbone::Design, wishbone::Corner) {
     wishbone::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("designs/fsae-front.yaml")).unwrap()
@@ -110,6 +110,24 @@ fn sweep(c: &mut Criterion) {
     let (tt, rr) = (linspace(-30.0, 30.0, 10001), linspace(-20.0, 20.0, 11));
     g.throughput(Throughput::Elements((tt.len() * rr.len()) as u64));
     g.bench_function("110011-pose sweep, every column (rayon)", |b| b.iter(|| Sweep::run(&corner, black_box(&tt), &rr).unwrap()));
+    // The same poses as `wishbone sweep` computes them, streamed (Ackermann's partner table solved
+    // up front, then each row's columns into one reused buffer), on one thread and without the
+    // text: the per-pose cost of a steered sweep, as the throughput's time per element.
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    g.bench_function("110011-pose sweep streamed, every column (1 thread, no text)", |b| {
+        b.iter(|| {
+            one.install(|| {
+                let stream = SweepStream::new(&corner, black_box(&tt), &rr).unwrap();
+                let (mut row, mut sum) = (Vec::new(), 0.0);
+                for i in 0..stream.len() {
+                    row.clear();
+                    stream.row(i, &mut row);
+                    sum += row.iter().flatten().sum::<f64>();
+                }
+                black_box(sum)
+            })
+        })
+    });
     g.finish();
 }
 
