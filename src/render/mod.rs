@@ -17,7 +17,7 @@ use crate::math::{Point3, Real, Vector3};
 use crate::scene::{grid_for, Camera, GridPlane, Projection, Scene};
 use image::RgbaImage;
 use std::sync::Mutex;
-use tessellate::{closed, tessellate, Vertex};
+use tessellate::{closed, tessellate_at, Vertex};
 use wgpu::util::DeviceExt;
 
 /// Every WGSL shader of the renderer, by file name (the tests validate each with naga).
@@ -358,19 +358,21 @@ impl Renderer {
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
     /// with the scene's legend and a scale note drawn over it.
     pub fn render(&self, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Result<RgbaImage, RenderError> {
-        self.render_mesh(&self.upload(scene), camera, width, height)
+        self.render_mesh(&self.upload(scene, &[(camera, height)]), camera, width, height)
     }
 
-    /// `scene`'s geometry on the device, for [`Renderer::render_mesh`] to draw through any
-    /// number of cameras: every part tessellated once (in scene order), welded
-    /// ([`tessellate::weld`]) and uploaded once; each part's range of indices is kept, so that a
-    /// frame orders the translucent parts for its own camera.
-    pub fn upload<'s>(&self, scene: &'s Scene) -> Mesh<'s> {
+    /// `scene`'s geometry on the device, for [`Renderer::render_mesh`] to draw through the
+    /// `shots` given (each a camera and its picture's height in pixels; others may look coarse):
+    /// every part tessellated once (in scene order) at the detail the shot that shows it largest
+    /// needs ([`tessellate::tessellate_at`]), welded ([`tessellate::weld`]) and uploaded once; each
+    /// part's range of indices is kept, so that a frame orders the translucent parts for its own
+    /// camera.
+    pub fn upload<'s>(&self, scene: &'s Scene, shots: &[(&Camera, u32)]) -> Mesh<'s> {
         let mut soup: Vec<Vertex> = Vec::new();
         let mut parts = Vec::with_capacity(scene.parts.len());
         for part in &scene.parts {
             let start = soup.len() as u32;
-            tessellate(part, &mut soup);
+            tessellate_at(part, &mut soup, largest_scale(part, shots));
             parts.push((start, soup.len() as u32));
         }
         let (unique, indices) = tessellate::weld(&soup);
@@ -551,6 +553,23 @@ impl Renderer {
     }
 }
 
+/// The most pixels a millimetre of `part` spans in any of `shots` (in perspective, at the corner
+/// of its box nearest the eye); ∞ (full detail) with no shot.
+fn largest_scale(part: &crate::scene::Part, shots: &[(&Camera, u32)]) -> Real {
+    let b = part.bounds();
+    let corners = (0..8).map(|i| {
+        let pick = |bit: usize, lo: Real, hi: Real| if i & bit == 0 { lo } else { hi };
+        Point3::new(pick(1, b.min.x, b.max.x), pick(2, b.min.y, b.max.y), pick(4, b.min.z, b.max.z))
+    });
+    let nearest = |camera: &Camera| {
+        corners.clone().min_by(|p, q| (p - camera.eye).dot(&camera.forward).total_cmp(&(q - camera.eye).dot(&camera.forward)))
+    };
+    shots.iter().fold(if shots.is_empty() { Real::INFINITY } else { 0.0 }, |most, (camera, height)| {
+        let at = nearest(camera).unwrap_or(b.min);
+        most.max(1.0 / camera.mm_per_px(&at, *height))
+    })
+}
+
 /// The uniforms of a frame: matrices, the key light (over the viewer's left shoulder), the view
 /// direction, the grid spacing and how strongly light shades colour (less on a colour-coded
 /// surface, whose colours must match its legend).
@@ -593,13 +612,7 @@ pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
 /// in pixels at the grid's centre. Also says whether the minor lines are drawn.
 fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> (Vec<Vertex>, bool) {
     let center = g.origin + g.u * ((g.s_range.0 + g.s_range.1) / 2.0) + g.v * ((g.t_range.0 + g.t_range.1) / 2.0);
-    let mm_per_px = match camera.projection {
-        Projection::Orthographic { half_height } => 2.0 * half_height / height.max(1) as Real,
-        Projection::Perspective { fov_y } => {
-            let depth = (center - camera.eye).dot(&camera.forward).max(1e-6);
-            2.0 * depth * (fov_y / 2.0).tan() / (camera.zoom * height.max(1) as Real)
-        }
-    };
+    let mm_per_px = camera.mm_per_px(&center, height);
     let n = g.u.cross(&g.v).normalize();
     let mut out = Vec::new();
     let quad = |out: &mut Vec<Vertex>, a: Point3, b: Point3, across: Vector3, width_px: Real, color: [f32; 4]| {

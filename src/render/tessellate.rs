@@ -47,10 +47,32 @@ pub fn weld(vertices: &[Vertex]) -> (Vec<Vertex>, Vec<u32>) {
     (unique, indices)
 }
 
-/// Segments around a tube, a sphere's meridians, a wheel's circumference.
-const TUBE_SEGMENTS: usize = 16;
-const SPHERE_SEGMENTS: usize = 20;
-const WHEEL_SEGMENTS: usize = 72;
+/// Segments around a tube, a sphere's meridians, a wheel's circumference, at full detail (a
+/// glTF, or a picture large enough to need them), and the fewest a picture gets.
+const TUBE_SEGMENTS: (usize, usize) = (6, 16);
+const SPHERE_SEGMENTS: (usize, usize) = (8, 20);
+const WHEEL_SEGMENTS: (usize, usize) = (24, 72);
+
+/// How far (pixels) a chord of a drawn circle may stray inside the circle: an eighth of a pixel,
+/// under what 4× MSAA resolves (its samples are half a pixel apart), so a silhouette drawn with
+/// fewer segments looks the same.
+const CHORD_PX: Real = 0.125;
+
+/// Segments around a circle of `radius` mm drawn at `px_per_mm` (∞: full detail): the fewest
+/// whose chords stray at most [`CHORD_PX`] from the circle on screen, within `(min, max)`.
+fn segments(radius: Real, px_per_mm: Real, (min, max): (usize, usize)) -> usize {
+    let r = radius * px_per_mm;
+    if r.is_nan() || r <= CHORD_PX {
+        return min;
+    }
+    // A chord of n segments strays r (1 − cos(π/n)) inside the circle.
+    let n = (std::f64::consts::PI / (1.0 - CHORD_PX / r).acos()).ceil();
+    if n.is_finite() {
+        (n as usize).clamp(min, max)
+    } else {
+        max
+    }
+}
 
 /// Whether a shape is closed (its back faces are never seen from outside).
 pub fn closed(shape: &Shape) -> bool {
@@ -105,17 +127,26 @@ fn perpendiculars(axis: &Vector3) -> (Vector3, Vector3) {
     (u, a.cross(&u))
 }
 
-/// Appends the triangles of `part` to `out`.
+/// Appends the triangles of `part` to `out`, at full detail.
 pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
+    tessellate_at(part, out, Real::INFINITY);
+}
+
+/// Appends the triangles of `part` to `out` for a picture that draws it at `px_per_mm` pixels a
+/// millimetre at most (∞: full detail): round shapes get as many segments as their size on screen
+/// needs ([`segments`]), so a small picture shades fewer triangles and looks the same.
+pub fn tessellate_at(part: &Part, out: &mut Vec<Vertex>, px_per_mm: Real) {
     let mut o = Out { v: out, color: part.color };
+    let around = |radius: Real, range| segments(radius, px_per_mm, range);
     match &part.shape {
-        Shape::Tube { a, b, radius } => tube(&mut o, a, b, *radius, *radius),
-        Shape::Cone { base, tip, radius } => tube(&mut o, base, tip, *radius, 0.0),
-        Shape::Sphere { center, radius } => sphere(&mut o, center, *radius),
+        Shape::Tube { a, b, radius } => tube(&mut o, a, b, *radius, *radius, around(*radius, TUBE_SEGMENTS)),
+        Shape::Cone { base, tip, radius } => tube(&mut o, base, tip, *radius, 0.0, around(*radius, TUBE_SEGMENTS)),
+        // Meridians in pairs: a sphere has half as many rings.
+        Shape::Sphere { center, radius } => sphere(&mut o, center, *radius, around(*radius, SPHERE_SEGMENTS).next_multiple_of(2)),
         Shape::Cuboid { center, half } => cuboid(&mut o, center, half),
         Shape::Plate { corners, thickness } => plate(&mut o, corners, *thickness),
         Shape::Ring { center, axis, radius, tube_radius } => {
-            revolve(&mut o, center, axis, 6, |t| {
+            revolve(&mut o, center, axis, around(radius + tube_radius, WHEEL_SEGMENTS), 6, |t| {
                 let (s, c) = (t * TAU).sin_cos();
                 ((radius + tube_radius * c, tube_radius * s), (c, s))
             });
@@ -123,9 +154,10 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
         Shape::Shell { center, axis, radius, width } => {
             let (u, v) = perpendiculars(axis);
             let a = axis.into_inner();
-            for i in 0..WHEEL_SEGMENTS {
+            let n = around(*radius, WHEEL_SEGMENTS);
+            for i in 0..n {
                 let ring = |k: usize| {
-                    let (s, c) = (TAU * k as Real / WHEEL_SEGMENTS as Real).sin_cos();
+                    let (s, c) = (TAU * k as Real / n as Real).sin_cos();
                     u * c + v * s
                 };
                 let (r0, r1) = (ring(i), ring(i + 1));
@@ -138,7 +170,7 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
             // The section: a superellipse (exponent 4) between the rim and the tread.
             let (rc, ra, wa) = ((radius + inner_radius) / 2.0, (radius - inner_radius) / 2.0, width / 2.0);
             let e = 4.0;
-            revolve(&mut o, center, axis, 16, |t| {
+            revolve(&mut o, center, axis, around(*radius, WHEEL_SEGMENTS), 16, |t| {
                 let (s, c) = (t * TAU).sin_cos();
                 let pw = |x: Real| x.signum() * x.abs().powf(2.0 / e);
                 let (x, y) = (ra * pw(c), wa * pw(s));
@@ -170,8 +202,8 @@ pub fn tessellate(part: &Part, out: &mut Vec<Vertex>) {
     }
 }
 
-/// A capped frustum from `a` (radius `ra`) to `b` (radius `rb`; 0 makes a cone).
-fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real) {
+/// A capped frustum from `a` (radius `ra`) to `b` (radius `rb`; 0 makes a cone), `n` segments around.
+fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real, n: usize) {
     let axis = b - a;
     let len = axis.norm();
     if len < 1e-12 {
@@ -182,10 +214,10 @@ fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real) {
     // The side's normal tilts along the axis for a cone.
     let slope = (ra - rb) / len;
     let ring = |k: usize| {
-        let (s, c) = (TAU * k as Real / TUBE_SEGMENTS as Real).sin_cos();
+        let (s, c) = (TAU * k as Real / n as Real).sin_cos();
         u * c + v * s
     };
-    for i in 0..TUBE_SEGMENTS {
+    for i in 0..n {
         let (r0, r1) = (ring(i), ring(i + 1));
         let n0 = (r0 + d * slope).normalize();
         let n1 = (r1 + d * slope).normalize();
@@ -200,15 +232,16 @@ fn tube(o: &mut Out, a: &Point3, b: &Point3, ra: Real, rb: Real) {
     }
 }
 
-fn sphere(o: &mut Out, c: &Point3, r: Real) {
-    let rings = SPHERE_SEGMENTS / 2;
+/// A sphere of `n` meridians (even) and n/2 rings.
+fn sphere(o: &mut Out, c: &Point3, r: Real, n: usize) {
+    let rings = n / 2;
     let dir = |i: usize, j: usize| {
         let theta = std::f64::consts::PI * i as Real / rings as Real;
-        let phi = TAU * j as Real / SPHERE_SEGMENTS as Real;
+        let phi = TAU * j as Real / n as Real;
         Vector3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
     };
     for i in 0..rings {
-        for j in 0..SPHERE_SEGMENTS {
+        for j in 0..n {
             let (a, b, cc, d) = (dir(i, j), dir(i + 1, j), dir(i + 1, j + 1), dir(i, j + 1));
             let p = |n: Vector3| (c + n * r, n);
             if i == 0 {
@@ -262,19 +295,27 @@ fn plate(o: &mut Out, p: &[Point3; 3], thickness: Real) {
     }
 }
 
-/// A surface of revolution about `axis` through `center`: `profile(t)` for t in 0–1 (closed)
-/// gives ((radial, axial) position, (radial, axial) normal).
-fn revolve(o: &mut Out, center: &Point3, axis: &UnitVector3, steps: usize, profile: impl Fn(Real) -> ((Real, Real), (Real, Real))) {
+/// A surface of revolution about `axis` through `center`, `around` segments round it:
+/// `profile(t)` for t in 0–1 (closed, `steps` steps) gives ((radial, axial) position, (radial,
+/// axial) normal).
+fn revolve(
+    o: &mut Out,
+    center: &Point3,
+    axis: &UnitVector3,
+    around: usize,
+    steps: usize,
+    profile: impl Fn(Real) -> ((Real, Real), (Real, Real)),
+) {
     let (u, v) = perpendiculars(axis);
     let a = axis.into_inner();
     let sec: Vec<_> = (0..=steps).map(|k| profile(k as Real / steps as Real)).collect();
     let at = |j: usize, k: usize| {
-        let (s, c) = (TAU * j as Real / WHEEL_SEGMENTS as Real).sin_cos();
+        let (s, c) = (TAU * j as Real / around as Real).sin_cos();
         let radial = u * c + v * s;
         let ((r, w), (nr, nw)) = sec[k];
         (center + radial * r + a * w, (radial * nr + a * nw).normalize())
     };
-    for j in 0..WHEEL_SEGMENTS {
+    for j in 0..around {
         for k in 0..steps {
             o.quad(at(j, k), at(j + 1, k), at(j + 1, k + 1), at(j, k + 1));
         }
@@ -285,6 +326,27 @@ fn revolve(o: &mut Out, center: &Point3, axis: &UnitVector3, steps: usize, profi
 mod tests {
     use super::*;
     use crate::scene::PartKind;
+
+    /// Full detail (∞ pixels a millimetre, as a glTF has it) is the most segments; otherwise the
+    /// fewest whose chords stray at most an eighth of a pixel, so one fewer strays more. Fails if
+    /// the count is not minimal or not within the bound, or a small picture is not coarser.
+    #[test]
+    fn segments_are_the_fewest_within_an_eighth_of_a_pixel() {
+        assert_eq!(segments(7.0, Real::INFINITY, TUBE_SEGMENTS), 16);
+        assert_eq!(segments(12.0, Real::INFINITY, SPHERE_SEGMENTS), 20);
+        assert_eq!(segments(228.0, Real::INFINITY, WHEEL_SEGMENTS), 72);
+        let stray = |r_px: Real, n: usize| r_px * (1.0 - (std::f64::consts::PI / n as Real).cos());
+        for i in 0..400 {
+            let r_px = 0.02 * 1.03_f64.powi(i);
+            let n = segments(r_px, 1.0, (3, 100_000));
+            assert!(n == 3 || stray(r_px, n) <= CHORD_PX, "r {r_px} px: {n} segments stray {}", stray(r_px, n));
+            assert!(n == 3 || stray(r_px, n - 1) > CHORD_PX, "r {r_px} px: {} would do", n - 1);
+        }
+        // An arm (7 mm) in a report view (about 0.5 px/mm) and in a 4× larger picture.
+        assert_eq!(segments(7.0, 0.5, TUBE_SEGMENTS), 12);
+        assert_eq!(segments(7.0, 2.0, TUBE_SEGMENTS), 16);
+        assert_eq!(segments(7.0, Real::NAN, TUBE_SEGMENTS), 6);
+    }
 
     /// Welding keeps every triangle (each index gives back its vertex, bit for bit) and shares
     /// the vertices a sphere's and a tube's grids repeat: under a third as many remain.

@@ -77,19 +77,24 @@ impl ViewRenderer {
         let pose = *corner.design_pose();
         let options = SceneOptions { mirror: false, markers: true, axes: true };
         let at_design = Scene::from_pose(design, corner, &pose, options);
-        let at_design = self.renderer.upload(&at_design);
-        let mut out = Vec::new();
-        for (view, name, title, caption) in [
+        let views = [
             (View::Front, "front", "Front view", "From ahead, orthographic: camber, KPI, scrub radius and the roll centre."),
             (View::Side, "side", "Side view", "From the left, orthographic: caster, trail and the side-view arm geometry."),
             (View::Top, "top", "Top view", "From above, orthographic: the arms' pivot axes, the tie rod and the rack."),
             (View::Iso, "iso", "Iso view", "From ahead, outboard and above, in perspective."),
-        ] {
-            let image = self.frame(&at_design, view, name, VIEW_SIZE)?;
+        ];
+        let camera = |scene: &Scene, view: View, (w, h): (u32, u32)| (Camera::for_scene(view, scene, w, h), (w, h));
+        let mut shots: Vec<_> = views.iter().map(|v| camera(&at_design, v.0, VIEW_SIZE)).collect();
+        shots.push(camera(&at_design, View::Iso, sheet_size));
+        let heights: Vec<(&Camera, u32)> = shots.iter().map(|(c, (_, h))| (c, *h)).collect();
+        let mesh = self.renderer.upload(&at_design, &heights);
+        let mut out = Vec::new();
+        for ((_, name, title, caption), shot) in views.into_iter().zip(&shots) {
+            let image = self.frame(&mesh, shot, name)?;
             out.push(ViewImage { name, title, caption: caption.to_string(), image });
             done(name);
         }
-        let sheet_iso = self.frame(&at_design, View::Iso, "iso", sheet_size)?;
+        let sheet_iso = self.frame(&mesh, &shots[4], "iso")?;
 
         let ghosted = Scene::ghosted(design, corner, &pose, options).map_err(pose_err)?;
         let lock = match (design.axle, design.rack) {
@@ -101,14 +106,14 @@ impl ViewRenderer {
             super::display(design.travel.bump),
             super::display(design.travel.droop),
         );
-        let image = self.frame(&self.renderer.upload(&ghosted), View::Iso, "ghosted", VIEW_SIZE)?;
+        let image = self.one(&ghosted, View::Iso, "ghosted")?;
         out.push(ViewImage { name: "ghosted", title: "Ghosted extremes", caption, image });
         done("ghosted");
 
         if design.axle == Axle::Front {
             let surface = scene::default_surface(design, corner).map_err(pose_err)?;
             let s = Scene::surface(design, corner, &surface, SurfaceMetric::Camber);
-            let image = self.frame(&self.renderer.upload(&s), View::Iso, "surface", VIEW_SIZE)?;
+            let image = self.one(&s, View::Iso, "surface")?;
             let caption = "The seed's kinematic surface: the wheel centre over the (λ, rack) grid of the surface charts (full \
                            droop to full bump and a tenth more either side, by the rack's range), coloured by camber."
                 .to_string();
@@ -118,9 +123,16 @@ impl ViewRenderer {
         Ok((out, sheet_iso))
     }
 
-    fn frame(&self, mesh: &Mesh<'_>, view: View, name: &'static str, (w, h): (u32, u32)) -> Result<RgbaImage, ViewError> {
-        let camera = Camera::for_scene(view, mesh.scene(), w, h);
-        self.renderer.render_mesh(mesh, &camera, w, h).map_err(|e| match e {
+    /// `scene` alone from `view` at [`VIEW_SIZE`].
+    fn one(&self, scene: &Scene, view: View, name: &'static str) -> Result<RgbaImage, ViewError> {
+        let (w, h) = VIEW_SIZE;
+        let camera = Camera::for_scene(view, scene, w, h);
+        self.frame(&self.renderer.upload(scene, &[(&camera, h)]), &(camera, VIEW_SIZE), name)
+    }
+
+    /// An uploaded scene through one of the cameras it was uploaded for.
+    fn frame(&self, mesh: &Mesh<'_>, (camera, (w, h)): &(Camera, (u32, u32)), name: &'static str) -> Result<RgbaImage, ViewError> {
+        self.renderer.render_mesh(mesh, camera, *w, *h).map_err(|e| match e {
             RenderError::NoAdapter { .. } | RenderError::Device(_) => ViewError::NoAdapter(e.to_string()),
             e => ViewError::Render { view: name, message: e.to_string() },
         })

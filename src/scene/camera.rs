@@ -210,6 +210,18 @@ impl Camera {
         self.shift = (-zoom * (x0 + x1) / 2.0, -zoom * (y0 + y1) / 2.0);
     }
 
+    /// Millimetres a pixel spans at `at` in a picture `height` pixels tall (in perspective, at
+    /// `at`'s depth): the scale the grid's line widths and the renderer's level of detail use.
+    pub fn mm_per_px(&self, at: &Point3, height: u32) -> Real {
+        match self.projection {
+            Projection::Orthographic { half_height } => 2.0 * half_height / height.max(1) as Real,
+            Projection::Perspective { fov_y } => {
+                let depth = (at - self.eye).dot(&self.forward).max(1e-6);
+                2.0 * depth * (fov_y / 2.0).tan() / (self.zoom * height.max(1) as Real)
+            }
+        }
+    }
+
     /// The half extents of the orthographic view, mm (right, up); `None` in perspective.
     pub fn ortho_extent(&self) -> Option<(Real, Real)> {
         match self.projection {
