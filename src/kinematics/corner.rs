@@ -446,12 +446,16 @@ impl Corner {
     /// ρ(λ, rack) as t = tan(ρ/2), the unit steering radius and the knuckle's motion from design.
     fn knuckle_motion(&self, arms: &ArmPose, rack: Real) -> Option<(Real, Vector3, KnuckleMotion)> {
         let (t, radial) = self.steering_radial(arms, rack)?;
-        let k = arms.kingpin.into_inner();
-        let tc = knuckle_axes(&k, &radial);
         // Design → pose: p ↦ KO + TC·TC0ᵀ (p − KO0).
-        let rotation = Rotation3::from_matrix_unchecked(tc * self.tc0.transpose());
+        let rotation = self.knuckle_rotation(&arms.kingpin.into_inner(), &radial);
         let translation = arms.ko.coords - rotation * self.ko0.coords;
         Some((t, radial, KnuckleMotion::from_parts(Translation3::from(translation), rotation)))
+    }
+
+    /// The knuckle's rotation from design, ΣTC·ΣTC0ᵀ, for kingpin `k` and unit steering radius
+    /// `radial`.
+    fn knuckle_rotation(&self, k: &Vector3, radial: &Vector3) -> Rotation3<Real> {
+        Rotation3::from_matrix_unchecked(knuckle_axes(k, radial) * self.tc0.transpose())
     }
 
     /// W_z at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the pose (ρ, the
@@ -492,8 +496,15 @@ impl Corner {
     /// rate of WCT at ρ held and e = k × radial its rate per unit ρ; then W = KO + ΣTC·W_TC.
     /// `None` where the closed form has no root.
     fn wheel_z_slope(&self, lambda: Real, rack: Real) -> Option<(Real, Real)> {
+        self.wheel_z_slope_seen(lambda, rack, |_, _| ())
+    }
+
+    /// [`Corner::wheel_z_slope`], showing `seen` the kingpin and the unit steering radius it found
+    /// on the way (what the spin axis needs, [`Corner::knuckle_rotation`]).
+    fn wheel_z_slope_seen(&self, lambda: Real, rack: Real, seen: impl FnOnce(&Vector3, &Vector3)) -> Option<(Real, Real)> {
         let (_, arms) = self.try_joints(lambda)?;
         let (_, radial) = self.steering_radial(&arms, rack)?;
+        seen(&arms.kingpin.into_inner(), &radial);
         let z = self.wheel_z_of(&arms, &radial);
         let (kd, ku) = (arms.lower_ball, arms.upper_ball);
         let t_d = self.lower.axes.column(0).cross(&(kd - self.lower.origin));
@@ -831,11 +842,6 @@ impl RackSlice<'_> {
         (a.min(b), a.max(b))
     }
 
-    /// The corner this is a slice of.
-    pub(crate) fn corner(&self) -> &Corner {
-        self.corner
-    }
-
     /// The pose at `travel`: λ solved on the closed form to full precision (Newton's method with the
     /// exact dW_z/dλ between the slice's knots; Brent's method as the fallback).
     pub fn pose_at_travel(&self, travel: Real) -> Result<Pose, PoseError> {
@@ -845,6 +851,32 @@ impl RackSlice<'_> {
 
     /// λ at `travel`, as [`RackSlice::pose_at_travel`] finds it.
     pub fn lambda_at_travel(&self, travel: Real) -> Result<Real, PoseError> {
+        self.solve_travel(travel, |_, _, _| ())
+    }
+
+    /// λ at `travel` as [`RackSlice::lambda_at_travel`] finds it, and the spin axis there as
+    /// [`Corner::pose`] gives it, to the bit: from the solver's own evaluation at that λ where
+    /// there was one (Newton's method ends on a point it evaluated), else from one more; `None`
+    /// where there is no pose.
+    pub(crate) fn wheel_at_travel(&self, travel: Real) -> Option<(Real, Vector3)> {
+        // The last two points Newton's method evaluated: λ, the kingpin and the steering radius.
+        let last = std::cell::Cell::new([None::<(Real, Vector3, Vector3)>; 2]);
+        let lambda = self
+            .solve_travel(travel, |l, k, radial| {
+                let [_, newer] = last.get();
+                last.set([newer, Some((l, *k, *radial))]);
+            })
+            .ok()?;
+        let at = last.get().into_iter().flatten().find(|(l, ..)| l.to_bits() == lambda.to_bits());
+        match at {
+            Some((_, k, radial)) => Some((lambda, self.corner.knuckle_rotation(&k, &radial) * self.corner.spin_axis0.into_inner())),
+            None => Some((lambda, self.corner.spin_axis_at(lambda, self.rack)?)),
+        }
+    }
+
+    /// [`RackSlice::lambda_at_travel`], showing `seen` each point Newton's method evaluates (λ, the
+    /// kingpin and the unit steering radius there).
+    fn solve_travel(&self, travel: Real, seen: impl Fn(Real, &Vector3, &Vector3)) -> Result<Real, PoseError> {
         if !travel.is_finite() {
             return Err(PoseError::NotFinite { what: "travel" });
         }
@@ -869,7 +901,7 @@ impl RackSlice<'_> {
         // travel 0, rack 0); Newton's method with the exact dW_z/dλ, kept inside the bracket (a
         // bisection step wherever Newton's would leave it), finishes in two or three steps, and
         // Brent's method on what is left of the bracket should anything be non-finite on the way.
-        let newton = |l: Real| self.corner.wheel_z_slope(l, self.rack).map(|(z, dz)| (z - target, dz));
+        let newton = |l: Real| self.corner.wheel_z_slope_seen(l, self.rack, |k, radial| seen(l, k, radial)).map(|(z, dz)| (z - target, dz));
         let knots = self.bounds.knots.as_slice();
         if knots.len() >= 2 && knots.iter().all(|(_, z)| z.is_finite()) {
             let at = |i: usize| (knots[i].0, knots[i].1 - target);
@@ -982,6 +1014,35 @@ mod tests {
             }
         }
         assert!(compared > 5000, "{compared}");
+    }
+
+    /// The travel solve's spin axis, taken from the solver's own evaluation at the λ it returns, is
+    /// the pose's to the bit, at the λ the plain solve gives; and Newton's method does end on a
+    /// point it evaluated in nearly every solve (the evaluation that saves). Fails when the spin
+    /// axis comes from the wrong point or from the wrong vectors.
+    #[test]
+    fn the_travel_solve_gives_the_pose_spin_axis_to_the_bit() {
+        let (mut solves, mut ended_on_a_seen_point) = (0, 0);
+        for name in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
+            let (_, corner) = crate::bundled(name);
+            let racks: &[f64] = if corner.axle == crate::design::Axle::Rear { &[0.0] } else { &[-31.0, -12.5, 0.0, 4.0, 29.5] };
+            for &rack in racks {
+                let slice = corner.at_rack(rack).unwrap();
+                let (lo, hi) = slice.travel_range();
+                for i in 0..=200 {
+                    let t = lo + (hi - lo) * i as f64 / 200.0;
+                    let (lambda, a) = slice.wheel_at_travel(t).unwrap();
+                    assert_eq!(lambda.to_bits(), slice.lambda_at_travel(t).unwrap().to_bits(), "{name} rack {rack} travel {t}");
+                    let p = corner.pose(lambda, rack).unwrap();
+                    assert_eq!(a.map(f64::to_bits), p.spin_axis.into_inner().map(f64::to_bits), "{name} rack {rack} travel {t}");
+                    let seen = std::cell::RefCell::new(Vec::new());
+                    let l = slice.solve_travel(t, |l, _, _| seen.borrow_mut().push(l)).unwrap();
+                    solves += 1;
+                    ended_on_a_seen_point += seen.borrow().iter().any(|s| s.to_bits() == l.to_bits()) as usize;
+                }
+            }
+        }
+        assert!(ended_on_a_seen_point * 10 >= solves * 9, "{ended_on_a_seen_point} of {solves}");
     }
 
     /// dW_z/dλ (rack held) against the velocity analysis, which solves the linkage's five velocity

@@ -134,8 +134,7 @@ fn heading(a: &Vector3) -> Real {
 impl RackSlice<'_> {
     /// This slice's wheel at `travel` as an Ackermann partner; `None` where there is no pose.
     pub(crate) fn partner_wheel(&self, travel: Real) -> Option<PartnerWheel> {
-        let lambda = self.lambda_at_travel(travel).ok()?;
-        let a = self.corner().spin_axis_at(lambda, self.rack)?;
+        let (lambda, a) = self.wheel_at_travel(travel)?;
         Some(PartnerWheel { lambda, heading: heading(&a) })
     }
 }
