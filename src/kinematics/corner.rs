@@ -479,14 +479,6 @@ impl Corner {
         apply(&self.wheel_center0) + (arms.ko.z - apply(&self.ko0))
     }
 
-    /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit) and the spin axis as
-    /// [`Corner::spin_axis_at`] gives it, from one evaluation of the closed form.
-    fn wheel_z_spin(&self, lambda: Real, rack: Real) -> Option<(Real, Vector3)> {
-        let (_, arms) = self.try_joints(lambda)?;
-        let (_, _, knuckle) = self.knuckle_motion(&arms, rack)?;
-        Some(((knuckle * self.wheel_center0).z, knuckle.rotation * self.spin_axis0.into_inner()))
-    }
-
     /// W_z at (λ, rack) as [`Corner::wheel_z`] gives it (to the bit), and dW_z/dλ with the rack
     /// held, exact: the closed form differentiated along λ (the implicit-function theorem on its
     /// two constraints). With t_D = x̂_D × (KD − O_D) = dKD/dλ and t_U = x̂_U × (KU − O_U):
@@ -535,7 +527,15 @@ impl Corner {
     /// The spin axis at (λ, rack), to the bit what [`Corner::pose`] gives, without the rest of the
     /// pose; `None` where the closed form has no root.
     pub(crate) fn spin_axis_at(&self, lambda: Real, rack: Real) -> Option<Vector3> {
-        self.wheel_z_spin(lambda, rack).map(|(_, a)| a)
+        let (_, arms) = self.try_joints(lambda)?;
+        let (_, radial) = self.steering_radial(&arms, rack)?;
+        Some(self.spin_of(&arms.kingpin.into_inner(), &radial))
+    }
+
+    /// The spin axis of the knuckle with kingpin `k` and unit steering radius `radial`: the
+    /// design's turned by [`Corner::knuckle_rotation`], as [`Corner::knuckle`] turns it.
+    fn spin_of(&self, k: &Vector3, radial: &Vector3) -> Vector3 {
+        self.knuckle_rotation(k, radial) * self.spin_axis0.into_inner()
     }
 
     /// ρ(λ, rack) as t = tan(ρ/2), and the unit steering radius (WCT − KO)/r in the vehicle frame.
@@ -869,7 +869,7 @@ impl RackSlice<'_> {
             .ok()?;
         let at = last.get().into_iter().flatten().find(|(l, ..)| l.to_bits() == lambda.to_bits());
         match at {
-            Some((_, k, radial)) => Some((lambda, self.corner.knuckle_rotation(&k, &radial) * self.corner.spin_axis0.into_inner())),
+            Some((_, k, radial)) => Some((lambda, self.corner.spin_of(&k, &radial))),
             None => Some((lambda, self.corner.spin_axis_at(lambda, self.rack)?)),
         }
     }
@@ -987,7 +987,8 @@ mod tests {
     }
 
     /// The travel solver's W_z (its own arithmetic, from the motion's third row) is the pose's W_z
-    /// to the bit, across and beyond the reachable λ at several racks.
+    /// to the bit, and the partner wheels' spin axis the pose's, across and beyond the reachable λ
+    /// at several racks.
     #[test]
     fn the_solver_wheel_z_is_the_pose_wheel_z_to_the_bit() {
         let mut compared = 0;
@@ -1002,8 +1003,7 @@ mod tests {
                     match corner.try_pose(lambda, rack) {
                         Some(p) => {
                             assert_eq!(z.to_bits(), p.wheel_center.z.to_bits(), "{name} rack {rack} λ {lambda}");
-                            let (zs, a) = corner.wheel_z_spin(lambda, rack).unwrap();
-                            assert_eq!(zs.to_bits(), z.to_bits());
+                            let a = corner.spin_axis_at(lambda, rack).unwrap();
                             assert_eq!(a.map(f64::to_bits), p.spin_axis.into_inner().map(f64::to_bits));
                             compared += 1;
                         }
