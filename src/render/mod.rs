@@ -73,13 +73,6 @@ pub struct Mesh<'s> {
     parts: Vec<(u32, u32)>,
 }
 
-impl<'s> Mesh<'s> {
-    /// The scene it holds.
-    pub fn scene(&self) -> &'s Scene {
-        self.scene
-    }
-}
-
 /// The offscreen targets for one image size.
 struct Target {
     width: u32,

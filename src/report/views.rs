@@ -84,9 +84,9 @@ impl ViewRenderer {
             (View::Iso, "iso", "Iso view", "From ahead, outboard and above, in perspective."),
         ];
         let camera = |scene: &Scene, view: View, (w, h): (u32, u32)| (Camera::for_scene(view, scene, w, h), (w, h));
-        let mut shots: Vec<_> = views.iter().map(|v| camera(&at_design, v.0, VIEW_SIZE)).collect();
-        shots.push(camera(&at_design, View::Iso, sheet_size));
-        let heights: Vec<(&Camera, u32)> = shots.iter().map(|(c, (_, h))| (c, *h)).collect();
+        let shots: Vec<_> = views.iter().map(|v| camera(&at_design, v.0, VIEW_SIZE)).collect();
+        let sheet_shot = camera(&at_design, View::Iso, sheet_size);
+        let heights: Vec<(&Camera, u32)> = shots.iter().chain([&sheet_shot]).map(|(c, (_, h))| (c, *h)).collect();
         let mesh = self.renderer.upload(&at_design, &heights);
         let mut out = Vec::new();
         for ((_, name, title, caption), shot) in views.into_iter().zip(&shots) {
@@ -94,7 +94,7 @@ impl ViewRenderer {
             out.push(ViewImage { name, title, caption: caption.to_string(), image });
             done(name);
         }
-        let sheet_iso = self.frame(&mesh, &shots[4], "iso")?;
+        let sheet_iso = self.frame(&mesh, &sheet_shot, "iso")?;
 
         let ghosted = Scene::ghosted(design, corner, &pose, options).map_err(pose_err)?;
         let lock = match (design.axle, design.rack) {
