@@ -28,21 +28,29 @@ pub fn heat_map(rows: &[Sensitivity], size: (u32, u32)) -> Result<RgbImage, Plot
     heat_map_with(rows, size, Sizes::for_chart(size.0, size.1))
 }
 
-/// [`heat_map`] with the type sizes `s` (the report's: sized for the slot the page shows it in).
-pub fn heat_map_with(rows: &[Sensitivity], size: (u32, u32), s: Sizes) -> Result<RgbImage, PlotError> {
-    style::ensure_font();
-    let err = |e: &dyn std::fmt::Display| PlotError::Draw { chart: "what-moves-what", message: e.to_string() };
-    let mut quantities: Vec<&'static str> = Vec::new();
+/// The heat map's rows: the coordinates `rows` cover, labelled, in order of first appearance.
+pub fn coordinates(rows: &[Sensitivity]) -> Vec<String> {
     let mut coords: Vec<String> = Vec::new();
     for r in rows {
-        if !quantities.contains(&r.quantity.name) {
-            quantities.push(r.quantity.name);
-        }
         let label = r.coordinate.label();
         if !coords.contains(&label) {
             coords.push(label);
         }
     }
+    coords
+}
+
+/// [`heat_map`] with the type sizes `s` (the report's: sized for the slot the page shows it in).
+pub fn heat_map_with(rows: &[Sensitivity], size: (u32, u32), s: Sizes) -> Result<RgbImage, PlotError> {
+    style::ensure_font();
+    let err = |e: &dyn std::fmt::Display| PlotError::Draw { chart: "what-moves-what", message: e.to_string() };
+    let mut quantities: Vec<&'static str> = Vec::new();
+    for r in rows {
+        if !quantities.contains(&r.quantity.name) {
+            quantities.push(r.quantity.name);
+        }
+    }
+    let coords = coordinates(rows);
     if quantities.is_empty() {
         return Err(err(&"no sensitivities to draw"));
     }

@@ -557,7 +557,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let levers = sensitivity::levers(&sens_rows);
     let sens_png = encode_render_png(&plot::sensitivity::heat_map_with(
         &sens_rows,
-        sensitivity::chart_size(sens_coordinates(&sens_rows)),
+        sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
         sensitivity::chart_sizes(),
     )?)?;
     let page = html::render(&html::PageInput {
@@ -595,14 +595,6 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
     files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: sens_png });
     Ok(Report { main, baseline: base_analysis, files })
-}
-
-/// How many coordinates (rows of the heat map) the sensitivities cover.
-fn sens_coordinates(rows: &[crate::kinematics::sensitivity::Sensitivity]) -> usize {
-    let mut keys: Vec<String> = rows.iter().map(|r| r.coordinate.label()).collect();
-    keys.sort();
-    keys.dedup();
-    keys.len()
 }
 
 fn view_error(e: views::ViewError) -> ReportError {
