@@ -135,18 +135,26 @@ pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Reque
         framing.parts.extend(scene_at(design, corner, req.motion, v)?.parts);
     }
     let camera = Camera::for_scene(req.view, &framing, w, h);
-    values
-        .iter()
-        .map(|&v| {
-            let mut scene = scene_at(design, corner, req.motion, v)?;
-            if v != 0.0 {
-                add_ghost(&mut scene, &ghost);
-            }
-            let mut img = renderer.render(&scene, &camera, w, h)?;
-            draw_caption(&mut img, &caption(req.motion, v));
-            Ok(img)
-        })
-        .collect()
+    // There and back passes most values twice (every one, when the range is symmetric and the
+    // frame count a multiple of four): a frame at a value already drawn is that frame again, as
+    // the same scene through the same camera draws the same pixels.
+    let mut drawn: Vec<(u64, usize)> = Vec::with_capacity(values.len());
+    let mut out: Vec<RgbaImage> = Vec::with_capacity(values.len());
+    for &v in &values {
+        if let Some(&(_, k)) = drawn.iter().find(|(bits, _)| *bits == v.to_bits()) {
+            out.push(out[k].clone());
+            continue;
+        }
+        let mut scene = scene_at(design, corner, req.motion, v)?;
+        if v != 0.0 {
+            add_ghost(&mut scene, &ghost);
+        }
+        let mut img = renderer.render(&scene, &camera, w, h)?;
+        draw_caption(&mut img, &caption(req.motion, v));
+        drawn.push((v.to_bits(), out.len()));
+        out.push(img);
+    }
+    Ok(out)
 }
 
 /// Draws `s` at the bottom left, dark on a white band (opaque: the view's own caption, the grid's
