@@ -150,9 +150,17 @@ pub fn quantities(design: &Design) -> Vec<&'static Column> {
 /// The quantities at the design position of a design (moved or not); `None` when it does not
 /// assemble. Entries are `None` where a quantity is undefined there.
 pub fn design_values(design: &Design, quantities: &[&Column]) -> Option<Vec<Option<Real>>> {
+    design_values_checked(design, quantities, true)
+}
+
+/// [`design_values`], with the check that the design reaches its own travel and rack sweeps only
+/// when `check_ranges` (else only that it assembles).
+fn design_values_checked(design: &Design, quantities: &[&Column], check_ranges: bool) -> Option<Vec<Option<Real>>> {
     let corner = Corner::new(design).ok()?;
     // A moved design must still reach its own travel and rack sweeps, as a loaded one does.
-    crate::sweep::check_design_ranges(design, &corner).ok()?;
+    if check_ranges {
+        crate::sweep::check_design_ranges(design, &corner).ok()?;
+    }
     let m = corner.metrics(corner.design_pose());
     Some(quantities.iter().map(|c| c.value(&m)).collect())
 }
@@ -181,8 +189,14 @@ pub struct Sensitivity {
 /// Central difference of re-solved designs at step `h`, for every quantity: `None` entries where
 /// a move breaks the linkage.
 pub fn central_difference(design: &Design, c: &Coordinate, h: Real, quantities: &[&Column]) -> Vec<Option<Real>> {
+    central_difference_checked(design, c, h, quantities, true)
+}
+
+/// [`central_difference`], the moved designs' travel and rack sweeps checked only when
+/// `check_ranges`.
+fn central_difference_checked(design: &Design, c: &Coordinate, h: Real, quantities: &[&Column], check_ranges: bool) -> Vec<Option<Real>> {
     let x = get(design, c).unwrap_or(0.0);
-    let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values(&d, quantities));
+    let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values_checked(&d, quantities, check_ranges));
     match (at(x + h), at(x - h)) {
         (Some(p), Some(m)) => p.iter().zip(&m).map(|(p, m)| Some(((*p)? - (*m)?) / (2.0 * h))).collect(),
         _ => vec![None; quantities.len()],
@@ -214,11 +228,29 @@ pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
     let per_coord: Vec<Vec<Sensitivity>> = coords
         .par_iter()
         .map(|c| {
-            let table = |h0: Real| -> Vec<Vec<Option<Real>>> {
-                (0..LEVELS).map(|k| central_difference(design, c, h0 / (1u32 << k) as Real, &qs)).collect()
+            // The steps of the tables: h0, h0/2, … for each first step a quantity takes, each step
+            // solved once (the long table's last is the short one's first). A table's first moves
+            // must reach the moved designs' travel and rack sweeps (the check a loaded design
+            // passes); its shorter moves, between the design and those, are only re-assembled:
+            // the reach changes smoothly with a coordinate, so a move that reaches at h reaches
+            // at h/2 and h/4 (and the range check was 90 % of the table's time).
+            let firsts: Vec<Real> = if qs.iter().any(|q| step_mm(q) != STEP_MM) { vec![STEP_MM, ACKERMANN_STEP_MM] } else { vec![STEP_MM] };
+            let mut solved: Vec<(Real, Vec<Option<Real>>)> = Vec::new();
+            let mut table = |h0: Real| -> Vec<Vec<Option<Real>>> {
+                (0..LEVELS)
+                    .map(|k| {
+                        let h = h0 / (1u32 << k) as Real;
+                        if let Some((_, d)) = solved.iter().find(|(s, _)| *s == h) {
+                            return d.clone();
+                        }
+                        let d = central_difference_checked(design, c, h, &qs, firsts.contains(&h));
+                        solved.push((h, d.clone()));
+                        d
+                    })
+                    .collect()
             };
             let levels = table(STEP_MM);
-            let long = if qs.iter().any(|q| step_mm(q) != STEP_MM) { table(ACKERMANN_STEP_MM) } else { Vec::new() };
+            let long = if firsts.len() > 1 { table(ACKERMANN_STEP_MM) } else { Vec::new() };
             qs.iter()
                 .enumerate()
                 .map(|(j, q)| {
