@@ -211,7 +211,8 @@ pub fn encode(frames: &[RgbaImage], cycle_s: Real) -> Result<Vec<u8>, AnimateErr
         enc.set_depth(png::BitDepth::Eight);
         enc.set_palette(pal);
         enc.set_trns(trns);
-        enc.set_compression(png::Compression::High);
+        // Level 7 (zlib-rs): 2 % more bytes than level 9 in 60 % of its time.
+        enc.set_deflate_compression(png::DeflateCompression::Level(7));
         enc.set_filter(png::Filter::NoFilter);
         enc.set_animated(frames.len() as u32, 0).map_err(enc_err)?;
         let delay_ms = ((cycle_s * 1000.0 / frames.len() as Real).round() as u16).max(1);
