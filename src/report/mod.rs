@@ -433,8 +433,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let (main_design, main_corner) = crate::load(&opts.design)?;
     let baseline = opts.baseline.as_deref().map(crate::load).transpose()?;
 
-    // Open the device first: without one (and without --no-3d) nothing else is worth doing.
-    let renderer = if opts.no_3d { None } else { Some(views::ViewRenderer::open().map_err(|e| ReportError::NoAdapter(e.to_string()))?) };
+    // The device opens on a thread of its own (tens of milliseconds, most of it compiling the
+    // pipelines) while the sweeps run and the charts start; the views wait for it. Without a
+    // device (and without --no-3d) the report fails as soon as the stages beside it end.
+    let opening = (!opts.no_3d).then(|| std::thread::spawn(views::ViewRenderer::open));
 
     let applicable = |d: &Design| {
         Group::ALL
@@ -444,7 +446,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
             .collect::<Vec<_>>()
     };
     let charts_wanted = applicable(&main_design);
-    let view_count = if renderer.is_some() { views::count(&main_design) + 1 } else { 0 };
+    let view_count = if opening.is_some() { views::count(&main_design) + 1 } else { 0 };
     progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
@@ -497,9 +499,13 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         || {
             rayon::join(
                 || -> Result<(Views, Vec<u8>, Vec<Animation>), ReportError> {
-                    let Some(r) = &renderer else {
+                    let Some(opening) = opening else {
                         return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new()));
                     };
+                    let r = &opening
+                        .join()
+                        .unwrap_or_else(|_| Err(views::ViewError::NoAdapter("the thread opening the device panicked".into())))
+                        .map_err(|e| ReportError::NoAdapter(e.to_string()))?;
                     progress.step("3D views");
                     let (imgs, sheet_iso) =
                         r.render_all(&main_design, &main_corner, sheet::ISO_SIZE, |_| progress.advance()).map_err(view_error)?;
