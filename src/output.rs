@@ -363,6 +363,24 @@ fn exchange(a: &Path, b: &Path) -> io::Result<bool> {
     }
 }
 
+/// Files a folder write flushes together (and holds open at most).
+const SYNC_BATCH: usize = 64;
+
+/// Flushes every file of `files` to disk, on a few threads at once: a file system that journals
+/// (ext4, XFS) commits the flushes that wait together in one go, where one after another each
+/// waited for a commit of its own (a report's 45 files: 31 ms one by one on this machine).
+fn sync_all_of(files: &[File]) -> io::Result<()> {
+    if files.is_empty() {
+        return Ok(());
+    }
+    const THREADS: usize = 8;
+    let per = files.len().div_ceil(THREADS).max(1);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = files.chunks(per).map(|chunk| s.spawn(move || chunk.iter().try_for_each(File::sync_all))).collect();
+        handles.into_iter().try_for_each(|h| h.join().unwrap_or_else(|_| Err(io::Error::other("a thread flushing the files panicked"))))
+    })
+}
+
 /// Writes the folder `dir` from `entries` (relative path, bytes) whole or not at all.
 ///
 /// The files go into a locked temporary folder beside `dir` (same file system), each synced; then
@@ -409,6 +427,7 @@ pub fn write_folder<'a>(
     remove_stale(&parent, |n| n.starts_with(&prefix));
 
     let mut tmp = TempFolder::new(&parent, &name).map_err(io_err)?;
+    let mut written = Vec::new();
     for entry in entries {
         let (rel, bytes) = entry.map_err(io_err)?;
         let rel = Path::new(rel);
@@ -420,8 +439,15 @@ pub fn write_folder<'a>(
             fs::create_dir_all(p).map_err(io_err)?;
         }
         let mut f = File::create(&path).map_err(io_err)?;
-        f.write_all(bytes).and_then(|_| f.sync_all()).map_err(io_err)?;
+        f.write_all(bytes).map_err(io_err)?;
+        written.push(f);
+        // Flushed in batches, so that a folder of many files holds few open at once.
+        if written.len() == SYNC_BATCH {
+            sync_all_of(&written).map_err(io_err)?;
+            written.clear();
+        }
     }
+    sync_all_of(&written).map_err(io_err)?;
     set_folder_permissions(tmp.path()).map_err(io_err)?;
 
     // Other runs may create or replace `dir` meanwhile: try until one step succeeds.

@@ -377,6 +377,27 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
     assert_eq!(leftovers.len(), 1, "{leftovers:?}");
 }
 
+/// A folder of more files than one flush batch (64) comes back whole, every file with its own
+/// bytes, in subfolders as named.
+#[test]
+fn a_folder_of_many_files_is_written_whole() {
+    let t = tmp();
+    let dir = t.path().join("report");
+    let entries: Vec<(String, Vec<u8>)> = (0..150)
+        .map(|i| {
+            (
+                if i < 2 { ["index.html", "summary.json"][i].to_string() } else { format!("charts/{i:03}.png") },
+                format!("file {i}").repeat(i + 1).into_bytes(),
+            )
+        })
+        .collect();
+    wishbone::report::write_entries(&dir, entries.iter().map(|(p, b)| Ok((p.as_str(), b.as_slice())))).unwrap();
+    assert_eq!(listing(&dir).len(), entries.len());
+    for (p, b) in &entries {
+        assert_eq!(&std::fs::read(dir.join(p)).unwrap(), b, "{p}");
+    }
+}
+
 // --- reports/ -------------------------------------------------------------------------------
 
 /// Renders and charts may differ by a few anti-aliased pixels on another CPU or Mesa build: the
