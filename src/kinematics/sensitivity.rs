@@ -189,18 +189,22 @@ pub struct Sensitivity {
 /// Central difference of re-solved designs at step `h`, for every quantity: `None` entries where
 /// a move breaks the linkage.
 pub fn central_difference(design: &Design, c: &Coordinate, h: Real, quantities: &[&Column]) -> Vec<Option<Real>> {
-    central_difference_checked(design, c, h, quantities, true)
+    central_difference_checked(design, c, h, quantities, true).unwrap_or_else(|| vec![None; quantities.len()])
 }
 
 /// [`central_difference`], the moved designs' travel and rack sweeps checked only when
-/// `check_ranges`.
-fn central_difference_checked(design: &Design, c: &Coordinate, h: Real, quantities: &[&Column], check_ranges: bool) -> Vec<Option<Real>> {
+/// `check_ranges`; `None` where a move breaks the linkage.
+fn central_difference_checked(
+    design: &Design,
+    c: &Coordinate,
+    h: Real,
+    quantities: &[&Column],
+    check_ranges: bool,
+) -> Option<Vec<Option<Real>>> {
     let x = get(design, c).unwrap_or(0.0);
     let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values_checked(&d, quantities, check_ranges));
-    match (at(x + h), at(x - h)) {
-        (Some(p), Some(m)) => p.iter().zip(&m).map(|(p, m)| Some(((*p)? - (*m)?) / (2.0 * h))).collect(),
-        _ => vec![None; quantities.len()],
-    }
+    let (p, m) = (at(x + h)?, at(x - h)?);
+    Some(p.iter().zip(&m).map(|(p, m)| Some(((*p)? - (*m)?) / (2.0 * h))).collect())
 }
 
 /// The Richardson table's diagonal value and error estimate from central differences at h, h/2, …
@@ -229,28 +233,32 @@ pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
         .par_iter()
         .map(|c| {
             // The steps of the tables: h0, h0/2, … for each first step a quantity takes, each step
-            // solved once (the long table's last is the short one's first). A table's first moves
+            // solved once (the long table's last is the short one's first). The longest move
             // must reach the moved designs' travel and rack sweeps (the check a loaded design
-            // passes); its shorter moves, between the design and those, are only re-assembled:
-            // the reach changes smoothly with a coordinate, so a move that reaches at h reaches
-            // at h/2 and h/4 (and the range check was 90 % of the table's time).
-            let firsts: Vec<Real> = if qs.iter().any(|q| step_mm(q) != STEP_MM) { vec![STEP_MM, ACKERMANN_STEP_MM] } else { vec![STEP_MM] };
-            let mut solved: Vec<(Real, Vec<Option<Real>>)> = Vec::new();
+            // passes); the shorter ones, between the design and it, are only re-assembled: the
+            // reach changes smoothly with a coordinate, so a move that reaches at h reaches at
+            // h/2 and h/4 (the range check was 90 % of the table's time). Where the longest move
+            // breaks the linkage, the short table's first move is checked in its turn.
+            let long_first = qs.iter().any(|q| step_mm(q) != STEP_MM);
+            let mut solved: Vec<(Real, Option<Vec<Option<Real>>>)> = Vec::new();
             let mut table = |h0: Real| -> Vec<Vec<Option<Real>>> {
                 (0..LEVELS)
                     .map(|k| {
                         let h = h0 / (1u32 << k) as Real;
                         if let Some((_, d)) = solved.iter().find(|(s, _)| *s == h) {
-                            return d.clone();
+                            return d.clone().unwrap_or_else(|| vec![None; qs.len()]);
                         }
-                        let d = central_difference_checked(design, c, h, &qs, firsts.contains(&h));
+                        let longest_broke = solved.first().is_some_and(|(_, d)| d.is_none());
+                        let first_of_a_table = h == STEP_MM || (long_first && h == ACKERMANN_STEP_MM);
+                        let check = first_of_a_table && (solved.is_empty() || longest_broke);
+                        let d = central_difference_checked(design, c, h, &qs, check);
                         solved.push((h, d.clone()));
-                        d
+                        d.unwrap_or_else(|| vec![None; qs.len()])
                     })
                     .collect()
             };
+            let long = if long_first { table(ACKERMANN_STEP_MM) } else { Vec::new() };
             let levels = table(STEP_MM);
-            let long = if firsts.len() > 1 { table(ACKERMANN_STEP_MM) } else { Vec::new() };
             qs.iter()
                 .enumerate()
                 .map(|(j, q)| {

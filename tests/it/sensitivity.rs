@@ -296,6 +296,10 @@ fn a_move_that_breaks_the_linkage_is_empty() {
     let empty: Vec<String> = rows.iter().filter(|r| r.per_mm.is_none()).map(|r| r.coordinate.label()).collect();
     assert!(!empty.is_empty(), "no move reaches past the edge");
     assert!(rows.iter().filter(|r| r.per_mm.is_some()).count() > rows.len() / 3, "{empty:?}");
+    // A move that breaks at 1 mm empties every quantity of its coordinate, not only those whose
+    // table starts at a longer step (ackermann_pct, 4 mm).
+    let every_row_empty = |label: &String| rows.iter().filter(|r| &r.coordinate.label() == label).all(|r| r.per_mm.is_none());
+    assert!(empty.iter().any(every_row_empty), "no coordinate is empty in every quantity: {empty:?}");
     // In the table: an empty cell in CSV, null in JSON, on the same rows.
     let csv = stdout(&wishbone(&["sensitivity", path.to_str().unwrap()]));
     let json: serde_json::Value =
