@@ -495,7 +495,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
     // and What moves what (SPEC §7: some hundreds of re-solved designs) beside them, so no core
     // waits for another stage.
-    let ((views, charts), sens_rows) = rayon::join(
+    let ((views, charts), beside) = rayon::join(
         || {
             rayon::join(
                 || -> Result<(Views, Vec<u8>, Vec<Animation>), ReportError> {
@@ -545,27 +545,36 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                 },
             )
         },
-        || crate::kinematics::sensitivity::sensitivities(&main_design),
+        // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map; and
+        // the rest that needs neither views nor charts (roll, the glTF), done once this ends.
+        || -> Result<_, ReportError> {
+            let sens_rows = crate::kinematics::sensitivity::sensitivities(&main_design);
+            let levers = sensitivity::levers(&sens_rows);
+            let sens_png = encode_render_png(&plot::sensitivity::heat_map_with(
+                &sens_rows,
+                sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
+                sensitivity::chart_sizes(),
+            )?)?;
+            let roll_of =
+                |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), source });
+            let roll_main = roll_of(&main_design, &main_corner)?;
+            let roll_base = match &input.baseline {
+                Some(b) => Some(roll_of(&b.design, &b.corner)?),
+                None => None,
+            };
+            let glb = crate::export::gltf::export(&main_design, &main_corner, false).map_err(|e| match e {
+                crate::export::gltf::ExportError::Pose { file, source } => ReportError::Pose { file, source },
+            })?;
+            Ok((levers, sens_png, roll_main, roll_base, glb))
+        },
     );
     let (views, sheet_png, anims) = views?;
     let charts = charts?;
+    let (levers, sens_png, roll_main, roll_base, glb) = beside?;
 
     progress.step("page and summary");
-    let roll_of = |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), source });
-    let roll_main = roll_of(&main_design, &main_corner)?;
-    let roll_base = match &input.baseline {
-        Some(b) => Some(roll_of(&b.design, &b.corner)?),
-        None => None,
-    };
     let skipped_charts: Vec<(Chart, String)> =
         Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
-    // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map.
-    let levers = sensitivity::levers(&sens_rows);
-    let sens_png = encode_render_png(&plot::sensitivity::heat_map_with(
-        &sens_rows,
-        sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
-        sensitivity::chart_sizes(),
-    )?)?;
     let page = html::render(&html::PageInput {
         main: &main,
         baseline: base_analysis.as_ref(),
@@ -580,9 +589,6 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let id = &main.identity;
     let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &main.targets);
     let summary_md = markdown::render(&main, base_analysis.as_ref(), markdown::Links { glb: true });
-    let glb = crate::export::gltf::export(&main_design, &main_corner, false).map_err(|e| match e {
-        crate::export::gltf::ExportError::Pose { file, source } => ReportError::Pose { file, source },
-    })?;
     progress.advance();
 
     let mut files = vec![
