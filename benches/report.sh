@@ -3,6 +3,9 @@
 # Vulkan pinned as CI has it: the median and best of N runs (default 5), in seconds, the CPU time
 # of the last run, the load it ran under and the folder's size. Exits 1 when the median is over the
 # 0.6 s budget or the folder over 2 MB (issue 13). Run: benches/report.sh   or   N=10 benches/report.sh
+# With BEFORE=path/to/an/older/wishbone, each run of this build follows one of that binary, and the
+# older one's median is printed too: this machine's speed drifts within minutes, and runs taken in
+# turn see the same drift.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
@@ -12,8 +15,16 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 n="${N:-5}"
 times=()
+before=()
 load_before=$(cut -d' ' -f1 /proc/loadavg)
 for _ in $(seq "$n"); do
+  if [ -n "${BEFORE:-}" ]; then
+    start=$(date +%s%N)
+    status=0
+    "$BEFORE" report designs/fsae-front.yaml -o "$out/before" --quiet 2>"$out/stderr" || status=$?
+    [ "$status" -le 1 ] || { cat "$out/stderr" >&2; echo "benches/report.sh: $BEFORE report failed (exit $status)" >&2; exit "$status"; }
+    before+=($(( ($(date +%s%N) - start) / 1000000 )))
+  fi
   start=$(date +%s%N)
   status=0
   TIMEFORMAT='%U %S'
@@ -32,4 +43,10 @@ page=$(stat -c %s "$out/report/index.html")
 printf 'wishbone report designs/fsae-front.yaml: median %d.%03d s, best %d.%03d s over %d runs, %s s CPU (%s cores, load %s; budget 0.6 s)\n' \
   $((median / 1000)) $((median % 1000)) $((best / 1000)) $((best % 1000)) "$n" "$cpu" "$(nproc)" "$load_before"
 printf 'report folder: %d bytes (index.html %d bytes; budget 2 MB)\n' "$bytes" "$page"
+if [ -n "${BEFORE:-}" ]; then
+  sorted=($(printf '%s\n' "${before[@]}" | sort -n))
+  b_median=${sorted[$(( (n - 1) / 2 ))]}
+  printf 'interleaved with %s: its median %d.%03d s, best %d.%03d s\n' "$BEFORE" \
+    $((b_median / 1000)) $((b_median % 1000)) $((sorted[0] / 1000)) $((sorted[0] % 1000))
+fi
 [ "$median" -le 600 ] && [ "$bytes" -le 2000000 ]
