@@ -370,14 +370,32 @@ const SYNC_BATCH: usize = 64;
 /// (ext4, XFS) commits the flushes that wait together in one go, where one after another each
 /// waited for a commit of its own (a report's 45 files: 31 ms one by one on this machine).
 fn sync_all_of(files: &[File]) -> io::Result<()> {
+    sync_each(files, File::sync_all)
+}
+
+/// `sync` for every file of `files`, once each, on up to 8 threads; a chunk whose thread cannot be
+/// started is synced on this one. The first error is returned.
+fn sync_each<F: Sync>(files: &[F], sync: impl Fn(&F) -> io::Result<()> + Sync) -> io::Result<()> {
+    const THREADS: usize = 8;
     if files.is_empty() {
         return Ok(());
     }
-    const THREADS: usize = 8;
-    let per = files.len().div_ceil(THREADS).max(1);
+    let per = files.len().div_ceil(THREADS);
+    let sync = &sync;
     std::thread::scope(|s| {
-        let handles: Vec<_> = files.chunks(per).map(|chunk| s.spawn(move || chunk.iter().try_for_each(File::sync_all))).collect();
-        handles.into_iter().try_for_each(|h| h.join().unwrap_or_else(|_| Err(io::Error::other("a thread flushing the files panicked"))))
+        let mut here = Ok(());
+        let mut handles = Vec::new();
+        for chunk in files.chunks(per) {
+            let run = move || chunk.iter().try_for_each(sync);
+            match std::thread::Builder::new().name("wishbone-sync".into()).spawn_scoped(s, run) {
+                Ok(h) => handles.push(h),
+                Err(_) => here = here.and_then(|()| chunk.iter().try_for_each(sync)),
+            }
+        }
+        let joined = handles
+            .into_iter()
+            .try_for_each(|h| h.join().unwrap_or_else(|_| Err(io::Error::other("a thread flushing the files panicked"))));
+        here.and(joined)
     })
 }
 
@@ -517,4 +535,28 @@ pub fn read_bounded(path: &Path, limit: u64) -> io::Result<String> {
     String::from_utf8(bytes).map_err(|e| {
         io::Error::new(io::ErrorKind::InvalidData, format!("not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicU32, Ordering};
+
+    /// However the files split over the threads, each is synced exactly once, and an error of one
+    /// is the call's error. Fails when a chunk is skipped or synced twice.
+    #[test]
+    fn every_file_is_synced_once() {
+        for n in [0usize, 1, 2, 7, 8, 9, 15, 16, 17, 63, 64, 65, 130] {
+            let counts: Vec<AtomicU32> = (0..n).map(|_| AtomicU32::new(0)).collect();
+            sync_each(&counts, |c| {
+                c.fetch_add(1, Ordering::Relaxed);
+                Ok(())
+            })
+            .unwrap();
+            assert!(counts.iter().all(|c| c.load(Ordering::Relaxed) == 1), "{n} files");
+        }
+        let items: Vec<u32> = (0..20).collect();
+        let e = sync_each(&items, |&i| if i == 13 { Err(io::Error::other("disk full")) } else { Ok(()) }).unwrap_err();
+        assert_eq!(e.to_string(), "disk full");
+    }
 }

@@ -378,7 +378,9 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
 }
 
 /// A folder of more files than one flush batch (64) comes back whole, every file with its own
-/// bytes, in subfolders as named.
+/// bytes, in subfolders as named: a batch boundary closes no file early and loses none. (That
+/// each file is on disk before the exchange cannot be seen from here; `output::tests` holds every
+/// file to one flush.)
 #[test]
 fn a_folder_of_many_files_is_written_whole() {
     let t = tmp();
