@@ -427,6 +427,24 @@ pub fn to_rgb(img: &image::RgbaImage) -> image::RgbImage {
     image::DynamicImage::ImageRgba8(img.clone()).to_rgb8()
 }
 
+/// A thread joined when dropped, so that no early return leaves it running: a process that exits
+/// while a graphics driver is still setting up can crash in its teardown.
+struct JoinedOnDrop<T>(Option<std::thread::JoinHandle<T>>);
+
+impl<T> JoinedOnDrop<T> {
+    fn join(mut self) -> std::thread::Result<T> {
+        self.0.take().expect("a thread is joined once").join()
+    }
+}
+
+impl<T> Drop for JoinedOnDrop<T> {
+    fn drop(&mut self) {
+        if let Some(h) = self.0.take() {
+            let _ = h.join();
+        }
+    }
+}
+
 /// Builds the whole report in memory: sweeps, views, charts, sheet, page, summary.
 pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError> {
     // As every command loads a design: its own travel and rack ranges must be reachable.
@@ -436,7 +454,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     // The device opens on a thread of its own (tens of milliseconds, most of it compiling the
     // pipelines) while the sweeps run and the charts start; the views wait for it. Without a
     // device (and without --no-3d) the report fails as soon as the stages beside it end.
-    let opening = (!opts.no_3d).then(|| std::thread::spawn(views::ViewRenderer::open));
+    let opening = (!opts.no_3d).then(|| JoinedOnDrop(Some(std::thread::spawn(views::ViewRenderer::open))));
 
     let applicable = |d: &Design| {
         Group::ALL
@@ -643,6 +661,21 @@ pub fn range_text(min: Real, max: Real, unit: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Dropping the handle waits for the thread (an early return of `build` must not leave the
+    /// device thread running); `join` gives its result. Fails when the drop only detaches it.
+    #[test]
+    fn a_thread_is_joined_when_its_handle_drops() {
+        use std::sync::atomic::{AtomicBool, Ordering};
+        static DONE: AtomicBool = AtomicBool::new(false);
+        let t = JoinedOnDrop(Some(std::thread::spawn(|| {
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            DONE.store(true, Ordering::SeqCst);
+        })));
+        drop(t);
+        assert!(DONE.load(Ordering::SeqCst), "the drop did not wait");
+        assert_eq!(JoinedOnDrop(Some(std::thread::spawn(|| 7))).join().unwrap(), 7);
+    }
 
     #[test]
     fn angle_ranges_are_continuous_with_the_design() {
