@@ -49,7 +49,7 @@ pub fn step_mm(quantity: &Column) -> Real {
     }
 }
 /// Levels of the table: steps h, h/2, h/4.
-const LEVELS: usize = 3;
+pub const LEVELS: usize = 3;
 
 /// One coordinate of one point of the design file.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -224,21 +224,37 @@ pub fn richardson(d: &[Real]) -> (Real, Real) {
     (best, err)
 }
 
+/// Within this distance (mm) of its own travel reach at rack 0, every move of a design is checked
+/// for reach: there the reach itself (found by stepping and bisection) carries noise of about
+/// 0.01 mm, so a longer move can pass where a shorter one fails.
+pub const EDGE_MM: Real = 0.1;
+
+/// Whether `design`'s bump or droop is within [`EDGE_MM`] of its reach at rack 0 (or it has none).
+fn near_travel_edge(design: &Design) -> bool {
+    let Some(slice) = Corner::new(design).ok().and_then(|c| c.at_rack(0.0).ok().map(|s| s.travel_range())) else {
+        return true;
+    };
+    let (min, max) = slice;
+    (max - design.travel.bump).min(-design.travel.droop - min) < EDGE_MM
+}
+
 /// Every sensitivity of a design: rows in file order of the points, then axis, then quantity.
 pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
     use rayon::prelude::*;
     let qs = quantities(design);
     let coords = coordinates(design);
+    let near_edge = near_travel_edge(design);
     let per_coord: Vec<Vec<Sensitivity>> = coords
         .par_iter()
         .map(|c| {
             // The steps of the tables: h0, h0/2, … for each first step a quantity takes, each step
             // solved once (the long table's last is the short one's first). The longest move
             // must reach the moved designs' travel and rack sweeps (the check a loaded design
-            // passes); the shorter ones, between the design and it, are only re-assembled: the
-            // reach changes smoothly with a coordinate, so a move that reaches at h reaches at
-            // h/2 and h/4 (the range check was 90 % of the table's time). Where the longest move
-            // breaks the linkage, the short table's first move is checked in its turn.
+            // passes); the shorter ones, between the design and it, are only re-assembled (the
+            // range check was 90 % of the table's time). That assumes a move that reaches at h
+            // reaches at h/2 and h/4, which holds but within the noise of the reach itself: a
+            // design within EDGE_MM of its travel reach has every move checked. Where the longest
+            // move breaks the linkage, the short table's first move is checked in its turn.
             let long_first = qs.iter().any(|q| step_mm(q) != STEP_MM);
             let mut solved: Vec<(Real, Option<Vec<Option<Real>>>)> = Vec::new();
             let mut table = |h0: Real| -> Vec<Vec<Option<Real>>> {
@@ -250,7 +266,7 @@ pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
                         }
                         let longest_broke = solved.first().is_some_and(|(_, d)| d.is_none());
                         let first_of_a_table = h == STEP_MM || (long_first && h == ACKERMANN_STEP_MM);
-                        let check = first_of_a_table && (solved.is_empty() || longest_broke);
+                        let check = near_edge || (first_of_a_table && (solved.is_empty() || longest_broke));
                         let d = central_difference_checked(design, c, h, &qs, check);
                         solved.push((h, d.clone()));
                         d.unwrap_or_else(|| vec![None; qs.len()])

@@ -310,6 +310,53 @@ fn a_move_that_breaks_the_linkage_is_empty() {
     }
 }
 
+/// Every step of every table checked for reach, as the table's definition has it: the reference
+/// for [`sensitivity::sensitivities`], which checks fewer.
+fn every_step_checked(design: &Design) -> Vec<Option<f64>> {
+    let qs = sensitivity::quantities(design);
+    let mut out = Vec::new();
+    for c in sensitivity::coordinates(design) {
+        for (j, q) in qs.iter().enumerate() {
+            let h0 = sensitivity::step_mm(q);
+            let d: Option<Vec<f64>> =
+                (0..sensitivity::LEVELS).map(|k| sensitivity::central_difference(design, &c, h0 / (1u32 << k) as f64, &qs)[j]).collect();
+            out.push(d.map(|d| sensitivity::richardson(&d).0).filter(|v| v.is_finite()));
+        }
+    }
+    out
+}
+
+/// The table checks only its longest moves for reach (the shorter ones lie between), but a design
+/// within `EDGE_MM` of its travel reach has every move checked, where the reach's own noise can
+/// let a longer move pass and a shorter one fail: the same values as checking every step, near
+/// the edge (0.01 mm inside the droop reach, where the shortcut alone gave a dozen values that
+/// should be empty) and clear of it. Fails without the edge rule.
+#[test]
+fn the_table_equals_checking_every_step_near_the_travel_edge() {
+    let (_, corner) = load(&root().join("designs/fsae-front.yaml"));
+    let (droop_reach, _) = corner.at_rack(0.0).unwrap().travel_range();
+    let dir = tempfile::tempdir().unwrap();
+    for (name, droop) in [("edge", -droop_reach - 0.01), ("clear", 30.0)] {
+        let yaml =
+            crate::support::sample_yaml().replace("travel: { bump: 30, droop: 30 }", &format!("travel: {{ bump: 30, droop: {droop} }}"));
+        let path = dir.path().join(format!("{name}.yaml"));
+        std::fs::write(&path, &yaml).unwrap();
+        let (design, _) = load(&path);
+        let got: Vec<Option<f64>> = sensitivity::sensitivities(&design).iter().map(|r| r.per_mm).collect();
+        let want = every_step_checked(&design);
+        let differ: Vec<usize> = (0..want.len()).filter(|&i| got[i].map(f64::to_bits) != want[i].map(f64::to_bits)).collect();
+        assert!(
+            differ.is_empty(),
+            "{name}: {} of {} rows differ, e.g. row {:?}: {:?} vs {:?}",
+            differ.len(),
+            want.len(),
+            differ.first(),
+            differ.first().map(|&i| got[i]),
+            differ.first().map(|&i| want[i])
+        );
+    }
+}
+
 #[test]
 fn a_bad_file_is_exit_2() {
     let out = wishbone(&["sensitivity", "tests/data/bad/actuation-missing-key.yaml"]);
