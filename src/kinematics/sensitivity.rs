@@ -148,14 +148,9 @@ pub fn quantities(design: &Design) -> Vec<&'static Column> {
 }
 
 /// The quantities at the design position of a design (moved or not); `None` when it does not
-/// assemble. Entries are `None` where a quantity is undefined there.
-pub fn design_values(design: &Design, quantities: &[&Column]) -> Option<Vec<Option<Real>>> {
-    design_values_checked(design, quantities, true)
-}
-
-/// [`design_values`], with the check that the design reaches its own travel and rack sweeps only
-/// when `check_ranges` (else only that it assembles).
-fn design_values_checked(design: &Design, quantities: &[&Column], check_ranges: bool) -> Option<Vec<Option<Real>>> {
+/// assemble, or (with `check_ranges`) does not reach its own travel and rack sweeps. Entries are
+/// `None` where a quantity is undefined there.
+fn design_values(design: &Design, quantities: &[&Column], check_ranges: bool) -> Option<Vec<Option<Real>>> {
     let corner = Corner::new(design).ok()?;
     // A moved design must still reach its own travel and rack sweeps, as a loaded one does.
     if check_ranges {
@@ -202,7 +197,7 @@ fn central_difference_checked(
     check_ranges: bool,
 ) -> Option<Vec<Option<Real>>> {
     let x = get(design, c).unwrap_or(0.0);
-    let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values_checked(&d, quantities, check_ranges));
+    let at = |v: Real| with_coordinate(design, c, v).and_then(|d| design_values(&d, quantities, check_ranges));
     let (p, m) = (at(x + h)?, at(x - h)?);
     Some(p.iter().zip(&m).map(|(p, m)| Some(((*p)? - (*m)?) / (2.0 * h))).collect())
 }
@@ -231,10 +226,9 @@ pub const EDGE_MM: Real = 0.1;
 
 /// Whether `design`'s bump or droop is within [`EDGE_MM`] of its reach at rack 0 (or it has none).
 fn near_travel_edge(design: &Design) -> bool {
-    let Some(slice) = Corner::new(design).ok().and_then(|c| c.at_rack(0.0).ok().map(|s| s.travel_range())) else {
+    let Some((min, max)) = Corner::new(design).ok().and_then(|c| c.at_rack(0.0).ok().map(|s| s.travel_range())) else {
         return true;
     };
-    let (min, max) = slice;
     (max - design.travel.bump).min(-design.travel.droop - min) < EDGE_MM
 }
 
