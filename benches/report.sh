@@ -34,9 +34,8 @@ for _ in $(seq "$n"); do
   [ "$status" -le 1 ] || { echo "benches/report.sh: wishbone report failed (exit $status)" >&2; exit "$status"; }
   times+=($(( (end - start) / 1000000 )))
 done
-sorted=($(printf '%s\n' "${times[@]}" | sort -n))
-median=${sorted[$(( (n - 1) / 2 ))]}
-best=${sorted[0]}
+source benches/timing.sh
+read -r median best <<< "$(median_best "${times[@]}")"
 cpu=$(awk '{ printf "%.2f", $1 + $2 }' "$out/cpu")
 bytes=$(find "$out/report" -type f -printf '%s\n' | awk '{ s += $1 } END { print s }')
 page=$(stat -c %s "$out/report/index.html")
@@ -44,9 +43,8 @@ printf 'wishbone report designs/fsae-front.yaml: median %d.%03d s, best %d.%03d 
   $((median / 1000)) $((median % 1000)) $((best / 1000)) $((best % 1000)) "$n" "$cpu" "$(nproc)" "$load_before"
 printf 'report folder: %d bytes (index.html %d bytes; budget 2 MB)\n' "$bytes" "$page"
 if [ -n "${BEFORE:-}" ]; then
-  sorted=($(printf '%s\n' "${before[@]}" | sort -n))
-  b_median=${sorted[$(( (n - 1) / 2 ))]}
+  read -r b_median b_best <<< "$(median_best "${before[@]}")"
   printf 'interleaved with %s: its median %d.%03d s, best %d.%03d s\n' "$BEFORE" \
-    $((b_median / 1000)) $((b_median % 1000)) $((sorted[0] / 1000)) $((sorted[0] % 1000))
+    $((b_median / 1000)) $((b_median % 1000)) $((b_best / 1000)) $((b_best % 1000))
 fi
 [ "$median" -le 600 ] && [ "$bytes" -le 2000000 ]

@@ -1,4 +1,4 @@
-# Sourced by the whole-process bench scripts (sweep.sh, surface.sh): `time_runs N CMD...` runs
+# Sourced by the whole-process bench scripts (sweep.sh, surface.sh, report.sh): `time_runs N CMD...` runs
 # CMD N times and sets `median_ms` and `best_ms` (wall clock) and `cpu_ms` (the median of the
 # runs' user + sys time). Needs `$out`, a scratch folder. The file CMD names after `-o` is removed
 # before each run, outside the timing, so that every run writes a new file: replacing a large one
@@ -20,9 +20,14 @@ time_runs() {
     walls+=($(( (end - start) / 1000000 )))
     cpus+=($(awk '{printf "%d", ($1 + $2) * 1000}' "$out/time"))
   done
-  sorted=($(printf '%s\n' "${walls[@]}" | sort -n))
-  median_ms=${sorted[$(( (n - 1) / 2 ))]}
-  best_ms=${sorted[0]}
-  sorted=($(printf '%s\n' "${cpus[@]}" | sort -n))
-  cpu_ms=${sorted[$(( (n - 1) / 2 ))]}
+  read -r median_ms best_ms <<< "$(median_best "${walls[@]}")"
+  read -r cpu_ms _ <<< "$(median_best "${cpus[@]}")"
+}
+
+# `median_best V...` prints the median (the lower of the middle two for an even count) and the
+# least of the integers V.
+median_best() {
+  local sorted
+  sorted=($(printf '%s\n' "$@" | sort -n))
+  echo "${sorted[$(( ($# - 1) / 2 ))]} ${sorted[0]}"
 }
