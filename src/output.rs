@@ -333,7 +333,13 @@ impl TempFolder {
     fn new(parent: &Path, name: &str) -> io::Result<TempFolder> {
         loop {
             let dir = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(parent).map_err(plain)?;
-            let lock = File::open(dir.path())?;
+            // Between the folder's creation and its lock, another run's cleaner may take it for a
+            // leftover and remove it: then it is gone before it can be opened, and a new one is made.
+            let lock = match File::open(dir.path()) {
+                Ok(f) => f,
+                Err(e) if e.kind() == io::ErrorKind::NotFound => continue,
+                Err(e) => return Err(e),
+            };
             if lock_and_verify(&lock, dir.path())? {
                 return Ok(TempFolder { dir: Some(dir), _lock: lock });
             }
