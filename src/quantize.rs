@@ -31,74 +31,116 @@ struct Entry {
     n: u64,
 }
 
-/// Pixel count, channel sums and squared error about the mean of `e`.
-fn stats(e: &[Entry]) -> (u64, [f64; 3], f64) {
-    let (mut n, mut s, mut s2) = (0u64, [0f64; 3], 0f64);
-    for x in e {
-        n += x.n;
-        for (sk, &c) in s.iter_mut().zip(&x.rgb) {
-            let v = c as f64 * x.n as f64;
-            *sk += v;
-            s2 += v * c as f64;
-        }
-    }
-    (n, s, s2 - (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) / n.max(1) as f64)
+/// A box's pixel count, channel sums and sums of squares: integers, so the same whatever order
+/// its colours are in (as f64 they would round by order: the sums of squares pass 2^53 in no
+/// picture, the squares of the sums do).
+#[derive(Clone, Copy, Default)]
+struct Moments {
+    n: u64,
+    s: [u64; 3],
+    q: [u64; 3],
 }
 
-/// Sorts `e` along its channel of largest spread and returns the cut (1 .. len) that leaves the
-/// least summed squared error in the two parts; `e` holds at least two colours.
-fn split(e: &mut [Entry]) -> usize {
-    let (n, s, _) = stats(e);
-    let spread = |k: usize| {
-        let mean = s[k] / n as f64;
-        e.iter().map(|x| x.n as f64 * (x.rgb[k] as f64 - mean).powi(2)).sum::<f64>()
-    };
-    let v = [spread(0), spread(1), spread(2)];
-    let k = (0..3).rev().max_by(|&a, &b| v[a].total_cmp(&v[b])).expect("three channels");
-    e.sort_unstable_by_key(|x| (x.rgb[k], x.rgb));
-    let sq = |x: &Entry| x.rgb.iter().map(|&c| (c as f64).powi(2)).sum::<f64>() * x.n as f64;
-    let total2: f64 = e.iter().map(sq).sum();
-    let (mut ln, mut ls, mut ls2) = (0u64, [0f64; 3], 0f64);
-    let mut best = (f64::INFINITY, 1);
-    for i in 0..e.len() - 1 {
-        let x = e[i];
-        ln += x.n;
-        for (l, &c) in ls.iter_mut().zip(&x.rgb) {
-            *l += c as f64 * x.n as f64;
-        }
-        ls2 += sq(&x);
-        if e[i + 1].rgb[k] == x.rgb[k] {
-            continue;
-        }
-        let rs = [s[0] - ls[0], s[1] - ls[1], s[2] - ls[2]];
-        let left = ls2 - (ls[0] * ls[0] + ls[1] * ls[1] + ls[2] * ls[2]) / ln as f64;
-        let right = (total2 - ls2) - (rs[0] * rs[0] + rs[1] * rs[1] + rs[2] * rs[2]) / (n - ln) as f64;
-        if left + right < best.0 {
-            best = (left + right, i + 1);
+impl Moments {
+    fn add(&mut self, rgb: [u8; 3], n: u64) {
+        self.n += n;
+        for (k, &c) in rgb.iter().enumerate() {
+            let c = c as u64;
+            self.s[k] += c * n;
+            self.q[k] += c * c * n;
         }
     }
-    best.1
+
+    fn of(e: &[Entry]) -> Moments {
+        let mut m = Moments::default();
+        for x in e {
+            m.add(x.rgb, x.n);
+        }
+        m
+    }
+
+    fn minus(&self, o: &Moments) -> Moments {
+        Moments { n: self.n - o.n, s: [0, 1, 2].map(|k| self.s[k] - o.s[k]), q: [0, 1, 2].map(|k| self.q[k] - o.q[k]) }
+    }
+
+    /// Channel `k`'s summed squared deviation from its mean (n × its variance).
+    fn spread(&self, k: usize) -> f64 {
+        self.q[k] as f64 - (self.s[k] as f64).powi(2) / self.n.max(1) as f64
+    }
+
+    /// The summed squared RGB distance of the box's pixels to their mean.
+    fn error(&self) -> f64 {
+        let s = self.s.map(|v| v as f64);
+        (self.q[0] + self.q[1] + self.q[2]) as f64 - (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) / self.n.max(1) as f64
+    }
+
+    fn mean(&self) -> [f32; 3] {
+        self.s.map(|v| (v as f64 / self.n as f64) as f32)
+    }
+}
+
+/// Splits the box `e` (at least two colours, moments `m`) along its channel of largest spread at
+/// the cut that leaves the least summed squared error in the two parts: the channel's values are
+/// binned (every cut between two values it takes is tried, from the bins' running sums), and `e`
+/// is partitioned at the best, the values up to it first. Returns the cut (1 .. len) and the
+/// first part's moments.
+fn split(e: &mut [Entry], m: &Moments) -> (usize, Moments) {
+    let k = (0..3).rev().max_by(|&a, &b| m.spread(a).total_cmp(&m.spread(b))).expect("three channels");
+    let mut bins = [Moments::default(); 256];
+    for x in e.iter() {
+        bins[x.rgb[k] as usize].add(x.rgb, x.n);
+    }
+    let last = bins.iter().rposition(|b| b.n > 0).expect("a colour");
+    let mut left = Moments::default();
+    let mut best = (f64::INFINITY, 0, Moments::default());
+    for (v, b) in bins[..last].iter().enumerate() {
+        if b.n == 0 {
+            continue;
+        }
+        left = Moments { n: left.n + b.n, s: [0, 1, 2].map(|i| left.s[i] + b.s[i]), q: [0, 1, 2].map(|i| left.q[i] + b.q[i]) };
+        let err = left.error() + m.minus(&left).error();
+        if err < best.0 {
+            best = (err, v, left);
+        }
+    }
+    let cut = best.1 as u8;
+    // Partition: the colours with the channel's value up to the cut first.
+    let mut i = 0;
+    for j in 0..e.len() {
+        if e[j].rgb[k] <= cut {
+            e.swap(i, j);
+            i += 1;
+        }
+    }
+    (i, best.2)
 }
 
 /// Nearest-entry search over a palette kept sorted by red: from the entry nearest in red outwards,
-/// stopping on each side once the red difference alone exceeds the best distance so far.
+/// stopping on each side once the red difference alone exceeds the best distance so far, which
+/// starts as a guess's (the colour's box, or its entry in the iteration before: nearly always the
+/// answer, so few entries are looked at). The answer is the guess's or a nearer one's, ties to
+/// the lower index: the same as a search of every entry.
 struct Nearest {
     /// (red, green, blue, original index), sorted by red then index.
     sorted: Vec<([f32; 3], usize)>,
+    by_index: Vec<[f32; 3]>,
+    /// For each red value, how many entries have less red: where its search starts.
+    start: [u16; 256],
 }
 
 impl Nearest {
     fn new(palette: &[[f32; 3]]) -> Nearest {
         let mut sorted: Vec<([f32; 3], usize)> = palette.iter().copied().zip(0..).collect();
         sorted.sort_by(|a, b| a.0[0].total_cmp(&b.0[0]).then(a.1.cmp(&b.1)));
-        Nearest { sorted }
+        let start = std::array::from_fn(|r| sorted.partition_point(|p| p.0[0] < r as f32) as u16);
+        Nearest { sorted, by_index: palette.to_vec(), start }
     }
 
-    fn find(&self, c: [u8; 3]) -> usize {
+    fn find(&self, c: [u8; 3], guess: usize) -> usize {
         let c = c.map(|v| v as f32);
         let d2 = |p: &[f32; 3]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + (p[2] - c[2]).powi(2);
-        let start = self.sorted.partition_point(|p| p.0[0] < c[0]);
-        let mut best = (f32::INFINITY, usize::MAX);
+        let start = self.start[c[0] as usize] as usize;
+        let mut best = (d2(&self.by_index[guess]), guess);
         let consider = |p: &([f32; 3], usize), best: &mut (f32, usize)| {
             let d = d2(&p.0);
             if d < best.0 || (d == best.0 && p.1 < best.1) {
@@ -121,14 +163,20 @@ impl Nearest {
     }
 }
 
-/// How many pixels of `rgb` (packed RGB) have each colour, counted a run of one colour at a time
-/// (these pictures are mostly runs). FxHash: with the standard SipHash, hashing was about 40 % of
-/// the quantizer's time in a profile of the report.
-pub fn colour_counts(rgb: &[u8]) -> FxHashMap<[u8; 3], u64> {
-    let mut counts: FxHashMap<[u8; 3], u64> = FxHashMap::default();
-    let mut run: Option<([u8; 3], u64)> = None;
+/// A colour as one integer, 0xRRGGBB: hashed in one step, and ordered as `[r, g, b]` is.
+fn key(c: [u8; 3]) -> u32 {
+    (c[0] as u32) << 16 | (c[1] as u32) << 8 | c[2] as u32
+}
+
+/// Each colour of `rgb` (packed RGB) with how many pixels have it, in colour order; counted a
+/// run of one colour at a time (these pictures are mostly runs). FxHash on the colour as one
+/// integer: with the standard SipHash, hashing was about 40 % of the quantizer's time in a profile
+/// of the report.
+pub fn colour_counts(rgb: &[u8]) -> Vec<([u8; 3], u64)> {
+    let mut counts: FxHashMap<u32, u64> = FxHashMap::default();
+    let mut run: Option<(u32, u64)> = None;
     for p in rgb.chunks_exact(3) {
-        let c = [p[0], p[1], p[2]];
+        let c = key([p[0], p[1], p[2]]);
         match &mut run {
             Some((r, k)) if *r == c => *k += 1,
             _ => {
@@ -141,46 +189,48 @@ pub fn colour_counts(rgb: &[u8]) -> FxHashMap<[u8; 3], u64> {
     if let Some((r, k)) = run {
         *counts.entry(r).or_insert(0) += k;
     }
-    counts
+    let mut v: Vec<(u32, u64)> = counts.into_iter().collect();
+    v.sort_unstable_by_key(|e| e.0);
+    v.into_iter().map(|(c, n)| ([(c >> 16) as u8, (c >> 8) as u8, c as u8], n)).collect()
 }
 
 /// `rgb` (packed RGB pixels) in at most `n` colours (1 ..= 256). A picture with at most `n`
 /// distinct colours keeps them exactly.
 pub fn quantize(rgb: &[u8], n: usize) -> Quantized {
     let n = n.clamp(1, 256);
-    let counts = colour_counts(rgb);
-    let mut entries: Vec<Entry> = counts.into_iter().map(|(rgb, n)| Entry { rgb, n }).collect();
-    entries.sort_unstable_by_key(|e| e.rgb);
+    let mut entries: Vec<Entry> = colour_counts(rgb).into_iter().map(|(rgb, n)| Entry { rgb, n }).collect();
+    // Each colour's entry in the palette as last found (the search's guess).
+    let mut guess: Vec<u16> = (0..entries.len()).map(|i| i as u16).collect();
 
     let palette: Vec<[u8; 3]> = if entries.len() <= n {
         entries.iter().map(|e| e.rgb).collect()
     } else {
-        // (lo, hi, squared error) boxes of `entries`.
-        let mut cells = vec![(0, entries.len(), stats(&entries).2)];
+        // (lo, hi, moments, squared error) boxes of `entries`.
+        let all = Moments::of(&entries);
+        let mut cells = vec![(0, entries.len(), all, all.error())];
         while cells.len() < n {
             let Some(i) = (0..cells.len())
                 .filter(|&i| cells[i].1 - cells[i].0 > 1)
-                .max_by(|&a, &b| cells[a].2.total_cmp(&cells[b].2).then(b.cmp(&a)))
+                .max_by(|&a, &b| cells[a].3.total_cmp(&cells[b].3).then(b.cmp(&a)))
             else {
                 break;
             };
-            let (lo, hi, _) = cells[i];
-            let m = lo + split(&mut entries[lo..hi]);
-            cells[i] = (lo, m, stats(&entries[lo..m]).2);
-            cells.push((m, hi, stats(&entries[m..hi]).2));
+            let (lo, hi, m, _) = cells[i];
+            let (cut, left) = split(&mut entries[lo..hi], &m);
+            let right = m.minus(&left);
+            cells[i] = (lo, lo + cut, left, left.error());
+            cells.push((lo + cut, hi, right, right.error()));
         }
-        let mut means: Vec<[f32; 3]> = cells
-            .iter()
-            .map(|&(lo, hi, _)| {
-                let (k, s, _) = stats(&entries[lo..hi]);
-                s.map(|v| (v / k as f64) as f32)
-            })
-            .collect();
+        let mut means: Vec<[f32; 3]> = cells.iter().map(|c| c.2.mean()).collect();
+        for (i, &(lo, hi, _, _)) in cells.iter().enumerate() {
+            guess[lo..hi].fill(i as u16);
+        }
         for _ in 0..LLOYD {
             let near = Nearest::new(&means);
             let mut acc = vec![([0f64; 3], 0u64); means.len()];
-            for e in &entries {
-                let a = &mut acc[near.find(e.rgb)];
+            for (e, g) in entries.iter().zip(guess.iter_mut()) {
+                *g = near.find(e.rgb, *g as usize) as u16;
+                let a = &mut acc[*g as usize];
                 for k in 0..3 {
                     a.0[k] += e.rgb[k] as f64 * e.n as f64;
                 }
@@ -196,11 +246,11 @@ pub fn quantize(rgb: &[u8], n: usize) -> Quantized {
     };
 
     let near = Nearest::new(&palette.iter().map(|p| p.map(|v| v as f32)).collect::<Vec<_>>());
-    let map: FxHashMap<[u8; 3], u8> = entries.iter().map(|e| (e.rgb, near.find(e.rgb) as u8)).collect();
+    let map: FxHashMap<u32, u8> = entries.iter().zip(&guess).map(|(e, &g)| (key(e.rgb), near.find(e.rgb, g as usize) as u8)).collect();
     let mut index = Vec::with_capacity(rgb.len() / 3);
-    let mut last: Option<([u8; 3], u8)> = None;
+    let mut last: Option<(u32, u8)> = None;
     for p in rgb.chunks_exact(3) {
-        let c = [p[0], p[1], p[2]];
+        let c = key([p[0], p[1], p[2]]);
         let i = match last {
             Some((r, i)) if r == c => i,
             _ => {
@@ -227,6 +277,70 @@ mod tests {
             max = max.max(d);
         }
         ((sum / q.index.len() as f64).sqrt(), max)
+    }
+
+    /// A small deterministic generator (xorshift) for the tests' colours.
+    fn colours(seed: u64, n: usize) -> Vec<[u8; 3]> {
+        let mut x = seed;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                [(x >> 8) as u8, (x >> 24) as u8, (x >> 40) as u8]
+            })
+            .collect()
+    }
+
+    /// Whatever the guess, the search gives the nearest entry, ties to the lower index, as a look
+    /// at every entry does (a palette with repeated entries and colours on them included). Fails
+    /// when the scan stops on a bound the guess does not give.
+    #[test]
+    fn the_nearest_entry_does_not_depend_on_the_guess() {
+        let mut palette: Vec<[f32; 3]> = colours(7, 40).iter().map(|c| c.map(|v| v as f32)).collect();
+        palette.extend_from_within(0..5);
+        let near = Nearest::new(&palette);
+        let d2 = |p: &[f32; 3], c: [u8; 3]| (0..3).map(|k| (p[k] - c[k] as f32).powi(2)).sum::<f32>();
+        let queries: Vec<[u8; 3]> = colours(11, 300).into_iter().chain(palette.iter().map(|p| p.map(|v| v as u8))).collect();
+        for c in queries {
+            let want = (0..palette.len()).min_by(|&a, &b| d2(&palette[a], c).total_cmp(&d2(&palette[b], c)).then(a.cmp(&b))).unwrap();
+            for g in 0..palette.len() {
+                assert_eq!(near.find(c, g), want, "colour {c:?}, guess {g}");
+            }
+        }
+    }
+
+    /// The binned split makes the cut that sorting the box along the channel and trying every
+    /// place between two values finds (the least summed squared error of the two parts, the first
+    /// of equals), and its moments are the first part's.
+    #[test]
+    fn the_split_is_the_best_cut_of_the_sorted_box() {
+        for seed in 1..20 {
+            let mut e: Vec<Entry> =
+                colours(seed, 50 + seed as usize * 7).into_iter().zip(1..).map(|(rgb, i)| Entry { rgb, n: i % 5 + 1 }).collect();
+            let m = Moments::of(&e);
+            let k = (0..3).rev().max_by(|&a, &b| m.spread(a).total_cmp(&m.spread(b))).unwrap();
+            let mut sorted = e.clone();
+            sorted.sort_by_key(|x| x.rgb[k]);
+            let want = (1..sorted.len())
+                .filter(|&i| sorted[i - 1].rgb[k] != sorted[i].rgb[k])
+                .map(|i| (Moments::of(&sorted[..i]).error() + Moments::of(&sorted[i..]).error(), i))
+                .fold((f64::INFINITY, 0), |best, c| if c.0 < best.0 { c } else { best });
+            let (cut, left) = split(&mut e, &m);
+            assert_eq!(cut, want.1, "seed {seed}");
+            let mut l: Vec<[u8; 3]> = e[..cut].iter().map(|x| x.rgb).collect();
+            let mut w: Vec<[u8; 3]> = sorted[..cut].iter().map(|x| x.rgb).collect();
+            l.sort();
+            w.sort();
+            assert_eq!(l, w, "seed {seed}: the first part's colours");
+            let lm = Moments::of(&e[..cut]);
+            assert_eq!((left.n, left.s, left.q), (lm.n, lm.s, lm.q));
+        }
+        // Two cuts leave the same error here: the first is made.
+        let mut e: Vec<Entry> = [[200, 0, 0], [0, 0, 0], [100, 0, 0]].into_iter().map(|rgb| Entry { rgb, n: 1 }).collect();
+        let m = Moments::of(&e);
+        assert_eq!(split(&mut e, &m).0, 1);
+        assert_eq!(e[0].rgb, [0, 0, 0]);
     }
 
     #[test]

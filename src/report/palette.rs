@@ -7,11 +7,11 @@
 //! (heat maps) keeps the 256 commonest colours, greys first, and draws the rest as their nearest.
 
 use image::RgbImage;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// The palette PNG of `img`, or `None` when it has more than 256 colours.
 pub fn encode(img: &RgbImage) -> Option<Vec<u8>> {
-    let mut index: HashMap<[u8; 3], u8> = HashMap::with_capacity(256);
+    let mut index: FxHashMap<[u8; 3], u8> = FxHashMap::default();
     let mut palette: Vec<u8> = Vec::with_capacity(768);
     let mut indices: Vec<u8> = Vec::with_capacity(img.as_raw().len() / 3);
     let mut last: Option<([u8; 3], u8)> = None;
@@ -96,7 +96,7 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     let counts = crate::quantize::colour_counts(img.as_raw());
     let mut out = img.clone();
     let mut last: Option<([u8; 3], [u8; 3])> = None;
-    let mut by_count: Vec<([u8; 3], u64)> = counts.into_iter().collect();
+    let mut by_count = counts;
     by_count.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
     let grey = |c: &[u8; 3]| c[0] == c[1] && c[1] == c[2];
     let greys: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(grey).take(GREYS).collect();
@@ -109,7 +109,7 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
         // `min_by_key` keeps the first of equals: the more frequent colour.
         *kept.iter().min_by_key(|k| d(k)).expect("a colour")
     };
-    let map: HashMap<[u8; 3], [u8; 3]> = by_count.iter().filter(|(c, _)| !kept_set.contains(c)).map(|&(c, _)| (c, nearest(c))).collect();
+    let map: FxHashMap<[u8; 3], [u8; 3]> = by_count.iter().filter(|(c, _)| !kept_set.contains(c)).map(|&(c, _)| (c, nearest(c))).collect();
     for px in out.chunks_exact_mut(3) {
         let rgb = [px[0], px[1], px[2]];
         let k = match last {
