@@ -1,4 +1,4 @@
-//! Milliseconds per 1600 × 1200 frame (4× MSAA where the adapter has it): device set-up, the
+//! Milliseconds per 1600 × 1200 frame (drawn at 3200 × 2400 and averaged down): device set-up, the
 //! first frame (Mesa compiles the shaders on first use), and warm frames, each including
 //! tessellation, drawing and readback; PNG encoding is timed apart. Run:
 //! `WGPU_BACKEND=vulkan cargo bench --bench render` (lavapipe, for the CI figure).
@@ -52,7 +52,8 @@ fn main() {
     let renderer = Renderer::new().unwrap_or_else(|e| panic!("{e}"));
     let setup = ms(t);
     let info = renderer.info();
-    println!("adapter: {} ({}, {}), {}x MSAA, {w}x{h}", info.name, info.backend, info.device_type, info.samples);
+    let ss = wishbone::render::SUPERSAMPLE;
+    println!("adapter: {} ({}, {}), {w}x{h} drawn at {}x{}", info.name, info.backend, info.device_type, w * ss, h * ss);
     println!("device set-up: {setup:.1} ms");
 
     let cam = Camera::for_scene(View::Iso, &plain, w, h);

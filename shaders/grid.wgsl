@@ -1,5 +1,5 @@
 // The millimetre grid (the ground, or a backdrop behind front and side views), drawn as thin
-// quads of flat colour: only the lines cost fragments, and MSAA smooths their edges. Drawn
+// quads of flat colour: only the lines cost fragments, and supersampling smooths their edges. Drawn
 // first, without depth writes, so the parts always cover it and crossing lines never fight.
 
 struct Globals {

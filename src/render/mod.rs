@@ -1,5 +1,6 @@
 //! Headless rendering of a [`Scene`] with wgpu: no window and no surface, an offscreen texture
-//! (4× MSAA where the adapter has it) resolved and read back into an [`RgbaImage`].
+//! at twice the picture's size each way, read back and averaged down into an [`RgbaImage`] (2 × 2
+//! supersampling, [`SUPERSAMPLE`]).
 //!
 //! One [`Renderer`] holds the device, the pipelines and the render targets; it draws as many
 //! frames as asked (targets are kept while the size stays the same). Draw order: the grid, the
@@ -29,6 +30,14 @@ const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// The page: white.
 const BACKGROUND: wgpu::Color = wgpu::Color { r: 1.0, g: 1.0, b: 1.0, a: 1.0 };
 
+/// Each picture is drawn this many times its size each way and averaged down: four samples a
+/// pixel, on an ordered grid, each shaded. Not MSAA: on lavapipe (software Vulkan, what CI and
+/// most desks without a GPU draw with) a 4× MSAA frame cost 1.3–1.7× this one, and its shaders
+/// took 55 ms more to compile in every process (measured on fsae-front: 9.4 against 7.0 ms for a
+/// 320 × 240 animation frame, 88 against 34 ms for the first frame). A picture whose supersampled
+/// side would pass the device's largest texture is drawn at its own size ([`Renderer::render_mesh`]).
+pub const SUPERSAMPLE: u32 = 2;
+
 /// Why a picture could not be drawn.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
@@ -57,8 +66,6 @@ pub struct AdapterInfo {
     pub name: String,
     pub backend: String,
     pub device_type: String,
-    /// MSAA samples per pixel (4, or 1 where the adapter lacks it).
-    pub samples: u32,
 }
 
 /// A scene's geometry on the device ([`Renderer::upload`]), drawn by [`Renderer::render_mesh`].
@@ -73,13 +80,12 @@ pub struct Mesh<'s> {
     parts: Vec<(u32, u32)>,
 }
 
-/// The offscreen targets for one image size.
+/// The offscreen targets for one drawing size (the picture's, times its supersampling).
 struct Target {
     width: u32,
     height: u32,
-    msaa: Option<wgpu::TextureView>,
-    resolve: wgpu::Texture,
-    resolve_view: wgpu::TextureView,
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
     depth: wgpu::TextureView,
     readback: wgpu::Buffer,
     padded_row: u32,
@@ -217,8 +223,6 @@ impl Renderer {
 
     fn with_adapter(adapter: wgpu::Adapter) -> Result<Renderer, RenderError> {
         let ai = adapter.get_info();
-        let msaa_ok = |f: wgpu::TextureFormat| adapter.get_texture_format_features(f).flags.sample_count_supported(4);
-        let samples = if msaa_ok(COLOR_FORMAT) && msaa_ok(DEPTH_FORMAT) { 4 } else { 1 };
         let limits = adapter.limits();
         let max_side = limits.max_texture_dimension_2d;
         let desc = wgpu::DeviceDescriptor { label: Some("wishbone"), required_limits: limits, ..Default::default() };
@@ -231,12 +235,8 @@ impl Renderer {
                 v.push(e.to_string());
             }
         }));
-        let info = AdapterInfo {
-            name: ai.name.clone(),
-            backend: format!("{:?}", ai.backend),
-            device_type: format!("{:?}", ai.device_type),
-            samples,
-        };
+        let info =
+            AdapterInfo { name: ai.name.clone(), backend: format!("{:?}", ai.backend), device_type: format!("{:?}", ai.device_type) };
 
         let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
@@ -290,7 +290,7 @@ impl Renderer {
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
-                multisample: wgpu::MultisampleState { count: samples, mask: !0, alpha_to_coverage_enabled: false },
+                multisample: wgpu::MultisampleState::default(),
                 fragment: Some(wgpu::FragmentState {
                     module,
                     entry_point: Some("fs_main"),
@@ -319,24 +319,21 @@ impl Renderer {
 
     fn make_target(&self, width: u32, height: u32) -> Target {
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-        let texture = |label: &str, format, samples, usage| {
+        let texture = |label: &str, format, usage| {
             self.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size,
                 mip_level_count: 1,
-                sample_count: samples,
+                sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
                 view_formats: &[],
             })
         };
-        let s = self.info.samples;
-        let msaa =
-            (s > 1).then(|| texture("msaa", COLOR_FORMAT, s, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default()));
-        let resolve = texture("resolve", COLOR_FORMAT, 1, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
-        let resolve_view = resolve.create_view(&Default::default());
-        let depth = texture("depth", DEPTH_FORMAT, s, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
+        let color = texture("color", COLOR_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
+        let color_view = color.create_view(&Default::default());
+        let depth = texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let padded_row = (width * 4).div_ceil(align) * align;
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
@@ -345,7 +342,7 @@ impl Renderer {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Target { width, height, msaa, resolve, resolve_view, depth, readback, padded_row }
+        Target { width, height, color, color_view, depth, readback, padded_row }
     }
 
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
@@ -385,17 +382,21 @@ impl Renderer {
         if width == 0 || height == 0 || width > self.max_side || height > self.max_side {
             return Err(RenderError::Size { width, height, max: self.max_side });
         }
+        // Drawn supersampled where the device's textures allow (a side of at most half their
+        // largest), else at the picture's size: pixels too small to see a stair step on.
+        let f = if width.max(height) <= self.max_side / SUPERSAMPLE { SUPERSAMPLE } else { 1 };
+        let (dw, dh) = (width * f, height * f);
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
-        if !matches!(&*slot, Some(t) if t.width == width && t.height == height) {
+        if !matches!(&*slot, Some(t) if t.width == dw && t.height == dh) {
             *slot = None; // free the old targets first
             let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
             let invalid = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let target = self.make_target(width, height);
+            let target = self.make_target(dw, dh);
             let invalid = pollster::block_on(invalid.pop());
             let oom = pollster::block_on(oom.pop());
             if let Some(e) = oom.or(invalid) {
-                let samples = self.info.samples as u64;
-                let bytes = width as u64 * height as u64 * 4 * (2 * samples + 2);
+                // Colour, depth and the readback buffer, four bytes a drawn pixel each.
+                let bytes = dw as u64 * dh as u64 * 4 * 3;
                 return Err(RenderError::OutOfMemory { width, height, mib: bytes >> 20, message: e.to_string() });
             }
             *slot = Some(target);
@@ -460,21 +461,13 @@ impl Renderer {
 
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         {
-            let (view, resolve_target) = match &target.msaa {
-                Some(m) => (m, Some(&target.resolve_view)),
-                None => (&target.resolve_view, None),
-            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
+                    view: &target.color_view,
                     depth_slice: None,
-                    resolve_target,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(BACKGROUND),
-                        // With MSAA only the resolved image is kept.
-                        store: if resolve_target.is_some() { wgpu::StoreOp::Discard } else { wgpu::StoreOp::Store },
-                    },
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(BACKGROUND), store: wgpu::StoreOp::Store },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &target.depth,
@@ -504,16 +497,16 @@ impl Renderer {
         }
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &target.resolve,
+                texture: &target.color,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
             },
             wgpu::TexelCopyBufferInfo {
                 buffer: &target.readback,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(target.padded_row), rows_per_image: Some(height) },
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(target.padded_row), rows_per_image: Some(dh) },
             },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            wgpu::Extent3d { width: dw, height: dh, depth_or_array_layers: 1 },
         );
         self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(frame_scope.pop()) {
@@ -532,18 +525,44 @@ impl Renderer {
         });
         self.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
         rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut pixels = Vec::with_capacity((width * height * 4) as usize);
-        {
+        let pixels = {
             let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-            for row in data.chunks(target.padded_row as usize) {
-                pixels.extend_from_slice(&row[..(width * 4) as usize]);
-            }
-        }
+            downsample(&data, target.padded_row as usize, (width, height), f)
+        };
         target.readback.unmap();
         let mut img = RgbaImage::from_raw(width, height, pixels).ok_or_else(|| RenderError::Readback("short read".into()))?;
         overlay::annotate(&mut img, scene, camera, &grid, minor_shown);
         Ok(img)
     }
+}
+
+/// The `width` × `height` RGBA picture of a drawing `f` times its size each way (rows of
+/// `stride` bytes): each pixel the rounded mean of its `f` × `f` drawn pixels.
+fn downsample(data: &[u8], stride: usize, (width, height): (u32, u32), f: u32) -> Vec<u8> {
+    let (w, f) = (width as usize, f as usize);
+    let mut out = Vec::with_capacity(w * height as usize * 4);
+    if f == 1 {
+        for row in data.chunks(stride).take(height as usize) {
+            out.extend_from_slice(&row[..w * 4]);
+        }
+        return out;
+    }
+    let n = (f * f) as u32;
+    let mut acc = vec![0u32; w * 4];
+    for y in 0..height as usize {
+        acc.fill(0);
+        for row in data[y * f * stride..].chunks(stride).take(f) {
+            for (a, px) in acc.chunks_exact_mut(4).zip(row[..w * f * 4].chunks_exact(4 * f)) {
+                for sample in px.chunks_exact(4) {
+                    for k in 0..4 {
+                        a[k] += sample[k] as u32;
+                    }
+                }
+            }
+        }
+        out.extend(acc.iter().map(|&a| ((a + n / 2) / n) as u8));
+    }
+    out
 }
 
 /// The most pixels a millimetre of `part` spans in any of `shots` (in perspective, at the corner
@@ -641,4 +660,46 @@ fn grid_lines(g: &GridPlane, camera: &Camera, height: u32) -> (Vec<Vertex>, bool
     family(&mut out, major, 1.4, [0.70, 0.72, 0.75, 1.0], false);
     family(&mut out, major, 2.4, [0.35, 0.36, 0.38, 1.0], true);
     (out, minor_shown)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::downsample;
+
+    /// Each output pixel is the rounded mean of its own 2 × 2 block (not a neighbour's), every
+    /// channel apart, and the rows' padding is never read; at 1× the rows are copied unpadded.
+    /// Fails on an off-by-one block, a truncating mean or a stride taken as the row's width.
+    #[test]
+    fn a_drawing_is_averaged_down_block_by_block() {
+        let (w, h, f) = (3u32, 2u32, 2u32);
+        let stride = 64; // a padded row: 6 drawn pixels (24 bytes), then filler
+        let mut data = vec![99u8; stride * (h * f) as usize];
+        for y in 0..(h * f) as usize {
+            for x in 0..(w * f) as usize {
+                let v = (10 * x + 100 * y) as u8;
+                data[y * stride + x * 4..][..4].copy_from_slice(&[v, v / 2, 255 - v, 255]);
+            }
+        }
+        let out = downsample(&data, stride, (w, h), f);
+        assert_eq!(out.len(), (w * h * 4) as usize);
+        let mean = |x: usize, y: usize, k: usize| {
+            let s: u32 = [(0, 0), (1, 0), (0, 1), (1, 1)]
+                .iter()
+                .map(|(dx, dy)| data[(2 * y + dy) * stride + (2 * x + dx) * 4 + k] as u32)
+                .sum();
+            ((s + 2) / 4) as u8
+        };
+        for y in 0..h as usize {
+            for x in 0..w as usize {
+                for k in 0..4 {
+                    assert_eq!(out[(y * w as usize + x) * 4 + k], mean(x, y, k), "pixel ({x}, {y}) channel {k}");
+                }
+            }
+        }
+        // Pixel (0, 0) red: (0 + 10 + 100 + 110) / 4 = 55; green: (0 + 5 + 50 + 55) / 4 = 27.5 → 28.
+        assert_eq!(&out[..2], &[55, 28]);
+        let one = downsample(&data, stride, (w * f, h * f), 1);
+        assert_eq!(one.len(), (w * f * h * f * 4) as usize);
+        assert!(one.chunks(4).all(|p| p[3] == 255), "padding read as pixels");
+    }
 }

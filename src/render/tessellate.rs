@@ -54,7 +54,7 @@ const SPHERE_SEGMENTS: (usize, usize) = (8, 20);
 const WHEEL_SEGMENTS: (usize, usize) = (24, 72);
 
 /// How far (pixels) a chord of a drawn circle may stray inside the circle: an eighth of a pixel,
-/// under what 4× MSAA resolves (its samples are half a pixel apart), so a silhouette drawn with
+/// under what the 2 × 2 supersampling resolves (its samples are half a pixel apart), so a silhouette drawn with
 /// fewer segments looks the same.
 const CHORD_PX: Real = 0.125;
 
