@@ -552,7 +552,9 @@ fn a_picture_the_device_cannot_hold_is_exit_3_with_its_size() {
     if !can_render(&o) {
         return;
     }
-    // lavapipe refuses the ~10 GiB of targets; a large GPU might draw it (exit 0) — never a panic.
+    // Drawn at its own size (a doubled side would pass the 16384 px textures): 3 GiB of targets,
+    // which lavapipe allocates and draws in some seconds (exit 0); a device that cannot gives exit
+    // 3 naming the size — never a panic.
     assert!(matches!(o.status.code(), Some(0 | 3)), "exit {:?}: {}", o.status.code(), stderr(&o));
     if o.status.code() == Some(3) {
         assert!(stderr(&o).contains("16384×16384"), "{}", stderr(&o));
