@@ -17,12 +17,12 @@ use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetri
 /// Golden tolerance (FLIP): a mean error of at most 0.002 and at most 0.1 at the 99.99th
 /// percentile (all but the worst 31 of 640 × 480 pixels). On one machine and backend the renders
 /// are byte-identical (tested below); the slack is for other CPUs and Mesa builds. Measured here
-/// (`cargo test --release --test it -- --ignored measure_flip --nocapture`): the same scenes
-/// through GL (llvmpipe) instead of Vulkan (lavapipe) reach a mean of 0.00041 and 0.026 at
-/// p99.99 (max 0.11); a second run, 0. Broken pictures (tolerance.rs proves each fails): the page
-/// 20 levels darker, mean 0.24; every part 20 levels darker, mean ≥ 0.0045 and p99.99 ≥ 0.37;
-/// the camera turned 1°, mean ≥ 0.08; one marker or ball joint removed (30–180 px), mean
-/// 0.0001–0.0005, which only the percentile sees: p99.99 0.14–0.90.
+/// (`cargo test --release --test it -- --ignored measure_flip --nocapture`, 2×2 supersampled
+/// renders): the same scenes through GL (llvmpipe) instead of Vulkan (lavapipe) reach a mean of
+/// 0.00041 and 0.039 at p99.99 (max 0.13); a second run, 0. Broken pictures (tolerance.rs proves
+/// each fails): the page 20 levels darker, mean ≥ 0.24; every part 20 levels darker, mean
+/// ≥ 0.0044 and p99.99 ≥ 0.37; the camera turned 1°, mean ≥ 0.08; one marker removed, mean
+/// 0.0001–0.0004, which only the percentile sees: p99.99 0.38–0.90.
 pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.002, percentile: 0.9999, at_percentile: 0.1 };
 
 pub(crate) const W: u32 = 640;
