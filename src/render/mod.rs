@@ -683,10 +683,8 @@ mod tests {
         let out = downsample(&data, stride, (w, h), f);
         assert_eq!(out.len(), (w * h * 4) as usize);
         let mean = |x: usize, y: usize, k: usize| {
-            let s: u32 = [(0, 0), (1, 0), (0, 1), (1, 1)]
-                .iter()
-                .map(|(dx, dy)| data[(2 * y + dy) * stride + (2 * x + dx) * 4 + k] as u32)
-                .sum();
+            let s: u32 =
+                [(0, 0), (1, 0), (0, 1), (1, 1)].iter().map(|(dx, dy)| data[(2 * y + dy) * stride + (2 * x + dx) * 4 + k] as u32).sum();
             ((s + 2) / 4) as u8
         };
         for y in 0..h as usize {
