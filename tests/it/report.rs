@@ -677,6 +677,9 @@ fn the_page_loads_in_a_real_browser() {
             let (alt, natural, css) = (img[0].as_str().unwrap(), img[1].as_f64().unwrap(), img[2].as_f64().unwrap());
             let scale = css / natural;
             assert!(scale >= 0.98, "reports/{stem}: `{alt}` ({natural} px) is shown at {css:.0} CSS px: its text at {scale:.2}× its size");
+            // Issue 13: every picture, the animations too, at the size it was drawn; one scaled up
+            // is resampled by the browser, its lines and text blurred.
+            assert!(scale <= 1.02, "reports/{stem}: `{alt}` ({natural} px) is scaled up to {css:.0} CSS px");
             if alt.starts_with("chart ") {
                 let px = scale * if alt == "chart what-moves-what" { heat_rows } else { ticks };
                 assert!(px >= 11.0, "reports/{stem}: `{alt}`'s labels at {px:.1} px on screen");
