@@ -63,9 +63,16 @@ impl Moments {
         Moments { n: self.n - o.n, s: [0, 1, 2].map(|k| self.s[k] - o.s[k]), q: [0, 1, 2].map(|k| self.q[k] - o.q[k]) }
     }
 
-    /// Channel `k`'s summed squared deviation from its mean (n × its variance).
-    fn spread(&self, k: usize) -> f64 {
-        self.q[k] as f64 - (self.s[k] as f64).powi(2) / self.n.max(1) as f64
+    /// Channel `k`'s summed squared deviation from its mean times the pixel count (n² × its
+    /// variance), exactly: n·Σc² − (Σc)², in integers (under 2^96 for any picture), so that equal
+    /// spreads compare equal and the channel of a tie is the lowest.
+    fn spread(&self, k: usize) -> u128 {
+        self.n as u128 * self.q[k] as u128 - (self.s[k] as u128).pow(2)
+    }
+
+    /// The channel of largest spread, the lowest of equals.
+    fn widest(&self) -> usize {
+        (0..3).rev().max_by_key(|&k| self.spread(k)).expect("three channels")
     }
 
     /// The summed squared RGB distance of the box's pixels to their mean.
@@ -85,7 +92,7 @@ impl Moments {
 /// is partitioned at the best, the values up to it first. Returns the cut (1 .. len) and the
 /// first part's moments.
 fn split(e: &mut [Entry], m: &Moments) -> (usize, Moments) {
-    let k = (0..3).rev().max_by(|&a, &b| m.spread(a).total_cmp(&m.spread(b))).expect("three channels");
+    let k = m.widest();
     let mut bins = [Moments::default(); 256];
     for x in e.iter() {
         bins[x.rgb[k] as usize].add(x.rgb, x.n);
@@ -103,6 +110,8 @@ fn split(e: &mut [Entry], m: &Moments) -> (usize, Moments) {
             best = (err, v, left);
         }
     }
+    // The widest channel of two or more colours takes two values or more: a cut was tried.
+    debug_assert!(best.0.is_finite(), "no cut in a box of {} colours", e.len());
     let cut = best.1 as u8;
     // Partition: the colours with the channel's value up to the cut first.
     let mut i = 0;
@@ -199,10 +208,12 @@ pub fn colour_counts(rgb: &[u8]) -> Vec<([u8; 3], u64)> {
 pub fn quantize(rgb: &[u8], n: usize) -> Quantized {
     let n = n.clamp(1, 256);
     let mut entries: Vec<Entry> = colour_counts(rgb).into_iter().map(|(rgb, n)| Entry { rgb, n }).collect();
-    // Each colour's entry in the palette as last found (the search's guess).
-    let mut guess: Vec<u16> = (0..entries.len()).map(|i| i as u16).collect();
+    // Each colour's entry in the palette as last found (the search's guess): with few colours,
+    // its own; else its box's, set below.
+    let mut guess: Vec<u16> = vec![0; entries.len()];
 
     let palette: Vec<[u8; 3]> = if entries.len() <= n {
+        guess.iter_mut().zip(0..).for_each(|(g, i)| *g = i);
         entries.iter().map(|e| e.rgb).collect()
     } else {
         // (lo, hi, moments, squared error) boxes of `entries`.
@@ -319,7 +330,7 @@ mod tests {
             let mut e: Vec<Entry> =
                 colours(seed, 50 + seed as usize * 7).into_iter().zip(1..).map(|(rgb, i)| Entry { rgb, n: i % 5 + 1 }).collect();
             let m = Moments::of(&e);
-            let k = (0..3).rev().max_by(|&a, &b| m.spread(a).total_cmp(&m.spread(b))).unwrap();
+            let k = m.widest();
             let mut sorted = e.clone();
             sorted.sort_by_key(|x| x.rgb[k]);
             let want = (1..sorted.len())
