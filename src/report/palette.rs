@@ -101,7 +101,7 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     let grey = |c: &[u8; 3]| c[0] == c[1] && c[1] == c[2];
     let greys: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(grey).take(GREYS).collect();
     let others = by_count.iter().map(|c| c.0).filter(|c| !greys.contains(c)).take(256 - greys.len());
-    let kept_set: std::collections::HashSet<[u8; 3]> = greys.iter().copied().chain(others).collect();
+    let kept_set: rustc_hash::FxHashSet<[u8; 3]> = greys.iter().copied().chain(others).collect();
     // In count order, so `min_by_key` below breaks ties to the more frequent.
     let kept: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(|c| kept_set.contains(c)).collect();
     let nearest = |c: [u8; 3]| -> [u8; 3] {
