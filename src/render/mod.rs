@@ -80,8 +80,10 @@ pub struct Mesh<'s> {
     parts: Vec<(u32, u32)>,
 }
 
-/// The offscreen targets for one drawing size (the picture's, times its supersampling).
+/// The offscreen targets for one picture size, drawn `factor` times that size each way.
 struct Target {
+    picture: (u32, u32),
+    factor: u32,
     width: u32,
     height: u32,
     color: wgpu::Texture,
@@ -97,6 +99,7 @@ pub struct Renderer {
     queue: wgpu::Queue,
     info: AdapterInfo,
     max_side: u32,
+    max_buffer: u64,
     bind_layout: wgpu::BindGroupLayout,
     grid: wgpu::RenderPipeline,
     opaque: wgpu::RenderPipeline,
@@ -224,7 +227,7 @@ impl Renderer {
     fn with_adapter(adapter: wgpu::Adapter) -> Result<Renderer, RenderError> {
         let ai = adapter.get_info();
         let limits = adapter.limits();
-        let max_side = limits.max_texture_dimension_2d;
+        let (max_side, max_buffer) = (limits.max_texture_dimension_2d, limits.max_buffer_size);
         let desc = wgpu::DeviceDescriptor { label: Some("wishbone"), required_limits: limits, ..Default::default() };
         let (device, queue) = pollster::block_on(adapter.request_device(&desc)).map_err(|e| RenderError::Device(e.to_string()))?;
         // wgpu's default handler panics; every device error becomes a RenderError instead.
@@ -309,7 +312,20 @@ impl Renderer {
         let opaque = pipeline("opaque", &mesh_module, &mesh_buffers, None, Stage::Opaque);
         let glass = pipeline("glass", &mesh_module, &mesh_buffers, Some(wgpu::Face::Back), Stage::Glass);
         let glass_open = pipeline("glass-open", &mesh_module, &mesh_buffers, None, Stage::Glass);
-        Ok(Renderer { device, queue, info, max_side, bind_layout, grid, opaque, glass, glass_open, target: Mutex::new(None), uncaptured })
+        Ok(Renderer {
+            device,
+            queue,
+            info,
+            max_side,
+            max_buffer,
+            bind_layout,
+            grid,
+            opaque,
+            glass,
+            glass_open,
+            target: Mutex::new(None),
+            uncaptured,
+        })
     }
 
     /// The adapter in use.
@@ -317,7 +333,8 @@ impl Renderer {
         &self.info
     }
 
-    fn make_target(&self, width: u32, height: u32) -> Target {
+    fn make_target(&self, picture: (u32, u32), factor: u32) -> Target {
+        let (width, height) = (picture.0 * factor, picture.1 * factor);
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
         let texture = |label: &str, format, usage| {
             self.device.create_texture(&wgpu::TextureDescriptor {
@@ -334,15 +351,14 @@ impl Renderer {
         let color = texture("color", COLOR_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
         let color_view = color.create_view(&Default::default());
         let depth = texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT).create_view(&Default::default());
-        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let padded_row = (width * 4).div_ceil(align) * align;
+        let padded_row = padded_row(width);
         let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: padded_row as u64 * height as u64,
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Target { width, height, color, color_view, depth, readback, padded_row }
+        Target { picture, factor, width, height, color, color_view, depth, readback, padded_row }
     }
 
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
@@ -382,26 +398,35 @@ impl Renderer {
         if width == 0 || height == 0 || width > self.max_side || height > self.max_side {
             return Err(RenderError::Size { width, height, max: self.max_side });
         }
-        // Drawn supersampled where the device's textures allow (a side of at most half their
-        // largest), else at the picture's size: pixels too small to see a stair step on.
-        let f = if width.max(height) <= self.max_side / SUPERSAMPLE { SUPERSAMPLE } else { 1 };
-        let (dw, dh) = (width * f, height * f);
+        // Drawn supersampled where the device allows (a side of at most half its largest texture,
+        // a readback within its largest buffer, and targets it can allocate), else at the
+        // picture's size: pixels too small to see a stair step on.
+        let fits = |f: u32| {
+            let (dw, dh) = (width * f, height * f);
+            dw <= self.max_side && dh <= self.max_side && padded_row(dw) as u64 * dh as u64 <= self.max_buffer
+        };
+        let mut f = if fits(SUPERSAMPLE) { SUPERSAMPLE } else { 1 };
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
-        if !matches!(&*slot, Some(t) if t.width == dw && t.height == dh) {
+        while !matches!(&*slot, Some(t) if t.picture == (width, height)) {
             *slot = None; // free the old targets first
             let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
             let invalid = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-            let target = self.make_target(dw, dh);
+            let target = self.make_target((width, height), f);
             let invalid = pollster::block_on(invalid.pop());
             let oom = pollster::block_on(oom.pop());
-            if let Some(e) = oom.or(invalid) {
-                // Colour, depth and the readback buffer, four bytes a drawn pixel each.
-                let bytes = dw as u64 * dh as u64 * 4 * 3;
-                return Err(RenderError::OutOfMemory { width, height, mib: bytes >> 20, message: e.to_string() });
+            match oom.or(invalid) {
+                // The targets at the picture's own size may still fit (a quarter of the bytes).
+                Some(_) if f > 1 => f = 1,
+                Some(e) => {
+                    // Colour, depth and the readback buffer, four bytes a drawn pixel each.
+                    let bytes = width as u64 * height as u64 * 4 * 3;
+                    return Err(RenderError::OutOfMemory { width, height, mib: bytes >> 20, message: e.to_string() });
+                }
+                None => *slot = Some(target),
             }
-            *slot = Some(target);
         }
         let target = slot.as_ref().expect("a target was just made");
+        let f = target.factor;
         let frame_scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
@@ -504,9 +529,13 @@ impl Renderer {
             },
             wgpu::TexelCopyBufferInfo {
                 buffer: &target.readback,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(target.padded_row), rows_per_image: Some(dh) },
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(target.padded_row),
+                    rows_per_image: Some(target.height),
+                },
             },
-            wgpu::Extent3d { width: dw, height: dh, depth_or_array_layers: 1 },
+            wgpu::Extent3d { width: target.width, height: target.height, depth_or_array_layers: 1 },
         );
         self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(frame_scope.pop()) {
@@ -534,6 +563,12 @@ impl Renderer {
         overlay::annotate(&mut img, scene, camera, &grid, minor_shown);
         Ok(img)
     }
+}
+
+/// Bytes a readback row of a `width` px drawing takes (wgpu aligns rows of a copy).
+fn padded_row(width: u32) -> u32 {
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    (width * 4).div_ceil(align) * align
 }
 
 /// The `width` × `height` RGBA picture of a drawing `f` times its size each way (rows of
@@ -697,7 +732,7 @@ mod tests {
         // Pixel (0, 0) red: (0 + 10 + 100 + 110) / 4 = 55; green: (0 + 5 + 50 + 55) / 4 = 27.5 → 28.
         assert_eq!(&out[..2], &[55, 28]);
         let one = downsample(&data, stride, (w * f, h * f), 1);
-        assert_eq!(one.len(), (w * f * h * f * 4) as usize);
-        assert!(one.chunks(4).all(|p| p[3] == 255), "padding read as pixels");
+        let rows: Vec<u8> = data.chunks(stride).flat_map(|r| r[..(w * f * 4) as usize].to_vec()).collect();
+        assert_eq!(one, rows, "at 1× the rows, unpadded");
     }
 }

@@ -544,22 +544,35 @@ fn can_render(o: &Output) -> bool {
     true
 }
 
+/// `wishbone render` in `dir` with `args`, its address space limited to `gib` GiB (`ulimit -v`): on
+/// lavapipe the render targets are host memory, so this is a device of that size.
+fn render_limited(dir: &Path, gib: u64, args: &str) -> Output {
+    let mut c = Command::new("sh");
+    c.arg("-c").arg(format!("ulimit -v {}; exec '{}' render {args}", gib << 20, exe())).current_dir(dir);
+    c.env_remove("CI").env("WGPU_BACKEND", "vulkan").env("WISHBONE_ADAPTER", "cpu");
+    c.output().unwrap()
+}
+
+/// A picture whose supersampled targets the device cannot hold is drawn at its own size, and one
+/// it cannot hold at all is exit 3 naming its size — never a panic, and the memory stays within the
+/// limit. On lavapipe with 2 GiB of address space: 8192 × 8192 would need 3 GiB of targets drawn
+/// at 16384 × 16384, and gets 0.75 GiB at its own size; 16384 × 16384 needs 3 GiB at its own size.
+/// Fails when the fallback is missing (exit 3 at 8192) or the allocation failure is not caught.
 #[test]
-fn a_picture_the_device_cannot_hold_is_exit_3_with_its_size() {
+fn a_picture_the_device_cannot_hold_is_drawn_smaller_or_exit_3_with_its_size() {
     let (t, _) = scratch();
     let dir = t.path();
-    let o = run_in(dir, &["render", "d.yaml", "--size", "16384x16384", "-o", "x.png"]);
+    let o = render_limited(dir, 2, "d.yaml --size 8192x8192 -o big.png");
     if !can_render(&o) {
         return;
     }
-    // Drawn at its own size (a doubled side would pass the 16384 px textures): 3 GiB of targets,
-    // which lavapipe allocates and draws in some seconds (exit 0); a device that cannot gives exit
-    // 3 naming the size — never a panic.
-    assert!(matches!(o.status.code(), Some(0 | 3)), "exit {:?}: {}", o.status.code(), stderr(&o));
-    if o.status.code() == Some(3) {
-        assert!(stderr(&o).contains("16384×16384"), "{}", stderr(&o));
-    }
-    assert!(!stderr(&o).contains("panicked"));
+    assert_code(&o, 0, "an 8192 px picture in 2 GiB");
+    let (w, h) = image::image_dimensions(dir.join("big.png")).unwrap();
+    assert_eq!((w, h), (8192, 8192));
+    let o = render_limited(dir, 2, "d.yaml --size 16384x16384 -o huge.png");
+    assert_code(&o, 3, "a 16384 px picture in 2 GiB");
+    assert!(stderr(&o).contains("16384×16384") && stderr(&o).contains("MiB of render targets"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked") && !dir.join("huge.png").exists());
     // Huge but legal geometry renders within bounds, and the Vulkan probe prints nothing.
     std::fs::write(dir.join("big.yaml"), edited("width: 180", "width: 99999")).unwrap();
     let mut c = Command::new("sh");
