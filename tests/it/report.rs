@@ -608,8 +608,9 @@ const PROBE: &str = r#"<script>
     var fetched = performance.getEntriesByType("resource").map(function (r) { return r.name; });
     var pre = document.createElement("pre");
     pre.id = "wishbone-check";
-    // Each picture's pixel width and the CSS px it is shown at (the type's size on screen).
-    var shown = imgs.map(function (i) { return [i.alt, i.naturalWidth, i.getBoundingClientRect().width]; });
+    // Each picture's pixel width and the CSS px it is shown at, its border left out (the type's
+    // size on screen).
+    var shown = imgs.map(function (i) { return [i.alt, i.naturalWidth, i.clientWidth]; });
     pre.textContent = JSON.stringify({ images: imgs.length, broken: broken, errors: errors, fetched: fetched, shown: shown });
     document.body.appendChild(pre);
   });
@@ -677,9 +678,9 @@ fn the_page_loads_in_a_real_browser() {
             let (alt, natural, css) = (img[0].as_str().unwrap(), img[1].as_f64().unwrap(), img[2].as_f64().unwrap());
             let scale = css / natural;
             assert!(scale >= 0.98, "reports/{stem}: `{alt}` ({natural} px) is shown at {css:.0} CSS px: its text at {scale:.2}× its size");
-            // Issue 13: every picture, the animations too, at the size it was drawn; one scaled up
-            // is resampled by the browser, its lines and text blurred.
-            assert!(scale <= 1.02, "reports/{stem}: `{alt}` ({natural} px) is scaled up to {css:.0} CSS px");
+            // Issue 13: every picture, the animations too, at the size it was drawn; one scaled,
+            // even by a few pixels, is resampled by the browser, its lines and text blurred.
+            assert!((css - natural).abs() < 0.5, "reports/{stem}: `{alt}` ({natural} px) is shown at {css} CSS px, resampled");
             if alt.starts_with("chart ") {
                 let px = scale * if alt == "chart what-moves-what" { heat_rows } else { ticks };
                 assert!(px >= 11.0, "reports/{stem}: `{alt}`'s labels at {px:.1} px on screen");
