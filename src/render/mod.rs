@@ -35,7 +35,8 @@ const BACKGROUND: wgpu::Color = wgpu::Color { r: 1.0, g: 1.0, b: 1.0, a: 1.0 };
 /// most desks without a GPU draw with) a 4× MSAA frame cost 1.3–1.7× this one, and its shaders
 /// took 55 ms more to compile in every process (measured on fsae-front: 9.4 against 7.0 ms for a
 /// 320 × 240 animation frame, 88 against 34 ms for the first frame). A picture whose supersampled
-/// side would pass the device's largest texture is drawn at its own size ([`Renderer::render_mesh`]).
+/// targets the device cannot hold (a side over its largest texture, a readback over its largest
+/// buffer, or an allocation that fails) is drawn at its own size ([`Renderer::render_mesh`]).
 pub const SUPERSAMPLE: u32 = 2;
 
 /// Why a picture could not be drawn.
@@ -401,9 +402,9 @@ impl Renderer {
         // Drawn supersampled where the device allows (a side of at most half its largest texture,
         // a readback within its largest buffer, and targets it can allocate), else at the
         // picture's size: pixels too small to see a stair step on.
-        let fits = |f: u32| {
-            let (dw, dh) = (width * f, height * f);
-            dw <= self.max_side && dh <= self.max_side && padded_row(dw) as u64 * dh as u64 <= self.max_buffer
+        let fits = |f: u32| match (width.checked_mul(f), height.checked_mul(f)) {
+            (Some(dw), Some(dh)) => dw <= self.max_side && dh <= self.max_side && padded_row(dw) as u64 * dh as u64 <= self.max_buffer,
+            _ => false,
         };
         let mut f = if fits(SUPERSAMPLE) { SUPERSAMPLE } else { 1 };
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
