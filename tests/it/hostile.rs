@@ -279,10 +279,15 @@ fn a_folder_that_cannot_be_written_is_the_environment() {
 /// Runs `args` with the address space limited to `mib` MiB and a wall-clock limit: a bounded run
 /// ends well inside both.
 fn bounded(dir: &Path, mib: u64, limit: Duration, args: &[&str]) -> Output {
+    bounded_with(dir, mib, limit, args, &[])
+}
+
+/// [`bounded`] with the variables `env` set.
+fn bounded_with(dir: &Path, mib: u64, limit: Duration, args: &[&str], env: &[(&str, &str)]) -> Output {
     let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
     let script = format!("ulimit -v {}; exec '{}' {}", mib * 1024, exe(), quoted.join(" "));
     let start = Instant::now();
-    let o = Command::new("sh").arg("-c").arg(script).current_dir(dir).env_remove("CI").output().unwrap();
+    let o = Command::new("sh").arg("-c").arg(script).current_dir(dir).env_remove("CI").envs(env.iter().copied()).output().unwrap();
     assert!(start.elapsed() < limit, "{args:?} took {:?}", start.elapsed());
     o
 }
@@ -544,13 +549,11 @@ fn can_render(o: &Output) -> bool {
     true
 }
 
-/// `wishbone render` in `dir` with `args`, its address space limited to `gib` GiB (`ulimit -v`): on
-/// lavapipe the render targets are host memory, so this is a device of that size.
-fn render_limited(dir: &Path, gib: u64, args: &str) -> Output {
-    let mut c = Command::new("sh");
-    c.arg("-c").arg(format!("ulimit -v {}; exec '{}' render {args}", gib << 20, exe())).current_dir(dir);
-    c.env_remove("CI").env("WGPU_BACKEND", "vulkan").env("WISHBONE_ADAPTER", "cpu");
-    c.output().unwrap()
+/// `wishbone render` in `dir` with `args` on the CPU adapter, its address space limited to 2 GiB
+/// ([`bounded`]): on lavapipe the render targets are host memory, so this is a device of that size.
+fn render_in_2_gib(dir: &Path, args: &[&str]) -> Output {
+    let args: Vec<&str> = ["render"].into_iter().chain(args.iter().copied()).collect();
+    bounded_with(dir, 2 << 10, Duration::from_secs(60), &args, &[("WGPU_BACKEND", "vulkan"), ("WISHBONE_ADAPTER", "cpu")])
 }
 
 /// A picture whose supersampled targets the device cannot hold is drawn at its own size, and one
@@ -562,14 +565,14 @@ fn render_limited(dir: &Path, gib: u64, args: &str) -> Output {
 fn a_picture_the_device_cannot_hold_is_drawn_smaller_or_exit_3_with_its_size() {
     let (t, _) = scratch();
     let dir = t.path();
-    let o = render_limited(dir, 2, "d.yaml --size 8192x8192 -o big.png");
+    let o = render_in_2_gib(dir, &["d.yaml", "--size", "8192x8192", "-o", "big.png"]);
     if !can_render(&o) {
         return;
     }
     assert_code(&o, 0, "an 8192 px picture in 2 GiB");
     let (w, h) = image::image_dimensions(dir.join("big.png")).unwrap();
     assert_eq!((w, h), (8192, 8192));
-    let o = render_limited(dir, 2, "d.yaml --size 16384x16384 -o huge.png");
+    let o = render_in_2_gib(dir, &["d.yaml", "--size", "16384x16384", "-o", "huge.png"]);
     assert_code(&o, 3, "a 16384 px picture in 2 GiB");
     assert!(stderr(&o).contains("16384×16384") && stderr(&o).contains("MiB of render targets"), "{}", stderr(&o));
     assert!(!stderr(&o).contains("panicked") && !dir.join("huge.png").exists());
