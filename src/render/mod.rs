@@ -85,8 +85,6 @@ pub struct Mesh<'s> {
 struct Target {
     picture: (u32, u32),
     factor: u32,
-    width: u32,
-    height: u32,
     color: wgpu::Texture,
     color_view: wgpu::TextureView,
     depth: wgpu::TextureView,
@@ -359,7 +357,7 @@ impl Renderer {
             usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        Target { picture, factor, width, height, color, color_view, depth, readback, padded_row }
+        Target { picture, factor, color, color_view, depth, readback, padded_row }
     }
 
     /// Draws `scene` through `camera` into a `width` × `height` image (opaque, white background),
@@ -428,6 +426,7 @@ impl Renderer {
         }
         let target = slot.as_ref().expect("a target was just made");
         let f = target.factor;
+        let (dw, dh) = (width * f, height * f);
         let frame_scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
 
         // Geometry: the grid; opaque parts; translucent parts sorted far to near.
@@ -530,13 +529,9 @@ impl Renderer {
             },
             wgpu::TexelCopyBufferInfo {
                 buffer: &target.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(target.padded_row),
-                    rows_per_image: Some(target.height),
-                },
+                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(target.padded_row), rows_per_image: Some(dh) },
             },
-            wgpu::Extent3d { width: target.width, height: target.height, depth_or_array_layers: 1 },
+            wgpu::Extent3d { width: dw, height: dh, depth_or_array_layers: 1 },
         );
         self.queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(frame_scope.pop()) {
