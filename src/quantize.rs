@@ -59,6 +59,10 @@ impl Moments {
         m
     }
 
+    fn plus(&self, o: &Moments) -> Moments {
+        Moments { n: self.n + o.n, s: [0, 1, 2].map(|k| self.s[k] + o.s[k]), q: [0, 1, 2].map(|k| self.q[k] + o.q[k]) }
+    }
+
     fn minus(&self, o: &Moments) -> Moments {
         Moments { n: self.n - o.n, s: [0, 1, 2].map(|k| self.s[k] - o.s[k]), q: [0, 1, 2].map(|k| self.q[k] - o.q[k]) }
     }
@@ -104,7 +108,7 @@ fn split(e: &mut [Entry], m: &Moments) -> (usize, Moments) {
         if b.n == 0 {
             continue;
         }
-        left = Moments { n: left.n + b.n, s: [0, 1, 2].map(|i| left.s[i] + b.s[i]), q: [0, 1, 2].map(|i| left.q[i] + b.q[i]) };
+        left = left.plus(b);
         let err = left.error() + m.minus(&left).error();
         if err < best.0 {
             best = (err, v, left);
