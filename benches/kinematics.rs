@@ -131,5 +131,40 @@ fn sweep(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, surface, sweep);
+/// One load case (SPEC §9, issue 23: ≤ 5 µs): the case's pose at its travel and rack, then the
+/// statics, each of the bundled FSAE corner's three cases in turn; and the statics alone at a
+/// pose already solved.
+fn loads(c: &mut Criterion) {
+    let (design, corner) = corner();
+    let mut g = c.benchmark_group("loads");
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("one case (pose + statics)", |b| {
+        let mut i = 0usize;
+        b.iter(|| {
+            i = (i + 1) % design.loads.len();
+            black_box(wishbone::kinematics::statics::solve(&design, &corner, black_box(&design.loads[i])).unwrap())
+        })
+    });
+    let case = &design.loads[1];
+    let pose = corner.pose_at_travel(case.travel, case.rack).unwrap();
+    g.bench_function("statics alone (a solved pose)", |b| {
+        b.iter(|| {
+            black_box(
+                wishbone::kinematics::statics::solve_at(
+                    &design,
+                    &corner,
+                    black_box(&pose),
+                    &case.name,
+                    case.force,
+                    case.moment_nm,
+                    case.travel,
+                )
+                .unwrap(),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, surface, sweep, loads);
 criterion_main!(benches);

@@ -26,6 +26,7 @@ targets:                              # optional; checked by `report` and `check
   camber_gain_deg_per_mm: [-0.04, -0.01]   # at design
   scrub_radius_mm: [0, 40]                 # at design
   toe_deg: { over: travel, range: [-0.1, 0.1] }   # every pose of the travel sweep
+  max_member_force_n: 6000                 # every leg, the tie rod, the rod and the damper, over every load case
 actuation:
   kind: rocker                       # rocker: a pushrod or pullrod drives a rocker (bell crank) that drives the damper
                                      # direct: the damper acts straight on the suspension
@@ -39,3 +40,7 @@ actuation:
   damper_length: [170, 240]          # optional: eye-to-eye limits, checked over the travel sweep
   sprung_mass_kg: 65                 # optional, with a spring rate: ride frequency
   tyre_rate_n_per_mm: 110            # optional: ride rate = wheel rate in series with the tyre
+loads:                               # SPEC §9: N on the wheel at the contact point, body axes; the cases of SPEC's worked example
+  bump:    { force: [0, 0, 3000] }                             # about 4.5 g on the 670 N static corner load
+  braking: { force: [-2000, 0, 2000], travel: -10 }            # braking at about 1.4 g
+  corner:  { force: [0, -2200, 2000], travel: 15, rack: 5 }    # the outer wheel of a right-hand turn

@@ -28,6 +28,7 @@ targets:
   kpi_deg: [5, 15]
   toe_deg: { over: travel, range: [-0.5, 0.5] }
   motion_ratio: { over: travel, range: [0.7, 0.85] }
+  max_pickup_force_n: 18000                # the body's mounts, over every load case
 actuation:                           # a direct-acting coil-over from the lower arm to the body's strut tower
   kind: direct
   driven_by: lower_arm
@@ -37,3 +38,7 @@ actuation:                           # a direct-acting coil-over from the lower 
   damper_length: [300, 480]
   sprung_mass_kg: 400
   tyre_rate_n_per_mm: 250
+loads:                               # SPEC §9: N on the wheel at the contact point, body axes (a 1500 kg car, 4000 N static front corner)
+  bump:      { force: [0, 0, 12000] }                          # a 3 g pothole
+  braking:   { force: [-6500, 0, 6500], travel: 15 }           # 1 g stop, the front diving
+  cornering: { force: [0, -6000, 7000], travel: 20 }           # the outer wheel of a right-hand turn at 1 g

@@ -4,8 +4,9 @@
 
 use crate::columns;
 use crate::design::Design;
-use crate::format::{display, span};
+use crate::format::{display, fixed, span};
 use crate::kinematics::{Corner, PoseError};
+use crate::math::Real;
 use crate::report::junit;
 use crate::sweep::{evaluate_targets, TargetResult};
 use std::fmt::Write as _;
@@ -78,7 +79,57 @@ pub fn check(design: &Design, corner: &Corner) -> Result<Check, PoseError> {
             }
         }
     }
+    if !design.loads.is_empty() {
+        write_loads(&mut out, design, corner)?;
+    }
     Ok(Check { text: out, results, junit })
+}
+
+/// The load cases (SPEC §9) in brief: each member's force, the spring, the rack, and the largest
+/// member and chassis-point forces; `wishbone loads` gives every row.
+fn write_loads(out: &mut String, design: &Design, corner: &Corner) -> Result<(), PoseError> {
+    use crate::kinematics::statics::{self, ItemKind, StaticsError};
+    let n = |v: Real| fixed(v, "N");
+    let _ = writeln!(out, "\nLoads (N; members and legs tension +, spring compression +; every row: wishbone loads)");
+    for case in &design.loads {
+        let l = match statics::solve(design, corner, case) {
+            Ok(l) => l,
+            Err(StaticsError::Pose(e)) => return Err(e),
+            Err(e) => {
+                let _ = writeln!(out, "  {}: {e}", case.name);
+                continue;
+            }
+        };
+        let f = case.force;
+        let _ = writeln!(
+            out,
+            "  {} at travel {} mm, rack {} mm: force [{}, {}, {}] N",
+            case.name,
+            display(case.travel),
+            display(case.rack),
+            display(f.x),
+            display(f.y),
+            display(f.z)
+        );
+        let scalars: Vec<String> = l
+            .items
+            .iter()
+            .filter(|i| matches!(i.kind, ItemKind::Member | ItemKind::Spring | ItemKind::Rack))
+            .filter_map(|i| Some(format!("{} {}", i.name, n(i.axial?))))
+            .collect();
+        let _ = writeln!(out, "    {}", scalars.join(", "));
+        let member = l.members().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+        let pickup = l
+            .items
+            .iter()
+            .filter(|i| i.kind == ItemKind::Chassis)
+            .filter_map(|i| Some((i.name, i.force?.norm())))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        if let (Some((m, mf)), Some((p, pf))) = (member, pickup) {
+            let _ = writeln!(out, "    largest member force: {m} {}; largest chassis-point force: {p} {}", n(mf), n(pf));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -119,6 +119,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone animate designs/fsae-front.yaml --motion bump -o bump.png\n  wishbone animate designs/fsae-front.yaml --motion steer --view top \\\n      --frames 32 --size 640x480 -o steer.png\n  wishbone animate designs/fsae-front.yaml --motion roll -o roll.png\nThe design pose is drawn translucent under the moving one; each frame's caption gives its travel, rack or roll angle. One loop takes 2.4 s. Without a graphics adapter this exits 3."
     )]
     Animate(AnimateArgs),
+    /// The force in every link and at every chassis point for the design's load cases (SPEC §9), one row per (case, item).
+    #[command(
+        after_help = "Examples:\n  wishbone loads designs/fsae-front.yaml\n  wishbone loads designs/road-front.yaml --case bump,braking --format json\n  wishbone loads designs/fsae-front.yaml --format parquet -o loads.parquet\nColumns: case, item, x_mm, y_mm, z_mm, axial_n, force_x_n, force_y_n, force_z_n, shear_n.\nChassis points (upper_front … damper_chassis): the force the suspension puts on the chassis; joints (upper_ball, lower_ball, tie_rod_outer, rod_outer or damper_outer): the force on the knuckle or arm; members (tie_rod, rod, damper): axial_n, tension positive; spring: axial_n, compression positive; rack: the force along +y that holds it still. At the arm pivots axial_n is along the leg to the ball joint (tension positive) and shear_n the rest. N, mm, body axes; each case at its own pose."
+    )]
+    Loads(LoadsArgs),
     /// Which hardpoint to move (SPEC §7): d quantity / d coordinate for every coordinate of every point of the file.
     #[command(
         after_help = "Examples:\n  wishbone sensitivity designs/fsae-front.yaml\n  wishbone sensitivity designs/fsae-rear.yaml --format json -o sens.json\nColumns: point, axis, quantity, unit, per_mm (quantity units per mm of the coordinate; empty where the move breaks the linkage).\nMethod: Richardson-extrapolated central differences of re-solved designs (steps 1, 0.5, 0.25 mm)."
@@ -172,6 +177,17 @@ pub struct ExportArgs {
     /// The .glb to write (atomically).
     #[arg(short, long, value_name = "FILE.glb")]
     pub output: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct LoadsArgs {
+    /// The design file (YAML, SPEC §2) with a `loads` section (SPEC §9).
+    pub design: PathBuf,
+    /// Only these cases (by name, repeated or comma-separated), in the file's order. Default: every case.
+    #[arg(long, value_name = "NAME", value_delimiter = ',')]
+    pub case: Vec<String>,
+    #[command(flatten)]
+    pub out: DataOut,
 }
 
 #[derive(Debug, Args)]
@@ -558,9 +574,33 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Report(a) => report(&a),
         Command::Export(a) => export(&a),
         Command::Animate(a) => animate(&a),
+        Command::Loads(a) => loads(&a),
         Command::Sensitivity(a) => crate::tune_cli::sensitivity(&a),
         Command::Tune(a) => crate::tune_cli::tune(&a),
     }
+}
+
+fn loads(a: &LoadsArgs) -> Result<Outcome, Failure> {
+    use wishbone::kinematics::statics;
+    a.out.check()?;
+    let (mut design, corner) = load(&a.design)?;
+    if design.loads.is_empty() {
+        return Err(bad_input(anyhow::anyhow!(
+            "{}: the design has no `loads` section (SPEC §9: named cases, e.g. `bump: {{ force: [0, 0, 3000] }}`)",
+            design.file
+        )));
+    }
+    if !a.case.is_empty() {
+        let names = || design.loads.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ");
+        if let Some(unknown) = a.case.iter().find(|n| !design.loads.iter().any(|c| &c.name == *n)) {
+            return Err(bad_input(anyhow::anyhow!("--case: `{unknown}` is not a case of {}; its cases are: {}", design.file, names())));
+        }
+        design.loads.retain(|c| a.case.contains(&c.name));
+    }
+    let cases = statics::solve_all(&design, &corner)
+        .map_err(|(i, e)| bad_input(design.error_at(&format!("loads.{}", design.loads[i].name), e.to_string())))?;
+    emit(&sweep::LoadsTable::new(&cases), &a.out, &design, &Inputs::new([&a.design]))?;
+    Ok(Outcome::Ok)
 }
 
 fn plot(a: &PlotArgs) -> Result<Outcome, Failure> {

@@ -35,6 +35,7 @@ pub fn fixed(v: Real, unit: &str) -> String {
         "deg" => 3,
         "deg/mm" => 4,
         "%" => 1,
+        "N" => 1,
         _ => 4,
     };
     decimals(v, d)

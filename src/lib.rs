@@ -47,7 +47,16 @@ pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
     let design = Design::load(path)?;
     let corner = Corner::new(&design)?;
     sweep::check_design_ranges(&design, &corner)?;
+    check_load_cases(&design, &corner)?;
     Ok((design, corner))
+}
+
+/// Every load case (SPEC §9) must have an answer: its pose reachable and not a dead centre. The
+/// error names the case's key.
+pub fn check_load_cases(design: &Design, corner: &Corner) -> Result<(), DesignError> {
+    kinematics::statics::solve_all(design, corner)
+        .map(|_| ())
+        .map_err(|(i, e)| design.error_at(&format!("loads.{}", design.loads[i].name), e.to_string()))
 }
 
 /// A bundled design (`designs/NAME`), loaded: the unit tests' sample designs.

@@ -20,7 +20,7 @@
 
 use crate::columns::{self, Column};
 use crate::design::edit::{self, Edit};
-use crate::design::{Design, DesignError, TargetScope};
+use crate::design::{Design, DesignError, Measure, TargetScope};
 use crate::kinematics::sensitivity::{self, Coordinate};
 use crate::kinematics::Corner;
 use crate::math::Real;
@@ -151,7 +151,8 @@ pub fn evaluate(design: &Design, minimize: Option<&Column>) -> Option<Evaluation
         Vec::new()
     };
     let rack = if needs(TargetScope::Rack) { Sweep::run(&corner, &[0.0], &default_rack(design)).ok()?.rows } else { Vec::new() };
-    let targets = targets_over(design, &at_design, &travel, &rack);
+    let loads = sweep::loads_for_targets(design, &corner);
+    let targets = targets_over(design, &at_design, &travel, &rack, &loads);
     let column = match minimize {
         Some(c) => travel.iter().map(|m| c.value(m)).collect::<Option<Vec<Real>>>()?,
         None => Vec::new(),
@@ -168,17 +169,21 @@ fn residuals(design: &Design, job: &TuneJob, flat_scale: Real) -> Option<Vec<Rea
     let travel = if needs_travel { Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows } else { Vec::new() };
     let needs_rack = design.targets.iter().any(|t| t.scope == TargetScope::Rack);
     let rack = if needs_rack { Sweep::run(&corner, &[0.0], &default_rack(design)).ok()?.rows } else { Vec::new() };
+    let loads = sweep::loads_for_targets(design, &corner);
     let mut r = Vec::new();
     for t in &design.targets {
         let rows = match t.scope {
             TargetScope::Design => std::slice::from_ref(&at_design),
             TargetScope::Travel => &travel[..],
             TargetScope::Rack => &rack[..],
+            TargetScope::Loads => &[],
         };
-        let column = t.col;
         let width = if t.max > t.min { t.max - t.min } else { 1.0 };
-        for m in rows {
-            let v = column.value(m)?;
+        let values: Vec<Real> = match t.measure {
+            Measure::Column(column) => rows.iter().map(|m| column.value(m)).collect::<Option<_>>()?,
+            Measure::Load(m) => vec![sweep::load_value(m, &loads)?],
+        };
+        for v in values {
             let outside = (v - t.max).max(0.0) + (t.min - v).max(0.0);
             r.push(TARGET_WEIGHT * outside / width);
         }

@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="wishbone targets" tests="4" failures="0" errors="0" skipped="0">
-  <testsuite name="Sample FSAE front left targets" tests="4" failures="0" errors="0" skipped="0">
+<testsuites name="wishbone targets" tests="5" failures="0" errors="0" skipped="0">
+  <testsuite name="Sample FSAE front left targets" tests="5" failures="0" errors="0" skipped="0">
     <properties>
       <property name="design" value="Sample FSAE front left"/>
       <property name="file" value="designs/fsae-front.yaml"/>
-      <property name="sha256" value="bf2e770d32680046473a9620d0722d1de8fd4fb5359a34081f2ff7d992826c29"/>
+      <property name="sha256" value="150712f9b8038ef7561051483acbd77e6c63e9c53ba0e520a2693976c8c80d5a"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.fsae-front.design">
@@ -15,6 +15,9 @@
     </testcase>
     <testcase name="toe_deg over travel" classname="wishbone.fsae-front.travel">
       <system-out>PASS: found -0.0240769 … 0.000246031 deg; required [-0.1, 0.1] deg</system-out>
+    </testcase>
+    <testcase name="max_member_force_n over loads" classname="wishbone.fsae-front.loads">
+      <system-out>PASS: found 5314.43 N; required [0, 6000] N</system-out>
     </testcase>
     <testcase name="damper_length_mm over travel" classname="wishbone.fsae-front.travel">
       <system-out>PASS: found 178.513 … 231.335 mm; required [170, 240] mm</system-out>

@@ -4,10 +4,12 @@
 
 mod actuation;
 pub mod edit;
+mod loads;
 mod locate;
 mod raw;
 
 pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
+pub use loads::{LoadCase, MAX_CASES};
 pub use locate::locate;
 
 pub use crate::columns::Axle;
@@ -102,6 +104,8 @@ pub enum TargetScope {
     Travel,
     /// Every pose of the default rack sweep (travel 0), front only.
     Rack,
+    /// Every load case of the `loads` section (SPEC §9).
+    Loads,
 }
 
 impl TargetScope {
@@ -111,6 +115,7 @@ impl TargetScope {
             TargetScope::Design => "at design",
             TargetScope::Travel => "over travel",
             TargetScope::Rack => "over rack",
+            TargetScope::Loads => "over every load case",
         }
     }
 
@@ -120,16 +125,87 @@ impl TargetScope {
             TargetScope::Design => "design",
             TargetScope::Travel => "travel",
             TargetScope::Rack => "rack",
+            TargetScope::Loads => "loads",
         }
     }
 }
 
-/// A design target: `quantity` (a SPEC §3 column) must lie in `[min, max]` over `scope`.
+/// A quantity over every load case (SPEC §9) that a target can bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LoadMeasure {
+    /// `max_member_force_n`: the largest axial force, tension or compression, in any member (the
+    /// tie rod, the rod, the damper and the four arm legs) over every case.
+    MaxMemberForce,
+    /// `max_pickup_force_n`: the largest force at any chassis point over every case.
+    MaxPickupForce,
+}
+
+impl LoadMeasure {
+    /// Both, in the order the docs list them.
+    pub const ALL: [LoadMeasure; 2] = [LoadMeasure::MaxMemberForce, LoadMeasure::MaxPickupForce];
+
+    /// The target's name in the design file.
+    pub const fn name(self) -> &'static str {
+        match self {
+            LoadMeasure::MaxMemberForce => "max_member_force_n",
+            LoadMeasure::MaxPickupForce => "max_pickup_force_n",
+        }
+    }
+
+    /// A short human label.
+    pub const fn label(self) -> &'static str {
+        match self {
+            LoadMeasure::MaxMemberForce => "Largest member force (any case)",
+            LoadMeasure::MaxPickupForce => "Largest chassis-point force (any case)",
+        }
+    }
+
+    /// The one of `name`, if any.
+    pub fn by_name(name: &str) -> Option<LoadMeasure> {
+        LoadMeasure::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
+/// What a target bounds: a sweep column at its poses, or a load quantity over the load cases.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    Column(Col),
+    Load(LoadMeasure),
+}
+
+impl Measure {
+    /// The unit, for tables.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Measure::Column(c) => c.unit(),
+            Measure::Load(_) => "N",
+        }
+    }
+
+    /// A short human label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Measure::Column(c) => c.label(),
+            Measure::Load(l) => l.label(),
+        }
+    }
+
+    /// The column, for a column target.
+    pub fn col(self) -> Option<Col> {
+        match self {
+            Measure::Column(c) => Some(c),
+            Measure::Load(_) => None,
+        }
+    }
+}
+
+/// A design target: `quantity` (a SPEC §3 column, or a SPEC §9 load quantity) must lie in
+/// `[min, max]` over `scope`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Target {
-    /// The column's name (`col.name()`), for messages.
+    /// The quantity's name, for messages.
     pub quantity: &'static str,
-    pub col: Col,
+    pub measure: Measure,
     pub scope: TargetScope,
     pub min: Real,
     pub max: Real,
@@ -152,6 +228,8 @@ pub struct Design {
     pub targets: Vec<Target>,
     /// The spring and damper (SPEC §5), when the file has an `actuation` section.
     pub actuation: Option<Actuation>,
+    /// The load cases (SPEC §9), in file order; empty without a `loads` section.
+    pub loads: Vec<LoadCase>,
     source: String,
 }
 
@@ -492,12 +570,21 @@ impl Validator<'_> {
         let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
         let features = Features::new(vehicle.is_some(), actuation.as_ref());
 
+        let loads = raw.loads.as_ref().map(|l| self.loads(l, axle, actuation.is_some())).transpose()?.unwrap_or_default();
+
         let mut targets = Vec::new();
         for (name, t) in raw.targets.map(|t| t.0).unwrap_or_default() {
             let key = format!("targets.{name}");
+            if let Some(m) = LoadMeasure::by_name(&name) {
+                targets.push(self.load_target(&key, m, &t, !loads.is_empty())?);
+                continue;
+            }
             let Some(column) = columns::by_name(&name) else {
-                return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see SPEC §3), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg")));
+                return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see SPEC §3), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg, or a load quantity (max_member_force_n, max_pickup_force_n)")));
             };
+            if t.single {
+                return Err(self.error(&key, format!("`{name}` needs a range [min, max] (one number bounds only the load targets)")));
+            }
             if !column.applies_to(axle, features) {
                 return Err(self.error(
                     &key,
@@ -523,11 +610,17 @@ impl Validator<'_> {
             if min > max {
                 return Err(self.error(&key, format!("range [{min}, {max}] is empty: min must not exceed max")));
             }
-            targets.push(Target { quantity: column.name, col: column.id, scope, min, max });
+            targets.push(Target { quantity: column.name, measure: Measure::Column(column.id), scope, min, max });
         }
         // The damper's stroke limits are a target over the travel sweep (SPEC §5).
         if let Some((min, max)) = actuation.and_then(|a| a.damper_length) {
-            targets.push(Target { quantity: Col::DamperLength.name(), col: Col::DamperLength, scope: TargetScope::Travel, min, max });
+            targets.push(Target {
+                quantity: Col::DamperLength.name(),
+                measure: Measure::Column(Col::DamperLength),
+                scope: TargetScope::Travel,
+                min,
+                max,
+            });
         }
 
         Ok(Design {
@@ -541,8 +634,29 @@ impl Validator<'_> {
             vehicle,
             targets,
             actuation,
+            loads,
             source: self.source.to_string(),
         })
+    }
+
+    /// A load target (SPEC §9): one number (the largest allowed) or a range, over every case.
+    fn load_target(&self, key: &str, m: LoadMeasure, t: &raw::RawTarget, has_loads: bool) -> Result<Target, DesignError> {
+        if !has_loads {
+            return Err(self.error(key, format!("`{}` bounds the load cases, and the design has no `loads` section", m.name())));
+        }
+        if let Some(over) = &t.over {
+            if over != "loads" {
+                return Err(
+                    self.error(&format!("{key}.over"), format!("a load target is over every load case (`over: loads`), not `{over}`"))
+                );
+            }
+        }
+        let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
+        let max = self.finite(&format!("{key}.range[1]"), t.range[1])?;
+        if max <= 0.0 || min > max {
+            return Err(self.error(key, format!("must be a largest force > 0 N, or a range [min, max] (got [{min}, {max}])")));
+        }
+        Ok(Target { quantity: m.name(), measure: Measure::Load(m), scope: TargetScope::Loads, min, max })
     }
 
     /// Degenerate geometry: zero-length arms, pivot axes, kingpin or tie rod.

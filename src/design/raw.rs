@@ -16,6 +16,7 @@ pub struct RawDesign {
     pub vehicle: Option<RawVehicle>,
     pub targets: Option<RawTargets>,
     pub actuation: Option<RawActuation>,
+    pub loads: Option<RawLoads>,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -103,39 +104,68 @@ pub enum RawDrivenBy {
     Knuckle,
 }
 
-/// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).
-#[derive(Debug, Default)]
-pub struct RawTargets(pub Vec<(String, RawTarget)>);
+/// A mapping read in file order, each key once (targets, load cases).
+#[derive(Debug)]
+pub struct Ordered<T>(pub Vec<(String, T)>);
 
-/// One target: `[min, max]` at design, or `{ over: travel|rack|design, range: [min, max] }`.
+impl<T> Default for Ordered<T> {
+    fn default() -> Self {
+        Ordered(Vec::new())
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Deserialize<'de> for Ordered<T> {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V<T>(std::marker::PhantomData<T>);
+        impl<'de, T: Deserialize<'de>> Visitor<'de> for V<T> {
+            type Value = Ordered<T>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a mapping from names to values")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Ordered<T>, A::Error> {
+                let mut out: Vec<(String, T)> = Vec::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    if out.iter().any(|(k, _)| *k == key) {
+                        return Err(de::Error::custom(format_args!("`{key}` is given twice")));
+                    }
+                    let value = map.next_value::<T>()?;
+                    out.push((key, value));
+                }
+                Ok(Ordered(out))
+            }
+        }
+        d.deserialize_map(V(std::marker::PhantomData))
+    }
+}
+
+/// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).
+pub type RawTargets = Ordered<RawTarget>;
+
+/// `loads:` in file order (SPEC §9): a mapping from a case's name to the case.
+pub type RawLoads = Ordered<RawLoadCase>;
+
+/// One load case: a force at the contact point, optionally a moment and a pose.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLoadCase {
+    /// N, body axes.
+    pub force: [f64; 3],
+    /// N·m about the contact point.
+    pub moment: Option<[f64; 3]>,
+    /// mm.
+    pub travel: Option<f64>,
+    /// mm (front only).
+    pub rack: Option<f64>,
+}
+
+/// One target: `[min, max]` at design, `{ over: travel|rack|design, range: [min, max] }`, or (a
+/// load target, SPEC §9) a single number: the largest value allowed.
 #[derive(Debug, Clone)]
 pub struct RawTarget {
     pub over: Option<String>,
     pub range: [f64; 2],
-}
-
-impl<'de> Deserialize<'de> for RawTargets {
-    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> Visitor<'de> for V {
-            type Value = RawTargets;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a mapping from quantity names to ranges")
-            }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawTargets, A::Error> {
-                let mut out: Vec<(String, RawTarget)> = Vec::new();
-                while let Some(key) = map.next_key::<String>()? {
-                    if out.iter().any(|(k, _)| *k == key) {
-                        return Err(de::Error::custom(format_args!("duplicate target `{key}`")));
-                    }
-                    let value = map.next_value::<RawTarget>()?;
-                    out.push((key, value));
-                }
-                Ok(RawTargets(out))
-            }
-        }
-        d.deserialize_map(V)
-    }
+    /// Given as one number (`max_member_force_n: 6000`): `range` is then `[0, that number]`.
+    pub single: bool,
 }
 
 impl<'de> Deserialize<'de> for RawTarget {
@@ -144,11 +174,20 @@ impl<'de> Deserialize<'de> for RawTarget {
         impl<'de> Visitor<'de> for V {
             type Value = RawTarget;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a range [min, max] or a mapping { over: travel|rack|design, range: [min, max] }")
+                f.write_str("a range [min, max], a mapping { over: travel|rack|design, range: [min, max] }, or (a load target) one number")
             }
             fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<RawTarget, A::Error> {
                 let range = <[f64; 2]>::deserialize(de::value::SeqAccessDeserializer::new(seq))?;
-                Ok(RawTarget { over: None, range })
+                Ok(RawTarget { over: None, range, single: false })
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<RawTarget, E> {
+                Ok(RawTarget { over: None, range: [0.0, v], single: true })
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<RawTarget, E> {
+                self.visit_f64(v as f64)
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<RawTarget, E> {
+                self.visit_f64(v as f64)
             }
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<RawTarget, A::Error> {
                 let mut over = None;
@@ -163,7 +202,7 @@ impl<'de> Deserialize<'de> for RawTarget {
                     }
                 }
                 let range = range.ok_or_else(|| de::Error::missing_field("range"))?;
-                Ok(RawTarget { over, range })
+                Ok(RawTarget { over, range, single: false })
             }
         }
         d.deserialize_any(V)

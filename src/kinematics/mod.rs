@@ -8,6 +8,7 @@ mod metrics;
 pub mod roll;
 mod roots;
 pub mod sensitivity;
+pub mod statics;
 pub mod velocity;
 
 pub(crate) use corner::SteeringConstants;

@@ -295,7 +295,7 @@ impl Subject {
         self.design
             .targets
             .iter()
-            .filter(|t| t.col == quantity && (t.scope == scope || t.scope == TargetScope::Design))
+            .filter(|t| t.measure.col() == Some(quantity) && (t.scope == scope || t.scope == TargetScope::Design))
             .map(|t| {
                 let label = format!("target {}: {} … {} {unit}", t.scope.text(), shortest(t.min), shortest(t.max));
                 (t.scope, t.min, t.max, label)

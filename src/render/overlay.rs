@@ -4,7 +4,7 @@
 
 use crate::format::shortest as fmt_mm;
 use crate::math::Point3;
-use crate::scene::{colormap, palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
+use crate::scene::{palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
 use ab_glyph::PxScale;
 use image::{Rgba as Px, RgbaImage};
 
@@ -126,7 +126,7 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
         text(img, x, y - 18 * scale, &legend.title, scale, INK);
         for r in 0..bar_h {
             let t = 1.0 - r as f32 / (bar_h - 1).max(1) as f32;
-            fill(img, x, y + r, bar_w, 1, px(colormap(t)));
+            fill(img, x, y + r, bar_w, 1, px(legend.scale.color(t)));
         }
         let span = (legend.max - legend.min).max(1e-12);
         for (v, l) in ticks.iter().zip(&labels) {

@@ -34,6 +34,8 @@ pub struct PageInput<'a> {
     pub animations: &'a [super::Animation],
     /// What moves what (SPEC §7): each quantity's strongest levers and the heat map's PNG.
     pub levers: (&'a [super::sensitivity::Levers], &'a [u8]),
+    /// Each load case's coloured view (PNG), in case order; empty without views.
+    pub load_views: &'a [Vec<u8>],
 }
 
 #[derive(Serialize)]
@@ -58,6 +60,23 @@ struct Page {
     has_rack: bool,
     levers: Vec<super::sensitivity::Levers>,
     levers_chart: Img,
+    /// The Loads section (SPEC §9); `None` without load cases.
+    loads: Option<LoadsSection>,
+}
+
+#[derive(Serialize)]
+struct LoadsSection {
+    file: String,
+    worst: Vec<super::loads::WorstRow>,
+    cases: Vec<LoadCaseBlock>,
+    views_skipped: bool,
+}
+
+#[derive(Serialize)]
+struct LoadCaseBlock {
+    #[serde(flatten)]
+    case: super::loads::CaseSection,
+    view: Option<Img>,
 }
 
 #[derive(Serialize)]
@@ -270,17 +289,19 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
     main.targets_failures_first()
         .into_iter()
         .map(|t| {
-            let (label, unit) = (t.target.col.label(), t.target.col.unit());
+            let (label, unit) = (t.target.measure.label(), t.target.measure.unit());
             let any = t.min.is_finite();
             let value = if any { format!("{} {unit}", span(t.min, t.max, |v| fixed(v, unit))) } else { "no value".to_string() };
             // The baseline's values over the same scope, for comparison, and whether they meet the
             // same target (a comparison shows which design fails what).
-            let base_extremes = base.map(|b| {
-                b.quantity(t.target.col).and_then(|q| match t.target.scope {
+            let base_extremes = base.map(|b| match t.target.measure {
+                crate::design::Measure::Column(col) => b.quantity(col).and_then(|q| match t.target.scope {
                     crate::design::TargetScope::Design => q.design.map(|v| (v, v)),
                     crate::design::TargetScope::Travel => q.travel,
                     crate::design::TargetScope::Rack => q.rack,
-                })
+                    crate::design::TargetScope::Loads => None,
+                }),
+                crate::design::Measure::Load(m) => crate::sweep::load_value(m, &b.loads).map(|v| (v, v)),
             });
             let baseline = base_extremes.map(|e| match e {
                 Some((lo, hi)) => format!("{} {unit}", span(lo, hi, |v| fixed(v, unit))).trim_end().to_string(),
@@ -414,6 +435,29 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),
         sweep_note,
         has_rack: main.rack_span.is_some(),
+        loads: (!main.loads.is_empty()).then(|| LoadsSection {
+            file: main.identity.file.clone(),
+            worst: super::loads::worst_rows(&main.loads),
+            cases: super::loads::case_sections(&main.loads)
+                .into_iter()
+                .enumerate()
+                .map(|(i, case)| {
+                    let view = input.load_views.get(i).map(|png| {
+                        let (width, height) = png_size(png);
+                        Img {
+                            title: format!("Loads: {}", case.name),
+                            caption: "every member coloured by its axial force, blue compression, red tension, one scale for every case; the arrow is the case's force at the contact point".into(),
+                            file: format!("views/{}", super::loads::view_file(&case.name)),
+                            src: data_uri(png),
+                            width,
+                            height,
+                        }
+                    });
+                    LoadCaseBlock { case, view }
+                })
+                .collect(),
+            views_skipped: input.load_views.is_empty(),
+        }),
         levers: input.levers.0.to_vec(),
         levers_chart: {
             let (w, h) = png_size(input.levers.1);

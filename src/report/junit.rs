@@ -12,7 +12,7 @@
 
 use super::{display, VERSION};
 use crate::columns::Col;
-use crate::design::Target;
+use crate::design::{Measure, Target};
 use crate::format::span;
 use crate::sweep::TargetResult;
 use std::fmt::Write as _;
@@ -52,20 +52,20 @@ pub fn case_name(r: &TargetResult) -> String {
 /// What was found over the target's scope: the design value, or `min … max` over a sweep; `undefined`
 /// where the quantity has no value over the scope.
 pub fn found_text(r: &TargetResult) -> String {
-    let unit = r.target.col.unit();
+    let unit = r.target.measure.unit();
     let v = if !r.min.is_finite() || !r.max.is_finite() { "undefined".to_string() } else { span(r.min, r.max, display) };
     format!("{v} {unit}").trim_end().to_string()
 }
 
 /// The required range, `[min, max] unit`.
 pub fn required_text(r: &TargetResult) -> String {
-    let unit = r.target.col.unit();
+    let unit = r.target.measure.unit();
     format!("[{}, {}] {unit}", display(r.target.min), display(r.target.max)).trim_end().to_string()
 }
 
 /// What the travel nearest design at which a target is outside its range means, before the number.
 pub fn first_out_words(t: &Target) -> &'static str {
-    if t.col == Col::DamperLength {
+    if t.measure == Measure::Column(Col::DamperLength) {
         "the damper runs out of stroke at travel"
     } else {
         "first outside at travel"
@@ -75,7 +75,7 @@ pub fn first_out_words(t: &Target) -> &'static str {
 /// One line on a failing target: what is outside and by how much.
 pub fn failure_text(r: &TargetResult) -> String {
     let t = &r.target;
-    let unit = t.col.unit();
+    let unit = t.measure.unit();
     let mut s = format!("{}: found {}, required {}", case_name(r), found_text(r), required_text(r));
     if r.min.is_finite() && r.max.is_finite() {
         if r.min < t.min {

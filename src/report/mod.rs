@@ -24,6 +24,7 @@
 pub mod actuation;
 pub mod html;
 pub mod junit;
+pub mod loads;
 pub mod markdown;
 pub mod palette;
 pub mod progress;
@@ -145,6 +146,8 @@ pub struct Analysis {
     pub rack_span: Option<(Real, Real)>,
     /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
     pub spring: Option<actuation::SpringDamper>,
+    /// Every load case solved (SPEC §9), in file order; empty without a `loads` section.
+    pub loads: Vec<crate::kinematics::statics::CaseLoads>,
 }
 
 impl Analysis {
@@ -191,14 +194,18 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         .collect();
     let mut hardpoints: Vec<(&'static str, Point3)> = design.hardpoints.named().to_vec();
     hardpoints.push(("wheel_center", design.wheel.center));
+    // `load` checked that every case solves; one that does not is the design's fault all the same.
+    let loads = crate::kinematics::statics::solve_all(design, corner)
+        .map_err(|(i, e)| ReportError::Design(design.error_at(&format!("loads.{}", design.loads[i].name), e.to_string())))?;
     Ok(Analysis {
         identity: Identity { name: design.name.clone(), file: design.file.clone(), sha256: design.content_hash(), axle: design.axle },
         hardpoints,
         quantities,
-        targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..])),
+        targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..]), &loads),
         travel_span: (-design.travel.droop, design.travel.bump),
         rack_span: design.rack.map(|r| (r.min, r.max)),
         spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),
+        loads,
     })
 }
 
@@ -464,7 +471,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
             .collect::<Vec<_>>()
     };
     let charts_wanted = applicable(&main_design);
-    let view_count = if opening.is_some() { views::count(&main_design) + 1 } else { 0 };
+    let view_count = if opening.is_some() { views::count(&main_design) + 1 + usize::from(!main_design.loads.is_empty()) } else { 0 };
     progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
@@ -496,7 +503,8 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
 
     let main_subject = Arc::new(Subject::new(main_design.clone(), main_corner.clone()).with_travel_sweep(main_travel));
     let input = PlotInput { main: main_subject, baseline: base_subject };
-    let sheet_charts: Vec<Chart> = SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(6).collect();
+    let sheet_charts: Vec<Chart> =
+        SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(sheet::chart_slots(&main)).collect();
 
     // The handout sheet (report.png): its charts, the iso view (if drawn) and the tables.
     let make_sheet = |iso: Option<&image::RgbImage>| -> Result<Vec<u8>, ReportError> {
@@ -516,9 +524,9 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let ((views, charts), beside) = rayon::join(
         || {
             rayon::join(
-                || -> Result<(Views, Vec<u8>, Vec<Animation>), ReportError> {
+                || -> Result<Drawn3d, ReportError> {
                     let Some(opening) = opening else {
-                        return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new()));
+                        return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new(), Vec::new()));
                     };
                     let r = &opening
                         .join()
@@ -529,6 +537,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                         r.render_all(&main_design, &main_corner, sheet::ISO_SIZE, |_| progress.advance()).map_err(view_error)?;
                     let sheet_iso = to_rgb(&sheet_iso);
                     progress.advance();
+                    let load_views = r.render_loads(&main_design, &main_corner, &main.loads).map_err(view_error)?;
+                    if !load_views.is_empty() {
+                        progress.advance();
+                    }
                     // This thread draws the animations while the others encode the views and
                     // make the sheet.
                     let (anims, rest) = rayon::join(
@@ -541,11 +553,12 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                                     Ok((v, png))
                                 })
                                 .collect::<Result<Vec<_>, ReportError>>()?;
-                            Ok((encoded, make_sheet(Some(&sheet_iso))?))
+                            let loads = load_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
+                            Ok((encoded, make_sheet(Some(&sheet_iso))?, loads))
                         },
                     );
-                    let ((encoded, sheet_png), anims) = (rest?, anims?);
-                    Ok((Views::Rendered(encoded), sheet_png, anims))
+                    let ((encoded, sheet_png, loads), anims) = (rest?, anims?);
+                    Ok((Views::Rendered(encoded), sheet_png, anims, loads))
                 },
                 || -> Result<Vec<ChartImage>, ReportError> {
                     progress.step("charts");
@@ -586,7 +599,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
             Ok((levers, sens_png, roll_main, roll_base, glb))
         },
     );
-    let (views, sheet_png, anims) = views?;
+    let (views, sheet_png, anims, load_pngs) = views?;
     let charts = charts?;
     let (levers, sens_png, roll_main, roll_base, glb) = beside?;
 
@@ -602,6 +615,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         roll: (&roll_main, roll_base.as_ref()),
         animations: &anims,
         levers: (&levers, &sens_png),
+        load_views: &load_pngs,
     })?;
     let summary = summary::to_json(&main, base_analysis.as_ref());
     let id = &main.identity;
@@ -622,10 +636,20 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));
     }
     files.extend(anims.iter().map(|a| OutFile { path: format!("animations/{}.png", a.name), bytes: a.apng.clone() }));
+    files.extend(
+        main.loads
+            .iter()
+            .zip(&load_pngs)
+            .map(|(c, png)| OutFile { path: format!("views/{}", loads::view_file(&c.case)), bytes: png.clone() }),
+    );
     files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
     files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: sens_png });
     Ok(Report { main, baseline: base_analysis, files })
 }
+
+/// What the renderer's thread makes: the views, the sheet's PNG, the animations and each load
+/// case's coloured view (PNG).
+type Drawn3d = (Views, Vec<u8>, Vec<Animation>, Vec<Vec<u8>>);
 
 fn view_error(e: views::ViewError) -> ReportError {
     match e {

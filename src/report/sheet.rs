@@ -80,6 +80,9 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
         let x = MARGIN + ISO_SIZE.0 as i32 + 24;
         let y = targets_table(&root, main, x, row2, right)?;
         metrics_table(&root, main, baseline, x, y + 10, right)?;
+        if !main.loads.is_empty() {
+            loads_table(&root, main, MARGIN, charts_top + 2 * (CHART_SIZE.1 as i32 + 8), right)?;
+        }
         root.present().map_err(|e| e.to_string())
     })();
     drawn.map_err(|message| ReportError::Encode { what: "report.png".into(), message: format!("drawing the sheet: {message}") })?;
@@ -87,7 +90,7 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
     if let Some(iso) = iso {
         image::imageops::replace(&mut img, iso, MARGIN as i64, row2 as i64);
     }
-    for (i, c) in charts.iter().take(6).enumerate() {
+    for (i, c) in charts.iter().take(chart_slots(main)).enumerate() {
         let col = (i % 2) as i64;
         let row = (i / 2) as i64;
         let x = MARGIN as i64 + col * (CHART_SIZE.0 as i64 + GAP as i64);
@@ -95,6 +98,53 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
         image::imageops::replace(&mut img, c, x, y);
     }
     Ok(img)
+}
+
+/// How many charts the sheet has room for: six, or four when the loads' worst-case table takes
+/// the third row.
+pub fn chart_slots(main: &Analysis) -> usize {
+    if main.loads.is_empty() {
+        6
+    } else {
+        4
+    }
+}
+
+/// The loads' worst case over every case (SPEC §9), in the third row: each member's largest
+/// tension and compression on the left, each chassis point's largest force on the right.
+fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Drawn {
+    use super::loads::{member_label, newtons, worst_members, worst_pickups};
+    let mid = x + (right - x) / 2;
+    text(root, "Loads: worst over every case (N; tension +, compression −)", x, y, 17.0, style::TEXT, HPos::Left)?;
+    let cases: Vec<&str> = main.loads.iter().map(|c| c.case.as_str()).collect();
+    text(root, &clip(&format!("cases: {}", cases.join(", ")), 60), right, y + 3, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
+    let y = y + 28;
+    let cell = |v: &Option<(f64, String)>| v.as_ref().map_or("—".to_string(), |(f, c)| clip(&format!("{} {c}", newtons(*f)), 22));
+    let (c1, c2) = (mid - 190, mid - 16);
+    text(root, "largest tension", c1, y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
+    text(root, "largest compression", c2, y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
+    let mut row = y + ROW;
+    for (i, w) in worst_members(&main.loads).iter().enumerate() {
+        if i % 2 == 0 {
+            rect(root, x - 4, row - 2, mid - 10, row + ROW - 3, STRIPE)?;
+        }
+        text(root, member_label(w.name), x, row, 13.0, style::TEXT, HPos::Left)?;
+        text(root, &cell(&w.tension), c1, row, 13.0, style::TEXT, HPos::Right)?;
+        text(root, &cell(&w.compression), c2, row, 13.0, style::TEXT, HPos::Right)?;
+        row += ROW;
+    }
+    let c3 = right;
+    text(root, "largest force at the chassis", c3, y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
+    let mut row = y + ROW;
+    for (i, (name, f, case)) in worst_pickups(&main.loads).iter().enumerate() {
+        if i % 2 == 0 {
+            rect(root, mid + 6, row - 2, right + 2, row + ROW - 3, STRIPE)?;
+        }
+        text(root, name, mid + 10, row, 13.0, style::TEXT, HPos::Left)?;
+        text(root, &clip(&format!("{} {case}", newtons(*f)), 28), c3, row, 13.0, style::TEXT, HPos::Right)?;
+        row += ROW;
+    }
+    Ok(())
 }
 
 fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right: i32) -> Drawn {
@@ -132,7 +182,7 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Re
     const MAX_ROWS: usize = 6;
     let sorted = main.targets_failures_first();
     for t in sorted.iter().take(MAX_ROWS) {
-        let (label, unit) = (t.target.col.label(), t.target.col.unit());
+        let (label, unit) = (t.target.measure.label(), t.target.measure.unit());
         let (mark, color) = if t.pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
         rect(root, x, y - 1, x + 44, y + ROW - 3, color)?;
         text(root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center)?;

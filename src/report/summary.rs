@@ -38,7 +38,54 @@ struct Summary {
     /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
     #[serde(skip_serializing_if = "Option::is_none")]
     spring_damper: Option<SpringJson>,
+    /// The load cases (SPEC §9), when the design has them: every row of `wishbone loads`.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    loads: Vec<CaseJson>,
     baseline: Option<BaselineJson>,
+}
+
+#[derive(Serialize)]
+struct CaseJson {
+    case: String,
+    travel_mm: Real,
+    rack_mm: Real,
+    /// The items in the table's order, each with the table's columns (absent where it has none).
+    items: Vec<ItemJson>,
+}
+
+#[derive(Serialize)]
+struct ItemJson {
+    item: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    position_mm: Option<[Real; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    axial_n: Option<Real>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    force_n: Option<[Real; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    shear_n: Option<Real>,
+}
+
+fn loads_json(loads: &[crate::kinematics::statics::CaseLoads]) -> Vec<CaseJson> {
+    loads
+        .iter()
+        .map(|c| CaseJson {
+            case: c.case.clone(),
+            travel_mm: n(c.travel),
+            rack_mm: n(c.pose.rack),
+            items: c
+                .items
+                .iter()
+                .map(|i| ItemJson {
+                    item: i.name,
+                    position_mm: i.position.map(|p| [n(p.x), n(p.y), n(p.z)]),
+                    axial_n: i.axial.map(n),
+                    force_n: i.force.map(|f| [n(f.x), n(f.y), n(f.z)]),
+                    shear_n: i.shear.map(n),
+                })
+                .collect(),
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -208,7 +255,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
         .targets_failures_first()
         .into_iter()
         .map(|t| {
-            let unit = t.target.col.unit();
+            let unit = t.target.measure.unit();
             let any = t.min.is_finite();
             TargetJson {
                 quantity: t.target.quantity,
@@ -253,6 +300,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
             }),
         },
         spring_damper: main.spring.as_ref().map(spring_json),
+        loads: loads_json(&main.loads),
         baseline: baseline.map(|b| BaselineJson {
             design: design_json(&b.identity, b),
             quantities: quantities(b),

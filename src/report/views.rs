@@ -5,6 +5,7 @@
 //! plain [`ViewImage`]: a file stem, a title and caption for the page, and the picture.
 
 use crate::design::{Axle, Design};
+use crate::kinematics::statics::CaseLoads;
 use crate::kinematics::{Corner, PoseError};
 use crate::render::{Mesh, RenderError, Renderer};
 use crate::scene::{self, Camera, Scene, SceneOptions, SurfaceMetric, View};
@@ -121,6 +122,14 @@ impl ViewRenderer {
             done("surface");
         }
         Ok((out, sheet_iso))
+    }
+
+    /// One iso view per load case (SPEC §9) at the case's pose, every member coloured by its axial
+    /// force on one scale for all cases (± the largest member force of any case), so the pictures
+    /// compare; in case order.
+    pub fn render_loads(&self, design: &Design, corner: &Corner, loads: &[CaseLoads]) -> Result<Vec<RgbaImage>, ViewError> {
+        let scale = loads.iter().map(CaseLoads::max_member_force).fold(0.0, f64::max);
+        loads.iter().map(|l| self.one(&Scene::loaded(design, corner, l, scale), View::Iso, "loads")).collect()
     }
 
     /// `scene` alone from `view` at [`VIEW_SIZE`].

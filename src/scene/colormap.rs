@@ -37,9 +37,64 @@ pub fn colormap_rgb8(t: f64) -> [u8; 3] {
     [b(c[0]), b(c[1]), b(c[2])]
 }
 
+/// Moreland's diverging "cool to warm" map at t = 0, 1/8, …, 1 (8-bit, his published table; the
+/// map ParaView uses): blue through a light grey to red, even in lightness either side, and made
+/// for shaded 3D surfaces. t = 0.5 is zero.
+const COOL_WARM: [[u8; 3]; 9] = [
+    [59, 76, 192],
+    [98, 130, 234],
+    [141, 176, 254],
+    [184, 208, 249],
+    [221, 221, 221],
+    [245, 196, 173],
+    [244, 154, 123],
+    [222, 96, 77],
+    [180, 4, 38],
+];
+
+/// A diverging colour scale for signed values, `t` in 0–1 (clamped; NaN is the middle): 0 blue,
+/// 0.5 grey (zero), 1 red; display RGB with alpha 1. The loads views map compression to blue and
+/// tension to red.
+pub fn diverging(t: f32) -> Rgba {
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.5 };
+    let x = t * (COOL_WARM.len() - 1) as f32;
+    let i = (x.floor() as usize).min(COOL_WARM.len() - 2);
+    let f = x - i as f32;
+    let (a, b) = (COOL_WARM[i], COOL_WARM[i + 1]);
+    let c = |k: usize| (a[k] as f32 + (b[k] as f32 - a[k] as f32) * f) / 255.0;
+    [c(0), c(1), c(2), 1.0]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn diverging_is_blue_grey_red_and_even_either_side() {
+        // CIELAB lightness L* of a display colour.
+        let lightness = |c: Rgba| {
+            let lin = |v: f32| if v <= 0.04045 { v / 12.92 } else { ((v + 0.055) / 1.055).powf(2.4) };
+            let y = 0.2126 * lin(c[0]) + 0.7152 * lin(c[1]) + 0.0722 * lin(c[2]);
+            if y > 0.008856 {
+                116.0 * y.cbrt() - 16.0
+            } else {
+                903.3 * y
+            }
+        };
+        assert!(diverging(0.0)[2] > diverging(0.0)[0] && diverging(1.0)[0] > diverging(1.0)[2]);
+        let mid = diverging(0.5);
+        assert!(mid[0] == mid[1] && mid[1] == mid[2], "{mid:?}");
+        // Lighter towards zero from either side, and a force and its opposite equally light: the
+        // lightness says how large, the hue which sign.
+        for k in 0..32 {
+            let (t0, t1) = (k as f32 / 64.0, (k + 1) as f32 / 64.0);
+            assert!(lightness(diverging(t1)) > lightness(diverging(t0)), "{t0}");
+            assert!(lightness(diverging(1.0 - t1)) > lightness(diverging(1.0 - t0)), "{t0}");
+            // Equal at the stops; the sRGB interpolation between them strays by up to 1.5 L*.
+            assert!((lightness(diverging(t0)) - lightness(diverging(1.0 - t0))).abs() < 2.0, "{t0}");
+        }
+        assert_eq!(diverging(f32::NAN), mid);
+    }
 
     #[test]
     fn colormap_runs_dark_to_light() {

@@ -16,12 +16,13 @@ mod camera;
 mod colormap;
 mod corner;
 mod grid;
+mod loads;
 pub mod palette;
 mod shapes;
 mod surface;
 
 pub use camera::{Camera, Projection, View};
-pub use colormap::{colormap, colormap_rgb8};
+pub use colormap::{colormap, colormap_rgb8, diverging};
 pub use grid::{grid_for, GridPlane};
 pub use shapes::{Aabb, Part, PartKind, Shape};
 pub use surface::{default_surface, surface_lambda_span, SurfaceMetric};
@@ -29,13 +30,34 @@ pub use surface::{default_surface, surface_lambda_span, SurfaceMetric};
 /// RGBA, display values in 0–1.
 pub type Rgba = [f32; 4];
 
-/// A colour scale drawn beside the picture: what the surface's colours mean.
+/// A colour scale drawn beside the picture: what the surface's (or the members') colours mean.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Legend {
     /// e.g. `camber, deg`.
     pub title: String,
     pub min: Real,
     pub max: Real,
+    /// Which map: [`colormap`] or, for signed values about zero, [`diverging`].
+    pub scale: ColorScale,
+}
+
+/// The colour map of a [`Legend`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColorScale {
+    /// Viridis, for a quantity over a surface.
+    Sequential,
+    /// Cool to warm about zero, for a signed force.
+    Diverging,
+}
+
+impl ColorScale {
+    /// The colour at `t` in 0–1 of the legend's range.
+    pub fn color(self, t: f32) -> Rgba {
+        match self {
+            ColorScale::Sequential => colormap(t),
+            ColorScale::Diverging => diverging(t),
+        }
+    }
 }
 
 /// What to draw besides the corner itself.

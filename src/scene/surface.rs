@@ -98,7 +98,8 @@ impl Scene {
         }
         scene.push(PartKind::Marker, palette::CONTACT, Shape::Sphere { center: design_w, radius: span * 0.015 });
         scene.add_axes(span * 0.01);
-        scene.legend = Some(Legend { title: format!("{}, {}", metric.name(), metric.unit()), min: lo, max: hi });
+        scene.legend =
+            Some(Legend { title: format!("{}, {}", metric.name(), metric.unit()), min: lo, max: hi, scale: super::ColorScale::Sequential });
         scene.edge_axes = edge_axes(surface);
         let _ = sz;
         scene

@@ -1,5 +1,6 @@
 //! Travel and rack sweeps, the seed's (λ, rack) surface, and the design targets.
 
+mod loads;
 mod parquet;
 mod roll;
 mod surface;
@@ -7,11 +8,12 @@ mod table;
 mod targets;
 
 pub use self::parquet::{unit_of, write_parquet};
+pub use loads::{LoadsTable, LOADS_COLUMNS};
 pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
-pub use table::{format_number, write_csv, write_json, Table};
+pub use table::{csv_field, format_number, write_csv, write_json, Table};
 
-pub use targets::{evaluate_targets, targets_over, TargetResult};
+pub use targets::{evaluate_targets, load_value, loads_for_targets, targets_over, TargetResult};
 
 use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design, DesignError};

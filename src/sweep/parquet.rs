@@ -10,8 +10,8 @@
 
 use super::table::Table;
 use crate::math::Real;
-use parquet::basic::{Compression, Repetition, Type as PhysicalType};
-use parquet::data_type::DoubleType;
+use parquet::basic::{Compression, LogicalType, Repetition, Type as PhysicalType};
+use parquet::data_type::{ByteArray, ByteArrayType, DoubleType};
 use parquet::errors::ParquetError;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
@@ -25,10 +25,10 @@ use std::sync::Arc;
 pub const ROW_GROUP: usize = 1 << 17;
 
 /// The unit of a column, from its name's suffix (SPEC §1: every name ends in its unit): `deg`, `mm`,
-/// `deg/mm`, `deg/deg`, `N/mm`, `Hz`, `%`, and `1` for a dimensionless one (a unit vector's
+/// `deg/mm`, `deg/deg`, `N/mm`, `Hz`, `%`, `N`, and `1` for a dimensionless one (a unit vector's
 /// component, a ratio).
 pub fn unit_of(column: &str) -> &'static str {
-    const SUFFIXES: [(&str, &str); 7] = [
+    const SUFFIXES: [(&str, &str); 8] = [
         ("_deg_per_mm", "deg/mm"),
         ("_deg_per_deg", "deg/deg"),
         ("_n_per_mm", "N/mm"),
@@ -36,6 +36,7 @@ pub fn unit_of(column: &str) -> &'static str {
         ("_mm", "mm"),
         ("_hz", "Hz"),
         ("_pct", "%"),
+        ("_n", "N"),
     ];
     SUFFIXES.iter().find(|(s, _)| column.ends_with(s)).map_or("1", |(_, u)| u)
 }
@@ -54,11 +55,20 @@ fn io_error(e: ParquetError) -> io::Error {
 /// after the units.
 pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Write) -> io::Result<()> {
     let header = t.header();
-    let fields = header
-        .iter()
-        .map(|name| Type::primitive_type_builder(name, PhysicalType::DOUBLE).with_repetition(Repetition::OPTIONAL).build().map(Arc::new))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(io_error)?;
+    let texts = t.text_columns();
+    // Text columns (a row's names) are required UTF-8 strings; the rest optional doubles.
+    let field = |j: usize, name: &str| {
+        if j < texts {
+            Type::primitive_type_builder(name, PhysicalType::BYTE_ARRAY)
+                .with_repetition(Repetition::REQUIRED)
+                .with_logical_type(Some(LogicalType::String))
+                .build()
+        } else {
+            Type::primitive_type_builder(name, PhysicalType::DOUBLE).with_repetition(Repetition::OPTIONAL).build()
+        }
+    };
+    let fields =
+        header.iter().enumerate().map(|(j, name)| field(j, name).map(Arc::new)).collect::<Result<Vec<_>, _>>().map_err(io_error)?;
     let schema = Arc::new(Type::group_type_builder("wishbone").with_fields(fields).build().map_err(io_error)?);
     let json = |s: &str| serde_json::Value::from(s).to_string();
     let units: Vec<String> = header.iter().map(|c| format!("{}:{}", json(c), json(unit_of(c)))).collect();
@@ -76,7 +86,7 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
     // every row group (its offsets count what went through it, not what the buffer holds).
     let mut file = SerializedFileWriter::new(Vec::new(), schema, Arc::new(props)).map_err(io_error)?;
     let n = t.len();
-    let cols = header.len();
+    let cols = header.len() - texts;
     let mut rows: Vec<Option<Real>> = Vec::new();
     let (mut values, mut defined) = (Vec::new(), Vec::new());
     for first in (0..n).step_by(ROW_GROUP) {
@@ -92,6 +102,12 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
             out.iter_mut().zip(row.iter()).for_each(|(o, v)| *o = v.filter(|v| v.is_finite()).map(|v| v + 0.0));
         });
         let mut group = file.next_row_group().map_err(io_error)?;
+        for k in 0..texts {
+            let Some(mut column) = group.next_column().map_err(io_error)? else { break };
+            let strings: Vec<ByteArray> = (first..first + m).map(|i| ByteArray::from(t.text(i, k))).collect();
+            column.typed::<ByteArrayType>().write_batch(&strings, None, None).map_err(io_error)?;
+            column.close().map_err(io_error)?;
+        }
         let mut j = 0;
         while let Some(mut column) = group.next_column().map_err(io_error)? {
             values.clear();

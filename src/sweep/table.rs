@@ -8,8 +8,17 @@ use std::io::{self, Write};
 pub trait Table: Sync {
     fn header(&self) -> Vec<&'static str>;
     fn len(&self) -> usize;
-    /// Appends row `i`'s values to `out` (`None`: no value, written empty / null).
+    /// Appends row `i`'s values to `out` (`None`: no value, written empty / null): one for each
+    /// column after the text columns.
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>);
+    /// How many of the first columns hold text (names, not numbers): 0 for a table of numbers.
+    fn text_columns(&self) -> usize {
+        0
+    }
+    /// Row `i`'s text in text column `j` (`j < text_columns()`).
+    fn text(&self, _i: usize, _j: usize) -> &str {
+        ""
+    }
     fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -46,7 +55,7 @@ const CHUNK: usize = 1024;
 /// bounded by a few batches however large the table. The calling thread only writes: a producer
 /// thread has the pool format the next batch meanwhile, so that neither waits for the other, and the
 /// written chunks' buffers go back to it to be filled again (no fresh pages to fault in).
-fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>], &mut String, bool) + Sync) -> io::Result<()> {
+fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(usize, &[Option<Real>], &mut String, bool) + Sync) -> io::Result<()> {
     let n = t.len();
     let n_chunks = n.div_ceil(CHUNK);
     let batch = 8 * rayon::current_num_threads().max(1);
@@ -55,7 +64,7 @@ fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>],
         for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
             row.clear();
             t.row(i, &mut row);
-            line(&row, &mut s, i + 1 == n);
+            line(i, &row, &mut s, i + 1 == n);
         }
         s
     };
@@ -90,9 +99,16 @@ fn write_chunks(t: &dyn Table, w: &mut dyn Write, line: impl Fn(&[Option<Real>],
 /// CSV: a header line of column names, then one line per row.
 pub fn write_csv(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
     writeln!(w, "{}", t.header().join(","))?;
-    write_chunks(t, w, |row, s, _| {
-        for (j, v) in row.iter().enumerate() {
+    let texts = t.text_columns();
+    write_chunks(t, w, |i, row, s, _| {
+        for j in 0..texts {
             if j > 0 {
+                s.push(',');
+            }
+            csv_field(t.text(i, j), s);
+        }
+        for (j, v) in row.iter().enumerate() {
+            if j + texts > 0 {
                 s.push(',');
             }
             // An undefined value is an empty cell, never a made-up number.
@@ -107,11 +123,21 @@ pub fn write_csv(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
 /// JSON: an array of objects, one per row, keys in column order.
 pub fn write_json(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
     let header = t.header();
+    let texts = t.text_columns();
     w.write_all(b"[\n")?;
-    write_chunks(t, w, |row, s, last| {
+    write_chunks(t, w, |i, row, s, last| {
         s.push_str("  {");
-        for (j, (name, v)) in header.iter().zip(row).enumerate() {
+        for (j, name) in header.iter().take(texts).enumerate() {
             if j > 0 {
+                s.push_str(", ");
+            }
+            s.push('"');
+            s.push_str(name);
+            s.push_str("\": ");
+            s.push_str(&serde_json::Value::from(t.text(i, j)).to_string());
+        }
+        for (j, (name, v)) in header.iter().skip(texts).zip(row).enumerate() {
+            if j + texts > 0 {
                 s.push_str(", ");
             }
             s.push('"');
@@ -125,6 +151,17 @@ pub fn write_json(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
         s.push_str(if last { "}\n" } else { "},\n" });
     })?;
     w.write_all(b"]\n")
+}
+
+/// Appends a CSV field, quoted when it holds a comma, a quote or a line break.
+pub fn csv_field(text: &str, out: &mut String) {
+    if text.contains([',', '"', '\n', '\r']) {
+        out.push('"');
+        out.push_str(&text.replace('"', "\"\""));
+        out.push('"');
+    } else {
+        out.push_str(text);
+    }
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! The design's `targets`, checked against the design position, the travel sweep or the rack sweep.
 
 use super::{default_rack, default_travel, Sweep};
-use crate::design::{Design, Target, TargetScope};
+use crate::design::{Design, LoadMeasure, Measure, Target, TargetScope};
+use crate::kinematics::statics::{self, CaseLoads};
 use crate::kinematics::{Corner, Metrics, PoseError};
 use crate::math::Real;
 
@@ -37,12 +38,33 @@ pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetRe
     let at_design = corner.metrics_at(0.0, 0.0)?;
     let travel = if needs(TargetScope::Travel) { Sweep::run(corner, &default_travel(design), &[0.0])?.rows } else { Vec::new() };
     let rack = if needs(TargetScope::Rack) { Sweep::run(corner, &[0.0], &default_rack(design))?.rows } else { Vec::new() };
-    Ok(targets_over(design, &at_design, &travel, &rack))
+    let loads = loads_for_targets(design, corner);
+    Ok(targets_over(design, &at_design, &travel, &rack, &loads))
+}
+
+/// Every load case solved, when a target bounds them (empty otherwise, or where a case has no
+/// answer: its targets then fail with no value, never a made-up one).
+pub fn loads_for_targets(design: &Design, corner: &Corner) -> Vec<CaseLoads> {
+    if design.targets.iter().any(|t| t.scope == TargetScope::Loads) {
+        statics::solve_all(design, corner).unwrap_or_default()
+    } else {
+        Vec::new()
+    }
+}
+
+/// A load quantity's value over every case (the largest of the cases), `None` without cases.
+pub fn load_value(m: LoadMeasure, loads: &[CaseLoads]) -> Option<Real> {
+    let per_case = |c: &CaseLoads| match m {
+        LoadMeasure::MaxMemberForce => c.max_member_force(),
+        LoadMeasure::MaxPickupForce => c.max_pickup_force(),
+    };
+    loads.iter().map(per_case).reduce(Real::max)
 }
 
 /// Every target of the design, in file order, over poses already solved: the design position, the
-/// default travel sweep's rows and the default rack sweep's rows (empty for a rear corner).
-pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], rack: &[Metrics]) -> Vec<TargetResult> {
+/// default travel sweep's rows and the default rack sweep's rows (empty for a rear corner), and
+/// the load cases (for the load targets).
+pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], rack: &[Metrics], loads: &[CaseLoads]) -> Vec<TargetResult> {
     design
         .targets
         .iter()
@@ -51,16 +73,19 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
                 TargetScope::Design => std::slice::from_ref(at_design),
                 TargetScope::Travel => travel,
                 TargetScope::Rack => rack,
+                TargetScope::Loads => &[],
             };
-            let column = t.col;
-            let values: Vec<Real> = rows.iter().filter_map(|m| column.value(m)).collect();
+            let values: Vec<Real> = match t.measure {
+                Measure::Column(column) => rows.iter().filter_map(|m| column.value(m)).collect(),
+                Measure::Load(m) => load_value(m, loads).into_iter().collect(),
+            };
             let min = values.iter().copied().fold(Real::INFINITY, Real::min);
             let max = values.iter().copied().fold(Real::NEG_INFINITY, Real::max);
             let pass = !values.is_empty() && min >= t.min && max <= t.max;
             let first_out_at_travel = match t.scope {
                 TargetScope::Travel => rows
                     .iter()
-                    .filter(|m| column.value(m).is_some_and(|v| v < t.min || v > t.max))
+                    .filter(|m| t.measure.col().and_then(|c| c.value(m)).is_some_and(|v| v < t.min || v > t.max))
                     .map(|m| m.travel_mm)
                     .min_by(|a, b| a.abs().total_cmp(&b.abs())),
                 _ => None,
@@ -76,7 +101,13 @@ mod tests {
     use crate::columns::Col;
 
     fn result(min: Real, max: Real, range: (Real, Real)) -> TargetResult {
-        let target = Target { quantity: Col::Toe.name(), col: Col::Toe, scope: TargetScope::Travel, min: range.0, max: range.1 };
+        let target = Target {
+            quantity: Col::Toe.name(),
+            measure: Measure::Column(Col::Toe),
+            scope: TargetScope::Travel,
+            min: range.0,
+            max: range.1,
+        };
         TargetResult { pass: min >= range.0 && max <= range.1, target, min, max, first_out_at_travel: None }
     }
 

@@ -2,7 +2,7 @@
 //! its derivative, the link lengths over the reachable range, and the SPEC's sample numbers.
 
 use crate::reference_actuation as refact;
-use crate::support::{bundled_designs, load, parse, sample_yaml, stderr, stdout, to_ref, wishbone};
+use crate::support::{before_actuation, bundled_designs, load, parse, sample_yaml, stderr, stdout, to_ref, wishbone, without_loads};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use wishbone::math::{Point3, Real};
@@ -77,7 +77,7 @@ fn actuation_columns_match_the_newton_reference_on_the_grid() {
 
 /// The sample with its `actuation` section replaced by `section`.
 fn with_actuation(section: &str) -> String {
-    format!("{}actuation:\n{section}", sample_yaml().split("actuation:").next().unwrap())
+    format!("{}actuation:\n{section}", before_actuation(&sample_yaml()))
 }
 
 #[test]
@@ -122,7 +122,7 @@ fn actuation_targets_are_checked_and_need_an_actuation() {
     let line = text.lines().find(|l| l.contains("FAIL  motion_ratio")).unwrap_or_else(|| panic!("{text}"));
     assert!(line.contains("first outside at travel -30 mm") || line.contains("first outside at travel -1"), "{line}");
     // Without an actuation section the column does not exist.
-    let bare = yaml.split("actuation:").next().unwrap().to_string();
+    let bare = before_actuation(&yaml);
     std::fs::write(&path, &bare).unwrap();
     let out = wishbone(&["check", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
@@ -275,12 +275,13 @@ fn rod_and_rocker_lengths_hold_over_the_reachable_range_for_perturbed_geometry()
 
 /// The sample with a short rocker arm: the rod reaches a dead centre within a few mm of travel.
 fn short_rocker() -> String {
-    sample_yaml().replace("rocker_rod: [0, 270, 480]", "rocker_rod: [0, 236, 431]")
+    // Its reach (about −19 … 13 mm) leaves out the sample's load cases at −10 and 15 mm.
+    without_loads(&sample_yaml()).replace("rocker_rod: [0, 270, 480]", "rocker_rod: [0, 236, 431]")
 }
 
 #[test]
 fn a_rocker_dead_centre_bounds_the_reachable_travel() {
-    let (_, free) = parse(sample_yaml().split("actuation:").next().unwrap());
+    let (_, free) = parse(&before_actuation(&sample_yaml()));
     let (design, corner) = parse(&short_rocker());
     let (free_lo, free_hi) = free.at_rack(0.0).unwrap().travel_range();
     let (lo, hi) = corner.at_rack(0.0).unwrap().travel_range();
@@ -347,7 +348,7 @@ fn the_samples_reachable_travel_ends_where_the_reference_rocker_does() {
     let (design, corner) = load(&crate::support::root().join("designs/fsae-front.yaml"));
     let (r, a) = (to_ref(&design), refact::to_ref(&design).unwrap());
     let (lo, hi) = corner.at_rack(0.0).unwrap().travel_range();
-    let (_, free) = parse(sample_yaml().split("actuation:").next().unwrap());
+    let (_, free) = parse(&before_actuation(&sample_yaml()));
     let (_, free_hi) = free.at_rack(0.0).unwrap().travel_range();
     assert!(hi < free_hi - 50.0, "the sample's rocker should bound bump well before the arms ({hi} vs {free_hi})");
     assert!(refact::solve(&r, &a, hi - 0.05, 0.0).is_some(), "reference cannot reach {}", hi - 0.05);

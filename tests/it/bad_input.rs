@@ -64,6 +64,23 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("actuation-damper-limits", "tests/data/bad/actuation-damper-limits.yaml:38:3: actuation.damper_length: ", "min < max"),
     ("actuation-not-finite", "tests/data/bad/actuation-not-finite.yaml:34:3: actuation.rocker_rod[1]: ", "not a finite number"),
+    // The `loads` section and the load targets (SPEC §9).
+    ("loads-without-actuation", "tests/data/bad/loads-without-actuation.yaml:29:1: loads: ", "cannot carry a load"),
+    ("loads-unknown-key", "tests/data/bad/loads-unknown-key.yaml:39:32: loads.bump: ", "unknown field `torque`"),
+    ("loads-not-finite", "tests/data/bad/loads-not-finite.yaml:39:11: loads.bump.force[2]: ", "not a finite number"),
+    ("loads-missing-force", "tests/data/bad/loads-missing-force.yaml:39:9: loads.bump: ", "missing field `force`"),
+    ("loads-unreachable", "tests/data/bad/loads-unreachable.yaml:40:3: loads.big_bump: ", "outside the reachable range"),
+    ("loads-bad-name", "tests/data/bad/loads-bad-name.yaml:38:1: loads: ", "case name `big bump`"),
+    ("loads-no-load", "tests/data/bad/loads-no-load.yaml:39:11: loads.bump.force: ", "carries no load"),
+    ("loads-huge-force", "tests/data/bad/loads-huge-force.yaml:39:11: loads.bump.force[2]: ", "not a load a corner carries"),
+    ("loads-duplicate-case", "tests/data/bad/loads-duplicate-case.yaml:39:3: loads: ", "`bump` is given twice"),
+    ("loads-rack-on-rear", "tests/data/bad/loads-rack-on-rear.yaml:38:32: loads.bump.rack: ", "a rear corner has no rack"),
+    (
+        "load-target-without-loads",
+        "tests/data/bad/load-target-without-loads.yaml:26:3: targets.max_member_force_n: ",
+        "has no `loads` section",
+    ),
+    ("column-target-one-number", "tests/data/bad/column-target-one-number.yaml:26:3: targets.kpi_deg: ", "needs a range [min, max]"),
 ];
 
 #[test]

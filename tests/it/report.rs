@@ -155,9 +155,16 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
-    // The file's three and the damper's stroke limits (SPEC §5).
-    assert_eq!(targets["total"], 4);
-    assert_eq!(targets["met"], 4);
+    // The file's three on columns, its load target (SPEC §9) and the damper's stroke limits (SPEC §5).
+    assert_eq!(targets["total"], 5);
+    assert_eq!(targets["met"], 5);
+    let load_target = targets["results"].as_array().unwrap().iter().find(|r| r["quantity"] == "max_member_force_n").unwrap();
+    assert_eq!((load_target["over"].as_str(), load_target["unit"].as_str()), (Some("loads"), Some("N")));
+    // Every load case with every row of `wishbone loads`, at full precision.
+    let cases = j["loads"].as_array().unwrap();
+    assert_eq!(cases.iter().map(|c| c["case"].as_str().unwrap()).collect::<Vec<_>>(), ["bump", "braking", "corner"]);
+    let spring = cases[0]["items"].as_array().unwrap().iter().find(|i| i["item"] == "spring").unwrap();
+    assert!((spring["axial_n"].as_f64().unwrap() - 3390.504).abs() < 1e-3, "{spring}");
     for r in targets["results"].as_array().unwrap() {
         assert!(r["pass"].is_boolean() && r["value"].is_number() && r["quantity"].is_string(), "{r}");
     }
@@ -181,7 +188,7 @@ fn report_writes_every_file_well_formed() {
     for needle in [
         "Sample FSAE front left",
         "designs&#x2f;fsae-front.yaml",
-        "4 of 4 targets met",
+        "5 of 5 targets met",
         "Hardpoints",
         "Ride and bump",
         "Steering",
@@ -472,14 +479,18 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 }
 
 /// Issue 13's budget: each committed report folder (every file of it) is at most 2 MB, so the
-/// repository and a CI artifact stay light. The reports of before (3.4 MB with RGB views) fail it.
+/// repository and a CI artifact stay light; and each load case (issue 23) at most 75 kB more: its
+/// coloured view in the page (base64) and in `views/` (some 24 kB a view in 256 colours), its two
+/// tables and its rows in `summary.json`. The reports of before (3.4 MB with RGB views) fail it.
 #[test]
 fn committed_reports_are_at_most_2_mb_each() {
-    for (stem, _) in committed_reports() {
+    for (stem, design) in committed_reports() {
         let dir = root().join("reports").join(&stem);
         let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
+        let cases = wishbone::Design::load(&design).unwrap().loads.len() as u64;
+        let budget = 2_000_000 + 75_000 * cases;
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
-        assert!(bytes <= 2_000_000, "reports/{stem} takes {bytes} bytes, over the 2 MB budget");
+        assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes, over its budget of {budget} (2 MB and 75 kB a load case)");
     }
 }
 
@@ -638,7 +649,7 @@ fn the_page_loads_in_a_real_browser() {
     };
     let shots = root().join("target").join("report-browser");
     std::fs::create_dir_all(&shots).unwrap();
-    for (stem, _) in committed_reports() {
+    for (stem, design) in committed_reports() {
         let page = root().join("reports").join(&stem).join("index.html");
         let html = read(&page);
         assert_self_contained(&html);
@@ -698,11 +709,12 @@ fn the_page_loads_in_a_real_browser() {
         assert!(inked > 10_000, "reports/{stem}: the screenshot is blank");
 
         // Printed: a handful of pages, not one figure a page (a screen-only layout rule leaking
-        // into print once made it 32).
+        // into print once made it 32); each load case's tables and view add about a page.
         let pdf = alone.path().join("print.pdf");
         let (_, log) = run_chromium(&exe, &page, &["--no-pdf-header-footer", &format!("--print-to-pdf={}", pdf.display())]);
         let bytes = std::fs::read(&pdf).unwrap_or_else(|e| panic!("reports/{stem}: no PDF ({e}); chromium said:\n{log}"));
         let pages = pdf_page_count(&bytes);
-        assert!((3..=20).contains(&pages), "reports/{stem} prints on {pages} pages");
+        let cases = wishbone::Design::load(&design).unwrap().loads.len();
+        assert!((3..=20 + cases).contains(&pages), "reports/{stem} prints on {pages} pages ({cases} load cases)");
     }
 }

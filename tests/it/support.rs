@@ -77,6 +77,40 @@ pub fn sample_yaml() -> String {
     std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
 }
 
+/// A design's text before its `actuation` section, without the load targets that need the `loads`
+/// section after it: the linkage and its other targets, to add an actuation of one's own to.
+pub fn before_actuation(yaml: &str) -> String {
+    let head = yaml.split("actuation:").next().unwrap_or(yaml);
+    head.lines()
+        .filter(|l| !["max_member_force_n", "max_pickup_force_n"].contains(&l.trim_start().split(':').next().unwrap_or("")))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+/// A design's text without its `loads` section and the load targets (for tests that move the
+/// geometry so far that a case's pose would leave the reachable range).
+pub fn without_loads(yaml: &str) -> String {
+    let mut out = String::new();
+    let mut skipping = false;
+    for line in yaml.lines() {
+        if ["max_member_force_n", "max_pickup_force_n"].contains(&line.trim_start().split(':').next().unwrap_or("")) {
+            continue;
+        }
+        if line.starts_with("loads:") {
+            skipping = true;
+            continue;
+        }
+        if skipping && !line.starts_with(' ') && !line.starts_with('#') && !line.is_empty() {
+            skipping = false;
+        }
+        if !skipping {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}
+
 /// Whether this run is under CI (`CI` set, and not `false` or `0`).
 pub fn on_ci() -> bool {
     std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false" && v != "0")
@@ -96,17 +130,27 @@ pub fn skip(reason: &str) {
     let _ = writeln!(std::io::stderr().lock(), "SKIPPED {test}: {reason}");
 }
 
-/// A design's text without its `actuation` section (and the targets on its columns).
+/// A design's text without its `actuation` section, the `loads` it carries, and the targets on
+/// either.
 pub fn without_actuation(yaml: &str) -> String {
-    const ACTUATION_COLUMNS: [&str; 7] =
-        ["rocker_deg", "damper_length", "damper_compression", "motion_ratio", "wheel_rate", "ride_rate", "ride_frequency"];
+    const ACTUATION_COLUMNS: [&str; 9] = [
+        "rocker_deg",
+        "damper_length",
+        "damper_compression",
+        "motion_ratio",
+        "wheel_rate",
+        "ride_rate",
+        "ride_frequency",
+        "max_member_force_n",
+        "max_pickup_force_n",
+    ];
     let mut out = String::new();
     let mut skipping = false;
     for line in yaml.lines() {
         if line.starts_with("  ") && ACTUATION_COLUMNS.iter().any(|c| line.trim_start().starts_with(c)) {
             continue;
         }
-        if line.starts_with("actuation:") {
+        if line.starts_with("actuation:") || line.starts_with("loads:") {
             skipping = true;
             continue;
         }
