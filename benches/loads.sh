@@ -1,20 +1,33 @@
 #!/usr/bin/env bash
-# Wall and CPU time of `wishbone loads` on the bundled cases as a whole process (issue 23: ≤ 10 ms),
-# for the FSAE corner (a rocker, three cases) and the road corner (a direct damper, three cases):
-# the median and best of N runs (default 21), with the median CPU time and the load average.
-# Exits 1 when a median is over 10 ms. Run: benches/loads.sh   or   N=51 benches/loads.sh
+# Wall time of `wishbone loads` on the bundled cases as a whole process (issue 23: ≤ 10 ms), for
+# the FSAE corner (a rocker, three cases) and the road corner (a direct damper, three cases), and of
+# `wishbone --version` beside them (the process's start alone): the median and best of N runs
+# (default 51), in µs, each run timed on its own (no `time` wrapper, whose fork and exec would be
+# counted too), with the load average. Exits 1 when a median is over 10 ms.
+# Run: benches/loads.sh   or   N=201 benches/loads.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
-n="${N:-21}"
+n="${N:-51}"
 source benches/timing.sh
 worst=0
+run() {
+  local label=$1 start us=()
+  shift
+  for _ in $(seq "$n"); do
+    start=$(date +%s%N)
+    "$@" >"$out/stdout"
+    us+=($(( ($(date +%s%N) - start) / 1000 )))
+  done
+  read -r median best <<< "$(median_best "${us[@]}")"
+  printf '%s: median %d µs wall, best %d µs over %d runs; load %s\n' "$label" "$median" "$best" "$n" "$(cut -d' ' -f1-3 /proc/loadavg)"
+}
+run "wishbone --version (start-up alone)" target/release/wishbone --version
 for d in fsae-front road-front; do
-  time_runs "$n" target/release/wishbone loads "designs/$d.yaml" -o "$out/loads.csv"
-  printf 'wishbone loads designs/%s.yaml (%d rows): median %d ms wall, best %d ms, median CPU %d ms over %d runs; load %s (goal 10 ms)\n' \
-    "$d" $(( $(wc -l < "$out/loads.csv") - 1 )) "$median_ms" "$best_ms" "$cpu_ms" "$n" "$(cut -d' ' -f1-3 /proc/loadavg)"
-  [ "$median_ms" -gt "$worst" ] && worst=$median_ms
+  run "wishbone loads designs/$d.yaml" target/release/wishbone loads "designs/$d.yaml"
+  printf '  (%d rows; goal 10 ms)\n' $(( $(wc -l < "$out/stdout") - 1 ))
+  [ "$median" -gt "$worst" ] && worst=$median
 done
-[ "$worst" -le 10 ]
+[ "$worst" -le 10000 ]
