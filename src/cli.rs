@@ -712,13 +712,13 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         }
     };
     if within {
-        println!("match: {summary}");
+        print_out(&format!("match: {summary}\n"))?;
         return Ok(Outcome::Ok);
     }
     let out = a.diff_out.clone().unwrap_or_else(|| a.actual.with_extension("diff.png"));
     let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
     output::write_bytes(&out, &Inputs::new([&a.expected, &a.actual]), &png).map_err(output_failure)?;
-    println!("differ: {summary}; diff image {}", out.display());
+    print_out(&format!("differ: {summary}; diff image {}\n", out.display()))?;
     Ok(Outcome::CheckFailed)
 }
 

@@ -46,9 +46,16 @@ pub use sweep::{Surface, Sweep};
 pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
     let design = Design::load(path)?;
     let corner = Corner::new(&design)?;
-    sweep::check_design_ranges(&design, &corner)?;
-    check_load_cases(&design, &corner)?;
+    check_design(&design, &corner)?;
     Ok((design, corner))
+}
+
+/// What every command needs of a design beyond assembling: its travel and rack ranges reachable
+/// and every load case answered. A design that passes is one every command accepts (`tune` holds
+/// its candidates to it).
+pub fn check_design(design: &Design, corner: &Corner) -> Result<(), DesignError> {
+    sweep::check_design_ranges(design, corner)?;
+    check_load_cases(design, corner)
 }
 
 /// Every load case (SPEC §9) must have an answer: its pose reachable and not a dead centre. The

@@ -21,7 +21,9 @@ fn main() -> ExitCode {
         Ok(cli::Outcome::Ok) => ExitCode::SUCCESS,
         Ok(cli::Outcome::CheckFailed) => ExitCode::from(1),
         Err(f) => {
-            eprintln!("wishbone: {}", message(&f.source));
+            // An unwritable stderr (a full disk behind 2>) leaves the exit status to say it.
+            use std::io::Write;
+            let _ = writeln!(std::io::stderr().lock(), "wishbone: {}", message(&f.source));
             ExitCode::from(f.code)
         }
     }

@@ -186,10 +186,14 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
                     return Err(OutputError::IsInput { output: path.to_path_buf(), input: input.to_path_buf() });
                 }
             }
-            // A device or pipe takes the bytes as they come; there is nothing to rename.
+            // A device or pipe takes the bytes as they come; there is nothing to rename. A pipe
+            // whose reader went away (`-o /dev/stdout | head`) ends the output quietly, as stdout does.
             let f = OpenOptions::new().write(true).open(path).map_err(io_err)?;
             let mut w = BufWriter::new(f);
-            write(&mut w).and_then(|_| w.flush()).map_err(io_err)
+            match write(&mut w).and_then(|_| w.flush()) {
+                Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+                r => r.map_err(io_err),
+            }
         }
         Destination::Regular { path: real, existing } => {
             if let Some(input) = existing.as_ref().and_then(|m| inputs.same_file(m)) {

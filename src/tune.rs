@@ -142,7 +142,7 @@ impl Evaluation {
 /// design does not assemble or cannot reach its sweeps.
 pub fn evaluate(design: &Design, minimize: Option<&Column>) -> Option<Evaluation> {
     let corner = Corner::new(design).ok()?;
-    sweep::check_design_ranges(design, &corner).ok()?;
+    crate::check_design(design, &corner).ok()?;
     let needs = |s: TargetScope| design.targets.iter().any(|t| t.scope == s);
     let at_design = corner.metrics_at(0.0, 0.0).ok()?;
     let travel = if needs(TargetScope::Travel) || minimize.is_some() {
@@ -163,7 +163,7 @@ pub fn evaluate(design: &Design, minimize: Option<&Column>) -> Option<Evaluation
 /// The residual vector of a design (see the module docs); `None` when it does not assemble.
 fn residuals(design: &Design, job: &TuneJob, flat_scale: Real) -> Option<Vec<Real>> {
     let corner = Corner::new(design).ok()?;
-    sweep::check_design_ranges(design, &corner).ok()?;
+    crate::check_design(design, &corner).ok()?;
     let at_design = corner.metrics_at(0.0, 0.0).ok()?;
     let needs_travel = job.minimize.is_some() || design.targets.iter().any(|t| t.scope == TargetScope::Travel);
     let travel = if needs_travel { Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows } else { Vec::new() };
@@ -303,7 +303,7 @@ pub fn tune(design: &Design, job: &TuneJob) -> Result<Tuned, TuneError> {
     let text = edit::rewrite(design.source(), &edits)?;
     let tuned = Design::parse(&text, &design.file)?;
     let corner = Corner::new(&tuned)?;
-    sweep::check_design_ranges(&tuned, &corner)?;
+    crate::check_design(&tuned, &corner)?;
     // Only the free coordinates moved, each within the limit.
     for c in sensitivity::coordinates(design) {
         let (was, now) = (sensitivity::get(design, &c).unwrap_or(0.0), sensitivity::get(&tuned, &c).unwrap_or(0.0));

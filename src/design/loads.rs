@@ -46,18 +46,27 @@ impl Validator<'_> {
         if raw.0.len() > MAX_CASES {
             return Err(self.error("loads", format!("{} load cases: at most {MAX_CASES}", raw.0.len())));
         }
-        let mut cases = Vec::with_capacity(raw.0.len());
+        let mut cases: Vec<LoadCase> = Vec::with_capacity(raw.0.len());
         for (name, c) in &raw.0 {
             let key = format!("loads.{name}");
             let ok_char = |ch: char| ch.is_ascii_alphanumeric() || ch == '_' || ch == '-';
             if name.is_empty() || name.len() > MAX_NAME || !name.chars().all(ok_char) {
-                // Named by position: a bad name may not be locatable as a key.
+                // Named by position: a bad name may not be locatable as a key. A long one is
+                // shown by its start and its length, never cut to a length that looks valid.
+                let chars = name.chars().count();
+                let shown =
+                    if chars <= 2 * MAX_NAME { name.clone() } else { format!("{}…", name.chars().take(MAX_NAME).collect::<String>()) };
                 return Err(self.error(
                     "loads",
                     format!(
-                        "case name `{}`: a case is named with 1 … {MAX_NAME} letters, digits, `_` or `-` (it names rows of the loads table)",
-                        name.chars().take(MAX_NAME).collect::<String>()
+                        "case name `{shown}` ({chars} characters): a case is named with 1 … {MAX_NAME} letters, digits, `_` or `-` (it names rows of the loads table and its view's file)"
                     ),
+                ));
+            }
+            if let Some(other) = cases.iter().find(|c| c.name.eq_ignore_ascii_case(name)) {
+                return Err(self.error(
+                    &key,
+                    format!("`{name}` and `{}` differ only in case: their views would be one file on some file systems", other.name),
                 ));
             }
             let vector = |what: &str, v: [Real; 3], max: Real, unit: &str| -> Result<Vector3, DesignError> {

@@ -329,6 +329,10 @@ impl Design {
 /// input (`/dev/zero`, a huge file).
 pub const MAX_FILE_BYTES: u64 = 4 << 20;
 
+/// The longest design name, in characters: a title, not a document (issue 27: a 3 MB name took
+/// 109 s to report, every chart drawing all of it).
+pub const MAX_NAME_CHARS: usize = 200;
+
 /// The deepest bracket nesting accepted before parsing (a design needs 2). The YAML parser's time
 /// grows with the square of the depth, so this keeps parsing linear in the file's size.
 pub const MAX_NESTING: usize = 32;
@@ -473,6 +477,14 @@ impl Validator<'_> {
     }
 
     fn design(&self, raw: RawDesign) -> Result<Design, DesignError> {
+        let chars = raw.name.chars().count();
+        if chars > MAX_NAME_CHARS {
+            // Every chart, page and sheet sets the name: a megabyte of it took minutes to draw.
+            return Err(self.error(
+                "name",
+                format!("{chars} characters: a design's name is at most {MAX_NAME_CHARS} (it titles every chart and page; keep notes in comments)"),
+            ));
+        }
         let axle = match raw.axle {
             RawAxle::Front => Axle::Front,
             RawAxle::Rear => Axle::Rear,

@@ -16,7 +16,14 @@ pub struct RawDesign {
     pub vehicle: Option<RawVehicle>,
     pub targets: Option<RawTargets>,
     pub actuation: Option<RawActuation>,
+    #[serde(default, deserialize_with = "present")]
     pub loads: Option<RawLoads>,
+}
+
+/// A section written with no value (`loads:` alone) read as an empty one, so that validation says
+/// what it lacks rather than taking it as absent.
+fn present<'de, D: de::Deserializer<'de>, T: Deserialize<'de> + Default>(d: D) -> Result<Option<T>, D::Error> {
+    Ok(Some(Option::<T>::deserialize(d)?.unwrap_or_default()))
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -124,8 +131,11 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for Ordered<T> {
             }
             fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Ordered<T>, A::Error> {
                 let mut out: Vec<(String, T)> = Vec::new();
+                // A set, not a scan of `out`: a file of a hundred thousand keys (aliases make
+                // them cheap to write) is checked in linear time.
+                let mut seen = rustc_hash::FxHashSet::default();
                 while let Some(key) = map.next_key::<String>()? {
-                    if out.iter().any(|(k, _)| *k == key) {
+                    if !seen.insert(key.clone()) {
                         return Err(de::Error::custom(format_args!("`{key}` is given twice")));
                     }
                     let value = map.next_value::<T>()?;

@@ -172,7 +172,16 @@ pub fn case_sections(loads: &[CaseLoads]) -> Vec<CaseSection> {
             for i in c.items.iter().filter(|i| matches!(i.kind, ItemKind::Spring | ItemKind::Rack)) {
                 let v = i.axial.unwrap_or(0.0);
                 let (member, state) = match i.kind {
-                    ItemKind::Spring => ("spring (compression +)", if v > 0.0 { "compression" } else { "tension" }),
+                    ItemKind::Spring => (
+                        "spring (compression +)",
+                        if v > 0.0 {
+                            "compression"
+                        } else if v < 0.0 {
+                            "tension"
+                        } else {
+                            "none"
+                        },
+                    ),
                     _ => ("rack: force holding it (+y)", ""),
                 };
                 members.push(MemberRow { member, name: i.name, axial: newtons(v), state });

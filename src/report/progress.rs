@@ -69,7 +69,7 @@ impl Progress {
                     b.set_message(what.to_string());
                 }
             }
-            Mode::Lines => eprintln!("wishbone report: {what}"),
+            Mode::Lines => say(what),
             Mode::Quiet => {}
         }
     }
@@ -89,9 +89,9 @@ impl Progress {
                 if let Some(b) = self.bar.lock().unwrap_or_else(|e| e.into_inner()).take() {
                     b.finish_and_clear();
                 }
-                eprintln!("wishbone report: {message}");
+                say(message);
             }
-            Mode::Lines => eprintln!("wishbone report: {message}"),
+            Mode::Lines => say(message),
             Mode::Quiet => {}
         }
     }
@@ -102,4 +102,11 @@ impl Progress {
             b.finish_and_clear();
         }
     }
+}
+
+/// A progress line on stderr; one that cannot be written (stderr on a full disk) is dropped, as
+/// progress is not the command's output.
+fn say(what: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "wishbone report: {what}");
 }

@@ -71,7 +71,9 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
         header.iter().enumerate().map(|(j, name)| field(j, name).map(Arc::new)).collect::<Result<Vec<_>, _>>().map_err(io_error)?;
     let schema = Arc::new(Type::group_type_builder("wishbone").with_fields(fields).build().map_err(io_error)?);
     let json = |s: &str| serde_json::Value::from(s).to_string();
-    let units: Vec<String> = header.iter().map(|c| format!("{}:{}", json(c), json(unit_of(c)))).collect();
+    // A text column (a name) has no unit: "".
+    let units: Vec<String> =
+        header.iter().enumerate().map(|(j, c)| format!("{}:{}", json(c), json(if j < texts { "" } else { unit_of(c) }))).collect();
     let kv = std::iter::once(KeyValue::new("wishbone.units".into(), format!("{{{}}}", units.join(","))))
         .chain(metadata.iter().map(|(k, v)| KeyValue::new(k.to_string(), v.clone())))
         .collect();

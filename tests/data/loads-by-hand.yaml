@@ -28,3 +28,4 @@ actuation:
   spring_rate_n_per_mm: 30
 loads:
   bump: { force: [0, 0, 3000] }
+  brake: { force: [-1000, 0, 0] }

@@ -30,6 +30,7 @@ const CASES: &[(&str, &str, &str)] = &[
     ("cannot-assemble", "tests/data/bad/cannot-assemble.yaml:3:1: hardpoints: ", "cannot assemble at the design position"),
     ("empty", "tests/data/bad/empty.yaml: ", "the design file is empty"),
     ("not-a-mapping", "tests/data/bad/not-a-mapping.yaml:1:1: ", "expected a mapping"),
+    ("name-too-long", "tests/data/bad/name-too-long.yaml:2:1: name: ", "239 characters: a design's name is at most 200"),
     // The `actuation` section (SPEC §5).
     ("actuation-missing-key", "tests/data/bad/actuation-missing-key.yaml:29:1: actuation: ", "missing field `rocker_rod`"),
     ("actuation-unknown-key", "tests/data/bad/actuation-unknown-key.yaml:34:3: actuation: ", "unknown field `rocker_pivot`"),
@@ -74,6 +75,8 @@ const CASES: &[(&str, &str, &str)] = &[
     ("loads-no-load", "tests/data/bad/loads-no-load.yaml:39:11: loads.bump.force: ", "carries no load"),
     ("loads-huge-force", "tests/data/bad/loads-huge-force.yaml:39:11: loads.bump.force[2]: ", "not a load a corner carries"),
     ("loads-duplicate-case", "tests/data/bad/loads-duplicate-case.yaml:39:3: loads: ", "`bump` is given twice"),
+    ("loads-empty", "tests/data/bad/loads-empty.yaml:38:1: loads: ", "no load cases"),
+    ("loads-same-name-but-case", "tests/data/bad/loads-same-name-but-case.yaml:40:3: loads.Bump: ", "differ only in case"),
     ("loads-rack-on-rear", "tests/data/bad/loads-rack-on-rear.yaml:38:32: loads.bump.rack: ", "a rear corner has no rack"),
     (
         "load-target-without-loads",

@@ -247,17 +247,64 @@ fn stale_temporaries_are_removed_and_live_ones_kept() {
 fn a_closed_pipe_or_a_full_disk_is_never_a_panic() {
     let (t, _) = scratch();
     let dir = t.path();
-    for args in [vec!["check", "d.yaml"], vec!["plot", "--list"], vec!["sweep", "d.yaml", "--travel", "-30:30:20001"]] {
+    // Two pictures for `diff` (issue 27: it printed with println!, which panics on a closed pipe).
+    let a = image::RgbImage::from_fn(64, 48, |x, y| image::Rgb([x as u8 * 4, y as u8 * 5, 90]));
+    let mut b = a.clone();
+    b.put_pixel(10, 10, image::Rgb([255, 0, 0]));
+    a.save(dir.join("a.png")).unwrap();
+    b.save(dir.join("b.png")).unwrap();
+    for (args, code) in [
+        (vec!["check", "d.yaml"], 0),
+        (vec!["plot", "--list"], 0),
+        (vec!["sweep", "d.yaml", "--travel", "-30:30:20001"], 0),
+        (vec!["loads", "d.yaml"], 0),
+        (vec!["diff", "a.png", "a.png"], 0),
+        (vec!["diff", "a.png", "b.png", "--metric", "pixel", "--tolerance", "0/0", "--diff-out", "d.png"], 1),
+        // -o into the pipe itself (issue 27: `sweep -o /dev/stdout | head -1` was exit 3).
+        (vec!["sweep", "d.yaml", "--travel", "-30:30:20001", "-o", "/dev/stdout"], 0),
+    ] {
         // The reader goes away at once: a quiet end, not a panic (exit 0 as with `head`).
         let mut child = Command::new(exe()).args(&args).current_dir(dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
         drop(child.stdout.take());
         let o = child.wait_with_output().unwrap();
-        assert_code(&o, 0, &format!("{args:?} into a closed pipe"));
+        assert_code(&o, code, &format!("{args:?} into a closed pipe"));
+        assert!(stderr(&o).is_empty(), "{args:?} into a closed pipe said: {}", stderr(&o));
         // stdout on a full disk: the environment, exit 3, with the reason.
         let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
         let o = Command::new(exe()).args(&args).current_dir(dir).stdout(full).output().unwrap();
         assert_code(&o, 3, &format!("{args:?} into /dev/full"));
         assert!(stderr(&o).contains("No space left on device"), "{}", stderr(&o));
+    }
+    // An error message that cannot be written (stderr on a full disk) leaves the exit status to
+    // say it: 2, not a panic's 101; the same for a report's progress lines.
+    for (args, code) in [(vec!["check", "missing.yaml"], 2), (vec!["report", "d.yaml", "--no-3d", "-o", "rep"], 0)] {
+        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let o = Command::new(exe()).args(&args).current_dir(dir).stderr(full).output().unwrap();
+        assert_eq!(o.status.code(), Some(code), "{args:?} with stderr on /dev/full");
+    }
+}
+
+/// A mapping of a hundred thousand keys (aliases make them a few bytes each) is read in linear
+/// time: its duplicate check was a scan of the keys so far (issue 23's review: 150 000 load cases
+/// took 45 s to be refused).
+#[test]
+fn a_mapping_of_many_keys_is_refused_quickly() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    let n = 100_000;
+    for section in ["targets", "loads"] {
+        let first = if section == "targets" { "[0, 1]" } else { "{ force: [0, 0, 3000] }" };
+        // The sample's linkage alone (its targets, actuation and loads come after it).
+        let head = sample_yaml().split("\ntargets:").next().unwrap().to_string();
+        let mut big = format!("{head}\n{section}:\n  k0: &a {first}\n");
+        for i in 1..n {
+            big.push_str(&format!("  k{i}: *a\n"));
+        }
+        std::fs::write(dir.join("many.yaml"), &big).unwrap();
+        let started = std::time::Instant::now();
+        let o = bounded(dir, 2048, Duration::from_secs(30), &["check", "many.yaml"]);
+        assert_code(&o, 2, &format!("{n} {section}"));
+        assert!(started.elapsed() < Duration::from_secs(8), "{section}: {:?}", started.elapsed());
     }
 }
 

@@ -214,7 +214,24 @@ fn every_body_balances_from_the_rows() {
     for (label, design, _) in variants() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("d.yaml");
-        std::fs::write(&path, design.source()).unwrap();
+        // The design's own cases and the extra ones (moments, rack, droop, bump), written into its
+        // `loads` section (the last of each of these files).
+        assert!(design.source().trim_end().lines().last().unwrap().starts_with("  "), "{label}: loads is the last section");
+        let mut text = design.source().to_string();
+        for c in &cases(&design)[design.loads.len()..] {
+            let v = |v: Vector3| format!("[{}, {}, {}]", v.x, v.y, v.z);
+            text.push_str(&format!(
+                "  extra_{}: {{ force: {}, moment: {}, travel: {}, rack: {} }}\n",
+                c.name,
+                v(c.force),
+                v(c.moment_nm),
+                c.travel,
+                c.rack
+            ));
+        }
+        std::fs::write(&path, &text).unwrap();
+        let design = Design::parse(&text, "d.yaml").unwrap();
+        assert!(design.loads.iter().any(|c| c.moment_nm.norm() > 0.0), "{label}: a case with a moment");
         let out = wishbone(&["loads", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(0), "{label}: {}", stderr(&out));
         let rows: BTreeMap<(String, String), Row> = parse_csv(&stdout(&out)).into_iter().collect();
@@ -360,6 +377,19 @@ fn two_force_members_push_and_pull_along_their_lines() {
 /// lower ones and (0, −500, 0) at the upper ones; along the lower legs (−100, 300, 0)/√100000 that
 /// is 500·300/316.23 = 474.34 N of tension, and along the upper legs (−100, 250, 0)/√72500 it is
 /// −500·250/269.26 = −464.24 N.
+///
+/// And a braking force F_x = −1000 N at C (case `brake`): the knuckle's moment about z at C, with
+/// the joints' x forces summing to −F_x, leaves the tie rod (along y, 100 mm behind C) to take
+/// T_y = −F_x on the knuckle: 1000 N of compression, the rack held by +1000 N. About y, only the
+/// ball joints' x forces act (400 f_U,x + 100 f_D,x = 0): f_U,x = F_x/3, f_D,x = −4F_x/3. About x,
+/// −400 f_U,y − 100 f_D,y − 250 T_y = 0 with f_U,y + f_D,y = F_x: f_U,y = f_D,y = F_x/2. Neither
+/// arm's ball force has a vertical part, so the spring carries nothing. The upper arm's pivots
+/// (its net force −f_U = (333.3, 500, 0) at KU, 250 mm out and 100 mm behind UF) take on the
+/// chassis (166.7, −166.7, 0) at UF and (166.7, 666.7, 0) at UR; the lower arm's (−f_D =
+/// (−1333.3, 500, 0), 300 mm out) (−666.7, 2250, 0) at DF and (−666.7, −1750, 0) at DR: each pair
+/// splits its x (axial) force equally and balances the arm's moment about z (p₂ = (d × M)/|d|² −
+/// u(F·u)/2 of docs/loads.md; e.g. the upper arm's M_z about UF is −100·500 − 250·333.3 =
+/// −133 333 N·mm, and 200 mm of pivot axis turns it into ∓666.7 N of y at UR).
 #[test]
 fn a_statically_obvious_corner_gives_the_forces_worked_by_hand() {
     let out = wishbone(&["loads", "tests/data/loads-by-hand.yaml"]);
@@ -387,6 +417,20 @@ fn a_statically_obvious_corner_gives_the_forces_worked_by_hand() {
     for (item, want) in [("damper", -1.5 * f), ("spring", 1.5 * f), ("tie_rod", 0.0), ("rack", 0.0)] {
         assert!((row(item).1.unwrap() - want).abs() < 1e-9 * f, "{item}: {:?} vs {want}", row(item).1);
     }
+    // The braking case: the tie rod and the rack carry it.
+    let row = |item: &str| rows[&("brake".to_string(), item.to_string())];
+    let fx = -1000.0;
+    for (item, want) in [("tie_rod", fx), ("rack", -fx), ("spring", 0.0), ("damper", 0.0)] {
+        assert!((row(item).1.unwrap() - want).abs() < 1e-9 * 1000.0, "brake {item}: {:?} vs {want}", row(item).1);
+    }
+    near(row("tie_rod_outer").2.unwrap(), [0.0, -fx, 0.0], "brake: tie rod on the knuckle");
+    near(row("tie_rod_inner").2.unwrap(), [0.0, fx, 0.0], "brake: tie rod on the rack");
+    near(row("upper_ball").2.unwrap(), [fx / 3.0, fx / 2.0, 0.0], "brake: upper ball");
+    near(row("lower_ball").2.unwrap(), [-4.0 * fx / 3.0, fx / 2.0, 0.0], "brake: lower ball");
+    near(row("upper_front").2.unwrap(), [-fx / 6.0, fx / 6.0, 0.0], "brake: upper front pivot");
+    near(row("upper_rear").2.unwrap(), [-fx / 6.0, -2.0 * fx / 3.0, 0.0], "brake: upper rear pivot");
+    near(row("lower_front").2.unwrap(), [2.0 * fx / 3.0, -2.25 * fx, 0.0], "brake: lower front pivot");
+    near(row("lower_rear").2.unwrap(), [2.0 * fx / 3.0, 1.75 * fx, 0.0], "brake: lower rear pivot");
 }
 
 /// A pose where the mechanism moves without loading the spring (the damper's line through the

@@ -140,6 +140,30 @@ fn tune_never_moves_past_the_limit_nor_writes_a_design_that_does_not_assemble() 
     }
 }
 
+/// A load case near the edge of reach (SPEC §9: every case must solve for the design to load):
+/// the tuned file still loads (issue 23's review: `tune` wrote a file that every other command
+/// refused). A KPI target out of reach pulls the upper ball down to the limit, which takes the
+/// bump reach from 77.28 to 76.96 mm, past the case at 77.2 mm; without a load target nothing
+/// else in the tuner looked at the cases.
+#[test]
+fn tune_never_writes_a_design_whose_load_case_no_longer_solves() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap();
+    let text: String = text.lines().filter(|l| !l.contains("max_member_force_n")).map(|l| format!("{l}\n")).collect();
+    let text = text.replace("  scrub_radius_mm: [0, 40]", "  kpi_deg: [5.6, 6.0]\n  scrub_radius_mm: [0, 40]")
+        + "  edge: { force: [0, 0, 1000], travel: 77.2 }\n";
+    let path = dir.path().join("edge.yaml");
+    std::fs::write(&path, &text).unwrap();
+    let (before, _) = wishbone::load(&path).unwrap_or_else(|e| panic!("the case near the edge loads: {e}"));
+    let out = dir.path().join("t.yaml");
+    let o = tune(path.to_str().unwrap(), &["--free", "upper_ball.z"], &out);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    let after = wishbone::load(&out).unwrap_or_else(|e| panic!("the tuned file does not load: {e}\n{}", stdout(&o)));
+    assert_eq!(only_free_moved(&before, &after.0, &["upper_ball.z"], 10.0), 1, "it moved");
+    let (_, bump) = after.1.at_rack(0.0).unwrap().travel_range();
+    assert!(bump >= 77.2, "the case's travel is still in reach: {bump}");
+}
+
 #[test]
 fn bad_requests_are_exit_2_with_a_message() {
     let dir = tempfile::tempdir().unwrap();

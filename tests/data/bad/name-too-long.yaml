@@ -1,0 +1,28 @@
+# The sample front-left corner of SPEC §2: a Formula Student front corner on 13" wheels.
+name: Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, Sample FSAE front left, 
+axle: front                           # front | rear
+hardpoints:                           # [x, y, z] mm, design (static) position
+  upper_front:   [130, 250, 300]      # UF  upper arm chassis pivot, front
+  upper_rear:    [-130, 250, 310]     # UR  upper arm chassis pivot, rear
+  upper_ball:    [-10, 545, 340]      # KU  upper ball joint
+  lower_front:   [150, 200, 110]      # DF  lower arm chassis pivot, front
+  lower_rear:    [-150, 200, 120]     # DR  lower arm chassis pivot, rear
+  lower_ball:    [0, 565, 120]        # KD  lower ball joint
+  tie_rod_inner: [-60, 210, 140]      # RAT rack end (front) or chassis point (rear), at rack 0
+  tie_rod_outer: [-70, 555, 150]      # WCT tie-rod joint on the knuckle
+wheel:
+  center: [0, 600, 228]               # W
+  radius: 228                         # loaded radius
+  width: 180                          # for drawing only
+  camber_deg: -1.5                    # static, at design
+  toe_deg: 0.0                        # static, toe-in positive
+travel: { bump: 30, droop: 30 }       # mm, default sweep range
+rack:   { travel: [-30, 30] }         # mm, front only
+vehicle:                              # optional; enables anti-dive/anti-squat and Ackermann
+  wheelbase: 1550
+  cg_height: 280
+  brake_front_fraction: 0.65
+targets:                              # optional; checked by `report` and `check`
+  camber_gain_deg_per_mm: [-0.04, -0.01]   # at design
+  scrub_radius_mm: [0, 40]                 # at design
+  toe_deg: { over: travel, range: [-0.1, 0.1] }   # every pose of the travel sweep
