@@ -7,9 +7,16 @@
 //! beside its destination and swapped in with one atomic exchange (Linux `renameat2`
 //! `RENAME_EXCHANGE`), so at every moment the destination holds a complete report, old or new.
 //!
-//! Every temporary file or folder is named `.wishbone-*.tmp` / `.NAME.wishbone-*` and holds an
-//! advisory lock (`flock`) for as long as its writer lives. A later run removes any of these that
-//! nobody holds: what a killed run left behind.
+//! Every temporary file or folder is named `.wishbone-R-C.tmp` / `.NAME.wishbone-R-C`, R a random
+//! number and C a check of it (wishbone's mark: a person's `.wishbone-notes.tmp` does not carry
+//! it), and holds an advisory lock (`flock`) for as long as its writer lives. A later run removes
+//! what a killed run left behind: a marked file nobody holds; a marked folder nobody holds that is
+//! empty, holds the marker file a temporary folder is made with, or is a report (its manifest
+//! lists every file in it). Nothing else is removed.
+//!
+//! A report folder lists its files in [`MANIFEST`]; an existing folder is replaced only when it is
+//! empty or its manifest lists every file in it. A folder holding anything else (a user's notes, a
+//! report of an older wishbone, someone's site) is refused, naming what wishbone did not write.
 //!
 //! An output that is one of the command's inputs (the same file, through any path), or a report
 //! folder that holds one of them, is refused before anything is written.
@@ -146,18 +153,85 @@ fn lock_and_verify(file: &File, path: &Path) -> io::Result<bool> {
     Ok(b.is_ok_and(|b| a.dev() == b.dev() && a.ino() == b.ino()))
 }
 
-/// Removes the entries of `dir` whose names `ours` recognises and that no live writer holds locked.
-fn remove_stale(dir: &Path, ours: impl Fn(&str) -> bool) {
+/// The file a report folder lists its own files in, one relative path a line after a header line.
+pub const MANIFEST: &str = ".wishbone-manifest";
+
+/// The manifest's first line.
+const MANIFEST_HEADER: &str = "wishbone report folder: the files below are wishbone's; anything else here stops `wishbone report -o` from replacing this folder";
+
+/// The file a temporary folder is made with, until its manifest is written.
+const MARKER: &str = ".wishbone-temporary";
+
+/// The check C of a temporary's random part R (module docs): a fixed function of R, so that a
+/// name carries it and a cleaner can tell wishbone's temporaries from look-alikes.
+fn check_of(random: u64) -> u32 {
+    let mut x = random ^ 0x5749_5348_424f_4e45;
+    x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    (x ^ (x >> 31)) as u32
+}
+
+/// A fresh `R-C`: a random part and its check.
+fn marked() -> String {
+    use std::hash::BuildHasher;
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static COUNT: AtomicU64 = AtomicU64::new(0);
+    // std's randomly keyed hasher, fed the process, a counter and the time: a new R each call.
+    let r = std::collections::hash_map::RandomState::new().hash_one((std::process::id(), COUNT.fetch_add(1, Ordering::Relaxed), std::time::SystemTime::now()));
+    format!("{r:016x}-{:08x}", check_of(r))
+}
+
+/// Whether `s` is an `R-C` whose check is right.
+fn is_marked(s: &str) -> bool {
+    let Some((r, c)) = s.split_once('-') else { return false };
+    let hex = |t: &str, n: usize| t.len() == n && t.bytes().all(|b| b.is_ascii_hexdigit() && !b.is_ascii_uppercase());
+    if !hex(r, 16) || !hex(c, 8) {
+        return false;
+    }
+    match (u64::from_str_radix(r, 16), u32::from_str_radix(c, 16)) {
+        (Ok(r), Ok(c)) => check_of(r) == c,
+        _ => false,
+    }
+}
+
+/// What the cleaner looks for next to an output.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Stale {
+    /// `.wishbone-R-C.tmp`, a regular file.
+    File,
+    /// `.NAME.wishbone-R-C`, a folder (NAME: the output's, as [`folder_prefix`] writes it).
+    Folder,
+}
+
+/// The start of a report folder's temporaries' names: `.NAME.wishbone-`, NAME cut to 100 bytes so
+/// that the temporary's name stays well within the file system's 255 (a long output name).
+fn folder_prefix(name: &str) -> String {
+    let mut end = name.len().min(100);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!(".{}.wishbone-", &name[..end])
+}
+
+/// Removes what a killed run left in `dir` (module docs): the entries named `prefix` + a marked
+/// `R-C` (+ `.tmp` for files) of the kind asked for, that no live writer holds locked, and (a
+/// folder) that are empty, hold the marker, or are reports by their manifest.
+fn remove_stale(dir: &Path, kind: Stale, prefix: &str) {
     let Ok(entries) = fs::read_dir(dir) else { return };
     for e in entries.flatten() {
         let name = e.file_name();
         let Some(name) = name.to_str() else { continue };
-        if !ours(name) {
+        let rest = name.strip_prefix(prefix);
+        let mark = match kind {
+            Stale::File => rest.and_then(|r| r.strip_suffix(".tmp")),
+            Stale::Folder => rest,
+        };
+        if !mark.is_some_and(is_marked) {
             continue;
         }
         let path = e.path();
         let Ok(meta) = fs::symlink_metadata(&path) else { continue };
-        if meta.file_type().is_symlink() {
+        if meta.file_type().is_symlink() || meta.is_dir() != (kind == Stale::Folder) || (kind == Stale::File && !meta.is_file()) {
             continue;
         }
         let Ok(f) = File::open(&path) else { continue };
@@ -168,12 +242,80 @@ fn remove_stale(dir: &Path, ours: impl Fn(&str) -> bool) {
         if !fs::symlink_metadata(&path).is_ok_and(|m| m.ino() == meta.ino() && m.dev() == meta.dev()) {
             continue;
         }
-        let _ = if meta.is_dir() { fs::remove_dir_all(&path) } else { fs::remove_file(&path) };
+        let _ = match kind {
+            Stale::File => fs::remove_file(&path),
+            Stale::Folder => {
+                let ours = path.join(MARKER).is_file() || foreign_files(&path).is_ok_and(|f| f.is_empty());
+                if ours {
+                    fs::remove_dir_all(&path)
+                } else {
+                    // An empty one is removed (nothing in it to lose); anything else is kept.
+                    fs::remove_dir(&path)
+                }
+            }
+        };
     }
 }
 
-fn is_temp_file_name(name: &str) -> bool {
-    name.starts_with(".wishbone-") && name.ends_with(".tmp")
+/// A temporary file's name: `.wishbone-R-C.tmp`.
+fn temp_file_name() -> String {
+    format!(".wishbone-{}.tmp", marked())
+}
+
+/// Reads `dir`'s manifest (at most 4 MiB), as a set of relative paths; `None` without one.
+fn manifest_of(dir: &Path) -> io::Result<Option<std::collections::BTreeSet<String>>> {
+    let path = dir.join(MANIFEST);
+    match fs::symlink_metadata(&path) {
+        Ok(m) if m.is_file() => {}
+        Ok(_) => return Ok(None),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e),
+    }
+    let text = read_bounded(&path, 4 << 20)?;
+    let mut lines = text.lines();
+    if lines.next() != Some(MANIFEST_HEADER) {
+        return Ok(None);
+    }
+    Ok(Some(lines.map(str::to_string).collect()))
+}
+
+/// The entries of the folder `dir` that its manifest does not list (all of them without a
+/// manifest), relative, a folder with a trailing `/`: what replacing `dir` would delete that
+/// wishbone did not write. Links and special files are never listed as wishbone's. At most 10 000
+/// entries are looked at (a report has a few dozen): past them the rest count as foreign.
+fn foreign_files(dir: &Path) -> io::Result<Vec<String>> {
+    let listed = manifest_of(dir)?.unwrap_or_default();
+    let folders: std::collections::BTreeSet<String> =
+        listed.iter().flat_map(|f| f.match_indices('/').map(move |(i, _)| f[..i].to_string())).collect();
+    let mut foreign = Vec::new();
+    let mut stack = vec![(dir.to_path_buf(), String::new())];
+    let mut seen = 0usize;
+    while let Some((d, rel)) = stack.pop() {
+        let mut entries: Vec<_> = fs::read_dir(&d)?.collect::<Result<_, _>>()?;
+        entries.sort_by_key(|e| e.file_name());
+        for e in entries {
+            seen += 1;
+            let name = e.file_name().to_string_lossy().into_owned();
+            let path = if rel.is_empty() { name.clone() } else { format!("{rel}/{name}") };
+            if seen > 10_000 {
+                foreign.push(format!("{path} (and more)"));
+                return Ok(foreign);
+            }
+            let t = e.file_type()?;
+            if rel.is_empty() && name == MANIFEST && t.is_file() {
+                continue;
+            }
+            if t.is_dir() && folders.contains(&path) {
+                stack.push((e.path(), path));
+            } else if t.is_file() && listed.contains(&path) {
+                continue;
+            } else {
+                foreign.push(if t.is_dir() { format!("{path}/") } else { path });
+            }
+        }
+    }
+    foreign.sort();
+    Ok(foreign)
 }
 
 /// Writes `path` through `write`: whole or not at all, through links, never over one of `inputs`.
@@ -206,9 +348,13 @@ pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Writ
                     message: format!("the folder {} does not exist", dir.display()),
                 });
             }
-            remove_stale(&dir, is_temp_file_name);
+            remove_stale(&dir, Stale::File, ".wishbone-");
             let tmp = loop {
-                let tmp = tempfile::Builder::new().prefix(".wishbone-").suffix(".tmp").tempfile_in(&dir).map_err(|e| io_err(plain(e)))?;
+                let tmp = match tempfile::Builder::new().prefix(&temp_file_name()).rand_bytes(0).tempfile_in(&dir) {
+                    Ok(t) => t,
+                    Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
+                    Err(e) => return Err(io_err(plain(e))),
+                };
                 if lock_and_verify(tmp.as_file(), tmp.path()).map_err(io_err)? {
                     break tmp;
                 }
@@ -320,11 +466,15 @@ pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> 
     write_bytes(path, &Inputs::default(), bytes)
 }
 
-/// Whether an existing folder may be replaced: empty, or a report (it has `index.html` and
-/// `summary.json`). Anything else is someone's folder, and `-o` pointing at it is a mistake.
-fn replaceable(dir: &Path) -> io::Result<bool> {
-    let empty = fs::read_dir(dir)?.next().is_none();
-    Ok(empty || (dir.join("index.html").is_file() && dir.join("summary.json").is_file()))
+/// What an existing folder holds that replacing it would lose: nothing when it is empty or a
+/// report whose manifest lists every file in it; else the entries wishbone did not write, and
+/// whether it has a manifest at all.
+fn not_replaceable(dir: &Path) -> io::Result<Option<(Vec<String>, bool)>> {
+    let foreign = foreign_files(dir)?;
+    if foreign.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some((foreign, manifest_of(dir)?.is_some())))
 }
 
 /// The temporary folder a report is assembled in, locked for as long as it lives.
@@ -336,16 +486,28 @@ struct TempFolder {
 impl TempFolder {
     fn new(parent: &Path, name: &str) -> io::Result<TempFolder> {
         loop {
-            let dir = tempfile::Builder::new().prefix(&format!(".{name}.wishbone-")).tempdir_in(parent).map_err(plain)?;
+            let dir = match tempfile::Builder::new().prefix(&format!("{}{}", folder_prefix(name), marked())).rand_bytes(0).tempdir_in(parent) {
+                Ok(d) => d,
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(plain(e)),
+            };
             // Between the folder's creation and its lock, another run's cleaner may take it for a
-            // leftover and remove it: then it is gone before it can be opened, and a new one is made.
+            // leftover and remove it (it is empty): then it is gone before it can be opened, and a
+            // new one is made.
             let lock = match File::open(dir.path()) {
                 Ok(f) => f,
                 Err(e) if e.kind() == io::ErrorKind::NotFound => continue,
                 Err(e) => return Err(e),
             };
-            if lock_and_verify(&lock, dir.path())? {
-                return Ok(TempFolder { dir: Some(dir), _lock: lock });
+            if !lock_and_verify(&lock, dir.path())? {
+                continue;
+            }
+            // The marker: what tells a cleaner that this folder is a temporary of ours, until the
+            // manifest takes its place.
+            match File::create(dir.path().join(MARKER)) {
+                Ok(_) => return Ok(TempFolder { dir: Some(dir), _lock: lock }),
+                Err(e) if e.kind() == io::ErrorKind::NotFound => continue,
+                Err(e) => return Err(e),
             }
         }
     }
@@ -440,8 +602,18 @@ pub fn write_folder<'a>(
                 if let Some(input) = inputs.inside(&real) {
                     return Err(OutputError::HoldsInput { output: dir.to_path_buf(), input: input.to_path_buf() });
                 }
-                if !replaceable(&real).map_err(io_err)? {
-                    return Err(unusable("exists and is not a wishbone report (no index.html and summary.json); refusing to replace it"));
+                if let Some((foreign, manifest)) = not_replaceable(&real).map_err(io_err)? {
+                    let shown: Vec<&str> = foreign.iter().take(6).map(String::as_str).collect();
+                    let more = if foreign.len() > 6 { format!(" and {} more", foreign.len() - 6) } else { String::new() };
+                    let what = if manifest {
+                        "holds files this report did not write"
+                    } else {
+                        "exists and is not a folder wishbone wrote (it has no .wishbone-manifest: someone's folder, or a report of an older wishbone)"
+                    };
+                    return Err(unusable(&format!(
+                        "{what}: {}{more}; refusing to replace it (move them, or choose another folder)",
+                        shown.join(", ")
+                    )));
                 }
                 Ok(true)
             }
@@ -451,17 +623,19 @@ pub fn write_folder<'a>(
     };
     check_existing()?;
     fs::create_dir_all(&parent).map_err(io_err)?;
-    let prefix = format!(".{name}.wishbone-");
-    remove_stale(&parent, |n| n.starts_with(&prefix));
+    remove_stale(&parent, Stale::Folder, &folder_prefix(&name));
 
     let mut tmp = TempFolder::new(&parent, &name).map_err(io_err)?;
     let mut written = Vec::new();
+    let mut names: Vec<String> = Vec::new();
     for entry in entries {
         let (rel, bytes) = entry.map_err(io_err)?;
+        let rel_text = rel;
         let rel = Path::new(rel);
-        if rel.is_absolute() || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
+        if rel.is_absolute() || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_))) || rel_text == MANIFEST || rel_text == MARKER {
             return Err(unusable(&format!("{} is not a plain relative path", rel.display())));
         }
+        names.push(rel_text.to_string());
         let path = tmp.path().join(rel);
         if let Some(p) = path.parent() {
             fs::create_dir_all(p).map_err(io_err)?;
@@ -475,7 +649,19 @@ pub fn write_folder<'a>(
             written.clear();
         }
     }
+    // The manifest (every file, sorted: the same bytes for the same report), then the marker
+    // goes: from here on the manifest is what says the folder is wishbone's.
+    names.sort();
+    let mut manifest = File::create(tmp.path().join(MANIFEST)).map_err(io_err)?;
+    let mut text = format!("{MANIFEST_HEADER}\n");
+    for n in &names {
+        text.push_str(n);
+        text.push('\n');
+    }
+    manifest.write_all(text.as_bytes()).map_err(io_err)?;
+    written.push(manifest);
     sync_all_of(&written).map_err(io_err)?;
+    fs::remove_file(tmp.path().join(MARKER)).map_err(io_err)?;
     set_folder_permissions(tmp.path()).map_err(io_err)?;
 
     // Other runs may create or replace `dir` meanwhile: try until one step succeeds.
@@ -487,6 +673,9 @@ pub fn write_folder<'a>(
             }
             // No exchange here: move the old one aside, the new one in (a short gap without `dir`).
             let old = TempFolder::new(&parent, &name).map_err(io_err)?;
+            // A folder is renamed only over an empty one; emptied, it is still a marked temporary
+            // that a cleaner may remove (an empty one), and after the rename it holds a report.
+            fs::remove_file(old.path().join(MARKER)).map_err(io_err)?;
             match fs::rename(&real, old.path()) {
                 Ok(()) => {}
                 Err(e) if e.kind() == io::ErrorKind::NotFound => continue,
@@ -568,5 +757,70 @@ mod tests {
         let items: Vec<u32> = (0..20).collect();
         let e = sync_each(&items, |&i| if i == 13 { Err(io::Error::other("disk full")) } else { Ok(()) }).unwrap_err();
         assert_eq!(e.to_string(), "disk full");
+    }
+
+    /// The cleaner removes only what carries wishbone's mark (issue 27: it removed any unlocked
+    /// `.wishbone-*.tmp` and `.NAME.wishbone-*`, recursively): a marked file; a marked folder that
+    /// is empty, holds the marker or is a report by its manifest. Look-alikes, folders with
+    /// someone's files, a wrong check, a marked name of the wrong kind and live ones stay.
+    #[test]
+    fn the_cleaner_removes_only_what_wishbone_left() {
+        let t = tempfile::tempdir().unwrap();
+        let d = t.path();
+        let file = |name: &str, text: &str| fs::write(d.join(name), text).unwrap();
+        let folder = |name: &str, files: &[(&str, &str)]| {
+            fs::create_dir(d.join(name)).unwrap();
+            for (f, text) in files {
+                fs::write(d.join(name).join(f), text).unwrap();
+            }
+        };
+        let m = marked();
+        let (r, c) = m.split_once('-').unwrap();
+        let wrong = format!("{r}-{:08x}", u32::from_str_radix(c, 16).unwrap() ^ 1);
+        let gone_file = temp_file_name();
+        file(&gone_file, "half a file");
+        file(&format!(".wishbone-{wrong}.tmp"), "not ours: the check is wrong");
+        file(".wishbone-notes.tmp", "someone's");
+        folder(&format!(".wishbone-{}.tmp", marked()), &[("x", "a folder where a file temporary would be")]);
+        let p = folder_prefix("rep");
+        let gone_marker = format!("{p}{}", marked());
+        folder(&gone_marker, &[(MARKER, ""), ("index.html", "half a report")]);
+        let gone_empty = format!("{p}{}", marked());
+        folder(&gone_empty, &[]);
+        let gone_report = format!("{p}{}", marked());
+        folder(&gone_report, &[(MANIFEST, &format!("{MANIFEST_HEADER}\nindex.html\n")), ("index.html", "an old report")]);
+        let kept_foreign = format!("{p}{}", marked());
+        folder(&kept_foreign, &[("notes.txt", "someone's, in a marked folder")]);
+        folder(".rep.wishbone-old", &[("index.html", "someone's")]);
+        folder(&format!("{p}{wrong}"), &[(MARKER, "")]);
+        let live = format!("{p}{}", marked());
+        folder(&live, &[(MARKER, "")]);
+        let held = File::open(d.join(&live)).unwrap();
+        rustix::fs::flock(&held, rustix::fs::FlockOperation::NonBlockingLockExclusive).unwrap();
+        remove_stale(d, Stale::File, ".wishbone-");
+        remove_stale(d, Stale::Folder, &p);
+        let mut left: Vec<String> = fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        left.sort();
+        for gone in [&gone_file, &gone_marker, &gone_empty, &gone_report] {
+            assert!(!left.contains(gone), "{gone} is a leftover of ours: {left:?}");
+        }
+        assert_eq!(left.len(), 7, "everything else stays: {left:?}");
+        assert!(left.contains(&kept_foreign) && left.contains(&live) && left.contains(&".rep.wishbone-old".to_string()));
+        assert!(d.join(&kept_foreign).join("notes.txt").is_file());
+        drop(held);
+    }
+
+    /// A marked name is `R-C` with C the check of R; anything else is not.
+    #[test]
+    fn marks_are_checked() {
+        for _ in 0..100 {
+            assert!(is_marked(&marked()));
+        }
+        for s in ["", "-", "0123456789abcdef-00000000", "0123456789abcdef", "0123456789ABCDEF-12345678", "xyz-12345678"] {
+            assert!(!is_marked(s), "{s}");
+        }
+        // A long output name keeps the temporary's name within 255 bytes.
+        assert!(folder_prefix(&"n".repeat(250)).len() + 25 < 255);
+        assert!(temp_file_name().len() < 64);
     }
 }

@@ -220,27 +220,69 @@ fn four_reports_at_once_into_one_folder_all_succeed() {
     }
 }
 
+/// Only what carries wishbone's mark is removed as a leftover (issue 27: any unlocked
+/// `.wishbone-*.tmp` or `.NAME.wishbone-*` went, recursively, a user's folder with it). The marked
+/// ones a killed run leaves are removed: `a_report_killed_at_any_moment…` above, and
+/// `output::tests::the_cleaner_removes_only_what_wishbone_left` with every kind of look-alike.
 #[test]
-fn stale_temporaries_are_removed_and_live_ones_kept() {
+fn files_that_only_look_like_temporaries_are_kept() {
     let (t, _) = scratch();
     let dir = t.path();
-    std::fs::write(dir.join(".wishbone-dead1.tmp"), "half a file").unwrap();
-    std::fs::create_dir(dir.join(".rep.wishbone-dead2")).unwrap();
-    std::fs::write(dir.join(".rep.wishbone-dead2/index.html"), "half a report").unwrap();
-    // One held by a live writer (this test holds its lock): not ours to remove.
+    std::fs::write(dir.join(".wishbone-dead1.tmp"), "someone's").unwrap();
+    for d in [".rep.wishbone-dead2", ".rep.wishbone-old", ".out.csv.wishbone-x"] {
+        std::fs::create_dir(dir.join(d)).unwrap();
+        std::fs::write(dir.join(d).join("index.html"), "someone's, not a report").unwrap();
+    }
+    // One held by a live writer (this test holds its lock).
     let live = dir.join(".wishbone-live.tmp");
     let held = std::fs::File::create(&live).unwrap();
     rustix::fs::flock(&held, rustix::fs::FlockOperation::NonBlockingLockExclusive).unwrap();
-    // Someone else's files that only look alike are left alone.
     std::fs::write(dir.join("notes.wishbone-keep.tmp"), "mine").unwrap();
+    let before = names(dir);
     assert_code(&run_in(dir, &["sweep", "d.yaml", "--travel", "0", "-o", "out.csv"]), 0, "sweep");
     assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]), 0, "report");
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]), 0, "report again");
     let left = names(dir);
-    assert!(!left.contains(&".wishbone-dead1.tmp".to_string()), "{left:?}");
-    assert!(!left.contains(&".rep.wishbone-dead2".to_string()), "{left:?}");
-    assert!(left.contains(&".wishbone-live.tmp".to_string()), "a live temporary was removed: {left:?}");
-    assert!(left.contains(&"notes.wishbone-keep.tmp".to_string()));
+    for n in &before {
+        assert!(left.contains(n), "{n} was removed: {left:?}");
+    }
+    for d in [".rep.wishbone-dead2", ".rep.wishbone-old"] {
+        assert!(dir.join(d).join("index.html").is_file(), "{d}'s file");
+    }
+    assert_eq!(left.len(), before.len() + 2, "and out.csv and rep, no temporary left: {left:?}");
     drop(held);
+}
+
+/// A folder is replaced only when its manifest lists every file in it (issue 27: `report -o site`
+/// deleted the user's NOTES.txt and data/ beside an index.html and a summary.json). Otherwise the
+/// run is refused, exit 2, naming what wishbone did not write, and nothing in it changes.
+#[test]
+fn a_folder_with_files_wishbone_did_not_write_is_never_replaced() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    let site = dir.join("site");
+    std::fs::create_dir_all(site.join("data")).unwrap();
+    for (f, text) in [("index.html", "my site"), ("summary.json", "{}"), ("NOTES.txt", "mine"), ("data/runs.csv", "1,2")] {
+        std::fs::write(site.join(f), text).unwrap();
+    }
+    let before = crate::support::listing(&site);
+    let o = run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "site"]);
+    assert_code(&o, 2, "a folder wishbone did not write");
+    let err = stderr(&o);
+    assert!(err.contains("NOTES.txt") && err.contains("data/") && err.contains("no .wishbone-manifest"), "{err}");
+    assert_eq!(crate::support::listing(&site), before);
+    assert_eq!(std::fs::read_to_string(site.join("index.html")).unwrap(), "my site");
+    // A report of its own is replaced, until someone adds a file to it; then it is refused too,
+    // naming that file, which stays.
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]), 0, "a new folder");
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]), 0, "its own report, replaced");
+    std::fs::write(dir.join("rep/charts/my-notes.md"), "mine").unwrap();
+    let o = run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]);
+    assert_code(&o, 2, "a report with a file added");
+    assert!(stderr(&o).contains("holds files this report did not write: charts/my-notes.md"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(dir.join("rep/charts/my-notes.md")).unwrap(), "mine");
+    std::fs::remove_file(dir.join("rep/charts/my-notes.md")).unwrap();
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rep"]), 0, "replaced again once it is only wishbone's");
 }
 
 #[test]

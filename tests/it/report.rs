@@ -257,7 +257,7 @@ fn quiet_prints_nothing_and_bad_input_is_2() {
     std::fs::write(mine.join("notes.txt"), "keep me").unwrap();
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&mine)]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("not a wishbone report"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("is not a folder wishbone wrote") && stderr(&o).contains("notes.txt"), "{}", stderr(&o));
     assert_eq!(listing(&mine), vec!["notes.txt"]);
 }
 
@@ -378,7 +378,7 @@ fn a_failure_midway_leaves_the_old_report_untouched() {
     // A complete new report replaces the old one whole: no stale files survive.
     let new: [(&str, &[u8]); 2] = [("index.html", b"new page"), ("summary.json", b"{}")];
     wishbone::report::write_entries(&dir, new.iter().map(|&(p, b)| Ok((p, b)))).unwrap();
-    assert_eq!(listing(&dir), vec!["index.html", "summary.json"]);
+    assert_eq!(listing(&dir), vec![".wishbone-manifest", "index.html", "summary.json"]);
     assert_eq!(read(&dir.join("index.html")), "new page");
     let leftovers: Vec<_> = std::fs::read_dir(t.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(leftovers.len(), 1, "{leftovers:?}");
@@ -401,8 +401,12 @@ fn a_folder_of_many_files_is_written_whole() {
         })
         .collect();
     wishbone::report::write_entries(&dir, entries.iter().map(|(p, b)| Ok((p.as_str(), b.as_slice())))).unwrap();
-    assert_eq!(listing(&dir).len(), entries.len());
+    // Every file, and the manifest listing them.
+    assert_eq!(listing(&dir).len(), entries.len() + 1);
+    let manifest = read(&dir.join(".wishbone-manifest"));
+    assert_eq!(manifest.lines().count(), entries.len() + 1, "a header and a line a file");
     for (p, b) in &entries {
+        assert!(manifest.lines().any(|l| l == p), "{p} is in the manifest");
         assert_eq!(&std::fs::read(dir.join(p)).unwrap(), b, "{p}");
     }
 }
