@@ -487,7 +487,7 @@ fn parse_values(s: &str) -> Result<Vec<Real>, String> {
                 return Err(format!("N = {n} is more than 10,000,000 values"));
             }
             if min > max {
-                return Err(format!("MIN ({min}) is greater than MAX ({max})"));
+                return Err(format!("MIN ({}) is greater than MAX ({})", wishbone::format::shortest(min), wishbone::format::shortest(max)));
             }
             Ok(sweep::linspace(min, max, n))
         }

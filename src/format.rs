@@ -63,6 +63,22 @@ pub fn shortest(v: Real) -> String {
     s
 }
 
+/// The bounds `lo … hi` of a range that `value` lies outside, each followed by `unit`, with
+/// `decimals` decimals or as many more as it takes for the text to show it outside:
+/// `7.379° is outside −7.3790° … 7.3790°` read as a contradiction (the bound was 7.378996); this
+/// gives `−7.378996° … 7.378996°`. Large or tiny bounds are written shortest (`1e300`).
+pub fn bounds_apart(value: Real, lo: Real, hi: Real, decimals: usize, unit: &str) -> String {
+    let text = |v: Real, d: usize| if v.abs() >= 1e15 || (v != 0.0 && v.abs() < 1e-9) { shortest(v) } else { format!("{v:.d$}") };
+    let shown = |v: Real, d: usize| text(v, d).parse::<Real>().unwrap_or(v);
+    let mut d = decimals;
+    // Outside means below lo or above hi; once the shown bound lies on the value's own side of it
+    // (or at 17 decimals, all a double has), the text says so.
+    while d < 17 && ((value < lo && shown(lo, d) <= value) || (value > hi && shown(hi, d) >= value)) {
+        d += 1;
+    }
+    format!("{}{unit} … {}{unit}", text(lo, d), text(hi, d))
+}
+
 /// Three significant figures with an explicit sign and a true minus (`+1.23`, `−0.0456`).
 pub fn signed(v: Real) -> String {
     let d = if v == 0.0 { 0 } else { (2 - v.abs().log10().floor() as i32).clamp(0, 12) as usize };

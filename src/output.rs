@@ -113,6 +113,11 @@ fn follow_links(path: &Path) -> io::Result<PathBuf> {
 
 fn destination(path: &Path) -> Result<Destination, OutputError> {
     let io_err = |source| OutputError::Io { output: path.to_path_buf(), source };
+    // `x/.`, `x/..` or `x/` name a folder whether or not it exists (`-o rsd/.` was "No such file").
+    let text = path.as_os_str().as_encoded_bytes();
+    if text.ends_with(b"/") || text.ends_with(b"/.") || text.ends_with(b"/..") || text == b"." || text == b".." {
+        return Err(OutputError::Unusable { output: path.to_path_buf(), message: "names a folder; the output must name a file".into() });
+    }
     // The kernel follows the links (including /proc's magic ones, as /dev/stdout is).
     match fs::metadata(path) {
         Ok(m) if m.is_dir() => {
@@ -157,7 +162,8 @@ fn lock_and_verify(file: &File, path: &Path) -> io::Result<bool> {
 pub const MANIFEST: &str = ".wishbone-manifest";
 
 /// The manifest's first line.
-const MANIFEST_HEADER: &str = "wishbone report folder: the files below are wishbone's; anything else here stops `wishbone report -o` from replacing this folder";
+const MANIFEST_HEADER: &str =
+    "wishbone report folder: the files below are wishbone's; anything else here stops `wishbone report -o` from replacing this folder";
 
 /// The file a temporary folder is made with, until its manifest is written.
 const MARKER: &str = ".wishbone-temporary";
@@ -177,7 +183,11 @@ fn marked() -> String {
     use std::sync::atomic::{AtomicU64, Ordering};
     static COUNT: AtomicU64 = AtomicU64::new(0);
     // std's randomly keyed hasher, fed the process, a counter and the time: a new R each call.
-    let r = std::collections::hash_map::RandomState::new().hash_one((std::process::id(), COUNT.fetch_add(1, Ordering::Relaxed), std::time::SystemTime::now()));
+    let r = std::collections::hash_map::RandomState::new().hash_one((
+        std::process::id(),
+        COUNT.fetch_add(1, Ordering::Relaxed),
+        std::time::SystemTime::now(),
+    ));
     format!("{r:016x}-{:08x}", check_of(r))
 }
 
@@ -486,11 +496,12 @@ struct TempFolder {
 impl TempFolder {
     fn new(parent: &Path, name: &str) -> io::Result<TempFolder> {
         loop {
-            let dir = match tempfile::Builder::new().prefix(&format!("{}{}", folder_prefix(name), marked())).rand_bytes(0).tempdir_in(parent) {
-                Ok(d) => d,
-                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
-                Err(e) => return Err(plain(e)),
-            };
+            let dir =
+                match tempfile::Builder::new().prefix(&format!("{}{}", folder_prefix(name), marked())).rand_bytes(0).tempdir_in(parent) {
+                    Ok(d) => d,
+                    Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
+                    Err(e) => return Err(plain(e)),
+                };
             // Between the folder's creation and its lock, another run's cleaner may take it for a
             // leftover and remove it (it is empty): then it is gone before it can be opened, and a
             // new one is made.
@@ -587,7 +598,8 @@ pub fn write_folder<'a>(
 ) -> Result<(), OutputError> {
     let io_err = |source| OutputError::Io { output: dir.to_path_buf(), source };
     let unusable = |message: &str| OutputError::Unusable { output: dir.to_path_buf(), message: message.into() };
-    let real = follow_links(dir).map_err(io_err)?;
+    // `rep/.` and `rep/` are the folder `rep` (components drop the `.`; `..` stays and is refused below).
+    let real: PathBuf = follow_links(dir).map_err(io_err)?.components().collect();
     let name = real
         .file_name()
         .and_then(|n| n.to_str())
@@ -632,7 +644,11 @@ pub fn write_folder<'a>(
         let (rel, bytes) = entry.map_err(io_err)?;
         let rel_text = rel;
         let rel = Path::new(rel);
-        if rel.is_absolute() || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_))) || rel_text == MANIFEST || rel_text == MARKER {
+        if rel.is_absolute()
+            || rel.components().any(|c| !matches!(c, std::path::Component::Normal(_)))
+            || rel_text == MANIFEST
+            || rel_text == MARKER
+        {
             return Err(unusable(&format!("{} is not a plain relative path", rel.display())));
         }
         names.push(rel_text.to_string());

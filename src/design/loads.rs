@@ -74,7 +74,10 @@ impl Validator<'_> {
                     let k = format!("{key}.{what}[{i}]");
                     let x = self.finite(&k, *x)?;
                     if x.abs() > max {
-                        return Err(self.error(&k, format!("{x} {unit} is beyond ±{max:e} {unit}: not a load a corner carries")));
+                        return Err(self.error(
+                            &k,
+                            format!("{} {unit} is beyond ±{max:e} {unit}: not a load a corner carries", crate::format::shortest(x)),
+                        ));
                     }
                 }
                 Ok(Vector3::new(v[0], v[1], v[2]))

@@ -14,6 +14,7 @@ pub use locate::locate;
 
 pub use crate::columns::Axle;
 use crate::columns::{self, Col, Features};
+use crate::format::shortest;
 use crate::math::{point, Point3, Real};
 use raw::{RawAxle, RawDesign};
 use std::fmt;
@@ -455,7 +456,7 @@ impl Validator<'_> {
     fn length(&self, key: &str, v: Real) -> Result<Real, DesignError> {
         let v = self.finite(key, v)?;
         if v.abs() > MAX_MM {
-            return Err(self.error(key, format!("{v} mm is beyond ±{MAX_MM} mm (100 m): not a suspension dimension")));
+            return Err(self.error(key, format!("{} mm is beyond ±{MAX_MM} mm (100 m): not a suspension dimension", shortest(v))));
         }
         Ok(v)
     }
@@ -472,7 +473,7 @@ impl Validator<'_> {
         if v > 0.0 {
             Ok(v)
         } else {
-            Err(self.error(key, format!("must be greater than 0 (got {v})")))
+            Err(self.error(key, format!("must be greater than 0 (got {})", shortest(v))))
         }
     }
 
@@ -511,7 +512,7 @@ impl Validator<'_> {
         };
         for (key, v) in [("wheel.camber_deg", wheel.camber_deg), ("wheel.toe_deg", wheel.toe_deg)] {
             if v.abs() >= 45.0 {
-                return Err(self.error(key, format!("{v}° is not a plausible static angle (|angle| < 45°)")));
+                return Err(self.error(key, format!("{}° is not a plausible static angle (|angle| < 45°)", shortest(v))));
             }
         }
         if (wheel.center - hp.upper_ball).norm() < COINCIDENT_MM || (wheel.center - hp.lower_ball).norm() < COINCIDENT_MM {
@@ -569,7 +570,7 @@ impl Validator<'_> {
                     }
                 };
                 if !(0.0..=1.0).contains(&brake) {
-                    return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {brake})")));
+                    return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {})", shortest(brake))));
                 }
                 Some(Vehicle {
                     wheelbase: self.positive("vehicle.wheelbase", v.wheelbase)?,
@@ -620,7 +621,7 @@ impl Validator<'_> {
             let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
             let max = self.finite(&format!("{key}.range[1]"), t.range[1])?;
             if min > max {
-                return Err(self.error(&key, format!("range [{min}, {max}] is empty: min must not exceed max")));
+                return Err(self.error(&key, format!("range [{}, {}] is empty: min must not exceed max", shortest(min), shortest(max))));
             }
             targets.push(Target { quantity: column.name, measure: Measure::Column(column.id), scope, min, max });
         }
@@ -666,7 +667,8 @@ impl Validator<'_> {
         let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
         let max = self.finite(&format!("{key}.range[1]"), t.range[1])?;
         if max <= 0.0 || min > max {
-            return Err(self.error(key, format!("must be a largest force > 0 N, or a range [min, max] (got [{min}, {max}])")));
+            return Err(self
+                .error(key, format!("must be a largest force > 0 N, or a range [min, max] (got [{}, {}])", shortest(min), shortest(max))));
         }
         Ok(Target { quantity: m.name(), measure: Measure::Load(m), scope: TargetScope::Loads, min, max })
     }

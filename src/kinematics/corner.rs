@@ -11,6 +11,7 @@
 use super::actuation::{ActuationPose, Linkage};
 use super::frames::{kingpin_axes, knuckle_axes, ArmFrame};
 use crate::design::{Axle, Design, DesignError, Vehicle};
+use crate::format::{bounds_apart, shortest};
 use crate::math::{deg, Matrix3, Point3, Real, Rotation3, UnitVector3, Vector3};
 use crate::trig;
 use nalgebra::{IsometryMatrix3, Translation3};
@@ -245,13 +246,13 @@ pub struct WheelPose {
 /// A pose the linkage cannot take.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseError {
-    #[error("travel {travel} mm at rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm")]
+    #[error("travel {} mm at rack {} mm is outside the reachable range {} mm", shortest(*.travel), shortest(*.rack), bounds_apart(*.travel, *.min, *.max, 3, ""))]
     Travel { travel: Real, rack: Real, min: Real, max: Real },
-    #[error("λ = {lambda_deg}° at rack {rack} mm is outside the reachable range {min_deg:.4}° … {max_deg:.4}°")]
+    #[error("λ = {}° at rack {} mm is outside the reachable range {}", shortest(*.lambda_deg), shortest(*.rack), bounds_apart(*.lambda_deg, *.min_deg, *.max_deg, 4, "°"))]
     Lambda { lambda_deg: Real, rack: Real, min_deg: Real, max_deg: Real },
-    #[error("rack {rack} mm is outside the reachable range {min:.3} … {max:.3} mm at travel {travel} mm")]
+    #[error("rack {} mm is outside the reachable range {} mm at travel {} mm", shortest(*.rack), bounds_apart(*.rack, *.min, *.max, 3, ""), shortest(*.travel))]
     Rack { rack: Real, travel: Real, min: Real, max: Real },
-    #[error("a rear corner has no rack: rack must be 0 (got {rack} mm)")]
+    #[error("a rear corner has no rack: rack must be 0 (got {} mm)", shortest(*.rack))]
     RackOnRear { rack: Real },
     #[error("{what} is not a finite number")]
     NotFinite { what: &'static str },

@@ -17,14 +17,16 @@
 use super::corner::{Corner, Pose, PoseError, RackSlice};
 use super::metrics::{ground, toe_deg};
 use super::roots::brent;
+use crate::format::{bounds_apart, shortest};
 use crate::math::{deg, mirror_y, mirror_y_vec, rad, Point3, Real, Vector3};
 
 /// A roll angle the axle cannot take, or a pose the corner cannot.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RollError {
     #[error(
-        "roll {roll_deg}° at rack {rack} mm is outside the reachable roll range {min_deg:.4}° … {max_deg:.4}° \
-         (left travel −s and right travel +s within the linkage's reach: s from {s_min:.3} to {s_max:.3} mm)"
+        "roll {}° at rack {} mm is outside the reachable roll range {} \
+         (left travel −s and right travel +s within the linkage's reach: s from {s_min:.3} to {s_max:.3} mm)",
+        shortest(*.roll_deg), shortest(*.rack), bounds_apart(*.roll_deg, *.min_deg, *.max_deg, 4, "°")
     )]
     Roll { roll_deg: Real, rack: Real, min_deg: Real, max_deg: Real, s_min: Real, s_max: Real },
     #[error("roll is not a finite number")]

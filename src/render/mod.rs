@@ -210,7 +210,26 @@ impl Renderer {
     pub fn with_choice(choice: AdapterChoice) -> Result<Renderer, RenderError> {
         let only = if choice == AdapterChoice::Cpu { ", CPU adapters only" } else { "" };
         let (adapter, tried) = match wgpu::Backends::from_env() {
-            Some(b) => (request_adapter(b, choice), format!("{} from WGPU_BACKEND{only}", backend_name(b))),
+            Some(b) => {
+                // wgpu skips a name it does not know: say which, or the message reads "no backend".
+                let value = std::env::var("WGPU_BACKEND").unwrap_or_default();
+                let known =
+                    ["vulkan", "vk", "gl", "gles", "opengl", "metal", "mtl", "dx12", "d3d12", "webgpu", "primary", "secondary", "noop"];
+                let unknown: Vec<&str> = value
+                    .split(',')
+                    .map(str::trim)
+                    .filter(|n| !n.is_empty() && !known.contains(&n.to_ascii_lowercase().as_str()))
+                    .collect();
+                let named = if unknown.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        " (WGPU_BACKEND={value:?}: {} is not a backend; use vulkan or gl)",
+                        unknown.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+                    )
+                };
+                (request_adapter(b, choice), format!("{} from WGPU_BACKEND{only}{named}", backend_name(b)))
+            }
             None => (
                 request_adapter(wgpu::Backends::VULKAN, choice).or_else(|| request_adapter(wgpu::Backends::GL, choice)),
                 format!("Vulkan, GL{only}"),

@@ -317,6 +317,20 @@ fn a_closed_pipe_or_a_full_disk_is_never_a_panic() {
         assert_code(&o, 3, &format!("{args:?} into /dev/full"));
         assert!(stderr(&o).contains("No space left on device"), "{}", stderr(&o));
     }
+    // tune writes its file before its table (documented): on a full stdout the file is there,
+    // whole, and the exit status is 3; into a closed pipe it is written and the run succeeds.
+    std::fs::copy(root().join("tests/data/fsae-front-bumpsteer.yaml"), dir.join("bs.yaml")).unwrap();
+    let tune = ["tune", "bs.yaml", "--free", "tie_rod_inner.z", "-o", "tuned.yaml"];
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let o = Command::new(exe()).args(tune).current_dir(dir).stdout(full).output().unwrap();
+    assert_code(&o, 3, "tune into /dev/full");
+    let tuned = std::fs::read_to_string(dir.join("tuned.yaml")).unwrap();
+    assert!(wishbone::Design::parse(&tuned, "tuned.yaml").is_ok(), "the tuned file is whole");
+    std::fs::remove_file(dir.join("tuned.yaml")).unwrap();
+    let mut child = Command::new(exe()).args(tune).current_dir(dir).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    drop(child.stdout.take());
+    assert_code(&child.wait_with_output().unwrap(), 0, "tune into a closed pipe");
+    assert!(dir.join("tuned.yaml").is_file());
     // An error message that cannot be written (stderr on a full disk) leaves the exit status to
     // say it: 2, not a panic's 101; the same for a report's progress lines.
     for (args, code) in [(vec!["check", "missing.yaml"], 2), (vec!["report", "d.yaml", "--no-3d", "-o", "rep"], 0)] {
@@ -348,6 +362,87 @@ fn a_mapping_of_many_keys_is_refused_quickly() {
         assert_code(&o, 2, &format!("{n} {section}"));
         assert!(started.elapsed() < Duration::from_secs(8), "{section}: {:?}", started.elapsed());
     }
+}
+
+/// Numbers a user gave are echoed short (issue 27: `--roll 1e300` printed 300 digits), and the
+/// bounds of a refused value are printed with digits enough to show it outside them (`7.379° is
+/// outside −7.3790° … 7.3790°` read as a contradiction).
+#[test]
+fn messages_echo_numbers_short_and_show_the_value_outside_its_bounds() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    for args in [
+        vec!["roll", "d.yaml", "--roll", "1e300"],
+        vec!["sweep", "d.yaml", "--travel", "1e300"],
+        vec!["sweep", "d.yaml", "--travel", "0", "--rack", "-1e300"],
+        vec!["surface", "d.yaml", "--lambda", "1e300"],
+        vec!["sweep", "d.yaml", "--travel", "1e300:2e300:2"],
+    ] {
+        let o = run_in(dir, &args);
+        assert_code(&o, 2, &format!("{args:?}"));
+        let err = stderr(&o);
+        assert!(err.len() < 400 && !err.contains("00000000000"), "{args:?}: {err}");
+        assert!(err.contains("e300"), "{args:?} echoes the number as given: {err}");
+    }
+    std::fs::write(dir.join("huge.yaml"), sample_yaml().replacen("upper_front:   [130, 250, 300]", "upper_front:   [1e300, 250, 300]", 1))
+        .unwrap();
+    std::fs::write(dir.join("empty.yaml"), sample_yaml().replacen("scrub_radius_mm: [0, 40]", "scrub_radius_mm: [1e300, -1e300]", 1))
+        .unwrap();
+    for f in ["huge.yaml", "empty.yaml"] {
+        let o = run_in(dir, &["check", f]);
+        assert_code(&o, 2, f);
+        assert!(stderr(&o).contains("1e300") && stderr(&o).len() < 300, "{f}: {}", stderr(&o));
+    }
+    // Just past the reach, the printed bound lies on the near side of the value.
+    let (_, corner) = crate::support::load(&dir.join("d.yaml"));
+    let (_, bump) = corner.at_rack(0.0).unwrap().travel_range();
+    let (_, roll_hi) = corner.roll_at_rack(0.0).unwrap().roll_range_deg().unwrap();
+    let rack_hi = corner.rack_range_at(corner.design_pose().lambda).unwrap().1;
+    let bounds = |err: &str, unit: &str| -> (f64, f64) {
+        let r = err.split("reachable ").nth(1).unwrap();
+        let r = r.split_once("range ").unwrap().1;
+        let (lo, rest) = r.split_once(" … ").unwrap();
+        let hi: String = rest.chars().take_while(|c| c.is_ascii_digit() || *c == '.' || *c == '-' || *c == 'e').collect();
+        (lo.trim_end_matches(unit).parse().unwrap(), hi.parse().unwrap())
+    };
+    for (args, value, unit) in [
+        (vec!["sweep".to_string(), "d.yaml".into(), "--travel".into(), format!("{}", bump + 1e-4)], bump + 1e-4, ""),
+        (vec!["roll".to_string(), "d.yaml".into(), "--roll".into(), format!("{}", roll_hi + 1e-5)], roll_hi + 1e-5, "°"),
+        (
+            vec!["sweep".to_string(), "d.yaml".into(), "--travel".into(), "0".into(), "--rack".into(), format!("{}", rack_hi + 1e-4)],
+            rack_hi + 1e-4,
+            "",
+        ),
+    ] {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = run_in(dir, &args);
+        assert_code(&o, 2, &format!("{args:?}"));
+        let (lo, hi) = bounds(&stderr(&o), unit);
+        assert!(value > hi && lo < hi, "{args:?}: {value} shown outside {lo} … {hi}? {}", stderr(&o));
+    }
+    // A backend name wgpu does not know is named.
+    let o = Command::new(exe()).args(["render", "d.yaml", "-o", "x.png"]).current_dir(dir).env("WGPU_BACKEND", "garbage").output().unwrap();
+    assert_code(&o, 3, "WGPU_BACKEND=garbage");
+    assert!(stderr(&o).contains("`garbage` is not a backend"), "{}", stderr(&o));
+}
+
+/// Outputs named oddly are what they name (issue 27): `x/.` is a folder (a report goes there; a
+/// table is refused saying so, not "No such file"), and a 250-byte name is written, its
+/// temporary's name kept within the file system's 255 bytes.
+#[test]
+fn outputs_named_oddly_are_what_they_name() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    let o = run_in(dir, &["sweep", "d.yaml", "--travel", "0", "-o", "rsd/."]);
+    assert_code(&o, 2, "-o rsd/. for a table");
+    assert!(stderr(&o).contains("names a folder"), "{}", stderr(&o));
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", "rsd/."]), 0, "-o rsd/. for a report");
+    assert!(dir.join("rsd/index.html").is_file());
+    let long = "a".repeat(250);
+    assert_code(&run_in(dir, &["sweep", "d.yaml", "--travel", "0", "-o", &format!("{long}.csv")]), 0, "a 254-byte file name");
+    assert!(dir.join(format!("{long}.csv")).is_file());
+    assert_code(&run_in(dir, &["report", "d.yaml", "--no-3d", "-q", "-o", &long]), 0, "a 250-byte folder name");
+    assert!(dir.join(&long).join("index.html").is_file());
 }
 
 #[test]
