@@ -55,6 +55,16 @@ pub enum AnimateError {
     Render(#[from] RenderError),
     #[error("encoding the animated PNG failed: {0}")]
     Encode(String),
+    #[error("{0}")]
+    Memory(#[from] crate::memory::MemoryError),
+}
+
+/// Bytes an animation holds at once, about: every frame's RGBA pixels, their RGB copy for the
+/// shared palette and each pixel's index (8 bytes a pixel a frame), and the encoder's output at
+/// most as large again as the index.
+pub fn estimated_bytes(req: &Request) -> u64 {
+    let pixels = req.size.0 as u64 * req.size.1 as u64 * req.frames as u64;
+    pixels.saturating_mul(9)
 }
 
 /// What to draw.
@@ -268,6 +278,9 @@ fn changed(a: &[u8], b: &[u8], w: u32, h: u32) -> (u32, u32, u32, u32) {
 
 /// The animation of `req` as APNG bytes.
 pub fn animate(renderer: &Renderer, design: &Design, corner: &Corner, req: &Request) -> Result<Vec<u8>, AnimateError> {
+    // Checked before the first frame (issue 27: 240 frames of 1600 × 1200 aborted asking for
+    // 1.4 GB at once, after drawing them all).
+    crate::memory::check(estimated_bytes(req), || format!("an animation of {} frames of {}×{}", req.frames, req.size.0, req.size.1))?;
     encode(&frames(renderer, design, corner, req)?, req.cycle_s)
 }
 

@@ -552,6 +552,11 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             {
                 return Err(bad_input(anyhow::anyhow!(m)));
             }
+            // Within the point limit, a long λ range can still pass the machine's memory (issue 27:
+            // 10,000,000 λ at one rack aborted asking for 2 GB at once): checked before the work.
+            let (n_lambda, n_rack) = (a.lambda.0.len(), rack.len());
+            wishbone::memory::check(Surface::estimated_bytes(n_lambda, n_rack), || format!("the surface ({n_lambda} λ × {n_rack} racks)"))
+                .map_err(environment)?;
             let s = Surface::compute(&corner, &a.lambda.0, &rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             emit(&s, &a.out, &design, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
@@ -774,7 +779,7 @@ fn animate(a: &AnimateArgs) -> Result<Outcome, Failure> {
     let req = Request { motion, frames: a.frames as usize, view, size: a.size, cycle_s: 2.4 };
     let png = animate::animate(&renderer, &design, &corner, &req).map_err(|e| match e {
         AnimateError::Render(wishbone::render::RenderError::Size { .. }) => bad_input(e),
-        AnimateError::Render(_) | AnimateError::Encode(_) => environment(e),
+        AnimateError::Render(_) | AnimateError::Encode(_) | AnimateError::Memory(_) => environment(e),
         e => bad_input(e),
     })?;
     output::write_bytes(&a.output, &Inputs::new([&a.design]), &png).map_err(output_failure)?;

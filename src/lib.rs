@@ -26,6 +26,7 @@ pub mod format;
 pub mod imgdiff;
 pub mod kinematics;
 pub mod math;
+pub mod memory;
 pub mod output;
 pub mod plot;
 pub mod quantize;

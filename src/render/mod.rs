@@ -59,6 +59,9 @@ pub enum RenderError {
     OutOfMemory { width: u32, height: u32, mib: u64, message: String },
     #[error("the graphics device failed while drawing: {0}")]
     Draw(String),
+    /// The process's memory cannot hold the picture (checked before drawing, or its buffer).
+    #[error("{0}")]
+    Memory(#[from] crate::memory::MemoryError),
 }
 
 /// What the renderer runs on, for logs and benchmarks.
@@ -419,10 +422,26 @@ impl Renderer {
         // Drawn supersampled where the device allows (a side of at most half its largest texture,
         // a readback within its largest buffer, and targets it can allocate), else at the
         // picture's size: pixels too small to see a stair step on.
+        // The memory the process needs at least (a software device's targets are host memory):
+        // colour, depth and readback, 4 bytes a drawn pixel each, and the picture's 4 bytes a pixel
+        // (issue 27: an 8192² picture under a 4 GB address space aborted in the allocator after
+        // the doubled targets took it all). A size whose own-size drawing cannot fit is refused
+        // before the device allocates anything.
+        let host = |f: u64| (width as u64 * f) * (height as u64 * f) * 12 + width as u64 * height as u64 * 4;
+        let available = crate::memory::available();
         let fits = |f: u32| match (width.checked_mul(f), height.checked_mul(f)) {
-            (Some(dw), Some(dh)) => dw <= self.max_side && dh <= self.max_side && padded_row(dw) as u64 * dh as u64 <= self.max_buffer,
+            (Some(dw), Some(dh)) => {
+                dw <= self.max_side
+                    && dh <= self.max_side
+                    && padded_row(dw) as u64 * dh as u64 <= self.max_buffer
+                    // A quarter kept for the rest: the overlay, the encoding, the libraries' own.
+                    && available.is_none_or(|a| host(f as u64) <= a / 4 * 3)
+            }
             _ => false,
         };
+        if available.is_some_and(|a| host(1) > a) {
+            return Err(crate::memory::MemoryError { what: format!("the {width}×{height} picture"), bytes: host(1), available }.into());
+        }
         let mut f = if fits(SUPERSAMPLE) { SUPERSAMPLE } else { 1 };
         let mut slot = self.target.lock().unwrap_or_else(|e| e.into_inner());
         while !matches!(&*slot, Some(t) if t.picture == (width, height)) {
@@ -571,7 +590,7 @@ impl Renderer {
         rx.recv().map_err(|e| RenderError::Readback(e.to_string()))?.map_err(|e| RenderError::Readback(e.to_string()))?;
         let pixels = {
             let data = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-            downsample(&data, target.padded_row as usize, (width, height), f)
+            downsample(&data, target.padded_row as usize, (width, height), f)?
         };
         target.readback.unmap();
         let mut img = RgbaImage::from_raw(width, height, pixels).ok_or_else(|| RenderError::Readback("short read".into()))?;
@@ -588,14 +607,16 @@ fn padded_row(width: u32) -> u32 {
 
 /// The `width` × `height` RGBA picture of a drawing `f` times its size each way (rows of
 /// `stride` bytes): each pixel the rounded mean of its `f` × `f` drawn pixels.
-fn downsample(data: &[u8], stride: usize, (width, height): (u32, u32), f: u32) -> Vec<u8> {
+fn downsample(data: &[u8], stride: usize, (width, height): (u32, u32), f: u32) -> Result<Vec<u8>, crate::memory::MemoryError> {
     let (w, f) = (width as usize, f as usize);
-    let mut out = Vec::with_capacity(w * height as usize * 4);
+    // The picture's own pixels, beside the device's targets: reserved, so that a size past the
+    // machine is an error (issue 27: it aborted here on an 8192² picture).
+    let mut out = crate::memory::vec_with_capacity(w * height as usize * 4, || format!("the {width}×{height} picture"))?;
     if f == 1 {
         for row in data.chunks(stride).take(height as usize) {
             out.extend_from_slice(&row[..w * 4]);
         }
-        return out;
+        return Ok(out);
     }
     let n = (f * f) as u32;
     let mut acc = vec![0u32; w * 4];
@@ -612,7 +633,7 @@ fn downsample(data: &[u8], stride: usize, (width, height): (u32, u32), f: u32) -
         }
         out.extend(acc.iter().map(|&a| ((a + n / 2) / n) as u8));
     }
-    out
+    Ok(out)
 }
 
 /// The most pixels a millimetre of `part` spans in any of `shots` (in perspective, at the corner
@@ -730,7 +751,7 @@ mod tests {
                 data[y * stride + x * 4..][..4].copy_from_slice(&[v, v / 2, 255 - v, 255]);
             }
         }
-        let out = downsample(&data, stride, (w, h), f);
+        let out = downsample(&data, stride, (w, h), f).unwrap();
         assert_eq!(out.len(), (w * h * 4) as usize);
         let mean = |x: usize, y: usize, k: usize| {
             let s: u32 =
@@ -746,7 +767,7 @@ mod tests {
         }
         // Pixel (0, 0) red: (0 + 10 + 100 + 110) / 4 = 55; green: (0 + 5 + 50 + 55) / 4 = 27.5 → 28.
         assert_eq!(&out[..2], &[55, 28]);
-        let one = downsample(&data, stride, (w * f, h * f), 1);
+        let one = downsample(&data, stride, (w * f, h * f), 1).unwrap();
         let rows: Vec<u8> = data.chunks(stride).flat_map(|r| r[..(w * f * 4) as usize].to_vec()).collect();
         assert_eq!(one, rows, "at 1× the rows, unpadded");
     }

@@ -168,6 +168,16 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
 impl Surface {
     /// Solves every grid point in closed form: τ and the kingpin once per λ, then ρ per rack, for
     /// [`LANES`] λ at a time.
+    /// Bytes a surface of `n_lambda` × `n_rack` points holds at once, about: each λ's arm pose
+    /// (stage 1, a few hundred bytes) and each point's cells.
+    pub fn estimated_bytes(n_lambda: usize, n_rack: usize) -> u64 {
+        let per_lambda = (std::mem::size_of::<(ArmPose, Real, Real)>() + std::mem::size_of::<ArmLanes>() / LANES + 16) as u64;
+        let per_point = (CELL_COLUMNS * std::mem::size_of::<Real>()) as u64;
+        (n_lambda as u64)
+            .saturating_mul(per_lambda)
+            .saturating_add((n_lambda as u64).saturating_mul(n_rack as u64).saturating_mul(per_point))
+    }
+
     pub fn compute(corner: &Corner, lambdas_deg: &[Real], racks: &[Real]) -> Result<Surface, PoseError> {
         Surface::compute_reusing(corner, lambdas_deg, racks, Vec::new())
     }

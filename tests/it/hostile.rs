@@ -758,7 +758,7 @@ fn a_picture_the_device_cannot_hold_is_drawn_smaller_or_exit_3_with_its_size() {
     assert_eq!((w, h), (8192, 8192));
     let o = render_in_2_gib(dir, &["d.yaml", "--size", "16384x16384", "-o", "huge.png"]);
     assert_code(&o, 3, "a 16384 px picture in 2 GiB");
-    assert!(stderr(&o).contains("16384×16384") && stderr(&o).contains("MiB of render targets"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("16384×16384") && stderr(&o).contains("MiB"), "{}", stderr(&o));
     assert!(!stderr(&o).contains("panicked") && !dir.join("huge.png").exists());
     // Huge but legal geometry renders within bounds, and the Vulkan probe prints nothing.
     std::fs::write(dir.join("big.yaml"), edited("width: 180", "width: 99999")).unwrap();
@@ -768,6 +768,38 @@ fn a_picture_the_device_cannot_hold_is_drawn_smaller_or_exit_3_with_its_size() {
     let o = c.output().unwrap();
     assert_code(&o, 0, "render a 100 m wide tyre");
     assert_eq!(stderr(&o), "", "a render prints nothing on stderr");
+}
+
+/// Sizes within the command line's own limits that pass the machine's memory end as exit 3 naming
+/// the size and what is available, checked before the work, never as the allocator's abort
+/// (issue 27: exit 134 "memory allocation of N bytes failed" for each of these).
+#[test]
+fn requests_past_the_memory_are_exit_3_not_an_abort() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    // 10,000,000 λ at one rack: 3.6 GB of arm poses and cells, in a 2 GiB address space.
+    let o = bounded(dir, 2048, Duration::from_secs(30), &["surface", "d.yaml", "--lambda", "-10:10:10000000", "-o", "s.csv"]);
+    assert_code(&o, 3, "a 10,000,000-point surface in 2 GiB");
+    assert!(stderr(&o).contains("10000000 λ") && stderr(&o).contains("MiB are available"), "{}", stderr(&o));
+    assert!(!dir.join("s.csv").exists());
+    // 240 frames of 1600 × 1200 (4 GB held at once) in 3 GiB: refused before the first frame.
+    let o = bounded(
+        dir,
+        3072,
+        Duration::from_secs(30),
+        &["animate", "d.yaml", "--motion", "bump", "--frames", "240", "--size", "1600x1200", "-o", "a.png"],
+    );
+    if can_render(&o) {
+        assert_code(&o, 3, "240 frames of 1600×1200 in 3 GiB");
+        assert!(stderr(&o).contains("240 frames of 1600×1200"), "{}", stderr(&o));
+    }
+    // An 8192 px picture in 4 GiB: drawn (at its own size, the doubled targets do not fit), where
+    // its buffers aborted before.
+    let o = bounded(dir, 4096, Duration::from_secs(120), &["render", "d.yaml", "--size", "8192x8192", "-o", "big.png"]);
+    if can_render(&o) {
+        assert_code(&o, 0, "an 8192 px picture in 4 GiB");
+        assert_eq!(image::image_dimensions(dir.join("big.png")).unwrap(), (8192, 8192));
+    }
 }
 
 // --- whole design files through the binary --------------------------------------------------------
