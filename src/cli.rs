@@ -704,6 +704,17 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         (MetricArg::Pixel, None) => Tol::Pixel(PixelTolerance { pixel_threshold: 8, max_differing: 0.001 }),
         (MetricArg::Pixel, Some(t)) => Tol::Pixel(PixelTolerance::parse(t).map_err(bad_tolerance)?),
     };
+    // The memory the comparison takes, from the pictures' headers, before anything is decoded
+    // (issue 27: two 62 kB PNGs of 8000 × 8000 made FLIP take 5.3 GB, and segfault in 4 GB).
+    if let (Ok((w1, h1)), Ok((w2, h2))) = (image::image_dimensions(&a.expected), image::image_dimensions(&a.actual)) {
+        let (pixels, (w, h)) = [(w1 as u64 * h1 as u64, (w1, h1)), (w2 as u64 * h2 as u64, (w2, h2))].into_iter().max().unwrap_or_default();
+        let (per_pixel, metric) = match a.metric {
+            MetricArg::Flip => (wishbone::imgdiff::FLIP_BYTES_PER_PIXEL, "FLIP"),
+            MetricArg::Pixel => (wishbone::imgdiff::PIXEL_BYTES_PER_PIXEL, "the pixel metric"),
+        };
+        wishbone::memory::check(pixels.saturating_mul(per_pixel), || format!("comparing {w}×{h} pictures with {metric}"))
+            .map_err(environment)?;
+    }
     let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
     let size = |e: wishbone::imgdiff::SizeMismatch| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display()));
     let (within, summary, img) = match tol {

@@ -203,6 +203,15 @@ impl Comparison {
     }
 }
 
+/// Bytes a FLIP comparison holds a pixel, about: both pictures decoded and their RGB copies, and
+/// FLIP's own float images of each (colour, filtered colour, features) and its error maps.
+/// Measured: 1.3 GB for two 4000 × 4000 pictures, 5.3 GB for 8000 × 8000 (81–83 bytes a pixel).
+pub const FLIP_BYTES_PER_PIXEL: u64 = 90;
+
+/// Bytes the pixel metric holds a pixel: both pictures decoded (4 bytes each), the difference
+/// image and its encoding.
+pub const PIXEL_BYTES_PER_PIXEL: u64 = 24;
+
 /// Compares `actual` with `expected` under `tol`; also returns the error map.
 pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<(Comparison, FlipMap), SizeMismatch> {
     let map = flip(expected, actual)?;

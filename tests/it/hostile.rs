@@ -793,6 +793,16 @@ fn requests_past_the_memory_are_exit_3_not_an_abort() {
         assert_code(&o, 3, "240 frames of 1600×1200 in 3 GiB");
         assert!(stderr(&o).contains("240 frames of 1600×1200"), "{}", stderr(&o));
     }
+    // Two 8000 × 8000 pictures (small files: one grey each): FLIP would take 5.5 GB, refused from
+    // their headers before decoding (it segfaulted in 4 GiB); the pixel metric takes 1.5 GB and runs.
+    for (name, grey) in [("e.png", 200u8), ("a.png", 201)] {
+        image::RgbImage::from_pixel(8000, 8000, image::Rgb([grey, grey, grey])).save(dir.join(name)).unwrap();
+    }
+    let o = bounded(dir, 4096, Duration::from_secs(30), &["diff", "e.png", "a.png"]);
+    assert_code(&o, 3, "FLIP of two 8000² pictures in 4 GiB");
+    assert!(stderr(&o).contains("8000×8000") && stderr(&o).contains("FLIP"), "{}", stderr(&o));
+    let o = bounded(dir, 4096, Duration::from_secs(30), &["diff", "e.png", "a.png", "--metric", "pixel"]);
+    assert_code(&o, 0, "the pixel metric on two 8000² pictures in 4 GiB");
     // An 8192 px picture in 4 GiB: drawn (at its own size, the doubled targets do not fit), where
     // its buffers aborted before.
     let o = bounded(dir, 4096, Duration::from_secs(120), &["render", "d.yaml", "--size", "8192x8192", "-o", "big.png"]);
