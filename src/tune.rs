@@ -62,6 +62,49 @@ pub enum TuneError {
     Design(#[from] DesignError),
     #[error("{0}")]
     Edit(#[from] edit::EditError),
+    #[error(
+        "{0}: the number could not be located exactly in the file (the rewritten file would not say the design meant){1}; no file written"
+    )]
+    Locate(String, String),
+}
+
+/// The YAML constructs in `source` that a rewrite by position cannot follow (anchors, aliases,
+/// tags, quoted keys, flow mappings), for the message of a rewrite that failed its check: `` (the
+/// file uses an anchor `&`, …)`` or empty.
+fn constructs(source: &str) -> String {
+    let mut found: Vec<&str> = Vec::new();
+    for line in source.lines() {
+        let code = line.split(" #").next().unwrap_or(line);
+        let t = code.trim_start();
+        let mut add = |what: &'static str| {
+            if !found.contains(&what) {
+                found.push(what);
+            }
+        };
+        if t.starts_with('"') || t.starts_with('\'') {
+            add("a quoted key");
+        }
+        if code.contains(" &") || code.contains("[&") || code.contains(",&") {
+            add("an anchor `&`");
+        }
+        if code.contains(" *") || code.contains("[*") || code.contains(",*") {
+            add("an alias `*`");
+        }
+        if code.contains("!!") || code.contains(" !") {
+            add("a tag `!`");
+        }
+        if t.starts_with('{') {
+            add("a flow mapping `{…}` as a whole document");
+        }
+        if code.contains(": \"") || code.contains(": '") {
+            add("a quoted value");
+        }
+    }
+    if found.is_empty() {
+        String::new()
+    } else {
+        format!(" (the file uses {}; write the numbers plainly to tune them)", found.join(", "))
+    }
 }
 
 /// `POINT.AXIS` (POINT as `wishbone sensitivity` names it; a leading `hardpoints.` is allowed).
@@ -301,7 +344,25 @@ pub fn tune(design: &Design, job: &TuneJob) -> Result<Tuned, TuneError> {
     let xs: Vec<Real> = x0.iter().zip(best_u.iter()).map(|(x0, u)| x0 + limit * u.tanh()).collect();
     let edits: Vec<Edit> = job.free.iter().zip(&xs).map(|(c, &value)| Edit { key: c.key(), axis: c.axis, value }).collect();
     let text = edit::rewrite(design.source(), &edits)?;
-    let tuned = Design::parse(&text, &design.file)?;
+    let free_labels = || job.free.iter().map(|c| c.label()).collect::<Vec<_>>().join(", ");
+    // A rewrite that breaks the file (an alias whose anchor it overwrote…) is the rewrite's
+    // failure, not the input's: said so, and nothing written.
+    let tuned = Design::parse(&text, &design.file).map_err(|_| TuneError::Locate(free_labels(), constructs(design.source())))?;
+    // The rewritten file must say exactly the design meant: the free coordinates at their new
+    // values and everything else as it was (issue 27: numbers in a quoted name that looked like a
+    // point were rewritten instead of the point, and the run reported success).
+    let mut meant = design.clone();
+    for (c, &x) in job.free.iter().zip(&xs) {
+        let now = sensitivity::get(&tuned, c).unwrap_or(Real::NAN);
+        let located = (now - x).abs() <= 1e-9 * x.abs().max(1.0);
+        meant = match sensitivity::with_coordinate(&meant, c, now) {
+            Some(m) if located => m,
+            _ => return Err(TuneError::Locate(c.label(), constructs(design.source()))),
+        };
+    }
+    if !meant.same_content(&tuned) {
+        return Err(TuneError::Locate(free_labels(), constructs(design.source())));
+    }
     let corner = Corner::new(&tuned)?;
     crate::check_design(&tuned, &corner)?;
     // Only the free coordinates moved, each within the limit.

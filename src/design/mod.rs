@@ -303,6 +303,21 @@ impl Design {
         Validator { source, file }.design(raw)
     }
 
+    /// Whether `other` says the same as this design, field by field (its text and file aside):
+    /// what a rewrite of some numbers must leave unchanged besides them.
+    pub fn same_content(&self, other: &Design) -> bool {
+        self.name == other.name
+            && self.axle == other.axle
+            && self.hardpoints == other.hardpoints
+            && self.wheel == other.wheel
+            && self.travel == other.travel
+            && self.rack == other.rack
+            && self.vehicle == other.vehicle
+            && self.targets == other.targets
+            && self.actuation == other.actuation
+            && self.loads == other.loads
+    }
+
     /// The design file's text, as read.
     pub fn source(&self) -> &str {
         &self.source

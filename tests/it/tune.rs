@@ -197,3 +197,30 @@ fn bad_requests_are_exit_2_with_a_message() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("actuation-missing-key.yaml"), "{}", stderr(&o));
 }
+
+/// A number that only looks like the point (issue 27: a quoted name holding `tie_rod_inner: [-150,
+/// 384, 214]` had its numbers rewritten, the real point kept, and "Every target met") is refused:
+/// the rewritten file must parse to exactly the design meant, else exit 2 and no file. A file the
+/// rewrite can follow (the same design, plainly written) is tuned as before.
+#[test]
+fn numbers_that_only_look_like_the_point_are_never_rewritten() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("designs/road-front.yaml")).unwrap();
+    let (line, _) = text.match_indices("name: ").next().map(|(i, _)| (i, ())).unwrap();
+    let end = line + text[line..].find('\n').unwrap();
+    let tricky = format!("{}name: \"Road car\nhardpoints:\n  tie_rod_inner: [-150, 384, 214]\n  \"{}", &text[..line], &text[end..]);
+    let path = dir.path().join("tricky.yaml");
+    std::fs::write(&path, &tricky).unwrap();
+    assert!(wishbone::load(&path).is_ok(), "a legal design");
+    let out = dir.path().join("t.yaml");
+    let o = tune(path.to_str().unwrap(), &["--free", "tie_rod_inner.x,tie_rod_inner.y,tie_rod_inner.z", "--minimize", "toe_deg"], &out);
+    assert_eq!(o.status.code(), Some(2), "{}{}", stdout(&o), stderr(&o));
+    assert!(stderr(&o).contains("could not be located exactly") && stderr(&o).contains("no file written"), "{}", stderr(&o));
+    assert!(!out.exists());
+    let o = tune("designs/road-front.yaml", &["--free", "tie_rod_inner.x,tie_rod_inner.y,tie_rod_inner.z", "--minimize", "toe_deg"], &out);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    let (before, _) = load(&root().join("designs/road-front.yaml"));
+    let after = wishbone::load(&out).unwrap().0;
+    assert_eq!(after.name, before.name);
+    assert!(only_free_moved(&before, &after, &["tie_rod_inner.x", "tie_rod_inner.y", "tie_rod_inner.z"], 10.0) > 0);
+}
