@@ -22,11 +22,16 @@ const STOPS: [[f32; 3]; 9] = [
 /// A perceptually even colour scale (viridis, linear between its stops), `t` in 0–1 (clamped; NaN
 /// is 0), display RGB with alpha 1.
 pub fn colormap(t: f32) -> Rgba {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
-    let x = t * (STOPS.len() - 1) as f32;
-    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    between(&STOPS, if t.is_finite() { t } else { 0.0 })
+}
+
+/// The colour at `t` (clamped to 0–1) of a scale linear between evenly spaced `stops`.
+fn between(stops: &[[f32; 3]], t: f32) -> Rgba {
+    let t = t.clamp(0.0, 1.0);
+    let x = t * (stops.len() - 1) as f32;
+    let i = (x.floor() as usize).min(stops.len() - 2);
     let f = x - i as f32;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let (a, b) = (stops[i], stops[i + 1]);
     [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f, 1.0]
 }
 
@@ -37,32 +42,35 @@ pub fn colormap_rgb8(t: f64) -> [u8; 3] {
     [b(c[0]), b(c[1]), b(c[2])]
 }
 
-/// Moreland's diverging "cool to warm" map at t = 0, 1/8, …, 1 (8-bit, his published table; the
+/// Moreland's diverging "cool to warm" map at t = 0, 1/8, …, 1 (his published 8-bit table, the
 /// map ParaView uses): blue through a light grey to red, even in lightness either side, and made
 /// for shaded 3D surfaces. t = 0.5 is zero.
-const COOL_WARM: [[u8; 3]; 9] = [
-    [59, 76, 192],
-    [98, 130, 234],
-    [141, 176, 254],
-    [184, 208, 249],
-    [221, 221, 221],
-    [245, 196, 173],
-    [244, 154, 123],
-    [222, 96, 77],
-    [180, 4, 38],
-];
+const COOL_WARM: [[f32; 3]; 9] = {
+    const B: [[u8; 3]; 9] = [
+        [59, 76, 192],
+        [98, 130, 234],
+        [141, 176, 254],
+        [184, 208, 249],
+        [221, 221, 221],
+        [245, 196, 173],
+        [244, 154, 123],
+        [222, 96, 77],
+        [180, 4, 38],
+    ];
+    let mut out = [[0.0; 3]; 9];
+    let mut i = 0;
+    while i < 9 {
+        out[i] = [B[i][0] as f32 / 255.0, B[i][1] as f32 / 255.0, B[i][2] as f32 / 255.0];
+        i += 1;
+    }
+    out
+};
 
 /// A diverging colour scale for signed values, `t` in 0–1 (clamped; NaN is the middle): 0 blue,
 /// 0.5 grey (zero), 1 red; display RGB with alpha 1. The loads views map compression to blue and
 /// tension to red.
 pub fn diverging(t: f32) -> Rgba {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.5 };
-    let x = t * (COOL_WARM.len() - 1) as f32;
-    let i = (x.floor() as usize).min(COOL_WARM.len() - 2);
-    let f = x - i as f32;
-    let (a, b) = (COOL_WARM[i], COOL_WARM[i + 1]);
-    let c = |k: usize| (a[k] as f32 + (b[k] as f32 - a[k] as f32) * f) / 255.0;
-    [c(0), c(1), c(2), 1.0]
+    between(&COOL_WARM, if t.is_finite() { t } else { 0.5 })
 }
 
 #[cfg(test)]

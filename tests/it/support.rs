@@ -90,13 +90,19 @@ pub fn before_actuation(yaml: &str) -> String {
 /// A design's text without its `loads` section and the load targets (for tests that move the
 /// geometry so far that a case's pose would leave the reachable range).
 pub fn without_loads(yaml: &str) -> String {
+    without_sections(yaml, &["loads"], &["max_member_force_n", "max_pickup_force_n"])
+}
+
+/// `yaml` without the top-level `sections` and without the target lines (indented) that start
+/// with one of `targets`.
+fn without_sections(yaml: &str, sections: &[&str], targets: &[&str]) -> String {
     let mut out = String::new();
     let mut skipping = false;
     for line in yaml.lines() {
-        if ["max_member_force_n", "max_pickup_force_n"].contains(&line.trim_start().split(':').next().unwrap_or("")) {
+        if line.starts_with("  ") && targets.iter().any(|c| line.trim_start().starts_with(c)) {
             continue;
         }
-        if line.starts_with("loads:") {
+        if sections.iter().any(|s| line.strip_prefix(s).is_some_and(|rest| rest.starts_with(':'))) {
             skipping = true;
             continue;
         }
@@ -133,7 +139,7 @@ pub fn skip(reason: &str) {
 /// A design's text without its `actuation` section, the `loads` it carries, and the targets on
 /// either.
 pub fn without_actuation(yaml: &str) -> String {
-    const ACTUATION_COLUMNS: [&str; 9] = [
+    const ACTUATION_TARGETS: [&str; 9] = [
         "rocker_deg",
         "damper_length",
         "damper_compression",
@@ -144,25 +150,7 @@ pub fn without_actuation(yaml: &str) -> String {
         "max_member_force_n",
         "max_pickup_force_n",
     ];
-    let mut out = String::new();
-    let mut skipping = false;
-    for line in yaml.lines() {
-        if line.starts_with("  ") && ACTUATION_COLUMNS.iter().any(|c| line.trim_start().starts_with(c)) {
-            continue;
-        }
-        if line.starts_with("actuation:") || line.starts_with("loads:") {
-            skipping = true;
-            continue;
-        }
-        if skipping && !line.starts_with(' ') && !line.starts_with('#') && !line.is_empty() {
-            skipping = false;
-        }
-        if !skipping {
-            out.push_str(line);
-            out.push('\n');
-        }
-    }
-    out
+    without_sections(yaml, &["actuation", "loads"], &ACTUATION_TARGETS)
 }
 
 /// Every bundled design's linkage without its spring and damper (for the tests whose reference
