@@ -256,6 +256,14 @@ pub enum PoseError {
     RackOnRear { rack: Real },
     #[error("{what} is not a finite number")]
     NotFinite { what: &'static str },
+    #[error("the pose could not be solved to full precision (the root search stopped between {} and {})", shortest(*.lo), shortest(*.hi))]
+    NotConverged { lo: Real, hi: Real },
+}
+
+impl From<super::roots::NotConverged> for PoseError {
+    fn from(e: super::roots::NotConverged) -> PoseError {
+        PoseError::NotConverged { lo: e.lo, hi: e.hi }
+    }
 }
 
 /// How far either side of the design λ we look for the edge of the reachable range: beyond ±90° an

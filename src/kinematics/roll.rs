@@ -35,6 +35,12 @@ pub enum RollError {
     Pose(#[from] PoseError),
 }
 
+impl From<super::roots::NotConverged> for RollError {
+    fn from(e: super::roots::NotConverged) -> RollError {
+        RollError::Pose(e.into())
+    }
+}
+
 /// The two wheels at one s: the left corner at (−s, rack) and at (s, −rack) (the right, unmirrored).
 #[derive(Debug, Clone, Copy)]
 struct Sides {

@@ -2,14 +2,33 @@
 
 use crate::math::Real;
 
+/// Brent's method ran out of iterations: the bracket it had narrowed to (issue 27: it returned
+/// `Ok` with whatever it had, NaN where `f` gave one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NotConverged {
+    pub lo: Real,
+    pub hi: Real,
+}
+
 /// A root of `f` in [a, b] with f(a) = fa and f(b) = fb of opposite signs, by Brent's method
-/// (Brent 1973, as in Numerical Recipes' zbrent) to full precision.
-pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: impl Fn(Real) -> Result<Real, E>) -> Result<Real, E> {
+/// (Brent 1973, as in Numerical Recipes' zbrent) to full precision; [`NotConverged`] (in the
+/// caller's error) where 200 iterations do not settle it or `f` gives a NaN.
+pub(crate) fn brent<E: From<NotConverged>>(
+    mut a: Real,
+    mut b: Real,
+    mut fa: Real,
+    mut fb: Real,
+    f: impl Fn(Real) -> Result<Real, E>,
+) -> Result<Real, E> {
     let mut c = a;
     let mut fc = fa;
     let mut d = b - a;
     let mut e = d;
     for _ in 0..200 {
+        // A value that is not a number gives no sign to bracket by: no root can be claimed.
+        if fb.is_nan() || fa.is_nan() {
+            return Err(NotConverged { lo: a.min(b), hi: a.max(b) }.into());
+        }
         if fb.signum() == fc.signum() {
             c = a;
             fc = fa;
@@ -27,7 +46,7 @@ pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: 
         let tol = 2.0 * Real::EPSILON * b.abs() + 1e-16;
         let m = 0.5 * (c - b);
         if m.abs() <= tol || fb == 0.0 {
-            break;
+            return Ok(b);
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
             let s = fb / fa;
@@ -62,7 +81,7 @@ pub(crate) fn brent<E>(mut a: Real, mut b: Real, mut fa: Real, mut fb: Real, f: 
         b += if d.abs() > tol { d } else { tol.copysign(m) };
         fb = f(b)?;
     }
-    Ok(b)
+    Err(NotConverged { lo: b.min(c), hi: b.max(c) }.into())
 }
 
 /// A root of `f` in [a, b] with f(a) = fa and f(b) = fb of opposite signs, by Newton's method
@@ -143,7 +162,7 @@ pub(crate) fn edge(start: Real, dir: Real, step: Real, limit: Real, ok: impl Fn(
 
 #[cfg(test)]
 mod tests {
-    use super::brent;
+    use super::{brent, NotConverged};
 
     #[test]
     fn edge_is_found_to_full_precision() {
@@ -169,7 +188,17 @@ mod tests {
 
     #[test]
     fn brent_finds_a_root_to_full_precision() {
-        let r = brent(0.0, 2.0, -2.0, 2.0, |x: f64| Ok::<_, ()>(x * x - 2.0)).unwrap();
+        let r = brent(0.0, 2.0, -2.0, 2.0, |x: f64| Ok::<_, NotConverged>(x * x - 2.0)).unwrap();
         assert!((r - 2f64.sqrt()).abs() <= 4.0 * f64::EPSILON, "{r}");
+        // A step function converges to its jump, by bisection.
+        let r = brent(0.0, 1.0, -1.0, 1.0, |x: f64| Ok::<_, NotConverged>(if x < 0.3 { -1.0 } else { 1.0 })).unwrap();
+        assert!((r - 0.3).abs() < 1e-15, "{r}");
+    }
+
+    /// A NaN of `f` leaves Brent's bracket unsettled: an error, not `Ok` with a made-up root.
+    #[test]
+    fn brent_that_does_not_converge_is_an_error() {
+        let r = brent(0.0, 1.0, -1.0, 1.0, |x: f64| Ok::<_, NotConverged>(if x > 0.3 { f64::NAN } else { -1.0 }));
+        assert!(r.is_err(), "{r:?}");
     }
 }
