@@ -13,8 +13,8 @@ pub fn sensitivity(a: &SensitivityArgs) -> Result<Outcome, Failure> {
     let (design, _corner) = load(&a.design)?;
     let rows = sensitivity::sensitivities(&design);
     let write = |w: &mut dyn Write| match a.out.format {
-        Format::Csv => sensitivity::write_csv(&rows, w),
-        Format::Json => sensitivity::write_json(&rows, w),
+        Format::Csv => wishbone::sweep::write_csv(&wishbone::sweep::SensitivityTable::new(&rows), w),
+        Format::Json => wishbone::sweep::write_json(&wishbone::sweep::SensitivityTable::new(&rows), w),
     };
     match &a.out.output {
         Some(path) => output::write_file(path, &Inputs::new([&a.design]), write).map_err(output_failure)?,

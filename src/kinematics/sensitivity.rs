@@ -14,7 +14,6 @@ use super::Corner;
 use crate::columns::{Col, Column};
 use crate::design::{Design, Drive};
 use crate::math::{Point3, Real};
-use std::io::{self, Write};
 
 /// The design-position quantities of SPEC §7, in output order (those that apply to a design).
 pub const QUANTITIES: &[Col] = &[
@@ -287,61 +286,6 @@ pub fn sensitivities(design: &Design) -> Vec<Sensitivity> {
         })
         .collect();
     per_coord.into_iter().flatten().collect()
-}
-
-/// The CSV and JSON columns of `wishbone sensitivity`.
-pub const HEADER: [&str; 5] = ["point", "axis", "quantity", "unit", "per_mm"];
-
-/// CSV: `point,axis,quantity,unit,per_mm`, an empty `per_mm` where a move breaks the linkage.
-pub fn write_csv(rows: &[Sensitivity], w: &mut dyn Write) -> io::Result<()> {
-    let mut s = HEADER.join(",");
-    s.push('\n');
-    for r in rows {
-        s.push_str(&csv_field(&r.coordinate.point));
-        s.push(',');
-        s.push_str(r.coordinate.axis_name());
-        s.push(',');
-        s.push_str(r.quantity.name);
-        s.push(',');
-        s.push_str(&csv_field(&unit_per_mm(r.quantity.unit)));
-        s.push(',');
-        if let Some(v) = r.per_mm {
-            crate::sweep::format_number(v, &mut s);
-        }
-        s.push('\n');
-    }
-    w.write_all(s.as_bytes())
-}
-
-/// A CSV field, quoted when it holds a comma or a quote.
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// JSON: an array of objects with the CSV's keys, `null` where a move breaks the linkage.
-pub fn write_json(rows: &[Sensitivity], w: &mut dyn Write) -> io::Result<()> {
-    let mut s = String::from("[\n");
-    for (i, r) in rows.iter().enumerate() {
-        let text = |v: &str| serde_json::to_string(v).unwrap_or_else(|_| "\"\"".into());
-        s.push_str(&format!(
-            "  {{\"point\": {}, \"axis\": \"{}\", \"quantity\": \"{}\", \"unit\": {}, \"per_mm\": ",
-            text(&r.coordinate.point),
-            r.coordinate.axis_name(),
-            r.quantity.name,
-            text(&unit_per_mm(r.quantity.unit))
-        ));
-        match r.per_mm {
-            Some(v) => crate::sweep::format_number(v, &mut s),
-            None => s.push_str("null"),
-        }
-        s.push_str(if i + 1 == rows.len() { "}\n" } else { "},\n" });
-    }
-    s.push_str("]\n");
-    w.write_all(s.as_bytes())
 }
 
 #[cfg(test)]

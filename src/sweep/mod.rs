@@ -3,6 +3,7 @@
 mod loads;
 mod parquet;
 mod roll;
+mod sensitivity;
 mod surface;
 mod table;
 mod targets;
@@ -10,6 +11,7 @@ mod targets;
 pub use self::parquet::{unit_of, write_parquet};
 pub use loads::{LoadsTable, LOADS_COLUMNS};
 pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
+pub use sensitivity::{SensitivityTable, SENSITIVITY_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{csv_field, format_number, write_csv, write_json, Table};
 
