@@ -183,7 +183,7 @@ pub fn rewrite(source: &str, edits: &[Edit]) -> Result<String, EditError> {
     for e in edits {
         let spans3 = point_spans(source, &e.key).ok_or_else(|| EditError { key: e.key.clone(), axis: e.axis })?;
         let mut text = String::new();
-        crate::sweep::format_number(e.value, &mut text);
+        crate::format::format_number(e.value, &mut text);
         spans.push((spans3[e.axis].clone(), text));
     }
     spans.sort_by_key(|(r, _)| r.start);

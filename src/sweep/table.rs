@@ -1,5 +1,6 @@
 //! CSV and JSON of a table of numbers, at full precision and in a fixed order.
 
+use crate::format::format_number;
 use crate::math::Real;
 use rayon::prelude::*;
 use std::io::{self, Write};
@@ -22,30 +23,6 @@ pub trait Table: Sync {
     fn is_empty(&self) -> bool {
         self.len() == 0
     }
-}
-
-/// The shortest text that reads back as the same f64 (ryu), without a redundant `.0`; −0 as 0.
-/// `v` must be finite (the writers turn a non-finite value into an empty cell / null).
-///
-/// zmij and ryu give the same shortest digits and the same fixed notation for 1e-5 ≤ |v| < 1e16;
-/// zmij is the faster, and ryu writes the exponent forms (`1e-7`, not zmij's `1e-07`), so the text
-/// is ryu's throughout.
-pub fn format_number(v: Real, out: &mut String) {
-    debug_assert!(v.is_finite(), "format_number({v})");
-    let v = v + 0.0;
-    if !(v == 0.0 || (1e-5..1e16).contains(&v.abs())) {
-        return format_number_ryu(v, out);
-    }
-    let mut b = zmij::Buffer::new();
-    let s = b.format_finite(v);
-    out.push_str(s.strip_suffix(".0").unwrap_or(s));
-}
-
-/// [`format_number`] by ryu alone.
-fn format_number_ryu(v: Real, out: &mut String) {
-    let mut b = ryu::Buffer::new();
-    let s = b.format_finite(v + 0.0);
-    out.push_str(s.strip_suffix(".0").unwrap_or(s));
 }
 
 /// Rows a task formats at a time (about a megabyte of CSV for a sweep).
@@ -161,74 +138,5 @@ pub fn csv_field(text: &str, out: &mut String) {
         out.push('"');
     } else {
         out.push_str(text);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{format_number, format_number_ryu};
-
-    #[test]
-    fn numbers_are_written_as_ryu_writes_them() {
-        // Random bit patterns (every exponent) and values of the sizes a sweep writes.
-        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
-        let (mut a, mut b) = (String::new(), String::new());
-        for i in 0..400_000 {
-            let bits = next();
-            let v = match i % 4 {
-                0 => f64::from_bits(bits),
-                1 => (bits >> 11) as f64 / (1u64 << 53) as f64 * 2000.0 - 1000.0,
-                2 => ((bits >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 1e-3,
-                _ => f64::from_bits(bits) * 1e-300,
-            };
-            if !v.is_finite() {
-                continue;
-            }
-            a.clear();
-            b.clear();
-            format_number(v, &mut a);
-            format_number_ryu(v, &mut b);
-            assert_eq!(a, b, "{v:e}");
-        }
-        for v in [
-            0.0,
-            -0.0,
-            1e-5,
-            -1e-5,
-            9.999999999999999e-6,
-            1e16,
-            -9999999999999998.0,
-            9999999999999998.0,
-            1e15,
-            123456789012345680.0,
-            0.5,
-            1.0,
-            100.0,
-        ] {
-            a.clear();
-            b.clear();
-            format_number(v, &mut a);
-            format_number_ryu(v, &mut b);
-            assert_eq!(a, b, "{v:e}");
-        }
-    }
-
-    #[test]
-    fn numbers_round_trip_shortest() {
-        for v in [0.0, -0.0, 1.0, -30.0, 0.1, 1e-20, 123456.789, f64::MAX, 5e-324, -1.5e300] {
-            let mut s = String::new();
-            format_number(v, &mut s);
-            assert_eq!(s.parse::<f64>().unwrap(), v + 0.0, "{s}");
-        }
-        let mut s = String::new();
-        format_number(-0.0, &mut s);
-        format_number(30.0, &mut s);
-        assert_eq!(s, "030");
     }
 }
