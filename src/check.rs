@@ -118,14 +118,7 @@ fn write_loads(out: &mut String, design: &Design, corner: &Corner) -> Result<(),
             .filter_map(|i| Some(format!("{} {}", i.name, n(i.axial?))))
             .collect();
         let _ = writeln!(out, "    {}", scalars.join(", "));
-        let member = l.members().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-        let pickup = l
-            .items
-            .iter()
-            .filter(|i| i.kind == ItemKind::Chassis)
-            .filter_map(|i| Some((i.name, i.force?.norm())))
-            .max_by(|a, b| a.1.total_cmp(&b.1));
-        if let (Some((m, mf)), Some((p, pf))) = (member, pickup) {
+        if let (Some((m, mf)), Some((p, pf))) = (l.largest_member(), l.largest_pickup()) {
             let _ = writeln!(out, "    largest member force: {m} {}; largest chassis-point force: {p} {}", n(mf), n(pf));
         }
     }

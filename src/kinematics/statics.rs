@@ -104,14 +104,28 @@ impl CaseLoads {
         })
     }
 
+    /// The member or leg with the largest axial force, and that force (tension positive).
+    pub fn largest_member(&self) -> Option<(&'static str, Real)> {
+        self.members().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+    }
+
+    /// The chassis point with the largest force, and that force's magnitude, N.
+    pub fn largest_pickup(&self) -> Option<(&'static str, Real)> {
+        self.items
+            .iter()
+            .filter(|i| i.kind == ItemKind::Chassis)
+            .filter_map(|i| Some((i.name, i.force?.norm())))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
     /// The largest axial force in any member or leg, N (a magnitude).
     pub fn max_member_force(&self) -> Real {
-        self.members().map(|(_, f)| f.abs()).fold(0.0, Real::max)
+        self.largest_member().map_or(0.0, |(_, f)| f.abs())
     }
 
     /// The largest force at any chassis point, N (a magnitude).
     pub fn max_pickup_force(&self) -> Real {
-        self.items.iter().filter(|i| i.kind == ItemKind::Chassis).filter_map(|i| i.force).map(|f| f.norm()).fold(0.0, Real::max)
+        self.largest_pickup().map_or(0.0, |(_, f)| f)
     }
 }
 
