@@ -7,7 +7,8 @@
 //! that is the work itself, steady even when other jobs share the cores and inflate wall time.
 
 use std::time::Instant;
-use wishbone::render::{encode_png, Renderer};
+use wishbone::picture::{encode_png, to_rgb};
+use wishbone::render::Renderer;
 use wishbone::scene::{Camera, Scene, SceneOptions, View};
 
 fn ms(t: Instant) -> f64 {
@@ -68,6 +69,6 @@ fn main() {
         }
     }
     let t = Instant::now();
-    let png = encode_png(&img).expect("png");
+    let png = encode_png(&to_rgb(&img)).expect("png");
     println!("PNG encoding: {:.1} ms ({} KiB)", ms(t), png.len() / 1024);
 }

@@ -21,21 +21,21 @@ pub mod check;
 pub mod columns;
 pub mod design;
 pub mod export;
-pub mod font;
 pub mod format;
-pub mod imgdiff;
 pub mod kinematics;
 pub mod math;
 pub mod memory;
 pub mod output;
+pub mod picture;
 pub mod plot;
-pub mod quantize;
 pub mod render;
 pub mod report;
 pub mod scene;
 pub mod sweep;
-pub mod trig;
 pub mod tune;
+
+/// The wishbone version written into every report and exported file.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 pub use design::{Design, DesignError};
 pub use kinematics::{Corner, Metrics, Pose, PoseError};
@@ -55,7 +55,7 @@ pub fn load(path: &std::path::Path) -> Result<(Design, Corner), DesignError> {
 /// and every load case answered. A design that passes is one every command accepts (`tune` holds
 /// its candidates to it).
 pub fn check_design(design: &Design, corner: &Corner) -> Result<(), DesignError> {
-    sweep::check_design_ranges(design, corner)?;
+    kinematics::check_design_ranges(design, corner)?;
     check_load_cases(design, corner)
 }
 

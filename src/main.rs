@@ -2,7 +2,6 @@
 //! SPEC §4's exit status.
 
 mod cli;
-mod tune_cli;
 
 use clap::Parser;
 use std::process::ExitCode;

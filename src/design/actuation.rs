@@ -5,8 +5,8 @@
 use super::raw::{RawActuation, RawActuationKind, RawDrivenBy};
 use super::{DesignError, Validator, COINCIDENT_MM};
 use crate::columns::Features;
+use crate::math::trig;
 use crate::math::{Point3, Real};
-use crate::trig;
 
 /// The suspension part that drives the rod (rocker) or the damper (direct).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

@@ -261,6 +261,9 @@ impl fmt::Display for DesignError {
     }
 }
 
+/// Points in a default sweep (travel from −droop to +bump, or the rack's range).
+pub const DEFAULT_POINTS: usize = 61;
+
 impl Design {
     /// Reads and validates a design file.
     pub fn load(path: &Path) -> Result<Design, DesignError> {
@@ -326,6 +329,19 @@ impl Design {
     /// A [`DesignError`] about `key` of this design, placed at the key's line where it can be found.
     pub fn error_at(&self, key: &str, message: impl Into<String>) -> DesignError {
         Validator { source: &self.source, file: &self.file }.error(key, message)
+    }
+
+    /// The default travel values: −droop … +bump in [`DEFAULT_POINTS`].
+    pub fn default_travel(&self) -> Vec<Real> {
+        crate::math::linspace(-self.travel.droop, self.travel.bump, DEFAULT_POINTS)
+    }
+
+    /// The default rack values: the rack range in [`DEFAULT_POINTS`] (just 0 for a rear corner).
+    pub fn default_rack(&self) -> Vec<Real> {
+        match self.rack {
+            Some(r) => crate::math::linspace(r.min, r.max, DEFAULT_POINTS),
+            None => vec![0.0],
+        }
     }
 
     /// The rack range, `[0, 0]` for a rear corner.

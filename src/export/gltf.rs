@@ -24,9 +24,9 @@
 //! `steer` (0 → rack max → rack min → 0 at design travel, 2 s), each with a rotation and a
 //! translation channel per moving node, sampled at [`KEYFRAMES`] poses and interpolated linearly.
 
-use super::there_and_back;
 use crate::design::{Axle, Design};
 use crate::kinematics::{Corner, Pose, PoseError};
+use crate::math::there_and_back;
 use crate::math::{mirror_y, Point3, Real, Vector3};
 use crate::render::tessellate::{tessellate, Vertex};
 use crate::scene::{palette, Part, PartKind, Rgba, Shape};
@@ -501,7 +501,7 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
     let doc = json!({
         "asset": {
             "version": "2.0",
-            "generator": format!("wishbone {}", crate::report::VERSION),
+            "generator": format!("wishbone {}", crate::VERSION),
             "extras": { "design": design.name, "file": design.file, "sha256": design.content_hash(), "units": "metres; glTF X = design y (left), Y = z (up), Z = x (forward)" }
         },
         "scene": 0,

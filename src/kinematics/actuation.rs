@@ -20,8 +20,8 @@
 use super::frames::ArmFrame;
 use super::KnuckleMotion;
 use crate::design::{Actuation, DrivenBy};
+use crate::math::trig;
 use crate::math::{deg, Point3, Real, UnitVector3, Vector3};
-use crate::trig;
 
 /// A pivot axis: a point on it and its direction.
 #[derive(Debug, Clone, Copy)]

@@ -5,7 +5,8 @@
 //! re-solving the pose.
 
 use super::actuation::{ActuationMetrics, PartRates};
-use super::corner::{Corner, Pose, PoseError, RackSlice};
+use super::corner::{Corner, Pose, PoseError};
+use super::reach::RackSlice;
 use super::velocity::{camber_rate_deg, toe_curvature_deg, toe_rate_deg, PoseRates, RackCurvature};
 use crate::design::Axle;
 use crate::math::{deg, up, Point3, Real, UnitVector3, Vector3};
@@ -118,7 +119,7 @@ pub(crate) struct PartnerWheel {
 
 /// Ackermann's partner wheels of a pose at (travel, rack): at rack 0 and at −rack, `None` where
 /// there is no pose. Each depends only on (travel, its rack), never on where a solve started, so
-/// that a sweep can take them from a table ([`crate::sweep`]) and get the numbers
+/// that a sweep can take them from a table (the `sweep` module) and get the numbers
 /// [`Corner::metrics_at`] gives, to the bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Partners {

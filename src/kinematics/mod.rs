@@ -5,6 +5,7 @@ pub mod columns;
 mod corner;
 pub mod frames;
 mod metrics;
+mod reach;
 pub mod roll;
 mod roots;
 pub mod sensitivity;
@@ -12,7 +13,8 @@ pub mod statics;
 pub mod velocity;
 
 pub(crate) use corner::SteeringConstants;
-pub use corner::{ArmPose, Corner, KnuckleMotion, Pose, PoseError, RackSlice, WheelPose, LAMBDA_SEARCH};
+pub use corner::{ArmPose, ClosedForm, Corner, KnuckleMotion, Pose, PoseError, WheelPose, LAMBDA_SEARCH};
 pub use metrics::{camber_deg, caster_deg, ground, kpi_deg, toe_deg, Ground, Metrics};
 pub(crate) use metrics::{PartnerWheel, Partners};
+pub use reach::{check_design_ranges, RackSlice};
 pub use roll::{RollError, RollPoint, RollSlice};

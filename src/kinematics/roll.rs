@@ -14,8 +14,9 @@
 //! fourth-order central differences in s, one-sided second order at the edge of the reachable
 //! range, only where the travel does not drive a side).
 
-use super::corner::{Corner, Pose, PoseError, RackSlice};
+use super::corner::{Corner, Pose, PoseError};
 use super::metrics::{ground, toe_deg};
+use super::reach::RackSlice;
 use super::roots::brent;
 use crate::format::{bounds_apart, shortest};
 use crate::math::{deg, mirror_y, mirror_y_vec, rad, Point3, Real, Vector3};

@@ -145,8 +145,14 @@ pub(crate) fn edge(start: Real, dir: Real, step: Real, limit: Real, ok: impl Fn(
             break;
         }
     }
-    let Some(mut bad) = bad else { return good };
-    for _ in 0..80 {
+    let Some(bad) = bad else { return good };
+    bisect(good, bad, ok)
+}
+
+/// The boundary between `good` (where `ok` holds) and `bad` (where it does not), by bisection to
+/// full precision (until the midpoint is one of the ends): the last point found where `ok` holds.
+pub(crate) fn bisect(mut good: Real, mut bad: Real, ok: impl Fn(Real) -> bool) -> Real {
+    for _ in 0..200 {
         let mid = 0.5 * (good + bad);
         if mid == good || mid == bad {
             break;
@@ -160,9 +166,51 @@ pub(crate) fn edge(start: Real, dir: Real, step: Real, limit: Real, ok: impl Fn(
     good
 }
 
+/// The maximum of `g` on [a, b] (one turning point there, or none and the maximum at an end), by
+/// golden-section search to a few ulps. Returns the four points it ended on: the final bracket and
+/// its two inner points (the caller picks the best of them, and of any it knows).
+pub(crate) fn golden_max(mut a: Real, mut b: Real, g: impl Fn(Real) -> Real) -> [Real; 4] {
+    let phi = (5.0_f64.sqrt() - 1.0) / 2.0;
+    let (mut x1, mut x2) = (b - phi * (b - a), a + phi * (b - a));
+    let (mut g1, mut g2) = (g(x1), g(x2));
+    for _ in 0..200 {
+        if g1 < g2 {
+            a = x1;
+            x1 = x2;
+            g1 = g2;
+            x2 = a + phi * (b - a);
+            g2 = g(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            g2 = g1;
+            x1 = b - phi * (b - a);
+            g1 = g(x1);
+        }
+        if (b - a).abs() <= 4.0 * Real::EPSILON * b.abs().max(1.0) {
+            break;
+        }
+    }
+    [a, b, x1, x2]
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{brent, NotConverged};
+    use super::{bisect, brent, golden_max, NotConverged};
+
+    #[test]
+    fn bisection_finds_the_boundary_to_the_ulp() {
+        let x = bisect(0.0, 2.0, |x| x * x <= 2.0);
+        assert!(x * x <= 2.0 && f64::from_bits(x.to_bits() + 1).powi(2) > 2.0, "{x}");
+    }
+
+    #[test]
+    fn golden_section_finds_the_maximum_and_an_end_when_there_is_no_turning_point() {
+        let p = golden_max(0.0, 3.0, |x| -(x - 1.25_f64).powi(2));
+        assert!(p.iter().all(|x| (x - 1.25).abs() < 1e-7), "{p:?}");
+        let p = golden_max(0.0, 3.0, |x| x);
+        assert!(p.iter().any(|&x| (x - 3.0).abs() < 1e-12), "{p:?}");
+    }
 
     #[test]
     fn edge_is_found_to_full_precision() {

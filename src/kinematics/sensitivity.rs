@@ -153,7 +153,7 @@ fn design_values(design: &Design, quantities: &[&Column], check_ranges: bool) ->
     let corner = Corner::new(design).ok()?;
     // A moved design must still reach its own travel and rack sweeps, as a loaded one does.
     if check_ranges {
-        crate::sweep::check_design_ranges(design, &corner).ok()?;
+        super::check_design_ranges(design, &corner).ok()?;
     }
     let m = corner.metrics(corner.design_pose());
     Some(quantities.iter().map(|c| c.value(&m)).collect())

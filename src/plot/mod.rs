@@ -27,7 +27,7 @@ use crate::design::{Axle, Design, DesignError, TargetScope};
 use crate::format::shortest;
 use crate::kinematics::{Corner, PoseError, RollError};
 use crate::sweep::{RollSweep, Sweep};
-use image::{ImageEncoder, RgbImage, RgbaImage};
+use image::{RgbImage, RgbaImage};
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::{Arc, OnceLock};
@@ -436,15 +436,6 @@ pub fn render_svg(fig: &Figure, size: (u32, u32)) -> Result<String, PlotError> {
     Ok(s)
 }
 
-/// PNG bytes of an RGB image (no timestamps or other metadata: the same pixels give the same bytes).
-pub fn encode_png(img: &RgbImage) -> Result<Vec<u8>, PlotError> {
-    let mut out = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut out)
-        .write_image(img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgb8)
-        .map_err(|e| PlotError::Encode(e.to_string()))?;
-    Ok(out)
-}
-
 /// `chart` of `input` as an image (for golden tests and the report's sheet).
 pub fn render_image(chart: Chart, input: &PlotInput, size: (u32, u32)) -> Result<RgbaImage, PlotError> {
     let fig = figure(chart, input)?;
@@ -464,7 +455,8 @@ fn name_draw_error(e: PlotError, chart: Chart) -> PlotError {
 pub fn draw(chart: Chart, input: &PlotInput, size: (u32, u32), format: Format) -> Result<Vec<u8>, PlotError> {
     let fig = figure(chart, input)?;
     match format {
-        Format::Png => encode_png(&render_rgb(&fig, size).map_err(|e| name_draw_error(e, chart))?),
+        Format::Png => crate::picture::encode_png(&render_rgb(&fig, size).map_err(|e| name_draw_error(e, chart))?)
+            .map_err(|e| PlotError::Encode(e.message)),
         Format::Svg => Ok(render_svg(&fig, size).map_err(|e| name_draw_error(e, chart))?.into_bytes()),
     }
 }

@@ -7,7 +7,7 @@
 use plotters::style::{register_font, FontStyle, RGBAColor, RGBColor};
 use std::sync::Once;
 
-use crate::font::DEJAVU_SANS as FONT;
+use crate::picture::font::DEJAVU_SANS as FONT;
 
 /// The family name charts ask plotters for.
 pub const FAMILY: &str = "sans-serif";

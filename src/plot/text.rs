@@ -17,7 +17,7 @@ pub struct GlyphText<B>(pub B);
 /// placement (the glyph's top at `size / 2 + bounds.min.y` below the origin): (x, y, coverage).
 pub fn glyph_pixels(text: &str, size: f64) -> Vec<(i32, i32, f32)> {
     let mut out = Vec::new();
-    for q in crate::font::layout(text, PxScale::from(size as f32), (0.0, 0.0)) {
+    for q in crate::picture::font::layout(text, PxScale::from(size as f32), (0.0, 0.0)) {
         let r = q.px_bounds();
         let (x0, y0) = (r.min.x as i32, (size as f32 / 2.0 + r.min.y) as i32);
         q.draw(|x, y, v| out.push((x0 + x as i32, y0 + y as i32, v)));
@@ -150,7 +150,7 @@ mod tests {
     #[test]
     fn chart_text_starts_at_the_glyph_bearing() {
         // plotters alone draws the ink of '1' at the pen (x = 10): 4 px left of where the font puts it.
-        let font = crate::font::dejavu_sans();
+        let font = crate::picture::font::dejavu_sans();
         let bearing = font.as_scaled(PxScale::from(40.0)).h_side_bearing(font.glyph_id('1'));
         let left = drawn_ink_left("1", 40.0);
         assert!((left as f32 - (10.0 + bearing)).abs() <= 1.5, "ink of '1' at {left}, the font puts it at {}", 10.0 + bearing);
@@ -159,7 +159,7 @@ mod tests {
     #[test]
     fn glyphs_sit_at_their_side_bearings() {
         // '1' in DejaVu Sans has a wide left bearing: its ink starts well right of the pen.
-        let font = crate::font::dejavu_sans();
+        let font = crate::picture::font::dejavu_sans();
         let scaled = font.as_scaled(PxScale::from(40.0));
         let id = font.glyph_id('1');
         let bearing = scaled.h_side_bearing(id);

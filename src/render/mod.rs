@@ -677,19 +677,6 @@ fn globals(camera: &Camera, grid: (Real, Real), lighting: f32) -> Globals {
     }
 }
 
-/// PNG bytes of an image (RGBA, 8 bits; no timestamp or other metadata: the same image gives the
-/// same bytes).
-pub fn encode_png(img: &RgbaImage) -> Result<Vec<u8>, image::ImageError> {
-    let mut out = Vec::new();
-    let encoder = image::codecs::png::PngEncoder::new_with_quality(
-        &mut out,
-        image::codecs::png::CompressionType::Default,
-        image::codecs::png::FilterType::Adaptive,
-    );
-    image::ImageEncoder::write_image(encoder, img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgba8)?;
-    Ok(out)
-}
-
 /// The grid's lines as thin quads in its plane: minor (where they would be at least 6 px apart),
 /// major, then the axes (the ground line and the centreline), each drawn over the last. Widths are
 /// in pixels at the grid's centre. Also says whether the minor lines are drawn.

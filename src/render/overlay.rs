@@ -42,12 +42,12 @@ fn font_scale(scale: i64) -> PxScale {
 
 /// Text width in pixels at `scale`.
 fn text_width(s: &str, scale: i64) -> i64 {
-    crate::font::width(s, font_scale(scale)).ceil() as i64
+    crate::picture::font::width(s, font_scale(scale)).ceil() as i64
 }
 
 /// Draws `s` anti-aliased with its capitals' tops at `y` (cap height ≈ 7·scale px).
 fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
-    crate::font::draw_text(img, s, font_scale(scale), (x as f32, y as f32 + 7.0 * scale as f32), [c[0], c[1], c[2]]);
+    crate::picture::font::draw_text(img, s, font_scale(scale), (x as f32, y as f32 + 7.0 * scale as f32), [c[0], c[1], c[2]]);
 }
 
 /// The part key, the scale note (naming the grid lines drawn) and the legend.

@@ -26,7 +26,6 @@ pub mod html;
 pub mod junit;
 pub mod loads;
 pub mod markdown;
-pub mod palette;
 pub mod progress;
 pub mod roll;
 pub mod sensitivity;
@@ -39,6 +38,7 @@ use crate::design::{Axle, Design, DesignError};
 use crate::kinematics::{Corner, Metrics, PoseError, RollError};
 use crate::math::{Point3, Real};
 use crate::output::Inputs;
+use crate::picture::{self, palette, to_rgb};
 use crate::plot::{self, Chart, PlotError, PlotInput, Subject};
 use crate::sweep::{targets_over, write_csv, Sweep, TargetResult};
 use progress::Progress;
@@ -47,8 +47,7 @@ use std::io;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// The wishbone version written into every report.
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+pub use crate::VERSION;
 
 /// Chart size on the page, px: the size it is shown at (520 CSS px wide, one pixel a CSS px), so
 /// the page carries no pixels it throws away (issue 13: about a third of the bytes of the 2×
@@ -339,7 +338,7 @@ pub fn animations(renderer: &crate::render::Renderer, design: &Design, corner: &
     rayon::scope(|s| -> Result<(), ReportError> {
         for (req, slot) in requests.iter().zip(encoded.iter_mut()) {
             let frames = animate::frames(renderer, design, corner, req).map_err(anim_err)?;
-            s.spawn(move |_| *slot = Some(animate::encode(&frames, req.cycle_s)));
+            s.spawn(move |_| *slot = Some(crate::picture::apng::encode(&frames, req.cycle_s).map_err(AnimateError::from)));
         }
         Ok(())
     })?;
@@ -411,27 +410,9 @@ pub fn encode_render_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> 
     }
 }
 
-/// PNG bytes of an RGB image, no metadata. Adaptive filtering at the default deflate level:
-/// measured on fsae-front, the best level saved 2 % of the bytes and cost 0.75 s of the 3 s budget.
-///
-/// A picture of at most 256 colours (most charts) is written as a palette PNG instead
-/// ([`palette::encode`]): the same pixels in fewer bytes.
+/// PNG bytes of an RGB image ([`picture::encode_png`]), as the report's error.
 pub fn encode_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
-    if let Some(png) = palette::encode(img) {
-        return Ok(png);
-    }
-    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-    use image::ImageEncoder;
-    let mut out = Vec::new();
-    PngEncoder::new_with_quality(&mut out, CompressionType::Default, FilterType::Adaptive)
-        .write_image(img.as_raw(), img.width(), img.height(), image::ExtendedColorType::Rgb8)
-        .map_err(|e| ReportError::Encode { what: "a PNG".into(), message: e.to_string() })?;
-    Ok(out)
-}
-
-/// Drops the alpha channel of an opaque picture (the renders are opaque on white).
-pub fn to_rgb(img: &image::RgbaImage) -> image::RgbImage {
-    image::DynamicImage::ImageRgba8(img.clone()).to_rgb8()
+    picture::encode_png(img).map_err(|e| ReportError::Encode { what: e.what.into(), message: e.message })
 }
 
 /// A thread joined when dropped, so that no early return leaves it running: a process that exits

@@ -10,6 +10,7 @@ mod targets;
 
 pub use self::parquet::{unit_of, write_parquet};
 pub use crate::format::format_number;
+pub use crate::math::linspace;
 pub use loads::{LoadsTable, LOADS_COLUMNS};
 pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
 pub use sensitivity::{SensitivityTable, SENSITIVITY_COLUMNS};
@@ -19,34 +20,21 @@ pub use table::{csv_field, write_csv, write_json, Table};
 pub use targets::{evaluate_targets, load_value, loads_for_targets, targets_over, TargetResult};
 
 use crate::columns::{self, Col, Column};
-use crate::design::{Axle, Design, DesignError};
+use crate::design::{Axle, Design};
 use crate::kinematics::{Corner, Metrics, PartnerWheel, Partners, PoseError, RackSlice};
 use crate::math::Real;
 use rayon::prelude::*;
 
-/// Points in a default sweep (travel from −droop to +bump, or the rack's range).
-pub const DEFAULT_POINTS: usize = 61;
-
-/// `n` evenly spaced values from `min` to `max`, both included (the `MIN:MAX:N` of SPEC §4).
-pub fn linspace(min: Real, max: Real, n: usize) -> Vec<Real> {
-    match n {
-        0 => Vec::new(),
-        1 => vec![min],
-        _ => (0..n).map(|i| if i == n - 1 { max } else { min + (max - min) * (i as Real) / ((n - 1) as Real) }).collect(),
-    }
-}
+pub use crate::design::DEFAULT_POINTS;
 
 /// The default travel values of a design: −droop … +bump.
 pub fn default_travel(design: &Design) -> Vec<Real> {
-    linspace(-design.travel.droop, design.travel.bump, DEFAULT_POINTS)
+    design.default_travel()
 }
 
 /// The default rack values of a design: its rack range (just 0 for a rear corner).
 pub fn default_rack(design: &Design) -> Vec<Real> {
-    match design.rack {
-        Some(r) => linspace(r.min, r.max, DEFAULT_POINTS),
-        None => vec![0.0],
-    }
+    design.default_rack()
 }
 
 /// The λ interval (rad, ascending) the default travel sweep covers at rack 0: from full droop to
@@ -55,42 +43,6 @@ pub fn travel_lambda_span(design: &Design, corner: &Corner) -> Result<(Real, Rea
     let droop = corner.pose_at_travel(-design.travel.droop, 0.0)?.lambda;
     let bump = corner.pose_at_travel(design.travel.bump, 0.0)?.lambda;
     Ok((droop.min(bump), droop.max(bump)))
-}
-
-/// The design's default sweeps must be reachable: its travel (−droop … bump at rack 0) and its
-/// rack range (at travel 0). The error names the key and gives the reachable range.
-pub fn check_design_ranges(design: &Design, corner: &Corner) -> Result<(), DesignError> {
-    let slice = corner.at_rack(0.0).map_err(|e| design.error_at("hardpoints", e.to_string()))?;
-    let (min, max) = slice.travel_range();
-    let fmt = |v: Real| format!("{v:.3}");
-    for (key, t, ok) in [
-        ("travel.bump", design.travel.bump, design.travel.bump <= max),
-        ("travel.droop", -design.travel.droop, -design.travel.droop >= min),
-    ] {
-        if !ok || slice.pose_at_travel(t).is_err() {
-            return Err(design
-                .error_at(key, format!("travel {} mm is beyond the reachable travel {} … {} mm (at rack 0)", fmt(t), fmt(min), fmt(max))));
-        }
-    }
-    if let Some(r) = design.rack {
-        if let Some(rack) = corner.first_rack_without_travel(0.0, &default_rack(design)) {
-            {
-                let reach = corner.rack_range_at(corner.design_pose().lambda).unwrap_or((0.0, 0.0));
-                return Err(design.error_at(
-                    "rack.travel",
-                    format!(
-                        "rack [{}, {}] mm goes beyond reach: at travel 0 the rack cannot reach {} mm (reachable at design: {} … {} mm)",
-                        fmt(r.min),
-                        fmt(r.max),
-                        fmt(rack),
-                        fmt(reach.0),
-                        fmt(reach.1)
-                    ),
-                ));
-            }
-        }
-    }
-    Ok(())
 }
 
 /// Rows of metrics at (rack, travel) poses, ordered by rack then travel.

@@ -290,7 +290,7 @@ fn a_rocker_dead_centre_bounds_the_reachable_travel() {
     let edge = if hi < free_hi - 1.0 { hi } else { lo };
     let p = corner.pose_at_travel(edge, 0.0).unwrap();
     let (a, b, c) = corner.actuation().unwrap().rocker_coefficients(&p.actuation.unwrap()).unwrap();
-    let margin = wishbone::trig::margin(a, b, c);
+    let margin = wishbone::math::trig::margin(a, b, c);
     assert!(margin < 1e-6, "margin {margin} at the edge {edge}");
     // Past it the pose is refused with the reachable range, and the reference agrees there is no rocker root.
     let beyond = edge + if edge == hi { 0.5 } else { -0.5 };

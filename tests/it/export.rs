@@ -136,7 +136,7 @@ fn the_glb_reads_back_with_named_nodes_bounds_on_the_hardpoints_and_exact_keyfra
     for (anim, drive) in [("bump", 0usize), ("steer", 1)] {
         let (lo, hi) =
             if drive == 0 { (-design.travel.droop, design.travel.bump) } else { (design.rack.unwrap().min, design.rack.unwrap().max) };
-        let values = wishbone::export::there_and_back(lo, hi, wishbone::export::gltf::KEYFRAMES);
+        let values = wishbone::math::there_and_back(lo, hi, wishbone::export::gltf::KEYFRAMES);
         let (times, _) = &tr[anim]["knuckle"];
         assert_eq!(times.len(), values.len());
         assert_eq!((times[0], *times.last().unwrap()), (0.0, 2.0), "a 2 s loop");
@@ -191,7 +191,7 @@ fn mirror_adds_the_right_corner_and_a_rear_has_no_steer() {
     // The right knuckle at keyframe k is the mirror image (glTF X negated) of the left one at −rack.
     let (design, _) = load(&root().join("designs/fsae-front.yaml"));
     let rd = to_ref(&design);
-    let values = wishbone::export::there_and_back(design.rack.unwrap().min, design.rack.unwrap().max, wishbone::export::gltf::KEYFRAMES);
+    let values = wishbone::math::there_and_back(design.rack.unwrap().min, design.rack.unwrap().max, wishbone::export::gltf::KEYFRAMES);
     let mirror = |v: Vector3<f64>| Vector3::new(-v.x, v.y, v.z);
     for (k, x) in values.iter().enumerate() {
         let p = solve_pose(&rd, 0.0, -x).unwrap();

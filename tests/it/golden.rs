@@ -2,7 +2,7 @@
 //!
 //! `tests/golden/<name>.png` is the expected image, compared with NVIDIA's FLIP under each test's
 //! [`Tolerance`] (a bound on the mean FLIP error and on a high percentile of it; see
-//! `wishbone::imgdiff`). On a mismatch the test writes `<name>.new.png` and `<name>.diff.png` (the
+//! `wishbone::picture::diff`). On a mismatch the test writes `<name>.new.png` and `<name>.diff.png` (the
 //! FLIP error map) beside it and prints the command that blesses it.
 //! `UPDATE_GOLDEN=1` blesses failing or missing goldens, `UPDATE_GOLDEN=force` all of them; any
 //! other value is an error. Under `CI` nothing is ever written to the goldens: a mismatch or a
@@ -10,7 +10,7 @@
 
 use image::RgbaImage;
 use std::path::PathBuf;
-use wishbone::imgdiff::{compare, Comparison, Tolerance};
+use wishbone::picture::diff::{compare, Comparison, Tolerance};
 
 fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join("golden")

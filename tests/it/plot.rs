@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Arc, Mutex, OnceLock};
-use wishbone::imgdiff::Tolerance;
+use wishbone::picture::diff::Tolerance;
 use wishbone::plot::{self, Chart, Family, Figure, Format, PlotError, PlotInput, Subject, CATALOGUE};
 
 /// Golden tolerance (FLIP): a mean error of at most 0.02 and at most 0.15 at the 99.99th

@@ -10,8 +10,9 @@ use crate::golden;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
-use wishbone::imgdiff::Tolerance;
-use wishbone::render::{encode_png, AdapterChoice, Renderer, SHADERS};
+use wishbone::picture::diff::Tolerance;
+use wishbone::picture::{encode_png, to_rgb};
+use wishbone::render::{AdapterChoice, Renderer, SHADERS};
 use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetric, View};
 
 /// Golden tolerance (FLIP): a mean error of at most 0.002 and at most 0.1 at the 99.99th
@@ -159,10 +160,10 @@ fn surface_view_spans_the_surface_charts_lambda_range() {
 
 #[test]
 fn render_is_byte_identical_in_one_process() {
-    let a = encode_png(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso)).unwrap();
+    let a = encode_png(&to_rgb(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso))).unwrap();
     // Another size in between, so the second frame gets fresh targets.
     let _ = draw("fsae-front.yaml", &DESIGN, View::Top);
-    let b = encode_png(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso)).unwrap();
+    let b = encode_png(&to_rgb(&draw("fsae-front.yaml", &Mode::Ghost, View::Iso))).unwrap();
     assert!(a == b, "two renders of one scene differ");
 }
 

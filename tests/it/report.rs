@@ -9,7 +9,7 @@ use base64::Engine;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use wishbone::columns;
-use wishbone::imgdiff::{compare, Tolerance};
+use wishbone::picture::diff::{compare, Tolerance};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

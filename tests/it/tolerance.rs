@@ -12,7 +12,7 @@ use crate::golden;
 use crate::render::{renderer, scene, Mode, DESIGN, H, W};
 use image::RgbaImage;
 use nalgebra::{Rotation3, Vector3};
-use wishbone::imgdiff::flip;
+use wishbone::picture::diff::flip;
 use wishbone::plot::{self, Chart, Figure};
 use wishbone::render::{AdapterChoice, Renderer};
 use wishbone::scene::{Camera, PartKind, Scene, SurfaceMetric, View};

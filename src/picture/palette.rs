@@ -3,7 +3,7 @@
 //!
 //! The palette is in order of first appearance (row by row), so the same picture gives the same
 //! bytes. A picture with more colours gets `None` from [`encode`]; [`encode_reduced`] draws it in
-//! the colours [`crate::quantize`] chooses (the 3D pictures, line charts), and [`encode_quantized`]
+//! the colours [`crate::picture::quantize`] chooses (the 3D pictures, line charts), and [`encode_quantized`]
 //! (heat maps) keeps the 256 commonest colours, greys first, and draws the rest as their nearest.
 
 use image::RgbImage;
@@ -13,7 +13,9 @@ use rustc_hash::FxHashMap;
 pub fn encode(img: &RgbImage) -> Option<Vec<u8>> {
     let mut index: FxHashMap<[u8; 3], u8> = FxHashMap::default();
     let mut palette: Vec<u8> = Vec::with_capacity(768);
-    let mut indices: Vec<u8> = Vec::with_capacity(img.as_raw().len() / 3);
+    // One byte a pixel; where memory cannot spare it, the RGB encoding (which needs none) is used.
+    let mut indices: Vec<u8> = Vec::new();
+    indices.try_reserve_exact(img.as_raw().len() / 3).ok()?;
     let mut last: Option<([u8; 3], u8)> = None;
     for px in img.as_raw().chunks_exact(3) {
         let rgb = [px[0], px[1], px[2]];
@@ -59,7 +61,7 @@ fn write_indexed(w: u32, h: u32, palette: &[u8], indices: &[u8]) -> Option<Vec<u
     Some(out)
 }
 
-/// A palette PNG of `img` in at most `colours` colours (1 ..= 256) that [`crate::quantize`]
+/// A palette PNG of `img` in at most `colours` colours (1 ..= 256) that [`crate::picture::quantize`]
 /// chooses for it: lossless when it has no more; else its shading within a few levels, its rare
 /// far colours (legend swatches, inks) kept as entries of their own. The 3D views and the sheet
 /// take 256 (about 40 % of the RGB encoding's bytes), line charts [`LINE_CHART_COLOURS`].
@@ -69,7 +71,7 @@ pub fn encode_reduced(img: &RgbImage, colours: usize) -> Option<Vec<u8>> {
             return Some(png);
         }
     }
-    let q = crate::quantize::quantize(img.as_raw(), colours);
+    let q = crate::picture::quantize::quantize(img.as_raw(), colours);
     write_indexed(img.width(), img.height(), &q.palette.concat(), &q.index)
 }
 
@@ -93,7 +95,7 @@ pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
     if let Some(png) = encode(img) {
         return Some(png);
     }
-    let counts = crate::quantize::colour_counts(img.as_raw());
+    let counts = crate::picture::quantize::colour_counts(img.as_raw());
     let mut out = img.clone();
     let mut last: Option<([u8; 3], [u8; 3])> = None;
     let mut by_count = counts;

@@ -2,7 +2,7 @@
 //! compiled into the binary so no system font is looked up and text has the same pixels everywhere.
 
 /// DejaVu Sans, as committed in `assets/fonts/DejaVuSans.ttf`.
-pub static DEJAVU_SANS: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+pub static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// The parsed font, for drawing text straight onto an image (the renders' captions).
 pub fn dejavu_sans() -> &'static ab_glyph::FontRef<'static> {

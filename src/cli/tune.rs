@@ -1,6 +1,6 @@
 //! `wishbone sensitivity` and `wishbone tune` (SPEC §7) at the edge: flags to a job, tables out.
 
-use crate::cli::{bad_input, environment, load, output_failure, print_out, Failure, Format, Outcome, SensitivityArgs, TuneArgs};
+use super::{bad_input, environment, load, output_failure, print_out, Failure, Format, Outcome, SensitivityArgs, TuneArgs};
 use anyhow::Context;
 use std::fmt::Write as _;
 use std::io::Write;

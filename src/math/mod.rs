@@ -5,6 +5,11 @@
 //! Points and directions are different types: a [`Point3`] is a position, a [`Vector3`] a displacement
 //! and a [`UnitVector3`] a direction.
 
+mod samples;
+pub mod trig;
+
+pub use samples::{linspace, there_and_back};
+
 pub use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, Unit, UnitQuaternion};
 
 /// The scalar type of every length and angle.

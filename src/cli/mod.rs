@@ -1,5 +1,7 @@
 //! The command line (SPEC §4): clap types, turned into calls on the library.
 
+mod tune;
+
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -580,8 +582,8 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Export(a) => export(&a),
         Command::Animate(a) => animate(&a),
         Command::Loads(a) => loads(&a),
-        Command::Sensitivity(a) => crate::tune_cli::sensitivity(&a),
-        Command::Tune(a) => crate::tune_cli::tune(&a),
+        Command::Sensitivity(a) => tune::sensitivity(&a),
+        Command::Tune(a) => tune::tune(&a),
     }
 }
 
@@ -682,13 +684,13 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
         wishbone::render::RenderError::Size { .. } => bad_input(e),
         e => environment(e),
     })?;
-    let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
+    let png = wishbone::picture::encode_png(&wishbone::picture::into_rgb(img)).map_err(environment)?;
     output::write_bytes(&a.output, &Inputs::new([&a.design]), &png).map_err(output_failure)?;
     Ok(Outcome::Ok)
 }
 
 fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
-    use wishbone::imgdiff::{compare, compare_pixels, pixel_diff_image, PixelTolerance, Tolerance};
+    use wishbone::picture::diff::{compare, compare_pixels, pixel_diff_image, PixelTolerance, Tolerance};
     let read = |p: &Path| {
         image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input)
     };
@@ -699,7 +701,7 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         Pixel(PixelTolerance),
     }
     let tol = match (a.metric, a.tolerance.as_deref()) {
-        (MetricArg::Flip, None) => Tol::Flip(wishbone::imgdiff::DEFAULT_FLIP),
+        (MetricArg::Flip, None) => Tol::Flip(wishbone::picture::diff::DEFAULT_FLIP),
         (MetricArg::Flip, Some(t)) => Tol::Flip(Tolerance::parse(t).map_err(bad_tolerance)?),
         (MetricArg::Pixel, None) => Tol::Pixel(PixelTolerance { pixel_threshold: 8, max_differing: 0.001 }),
         (MetricArg::Pixel, Some(t)) => Tol::Pixel(PixelTolerance::parse(t).map_err(bad_tolerance)?),
@@ -709,14 +711,15 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
     if let (Ok((w1, h1)), Ok((w2, h2))) = (image::image_dimensions(&a.expected), image::image_dimensions(&a.actual)) {
         let (pixels, (w, h)) = [(w1 as u64 * h1 as u64, (w1, h1)), (w2 as u64 * h2 as u64, (w2, h2))].into_iter().max().unwrap_or_default();
         let (per_pixel, metric) = match a.metric {
-            MetricArg::Flip => (wishbone::imgdiff::FLIP_BYTES_PER_PIXEL, "FLIP"),
-            MetricArg::Pixel => (wishbone::imgdiff::PIXEL_BYTES_PER_PIXEL, "the pixel metric"),
+            MetricArg::Flip => (wishbone::picture::diff::FLIP_BYTES_PER_PIXEL, "FLIP"),
+            MetricArg::Pixel => (wishbone::picture::diff::PIXEL_BYTES_PER_PIXEL, "the pixel metric"),
         };
         wishbone::memory::check(pixels.saturating_mul(per_pixel), || format!("comparing {w}×{h} pictures with {metric}"))
             .map_err(environment)?;
     }
     let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
-    let size = |e: wishbone::imgdiff::SizeMismatch| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display()));
+    let size =
+        |e: wishbone::picture::diff::SizeMismatch| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display()));
     let (within, summary, img) = match tol {
         Tol::Flip(t) => {
             let (c, map) = compare(&expected, &actual, &t).map_err(size)?;
@@ -732,7 +735,7 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         return Ok(Outcome::Ok);
     }
     let out = a.diff_out.clone().unwrap_or_else(|| a.actual.with_extension("diff.png"));
-    let png = wishbone::render::encode_png(&img).map_err(bad_input)?;
+    let png = wishbone::picture::encode_png(&wishbone::picture::into_rgb(img)).map_err(environment)?;
     output::write_bytes(&out, &Inputs::new([&a.expected, &a.actual]), &png).map_err(output_failure)?;
     print_out(&format!("differ: {summary}; diff image {}\n", out.display()))?;
     Ok(Outcome::CheckFailed)
