@@ -24,6 +24,7 @@ mod report;
 mod roll;
 mod scene;
 mod sensitivity;
+mod structure;
 mod support;
 mod tolerance;
 mod tune;
