@@ -42,17 +42,17 @@ pub const ROLL_DEG: Real = 3.0;
 /// Why no animation could be made.
 #[derive(Debug, thiserror::Error)]
 pub enum AnimateError {
-    #[error("{file}: {source}")]
-    Pose { file: String, source: PoseError },
-    #[error("{file}: {source}")]
-    Roll { file: String, source: RollError },
+    #[error("{file}: {error}")]
+    Pose { file: String, error: PoseError },
+    #[error("{file}: {error}")]
+    Roll { file: String, error: RollError },
     #[error("{file}: --motion steer needs a front corner with a `rack` range")]
     NoSteer { file: String },
-    #[error("{0}")]
+    #[error(transparent)]
     Render(#[from] RenderError),
-    #[error("{0}")]
+    #[error(transparent)]
     Encode(#[from] crate::picture::EncodeError),
-    #[error("{0}")]
+    #[error(transparent)]
     Memory(#[from] crate::memory::MemoryError),
 }
 
@@ -104,7 +104,7 @@ pub fn caption(motion: Motion, v: Real) -> String {
 
 /// The scene of one frame: the pose at `v`, and (when `ghost`) the design pose translucent.
 fn scene_at(design: &Design, corner: &Corner, motion: Motion, v: Real) -> Result<Scene, AnimateError> {
-    let pose_err = |source| AnimateError::Pose { file: design.file.clone(), source };
+    let pose_err = |source| AnimateError::Pose { file: design.file.clone(), error: source };
     Ok(match motion {
         Motion::Bump | Motion::Steer => {
             let (t, r) = if motion == Motion::Bump { (v, 0.0) } else { (0.0, v) };
@@ -112,7 +112,7 @@ fn scene_at(design: &Design, corner: &Corner, motion: Motion, v: Real) -> Result
             Scene::from_pose(design, corner, &pose, SceneOptions::default())
         }
         Motion::Roll => {
-            let p = corner.roll_point(v, 0.0).map_err(|source| AnimateError::Roll { file: design.file.clone(), source })?;
+            let p = corner.roll_point(v, 0.0).map_err(|source| AnimateError::Roll { file: design.file.clone(), error: source })?;
             Scene::rolled(design, corner, &p, SceneOptions { mirror: true, ..Default::default() })
         }
     })

@@ -28,20 +28,10 @@ fn main() -> ExitCode {
     }
 }
 
-/// The error and its causes, each once: many errors already quote their cause in their own text,
-/// and printing the chain as well would say it twice ("X: X").
+/// The error and its causes, joined by ": ". Each error type either quotes its cause in its own
+/// text or exposes it as its source, never both (issue 27), so the chain says each thing once.
 fn message(e: &anyhow::Error) -> String {
-    let mut out = String::new();
-    for cause in e.chain() {
-        let text = cause.to_string();
-        if !out.contains(&text) {
-            if !out.is_empty() {
-                out.push_str(": ");
-            }
-            out.push_str(&text);
-        }
-    }
-    out
+    e.chain().map(|cause| cause.to_string()).collect::<Vec<_>>().join(": ")
 }
 
 /// Mesa's Vulkan device-select layer prints "XDG_RUNTIME_DIR is invalid or not set" on every start

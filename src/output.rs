@@ -39,8 +39,8 @@ pub enum OutputError {
     #[error("{output}: {message}")]
     Unusable { output: PathBuf, message: String },
     /// The system refused (disk full, read-only, no permission, …).
-    #[error("cannot write {}: {source}", output.display())]
-    Io { output: PathBuf, source: io::Error },
+    #[error("cannot write {}: {error}", output.display())]
+    Io { output: PathBuf, error: io::Error },
 }
 
 impl OutputError {
@@ -50,7 +50,7 @@ impl OutputError {
     pub fn exit_code(&self) -> u8 {
         match self {
             OutputError::IsInput { .. } | OutputError::HoldsInput { .. } | OutputError::Unusable { .. } => 2,
-            OutputError::Io { source, .. } => match source.kind() {
+            OutputError::Io { error: source, .. } => match source.kind() {
                 io::ErrorKind::NotFound
                 | io::ErrorKind::InvalidInput
                 | io::ErrorKind::IsADirectory
@@ -112,7 +112,7 @@ fn follow_links(path: &Path) -> io::Result<PathBuf> {
 }
 
 fn destination(path: &Path) -> Result<Destination, OutputError> {
-    let io_err = |source| OutputError::Io { output: path.to_path_buf(), source };
+    let io_err = |source| OutputError::Io { output: path.to_path_buf(), error: source };
     // `x/.`, `x/..` or `x/` name a folder whether or not it exists (`-o rsd/.` was "No such file").
     let text = path.as_os_str().as_encoded_bytes();
     if text.ends_with(b"/") || text.ends_with(b"/.") || text.ends_with(b"/..") || text == b"." || text == b".." {
@@ -257,7 +257,7 @@ fn remove_stale(dir: &Path, kind: Stale, prefix: &str) {
             Stale::Folder => {
                 let ours = path.join(MARKER).is_file() || foreign_files(&path).is_ok_and(|f| f.is_empty());
                 if ours {
-                    fs::remove_dir_all(&path)
+                    remove_marked_folder(&path)
                 } else {
                     // An empty one is removed (nothing in it to lose); anything else is kept.
                     fs::remove_dir(&path)
@@ -265,6 +265,32 @@ fn remove_stale(dir: &Path, kind: Stale, prefix: &str) {
             }
         };
     }
+}
+
+/// Removes a folder of ours so that a run killed midway leaves it still recognisable as ours: every
+/// entry but the marks first (the marker, the manifest), then the marks, then the folder (issue 27:
+/// a cleaner killed inside `remove_dir_all` could take the marker first and leave half a folder
+/// that no later run would touch).
+fn remove_marked_folder(path: &Path) -> io::Result<()> {
+    for e in fs::read_dir(path)? {
+        let e = e?;
+        let name = e.file_name();
+        if name == MARKER || name == MANIFEST {
+            continue;
+        }
+        if e.file_type()?.is_dir() {
+            fs::remove_dir_all(e.path())?;
+        } else {
+            fs::remove_file(e.path())?;
+        }
+    }
+    for mark in [MANIFEST, MARKER] {
+        match fs::remove_file(path.join(mark)) {
+            Err(e) if e.kind() != io::ErrorKind::NotFound => return Err(e),
+            _ => {}
+        }
+    }
+    fs::remove_dir(path)
 }
 
 /// A temporary file's name: `.wishbone-R-C.tmp`.
@@ -330,7 +356,7 @@ fn foreign_files(dir: &Path) -> io::Result<Vec<String>> {
 
 /// Writes `path` through `write`: whole or not at all, through links, never over one of `inputs`.
 pub fn write_file(path: &Path, inputs: &Inputs, write: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> Result<(), OutputError> {
-    let io_err = |source| OutputError::Io { output: path.to_path_buf(), source };
+    let io_err = |source| OutputError::Io { output: path.to_path_buf(), error: source };
     match destination(path)? {
         Destination::Special => {
             if let Ok(m) = fs::metadata(path) {
@@ -535,6 +561,15 @@ impl TempFolder {
     }
 }
 
+impl Drop for TempFolder {
+    /// Removed marks last ([`remove_marked_folder`]), not by `TempDir`'s own `remove_dir_all`.
+    fn drop(&mut self) {
+        if let Some(d) = self.dir.take() {
+            let _ = remove_marked_folder(&d.keep());
+        }
+    }
+}
+
 /// Swaps two paths atomically: Linux `renameat2(RENAME_EXCHANGE)`. `Ok(false)` where the file
 /// system or kernel cannot (the caller falls back to two renames).
 fn exchange(a: &Path, b: &Path) -> io::Result<bool> {
@@ -596,7 +631,7 @@ pub fn write_folder<'a>(
     inputs: &Inputs,
     entries: impl IntoIterator<Item = io::Result<(&'a str, &'a [u8])>>,
 ) -> Result<(), OutputError> {
-    let io_err = |source| OutputError::Io { output: dir.to_path_buf(), source };
+    let io_err = |source| OutputError::Io { output: dir.to_path_buf(), error: source };
     let unusable = |message: &str| OutputError::Unusable { output: dir.to_path_buf(), message: message.into() };
     // `rep/.` and `rep/` are the folder `rep` (components drop the `.`; `..` stays and is refused below).
     let real: PathBuf = follow_links(dir).map_err(io_err)?.components().collect();

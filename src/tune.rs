@@ -58,9 +58,9 @@ pub enum TuneError {
     Limit(Real),
     #[error("--minimize {0}: {1}")]
     Column(String, String),
-    #[error("{0}")]
+    #[error(transparent)]
     Design(#[from] DesignError),
-    #[error("{0}")]
+    #[error(transparent)]
     Edit(#[from] edit::EditError),
     #[error(
         "{0}: the number could not be located exactly in the file (the rewritten file would not say the design meant){1}; no file written"

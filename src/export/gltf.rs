@@ -41,8 +41,8 @@ pub const CYCLE_S: Real = 2.0;
 /// Why no glTF could be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ExportError {
-    #[error("{file}: {source}")]
-    Pose { file: String, source: PoseError },
+    #[error("{file}: {error}")]
+    Pose { file: String, error: PoseError },
 }
 
 /// A point of the linkage that a body's motion follows.
@@ -381,7 +381,7 @@ struct Clip {
 
 /// The .glb bytes of the corner (`mirror`: the whole axle).
 pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>, ExportError> {
-    let err = |source: PoseError| ExportError::Pose { file: design.file.clone(), source };
+    let err = |source: PoseError| ExportError::Pose { file: design.file.clone(), error: source };
     let design_pose = *corner.design_pose();
     let bodies = bodies(design, corner, &design_pose);
     let mut clips = vec![Clip {

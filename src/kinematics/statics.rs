@@ -137,7 +137,7 @@ pub const LEGS: [&str; 4] = ["upper_front", "upper_rear", "lower_front", "lower_
 pub enum StaticsError {
     #[error("the corner has no `actuation` section: nothing holds the wheel up")]
     NoActuation,
-    #[error("{0}")]
+    #[error(transparent)]
     Pose(#[from] PoseError),
     #[error(
         "the pose at travel {travel} mm, rack {rack} mm is a dead centre for loads: the mechanism can move there without loading the spring (smallest pivot {ratio:.1e} of the largest), so no finite force holds the load"

@@ -219,10 +219,10 @@ impl Format {
 pub enum PlotError {
     #[error("chart `{chart}` does not apply to {design}: {reason}")]
     NotApplicable { chart: &'static str, design: String, reason: String },
-    #[error("{design}: {source}")]
-    Pose { design: String, source: PoseError },
-    #[error("{design}: {source}")]
-    Roll { design: String, source: RollError },
+    #[error("{design}: {error}")]
+    Pose { design: String, error: PoseError },
+    #[error("{design}: {error}")]
+    Roll { design: String, error: RollError },
     #[error("chart size {w}×{h} px is outside 200×150 … 8000×8000")]
     Size { w: u32, h: u32 },
     #[error("drawing chart `{chart}` failed: {message}")]
@@ -260,7 +260,7 @@ impl Subject {
     }
 
     fn pose_err(&self, e: &PoseError) -> PlotError {
-        PlotError::Pose { design: self.design.file.clone(), source: e.clone() }
+        PlotError::Pose { design: self.design.file.clone(), error: e.clone() }
     }
 
     /// The default travel sweep (rack 0, −droop … +bump).
@@ -281,7 +281,7 @@ impl Subject {
         self.roll
             .get_or_init(|| crate::sweep::report_roll(&self.corner).and_then(|r| RollSweep::run(&self.corner, &r, &[0.0])))
             .as_ref()
-            .map_err(|e| PlotError::Roll { design: self.design.file.clone(), source: e.clone() })
+            .map_err(|e| PlotError::Roll { design: self.design.file.clone(), error: e.clone() })
     }
 
     /// How the design is named in legends.

@@ -60,7 +60,7 @@ pub enum RenderError {
     #[error("the graphics device failed while drawing: {0}")]
     Draw(String),
     /// The process's memory cannot hold the picture (checked before drawing, or its buffer).
-    #[error("{0}")]
+    #[error(transparent)]
     Memory(#[from] crate::memory::MemoryError),
 }
 

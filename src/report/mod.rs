@@ -77,21 +77,21 @@ pub struct Options {
 /// Why no report could be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    #[error("{0}")]
+    #[error(transparent)]
     Design(#[from] DesignError),
-    #[error("{file}: {source}")]
-    Pose { file: String, source: PoseError },
-    #[error("{0}")]
+    #[error("{file}: {error}")]
+    Pose { file: String, error: PoseError },
+    #[error(transparent)]
     Plot(#[from] PlotError),
-    #[error("{file}: {source}")]
-    Roll { file: String, source: RollError },
+    #[error("{file}: {error}")]
+    Roll { file: String, error: RollError },
     #[error("{0}\nUse --no-3d for a report without the 3D views.")]
     NoAdapter(String),
     #[error("{0}")]
     Render(String),
     #[error("encoding {what} failed: {message}")]
     Encode { what: String, message: String },
-    #[error("{0}")]
+    #[error(transparent)]
     Write(#[from] crate::output::OutputError),
 }
 
@@ -177,7 +177,7 @@ fn extremes(values: impl Iterator<Item = Real>) -> Option<(Real, Real)> {
 
 /// Analyses one design from its sweeps.
 pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&Sweep>) -> Result<Analysis, ReportError> {
-    let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), source };
+    let pose_err = |source: PoseError| ReportError::Pose { file: design.file.clone(), error: source };
     let at_design: Metrics = corner.metrics_at(0.0, 0.0).map_err(pose_err)?;
     // Angles are shown continuous with the design value (ρ runs through ±180° on some designs: its
     // range over the rack is −174 … −186°, not −179.8 … 179.4°).
@@ -327,7 +327,7 @@ pub fn animations(renderer: &crate::render::Renderer, design: &Design, corner: &
         motions.push(Motion::Steer);
     }
     let anim_err = |e: AnimateError| match e {
-        AnimateError::Pose { file, source } => ReportError::Pose { file, source },
+        AnimateError::Pose { file, error: source } => ReportError::Pose { file, error: source },
         e => ReportError::Render(e.to_string()),
     };
     let requests: Vec<Request> = motions
@@ -458,7 +458,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     progress.step("sweeps");
     let pose_err = |d: &Design| {
         let file = d.file.clone();
-        move |source: PoseError| ReportError::Pose { file: file.clone(), source }
+        move |source: PoseError| ReportError::Pose { file: file.clone(), error: source }
     };
     let sweeps = |d: &Design, c: &Corner| -> Result<(Sweep, Option<Sweep>), ReportError> {
         let t = Sweep::travel(c, d).map_err(pose_err(d))?;
@@ -567,15 +567,16 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
                 sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
                 sensitivity::chart_sizes(),
             )?)?;
-            let roll_of =
-                |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), source });
+            let roll_of = |d: &Design, c: &Corner| {
+                roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), error: source })
+            };
             let roll_main = roll_of(&main_design, &main_corner)?;
             let roll_base = match &input.baseline {
                 Some(b) => Some(roll_of(&b.design, &b.corner)?),
                 None => None,
             };
             let glb = crate::export::gltf::export(&main_design, &main_corner, false).map_err(|e| match e {
-                crate::export::gltf::ExportError::Pose { file, source } => ReportError::Pose { file, source },
+                crate::export::gltf::ExportError::Pose { file, error: source } => ReportError::Pose { file, error: source },
             })?;
             Ok((levers, sens_png, roll_main, roll_base, glb))
         },
@@ -635,7 +636,7 @@ type Drawn3d = (Views, Vec<u8>, Vec<Animation>, Vec<Vec<u8>>);
 fn view_error(e: views::ViewError) -> ReportError {
     match e {
         views::ViewError::NoAdapter(m) => ReportError::NoAdapter(m),
-        views::ViewError::Pose { file, source } => ReportError::Pose { file, source },
+        views::ViewError::Pose { file, error: source } => ReportError::Pose { file, error: source },
         e @ views::ViewError::Render { .. } => ReportError::Render(e.to_string()),
     }
 }

@@ -33,8 +33,8 @@ pub enum ViewError {
     #[error("{0}")]
     NoAdapter(String),
     /// A pose of the design could not be reached: the design's fault, exit 2.
-    #[error("{file}: {source}")]
-    Pose { file: String, source: PoseError },
+    #[error("{file}: {error}")]
+    Pose { file: String, error: PoseError },
     /// The device failed while drawing.
     #[error("rendering the `{view}` view failed: {message}")]
     Render { view: &'static str, message: String },
@@ -74,7 +74,7 @@ impl ViewRenderer {
         sheet_size: (u32, u32),
         mut done: impl FnMut(&'static str),
     ) -> Result<(Vec<ViewImage>, RgbaImage), ViewError> {
-        let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), source };
+        let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), error: source };
         let pose = *corner.design_pose();
         let options = SceneOptions { mirror: false, markers: true, axes: true };
         let at_design = Scene::from_pose(design, corner, &pose, options);

@@ -1061,3 +1061,49 @@ fn poses_at_the_edges_of_reach_are_the_poses_asked_for() {
         scan.filter_map(|l| corner.pose(l, 0.0).ok()).map(|p| p.wheel_center.z - corner.design_wheel_z()).fold(f64::INFINITY, f64::min);
     assert!(lo <= lowest + 1e-9, "the reachable travel starts at {lo}, but λ near the edge reaches {lowest}");
 }
+
+/// Every failure says each thing once (issue 27, item 12: error types printed their cause and
+/// exposed it as their source, and `main` removed the repeats by substring): across every bad
+/// design, poses out of reach in each command that poses, and outputs that cannot be written, no
+/// part of the message between ": " is said twice.
+#[test]
+fn every_failure_message_says_each_thing_once() {
+    let (t, _) = scratch();
+    let dir = t.path();
+    std::fs::create_dir(dir.join("ro")).unwrap();
+    let mut runs: Vec<Vec<String>> = Vec::new();
+    for e in std::fs::read_dir(root().join("tests/data/bad")).unwrap() {
+        let p = e.unwrap().path();
+        runs.push(vec!["check".into(), p.display().to_string()]);
+    }
+    let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+    runs.extend([
+        s(&["sweep", "d.yaml", "--travel", "-500:500:3"]),
+        s(&["sweep", "d.yaml", "--rack", "900"]),
+        s(&["surface", "d.yaml", "--lambda", "-80:80:5"]),
+        s(&["roll", "d.yaml", "--roll", "80"]),
+        s(&["plot", "d.yaml", "--chart", "camber", "-o", "/dev/full/x.png"]),
+        s(&["sweep", "d.yaml", "-o", "/proc/version"]),
+        s(&["sweep", "d.yaml", "-o", "no/such/dir/x.csv"]),
+        s(&["report", "d.yaml", "--no-3d", "-o", "/proc/self/x"]),
+        s(&["diff", "d.yaml", "d.yaml"]),
+        s(&["export", "d.yaml", "-o", "/dev/full"]),
+    ]);
+    let mut checked = 0;
+    for args in &runs {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = run_in(dir, &a);
+        if o.status.success() {
+            continue;
+        }
+        let err = stderr(&o);
+        for line in err.lines().filter(|l| l.starts_with("wishbone: ")) {
+            let parts: Vec<&str> = line["wishbone: ".len()..].split(": ").map(str::trim).filter(|p| p.len() >= 8).collect();
+            for (i, p) in parts.iter().enumerate() {
+                assert!(!parts[i + 1..].iter().any(|q| q == p || q.contains(p)), "{a:?} says {p:?} twice: {line}");
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 50, "only {checked} failure messages seen");
+}
