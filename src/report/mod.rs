@@ -444,27 +444,11 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     // device (and without --no-3d) the report fails as soon as the stages beside it end.
     let opening = (!opts.no_3d).then(|| JoinedOnDrop(Some(std::thread::spawn(views::ViewRenderer::open))));
 
-    let applicable = |d: &Design| {
-        Group::ALL
-            .iter()
-            .flat_map(|g| g.charts().iter().map(move |c| (*g, *c)))
-            .filter(|(_, c)| c.not_applicable(d).is_none())
-            .collect::<Vec<_>>()
-    };
-    let charts_wanted = applicable(&main_design);
+    let charts_wanted = applicable_charts(&main_design);
     let view_count = if opening.is_some() { views::count(&main_design) + 1 + usize::from(!main_design.loads.is_empty()) } else { 0 };
     progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
-    let pose_err = |d: &Design| {
-        let file = d.file.clone();
-        move |source: PoseError| ReportError::Pose { file: file.clone(), error: source }
-    };
-    let sweeps = |d: &Design, c: &Corner| -> Result<(Sweep, Option<Sweep>), ReportError> {
-        let t = Sweep::travel(c, d).map_err(pose_err(d))?;
-        let r = Sweep::rack(c, d).transpose().map_err(pose_err(d))?;
-        Ok((t, r))
-    };
     let (main_travel, main_rack) = sweeps(&main_design, &main_corner)?;
     let main = analyse(&main_design, &main_corner, &main_travel, main_rack.as_ref())?;
     let mut sweep_csv = Vec::new();
@@ -486,152 +470,206 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let input = PlotInput { main: main_subject, baseline: base_subject };
     let sheet_charts: Vec<Chart> =
         SHEET_CHARTS.iter().copied().filter(|c| c.not_applicable(&main_design).is_none()).take(sheet::chart_slots(&main)).collect();
-
-    // The handout sheet (report.png): its charts, the iso view (if drawn) and the tables.
-    let make_sheet = |iso: Option<&image::RgbImage>| -> Result<Vec<u8>, ReportError> {
-        progress.step("sheet");
-        let small = sheet_charts
-            .par_iter()
-            .map(|&c| Ok(plot::render_rgb(&plot::figure(c, &input)?, sheet::CHART_SIZE)?))
-            .collect::<Result<Vec<_>, ReportError>>()?;
-        let png = encode_render_png(&sheet::compose(&main, base_analysis.as_ref(), iso, &small)?)?;
-        progress.advance();
-        Ok(png)
+    let stage = Stage {
+        design: &main_design,
+        corner: &main_corner,
+        main: &main,
+        baseline: base_analysis.as_ref(),
+        input: &input,
+        sheet_charts: &sheet_charts,
+        progress,
     };
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
     // and What moves what (SPEC §7: some hundreds of re-solved designs) beside them, so no core
     // waits for another stage.
-    let ((views, charts), beside) = rayon::join(
-        || {
-            rayon::join(
-                || -> Result<Drawn3d, ReportError> {
-                    let Some(opening) = opening else {
-                        return Ok((Views::Skipped("the report was made with --no-3d".into()), make_sheet(None)?, Vec::new(), Vec::new()));
-                    };
-                    let r = &opening
-                        .join()
-                        .unwrap_or_else(|_| Err(views::ViewError::NoAdapter("the thread opening the device panicked".into())))
-                        .map_err(|e| ReportError::NoAdapter(e.to_string()))?;
-                    progress.step("3D views");
-                    let (imgs, sheet_iso) =
-                        r.render_all(&main_design, &main_corner, sheet::ISO_SIZE, |_| progress.advance()).map_err(view_error)?;
-                    let sheet_iso = to_rgb(&sheet_iso);
-                    progress.advance();
-                    let load_views = r.render_loads(&main_design, &main_corner, &main.loads).map_err(view_error)?;
-                    if !load_views.is_empty() {
-                        progress.advance();
-                    }
-                    // This thread draws the animations while the others encode the views and
-                    // make the sheet.
-                    let (anims, rest) = rayon::join(
-                        || animations(r.renderer(), &main_design, &main_corner),
-                        || -> Result<_, ReportError> {
-                            let encoded = imgs
-                                .into_par_iter()
-                                .map(|v| {
-                                    let png = encode_render_png(&to_rgb(&v.image))?;
-                                    Ok((v, png))
-                                })
-                                .collect::<Result<Vec<_>, ReportError>>()?;
-                            let loads = load_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
-                            Ok((encoded, make_sheet(Some(&sheet_iso))?, loads))
-                        },
-                    );
-                    let ((encoded, sheet_png, loads), anims) = (rest?, anims?);
-                    Ok((Views::Rendered(encoded), sheet_png, anims, loads))
-                },
-                || -> Result<Vec<ChartImage>, ReportError> {
-                    progress.step("charts");
-                    let page = charts_wanted
-                        .par_iter()
-                        .map(|&(group, chart)| {
-                            let fig = plot::figure(chart, &input)?;
-                            let img = plot::render_rgb_with(&fig, CHART_SIZE, chart_sizes())?;
-                            let png = encode_chart_png(&img, &fig)?;
-                            progress.advance();
-                            Ok(ChartImage { chart, group, png })
-                        })
-                        .collect::<Result<Vec<_>, ReportError>>()?;
-                    Ok(page)
-                },
-            )
-        },
-        // What moves what (SPEC §7): the design's sensitivities, in words and as a heat map; and
-        // the rest that needs neither views nor charts (roll, the glTF), done once this ends.
-        || -> Result<_, ReportError> {
-            let sens_rows = crate::kinematics::sensitivity::sensitivities(&main_design);
-            let levers = sensitivity::levers(&sens_rows);
-            let sens_png = encode_render_png(&plot::sensitivity::heat_map_with(
-                &sens_rows,
-                sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
-                sensitivity::chart_sizes(),
-            )?)?;
-            let roll_of = |d: &Design, c: &Corner| {
-                roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), error: source })
-            };
-            let roll_main = roll_of(&main_design, &main_corner)?;
-            let roll_base = match &input.baseline {
-                Some(b) => Some(roll_of(&b.design, &b.corner)?),
-                None => None,
-            };
-            let glb = crate::export::gltf::export(&main_design, &main_corner, false).map_err(|e| match e {
-                crate::export::gltf::ExportError::Pose { file, error: source } => ReportError::Pose { file, error: source },
-            })?;
-            Ok((levers, sens_png, roll_main, roll_base, glb))
-        },
-    );
-    let (views, sheet_png, anims, load_pngs) = views?;
-    let charts = charts?;
-    let (levers, sens_png, roll_main, roll_base, glb) = beside?;
+    let ((drawn, charts), beside) =
+        rayon::join(|| rayon::join(|| stage.draw_3d(opening), || stage.draw_charts(&charts_wanted)), || stage.beside());
+    let (drawn, charts, beside) = (drawn?, charts?, beside?);
 
     progress.step("page and summary");
-    let skipped_charts: Vec<(Chart, String)> =
-        Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(&main_design).map(|r| (*c, r))).collect();
-    let page = html::render(&html::PageInput {
-        main: &main,
-        baseline: base_analysis.as_ref(),
-        views: &views,
-        charts: &charts,
-        skipped_charts: &skipped_charts,
-        roll: (&roll_main, roll_base.as_ref()),
-        animations: &anims,
-        levers: (&levers, &sens_png),
-        load_views: &load_pngs,
-    })?;
-    let summary = summary::to_json(&main, base_analysis.as_ref());
-    let id = &main.identity;
-    let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &main.targets);
-    let summary_md = markdown::render(&main, base_analysis.as_ref(), markdown::Links { glb: true });
+    let files = stage.files(sweep_csv, drawn, charts, beside)?;
     progress.advance();
-
-    let mut files = vec![
-        OutFile { path: "index.html".into(), bytes: page.into_bytes() },
-        OutFile { path: "report.png".into(), bytes: sheet_png },
-        OutFile { path: "summary.json".into(), bytes: summary.into_bytes() },
-        OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
-        OutFile { path: "targets.xml".into(), bytes: targets_xml.into_bytes() },
-        OutFile { path: "summary.md".into(), bytes: summary_md.into_bytes() },
-        OutFile { path: "corner.glb".into(), bytes: glb },
-    ];
-    if let Views::Rendered(v) = &views {
-        files.extend(v.iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png.clone() }));
-    }
-    files.extend(anims.iter().map(|a| OutFile { path: format!("animations/{}.png", a.name), bytes: a.apng.clone() }));
-    files.extend(
-        main.loads
-            .iter()
-            .zip(&load_pngs)
-            .map(|(c, png)| OutFile { path: format!("views/{}", loads::view_file(&c.case)), bytes: png.clone() }),
-    );
-    files.extend(charts.iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png.clone() }));
-    files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: sens_png });
     Ok(Report { main, baseline: base_analysis, files })
+}
+
+/// The charts of the page that apply to `d`, by group.
+fn applicable_charts(d: &Design) -> Vec<(Group, Chart)> {
+    Group::ALL.iter().flat_map(|g| g.charts().iter().map(move |c| (*g, *c))).filter(|(_, c)| c.not_applicable(d).is_none()).collect()
+}
+
+/// The travel sweep and (front) the rack sweep of a design, as the report's error.
+fn sweeps(d: &Design, c: &Corner) -> Result<(Sweep, Option<Sweep>), ReportError> {
+    let pose_err = |source: PoseError| ReportError::Pose { file: d.file.clone(), error: source };
+    let t = Sweep::travel(c, d).map_err(pose_err)?;
+    let r = Sweep::rack(c, d).transpose().map_err(pose_err)?;
+    Ok((t, r))
+}
+
+/// What the stages after the sweeps share: the design, its analysis, the charts' input.
+struct Stage<'a> {
+    design: &'a Design,
+    corner: &'a Corner,
+    main: &'a Analysis,
+    baseline: Option<&'a Analysis>,
+    input: &'a PlotInput,
+    sheet_charts: &'a [Chart],
+    progress: &'a Progress,
 }
 
 /// What the renderer's thread makes: the views, the sheet's PNG, the animations and each load
 /// case's coloured view (PNG).
-type Drawn3d = (Views, Vec<u8>, Vec<Animation>, Vec<Vec<u8>>);
+struct Drawn3d {
+    views: Views,
+    sheet: Vec<u8>,
+    animations: Vec<Animation>,
+    loads: Vec<Vec<u8>>,
+}
+
+/// What is made beside the views and charts: What moves what (its levers and heat map), the
+/// roll summaries and the glTF.
+struct Beside {
+    levers: Vec<sensitivity::Levers>,
+    sensitivity_png: Vec<u8>,
+    roll: (roll::RollSummary, Option<roll::RollSummary>),
+    glb: Vec<u8>,
+}
+
+impl Stage<'_> {
+    /// The handout sheet (report.png): its charts, the iso view (if drawn) and the tables.
+    fn sheet(&self, iso: Option<&image::RgbImage>) -> Result<Vec<u8>, ReportError> {
+        self.progress.step("sheet");
+        let small = self
+            .sheet_charts
+            .par_iter()
+            .map(|&c| Ok(plot::render_rgb(&plot::figure(c, self.input)?, sheet::CHART_SIZE)?))
+            .collect::<Result<Vec<_>, ReportError>>()?;
+        let png = encode_render_png(&sheet::compose(self.main, self.baseline, iso, &small)?)?;
+        self.progress.advance();
+        Ok(png)
+    }
+
+    /// The 3D views, the load cases' views and the animations on the device's thread, their
+    /// encoding and the sheet on the others; without a device (--no-3d), the sheet alone.
+    fn draw_3d(&self, opening: Option<JoinedOnDrop<Result<views::ViewRenderer, views::ViewError>>>) -> Result<Drawn3d, ReportError> {
+        let Some(opening) = opening else {
+            let views = Views::Skipped("the report was made with --no-3d".into());
+            return Ok(Drawn3d { views, sheet: self.sheet(None)?, animations: Vec::new(), loads: Vec::new() });
+        };
+        let r = &opening
+            .join()
+            .unwrap_or_else(|_| Err(views::ViewError::NoAdapter("the thread opening the device panicked".into())))
+            .map_err(|e| ReportError::NoAdapter(e.to_string()))?;
+        self.progress.step("3D views");
+        let (imgs, sheet_iso) = r.render_all(self.design, self.corner, sheet::ISO_SIZE, |_| self.progress.advance()).map_err(view_error)?;
+        let sheet_iso = to_rgb(&sheet_iso);
+        self.progress.advance();
+        let load_views = r.render_loads(self.design, self.corner, &self.main.loads).map_err(view_error)?;
+        if !load_views.is_empty() {
+            self.progress.advance();
+        }
+        // This thread draws the animations while the others encode the views and make the sheet.
+        let (animations, rest) = rayon::join(
+            || animations(r.renderer(), self.design, self.corner),
+            || -> Result<_, ReportError> {
+                let encoded = imgs
+                    .into_par_iter()
+                    .map(|v| {
+                        let png = encode_render_png(&to_rgb(&v.image))?;
+                        Ok((v, png))
+                    })
+                    .collect::<Result<Vec<_>, ReportError>>()?;
+                let loads = load_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
+                Ok((encoded, self.sheet(Some(&sheet_iso))?, loads))
+            },
+        );
+        let ((encoded, sheet, loads), animations) = (rest?, animations?);
+        Ok(Drawn3d { views: Views::Rendered(encoded), sheet, animations, loads })
+    }
+
+    /// The page's charts, in parallel.
+    fn draw_charts(&self, wanted: &[(Group, Chart)]) -> Result<Vec<ChartImage>, ReportError> {
+        self.progress.step("charts");
+        wanted
+            .par_iter()
+            .map(|&(group, chart)| {
+                let fig = plot::figure(chart, self.input)?;
+                let img = plot::render_rgb_with(&fig, CHART_SIZE, chart_sizes())?;
+                let png = encode_chart_png(&img, &fig)?;
+                self.progress.advance();
+                Ok(ChartImage { chart, group, png })
+            })
+            .collect()
+    }
+
+    /// What moves what (SPEC §7): the design's sensitivities, in words and as a heat map; and the
+    /// rest that needs neither views nor charts (roll, the glTF).
+    fn beside(&self) -> Result<Beside, ReportError> {
+        let sens_rows = crate::kinematics::sensitivity::sensitivities(self.design);
+        let levers = sensitivity::levers(&sens_rows);
+        let sensitivity_png = encode_render_png(&plot::sensitivity::heat_map_with(
+            &sens_rows,
+            sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
+            sensitivity::chart_sizes(),
+        )?)?;
+        let roll_of =
+            |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), error: source });
+        let roll_main = roll_of(self.design, self.corner)?;
+        let roll_base = match &self.input.baseline {
+            Some(b) => Some(roll_of(&b.design, &b.corner)?),
+            None => None,
+        };
+        let glb = crate::export::gltf::export(self.design, self.corner, false).map_err(|e| match e {
+            crate::export::gltf::ExportError::Pose { file, error } => ReportError::Pose { file, error },
+        })?;
+        Ok(Beside { levers, sensitivity_png, roll: (roll_main, roll_base), glb })
+    }
+
+    /// The page, the summaries and every file of the report, in its layout.
+    fn files(&self, sweep_csv: Vec<u8>, drawn: Drawn3d, charts: Vec<ChartImage>, beside: Beside) -> Result<Vec<OutFile>, ReportError> {
+        let skipped_charts: Vec<(Chart, String)> =
+            Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(self.design).map(|r| (*c, r))).collect();
+        let page = html::render(&html::PageInput {
+            main: self.main,
+            baseline: self.baseline,
+            views: &drawn.views,
+            charts: &charts,
+            skipped_charts: &skipped_charts,
+            roll: (&beside.roll.0, beside.roll.1.as_ref()),
+            animations: &drawn.animations,
+            levers: (&beside.levers, &beside.sensitivity_png),
+            load_views: &drawn.loads,
+        })?;
+        let summary = summary::to_json(self.main, self.baseline);
+        let id = &self.main.identity;
+        let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &self.main.targets);
+        let summary_md = markdown::render(self.main, self.baseline, markdown::Links { glb: true });
+
+        let mut files = vec![
+            OutFile { path: "index.html".into(), bytes: page.into_bytes() },
+            OutFile { path: "report.png".into(), bytes: drawn.sheet },
+            OutFile { path: "summary.json".into(), bytes: summary.into_bytes() },
+            OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
+            OutFile { path: "targets.xml".into(), bytes: targets_xml.into_bytes() },
+            OutFile { path: "summary.md".into(), bytes: summary_md.into_bytes() },
+            OutFile { path: "corner.glb".into(), bytes: beside.glb },
+        ];
+        if let Views::Rendered(v) = drawn.views {
+            files.extend(v.into_iter().map(|(v, png)| OutFile { path: format!("views/{}.png", v.name), bytes: png }));
+        }
+        files.extend(drawn.animations.into_iter().map(|a| OutFile { path: format!("animations/{}.png", a.name), bytes: a.apng }));
+        files.extend(
+            self.main
+                .loads
+                .iter()
+                .zip(drawn.loads)
+                .map(|(c, png)| OutFile { path: format!("views/{}", loads::view_file(&c.case)), bytes: png }),
+        );
+        files.extend(charts.into_iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png }));
+        files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: beside.sensitivity_png });
+        Ok(files)
+    }
+}
 
 fn view_error(e: views::ViewError) -> ReportError {
     match e {
