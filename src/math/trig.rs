@@ -12,9 +12,17 @@ pub fn solve(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> {
     solve_half_angle(a, b, c, sigma).map(|t| 2.0 * t.atan())
 }
 
+/// Where |t| = |tan(θ/2)| is this large, θ is π to the last bit of cos and sin (t² overflows soon
+/// after): [`cos_sin_of_half_angle`] and the surface's SIMD kernel both answer (−1, 0) from here.
+pub const T_AT_PI: Real = 1e150;
+
+/// How far below zero `A² + B² − C²` may round, relative to `A² + B²`, and still be the dead
+/// centre (the double root): [`solve_half_angle`] and the surface's SIMD kernel share it.
+pub const DEAD_CENTRE_ROUNDING: Real = 4.0 * Real::EPSILON;
+
 /// cos θ and sin θ from t = tan(θ/2) (eq. 3.7), without a trigonometric call; t = ±∞ is θ = π.
 pub fn cos_sin_of_half_angle(t: Real) -> (Real, Real) {
-    if t.is_nan() || t.abs() >= 1e150 {
+    if t.is_nan() || t.abs() >= T_AT_PI {
         return (-1.0, 0.0);
     }
     let d = 1.0 + t * t;
@@ -32,7 +40,7 @@ pub fn solve_half_angle(a: Real, b: Real, c: Real, sigma: Real) -> Option<Real> 
         // Within the rounding of A² + B² − C² (a few ulps of A² + B²) the pose is at its dead centre,
         // the double root: without this, points a few ulps inside the reachable edge would come and
         // go with the rounding, and a root search near the edge would stumble on them.
-        if d < -4.0 * Real::EPSILON * r2 {
+        if d < -DEAD_CENTRE_ROUNDING * r2 {
             return None;
         }
         d = 0.0;

@@ -104,7 +104,7 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
     let (zero, one, two) = (s(0.0), s(1.0), s(2.0));
     let (m2r, rr, ltlt) = (s(-2.0 * c.steer_radius), s(c.steer_radius * c.steer_radius), s(c.tie_rod_length * c.tie_rod_length));
     let sigma = s(c.rho_branch);
-    let rounding = s(-4.0 * Real::EPSILON);
+    let rounding = s(-crate::math::trig::DEAD_CENTRE_ROUNDING);
     // RAT moved by the rack.
     let rat = [s(c.tie_rod_inner.x + 0.0), s(c.tie_rod_inner.y + rack), s(c.tie_rod_inner.z + 0.0)];
     let (w_tc, a_tc) = (c.w_tc.map(s), c.a_tc.map(s));
@@ -129,7 +129,7 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
         // trig::cos_sin_of_half_angle: t = ±∞ is ρ = π.
         let half = t * t;
         let dd = one + half;
-        let pi = t.is_nan() | t.abs().cmp_ge(s(1e150));
+        let pi = t.is_nan() | t.abs().cmp_ge(s(crate::math::trig::T_AT_PI));
         let (cos, sin) = (pi.blend(s(-1.0), (one - half) / dd), pi.blend(zero, (two * t) / dd));
         // ΣTC: x along the steering radius, z = k, y = z × x (eq. 3.19, 3.20).
         let x: [f64x4; 3] = std::array::from_fn(|i| a.tk_x[i] * cos + a.tk_y[i] * sin);
