@@ -335,8 +335,10 @@ fn runnable(script: &str) -> String {
             }
             continue;
         }
-        if l.starts_with("cargo install") {
+        // The install, bare or behind the cache's test (`test -x … || cargo install …`).
+        if let Some(i) = l.find("cargo install") {
             assert!(l.ends_with(" wishbone"), "{l}");
+            assert!(i == 0 || l[..i].trim_end().ends_with("||"), "only a cache test may come before the install: {l}");
             continue;
         }
         out.push_str(line);
@@ -383,6 +385,9 @@ fn github_job(dir: &Path) -> Option<(i32, String)> {
                 let p = dir.join(with["path"].as_str().unwrap());
                 assert!(p.join("index.html").is_file() && p.join("summary.md").is_file(), "the artifact's folder is a report");
                 uploaded = true;
+            } else if uses.starts_with("actions/cache") {
+                assert_eq!(with["path"].as_str(), Some("~/.cargo/bin/wishbone"), "the cache keeps the installed binary");
+                assert!(with["key"].as_str().is_some_and(|k| k.starts_with("wishbone-")));
             } else if uses.starts_with("mikepenz/action-junit-report") {
                 let p = dir.join(with["report_paths"].as_str().unwrap());
                 let j = parse_junit(&std::fs::read_to_string(&p).unwrap());
