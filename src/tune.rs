@@ -2,36 +2,35 @@
 //! so that every target of the design is met and, optionally, one column is as flat as possible
 //! over the design's travel sweep; then write the file back with only those numbers changed.
 //!
-//! The solve is a bounded least squares by Levenberg–Marquardt (the `levenberg-marquardt` crate, a
-//! port of MINPACK's `lmder` on nalgebra, which this crate already uses: a trust-region LM with
-//! scaling, the reference method for small dense problems like this one — a handful of
-//! coordinates, a few hundred residuals). Bounds by a change of variables, x = x₀ + limit·tanh(u):
-//! every x the solver can try is strictly inside the box, so the limit holds by construction.
-//! Residuals:
-//! - each target, at each pose of its scope: the distance outside `[min, max]` divided by the
-//!   target's width (1 where min = max), times [`TARGET_WEIGHT`], so targets come first;
-//! - with `--minimize COLUMN`: COLUMN(travel) − COLUMN(0) at each pose of the default travel sweep,
-//!   divided by the column's range over that sweep in the original design (flatness relative to
-//!   where it started).
+//! A target the file meets is kept: a constraint, never a penalty the objective can outweigh (issue
+//! 27: flattening camber took the road corner's scrub radius to 60.03 in [−10, 60]). The solve is
+//! [`feasible`]'s log-barrier interior-point method, in two stages:
+//! 1. the unmet targets' distances outside their ranges (each aimed [`AIM`] of its width inside,
+//!    divided by the width), least squares, with every met target kept; a target that passes at an
+//!    accepted point is kept from then on;
+//! 2. with `--minimize COLUMN`: COLUMN(travel) − COLUMN(0) at each pose of the default travel sweep,
+//!    divided by the column's range over that sweep in the original design, least squares, with
+//!    every kept target kept and every unmet one no worse than stage 1 left it.
 //!
-//! The Jacobian is by central differences in u (each residual re-solves a moved design, which
-//! takes microseconds). A trial step where the linkage does not assemble gets a large residual,
-//! so the trust region shrinks away from it.
+//! Kept means: at every pose of the target's scope (each pose of a travel or rack sweep is its own
+//! constraint), the value stays strictly inside a bound [`MARGIN`] of the width inside the range
+//! (less where the file itself is closer to the edge), and every accepted point passes the target
+//! by the very function `check` uses. The limit is the barrier's box. A point where the linkage does
+//! not assemble, a sweep does not reach or a load case has no answer is never accepted. The tuned
+//! file is then evaluated as `check` evaluates it, and a kept target that failed there would be an
+//! error with nothing written.
 
 use crate::columns::{self, Column};
 use crate::design::edit::{self, Edit};
-use crate::design::{Design, DesignError, Measure, TargetScope};
+use crate::design::{Design, DesignError, Measure, Target, TargetScope};
 use crate::kinematics::sensitivity::{self, Coordinate};
 use crate::kinematics::Corner;
 use crate::math::Real;
-use crate::sweep::{self, default_rack, default_travel, targets_over, Sweep, TargetResult};
-use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
-use nalgebra::{DMatrix, DVector, Dyn, Owned};
+use crate::sweep::{self, default_rack, default_travel, evaluate_targets, targets_over, Sweep, TargetResult};
+use feasible::{Bound, Effort, Limits, Model, Point, Stage};
+use std::ops::Range;
 
-/// Weight of a target's violation (per target width) against flatness (per original range).
-pub const TARGET_WEIGHT: Real = 100.0;
-/// The residual of a pose that cannot be solved.
-const BROKEN: Real = 1e6;
+mod feasible;
 
 /// What to tune.
 #[derive(Debug, Clone)]
@@ -66,6 +65,8 @@ pub enum TuneError {
         "{0}: the number could not be located exactly in the file (the rewritten file would not say the design meant){1}; no file written"
     )]
     Locate(String, String),
+    #[error("{0}: the file meets this target and the tuned design would not; no file written (tune must keep it: please report this)")]
+    Lost(String),
 }
 
 /// The YAML constructs in `source` that a rewrite by position cannot follow (anchors, aliases,
@@ -181,129 +182,444 @@ impl Evaluation {
     }
 }
 
-/// The travel and rack sweeps a design's targets and the minimized column need; `None` when the
-/// design does not assemble or cannot reach its sweeps.
+/// A design's targets as `check` evaluates them, and the minimized column over the travel sweep;
+/// `None` when the design does not assemble or cannot reach its sweeps.
 pub fn evaluate(design: &Design, minimize: Option<&Column>) -> Option<Evaluation> {
     let corner = Corner::new(design).ok()?;
     crate::check_design(design, &corner).ok()?;
-    let needs = |s: TargetScope| design.targets.iter().any(|t| t.scope == s);
-    let at_design = corner.metrics_at(0.0, 0.0).ok()?;
-    let travel = if needs(TargetScope::Travel) || minimize.is_some() {
-        Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows
-    } else {
-        Vec::new()
-    };
-    let rack = if needs(TargetScope::Rack) { Sweep::run(&corner, &[0.0], &default_rack(design)).ok()?.rows } else { Vec::new() };
-    let loads = sweep::loads_for_targets(design, &corner);
-    let targets = targets_over(design, &at_design, &travel, &rack, &loads);
+    let targets = evaluate_targets(design, &corner).ok()?;
     let column = match minimize {
-        Some(c) => travel.iter().map(|m| c.value(m)).collect::<Option<Vec<Real>>>()?,
+        Some(c) => {
+            Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows.iter().map(|m| c.value(m)).collect::<Option<Vec<Real>>>()?
+        }
         None => Vec::new(),
     };
     Some(Evaluation { targets, column })
 }
 
-/// The residual vector of a design (see the module docs); `None` when it does not assemble.
-fn residuals(design: &Design, job: &TuneJob, flat_scale: Real) -> Option<Vec<Real>> {
-    let corner = Corner::new(design).ok()?;
-    crate::check_design(design, &corner).ok()?;
-    let at_design = corner.metrics_at(0.0, 0.0).ok()?;
-    let needs_travel = job.minimize.is_some() || design.targets.iter().any(|t| t.scope == TargetScope::Travel);
-    let travel = if needs_travel { Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows } else { Vec::new() };
-    let needs_rack = design.targets.iter().any(|t| t.scope == TargetScope::Rack);
-    let rack = if needs_rack { Sweep::run(&corner, &[0.0], &default_rack(design)).ok()?.rows } else { Vec::new() };
-    let loads = sweep::loads_for_targets(design, &corner);
-    let mut r = Vec::new();
-    for t in &design.targets {
-        let rows = match t.scope {
-            TargetScope::Design => std::slice::from_ref(&at_design),
-            TargetScope::Travel => &travel[..],
-            TargetScope::Rack => &rack[..],
-            TargetScope::Loads => &[],
-        };
-        let width = if t.max > t.min { t.max - t.min } else { 1.0 };
-        let values: Vec<Real> = match t.measure {
-            Measure::Column(column) => rows.iter().map(|m| column.value(m)).collect::<Option<_>>()?,
-            Measure::Load(m) => vec![sweep::load_value(m, &loads)?],
-        };
-        for v in values {
-            let outside = (v - t.max).max(0.0) + (t.min - v).max(0.0);
-            r.push(TARGET_WEIGHT * outside / width);
-        }
+/// A kept target's margin, as a fraction of its width: the tuned value stays at least this far
+/// inside the range wherever the file left room for it (otherwise half its distance to the edge).
+pub const MARGIN: Real = 1e-4;
+/// How far inside its range an unmet target is aimed, as a fraction of its width, so that it is met
+/// with room to spare once it is met.
+pub const AIM: Real = 1e-3;
+/// How much an unmet target may worsen while the column is flattened, as a fraction of its width:
+/// rounding only (the barrier needs a point strictly inside its bounds).
+const WORSEN: Real = 1e-9;
+
+/// A target's width for scaling: max − min, 1 where they are equal.
+fn width(t: &Target) -> Real {
+    if t.max > t.min {
+        t.max - t.min
+    } else {
+        1.0
     }
-    if let Some(c) = job.minimize {
-        let zero = c.value(&at_design)?;
-        for m in &travel {
-            r.push((c.value(m)? - zero) / flat_scale);
-        }
-    }
-    Some(r)
 }
 
-struct Problem<'a> {
+/// Where each quantity lies in a probe's signals: each target's values at the poses of its scope in
+/// the order `check` takes them, then COLUMN(travel) − COLUMN(design) at each pose of the travel
+/// sweep (with `--minimize`), then the linkage's reach beyond what the file needs of it.
+struct Layout {
+    targets: Vec<Range<usize>>,
+    column: Range<usize>,
+    reach: Range<usize>,
+}
+
+/// Reach the file needs of the linkage (every command refuses a file whose travel, rack or load
+/// cases are beyond it), kept like a met target so that the solve does not end against the wall
+/// where a pose stops solving (without it, a tuned file's load case at 77.2 mm of bump solved while
+/// its reach read 77.1999999990 mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Reach {
+    /// The bump reach at `rack` must be at least `needed` (the design's bump travel, a load case).
+    Bump { rack: Real, needed: Real },
+    /// The droop reach at `rack` must be at most `needed`.
+    Droop { rack: Real, needed: Real },
+    /// At travel 0, the rack must reach `needed`, an end of the file's rack range: towards +y
+    /// (`max`) or −y.
+    Rack { max: bool, needed: Real },
+}
+
+impl Reach {
+    /// What the file needs of the linkage: at rack 0 the design's travel and the load cases there,
+    /// at each other rack of a load case those cases' travels; at travel 0 the file's rack range.
+    fn of(design: &Design) -> Vec<Reach> {
+        let mut racks: Vec<Real> = vec![0.0];
+        for c in &design.loads {
+            if !racks.contains(&(c.rack + 0.0)) {
+                racks.push(c.rack + 0.0);
+            }
+        }
+        let mut out = Vec::new();
+        for &rack in &racks {
+            let mut travels: Vec<Real> = design.loads.iter().filter(|c| c.rack + 0.0 == rack).map(|c| c.travel).collect();
+            if rack == 0.0 {
+                travels.extend([design.travel.bump, -design.travel.droop]);
+            }
+            out.push(Reach::Bump { rack, needed: travels.iter().copied().fold(Real::NEG_INFINITY, Real::max) });
+            out.push(Reach::Droop { rack, needed: travels.iter().copied().fold(Real::INFINITY, Real::min) });
+        }
+        if let (Some(r), crate::design::Axle::Front) = (design.rack, design.axle) {
+            out.extend([Reach::Rack { max: false, needed: r.min }, Reach::Rack { max: true, needed: r.max }]);
+        }
+        out
+    }
+
+    /// How far the linkage reaches beyond the need (NaN where it cannot tell).
+    fn spare(&self, corner: &Corner) -> Real {
+        match *self {
+            Reach::Bump { rack, needed } => corner.at_rack(rack).map_or(Real::NAN, |s| s.travel_range().1 - needed),
+            Reach::Droop { rack, needed } => corner.at_rack(rack).map_or(Real::NAN, |s| needed - s.travel_range().0),
+            // At the rack's end, solved to travel 0 (where check_design walks it), how much farther the
+            // rack reaches at that λ: a smooth measure that is zero where the walk would stop there.
+            Reach::Rack { max, needed } => lambda_at_design_height(corner, needed)
+                .and_then(|lambda| corner.rack_range_at(lambda))
+                .map_or(Real::NAN, |(lo, hi)| if max { hi - needed } else { needed - lo }),
+        }
+    }
+
+    /// The scale of its margin: the design's travel or rack span, mm.
+    fn span(&self, design: &Design) -> Real {
+        match self {
+            Reach::Rack { .. } => design.rack.map_or(1.0, |r| r.max - r.min),
+            _ => design.travel.bump + design.travel.droop,
+        }
+        .max(1.0)
+    }
+}
+
+/// A design evaluated at one point of the free coordinates.
+struct Probe {
+    signals: Vec<Real>,
+    /// Every target as `check` finds it.
+    results: Vec<TargetResult>,
+}
+
+/// The designs `tune` tries: the input with the free coordinates at x.
+struct Tuning<'a> {
     design: &'a Design,
     job: &'a TuneJob,
-    x0: Vec<Real>,
-    u: DVector<Real>,
-    flat_scale: Real,
-    len: usize,
+    layout: Layout,
+    reach: Vec<Reach>,
+    needs_travel: bool,
+    needs_rack: bool,
 }
 
-impl Problem<'_> {
-    fn coordinates(&self, u: &DVector<Real>) -> Vec<Real> {
-        self.x0.iter().zip(u.iter()).map(|(x0, u)| x0 + self.job.limit_mm * u.tanh()).collect()
+impl<'a> Tuning<'a> {
+    fn new(design: &'a Design, job: &'a TuneJob) -> Self {
+        let needs = |s: TargetScope| design.targets.iter().any(|t| t.scope == s);
+        let (travel, rack) = (default_travel(design).len(), default_rack(design).len());
+        let mut at = 0;
+        let mut rows = |n: usize| {
+            at += n;
+            at - n..at
+        };
+        let targets = design
+            .targets
+            .iter()
+            .map(|t| {
+                rows(match t.scope {
+                    TargetScope::Design | TargetScope::Loads => 1,
+                    TargetScope::Travel => travel,
+                    TargetScope::Rack => rack,
+                })
+            })
+            .collect();
+        let column = rows(if job.minimize.is_some() { travel } else { 0 });
+        let reach_needs = Reach::of(design);
+        let reach = rows(reach_needs.len());
+        let layout = Layout { targets, column, reach };
+        Tuning {
+            design,
+            job,
+            layout,
+            reach: reach_needs,
+            needs_travel: needs(TargetScope::Travel) || job.minimize.is_some(),
+            needs_rack: needs(TargetScope::Rack),
+        }
     }
 
-    fn design_at(&self, u: &DVector<Real>) -> Design {
+    fn design_at(&self, x: &[Real]) -> Design {
         let mut d = self.design.clone();
-        for (c, x) in self.job.free.iter().zip(self.coordinates(u)) {
+        for (c, &x) in self.job.free.iter().zip(x) {
             if let Some(p) = sensitivity::point_mut(&mut d, &c.point) {
                 p[c.axis] = x;
             }
         }
         d
     }
+}
 
-    fn residuals_at(&self, u: &DVector<Real>) -> DVector<Real> {
-        match residuals(&self.design_at(u), self.job, self.flat_scale) {
-            Some(r) if r.len() == self.len && r.iter().all(|v| v.is_finite()) => DVector::from_vec(r),
-            _ => DVector::from_element(self.len, BROKEN),
+impl Model for Tuning<'_> {
+    type Probe = Probe;
+
+    /// The design at x held to what every command needs of a file (`check_design`), and its targets
+    /// by the sweeps and the function `check` uses.
+    fn probe(&self, x: &[Real]) -> Option<Probe> {
+        let d = self.design_at(x);
+        let corner = Corner::new(&d).ok()?;
+        crate::check_design(&d, &corner).ok()?;
+        let at_design = corner.metrics_at(0.0, 0.0).ok()?;
+        let travel = if self.needs_travel { Sweep::run(&corner, &default_travel(&d), &[0.0]).ok()?.rows } else { Vec::new() };
+        let rack = if self.needs_rack { Sweep::run(&corner, &[0.0], &default_rack(&d)).ok()?.rows } else { Vec::new() };
+        let loads = sweep::loads_for_targets(&d, &corner);
+        let results = targets_over(&d, &at_design, &travel, &rack, &loads);
+        let mut signals = Vec::with_capacity(self.layout.column.end);
+        for t in &d.targets {
+            match t.measure {
+                Measure::Column(c) => {
+                    let rows = match t.scope {
+                        TargetScope::Design => std::slice::from_ref(&at_design),
+                        TargetScope::Travel => &travel[..],
+                        TargetScope::Rack => &rack[..],
+                        TargetScope::Loads => &[],
+                    };
+                    signals.extend(rows.iter().map(|m| c.value(m).unwrap_or(Real::NAN)));
+                }
+                Measure::Load(m) => signals.push(sweep::load_value(m, &loads).unwrap_or(Real::NAN)),
+            }
         }
+        if let Some(c) = self.job.minimize {
+            let zero = c.value(&at_design).unwrap_or(Real::NAN);
+            signals.extend(travel.iter().map(|m| c.value(m).map_or(Real::NAN, |v| v - zero)));
+        }
+        signals.extend(self.reach.iter().map(|r| r.spare(&corner)));
+        (signals.len() == self.layout.reach.end).then_some(Probe { signals, results })
+    }
+
+    fn signals<'p>(&self, p: &'p Probe) -> &'p [Real] {
+        &p.signals
     }
 }
 
-impl LeastSquaresProblem<Real, Dyn, Dyn> for Problem<'_> {
-    type ResidualStorage = Owned<Real, Dyn>;
-    type JacobianStorage = Owned<Real, Dyn, Dyn>;
-    type ParameterStorage = Owned<Real, Dyn>;
-
-    fn set_params(&mut self, u: &DVector<Real>) {
-        self.u.copy_from(u);
-    }
-
-    fn params(&self) -> DVector<Real> {
-        self.u.clone()
-    }
-
-    fn residuals(&self) -> Option<DVector<Real>> {
-        Some(self.residuals_at(&self.u))
-    }
-
-    fn jacobian(&self) -> Option<DMatrix<Real>> {
-        // u is dimensionless (x moves by limit·du at u = 0): a step of 1e-5 is 1e-4 mm at a 10 mm
-        // limit, far above the residuals' rounding and well inside their smooth pieces.
-        let h = 1e-5;
-        let n = self.u.len();
-        let mut j = DMatrix::zeros(self.len, n);
-        for k in 0..n {
-            let (mut up, mut dn) = (self.u.clone(), self.u.clone());
-            up[k] += h;
-            dn[k] -= h;
-            let col = (self.residuals_at(&up) - self.residuals_at(&dn)) / (2.0 * h);
-            j.set_column(k, &col);
+/// λ where the wheel centre is at its design height at `rack` (travel 0), by the secant method from
+/// the design's λ (steering moves it little); `None` where the poses on the way do not solve. A
+/// pose at a rack end solved this way is what `check_design` walks to, at a few poses' cost
+/// instead of a rack slice's hundreds.
+fn lambda_at_design_height(corner: &Corner, rack: Real) -> Option<Real> {
+    let z0 = corner.design_wheel_z();
+    let dz = |l: Real| corner.pose(l, rack).ok().map(|p| p.wheel_center.z - z0);
+    let (mut a, mut b) = (corner.design_pose().lambda, corner.design_pose().lambda + 1e-4);
+    let (mut fa, mut fb) = (dz(a)?, dz(b)?);
+    for _ in 0..30 {
+        if fb.abs() <= 1e-9 {
+            return Some(b);
         }
-        Some(j)
+        if fb == fa {
+            return None;
+        }
+        let c = b - fb * (b - a) / (fb - fa);
+        (a, fa) = (b, fb);
+        b = c;
+        fb = dz(b)?;
     }
+    None
+}
+
+/// The barrier's edge inside a range's edge, as an inward offset, for a value `gap` inside it:
+/// `margin` where there is room for twice that, half the gap where there is less, and `delta`
+/// outside for a value on the edge itself (the stage's pass check then holds the edge).
+fn inward(gap: Real, margin: Real, delta: Real) -> Real {
+    if gap > 0.0 && gap >= 2.0 * margin {
+        margin
+    } else if gap > 0.0 {
+        gap / 2.0
+    } else {
+        -delta
+    }
+}
+
+/// The two stages of a tune and what they share.
+///
+/// Every target met at the start is *kept*: at each of its poses a bound just inside its range, and
+/// each accepted point must pass it as `check` does. The unmet targets are *open*: first the
+/// violations of the open targets are minimized (each aimed [`AIM`] inside its range); an open
+/// target that passes at an accepted point is kept from then on. Then, with `--minimize`, the
+/// column's flatness, with every open target bounded by how far out it is there (it may get better,
+/// not worse).
+struct Stages<'a> {
+    tuning: &'a Tuning<'a>,
+    flat_scale: Real,
+    flatten: bool,
+    /// Per target: its bounds while kept.
+    kept: Vec<Option<Vec<Bound>>>,
+    /// Per open target while flattening: its bounds where it stood when flattening began.
+    open: Vec<Vec<Bound>>,
+    /// The reach the file has to spare, kept as a met target is.
+    reach: Vec<Bound>,
+    bounds: Vec<Bound>,
+    /// The signals the input defines: they must stay defined.
+    defined: Vec<bool>,
+}
+
+impl<'a> Stages<'a> {
+    fn new(tuning: &'a Tuning<'a>, start: &Probe, flat_scale: Real) -> Self {
+        let n = tuning.design.targets.len();
+        let mut s = Stages {
+            tuning,
+            flat_scale,
+            flatten: false,
+            kept: vec![None; n],
+            open: vec![Vec::new(); n],
+            reach: Vec::new(),
+            bounds: Vec::new(),
+            defined: start.signals.iter().map(|v| v.is_finite()).collect(),
+        };
+        for (i, r) in start.results.iter().enumerate() {
+            if r.pass {
+                s.kept[i] = Some(s.kept_bounds(i, &start.signals));
+            }
+        }
+        // A reach the input lacks or cannot tell is left to check_design alone.
+        let rows = tuning.layout.reach.clone();
+        s.reach = rows
+            .zip(&tuning.reach)
+            .filter(|(row, _)| start.signals[*row] >= 0.0)
+            .map(|(row, r)| {
+                let w = r.span(tuning.design);
+                Bound { row, lo: inward(start.signals[row], MARGIN * w, WORSEN * w), hi: Real::INFINITY, scale: w }
+            })
+            .collect();
+        s.collect();
+        s
+    }
+
+    /// Bounds just inside target i's range at each of its poses, for signals that meet it.
+    fn kept_bounds(&self, i: usize, s: &[Real]) -> Vec<Bound> {
+        let t = &self.tuning.design.targets[i];
+        let w = width(t);
+        let margin = if t.max > t.min { MARGIN * w } else { 0.0 };
+        self.tuning.layout.targets[i]
+            .clone()
+            .filter(|&row| s[row].is_finite())
+            .map(|row| {
+                let v = s[row];
+                let lo = t.min + inward(v - t.min, margin, WORSEN * w);
+                let hi = t.max - inward(t.max - v, margin, WORSEN * w);
+                Bound { row, lo, hi, scale: w }
+            })
+            .collect()
+    }
+
+    /// Bounds on target i's values no wider than its range, nor than where they are now.
+    fn open_bounds(&self, i: usize, s: &[Real]) -> Vec<Bound> {
+        let t = &self.tuning.design.targets[i];
+        let rows = self.tuning.layout.targets[i].clone();
+        let values = || rows.clone().map(|r| s[r]).filter(|v| v.is_finite());
+        let lo = values().fold(t.min, Real::min);
+        let hi = values().fold(t.max, Real::max);
+        let delta = WORSEN * width(t);
+        rows.filter(|&row| s[row].is_finite()).map(|row| Bound { row, lo: lo - delta, hi: hi + delta, scale: width(t) }).collect()
+    }
+
+    fn collect(&mut self) {
+        let open = self.open.iter().enumerate().filter(|(i, _)| self.flatten && self.kept[*i].is_none()).flat_map(|(_, b)| b);
+        self.bounds = self.kept.iter().flatten().flatten().chain(open).chain(&self.reach).copied().collect();
+    }
+
+    /// From driving the open targets in to flattening the column, at signals `s`.
+    fn start_flattening(&mut self, s: &[Real]) {
+        self.flatten = true;
+        for i in 0..self.kept.len() {
+            if self.kept[i].is_none() {
+                self.open[i] = self.open_bounds(i, s);
+            }
+        }
+        self.collect();
+    }
+
+    /// The bounds at their edge (within 1e-3 of the target's width) or the coordinates at their
+    /// limit at x: what held the solve back.
+    fn held(&self, at: &Point<Probe>, limits: &Limits) -> Vec<Held> {
+        let mut held = Vec::new();
+        for (i, rows) in self.tuning.layout.targets.iter().enumerate() {
+            let near = self.bounds.iter().filter(|b| rows.contains(&b.row)).find(|b| b.slack(at.probe.signals[b.row]) < 1e-3);
+            if let Some(b) = near {
+                held.push(Held::Target { index: i, value: at.probe.signals[b.row] });
+            }
+        }
+        for b in &self.reach {
+            if b.slack(at.probe.signals[b.row]) < 1e-3 {
+                let r = self.tuning.reach[b.row - self.tuning.layout.reach.start];
+                held.push(Held::Reach { reach: r, spare: at.probe.signals[b.row] });
+            }
+        }
+        for (k, (&x, &c)) in at.x.iter().zip(&limits.center).enumerate() {
+            if (x - c).abs() >= limits.limit * (1.0 - 1e-3) {
+                held.push(Held::Limit { index: k, change: x - c });
+            }
+        }
+        held
+    }
+}
+
+impl Stage<Probe> for Stages<'_> {
+    fn residuals(&self, s: &[Real]) -> Vec<Real> {
+        let layout = &self.tuning.layout;
+        if self.flatten {
+            return layout.column.clone().map(|row| if self.defined[row] { s[row] / self.flat_scale } else { 0.0 }).collect();
+        }
+        let mut r = Vec::new();
+        for (i, t) in self.tuning.design.targets.iter().enumerate().filter(|(i, _)| self.kept[*i].is_none()) {
+            let w = width(t);
+            let aim = if t.max > t.min { AIM * w } else { 0.0 };
+            for row in layout.targets[i].clone() {
+                let v = s[row];
+                let outside = (v - (t.max - aim)).max(0.0) + ((t.min + aim) - v).max(0.0);
+                r.push(if self.defined[row] { outside / w } else { 0.0 });
+            }
+        }
+        r
+    }
+
+    fn bounds(&self) -> &[Bound] {
+        &self.bounds
+    }
+
+    fn admits(&self, p: &Probe) -> bool {
+        let kept = self.kept.iter().zip(&p.results).all(|(k, r)| k.is_none() || r.pass);
+        kept && self.defined.iter().zip(&p.signals).all(|(d, v)| !d || v.is_finite())
+    }
+
+    fn accepted(&mut self, p: &Probe) {
+        let mut changed = false;
+        for i in 0..self.kept.len() {
+            if self.kept[i].is_none() && p.results[i].pass {
+                self.kept[i] = Some(self.kept_bounds(i, &p.signals));
+                changed = true;
+            }
+        }
+        if changed {
+            self.collect();
+        }
+    }
+
+    fn done(&self) -> bool {
+        !self.flatten && self.kept.iter().all(Option::is_some)
+    }
+}
+
+/// What held a solve back: a target at the edge of its range, or a coordinate at its limit.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Held {
+    /// Target `index` of the design, at `value` at the pose nearest its edge.
+    Target { index: usize, value: Real },
+    /// Free coordinate `index` of the job, moved by `change` (±limit).
+    Limit { index: usize, change: Real },
+    /// The linkage's reach, `spare` mm beyond the need.
+    Reach { reach: Reach, spare: Real },
+}
+
+/// Why nothing moved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Idle {
+    /// Every target met and no column to flatten.
+    NothingToDo,
+    /// Every target met and the column already constant over travel.
+    AlreadyFlat,
+    /// No move within the limit improves without a met target leaving its range or the linkage
+    /// breaking.
+    NoImprovement,
 }
 
 /// A tune's outcome.
@@ -312,37 +628,57 @@ pub struct Tuned {
     /// Each free coordinate: (coordinate, value before, value after).
     pub moves: Vec<(Coordinate, Real, Real)>,
     pub before: Evaluation,
+    /// The tuned file's targets as `check` evaluates them: every target `before` meets, it meets.
     pub after: Evaluation,
     /// The tuned file's text: the input with only the moved numbers rewritten.
     pub text: String,
     /// The tuned design, loaded back from `text`.
     pub design: Design,
+    /// What held the solve back where it stopped.
+    pub held: Vec<Held>,
+    /// Why nothing moved, where nothing did.
+    pub idle: Option<Idle>,
+    /// Designs evaluated and steps taken.
+    pub effort: Effort,
 }
 
-/// Solves the job and rewrites the file. The written text is loaded back and checked: it
-/// assembles, reaches its sweeps, and differs from the input only in the free coordinates, each
-/// within the limit.
+/// Solves the job and rewrites the file. Every target the input meets is met at every point the
+/// solve accepts, and by the written file as `check` evaluates it (else an error and no file).
+/// The written text is loaded back and checked: it assembles, reaches its sweeps, and differs from
+/// the input only in the free coordinates, each within the limit.
 pub fn tune(design: &Design, job: &TuneJob) -> Result<Tuned, TuneError> {
     let before = evaluate(design, job.minimize).ok_or_else(|| design.error_at("hardpoints", "the design does not assemble"))?;
     let x0: Vec<Real> = job.free.iter().map(|c| sensitivity::get(design, c).unwrap_or(0.0)).collect();
     let flat_scale = before.column_range().filter(|r| *r > 1e-12).unwrap_or(1.0);
-    let len = residuals(design, job, flat_scale).map_or(0, |r| r.len());
-    let n = job.free.len();
-    let mut best_u = DVector::zeros(n);
-    if len > 0 {
-        let problem = Problem { design, job, x0: x0.clone(), u: DVector::zeros(n), flat_scale, len };
-        let start = problem.residuals_at(&best_u).norm_squared();
-        let (solved, _report) = LevenbergMarquardt::new().with_patience(200).minimize(problem);
-        let u = solved.u.clone();
-        let end = solved.residuals_at(&u);
-        // Keep the solve only where it assembles and is no worse than where it started.
-        if end.iter().all(|v| *v < BROKEN) && end.norm_squared() <= start {
-            best_u = u;
-        }
+    let tuning = Tuning::new(design, job);
+    let start = tuning.probe(&x0).ok_or_else(|| design.error_at("hardpoints", "the design does not assemble"))?;
+    let limits = Limits { center: x0.clone(), limit: job.limit_mm };
+    let mut stages = Stages::new(&tuning, &start, flat_scale);
+    let mut effort = Effort::default();
+    let mut at = feasible::minimize(&tuning, &mut stages, &limits, Point { x: x0.clone(), probe: start }, &mut effort);
+    if job.minimize.is_some() {
+        stages.start_flattening(&at.probe.signals);
+        at = feasible::minimize(&tuning, &mut stages, &limits, at, &mut effort);
     }
+    let xs = at.x.clone();
+    let flat = before.column_range().is_some_and(|r| r == 0.0);
+    let idle = (xs == x0).then_some(match (before.all_met(), job.minimize) {
+        (true, None) => Idle::NothingToDo,
+        (true, Some(_)) if flat => Idle::AlreadyFlat,
+        _ => Idle::NoImprovement,
+    });
+    // With nothing to do nothing was held back, however near an edge the file is.
+    let held = if matches!(idle, Some(Idle::NothingToDo | Idle::AlreadyFlat)) { Vec::new() } else { stages.held(&at, &limits) };
     let limit = job.limit_mm;
-    let xs: Vec<Real> = x0.iter().zip(best_u.iter()).map(|(x0, u)| x0 + limit * u.tanh()).collect();
-    let edits: Vec<Edit> = job.free.iter().zip(&xs).map(|(c, &value)| Edit { key: c.key(), axis: c.axis, value }).collect();
+    // Only the numbers that moved are rewritten: the others keep their text.
+    let edits: Vec<Edit> = job
+        .free
+        .iter()
+        .zip(&xs)
+        .zip(&x0)
+        .filter(|((_, x), x0)| x != x0)
+        .map(|((c, &value), _)| Edit { key: c.key(), axis: c.axis, value })
+        .collect();
     let text = edit::rewrite(design.source(), &edits)?;
     let free_labels = || job.free.iter().map(|c| c.label()).collect::<Vec<_>>().join(", ");
     // A rewrite that breaks the file (an alias whose anchor it overwrote…) is the rewrite's
@@ -375,6 +711,74 @@ pub fn tune(design: &Design, job: &TuneJob) -> Result<Tuned, TuneError> {
         }
     }
     let after = evaluate(&tuned, job.minimize).ok_or_else(|| tuned.error_at("hardpoints", "the tuned design does not assemble"))?;
+    // Every accepted point passed each kept target as check does, and the file says exactly that
+    // point (shortest round-trip numbers); this holds the written file to it all the same.
+    if let Some((b, _)) = before.targets.iter().zip(&after.targets).find(|(b, a)| b.pass && !a.pass) {
+        return Err(TuneError::Lost(b.target.quantity.to_string()));
+    }
     let moves = job.free.iter().cloned().zip(x0).zip(xs).map(|((c, a), b)| (c, a, b)).collect();
-    Ok(Tuned { moves, before, after, text, design: tuned })
+    Ok(Tuned { moves, before, after, text, design: tuned, held, idle, effort })
+}
+
+/// The end of `tune`'s table: what held the solve back, why nothing moved, and whether every target
+/// is met (naming those that fail).
+pub fn outcome_text(design: &Design, job: &TuneJob, t: &Tuned) -> String {
+    use crate::format::{display, shortest};
+    let mut out = String::new();
+    if !t.held.is_empty() {
+        let what: Vec<String> = t
+            .held
+            .iter()
+            .map(|h| match *h {
+                Held::Target { index, value } => {
+                    let tg = &design.targets[index];
+                    format!("{} at {} (range [{}, {}])", tg.quantity, display(value), display(tg.min), display(tg.max))
+                }
+                Held::Limit { index, change } => {
+                    format!(
+                        "{} at its limit ({}{} mm)",
+                        job.free[index].label(),
+                        if change > 0.0 { "+" } else { "−" },
+                        shortest(job.limit_mm)
+                    )
+                }
+                Held::Reach { reach, spare } => match reach {
+                    Reach::Bump { rack, needed } => {
+                        format!("the reach in bump at rack {} ({} mm, {} needed)", display(rack), display(needed + spare), display(needed))
+                    }
+                    Reach::Droop { rack, needed } => {
+                        format!("the reach in droop at rack {} ({} mm, {} needed)", display(rack), display(needed - spare), display(needed))
+                    }
+                    Reach::Rack { max, needed } => {
+                        let at = if max { needed + spare } else { needed - spare };
+                        format!("the rack's reach at travel 0 ({} mm, {} needed)", display(at), display(needed))
+                    }
+                },
+            })
+            .collect();
+        out.push_str("\nThe solve was held back by (each at the edge of its range, or at its limit):\n");
+        for w in what {
+            out.push_str(&format!("  {w}\n"));
+        }
+    }
+    match t.idle {
+        Some(Idle::NothingToDo) => out.push_str("\nNothing moved: every target is met already and there is no --minimize column.\n"),
+        Some(Idle::AlreadyFlat) => out.push_str(&format!(
+            "\nNothing moved: every target is met already and {} does not change over travel.\n",
+            job.minimize.map_or("", |c| c.name)
+        )),
+        Some(Idle::NoImprovement) => out.push_str(&format!(
+            "\nNothing moved: no move of the free coordinates within ±{} mm improves on the file without a met target leaving its range or the linkage breaking.\n",
+            shortest(job.limit_mm)
+        )),
+        None => {}
+    }
+    let failing: Vec<&str> = t.after.targets.iter().filter(|r| !r.pass).map(|r| r.target.quantity).collect();
+    if failing.is_empty() {
+        out.push_str("\nEvery target met.\n");
+    } else {
+        let kept = if t.before.targets.iter().any(|r| r.pass) { "; every target met before is still met" } else { "" };
+        out.push_str(&format!("\n{} target(s) still fail: {}{kept}.\n", failing.len(), failing.join(", ")));
+    }
+    out
 }

@@ -75,16 +75,8 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
         let ratio = if f > 0.0 { format!(" ({}× smaller)", display(b / f)) } else { String::new() };
         let _ = writeln!(out, "\nMinimized {} over travel: range {} → {} {}{}", c.name, display(b), display(f), c.unit, ratio);
     }
+    out.push_str(&wishbone::tune::outcome_text(&design, &job, &t));
     let met = t.after.all_met();
-    let _ = writeln!(
-        out,
-        "\n{}",
-        if met {
-            "Every target met.".to_string()
-        } else {
-            format!("{} target(s) still fail.", t.after.targets.iter().filter(|r| !r.pass).count())
-        }
-    );
     print_out(&out)?;
     Ok(if met { Outcome::Ok } else { Outcome::CheckFailed })
 }

@@ -27,3 +27,4 @@ mod sensitivity;
 mod support;
 mod tolerance;
 mod tune;
+mod tune_constrained;
