@@ -622,6 +622,31 @@ pub enum Idle {
     NoImprovement,
 }
 
+/// The largest extent of the design's points along one axis, mm: a `--limit` beyond it bounds
+/// nothing.
+pub fn span_mm(design: &Design) -> Real {
+    let coords = sensitivity::coordinates(design);
+    (0..3)
+        .map(|axis| {
+            let v: Vec<Real> = coords.iter().filter(|c| c.axis == axis).filter_map(|c| sensitivity::get(design, c)).collect();
+            v.iter().copied().fold(Real::NEG_INFINITY, Real::max) - v.iter().copied().fold(Real::INFINITY, Real::min)
+        })
+        .fold(0.0, Real::max)
+}
+
+/// The warning for a `--limit` larger than the whole design (`--limit 1e308` as "no limit"): it is
+/// taken as it is, which bounds nothing.
+pub fn limit_warning(design: &Design, limit_mm: Real) -> Option<String> {
+    let span = span_mm(design);
+    (limit_mm > span).then(|| {
+        format!(
+            "--limit {} mm is more than the design's points span ({} mm along their longest axis): it bounds nothing, and each free coordinate moves as far as the targets and the linkage let it",
+            crate::format::shortest(limit_mm),
+            crate::format::display(span)
+        )
+    })
+}
+
 /// A tune's outcome.
 #[derive(Debug, Clone)]
 pub struct Tuned {

@@ -31,6 +31,10 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
     let (design, _corner) = load(&a.design)?;
     let job = wishbone::tune::job(&design, &a.free, a.limit, a.minimize.as_deref())
         .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+    if let Some(w) = wishbone::tune::limit_warning(&design, job.limit_mm) {
+        // As main prints errors: an unwritable stderr is no reason to fail.
+        let _ = writeln!(std::io::stderr().lock(), "wishbone: warning: {w}");
+    }
     // A design error already names the file; the others get it in front.
     let t = wishbone::tune::tune(&design, &job).map_err(|e| match e {
         wishbone::tune::TuneError::Design(d) => bad_input(d),
@@ -45,7 +49,7 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
         design.name,
         a.design.display(),
         a.output.display(),
-        display(a.limit)
+        wishbone::format::shortest(a.limit)
     );
     let _ = writeln!(out, "\nMoved coordinates\n  {:<28} {:>12} {:>12} {:>10}", "coordinate", "before", "after", "change");
     for (c, before, after) in &t.moves {

@@ -148,14 +148,15 @@ fn tune_that_cannot_meet_a_target_without_losing_another_reports_it_and_keeps_th
 
 /// `--limit 1e308` (issue 27: nothing moved and nothing was said — the old change of variables took
 /// its finite-difference steps of 1e-5 × limit, every one of which broke the linkage, so the
-/// gradient was zero): the tune works as unbounded.
+/// gradient was zero): the limit bounds nothing, which is said, and the tune works as unbounded.
 #[test]
-fn tune_with_a_huge_limit_moves() {
+fn tune_with_a_huge_limit_moves_and_says_the_limit_bounds_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t.yaml");
     let free = "tie_rod_inner.x,tie_rod_inner.y,tie_rod_inner.z";
     let o = tune("designs/road-front.yaml", &["--free", free, "--minimize", "toe_deg", "--limit", "1e308"], &out);
     assert_eq!(o.status.code(), Some(0), "{}{}", stdout(&o), stderr(&o));
+    assert!(stderr(&o).contains("warning: --limit 1e308 mm"), "{}", stderr(&o));
     kept(&root().join("designs/road-front.yaml"), &out, &o);
     let (before, _) = load(&root().join("designs/road-front.yaml"));
     let (after, _) = load(&out);
