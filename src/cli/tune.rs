@@ -31,6 +31,10 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
     let (design, _corner) = load(&a.design)?;
     let job = wishbone::tune::job(&design, &a.free, a.limit, a.minimize.as_deref())
         .map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
+    if let Some(w) = wishbone::tune::limit_warning(&design, job.limit_mm) {
+        // As main prints errors: an unwritable stderr is no reason to fail.
+        let _ = writeln!(std::io::stderr().lock(), "wishbone: warning: {w}");
+    }
     // A design error already names the file; the others get it in front.
     let t = wishbone::tune::tune(&design, &job).map_err(|e| match e {
         wishbone::tune::TuneError::Design(d) => bad_input(d),
@@ -45,7 +49,7 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
         design.name,
         a.design.display(),
         a.output.display(),
-        display(a.limit)
+        wishbone::format::shortest(a.limit)
     );
     let _ = writeln!(out, "\nMoved coordinates\n  {:<28} {:>12} {:>12} {:>10}", "coordinate", "before", "after", "change");
     for (c, before, after) in &t.moves {
@@ -75,16 +79,8 @@ pub fn tune(a: &TuneArgs) -> Result<Outcome, Failure> {
         let ratio = if f > 0.0 { format!(" ({}× smaller)", display(b / f)) } else { String::new() };
         let _ = writeln!(out, "\nMinimized {} over travel: range {} → {} {}{}", c.name, display(b), display(f), c.unit, ratio);
     }
+    out.push_str(&wishbone::tune::outcome_text(&design, &job, &t));
     let met = t.after.all_met();
-    let _ = writeln!(
-        out,
-        "\n{}",
-        if met {
-            "Every target met.".to_string()
-        } else {
-            format!("{} target(s) still fail.", t.after.targets.iter().filter(|r| !r.pass).count())
-        }
-    );
     print_out(&out)?;
     Ok(if met { Outcome::Ok } else { Outcome::CheckFailed })
 }

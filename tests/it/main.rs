@@ -28,3 +28,4 @@ mod structure;
 mod support;
 mod tolerance;
 mod tune;
+mod tune_constrained;
