@@ -2,7 +2,9 @@
 //! its derivative, the link lengths over the reachable range, and the SPEC's sample numbers.
 
 use crate::reference_actuation as refact;
-use crate::support::{before_actuation, bundled_designs, load, parse, sample_yaml, stderr, stdout, to_ref, wishbone, without_loads};
+use crate::support::{
+    agreement_tolerance, before_actuation, bundled_designs, load, parse, sample_yaml, stderr, stdout, to_ref, wishbone, without_loads,
+};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use wishbone::math::{Point3, Real};
@@ -20,8 +22,25 @@ pub const COLUMNS: &[&str] = &[
     "ride_frequency_hz",
 ];
 
-/// Every SPEC §5 column of `design` against the reference over a travel × rack grid: positions and
-/// angles to 1e-6 mm / deg, the motion ratio and the rates from it to 1e-6 relative. The worst error.
+/// The worst disagreement of each SPEC §5 column with the reference, measured over the grids of
+/// the two tests below (every bundled design with an actuation, and the four driving parts),
+/// rounded up to two figures: mm or degrees, relative (to the value, at least 1e-3) for the motion
+/// ratio and the rates from it. The positions agree to rounding; the motion ratio to about 2e-10,
+/// the truncation of the reference's Richardson-extrapolated difference of the damper length,
+/// where the former 1e-6 relative let a ratio off by 5e-7 pass. Each tolerance is a hundred times
+/// its row (`support::agreement_tolerance`).
+const MEASURED: &[(&str, f64)] = &[
+    ("rocker_deg", 1.3e-13),
+    ("damper_length_mm", 1.8e-13),
+    ("damper_compression_mm", 1.8e-13),
+    ("motion_ratio", 1.8e-10),
+    ("wheel_rate_n_per_mm", 3.5e-10),
+    ("ride_rate_n_per_mm", 2.8e-10),
+    ("ride_frequency_hz", 1.4e-10),
+];
+
+/// Every SPEC §5 column of `design` against the reference over a travel × rack grid, each to its
+/// tolerance ([`MEASURED`]). The worst error.
 fn agree_with_reference(what: &str, design: &wishbone::Design, corner: &Corner, travels: &[Real], racks: &[Real]) -> (f64, String) {
     let a = refact::to_ref(design).expect("an actuation");
     let r = to_ref(design);
@@ -35,13 +54,14 @@ fn agree_with_reference(what: &str, design: &wishbone::Design, corner: &Corner, 
         for c in &present {
             let ours = c.value(m).unwrap();
             let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks {}", c.name));
-            let (err, tol) = match c.name {
-                "rocker_deg" | "damper_length_mm" | "damper_compression_mm" => ((ours - theirs).abs(), 1e-6),
-                _ => ((ours - theirs).abs() / theirs.abs().max(1e-3), 1e-6),
+            let err = match c.name {
+                "rocker_deg" | "damper_length_mm" | "damper_compression_mm" => (ours - theirs).abs(),
+                _ => (ours - theirs).abs() / theirs.abs().max(1e-3),
             };
+            let tol = agreement_tolerance(MEASURED, c.name);
             assert!(
                 err <= tol,
-                "{what}: {} at travel {} rack {}: closed form {ours}, Newton {theirs} (error {err:e})",
+                "{what}: {} at travel {} rack {}: closed form {ours}, Newton {theirs} (error {err:e}, tolerance {tol:e})",
                 c.name,
                 m.travel_mm,
                 m.rack_mm

@@ -1,14 +1,102 @@
 //! Every SPEC §3 column against the independent Newton solver (tests/it/reference.rs), over a
-//! travel × rack grid for every bundled design: positions and angles to 1e-6 mm / 1e-6 deg,
-//! derivative columns to 1e-4 relative.
+//! travel × rack grid for every bundled design, each column to a tolerance of its own: a hundred
+//! times the worst disagreement measured on that grid ([`MEASURED`]).
 
 use crate::reference;
-use crate::support::{bundled_designs, load, to_ref};
+use crate::support::{agreement_tolerance, bundled_designs, load, to_ref};
+use std::collections::BTreeMap;
 use wishbone::columns::Kind;
 use wishbone::sweep::{linspace, Sweep};
 
+/// The worst disagreement of each column with the reference, measured over the grid of
+/// `every_column_matches_the_newton_solution_on_a_grid` (every bundled design; the test prints
+/// them: `cargo test --release --test it -- every_column_matches --nocapture`), rounded up to two
+/// figures: mm or degrees for positions and angles, the component for directions, relative (to
+/// the value, at least 1e-3) for derivative columns. The reference's derivatives are exact (the
+/// implicit-function theorem on its Newton Jacobian), so the derivative columns agree as well as
+/// the positions do, to rounding: 1e-13 to 1e-14, where SPEC §3's 1e-4 relative let a gain off by
+/// 2e-5 pass. The one exception is Ackermann at rack 0, a limit the reference takes by Richardson
+/// extrapolation of differences of its exact δ′ (steps 1 and 0.5 mm), good to about 1e-7; it is
+/// its own row. Columns measured as exact (the inputs, the rack-shifted inner tie-rod point) get
+/// an ulp-sized floor.
+const MEASURED: &[(&str, f64)] = &[
+    ("travel_mm", 1.2e-13),
+    ("rack_mm", 0.0),
+    ("lambda_deg", 2.9e-14),
+    ("tau_deg", 6.3e-14),
+    ("rho_deg", 2.3e-13),
+    ("wheel_center_x_mm", 4.6e-13),
+    ("wheel_center_y_mm", 4.6e-13),
+    ("wheel_center_z_mm", 1.2e-13),
+    ("camber_deg", 6.8e-14),
+    ("toe_deg", 2.3e-13),
+    ("steer_deg", 2.3e-13),
+    ("caster_deg", 1.2e-13),
+    ("kpi_deg", 6.3e-14),
+    ("scrub_radius_mm", 3.3e-13),
+    ("trail_mm", 8.5e-13),
+    ("trail_normal_mm", 8.5e-13),
+    ("contact_x_mm", 4.6e-13),
+    ("contact_y_mm", 4.6e-13),
+    ("contact_z_mm", 1.2e-13),
+    ("kingpin_offset_wc_mm", 2.5e-13),
+    ("half_track_change_mm", 4.6e-13),
+    ("wheelbase_change_mm", 6.9e-13),
+    ("camber_gain_deg_per_mm", 3.2e-14),
+    ("bump_steer_deg_per_mm", 2.0e-13),
+    ("roll_center_z_mm", 3.8e-14),
+    ("roll_center_geometric_z_mm", 3.7e-13),
+    ("anti_dive_pct", 2.0e-14),
+    ("anti_squat_pct", 6.4e-15),
+    ("ackermann_pct", 2.9e-12),
+    ("ackermann_pct at rack 0", 5.5e-8),
+    ("steer_ratio_deg_per_mm", 1.7e-15),
+    ("spin_axis_x", 3.8e-15),
+    ("spin_axis_y", 8.9e-16),
+    ("spin_axis_z", 1.2e-15),
+    ("upper_ball_x_mm", 2.3e-13),
+    ("upper_ball_y_mm", 2.3e-13),
+    ("upper_ball_z_mm", 2.9e-13),
+    ("lower_ball_x_mm", 2.3e-13),
+    ("lower_ball_y_mm", 2.3e-13),
+    ("lower_ball_z_mm", 1.5e-13),
+    ("tie_rod_outer_x_mm", 4.6e-13),
+    ("tie_rod_outer_y_mm", 2.3e-13),
+    ("tie_rod_outer_z_mm", 2.3e-13),
+    ("tie_rod_inner_x_mm", 0.0),
+    ("tie_rod_inner_y_mm", 0.0),
+    ("tie_rod_inner_z_mm", 0.0),
+];
+
+/// The row of [`MEASURED`] a value of column `name` at `rack` is held to.
+fn row_of(name: &str, rack: f64) -> String {
+    if name == "ackermann_pct" && rack == 0.0 {
+        format!("{name} at rack 0")
+    } else {
+        name.to_string()
+    }
+}
+
+/// The tolerance of `row`: a hundred times its measured worst (see `support::agreement_tolerance`).
+fn tolerance(row: &str) -> f64 {
+    agreement_tolerance(MEASURED, row)
+}
+
+/// How far `ours` is from the reference's `theirs` for the column `name`, in the units of
+/// [`MEASURED`].
+fn disagreement(name: &str, ours: f64, theirs: f64) -> f64 {
+    let kind = wishbone::columns::by_name(name).unwrap_or_else(|| panic!("{name} is not a column")).kind;
+    match kind {
+        Kind::Derivative => (ours - theirs).abs() / theirs.abs().max(1e-3),
+        _ if name == "rho_deg" => ((ours - theirs + 180.0).rem_euclid(360.0) - 180.0).abs(),
+        _ => (ours - theirs).abs(),
+    }
+}
+
 #[test]
 fn every_column_matches_the_newton_solution_on_a_grid() {
+    // Per row of MEASURED: the worst disagreement, and where.
+    let mut worst: BTreeMap<String, (f64, String)> = BTreeMap::new();
     for path in bundled_designs() {
         let (design, corner) = load(&path);
         let r = to_ref(&design);
@@ -19,7 +107,6 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
         };
         let sweep = Sweep::run(&corner, &travels, &racks).unwrap();
         assert_eq!(sweep.rows.len(), travels.len() * racks.len());
-        let mut worst: Vec<(f64, String)> = Vec::new();
         for m in &sweep.rows {
             let q = reference::quantities(&r, m.travel_mm, m.rack_mm)
                 .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
@@ -29,38 +116,23 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
                 }
                 let ours = c.value(m).unwrap_or_else(|| panic!("{} has no value", c.name));
                 let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks column {}", c.name));
-                let (err, ok) = match c.kind {
-                    Kind::Derivative => {
-                        let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
-                        (e, e <= 1e-4)
-                    }
-                    Kind::Direction => {
-                        let e = (ours - theirs).abs();
-                        (e, e <= 1e-9)
-                    }
-                    _ if c.name == "rho_deg" => {
-                        let e = ((ours - theirs + 180.0).rem_euclid(360.0) - 180.0).abs();
-                        (e, e <= 1e-6)
-                    }
-                    _ => {
-                        let e = (ours - theirs).abs();
-                        (e, e <= 1e-6)
-                    }
-                };
-                assert!(
-                    ok,
-                    "{}: {} at travel {} rack {}: closed form {ours}, Newton {theirs} (error {err:e})",
-                    path.display(),
-                    c.name,
-                    m.travel_mm,
-                    m.rack_mm
-                );
-                worst.push((err, c.name.to_string()));
+                let (row, err) = (row_of(c.name, m.rack_mm), disagreement(c.name, ours, theirs));
+                let tol = tolerance(&row);
+                let at = format!("{} travel {} rack {}", path.display(), m.travel_mm, m.rack_mm);
+                assert!(err <= tol, "{at}: {}: closed form {ours}, Newton {theirs} (error {err:e}, tolerance {tol:e})", c.name);
+                let w = worst.entry(row).or_default();
+                if err > w.0 || w.1.is_empty() {
+                    *w = (err, at);
+                }
             }
         }
-        worst.sort_by(|a, b| b.0.total_cmp(&a.0));
-        eprintln!("{}: worst errors {:?}", path.display(), &worst[..3.min(worst.len())]);
     }
+    // The numbers MEASURED holds, to re-measure after a change to either solver.
+    for (row, (err, at)) in &worst {
+        eprintln!("{row:<28} worst {err:.2e} (tolerance {:.0e}) at {at}", tolerance(row));
+    }
+    let missing: Vec<_> = MEASURED.iter().filter(|m| !worst.contains_key(m.0)).map(|m| m.0).collect();
+    assert!(missing.is_empty(), "MEASURED has rows no design reaches: {missing:?}");
 }
 
 /// The acceptance command: 21 poses, every column, matching the Newton solution.
@@ -115,14 +187,10 @@ fn sweep_command_prints_every_column_for_21_poses() {
             if crate::actuation::COLUMNS.contains(name) {
                 continue; // SPEC §5: checked in actuation.rs
             }
+            // The CSV's numbers are the shortest that read back to the same f64: the library's.
             let want = q[name];
-            let tol = if name.contains("per_mm") || name.contains("pct") || *name == "roll_center_z_mm" {
-                1e-4 * want.abs().max(1e-3)
-            } else {
-                1e-6
-            };
-            let diff = if *name == "rho_deg" { ((v - want + 180.0).rem_euclid(360.0) - 180.0).abs() } else { (v - want).abs() };
-            assert!(diff <= tol, "{name} at travel {} rack {}: {v} vs {want}", row[ti], row[ri]);
+            let (err, tol) = (disagreement(name, *v, want), tolerance(&row_of(name, row[ri])));
+            assert!(err <= tol, "{name} at travel {} rack {}: {v} vs {want} (error {err:e}, tolerance {tol:e})", row[ti], row[ri]);
         }
     }
 }
@@ -179,12 +247,12 @@ fn second_derivatives_along_the_rack_match_the_newton_solution() {
                     worst = (e, format!("{} δ″ at travel {travel} rack {rack}", path.display()));
                 }
                 // Ackermann's rack-0 limit is built from them: against the reference's own limit
-                // (Richardson on steps of 1 and 0.5 mm, good to about 1e-6 relative).
+                // (Richardson on steps of 1 and 0.5 mm), to the tolerance MEASURED gives it.
                 if rack == 0.0 && design.vehicle.is_some() {
                     let ours = corner.metrics(&pose).ackermann_pct.unwrap();
                     let theirs = reference::ackermann_pct(&r, travel, 0.0).unwrap();
-                    let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
-                    assert!(e <= 1e-5, "{}: ackermann_pct at travel {travel} rack 0: {ours} vs {theirs} (rel {e:e})", path.display());
+                    let (e, tol) = (disagreement("ackermann_pct", ours, theirs), tolerance("ackermann_pct at rack 0"));
+                    assert!(e <= tol, "{}: ackermann_pct at travel {travel} rack 0: {ours} vs {theirs} (rel {e:e})", path.display());
                 }
             }
         }

@@ -2,7 +2,7 @@
 //! symmetries, and the `roll` command's contract.
 
 use crate::reference_roll::{roll_center, roll_quantities, solve_roll};
-use crate::support::{bundled_designs, load, root, stderr, stdout, to_ref, wishbone};
+use crate::support::{agreement_tolerance, bundled_designs, load, root, stderr, stdout, to_ref, wishbone};
 use wishbone::kinematics::{Pose, RollPoint};
 use wishbone::sweep::{RollSweep, ROLL_COLUMNS};
 
@@ -25,16 +25,36 @@ const SPEC_COLUMNS: [&str; 15] = [
     "roll_steer_deg_per_deg",
 ];
 
-/// The error of `ours` against `theirs` and whether it is within SPEC §3's agreement: 1e-4
-/// relative for the d/dφ coefficients, 1e-6 mm / deg for the rest.
+/// The worst disagreement of each column with the reference, measured over every grid the tests
+/// below compare on (the sweeps of every bundled design and the `roll` command's table), rounded
+/// up to two figures: mm or degrees, relative (to the value, at least 1e-3) for the d/dφ
+/// coefficients. The positions and angles agree to rounding; the coefficients to 1e-9–1e-8, the
+/// truncation of the reference's Richardson-extrapolated differences in φ (steps 0.2° and 0.1°),
+/// where SPEC §3's 1e-4 let a coefficient off by 5e-5 pass. Each tolerance is a hundred times its
+/// row (`support::agreement_tolerance`).
+const MEASURED: &[(&str, f64)] = &[
+    ("roll_deg", 8.1e-15),
+    ("rack_mm", 0.0),
+    ("travel_left_mm", 2.1e-13),
+    ("travel_right_mm", 1.5e-13),
+    ("camber_ground_left_deg", 8.2e-14),
+    ("camber_ground_right_deg", 8.2e-14),
+    ("toe_left_deg", 2.1e-13),
+    ("toe_right_deg", 2.1e-13),
+    ("roll_steer_deg", 1.2e-13),
+    ("roll_center_y_mm", 5.2e-12),
+    ("roll_center_height_mm", 5.4e-13),
+    ("track_mm", 6.9e-13),
+    ("roll_camber_left_deg_per_deg", 7.6e-10),
+    ("roll_camber_right_deg_per_deg", 7.6e-10),
+    ("roll_steer_deg_per_deg", 1.6e-8),
+];
+
+/// The error of `ours` against `theirs` (in the units of [`MEASURED`]) and whether it is within
+/// the column's tolerance.
 fn agreement(name: &str, ours: f64, theirs: f64) -> (f64, bool) {
-    if name.ends_with("_per_deg") {
-        let e = (ours - theirs).abs() / theirs.abs().max(1e-3);
-        (e, e <= 1e-4)
-    } else {
-        let e = (ours - theirs).abs();
-        (e, e <= 1e-6)
-    }
+    let e = if name.ends_with("_per_deg") { (ours - theirs).abs() / theirs.abs().max(1e-3) } else { (ours - theirs).abs() };
+    (e, e <= agreement_tolerance(MEASURED, name))
 }
 
 fn check_row(label: &str, design: &wishbone::Design, p: &RollPoint, worst: &mut Vec<(f64, &'static str)>) {

@@ -59,6 +59,22 @@ pub fn to_ref(d: &Design) -> RefDesign {
     }
 }
 
+/// The margin of every agreement tolerance over the worst disagreement measured on its grid: room
+/// for another CPU's libm and for a reformulation that rounds differently, and still far below any
+/// error that means something.
+pub const AGREEMENT_MARGIN: f64 = 100.0;
+
+/// What a column measured as exact may still move by: about an ulp of a 500 mm coordinate.
+const AGREEMENT_FLOOR: f64 = 1e-15;
+
+/// The tolerance of the row `name` of a table of measured worst disagreements:
+/// [`AGREEMENT_MARGIN`] × the measured worst (at least an ulp-sized floor). A row missing from the
+/// table is a failure: a new column gets measured before it is trusted.
+pub fn agreement_tolerance(measured: &[(&str, f64)], name: &str) -> f64 {
+    let worst = measured.iter().find(|m| m.0 == name).unwrap_or_else(|| panic!("no measured agreement for {name}")).1;
+    AGREEMENT_MARGIN * worst.max(AGREEMENT_FLOOR)
+}
+
 /// Runs the `wishbone` binary with `args` from the repository root.
 pub fn wishbone(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_wishbone")).args(args).current_dir(root()).env_remove("CI").output().expect("run wishbone")
