@@ -10,10 +10,7 @@ use std::process::{Command, Output};
 fn animate(args: &[&str]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
     c.arg("animate").args(args).current_dir(root()).env_remove("CI").env("XDG_RUNTIME_DIR", std::env::temp_dir());
-    c.env("WISHBONE_ADAPTER", "cpu");
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
+    crate::support::pin_adapter(&mut c);
     c.output().unwrap()
 }
 
@@ -146,10 +143,8 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
     let dir = t.path().join("r");
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
     c.args(["report", "designs/fsae-front.yaml", "--quiet", "-o", dir.to_str().unwrap()]).current_dir(root()).env_remove("CI");
-    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
+    c.env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    crate::support::pin_adapter(&mut c);
     let o = c.output().unwrap();
     if !rendered(&o) {
         return;
@@ -181,10 +176,8 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
     let rear = t.path().join("rear");
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
     c.args(["report", "designs/fsae-rear.yaml", "--quiet", "-o", rear.to_str().unwrap()]).current_dir(root()).env_remove("CI");
-    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
+    c.env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    crate::support::pin_adapter(&mut c);
     assert!(matches!(c.output().unwrap().status.code(), Some(0 | 1)));
     assert!(rear.join("animations/bump.png").is_file() && !rear.join("animations/steer.png").exists());
 }

@@ -350,10 +350,8 @@ fn sh(dir: &Path, script: &str, env: &[(&str, &Path)]) -> (i32, String) {
     let path = format!("{}:{}", dir.join("bin").display(), std::env::var("PATH").unwrap_or_default());
     let mut c = std::process::Command::new("bash");
     c.args(["--noprofile", "--norc", "-eo", "pipefail", "-c", script]).current_dir(dir).env("PATH", path).env_remove("CI");
-    c.env("WISHBONE_ADAPTER", "cpu").env("XDG_RUNTIME_DIR", std::env::temp_dir());
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
+    c.env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    crate::support::pin_adapter(&mut c);
     for (k, v) in env {
         c.env(k, v);
     }

@@ -33,15 +33,18 @@ pub(crate) fn design(name: &str) -> PathBuf {
 }
 
 /// One device for every render test in the process: the CPU adapter (lavapipe), so that a machine
-/// with a GPU compares like with like.
+/// with a GPU compares like with like. Vulkan is asked for by name rather than by setting
+/// `WGPU_BACKEND`: the test threads run beside Mesa's, which read the environment (`getenv`), and
+/// writing it there is a data race (and `unsafe` from edition 2024). A `WGPU_BACKEND` the run was
+/// started with is still honoured.
 pub(crate) fn renderer() -> &'static Renderer {
     static R: OnceLock<Renderer> = OnceLock::new();
     R.get_or_init(|| {
-        if std::env::var_os("WGPU_BACKEND").is_none() {
-            // Pinned before the first instance is made; nothing else in the tests reads it.
-            std::env::set_var("WGPU_BACKEND", "vulkan");
-        }
-        Renderer::with_choice(AdapterChoice::Cpu).unwrap_or_else(|e| panic!("{e}"))
+        let r = match std::env::var_os("WGPU_BACKEND") {
+            None => Renderer::with_backends(wgpu::Backends::VULKAN, AdapterChoice::Cpu),
+            Some(_) => Renderer::with_choice(AdapterChoice::Cpu),
+        };
+        r.unwrap_or_else(|e| panic!("{e}"))
     })
 }
 
@@ -168,10 +171,7 @@ fn render_is_byte_identical_in_one_process() {
 
 fn wishbone() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
-    c.env("WISHBONE_ADAPTER", "cpu");
+    crate::support::pin_adapter(&mut c);
     c
 }
 

@@ -23,10 +23,7 @@ fn report(args: &[&str]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
     c.arg("report").args(args).current_dir(root()).env_remove("CI").env("XDG_RUNTIME_DIR", std::env::temp_dir());
     // The CPU adapter, as the committed reports were made (reports/regenerate.sh).
-    c.env("WISHBONE_ADAPTER", "cpu");
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
+    crate::support::pin_adapter(&mut c);
     c.output().expect("run wishbone")
 }
 

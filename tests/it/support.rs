@@ -75,6 +75,38 @@ pub fn agreement_tolerance(measured: &[(&str, f64)], name: &str) -> f64 {
     AGREEMENT_MARGIN * worst.max(AGREEMENT_FLOOR)
 }
 
+/// Pins a child process to the adapter the goldens and committed reports were made with: the CPU
+/// one (`WISHBONE_ADAPTER=cpu`) on Vulkan, unless the run was started with a `WGPU_BACKEND` of its
+/// own. Through the child's environment only: the tests never write their own (see
+/// `no_test_writes_the_process_environment`).
+pub fn pin_adapter(c: &mut Command) -> &mut Command {
+    c.env("WISHBONE_ADAPTER", "cpu");
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    c
+}
+
+/// The test threads run beside Mesa's and wgpu's, which read the environment (`getenv`): writing
+/// it from a test (`set_var`, `remove_var`) is a data race with them, and `unsafe` from edition
+/// 2024. What a child process needs goes to its `Command` (`.env`, `.env_remove`, [`pin_adapter`]);
+/// what a renderer needs, to its constructor (`Renderer::with_backends`).
+#[test]
+fn no_test_writes_the_process_environment() {
+    let banned = [concat!("env::set", "_var"), concat!("env::remove", "_var"), concat!("set", "_var("), concat!("remove", "_var(")];
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(root().join("tests/it")).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            if banned.iter().any(|b| line.contains(b)) {
+                found.push(format!("{}:{}: {}", path.display(), i + 1, line.trim()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "tests write the process environment:\n{}", found.join("\n"));
+}
+
 /// Runs the `wishbone` binary with `args` from the repository root.
 pub fn wishbone(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_wishbone")).args(args).current_dir(root()).env_remove("CI").output().expect("run wishbone")
