@@ -54,6 +54,72 @@ pub fn decode_apng(bytes: &[u8]) -> (u32, u32, Vec<f64>, Vec<RgbaImage>) {
     (actl.num_frames, actl.num_plays, delays, frames)
 }
 
+/// The rows of a frame above its caption (src/animate.rs draws that band 3/32 of the height tall,
+/// at the bottom).
+fn above_caption(img: &RgbaImage) -> u32 {
+    img.height() - img.height() / 8
+}
+
+/// The pixels that differ between two frames above their captions.
+fn moved(a: &RgbaImage, b: &RgbaImage) -> usize {
+    let rows = above_caption(a);
+    a.enumerate_pixels().filter(|(x, y, p)| *y < rows && *p != b.get_pixel(*x, *y)).count()
+}
+
+/// The darkness-weighted mean row of a frame above its caption: where the picture's ink is,
+/// vertically (smaller is higher).
+fn ink_row(img: &RgbaImage) -> f64 {
+    let (mut sum, mut sy) = (0.0, 0.0);
+    for (_, y, p) in img.enumerate_pixels().filter(|(_, y, _)| *y < above_caption(img)) {
+        let dark = 765.0 - (p[0] as f64 + p[1] as f64 + p[2] as f64);
+        (sum, sy) = (sum + dark, sy + dark * y as f64);
+    }
+    sy / sum
+}
+
+/// Frames of the same motion value are the same picture, caption and all; frames of different
+/// values differ above their captions by a linkage's worth of pixels (a caption changing over a
+/// still picture passed the old check that consecutive frames differ).
+fn moves_with(motion: &str, values: &[f64], frames: &[RgbaImage]) {
+    assert_eq!(values.len(), frames.len());
+    let mut least = usize::MAX;
+    for i in 0..frames.len() {
+        for j in i + 1..frames.len() {
+            if values[i] == values[j] {
+                assert!(frames[i] == frames[j], "{motion}: frames {i} and {j} are both at {} but differ", values[i]);
+            } else {
+                least = least.min(moved(&frames[i], &frames[j]));
+            }
+        }
+    }
+    // A linkage's worth: a hundredth of the frame (measured: 2.7k px of 43k at 240 × 180 in the
+    // steer, 3.1k in the roll, 16k of 120k at 400 × 300 in the bump).
+    let want = (frames[0].width() * frames[0].height()) as usize / 100;
+    eprintln!("{motion}: frames of different values differ in {least} px or more above their captions");
+    assert!(least >= want, "{motion}: two frames of different values differ by only {least} px above their captions (want {want})");
+}
+
+/// The picture changes with the motion's value steadily: of the frames over the design pose's
+/// ghost, one nearer in value to a frame differs from it in fewer pixels than one farther (frames
+/// in the wrong order, or of another motion's values, fail).
+fn farther_is_more_different(motion: &str, values: &[f64], frames: &[RgbaImage]) {
+    let ghosted: Vec<usize> = (0..values.len()).filter(|&i| values[i] != 0.0).collect();
+    let mut checked = 0;
+    for &i in &ghosted {
+        for &j in &ghosted {
+            for &k in &ghosted {
+                let (near, far) = ((values[j] - values[i]).abs(), (values[k] - values[i]).abs());
+                if near > 0.0 && far > near {
+                    let (a, b) = (moved(&frames[i], &frames[j]), moved(&frames[i], &frames[k]));
+                    assert!(a < b, "{motion}: from {} to {} {a} px change, to {} only {b}", values[i], values[j], values[k]);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 8, "{motion}: {checked} comparisons");
+}
+
 fn rendered(o: &Output) -> bool {
     if o.status.code() == Some(3) {
         assert!(!on_ci(), "no graphics adapter under CI: {}", stderr(o));
@@ -78,9 +144,17 @@ fn bump_apng_decodes_loops_and_matches_its_goldens() {
     assert_eq!(frames.len(), 12);
     assert!(delays.iter().all(|d| (d - 0.2).abs() < 1e-9), "2.4 s a loop: {delays:?}");
     assert!(frames.iter().all(|f| f.dimensions() == (400, 300)));
-    // The linkage moves: consecutive frames differ; the loop closes (the frame after the last is the first).
-    for w in frames.windows(2) {
-        assert!(w[0] != w[1], "two consecutive frames are the same picture");
+    // The linkage moves, up in bump and down in droop, and only with the travel: see `moves_with`.
+    let (d, _) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let values = wishbone::animate::values(&d, wishbone::animate::Motion::Bump, 12).unwrap();
+    moves_with("bump", &values, &frames);
+    // Over the design pose's ghost (every frame but those at travel 0), the higher the travel, the
+    // higher the ink: a bump drawn as droop fails.
+    let mut by_travel: Vec<(f64, f64)> = values.iter().zip(&frames).filter(|(v, _)| **v != 0.0).map(|(v, f)| (*v, ink_row(f))).collect();
+    by_travel.sort_by(|a, b| a.0.total_cmp(&b.0));
+    by_travel.dedup_by(|a, b| a.0 == b.0);
+    for w in by_travel.windows(2) {
+        assert!(w[1].1 < w[0].1, "travel {} draws the linkage no higher than travel {}: {by_travel:?}", w[1].0, w[0].0);
     }
     golden::check("animate_bump_first", &frames[0], TOLERANCE);
     // Frame 3 of 12 is full bump (0 → bump → droop → 0).
@@ -103,13 +177,21 @@ fn steer_and_roll_apngs_and_bad_requests() {
         return;
     }
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let (n, _, delays, _) = decode_apng(&std::fs::read(&out).unwrap());
+    let (n, _, delays, frames) = decode_apng(&std::fs::read(&out).unwrap());
     assert_eq!(n, 8);
     assert!(delays.iter().all(|d| (d - 0.3).abs() < 1e-9), "{delays:?}");
+    let (d, _) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    use wishbone::animate::{values, Motion};
+    moves_with("steer", &values(&d, Motion::Steer, 8).unwrap(), &frames);
+    farther_is_more_different("steer", &values(&d, Motion::Steer, 8).unwrap(), &frames);
     let roll = t.path().join("roll.png");
-    let o = animate(&["designs/fsae-front.yaml", "--motion", "roll", "--frames", "4", "--size", "240x180", "-o", roll.to_str().unwrap()]);
+    let o = animate(&["designs/fsae-front.yaml", "--motion", "roll", "--frames", "8", "--size", "240x180", "-o", roll.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert_eq!(decode_apng(&std::fs::read(&roll).unwrap()).0, 4);
+    let (n, _, _, frames) = decode_apng(&std::fs::read(&roll).unwrap());
+    assert_eq!(n, 8);
+    moves_with("roll", &values(&d, Motion::Roll, 8).unwrap(), &frames);
+    // Not `farther_is_more_different`: the grid behind the axle is placed from each frame's own
+    // parts, and shifts between the ±3° frames and the rest (13.7k px of 43k at 240 × 180).
 
     // A rear corner cannot steer; bad frame counts and sizes are usage errors; nothing is written.
     let bad = t.path().join("bad.png");

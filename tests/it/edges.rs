@@ -237,3 +237,33 @@ fn surface_command_matches_the_reference() {
     }
     assert!(points >= 5 * 3 + 10 * 2, "{points}");
 }
+
+/// At a dead centre, where `A² + B² = C²` and the seed's equation has its double root, the solver
+/// gives that root θ* = atan2(B, A) + π to rounding, on both branches, for C a few ulps either side
+/// of √(A² + B²): the residual `A cos θ + B sin θ + C` within a few ulps of C (about 1e-16 here; it
+/// is quadratic in the angle's error, so the former bound of 1e-7 let through a root 5e-4 rad off),
+/// and the angle within √(4ε) (the roots' rounding-level split, 3e-8) of θ*.
+#[test]
+fn a_dead_centre_is_its_double_root_to_rounding() {
+    use wishbone::trig::{angle_diff, solve};
+    let mut tried = 0;
+    for (a, b) in [(0.1_f64, 0.7_f64), (3.0, -4.0), (-250.0, 31.0), (1e-3, 2e-3)] {
+        let r = (a * a + b * b).sqrt();
+        let double = b.atan2(a) + std::f64::consts::PI;
+        for ulps in [-2.0, -1.0, 0.0, 1.0, 2.0] {
+            let c = r * (1.0 + ulps * f64::EPSILON);
+            for sigma in [1.0, -1.0] {
+                let Some(t) = solve(a, b, c, sigma) else {
+                    assert!(ulps >= 2.0, "({a}, {b}, {c}) σ {sigma}: C {ulps} ulps from the dead centre has no root");
+                    continue;
+                };
+                let residual = (a * t.cos() + b * t.sin() + c).abs();
+                assert!(residual <= 8.0 * f64::EPSILON * c.abs(), "({a}, {b}, {c}) σ {sigma}: residual {residual:e}");
+                let off = angle_diff(t, double).abs();
+                assert!(off <= 4.0 * f64::EPSILON.sqrt(), "({a}, {b}, {c}) σ {sigma}: θ {t} is {off:e} rad from the double root {double}");
+                tried += 1;
+            }
+        }
+    }
+    assert!(tried >= 32, "{tried}");
+}

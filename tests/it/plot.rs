@@ -116,26 +116,40 @@ fn golden_plot_surface_wz_with_baseline() {
     golden_chart("plot_surface_wz_road_front_vs_fsae_front", "surface-wz", "road-front", Some("fsae-front"));
 }
 
+/// Every chart of every example design, as PNG and SVG, is the chart it names: the PNG is the
+/// figure's own pixels, its curves (or its heat map) are in them, the SVG carries its title and
+/// the points of its curves (or the cells of its heat map), and no two charts of a design are the
+/// same picture. A program that drew an empty frame, the same chart under every name, or an SVG
+/// without the data passed the old checks (a PNG signature and size, `<svg` … `</svg>`).
 #[test]
 fn every_chart_renders_for_every_design_as_png_and_svg() {
+    const SIZE: (u32, u32) = (800, 560);
     let mut drawn = 0;
     for path in designs() {
         let input = PlotInput::new(subject(path.file_stem().unwrap().to_str().unwrap()), None::<Arc<Subject>>);
+        let mut pictures = HashMap::new();
         for info in CATALOGUE {
+            let at = format!("{} on {}", info.name, path.display());
             match info.chart.not_applicable(&input.main.design) {
                 Some(_) => {
-                    let e = plot::draw(info.chart, &input, (800, 560), Format::Png).unwrap_err();
+                    let e = plot::draw(info.chart, &input, SIZE, Format::Png).unwrap_err();
                     assert!(matches!(e, PlotError::NotApplicable { .. }), "{}: {e}", info.name);
                 }
                 None => {
-                    let png = plot::draw(info.chart, &input, (800, 560), Format::Png)
-                        .unwrap_or_else(|e| panic!("{} on {}: {e}", info.name, path.display()));
-                    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "{}", info.name);
-                    let img = image::load_from_memory(&png).unwrap();
-                    assert_eq!((img.width(), img.height()), (800, 560));
-                    let svg = String::from_utf8(plot::draw(info.chart, &input, (800, 560), Format::Svg).unwrap()).unwrap();
-                    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{}", info.name);
-                    assert!(svg.contains("font-family=\"sans-serif\""), "{}: the SVG names its font family", info.name);
+                    let png = plot::draw(info.chart, &input, SIZE, Format::Png).unwrap_or_else(|e| panic!("{at}: {e}"));
+                    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"), "{at}");
+                    let img = image::load_from_memory(&png).unwrap().to_rgb8();
+                    assert_eq!(img.dimensions(), SIZE);
+                    let fig = plot::figure(info.chart, &input).unwrap();
+                    assert!(img == plot::render_rgb(&fig, SIZE).unwrap(), "{at}: the PNG is not the chart's figure");
+                    assert_shows_its_data(&at, &fig, &img);
+                    if let Some(other) = pictures.insert(img.into_raw(), info.name) {
+                        panic!("{at}: the same picture as {other}");
+                    }
+                    let svg = String::from_utf8(plot::draw(info.chart, &input, SIZE, Format::Svg).unwrap()).unwrap();
+                    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{at}");
+                    assert!(svg.contains("font-family=\"sans-serif\""), "{at}: the SVG names its font family");
+                    assert_svg_holds_its_data(&at, &fig, &svg);
                     drawn += 1;
                 }
             }
@@ -144,6 +158,66 @@ fn every_chart_renders_for_every_design_as_png_and_svg() {
     // fsae-front and road-front: all but anti-squat; fsae-rear: the travel, path and roll families
     // but anti-dive.
     assert_eq!(drawn, 2 * (CATALOGUE.len() - 1) + 13 + 3);
+}
+
+/// The figure holds data and the picture shows it: the curves recoloured (or the heat map's values
+/// flattened) change the pixels where they are drawn.
+fn assert_shows_its_data(at: &str, fig: &Figure, img: &image::RgbImage) {
+    let mut flat = fig.clone();
+    let least = match &mut flat {
+        Figure::Lines(c) => {
+            for s in &c.series {
+                assert!(s.points.len() >= 2 && s.points.iter().all(|p| p.0.is_finite() && p.1.is_finite()), "{at}: {}", s.label);
+            }
+            c.series.iter_mut().for_each(|s| s.color = plotters::style::RGBColor(255, 0, 255));
+            // A curve across the plot, 3 px wide: well over a thousand pixels.
+            1000
+        }
+        Figure::Heat(h) => {
+            assert_eq!(h.values.len(), h.xs.len() * h.ys.len(), "{at}");
+            let mid = (h.scale.min + h.scale.max) / 2.0;
+            h.values.iter_mut().for_each(|v| *v = mid);
+            // The map fills most of the plot: a fifth of the picture.
+            (img.width() * img.height() / 5) as usize
+        }
+    };
+    let other = plot::render_rgb(&flat, img.dimensions()).unwrap();
+    let changed = img.pixels().zip(other.pixels()).filter(|(a, b)| a != b).count();
+    assert!(changed >= least, "{at}: the data covers only {changed} px (at least {least})");
+}
+
+/// The SVG's title, and its data: for a line chart, at least as many polyline vertices in each
+/// curve's colour as that colour's curves have points over two (a curve may draw a point twice,
+/// or a dashed one split it between dashes; a point never vanishes from every one); for a heat map,
+/// a rectangle per cell.
+fn assert_svg_holds_its_data(at: &str, fig: &Figure, svg: &str) {
+    let title = match fig {
+        Figure::Lines(c) => &c.title,
+        Figure::Heat(h) => &h.title,
+    };
+    let escaped = title.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    assert!(svg.contains(&format!(">\n{escaped}\n</text>")), "{at}: the SVG lacks its title {title:?}");
+    match fig {
+        Figure::Lines(c) => {
+            let mut wanted: HashMap<String, usize> = HashMap::new();
+            for s in &c.series {
+                *wanted.entry(format!("#{:02X}{:02X}{:02X}", s.color.0, s.color.1, s.color.2)).or_default() += s.points.len();
+            }
+            for (color, points) in wanted {
+                let vertices: usize = svg
+                    .split("<polyline ")
+                    .skip(1)
+                    .filter(|el| el.split("/>").next().unwrap().contains(&format!("stroke=\"{color}\"")))
+                    .map(|el| el.split("points=\"").nth(1).unwrap().split('"').next().unwrap().split_whitespace().count())
+                    .sum();
+                assert!(2 * vertices >= points, "{at}: {vertices} polyline vertices in {color} for {points} points");
+            }
+        }
+        Figure::Heat(h) => {
+            let rects = svg.matches("<rect ").count();
+            assert!(rects > h.xs.len() * h.ys.len(), "{at}: {rects} rectangles for {} × {} cells", h.xs.len(), h.ys.len());
+        }
+    }
 }
 
 #[test]
@@ -278,4 +352,110 @@ fn text_strip_golden() {
     let rgb = image::RgbImage::from_raw(w, h, buf).unwrap();
     let img = image::DynamicImage::ImageRgb8(rgb).to_rgba8();
     golden::check("plot_text_strip", &img, TOLERANCE);
+}
+
+/// The names in a TrueType font's `name` table, by name id (Windows Unicode records, else Mac
+/// Roman ones): read here from the bytes, without the font crates the product uses.
+fn font_names(ttf: &[u8]) -> HashMap<u16, String> {
+    let u16_at = |o: usize| u16::from_be_bytes([ttf[o], ttf[o + 1]]);
+    let u32_at = |o: usize| u32::from_be_bytes([ttf[o], ttf[o + 1], ttf[o + 2], ttf[o + 3]]) as usize;
+    let tables = u16_at(4) as usize;
+    let name = (0..tables).map(|i| 12 + 16 * i).find(|&r| &ttf[r..r + 4] == b"name").expect("a name table");
+    let base = u32_at(name + 8);
+    let (count, strings) = (u16_at(base + 2) as usize, base + u16_at(base + 4) as usize);
+    let mut names = HashMap::new();
+    for r in (0..count).map(|i| base + 6 + 12 * i) {
+        let (platform, id, len, off) = (u16_at(r), u16_at(r + 6), u16_at(r + 8) as usize, u16_at(r + 10) as usize);
+        let bytes = &ttf[strings + off..strings + off + len];
+        match platform {
+            3 => {
+                let units: Vec<u16> = bytes.chunks_exact(2).map(|c| u16::from_be_bytes([c[0], c[1]])).collect();
+                names.insert(id, String::from_utf16_lossy(&units));
+            }
+            1 => {
+                names.entry(id).or_insert_with(|| bytes.iter().map(|&b| b as char).collect());
+            }
+            _ => {}
+        }
+    }
+    names
+}
+
+/// The one embedded font is DejaVu Sans Book, by its own name table: any other font with a 'W'
+/// (another face of DejaVu, a system font) passed the check that it parses.
+#[test]
+fn the_embedded_font_is_dejavu_sans_book() {
+    let names = font_names(wishbone::font::DEJAVU_SANS);
+    assert_eq!(names.get(&1).map(String::as_str), Some("DejaVu Sans"), "family: {names:?}");
+    assert_eq!(names.get(&2).map(String::as_str), Some("Book"), "subfamily: {names:?}");
+    // And it is the committed file, whose licence sits beside it.
+    let committed = std::fs::read(crate::support::root().join("assets/fonts/DejaVuSans.ttf")).unwrap();
+    assert!(committed == wishbone::font::DEJAVU_SANS, "the embedded font is not assets/fonts/DejaVuSans.ttf");
+}
+
+/// plotters measures the charts' text with the embedded font: a string's width is its glyphs'
+/// advances and kerning in DejaVu Sans at the size asked for, at several sizes. A chart family
+/// registered with another font (a bolder face, a monospace fallback) measured "wide enough" text
+/// and passed the check that text has a size at all.
+#[test]
+fn chart_text_is_measured_with_the_embedded_font() {
+    use ab_glyph::{Font, ScaleFont};
+    use plotters::style::{FontDesc, FontFamily, FontStyle};
+    wishbone::plot::style::ensure_font();
+    let font = wishbone::font::dejavu_sans();
+    let mut widths = Vec::new();
+    for size in [12.0f64, 20.0, 31.5] {
+        for text in ["Camber gain [deg/mm]", "iiiiiiii", "WWWWWWWW", "AVAVAV To"] {
+            let scaled = font.as_scaled(size as f32);
+            // Summed in plotters' order (each advance, then the kerning before it), in f32.
+            let (mut want, mut prev) = (0.0f32, None);
+            for id in text.chars().map(|c| font.glyph_id(c)) {
+                want += scaled.h_advance(id);
+                if let Some(p) = prev {
+                    want += scaled.kern(p, id);
+                }
+                prev = Some(id);
+            }
+            let desc = FontDesc::new(FontFamily::Name(wishbone::plot::style::FAMILY), size, FontStyle::Normal);
+            let (w, _) = desc.box_size(text).expect("the embedded font measures text");
+            assert_eq!(w, want as u32, "{text:?} at {size} px: {w} px wide, DejaVu Sans gives {want}");
+            widths.push((text, size, w));
+        }
+    }
+    // A proportional font: eight i's are far narrower than eight W's.
+    let at = |t: &str| widths.iter().find(|w| w.0 == t && w.1 == 20.0).unwrap().2;
+    assert!(3 * at("iiiiiiii") < at("WWWWWWWW"), "{widths:?}");
+}
+
+/// The renders' captions are drawn in the embedded font where its layout puts the glyphs: the ink
+/// of "Wishbone 1" starts at the first glyph's bearing and ends within a pixel of where the last
+/// glyph's outline does.
+#[test]
+fn captions_are_drawn_where_the_font_puts_them() {
+    use ab_glyph::{Font, ScaleFont};
+    let font = wishbone::font::dejavu_sans();
+    let (size, origin) = (24.0f32, (10.0f32, 30.0f32));
+    let mut img = image::RgbaImage::from_pixel(240, 40, image::Rgba([255, 255, 255, 255]));
+    wishbone::font::draw_text(&mut img, "Wishbone 1", ab_glyph::PxScale::from(size), origin, [0, 0, 0]);
+    let inked: Vec<(u32, u32)> = img.enumerate_pixels().filter(|(_, _, p)| p[0] < 128).map(|(x, y, _)| (x, y)).collect();
+    assert!(inked.len() > 200, "only {} dark pixels", inked.len());
+    let (left, right) = (inked.iter().map(|p| p.0).min().unwrap(), inked.iter().map(|p| p.0).max().unwrap());
+    let scaled = font.as_scaled(size);
+    let mut caret = origin.0;
+    let mut ink_right = 0.0f32;
+    let mut prev = None;
+    for c in "Wishbone 1".chars() {
+        let id = font.glyph_id(c);
+        if let Some(p) = prev {
+            caret += scaled.kern(p, id);
+        }
+        if let Some(o) = font.outline_glyph(id.with_scale_and_position(size, ab_glyph::point(caret, origin.1))) {
+            ink_right = ink_right.max(o.px_bounds().max.x);
+        }
+        caret += scaled.h_advance(id);
+        prev = Some(id);
+    }
+    let ink_left = origin.0 + scaled.h_side_bearing(font.glyph_id('W'));
+    assert!((left as f32 - ink_left).abs() <= 1.5, "ink starts at {left}, the font puts it at {ink_left}");
+    assert!((right as f32 + 1.0 - ink_right).abs() <= 1.5, "ink ends at {right}, the font puts it at {ink_right}");
 }
