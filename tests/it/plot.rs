@@ -19,7 +19,9 @@ use wishbone::plot::{self, Chart, Family, Figure, Format, PlotError, PlotInput, 
 /// reached a mean of 0.019–0.023 and 0.07 at p99.99 against their old goldens, so those were
 /// re-blessed. Broken charts (tolerance.rs proves each fails): the page 20 levels
 /// darker, mean ≥ 0.24; a curve 20 levels darker, p99.99 ≥ 0.25; the design-point markers
-/// removed (≈ 110–140 px), p99.99 ≥ 0.84; a curve moved by one pixel, p99.99 ≥ 0.47.
+/// removed (≈ 110–140 px), p99.99 ≥ 0.84; a curve moved by one pixel, p99.99 ≥ 0.47. The text
+/// strip: ±4 levels, p99.99 0.04; one digit changed, 0.84; the glyphs without their side bearings,
+/// 0.87; the text a pixel lower, 0.64.
 pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.02, percentile: 0.9999, at_percentile: 0.15 };
 
 /// Goldens are smaller than the default size to keep the repository light.
@@ -340,18 +342,30 @@ fn cli_bad_requests_exit_2_with_a_reason() {
 /// golden that shows (and fails on) glyphs placed without their side bearings ("-0.031 2").
 #[test]
 fn text_strip_golden() {
+    golden::check("plot_text_strip", &text_strip(TEXT_STRIP, true, (8, 18)), TOLERANCE);
+}
+
+/// The text of the strip.
+pub(crate) const TEXT_STRIP: &str = "-0.0312  30.10  1111  sha256 1a1b0c11";
+
+/// `text` drawn at `at` as the charts draw text (`bearings`: through `GlyphText`, which places
+/// each glyph at its side bearing; without, as plotters alone does), 22 px black on white.
+pub(crate) fn text_strip(text: &str, bearings: bool, at: (i32, i32)) -> image::RgbaImage {
     use plotters::prelude::*;
     wishbone::plot::style::ensure_font();
     let (w, h) = (520u32, 60u32);
     let mut buf = vec![255u8; (w * h * 3) as usize];
     {
-        let root = wishbone::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         let style = TextStyle::from((wishbone::plot::style::FAMILY, 22.0).into_font()).color(&BLACK);
-        root.draw_text("-0.0312  30.10  1111  sha256 1a1b0c11", &style, (8, 18)).unwrap();
+        if bearings {
+            let root = wishbone::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
+            root.draw_text(text, &style, at).unwrap();
+        } else {
+            BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area().draw_text(text, &style, at).unwrap();
+        }
     }
     let rgb = image::RgbImage::from_raw(w, h, buf).unwrap();
-    let img = image::DynamicImage::ImageRgb8(rgb).to_rgba8();
-    golden::check("plot_text_strip", &img, TOLERANCE);
+    image::DynamicImage::ImageRgb8(rgb).to_rgba8()
 }
 
 /// The names in a TrueType font's `name` table, by name id (Windows Unicode records, else Mac

@@ -22,7 +22,9 @@ use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetri
 /// 0.00041 and 0.039 at p99.99 (max 0.13); a second run, 0. Broken pictures (tolerance.rs proves
 /// each fails): the page 20 levels darker, mean ≥ 0.24; every part 20 levels darker, mean
 /// ≥ 0.0044 and p99.99 ≥ 0.37; the camera turned 1°, mean ≥ 0.08; one marker removed, mean
-/// 0.0001–0.0004, which only the percentile sees: p99.99 0.38–0.90.
+/// 0.0001–0.0004, which only the percentile sees: p99.99 0.38–0.90. The animation frames (400 ×
+/// 300, 64 colours) are held to it too: through GL, p99.99 ≤ 0.05; the linkage 2 mm off,
+/// p99.99 ≥ 0.42; the caption of the frame 10 mm away, ≥ 0.73; a 12 × 12 px patch erased, ≥ 0.98.
 pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.002, percentile: 0.9999, at_percentile: 0.1 };
 
 pub(crate) const W: u32 = 640;
@@ -49,9 +51,17 @@ pub(crate) fn renderer() -> &'static Renderer {
 }
 
 pub(crate) enum Mode {
-    Pose { travel: f64, rack: f64, mirror: bool },
+    Pose {
+        travel: f64,
+        rack: f64,
+        mirror: bool,
+    },
     Ghost,
     Surface(SurfaceMetric),
+    /// The whole axle rolled by `roll` degrees (SPEC §6), at rack 0.
+    Roll {
+        roll: f64,
+    },
 }
 
 pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
@@ -63,6 +73,9 @@ pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
         }
         Mode::Ghost => Scene::ghosted(&d, &c, c.design_pose(), SceneOptions::default()).unwrap(),
         Mode::Surface(m) => Scene::surface(&d, &c, &default_surface(&d, &c).unwrap(), *m),
+        Mode::Roll { roll } => {
+            Scene::rolled(&d, &c, &c.roll_point(*roll, 0.0).unwrap(), SceneOptions { mirror: true, ..Default::default() })
+        }
     }
 }
 
@@ -88,11 +101,7 @@ fn render_front_axle() {
 /// The whole axle rolled 2° (left side up): the ground line tilted, the roll centre marked.
 #[test]
 fn render_roll_axle() {
-    let (d, c) = wishbone::load(&design("fsae-front.yaml")).unwrap();
-    let point = c.roll_point(2.0, 0.0).unwrap();
-    let s = Scene::rolled(&d, &c, &point, SceneOptions { mirror: true, ..Default::default() });
-    let cam = Camera::for_scene(View::Front, &s, W, H);
-    golden::check("render_roll_axle", &renderer().render(&s, &cam, W, H).unwrap(), TOLERANCE);
+    golden::check("render_roll_axle", &draw("fsae-front.yaml", &Mode::Roll { roll: 2.0 }, View::Front), TOLERANCE);
 }
 
 #[test]

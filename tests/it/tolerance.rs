@@ -3,7 +3,10 @@
 //! fail the golden comparison its test uses: a part dropped, the colours shifted by 20 levels,
 //! dimmer lighting, the camera turned by 1°, a ball joint or design-point marker of about
 //! 150 px removed; for the charts, the colours shifted, a marker-sized patch erased, a curve
-//! moved by a pixel.
+//! moved by a pixel; for the animation frames, the linkage 2 mm off, another frame's caption, a
+//! 12 × 12 px patch erased; for the text strip, a digit changed, the glyphs without their
+//! bearings, the text a pixel lower. Every golden in tests/golden/ is in one of these lists
+//! (`every_golden_has_a_tolerance_proof`).
 //!
 //! `cargo test --release --test it -- --ignored measure_flip --nocapture` prints the numbers the
 //! thresholds in render.rs and plot.rs were chosen from.
@@ -23,6 +26,7 @@ fn render_cases() -> Vec<(&'static str, &'static str, Mode, View)> {
     vec![
         ("render_front", "fsae-front.yaml", DESIGN, View::Front),
         ("render_front_axle", "fsae-front.yaml", Pose { travel: 15.0, rack: 10.0, mirror: true }, View::Front),
+        ("render_roll_axle", "fsae-front.yaml", Roll { roll: 2.0 }, View::Front),
         ("render_side", "fsae-front.yaml", DESIGN, View::Side),
         ("render_top", "fsae-front.yaml", DESIGN, View::Top),
         ("render_iso", "fsae-front.yaml", DESIGN, View::Iso),
@@ -127,8 +131,8 @@ fn measure_flip() {
     }
 }
 
-/// The goldens of charts: (golden, chart, design, baseline), as plot.rs draws them.
-const CHART_CASES: [(&str, &str, &str, Option<&str>); 9] = [
+/// The goldens of charts: (golden, chart, design, baseline), as plot.rs and actuation.rs draw them.
+const CHART_CASES: [(&str, &str, &str, Option<&str>); 15] = [
     ("plot_camber_fsae_front", "camber", "fsae-front", None),
     ("plot_toe_fsae_front_vs_road_front", "toe", "fsae-front", Some("road-front")),
     ("plot_roll_centre_fsae_rear", "roll-centre", "fsae-rear", None),
@@ -138,6 +142,12 @@ const CHART_CASES: [(&str, &str, &str, Option<&str>); 9] = [
     ("plot_path_side_fsae_front_vs_road_front", "path-side", "fsae-front", Some("road-front")),
     ("plot_surface_camber_fsae_front", "surface-camber", "fsae-front", None),
     ("plot_surface_wz_road_front_vs_fsae_front", "surface-wz", "road-front", Some("fsae-front")),
+    ("plot_roll_camber_fsae_front", "roll-camber", "fsae-front", None),
+    ("plot_roll_steer_road_front_vs_fsae_front", "roll-steer", "road-front", Some("fsae-front")),
+    ("plot_roll_centre_path_fsae_rear", "roll-centre-path", "fsae-rear", None),
+    ("plot_motion_ratio_fsae_front", "motion-ratio", "fsae-front", None),
+    ("plot_damper_length_road_front", "damper-length", "road-front", None),
+    ("plot_wheel_rate_fsae_front_vs_road_front", "wheel-rate", "fsae-front", Some("road-front")),
 ];
 
 fn chart_figure(chart: &str, design: &str, baseline: Option<&str>) -> Figure {
@@ -393,4 +403,179 @@ fn charts_with_antialiasing_moved_by_four_levels_pass() {
         assert!(c.within, "{name}: {}", c.summary(&crate::plot::TOLERANCE));
         assert!(c.max > 0.0);
     }
+}
+
+// --- animation frames ---------------------------------------------------------------------------
+
+/// The goldens of `animate --motion bump --frames 12 --size 400x300` (animate.rs): (golden, frame).
+const ANIMATION_CASES: [(&str, usize); 3] = [("animate_bump_first", 0), ("animate_bump_full_bump", 3), ("animate_bump_full_droop", 9)];
+
+/// The bump animation of the sample with `frames` frames at 400 × 300, as the `animate` command
+/// makes it (its default iso view, 2.4 s a loop), drawn by `r` and decoded as a player shows it.
+fn bump_frames(r: &Renderer, frames: usize) -> Vec<RgbaImage> {
+    use wishbone::animate::{animate, Motion, Request};
+    let (d, c) = wishbone::load(&crate::render::design("fsae-front.yaml")).unwrap();
+    let req = Request { motion: Motion::Bump, frames, view: View::Iso, size: (400, 300), cycle_s: 2.4 };
+    crate::animate::decode_apng(&animate(r, &d, &c, &req).unwrap()).3
+}
+
+/// The unquantized frames of the same animation with `frames` frames, as `animate::frames` draws
+/// them for the encoder.
+fn bump_frames_rgba(frames: usize) -> Vec<RgbaImage> {
+    use wishbone::animate::{Motion, Request};
+    let (d, c) = wishbone::load(&crate::render::design("fsae-front.yaml")).unwrap();
+    let req = Request { motion: Motion::Bump, frames, view: View::Iso, size: (400, 300), cycle_s: 2.4 };
+    wishbone::animate::frames(renderer(), &d, &c, &req).unwrap()
+}
+
+/// `img` in the colours of `palette_of` (each pixel its nearest, as the encoder maps them): a
+/// frame as the golden animation's palette would draw it.
+fn in_palette_of(img: &RgbaImage, palette_of: &[RgbaImage]) -> RgbaImage {
+    let mut palette: Vec<[u8; 3]> = palette_of.iter().flat_map(|f| f.pixels().map(|p| [p[0], p[1], p[2]])).collect();
+    palette.sort();
+    palette.dedup();
+    assert!(palette.len() <= 65, "{} colours", palette.len());
+    let d2 = |a: [u8; 3], b: [u8; 3]| (0..3).map(|k| (a[k] as i32 - b[k] as i32).pow(2)).sum::<i32>();
+    let mut out = img.clone();
+    for p in out.pixels_mut() {
+        let c = [p[0], p[1], p[2]];
+        let best = *palette.iter().min_by_key(|q| d2(c, **q)).unwrap();
+        *p = image::Rgba([best[0], best[1], best[2], 255]);
+    }
+    out
+}
+
+/// `img` with the bottom rows (the caption's band, 3/32 of the height) taken from `caption`.
+fn with_caption_of(img: &RgbaImage, caption: &RgbaImage) -> RgbaImage {
+    let mut out = img.clone();
+    let top = img.height() - img.height() / 8;
+    for y in top..img.height() {
+        for x in 0..img.width() {
+            out.put_pixel(x, y, *caption.get_pixel(x, y));
+        }
+    }
+    out
+}
+
+/// `img` with the 12 × 12 px square of most ink (above the caption) painted white: a marker's
+/// worth of the picture (144 px) gone.
+fn without_inkiest_patch(img: &RgbaImage) -> RgbaImage {
+    let ink = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y);
+        765 - (p[0] as u32 + p[1] as u32 + p[2] as u32)
+    };
+    let (mut best, mut at) = (0, (0, 0));
+    for y0 in (0..img.height() - img.height() / 8 - 12).step_by(4) {
+        for x0 in (0..img.width() - 12).step_by(4) {
+            let sum: u32 = (y0..y0 + 12).flat_map(|y| (x0..x0 + 12).map(move |x| (x, y))).map(|(x, y)| ink(x, y)).sum();
+            if sum > best {
+                (best, at) = (sum, (x0, y0));
+            }
+        }
+    }
+    let mut out = img.clone();
+    for y in at.1..at.1 + 12 {
+        for x in at.0..at.0 + 12 {
+            out.put_pixel(x, y, image::Rgba([255, 255, 255, 255]));
+        }
+    }
+    out
+}
+
+/// Each broken animation frame must fail `render::TOLERANCE` against its golden, and the frames
+/// the goldens were made from must pass it.
+#[test]
+fn broken_animation_frames_fail() {
+    let tol = crate::render::TOLERANCE;
+    let frames = bump_frames(renderer(), 12);
+    // Five times the frames: 2 mm a step, the same extremes and so the same camera; in the
+    // 12-frame animation's palette (its own, chosen over 60 frames, fails by itself: FLIP mean
+    // 0.0067, p99.99 0.17 for the first frame).
+    let fine = bump_frames_rgba(60);
+    for (name, k) in ANIMATION_CASES {
+        let c = golden::compare_with(name, &frames[k], tol);
+        assert!(c.within, "{name}: {}", c.summary(&tol));
+        let c = golden::compare_with(name, &in_palette_of(&fine[5 * k], &frames), tol);
+        eprintln!("{name} from 60 frames, in the golden's palette: {}", c.summary(&tol));
+        assert!(c.within, "{name} from 60 frames, in the golden's palette: {}", c.summary(&tol));
+        // The neighbouring frame 10 mm away, the neighbouring fine frame 2 mm away (each under
+        // the right caption), and the caption of the neighbouring frame over the right picture.
+        let (near, finer) = (if k == 0 { 1 } else { k - 1 }, if k == 0 { 1 } else { 5 * k - 1 });
+        let broken = [
+            ("shifted by 20 levels", shifted(&frames[k], 20)),
+            ("the linkage 10 mm off", with_caption_of(&frames[near], &frames[k])),
+            ("the linkage 2 mm off", with_caption_of(&in_palette_of(&fine[finer], &frames), &frames[k])),
+            ("the caption of the frame 10 mm off", with_caption_of(&frames[k], &frames[near])),
+            ("a 12 × 12 px patch of the most ink erased", without_inkiest_patch(&frames[k])),
+        ];
+        for (what, img) in broken {
+            let c = golden::compare_with(name, &img, tol);
+            eprintln!("{name} {what}: {}", c.summary(&tol));
+            assert!(!c.within, "{name} {what} passes the render tolerance: {}", c.summary(&tol));
+        }
+    }
+}
+
+/// The other side: the animation drawn through GL (llvmpipe) instead of Vulkan passes.
+#[test]
+fn animation_frames_through_gl_pass() {
+    let Ok(gl) = Renderer::with_backends(wgpu::Backends::GL, AdapterChoice::Cpu) else {
+        return crate::support::skip("no GL adapter (Debian: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
+    };
+    let frames = bump_frames(&gl, 12);
+    for (name, k) in ANIMATION_CASES {
+        let c = golden::compare_with(name, &frames[k], crate::render::TOLERANCE);
+        eprintln!("{name} through GL: {}", c.summary(&crate::render::TOLERANCE));
+        assert!(c.within, "{name} through GL: {}", c.summary(&crate::render::TOLERANCE));
+    }
+}
+
+// --- the text strip ---------------------------------------------------------------------------
+
+/// The text strip (plot.rs) against the chart tolerance: anti-aliasing moved by four levels
+/// passes; one digit changed, the glyphs placed without their side bearings (the defect the
+/// golden is for), the text a pixel lower, and the colours shifted fail.
+#[test]
+fn broken_text_strips_fail() {
+    use crate::plot::{text_strip, TEXT_STRIP, TOLERANCE};
+    let name = "plot_text_strip";
+    let good = text_strip(TEXT_STRIP, true, (8, 18));
+    let c = golden::compare_with(name, &aa_noise(&good, 4), TOLERANCE);
+    eprintln!("{name} aa noise 4: {}", c.summary(&TOLERANCE));
+    assert!(c.within && c.max > 0.0, "{name} aa noise 4: {}", c.summary(&TOLERANCE));
+    let broken = [
+        ("with one digit changed (-0.0313)", text_strip(&TEXT_STRIP.replace("0312", "0313"), true, (8, 18))),
+        ("without side bearings", text_strip(TEXT_STRIP, false, (8, 18))),
+        ("a pixel lower", text_strip(TEXT_STRIP, true, (8, 19))),
+        ("shifted by 20 levels", shifted(&good, 20)),
+    ];
+    for (what, img) in broken {
+        let c = golden::compare_with(name, &img, TOLERANCE);
+        eprintln!("{name} {what}: {}", c.summary(&TOLERANCE));
+        assert!(!c.within, "{name} {what} passes the chart tolerance: {}", c.summary(&TOLERANCE));
+    }
+}
+
+// --- every golden -------------------------------------------------------------------------------
+
+/// Every golden in tests/golden/ has its tolerance proved above: a new golden joins a list here.
+#[test]
+fn every_golden_has_a_tolerance_proof() {
+    let mut proved: Vec<String> = render_cases().into_iter().map(|c| c.0.to_string()).collect();
+    proved.extend(CHART_CASES.iter().map(|c| c.0.to_string()));
+    proved.extend(ANIMATION_CASES.iter().map(|c| c.0.to_string()));
+    proved.push("plot_text_strip".into());
+    let mut unproved = Vec::new();
+    for entry in std::fs::read_dir(crate::support::root().join("tests/golden")).unwrap() {
+        let file = entry.unwrap().file_name().into_string().unwrap();
+        let Some(name) = file.strip_suffix(".png") else { continue };
+        if name.ends_with(".new") || name.ends_with(".diff") {
+            continue; // a failed run's actual and difference images
+        }
+        if !proved.iter().any(|p| p == name) {
+            unproved.push(name.to_string());
+        }
+    }
+    unproved.sort();
+    assert!(unproved.is_empty(), "goldens without a tolerance proof: {unproved:?}");
 }
