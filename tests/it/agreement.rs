@@ -9,16 +9,16 @@ use wishbone::columns::Kind;
 use wishbone::sweep::{linspace, Sweep};
 
 /// The worst disagreement of each column with the reference, measured over the grid of
-/// `every_column_matches_the_newton_solution_on_a_grid` (every bundled design; the test prints
-/// them: `cargo test --release --test it -- every_column_matches --nocapture`), rounded up to two
-/// figures: mm or degrees for positions and angles, the component for directions, relative (to
-/// the value, at least 1e-3) for derivative columns. The reference's derivatives are exact (the
-/// implicit-function theorem on its Newton Jacobian), so the derivative columns agree as well as
-/// the positions do, to rounding: 1e-13 to 1e-14, where SPEC §3's 1e-4 relative let a gain off by
-/// 2e-5 pass. The one exception is Ackermann at rack 0, a limit the reference takes by Richardson
-/// extrapolation of differences of its exact δ′ (steps 1 and 0.5 mm), good to about 1e-7; it is
-/// its own row. Columns measured as exact (the inputs, the rack-shifted inner tie-rod point) get
-/// an ulp-sized floor.
+/// `every_column_matches_the_newton_solution_on_a_grid` (every bundled design and
+/// [`parallel_arms`]; the test prints them: `cargo test --release --test it --
+/// every_column_matches --nocapture`), rounded up to two figures: mm or degrees for positions and
+/// angles, the component for directions, relative (see [`disagreement`]) for derivative columns.
+/// The reference's derivatives are exact (the implicit-function theorem on its Newton Jacobian),
+/// so the derivative columns agree as well as the positions do, to rounding: 1e-13 to 1e-15,
+/// where SPEC §3's 1e-4 relative let a gain off by 2e-5 pass. The one exception is Ackermann at
+/// rack 0, a limit the reference takes by Richardson extrapolation of differences of its exact δ′
+/// (steps 1 and 0.5 mm), good to about 1e-7; it is its own row. Columns measured as exact (the
+/// inputs, the rack-shifted inner tie-rod point) get an ulp-sized floor.
 const MEASURED: &[(&str, f64)] = &[
     ("travel_mm", 1.2e-13),
     ("rack_mm", 0.0),
@@ -38,15 +38,15 @@ const MEASURED: &[(&str, f64)] = &[
     ("trail_normal_mm", 8.5e-13),
     ("contact_x_mm", 4.6e-13),
     ("contact_y_mm", 4.6e-13),
-    ("contact_z_mm", 1.2e-13),
+    ("contact_z_mm", 1.5e-13),
     ("kingpin_offset_wc_mm", 2.5e-13),
     ("half_track_change_mm", 4.6e-13),
     ("wheelbase_change_mm", 6.9e-13),
-    ("camber_gain_deg_per_mm", 3.2e-14),
+    ("camber_gain_deg_per_mm", 1.6e-13),
     ("bump_steer_deg_per_mm", 2.0e-13),
-    ("roll_center_z_mm", 3.8e-14),
+    ("roll_center_z_mm", 2.2e-13),
     ("roll_center_geometric_z_mm", 3.7e-13),
-    ("anti_dive_pct", 2.0e-14),
+    ("anti_dive_pct", 4.8e-14),
     ("anti_squat_pct", 6.4e-15),
     ("ackermann_pct", 2.9e-12),
     ("ackermann_pct at rack 0", 5.5e-8),
@@ -85,20 +85,41 @@ fn tolerance(row: &str) -> f64 {
 /// How far `ours` is from the reference's `theirs` for the column `name`, in the units of
 /// [`MEASURED`].
 fn disagreement(name: &str, ours: f64, theirs: f64) -> f64 {
-    let kind = wishbone::columns::by_name(name).unwrap_or_else(|| panic!("{name} is not a column")).kind;
-    match kind {
-        Kind::Derivative => (ours - theirs).abs() / theirs.abs().max(1e-3),
+    let column = wishbone::columns::by_name(name).unwrap_or_else(|| panic!("{name} is not a column"));
+    match column.kind {
+        // Relative, to at least a small value of the column: 1 mm of roll-centre height or 1 % (a
+        // height that crosses zero, as the parallel arms' does, is held to 1e-13 mm, not 1e-13 of
+        // itself), 1e-3 deg/mm of a gain.
+        Kind::Derivative => (ours - theirs).abs() / theirs.abs().max(if matches!(column.unit, "mm" | "%") { 1.0 } else { 1e-3 }),
         _ if name == "rho_deg" => ((ours - theirs + 180.0).rem_euclid(360.0) - 180.0).abs(),
         _ => (ours - theirs).abs(),
     }
+}
+
+/// The sample's linkage with equal and parallel arms (the upper arm is the lower one 220 mm
+/// higher): a parallelogram in every view, so the arms stay parallel in front view at every pose
+/// and the geometric roll centre is the line through the contact point along them (the instant
+/// centre at infinity), a branch no bundled design reaches.
+pub fn parallel_arms() -> (std::path::PathBuf, wishbone::Design, wishbone::Corner) {
+    let text = crate::support::without_actuation(&crate::support::sample_yaml())
+        .replace("upper_front:   [130, 250, 300]", "upper_front:   [150, 200, 330]")
+        .replace("upper_rear:    [-130, 250, 310]", "upper_rear:    [-150, 200, 330]")
+        .replace("upper_ball:    [-10, 545, 340]", "upper_ball:    [0, 565, 340]")
+        .replace("lower_rear:    [-150, 200, 120]", "lower_rear:    [-150, 200, 110]");
+    assert!(text.contains("lower_front:   [150, 200, 110]") && text.contains("lower_ball:    [0, 565, 120]"), "the sample changed");
+    let (design, corner) = crate::support::parse(&text);
+    ("parallel arms (the sample's, edited)".into(), design, corner)
 }
 
 #[test]
 fn every_column_matches_the_newton_solution_on_a_grid() {
     // Per row of MEASURED: the worst disagreement, and where.
     let mut worst: BTreeMap<String, (f64, String)> = BTreeMap::new();
-    for path in bundled_designs() {
-        let (design, corner) = load(&path);
+    let designs = bundled_designs().into_iter().map(|p| {
+        let (d, c) = load(&p);
+        (p, d, c)
+    });
+    for (path, design, corner) in designs.chain([parallel_arms()]) {
         let r = to_ref(&design);
         let travels = linspace(-design.travel.droop, design.travel.bump, 7);
         let racks = match design.rack {
