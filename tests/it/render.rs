@@ -23,7 +23,9 @@ use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetri
 /// 0.00041 and 0.039 at p99.99 (max 0.13); a second run, 0. Broken pictures (tolerance.rs proves
 /// each fails): the page 20 levels darker, mean ≥ 0.24; every part 20 levels darker, mean
 /// ≥ 0.0044 and p99.99 ≥ 0.37; the camera turned 1°, mean ≥ 0.08; one marker removed, mean
-/// 0.0001–0.0004, which only the percentile sees: p99.99 0.38–0.90.
+/// 0.0001–0.0004, which only the percentile sees: p99.99 0.38–0.90. The animation frames (400 ×
+/// 300, 64 colours) are held to it too: through GL, p99.99 ≤ 0.05; the linkage 2 mm off,
+/// p99.99 ≥ 0.42; the caption of the frame 10 mm away, ≥ 0.73; a 12 × 12 px patch erased, ≥ 0.98.
 pub(crate) const TOLERANCE: Tolerance = Tolerance { mean: 0.002, percentile: 0.9999, at_percentile: 0.1 };
 
 pub(crate) const W: u32 = 640;
@@ -34,22 +36,33 @@ pub(crate) fn design(name: &str) -> PathBuf {
 }
 
 /// One device for every render test in the process: the CPU adapter (lavapipe), so that a machine
-/// with a GPU compares like with like.
+/// with a GPU compares like with like. Vulkan is asked for by name rather than by setting
+/// `WGPU_BACKEND`: the test threads run beside Mesa's, which read the environment (`getenv`), and
+/// writing it there is a data race (and `unsafe` from edition 2024). A `WGPU_BACKEND` the run was
+/// started with is still honoured.
 pub(crate) fn renderer() -> &'static Renderer {
     static R: OnceLock<Renderer> = OnceLock::new();
     R.get_or_init(|| {
-        if std::env::var_os("WGPU_BACKEND").is_none() {
-            // Pinned before the first instance is made; nothing else in the tests reads it.
-            std::env::set_var("WGPU_BACKEND", "vulkan");
-        }
-        Renderer::with_choice(AdapterChoice::Cpu).unwrap_or_else(|e| panic!("{e}"))
+        let r = match std::env::var_os("WGPU_BACKEND") {
+            None => Renderer::with_backends(wgpu::Backends::VULKAN, AdapterChoice::Cpu),
+            Some(_) => Renderer::with_choice(AdapterChoice::Cpu),
+        };
+        r.unwrap_or_else(|e| panic!("{e}"))
     })
 }
 
 pub(crate) enum Mode {
-    Pose { travel: f64, rack: f64, mirror: bool },
+    Pose {
+        travel: f64,
+        rack: f64,
+        mirror: bool,
+    },
     Ghost,
     Surface(SurfaceMetric),
+    /// The whole axle rolled by `roll` degrees (SPEC §6), at rack 0.
+    Roll {
+        roll: f64,
+    },
 }
 
 pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
@@ -61,6 +74,9 @@ pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
         }
         Mode::Ghost => Scene::ghosted(&d, &c, c.design_pose(), SceneOptions::default()).unwrap(),
         Mode::Surface(m) => Scene::surface(&d, &c, &default_surface(&d, &c).unwrap(), *m),
+        Mode::Roll { roll } => {
+            Scene::rolled(&d, &c, &c.roll_point(*roll, 0.0).unwrap(), SceneOptions { mirror: true, ..Default::default() })
+        }
     }
 }
 
@@ -86,11 +102,7 @@ fn render_front_axle() {
 /// The whole axle rolled 2° (left side up): the ground line tilted, the roll centre marked.
 #[test]
 fn render_roll_axle() {
-    let (d, c) = wishbone::load(&design("fsae-front.yaml")).unwrap();
-    let point = c.roll_point(2.0, 0.0).unwrap();
-    let s = Scene::rolled(&d, &c, &point, SceneOptions { mirror: true, ..Default::default() });
-    let cam = Camera::for_scene(View::Front, &s, W, H);
-    golden::check("render_roll_axle", &renderer().render(&s, &cam, W, H).unwrap(), TOLERANCE);
+    golden::check("render_roll_axle", &draw("fsae-front.yaml", &Mode::Roll { roll: 2.0 }, View::Front), TOLERANCE);
 }
 
 #[test]
@@ -169,10 +181,7 @@ fn render_is_byte_identical_in_one_process() {
 
 fn wishbone() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_wishbone"));
-    if std::env::var_os("WGPU_BACKEND").is_none() {
-        c.env("WGPU_BACKEND", "vulkan");
-    }
-    c.env("WISHBONE_ADAPTER", "cpu");
+    crate::support::pin_adapter(&mut c);
     c
 }
 
