@@ -340,29 +340,33 @@ impl Table for Surface {
     fn len(&self) -> usize {
         Surface::len(self)
     }
+    /// [`Surface::point`]'s values, read straight from the cells (the writers' per-row cost).
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
-        let p = self.point(i);
-        out.extend(
-            [
-                p.lambda_deg,
-                p.rack_mm,
-                p.tau_deg,
-                p.rho_deg,
-                p.wheel_center.x,
-                p.wheel_center.y,
-                p.wheel_center.z,
-                p.travel_mm,
-                p.spin_axis.x,
-                p.spin_axis.y,
-                p.spin_axis.z,
-                p.camber_deg,
-                p.toe_deg,
-                p.steer_deg,
-                p.caster_deg,
-                p.kpi_deg,
-            ]
-            .map(Some),
-        );
+        let n = self.lambdas_deg.len();
+        let (il, ir) = (i % n, i / n);
+        let cells = &self.cells[ir * CELL_COLUMNS * n + il..];
+        let c = |j: usize| cells[j * n];
+        let [tau_deg, caster_deg, kpi_deg] = self.per_lambda[il];
+        let z = c(W + 2);
+        let values = [
+            self.lambdas_deg[il],
+            self.racks[ir],
+            tau_deg,
+            c(RHO),
+            c(W),
+            c(W + 1),
+            z,
+            z - self.z0,
+            c(A),
+            c(A + 1),
+            c(A + 2),
+            c(CAMBER),
+            c(TOE),
+            self.toe0 - c(TOE),
+            caster_deg,
+            kpi_deg,
+        ];
+        out.extend(values.into_iter().map(Some));
     }
 }
 
@@ -390,6 +394,39 @@ mod tests {
         assert!(reused.cells.iter().zip(&fresh.cells).all(|(a, b)| a.to_bits() == b.to_bits()));
         assert_eq!(reused.len(), fresh.len());
         assert_eq!(format!("{:?}", reused.point(100)), format!("{:?}", fresh.point(100)));
+    }
+
+    /// A table row (what the writers read) is the point's values in the columns' order, to the bit.
+    #[test]
+    fn a_row_is_its_point() {
+        let (_, corner) = crate::bundled("fsae-front.yaml");
+        let l0 = deg(corner.design_pose().lambda);
+        let s = Surface::compute(&corner, &crate::sweep::linspace(l0 - 5.0, l0 + 5.0, 7), &crate::sweep::linspace(-20.0, 20.0, 5)).unwrap();
+        let mut row = Vec::new();
+        for (i, p) in s.points().enumerate() {
+            row.clear();
+            s.row(i, &mut row);
+            let want = [
+                p.lambda_deg,
+                p.rack_mm,
+                p.tau_deg,
+                p.rho_deg,
+                p.wheel_center.x,
+                p.wheel_center.y,
+                p.wheel_center.z,
+                p.travel_mm,
+                p.spin_axis.x,
+                p.spin_axis.y,
+                p.spin_axis.z,
+                p.camber_deg,
+                p.toe_deg,
+                p.steer_deg,
+                p.caster_deg,
+                p.kpi_deg,
+            ];
+            assert_eq!(row.len(), SURFACE_COLUMNS.len());
+            assert!(row.iter().zip(want).all(|(a, b)| a.map(Real::to_bits) == Some(b.to_bits())), "point {i}: {row:?} {p:?}");
+        }
     }
 
     /// The vectorised kernel against the scalar closed form ([`Corner::wheel`], the metrics' angle
