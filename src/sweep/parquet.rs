@@ -256,6 +256,27 @@ mod tests {
         }
     }
 
+    /// [`Synthetic`] after a text column of names.
+    struct Named(Synthetic, Vec<String>);
+
+    impl Table for Named {
+        fn header(&self) -> Vec<&'static str> {
+            std::iter::once("case").chain(self.0.header()).collect()
+        }
+        fn len(&self) -> usize {
+            self.0.len()
+        }
+        fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
+            self.0.row(i, out)
+        }
+        fn text_columns(&self) -> usize {
+            1
+        }
+        fn text(&self, i: usize, _: usize) -> &str {
+            &self.1[i]
+        }
+    }
+
     fn parquet(t: &dyn Table) -> Vec<u8> {
         let mut out = Vec::new();
         write_parquet(t, &[], &mut out).unwrap();
@@ -300,6 +321,23 @@ mod tests {
             let file = parquet(&t);
             assert!(file == serial(&t), "{n} rows: other bytes than the serial writer's");
             assert!(file == parquet(&t), "{n} rows: two writes differ");
+        }
+    }
+
+    /// A text column goes first in each row group, before the double columns spliced in.
+    #[test]
+    fn text_columns_come_first_in_every_row_group() {
+        let n = ROW_GROUP + 5;
+        let t = Named(Synthetic(n), (0..n).map(|i| format!("case {i}")).collect());
+        let reader = SerializedFileReader::new(Bytes::from(parquet(&t))).unwrap();
+        assert_eq!(reader.num_row_groups(), 2);
+        let names: Vec<String> = reader.metadata().file_metadata().schema_descr().columns().iter().map(|c| c.name().to_string()).collect();
+        assert_eq!(names, ["case", "travel_mm", "camber_deg", "motion_ratio"]);
+        for (i, r) in reader.get_row_iter(None).unwrap().enumerate() {
+            let r = r.unwrap();
+            let mut fields = r.get_column_iter().map(|(_, f)| f);
+            assert_eq!(fields.next(), Some(&Field::Str(format!("case {i}"))), "row {i}");
+            assert_eq!(fields.next(), Some(&Field::Double(i as Real * 0.1 - 3.0)), "row {i}");
         }
     }
 
