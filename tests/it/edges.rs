@@ -245,7 +245,7 @@ fn surface_command_matches_the_reference() {
 /// and the angle within √(4ε) (the roots' rounding-level split, 3e-8) of θ*.
 #[test]
 fn a_dead_centre_is_its_double_root_to_rounding() {
-    use wishbone::trig::{angle_diff, solve};
+    use wishbone::math::trig::{angle_diff, solve};
     let mut tried = 0;
     for (a, b) in [(0.1_f64, 0.7_f64), (3.0, -4.0), (-250.0, 31.0), (1e-3, 2e-3)] {
         let r = (a * a + b * b).sqrt();

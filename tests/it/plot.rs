@@ -399,12 +399,12 @@ fn font_names(ttf: &[u8]) -> HashMap<u16, String> {
 /// (another face of DejaVu, a system font) passed the check that it parses.
 #[test]
 fn the_embedded_font_is_dejavu_sans_book() {
-    let names = font_names(wishbone::font::DEJAVU_SANS);
+    let names = font_names(wishbone::picture::font::DEJAVU_SANS);
     assert_eq!(names.get(&1).map(String::as_str), Some("DejaVu Sans"), "family: {names:?}");
     assert_eq!(names.get(&2).map(String::as_str), Some("Book"), "subfamily: {names:?}");
     // And it is the committed file, whose licence sits beside it.
     let committed = std::fs::read(crate::support::root().join("assets/fonts/DejaVuSans.ttf")).unwrap();
-    assert!(committed == wishbone::font::DEJAVU_SANS, "the embedded font is not assets/fonts/DejaVuSans.ttf");
+    assert!(committed == wishbone::picture::font::DEJAVU_SANS, "the embedded font is not assets/fonts/DejaVuSans.ttf");
 }
 
 /// plotters measures the charts' text with the embedded font: a string's width is its glyphs'
@@ -416,7 +416,7 @@ fn chart_text_is_measured_with_the_embedded_font() {
     use ab_glyph::{Font, ScaleFont};
     use plotters::style::{FontDesc, FontFamily, FontStyle};
     wishbone::plot::style::ensure_font();
-    let font = wishbone::font::dejavu_sans();
+    let font = wishbone::picture::font::dejavu_sans();
     let mut widths = Vec::new();
     for size in [12.0f64, 20.0, 31.5] {
         for text in ["Camber gain [deg/mm]", "iiiiiiii", "WWWWWWWW", "AVAVAV To"] {
@@ -447,10 +447,10 @@ fn chart_text_is_measured_with_the_embedded_font() {
 #[test]
 fn captions_are_drawn_where_the_font_puts_them() {
     use ab_glyph::{Font, ScaleFont};
-    let font = wishbone::font::dejavu_sans();
+    let font = wishbone::picture::font::dejavu_sans();
     let (size, origin) = (24.0f32, (10.0f32, 30.0f32));
     let mut img = image::RgbaImage::from_pixel(240, 40, image::Rgba([255, 255, 255, 255]));
-    wishbone::font::draw_text(&mut img, "Wishbone 1", ab_glyph::PxScale::from(size), origin, [0, 0, 0]);
+    wishbone::picture::font::draw_text(&mut img, "Wishbone 1", ab_glyph::PxScale::from(size), origin, [0, 0, 0]);
     let inked: Vec<(u32, u32)> = img.enumerate_pixels().filter(|(_, _, p)| p[0] < 128).map(|(x, y, _)| (x, y)).collect();
     assert!(inked.len() > 200, "only {} dark pixels", inked.len());
     let (left, right) = (inked.iter().map(|p| p.0).min().unwrap(), inked.iter().map(|p| p.0).max().unwrap());
