@@ -267,3 +267,27 @@ fn a_dead_centre_is_its_double_root_to_rounding() {
     }
     assert!(tried >= 32, "{tried}");
 }
+
+/// Near C = A one of the two forms of the root, (−B + σ√D)/(C − A), divides a cancellation by a
+/// vanishing denominator; near C = −A the other, (A + C)/(−B − σ√D), does. Taking the form with
+/// the larger denominator keeps both branches' residuals at rounding there (cargo mutants: the
+/// choice reversed passed every other test).
+#[test]
+fn roots_keep_their_precision_where_a_denominator_vanishes() {
+    use wishbone::trig::solve;
+    let mut worst = 0.0f64;
+    for (a, b) in [(1.0_f64, 0.5_f64), (-2.0, 3.0), (250.0, -40.0), (0.3, -0.01)] {
+        for delta in [0.0, 1e-14, 1e-12, 1e-10, 1e-8, -1e-12] {
+            for c in [a * (1.0 + delta), -a * (1.0 + delta)] {
+                for sigma in [1.0, -1.0] {
+                    let t = solve(a, b, c, sigma).unwrap_or_else(|| panic!("({a}, {b}, {c}) σ {sigma}: no root"));
+                    let scale = a.abs() + b.abs() + c.abs();
+                    let residual = (a * t.cos() + b * t.sin() + c).abs() / scale;
+                    assert!(residual <= 8.0 * f64::EPSILON, "({a}, {b}, {c}) σ {sigma}: θ {t}, relative residual {residual:e}");
+                    worst = worst.max(residual);
+                }
+            }
+        }
+    }
+    eprintln!("worst relative residual {worst:e}");
+}
