@@ -274,7 +274,7 @@ fn a_dead_centre_is_its_double_root_to_rounding() {
 /// choice reversed passed every other test).
 #[test]
 fn roots_keep_their_precision_where_a_denominator_vanishes() {
-    use wishbone::trig::solve;
+    use wishbone::math::trig::solve;
     let mut worst = 0.0f64;
     for (a, b) in [(1.0_f64, 0.5_f64), (-2.0, 3.0), (250.0, -40.0), (0.3, -0.01)] {
         for delta in [0.0, 1e-14, 1e-12, 1e-10, 1e-8, -1e-12] {
