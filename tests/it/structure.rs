@@ -82,7 +82,7 @@ fn no_top_level_module_imports_one_that_imports_it_back() {
     };
     let cycles: Vec<String> = graph
         .iter()
-        .flat_map(|(from, tos)| tos.iter().filter_map(move |to| Some((from.clone(), to.clone()))))
+        .flat_map(|(from, tos)| tos.iter().map(move |to| (from.clone(), to.clone())))
         .filter_map(|(from, to)| reaches(&to, &from).map(|back| format!("{from} -> {}", back.join(" -> "))))
         .collect();
     assert!(cycles.is_empty(), "import cycles between top-level modules:\n{}", cycles.join("\n"));
