@@ -149,14 +149,19 @@ impl Corner {
         if self.axle == Axle::Rear {
             return self.knuckle(&arms, 0.0).map(|_| (0.0, 0.0));
         }
-        let ok = |r: Real| self.knuckle(&arms, r).is_some();
+        self.rack_interval(|r| self.knuckle(&arms, r).is_some())
+    }
+
+    /// The interval around rack 0 where `ok` holds, by stepping out from rack 0 and bisecting each
+    /// edge; `None` when it fails at rack 0.
+    fn rack_interval(&self, ok: impl Fn(Real) -> bool) -> Option<(Real, Real)> {
         if !ok(0.0) {
             return None;
         }
         let limit = 4.0 * self.tie_rod_length + 4.0 * self.steer_radius;
         // A twentieth of the steering arm, but never more than 400 steps to the limit.
         let step = (self.steer_radius / 20.0).max(limit / 400.0);
-        let edge = |dir: Real| roots::edge(0.0, dir, step, limit, ok);
+        let edge = |dir: Real| roots::edge(0.0, dir, step, limit, &ok);
         Some((edge(-1.0), edge(1.0)))
     }
 
@@ -174,16 +179,10 @@ impl Corner {
             self.check_rack(r).is_ok()
                 && self.bounds(r).is_some_and(|bounds| RackSlice { corner: self, rack: r, bounds }.pose_at_travel(travel).is_ok())
         };
-        if !ok(0.0) {
-            return None;
-        }
         if self.axle == Axle::Rear {
-            return Some((0.0, 0.0));
+            return ok(0.0).then_some((0.0, 0.0));
         }
-        let limit = 4.0 * self.tie_rod_length + 4.0 * self.steer_radius;
-        let step = (self.steer_radius / 20.0).max(limit / 400.0);
-        let edge = |dir: Real| roots::edge(0.0, dir, step, limit, ok);
-        Some((edge(-1.0), edge(1.0)))
+        self.rack_interval(ok)
     }
 
     pub(super) fn lambda_error(&self, lambda: Real, rack: Real) -> PoseError {
