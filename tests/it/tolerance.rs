@@ -242,6 +242,7 @@ fn measure_flip_charts() {
 /// Each broken render must fail `render::TOLERANCE` against its golden.
 fn assert_fails(name: &str, what: &str, img: &RgbaImage) {
     let c = golden::compare_with(name, img, crate::render::TOLERANCE);
+    eprintln!("{name} {what}: {}", c.summary(&crate::render::TOLERANCE));
     assert!(!c.within, "{name} {what} passes the render tolerance: {}", c.summary(&crate::render::TOLERANCE));
 }
 
@@ -378,6 +379,7 @@ fn renders_through_gl_pass() {
 
 fn assert_chart_fails(name: &str, what: &str, img: &RgbaImage) {
     let c = golden::compare_with(name, img, crate::plot::TOLERANCE);
+    eprintln!("{name} {what}: {}", c.summary(&crate::plot::TOLERANCE));
     assert!(!c.within, "{name} {what} passes the chart tolerance: {}", c.summary(&crate::plot::TOLERANCE));
 }
 
@@ -509,9 +511,7 @@ fn broken_animation_frames_fail() {
             ("a 12 × 12 px patch of the most ink erased", without_inkiest_patch(&frames[k])),
         ];
         for (what, img) in broken {
-            let c = golden::compare_with(name, &img, tol);
-            eprintln!("{name} {what}: {}", c.summary(&tol));
-            assert!(!c.within, "{name} {what} passes the render tolerance: {}", c.summary(&tol));
+            assert_fails(name, what, &img);
         }
     }
 }
@@ -550,9 +550,7 @@ fn broken_text_strips_fail() {
         ("shifted by 20 levels", shifted(&good, 20)),
     ];
     for (what, img) in broken {
-        let c = golden::compare_with(name, &img, TOLERANCE);
-        eprintln!("{name} {what}: {}", c.summary(&TOLERANCE));
-        assert!(!c.within, "{name} {what} passes the chart tolerance: {}", c.summary(&TOLERANCE));
+        assert_chart_fails(name, what, &img);
     }
 }
 
