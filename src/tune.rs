@@ -26,7 +26,7 @@ use crate::design::{Design, DesignError, Measure, Target, TargetScope};
 use crate::kinematics::sensitivity::{self, Coordinate};
 use crate::kinematics::Corner;
 use crate::math::Real;
-use crate::sweep::{self, default_rack, default_travel, evaluate_targets, targets_over, Sweep, TargetResult};
+use crate::sweep::{self, evaluate_targets, targets_over, Sweep, TargetResult};
 use feasible::{Bound, Effort, Limits, Model, Point, Stage};
 use std::ops::Range;
 
@@ -190,7 +190,7 @@ pub fn evaluate(design: &Design, minimize: Option<&Column>) -> Option<Evaluation
     let targets = evaluate_targets(design, &corner).ok()?;
     let column = match minimize {
         Some(c) => {
-            Sweep::run(&corner, &default_travel(design), &[0.0]).ok()?.rows.iter().map(|m| c.value(m)).collect::<Option<Vec<Real>>>()?
+            Sweep::run(&corner, &design.default_travel(), &[0.0]).ok()?.rows.iter().map(|m| c.value(m)).collect::<Option<Vec<Real>>>()?
         }
         None => Vec::new(),
     };
@@ -308,7 +308,7 @@ struct Tuning<'a> {
 impl<'a> Tuning<'a> {
     fn new(design: &'a Design, job: &'a TuneJob) -> Self {
         let needs = |s: TargetScope| design.targets.iter().any(|t| t.scope == s);
-        let (travel, rack) = (default_travel(design).len(), default_rack(design).len());
+        let (travel, rack) = (design.default_travel().len(), design.default_rack().len());
         let mut at = 0;
         let mut rows = |n: usize| {
             at += n;
@@ -360,8 +360,8 @@ impl Model for Tuning<'_> {
         let corner = Corner::new(&d).ok()?;
         crate::check_design(&d, &corner).ok()?;
         let at_design = corner.metrics_at(0.0, 0.0).ok()?;
-        let travel = if self.needs_travel { Sweep::run(&corner, &default_travel(&d), &[0.0]).ok()?.rows } else { Vec::new() };
-        let rack = if self.needs_rack { Sweep::run(&corner, &[0.0], &default_rack(&d)).ok()?.rows } else { Vec::new() };
+        let travel = if self.needs_travel { Sweep::run(&corner, &d.default_travel(), &[0.0]).ok()?.rows } else { Vec::new() };
+        let rack = if self.needs_rack { Sweep::run(&corner, &[0.0], &d.default_rack()).ok()?.rows } else { Vec::new() };
         let loads = sweep::loads_for_targets(&d, &corner);
         let results = targets_over(&d, &at_design, &travel, &rack, &loads);
         let mut signals = Vec::with_capacity(self.layout.column.end);

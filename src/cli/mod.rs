@@ -536,7 +536,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Sweep(a) => {
             a.out.check()?;
             let (design, corner) = load(&a.design)?;
-            let travel = a.travel.map_or_else(|| sweep::default_travel(&design), |v| v.0);
+            let travel = a.travel.map_or_else(|| design.default_travel(), |v| v.0);
             let rack = a.rack.map_or_else(|| vec![0.0], |v| v.0);
             if let Some(m) = sweep::grid_too_large("the sweep (--travel × --rack)", travel.len(), rack.len(), sweep::MAX_SWEEP_POSES) {
                 return Err(bad_input(anyhow::anyhow!(m)));

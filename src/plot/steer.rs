@@ -7,7 +7,7 @@ use super::{subtitle, Chart, PlotError, PlotInput};
 use crate::columns::Col;
 use crate::design::{Design, TargetScope};
 use crate::kinematics::{Corner, PoseError};
-use crate::sweep::{default_rack, Sweep};
+use crate::sweep::Sweep;
 
 /// The rack sweep of the left wheel and, for the right wheel, the left swept at −rack.
 #[derive(Debug, Clone)]
@@ -21,7 +21,7 @@ pub struct SteerSweep {
 
 impl SteerSweep {
     pub fn compute(corner: &Corner, design: &Design) -> Result<SteerSweep, PoseError> {
-        let racks = default_rack(design);
+        let racks = design.default_rack();
         let left = Sweep::run(corner, &[0.0], &racks)?;
         // The mirror image of the left corner at rack r is the right corner at −r (the rack moves
         // both tie rods the same way along +y).

@@ -12,7 +12,7 @@ use super::{desc, Chart, PlotError, PlotInput};
 use crate::design::Design;
 use crate::kinematics::{Corner, PoseError};
 use crate::math::{deg, rad};
-use crate::sweep::{default_rack, linspace, travel_lambda_span, Surface, SurfacePoint};
+use crate::sweep::{linspace, travel_lambda_span, Surface, SurfacePoint};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -29,7 +29,7 @@ pub struct SurfaceGrid {
 impl SurfaceGrid {
     pub fn compute(corner: &Corner, design: &Design) -> Result<SurfaceGrid, PoseError> {
         let racks = linspace(design.rack_range().0, design.rack_range().1, GRID.1);
-        let racks = if racks.len() < 2 { default_rack(design) } else { racks };
+        let racks = if racks.len() < 2 { design.default_rack() } else { racks };
         let (a, b) = travel_lambda_span(design, corner)?;
         let margin = 0.1 * (b - a).max(rad(1.0));
         let (mut lo, mut hi) = (a - margin, b + margin);

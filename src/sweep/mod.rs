@@ -27,16 +27,6 @@ use rayon::prelude::*;
 
 pub use crate::design::DEFAULT_POINTS;
 
-/// The default travel values of a design: −droop … +bump.
-pub fn default_travel(design: &Design) -> Vec<Real> {
-    design.default_travel()
-}
-
-/// The default rack values of a design: its rack range (just 0 for a rear corner).
-pub fn default_rack(design: &Design) -> Vec<Real> {
-    design.default_rack()
-}
-
 /// The λ interval (rad, ascending) the default travel sweep covers at rack 0: from full droop to
 /// full bump. The surfaces of the renders and charts span it.
 pub fn travel_lambda_span(design: &Design, corner: &Corner) -> Result<(Real, Real), PoseError> {
@@ -218,12 +208,12 @@ impl Sweep {
 
     /// The design's default travel sweep at rack 0.
     pub fn travel(corner: &Corner, design: &Design) -> Result<Sweep, PoseError> {
-        Sweep::run(corner, &default_travel(design), &[0.0])
+        Sweep::run(corner, &design.default_travel(), &[0.0])
     }
 
     /// The design's default rack sweep at travel 0 (front only).
     pub fn rack(corner: &Corner, design: &Design) -> Option<Result<Sweep, PoseError>> {
-        (design.axle == Axle::Front).then(|| Sweep::run(corner, &[0.0], &default_rack(design)))
+        (design.axle == Axle::Front).then(|| Sweep::run(corner, &[0.0], &design.default_rack()))
     }
 
     /// The values of column `col`, one per row (`None` where it does not apply).

@@ -1,6 +1,6 @@
 //! The design's `targets`, checked against the design position, the travel sweep or the rack sweep.
 
-use super::{default_rack, default_travel, Sweep};
+use super::Sweep;
 use crate::design::{Design, LoadMeasure, Measure, Target, TargetScope};
 use crate::kinematics::statics::{self, CaseLoads};
 use crate::kinematics::{Corner, Metrics, PoseError};
@@ -36,8 +36,8 @@ impl TargetResult {
 pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetResult>, PoseError> {
     let needs = |scope: TargetScope| design.targets.iter().any(|t| t.scope == scope);
     let at_design = corner.metrics_at(0.0, 0.0)?;
-    let travel = if needs(TargetScope::Travel) { Sweep::run(corner, &default_travel(design), &[0.0])?.rows } else { Vec::new() };
-    let rack = if needs(TargetScope::Rack) { Sweep::run(corner, &[0.0], &default_rack(design))?.rows } else { Vec::new() };
+    let travel = if needs(TargetScope::Travel) { Sweep::run(corner, &design.default_travel(), &[0.0])?.rows } else { Vec::new() };
+    let rack = if needs(TargetScope::Rack) { Sweep::run(corner, &[0.0], &design.default_rack())?.rows } else { Vec::new() };
     let loads = loads_for_targets(design, corner);
     Ok(targets_over(design, &at_design, &travel, &rack, &loads))
 }

@@ -7,12 +7,12 @@ use std::path::Path;
 use wishbone::design::edit::point_spans;
 use wishbone::design::Design;
 use wishbone::kinematics::sensitivity;
-use wishbone::sweep::{default_travel, Sweep};
+use wishbone::sweep::Sweep;
 
 /// Toe over the design's travel sweep, by the independent Newton solver: (min, max).
 fn ref_toe_range(d: &Design) -> (f64, f64) {
     let r = to_ref(d);
-    let toe: Vec<f64> = default_travel(d).iter().map(|&t| reference::quantities(&r, t, 0.0).expect("reference pose")["toe_deg"]).collect();
+    let toe: Vec<f64> = d.default_travel().iter().map(|&t| reference::quantities(&r, t, 0.0).expect("reference pose")["toe_deg"]).collect();
     (toe.iter().copied().fold(f64::INFINITY, f64::min), toe.iter().copied().fold(f64::NEG_INFINITY, f64::max))
 }
 
@@ -95,7 +95,7 @@ fn a_tie_rod_six_mm_off_is_found_again_and_its_failing_target_met() {
     only_free_moved(&before, &after, &["tie_rod_inner.z"], 10.0);
     // The sample's 140 mm is where its toe is flattest: tune finds it to a fraction of a mm.
     assert!((after.hardpoints.tie_rod_inner.z - 140.0).abs() < 0.5, "{}", after.hardpoints.tie_rod_inner.z);
-    let sweep = Sweep::run(&corner, &default_travel(&after), &[0.0]).unwrap();
+    let sweep = Sweep::run(&corner, &after.default_travel(), &[0.0]).unwrap();
     assert!(sweep.rows.iter().all(|m| m.toe_deg.abs() <= 0.1));
     let (b0, b1) = ref_toe_range(&before);
     let (a0, a1) = ref_toe_range(&after);

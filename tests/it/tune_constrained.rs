@@ -11,7 +11,7 @@ use crate::support::{load, root, stderr, stdout, to_ref, wishbone};
 use std::path::Path;
 use wishbone::design::Design;
 use wishbone::kinematics::sensitivity;
-use wishbone::sweep::{default_travel, evaluate_targets, TargetResult};
+use wishbone::sweep::{evaluate_targets, TargetResult};
 
 fn tune(design: &str, args: &[&str], out: &Path) -> std::process::Output {
     let mut a = vec!["tune", design];
@@ -60,7 +60,7 @@ fn every_coordinate(d: &Design) -> String {
 /// A quantity at each pose of the design's travel sweep, by the independent Newton solver.
 fn ref_over_travel(d: &Design, quantity: &str) -> Vec<f64> {
     let r = to_ref(d);
-    default_travel(d).iter().map(|&t| reference::quantities(&r, t, 0.0).expect("reference pose")[quantity]).collect()
+    d.default_travel().iter().map(|&t| reference::quantities(&r, t, 0.0).expect("reference pose")[quantity]).collect()
 }
 
 /// The reported case: road-front, every coordinate free within 50 mm. Flattening camber pushed the
