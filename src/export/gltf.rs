@@ -12,22 +12,29 @@
 //!
 //! Nodes, each a rigid body with its own mesh and material (named alike, in the report's palette),
 //! its geometry at the design position: `chassis` (the pickups), `upper_arm`, `lower_arm`,
-//! `knuckle` (with its ball joints), `wheel` (the tyre), `rim`, `tie_rod`, and for a front corner
-//! `rack` and `rack_housing`; with an actuation `rod` and `rocker` (a rocker design),
-//! `damper_body` and `damper_shaft`. All are children of `corner` (`axle` with `--mirror`, where
-//! the right corner's nodes are named `right_…`). Every moving node's motion is exact at each
-//! keyframe: the arms and the rocker turn about their chassis axes, the knuckle, wheel and rim move
-//! as the knuckle does, the tie rod and the rod follow their two joints, the damper's body turns
-//! about its chassis eye and its shaft follows its moving eye, the rack slides.
+//! `knuckle` (with its ball joints), `wheel` (the tyre), `rim` (with five spokes), `tie_rod`, and
+//! for a front corner `rack` and `rack_housing`; with an actuation `rod` and `rocker` (a rocker
+//! design), `damper_body`, `damper_shaft` and, with a spring rate, `spring` (the coil). All are
+//! children of `corner` (`axle` with `--mirror`, where the right corner's nodes are named
+//! `right_…`). Every moving node's motion is exact at each keyframe: the arms and the rocker turn
+//! about their chassis axes, the knuckle, wheel and rim move as the knuckle does, the tie rod and
+//! the rod follow their two joints, the damper's body turns about its chassis eye and its shaft
+//! follows its moving eye, the rack slides. The coil turns with the damper body and closes with
+//! the damper through one morph target (the coil drawn shorter), weighted at each keyframe so that
+//! its length changes as the damper's does.
 //!
-//! Animations: `bump` (0 → full bump → full droop → 0 travel at rack 0, 2 s) and, front only,
-//! `steer` (0 → rack max → rack min → 0 at design travel, 2 s), each with a rotation and a
-//! translation channel per moving node, sampled at [`KEYFRAMES`] poses and interpolated linearly.
+//! Animations, each [`KEYFRAMES`] poses over [`CYCLE_S`] s, interpolated linearly: `bump` (0 →
+//! full bump → full droop → 0 travel at rack 0) and, front only, `steer` (0 → rack max → rack min
+//! → 0 at design travel), each with a rotation and a translation channel per moving node (and the
+//! coil's weight); `spin` (the wheels turn forward once about their spin axes at design, the rest
+//! still); with `--mirror`, `roll` (the axle at roll 0 → +span → −span → 0, rack 0, as `wishbone
+//! roll` defines it: the body fixed, the wheels in equal and opposite travel; the span is the
+//! report's, ±3° or what the linkage reaches).
 
 use crate::design::{Axle, Design};
-use crate::kinematics::{Corner, Pose, PoseError};
+use crate::kinematics::{Corner, Pose, PoseError, RollError};
 use crate::math::there_and_back;
-use crate::math::{mirror_y, Point3, Real, Vector3};
+use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
 use crate::render::tessellate::{tessellate, Vertex};
 use crate::scene::{palette, Part, PartKind, Rgba, Shape};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
@@ -35,6 +42,10 @@ use serde_json::{json, Value};
 
 /// Poses sampled per animation (the last equals the first, so the loop is seamless).
 pub const KEYFRAMES: usize = 49;
+/// Keyframes of the `spin` animation: a turn at a steady rate about a fixed axis through the
+/// wheel and rim nodes' origin (the wheel centre) is exact under glTF's spherical interpolation
+/// of rotations at any step under half a turn; 45° steps.
+pub const SPIN_KEYFRAMES: usize = 9;
 /// Seconds per animation cycle.
 pub const CYCLE_S: Real = 2.0;
 
@@ -43,6 +54,8 @@ pub const CYCLE_S: Real = 2.0;
 pub enum ExportError {
     #[error("{file}: {error}")]
     Pose { file: String, error: PoseError },
+    #[error("{file}: {error}")]
+    Roll { file: String, error: RollError },
 }
 
 /// A point of the linkage that a body's motion follows.
@@ -82,6 +95,78 @@ struct Body {
     double_sided: bool,
     parts: Vec<Shape>,
     motion: Motion,
+    /// Turns about the wheel's spin axis in the `spin` animation (the wheel and the rim).
+    spins: bool,
+    /// The spring's coil: its shape at a shorter length, a morph target (below).
+    coil: Option<Coil>,
+    /// The node's origin (its mesh is drawn about it), where not the design origin.
+    pivot: Option<Point3>,
+}
+
+/// A coil that closes and opens with the damper: the same parts drawn `squeeze_mm` shorter (the
+/// chassis-end perch in place, the moving perch and every turn moved along the damper). Every
+/// point of a coil lies at a fixed fraction of its length, so the morph target (shorter minus
+/// design) at weight (L₀ − L) / `squeeze_mm` puts the coil's line exactly where a coil of the
+/// damper's length L at that pose has it; the body's rigid motion turns it with the damper.
+struct Coil {
+    shorter: Vec<Shape>,
+    squeeze_mm: Real,
+}
+
+impl Body {
+    fn new(name: &'static str, color: Rgba, parts: Vec<Shape>, motion: Motion) -> Body {
+        Body { name, color, double_sided: false, parts, motion, spins: false, coil: None, pivot: None }
+    }
+}
+
+/// Coil turns and straight segments per turn (as the renders draw it), and sides round its wire.
+const COIL_TURNS: usize = 7;
+const COIL_SEGMENTS: usize = 14;
+const WIRE_SIDES: usize = 6;
+/// Spokes drawn in the rim.
+const SPOKES: usize = 5;
+
+/// The spring's coil as the renders draw it, for a damper from `chassis` along `dir` whose length
+/// at design is `length0`, at length `length`: one swept wire from the body's perch (0.3 `length0`
+/// from the chassis eye) to the shaft's (`1.4 body_r` short of the moving eye). Every point of the
+/// wire is a fixed combination of the perches and of directions that do not change with the
+/// length, so it moves linearly with `length`.
+fn coil_parts(chassis: Point3, dir: UnitVector3, length0: Real, length: Real, body_r: Real, line: Real) -> Vec<Shape> {
+    let d = dir.into_inner();
+    let (lo, hi) = perches(chassis, d, length0, length, body_r);
+    let coil_r = body_r * COIL_RADIUS;
+    let helper = if d.z.abs() < 0.9 { Vector3::z() } else { Vector3::x() };
+    let e1 = d.cross(&helper).normalize();
+    let e2 = d.cross(&e1);
+    let (steps, wire) = (COIL_TURNS * COIL_SEGMENTS, line * 1.8);
+    let mut positions = Vec::with_capacity((steps + 1) * WIRE_SIDES);
+    for i in 0..=steps {
+        let t = i as Real / steps as Real;
+        let phi = t * COIL_TURNS as Real * std::f64::consts::TAU;
+        let radial = e1 * phi.cos() + e2 * phi.sin();
+        let centre = lo + (hi - lo) * t + radial * coil_r;
+        // The wire's section in the plane of the radial and the damper's axis (the coil's pitch
+        // is small, so that plane is nearly square to the wire).
+        positions.extend((0..WIRE_SIDES).map(|k| {
+            let psi = std::f64::consts::TAU * k as Real / WIRE_SIDES as Real;
+            centre + (radial * psi.cos() + d * psi.sin()) * wire
+        }));
+    }
+    let at = |i: usize, k: usize| (i * WIRE_SIDES + k % WIRE_SIDES) as u32;
+    let triangles = (0..steps)
+        .flat_map(|i| (0..WIRE_SIDES).flat_map(move |k| [[at(i, k), at(i + 1, k), at(i + 1, k + 1)], [at(i, k), at(i + 1, k + 1), at(i, k + 1)]]))
+        .collect();
+    let colors = vec![palette::SPRING; positions.len()];
+    vec![Shape::Mesh { positions, colors, triangles }]
+}
+
+/// The coil's radius, in damper body radii.
+const COIL_RADIUS: Real = 1.9;
+
+/// The spring's perches for a damper of design length `length0` at length `length`: one on the
+/// body (carried by `damper_body`), one on the shaft (carried by `damper_shaft`).
+fn perches(chassis: Point3, dir: Vector3, length0: Real, length: Real, body_r: Real) -> (Point3, Point3) {
+    (chassis + dir * (0.3 * length0), chassis + dir * (length - body_r * 1.4))
 }
 
 fn at(design: &Design, pose: &Pose, a: Anchor) -> Point3 {
@@ -144,47 +229,33 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
     let (r, wd) = (design.wheel.radius, design.wheel.width);
     let rim_r = r * 0.70;
     let knuckle_frame = Motion::Frame([LowerBall, UpperBall, TieRodOuter]);
+    // Five spokes in the rim's mid plane, so that the `spin` animation shows the wheel turning.
+    let (e1, e2) = {
+        let ax = a.into_inner();
+        let helper = if ax.z.abs() < 0.9 { Vector3::z() } else { Vector3::x() };
+        let e1 = ax.cross(&helper).normalize();
+        (e1, ax.cross(&e1))
+    };
+    let hub_r = design.wheel.radius * 0.16;
+    let spokes = (0..SPOKES).map(|i| {
+        let phi = std::f64::consts::TAU * i as Real / SPOKES as Real;
+        let radial = e1 * phi.cos() + e2 * phi.sin();
+        tube(w + radial * hub_r, w + radial * (rim_r * 0.97), arm * 0.9)
+    });
+    let rim_parts = [-0.46, 0.46]
+        .into_iter()
+        .map(|k| Shape::Ring { center: w + a.into_inner() * (wd * k), axis: a, radius: rim_r, tube_radius: 1.8 * 1.6 * s })
+        .chain(std::iter::once(Shape::Shell { center: w, axis: a, radius: rim_r, width: wd * 0.92 }))
+        .chain(spokes)
+        .collect();
+    let tyre = Shape::Tyre { center: w, axis: a, radius: r, inner_radius: rim_r, width: wd };
     let mut out = vec![
-        Body {
-            name: "upper_arm",
-            color: palette::UPPER_ARM,
-            double_sided: false,
-            parts: vec![tube(hp.upper_front, ku, arm), tube(hp.upper_rear, ku, arm)],
-            motion: Motion::Frame([UpperFront, UpperRear, UpperBall]),
-        },
-        Body {
-            name: "lower_arm",
-            color: palette::LOWER_ARM,
-            double_sided: false,
-            parts: vec![tube(hp.lower_front, kd, arm), tube(hp.lower_rear, kd, arm)],
-            motion: Motion::Frame([LowerFront, LowerRear, LowerBall]),
-        },
-        Body { name: "knuckle", color: palette::KNUCKLE, double_sided: false, parts: knuckle_parts, motion: knuckle_frame },
-        Body {
-            name: "wheel",
-            color: palette::TYRE,
-            double_sided: false,
-            parts: vec![Shape::Tyre { center: w, axis: a, radius: r, inner_radius: rim_r, width: wd }],
-            motion: knuckle_frame,
-        },
-        Body {
-            name: "rim",
-            color: palette::RIM_FLANGE,
-            double_sided: true,
-            parts: [-0.46, 0.46]
-                .into_iter()
-                .map(|k| Shape::Ring { center: w + a.into_inner() * (wd * k), axis: a, radius: rim_r, tube_radius: 1.8 * 1.6 * s })
-                .chain(std::iter::once(Shape::Shell { center: w, axis: a, radius: rim_r, width: wd * 0.92 }))
-                .collect(),
-            motion: knuckle_frame,
-        },
-        Body {
-            name: "tie_rod",
-            color: palette::TIE_ROD,
-            double_sided: false,
-            parts: vec![tube(rat, wct, tie), sphere(rat, ball)],
-            motion: Motion::Link(TieRodInner, TieRodOuter),
-        },
+        Body::new("upper_arm", palette::UPPER_ARM, vec![tube(hp.upper_front, ku, arm), tube(hp.upper_rear, ku, arm)], Motion::Frame([UpperFront, UpperRear, UpperBall])),
+        Body::new("lower_arm", palette::LOWER_ARM, vec![tube(hp.lower_front, kd, arm), tube(hp.lower_rear, kd, arm)], Motion::Frame([LowerFront, LowerRear, LowerBall])),
+        Body::new("knuckle", palette::KNUCKLE, knuckle_parts, knuckle_frame),
+        Body { spins: true, pivot: Some(w), ..Body::new("wheel", palette::TYRE, vec![tyre], knuckle_frame) },
+        Body { spins: true, pivot: Some(w), double_sided: true, ..Body::new("rim", palette::RIM_FLANGE, rim_parts, knuckle_frame) },
+        Body::new("tie_rod", palette::TIE_ROD, vec![tube(rat, wct, tie), sphere(rat, ball)], Motion::Link(TieRodInner, TieRodOuter)),
     ];
     match design.axle {
         Axle::Front => {
@@ -192,20 +263,8 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
             let max = design.rack.map_or(0.0, |r| r.max.max(0.0));
             let end = Point3::new(at0.x, (at0.y - max - 2.0 * ball).max(0.0), at0.z);
             let centre = Point3::new(at0.x, 0.0, at0.z);
-            out.push(Body {
-                name: "rack",
-                color: palette::RACK,
-                double_sided: false,
-                parts: vec![tube(centre, rat, arm * 0.9)],
-                motion: Motion::Slide(TieRodInner),
-            });
-            out.push(Body {
-                name: "rack_housing",
-                color: palette::RACK_HOUSING,
-                double_sided: false,
-                parts: vec![tube(centre, end, arm * 2.0)],
-                motion: Motion::Static,
-            });
+            out.push(Body::new("rack", palette::RACK, vec![tube(centre, rat, arm * 0.9)], Motion::Slide(TieRodInner)));
+            out.push(Body::new("rack_housing", palette::RACK_HOUSING, vec![tube(centre, end, arm * 2.0)], Motion::Static));
         }
         Axle::Rear => chassis.push(Shape::Cuboid { center: rat, half: Vector3::repeat(pickup) }),
     }
@@ -215,48 +274,43 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
             let u = (rk.axis[1] - rk.axis[0]).normalize();
             let mid = Point3::from((rod.coords + end.coords) / 2.0);
             let pivot = rk.axis[0] + u * (mid - rk.axis[0]).dot(&u);
-            out.push(Body {
-                name: "rod",
-                color: palette::ROD,
-                double_sided: false,
-                parts: vec![tube(ap.part_joint, rod, tie * 0.9), sphere(ap.part_joint, ball * 0.75), sphere(rod, ball * 0.75)],
-                motion: Motion::Link(PartJoint, RockerRod),
-            });
-            out.push(Body {
-                name: "rocker",
-                color: palette::ROCKER,
-                double_sided: false,
-                parts: vec![
-                    Shape::Plate { corners: [pivot, rod, end], thickness: knuckle },
-                    tube(pivot, rod, knuckle * 0.7),
-                    tube(pivot, end, knuckle * 0.7),
-                ],
-                motion: Motion::Frame([RockerAxis0, RockerAxis1, RockerRod]),
-            });
+            let rod_parts = vec![tube(ap.part_joint, rod, tie * 0.9), sphere(ap.part_joint, ball * 0.75), sphere(rod, ball * 0.75)];
+            out.push(Body::new("rod", palette::ROD, rod_parts, Motion::Link(PartJoint, RockerRod)));
+            let rocker_parts =
+                vec![Shape::Plate { corners: [pivot, rod, end], thickness: knuckle }, tube(pivot, rod, knuckle * 0.7), tube(pivot, end, knuckle * 0.7)];
+            out.push(Body::new("rocker", palette::ROCKER, rocker_parts, Motion::Frame([RockerAxis0, RockerAxis1, RockerRod])));
         }
         let length0 = spec.design_damper_length();
         let dir = (end - chassis_eye) / length0.max(1e-9);
         let body_r = arm * 1.5;
-        out.push(Body {
-            name: "damper_body",
-            color: palette::DAMPER_BODY,
-            double_sided: false,
-            parts: vec![
-                tube(chassis_eye + dir * (body_r * 0.8), chassis_eye + dir * (0.55 * length0), body_r),
-                sphere(chassis_eye, body_r * 0.75),
-            ],
-            motion: Motion::Link(DamperChassis, DamperEnd),
-        });
-        out.push(Body {
-            name: "damper_shaft",
-            color: palette::DAMPER_SHAFT,
-            double_sided: false,
-            parts: vec![tube(end - dir * (0.6 * length0), end, arm * 0.55), sphere(end, body_r * 0.75)],
-            motion: Motion::Link(DamperEnd, DamperChassis),
-        });
+        let mut body_parts =
+            vec![tube(chassis_eye + dir * (body_r * 0.8), chassis_eye + dir * (0.55 * length0), body_r), sphere(chassis_eye, body_r * 0.75)];
+        let mut shaft_parts = vec![tube(end - dir * (0.6 * length0), end, arm * 0.55), sphere(end, body_r * 0.75)];
+        let unit = UnitVector3::new_normalize(end - chassis_eye);
+        let line = 1.6 * s;
+        if spec.spring_rate_n_per_mm.is_some() {
+            let (lo, hi) = perches(chassis_eye, dir, length0, length0, body_r);
+            // A spring seat: a flat disc as wide as the coil, under its end.
+            let seat = line * 2.2;
+            let perch = |p: Point3| tube(p - dir * seat, p + dir * seat, body_r * COIL_RADIUS + line * 1.8);
+            body_parts.push(perch(lo));
+            shaft_parts.push(perch(hi));
+        }
+        out.push(Body::new("damper_body", palette::DAMPER_BODY, body_parts, Motion::Link(DamperChassis, DamperEnd)));
+        out.push(Body::new("damper_shaft", palette::DAMPER_SHAFT, shaft_parts, Motion::Link(DamperEnd, DamperChassis)));
+        if spec.spring_rate_n_per_mm.is_some() {
+            let coil = |length: Real| coil_parts(chassis_eye, unit, length0, length, body_r, line);
+            // A quarter of the coil's design length shorter: the morph target's reference.
+            let squeeze_mm = 0.25 * (0.7 * length0 - body_r * 1.4);
+            out.push(Body {
+                coil: Some(Coil { shorter: coil(length0 - squeeze_mm), squeeze_mm }),
+                double_sided: true,
+                ..Body::new("spring", palette::SPRING, coil(length0), Motion::Link(DamperChassis, DamperEnd))
+            });
+        }
         chassis.push(Shape::Cuboid { center: chassis_eye, half: Vector3::repeat(pickup * 0.8) });
     }
-    out.insert(0, Body { name: "chassis", color: palette::CHASSIS, double_sided: false, parts: chassis, motion: Motion::Static });
+    out.insert(0, Body::new("chassis", palette::CHASSIS, chassis, Motion::Static));
     out
 }
 
@@ -373,10 +427,30 @@ impl Builder {
     }
 }
 
-/// One animation: its name and the (travel, rack) of each keyframe.
+/// A node's origin, design frame: the design wheel centre for the bodies that spin (so that a turn
+/// about their spin axis is a rotation of the node alone), else the design origin.
+fn pivot(body: &Body, mirrored: bool) -> Point3 {
+    match body.pivot {
+        Some(p) if mirrored => mirror_y(p),
+        Some(p) => p,
+        None => Point3::origin(),
+    }
+}
+
+/// One animation: its name and its keyframes.
 struct Clip {
     name: &'static str,
-    poses: Vec<(Real, Real)>,
+    frames: Vec<Frame>,
+    /// Only the wheel and the rim move (turning about the spin axis).
+    spin_only: bool,
+}
+
+/// One keyframe: the left corner's pose, the pose the left corner takes for the right wheel
+/// (unmirrored: mirror it to place it), and the wheels' spin angle, rad.
+struct Frame {
+    left: Pose,
+    right: Pose,
+    spin: Real,
 }
 
 /// The .glb bytes of the corner (`mirror`: the whole axle).
@@ -384,12 +458,36 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
     let err = |source: PoseError| ExportError::Pose { file: design.file.clone(), error: source };
     let design_pose = *corner.design_pose();
     let bodies = bodies(design, corner, &design_pose);
-    let mut clips = vec![Clip {
-        name: "bump",
-        poses: there_and_back(-design.travel.droop, design.travel.bump, KEYFRAMES).into_iter().map(|t| (t, 0.0)).collect(),
-    }];
+    let posed = |values: Vec<Real>, at: &dyn Fn(Real) -> (Real, Real)| -> Result<Vec<Frame>, ExportError> {
+        values
+            .into_iter()
+            .map(|v| {
+                let (t, x) = at(v);
+                Ok(Frame { left: corner.pose_at_travel(t, x)?, right: corner.pose_at_travel(t, -x)?, spin: 0.0 })
+            })
+            .collect::<Result<_, PoseError>>()
+            .map_err(err)
+    };
+    let mut clips =
+        vec![Clip { name: "bump", frames: posed(there_and_back(-design.travel.droop, design.travel.bump, KEYFRAMES), &|t| (t, 0.0))?, spin_only: false }];
     if let (Axle::Front, Some(r)) = (design.axle, design.rack) {
-        clips.push(Clip { name: "steer", poses: there_and_back(r.min, r.max, KEYFRAMES).into_iter().map(|x| (0.0, x)).collect() });
+        clips.push(Clip { name: "steer", frames: posed(there_and_back(r.min, r.max, KEYFRAMES), &|x| (0.0, x))?, spin_only: false });
+    }
+    // One forward turn of the wheels at design, a turn a cycle.
+    let turn = (0..SPIN_KEYFRAMES)
+        .map(|k| Frame { left: design_pose, right: design_pose, spin: std::f64::consts::TAU * k as Real / (SPIN_KEYFRAMES - 1) as Real });
+    clips.push(Clip { name: "spin", frames: turn.collect(), spin_only: true });
+    if mirror {
+        // The axle in roll as `wishbone roll` defines it (the body fixed, the wheels in equal and
+        // opposite travel): 0 → +span → −span → 0 at rack 0, the report's roll span.
+        let roll_err = |source: RollError| ExportError::Roll { file: design.file.clone(), error: source };
+        let span = crate::sweep::roll_span_deg(corner).map_err(roll_err)?;
+        let frames = there_and_back(-span, span, KEYFRAMES)
+            .into_iter()
+            .map(|phi| corner.roll_point(phi, 0.0).map(|p| Frame { left: p.left, right: p.right_unmirrored, spin: 0.0 }))
+            .collect::<Result<_, RollError>>()
+            .map_err(roll_err)?;
+        clips.push(Clip { name: "roll", frames, spin_only: false });
     }
     let sides: &[bool] = if mirror { &[false, true] } else { &[false] };
 
@@ -408,33 +506,44 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
     let mut mesh_of = Vec::new();
     for &mirrored in sides {
         for (i, body) in bodies.iter().enumerate() {
-            let mut verts: Vec<Vertex> = Vec::new();
-            for shape in &body.parts {
-                tessellate(&Part { kind: PartKind::Chassis, shape: shape.clone(), color: body.color }, &mut verts);
-            }
-            if mirrored {
-                // Mirrored in y: flip each triangle's winding with its points.
-                for t in verts.chunks_mut(3) {
-                    t.swap(1, 2);
+            let pivot = pivot(body, mirrored);
+            let glverts = |parts: &[Shape]| -> Vec<([f32; 3], [f32; 3])> {
+                let mut verts: Vec<Vertex> = Vec::new();
+                for shape in parts {
+                    tessellate(&Part { kind: PartKind::Chassis, shape: shape.clone(), color: body.color }, &mut verts);
                 }
-            }
-            let (mut pos, mut nrm) = (Vec::with_capacity(verts.len() * 3), Vec::with_capacity(verts.len() * 3));
-            for v in &verts {
+                if mirrored {
+                    // Mirrored in y: flip each triangle's winding with its points.
+                    for t in verts.chunks_mut(3) {
+                        t.swap(1, 2);
+                    }
+                }
                 let m = if mirrored { -1.0 } else { 1.0 };
-                let p = Point3::new(v.position[0] as Real, m * v.position[1] as Real, v.position[2] as Real);
-                pos.extend_from_slice(&to_gltf(&p));
-                let n = c * Vector3::new(v.normal[0] as Real, m * v.normal[1] as Real, v.normal[2] as Real);
-                let n = n.normalize();
-                nrm.extend_from_slice(&[n.x as f32, n.y as f32, n.z as f32]);
-            }
+                verts
+                    .iter()
+                    .map(|v| {
+                        let p = Point3::new(v.position[0] as Real, m * v.position[1] as Real, v.position[2] as Real) - pivot.coords;
+                        let n = (c * Vector3::new(v.normal[0] as Real, m * v.normal[1] as Real, v.normal[2] as Real)).normalize();
+                        (to_gltf(&p), [n.x as f32, n.y as f32, n.z as f32])
+                    })
+                    .collect()
+            };
+            let verts = glverts(&body.parts);
+            // The coil's shorter drawing: the same shapes, so the same vertices in the same order.
+            let shorter = body.coil.as_ref().map(|coil| glverts(&coil.shorter));
+            debug_assert!(shorter.as_ref().is_none_or(|s| s.len() == verts.len()));
             // Shared vertices once (the tessellation repeats each at every triangle that meets there).
-            let (mut upos, mut unrm, mut index) = (Vec::new(), Vec::new(), Vec::with_capacity(verts.len()));
-            let mut seen: std::collections::HashMap<[u32; 6], u32> = std::collections::HashMap::new();
-            for (p, n) in pos.chunks(3).zip(nrm.chunks(3)) {
-                let key = [p[0].to_bits(), p[1].to_bits(), p[2].to_bits(), n[0].to_bits(), n[1].to_bits(), n[2].to_bits()];
+            let (mut upos, mut unrm, mut udelta, mut index) = (Vec::new(), Vec::new(), Vec::new(), Vec::with_capacity(verts.len()));
+            let mut seen: std::collections::HashMap<[u32; 9], u32> = std::collections::HashMap::new();
+            for (k, (p, n)) in verts.iter().enumerate() {
+                let q = shorter.as_ref().map_or(*p, |s| s[k].0);
+                let bits = |v: &[f32; 3]| v.map(f32::to_bits);
+                let [a, b, cc] = [bits(p), bits(n), bits(&q)];
+                let key = [a[0], a[1], a[2], b[0], b[1], b[2], cc[0], cc[1], cc[2]];
                 let k = *seen.entry(key).or_insert_with(|| {
                     upos.extend_from_slice(p);
                     unrm.extend_from_slice(n);
+                    udelta.extend([q[0] - p[0], q[1] - p[1], q[2] - p[2]]);
                     (upos.len() / 3 - 1) as u32
                 });
                 index.push(k);
@@ -443,41 +552,55 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
             let na = b.floats(&unrm, 3, "VEC3", Some(34962), false);
             let ia = b.indices(&index);
             let name = if mirrored { format!("right_{}", body.name) } else { body.name.to_string() };
-            meshes.push(json!({
-                "name": name,
-                "primitives": [{ "attributes": { "POSITION": pa, "NORMAL": na }, "indices": ia, "material": i, "mode": 4 }]
-            }));
+            let mut primitive = json!({ "attributes": { "POSITION": pa, "NORMAL": na }, "indices": ia, "material": i, "mode": 4 });
+            let mut mesh = json!({ "name": name });
+            if shorter.is_some() {
+                let ta = b.floats(&udelta, 3, "VEC3", Some(34962), true);
+                primitive["targets"] = json!([{ "POSITION": ta }]);
+                mesh["weights"] = json!([0.0]);
+                mesh["extras"] = json!({ "targetNames": ["shorter"] });
+            }
+            mesh["primitives"] = json!([primitive]);
+            meshes.push(mesh);
             mesh_of.push((name, mirrored, i));
         }
     }
-    for (k, (name, _, _)) in mesh_of.iter().enumerate() {
-        nodes.push(json!({ "name": name, "mesh": k }));
+    for (k, (name, mirrored, i)) in mesh_of.iter().enumerate() {
+        let mut node = json!({ "name": name, "mesh": k });
+        let origin = pivot(&bodies[*i], *mirrored);
+        if origin != Point3::origin() {
+            node["translation"] = json!(to_gltf(&origin));
+        }
+        nodes.push(node);
     }
     let root = nodes.len();
     nodes.push(json!({ "name": if mirror { "axle" } else { "corner" }, "children": (0..root).collect::<Vec<_>>() }));
 
-    // Animations: every pose solved once, then each moving node's rotation and translation.
+    // Animations: every pose solved once, then each moving node's rotation and translation (and
+    // the coil's weight).
     let mut animations = Vec::new();
     for clip in &clips {
-        let times: Vec<f32> = (0..clip.poses.len()).map(|k| (CYCLE_S * k as Real / (clip.poses.len() - 1) as Real) as f32).collect();
+        let times: Vec<f32> = (0..clip.frames.len()).map(|k| (CYCLE_S * k as Real / (clip.frames.len() - 1) as Real) as f32).collect();
         let input = b.floats(&times, 1, "SCALAR", None, true);
-        let poses: Vec<(Pose, Pose)> = clip
-            .poses
-            .iter()
-            .map(|&(t, x)| Ok((corner.pose_at_travel(t, x)?, corner.pose_at_travel(t, -x)?)))
-            .collect::<Result<_, PoseError>>()
-            .map_err(err)?;
         let (mut samplers, mut channels) = (Vec::new(), Vec::new());
         for (node, (_, mirrored, i)) in mesh_of.iter().enumerate() {
             let body = &bodies[*i];
-            if matches!(body.motion, Motion::Static) {
+            if if clip.spin_only { !body.spins } else { matches!(body.motion, Motion::Static) } {
                 continue;
             }
-            let (mut rot, mut tr): (Vec<f32>, Vec<f32>) = (Vec::new(), Vec::new());
+            let (mut rot, mut tr, mut weights): (Vec<f32>, Vec<f32>, Vec<f32>) = (Vec::new(), Vec::new(), Vec::new());
             let mut last: Option<UnitQuaternion<Real>> = None;
-            for (left, right) in &poses {
-                let pose = if *mirrored { right } else { left };
-                let (r, t) = motion(design, body, &design_pose, pose, *mirrored);
+            for frame in &clip.frames {
+                let pose = if *mirrored { &frame.right } else { &frame.left };
+                let (mut r, mut t) = motion(design, body, &design_pose, pose, *mirrored);
+                if body.spins && frame.spin != 0.0 {
+                    // About the posed spin axis through the posed wheel centre, forward: a turn
+                    // about +y-ish on either side (the right wheel's axis, mirrored, points −y).
+                    let axis = if *mirrored { -mirror_y_vec(pose.spin_axis.into_inner()) } else { pose.spin_axis.into_inner() };
+                    let centre = if *mirrored { mirror_y(pose.wheel_center) } else { pose.wheel_center };
+                    let s = Rotation3::from_axis_angle(&UnitVector3::new_normalize(axis), frame.spin);
+                    (r, t) = (s * r, s * (t - centre.coords) + centre.coords);
+                }
                 let rg = Rotation3::from_matrix_unchecked(c * r.matrix() * c.transpose());
                 let mut q = UnitQuaternion::from_rotation_matrix(&rg);
                 // Successive quaternions in one hemisphere, so the interpolation takes the short way.
@@ -486,11 +609,21 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
                 }
                 last = Some(q);
                 rot.extend(q.coords.iter().map(|v| *v as f32));
-                let tg = c * t * 1e-3;
+                // The node's translation takes its origin (the pivot) where the motion puts it.
+                let origin = pivot(body, *mirrored);
+                let tg = c * (r * origin.coords + t) * 1e-3;
                 tr.extend([tg.x as f32, tg.y as f32, tg.z as f32]);
+                if let (Some(coil), Some(spec), Some(ap)) = (&body.coil, design.actuation.as_ref(), pose.actuation.as_ref()) {
+                    let length = (ap.damper_end - spec.damper_chassis).norm();
+                    weights.push(((spec.design_damper_length() - length) / coil.squeeze_mm) as f32);
+                }
             }
-            for (path, data, kind) in [("rotation", &rot, "VEC4"), ("translation", &tr, "VEC3")] {
-                let output = b.floats(data, if kind == "VEC4" { 4 } else { 3 }, kind, None, false);
+            let mut tracks = vec![("rotation", rot, "VEC4", 4), ("translation", tr, "VEC3", 3)];
+            if body.coil.is_some() {
+                tracks.push(("weights", weights, "SCALAR", 1));
+            }
+            for (path, data, kind, components) in tracks {
+                let output = b.floats(&data, components, kind, None, false);
                 samplers.push(json!({ "input": input, "output": output, "interpolation": "LINEAR" }));
                 channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": node, "path": path } }));
             }

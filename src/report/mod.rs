@@ -621,6 +621,7 @@ impl Stage<'_> {
         };
         let glb = crate::export::gltf::export(self.design, self.corner, false).map_err(|e| match e {
             crate::export::gltf::ExportError::Pose { file, error } => ReportError::Pose { file, error },
+            crate::export::gltf::ExportError::Roll { file, error } => ReportError::Roll { file, error },
         })?;
         Ok(Beside { levers, sensitivity_png, roll: (roll_main, roll_base), glb })
     }

@@ -29,8 +29,16 @@ fn export(design: &str, mirror: bool) -> Vec<u8> {
     std::fs::read(out).unwrap()
 }
 
-/// Per animation, per node name: the keyframe times and the (rotation, translation) at each.
+/// Per animation, per node name: the keyframe times and the (rotation, translation) at each, as
+/// the motion of the design-frame points (a node whose mesh is drawn about its rest translation
+/// has it taken off: point ↦ q (point − rest) + t).
 type Tracks = BTreeMap<String, BTreeMap<String, (Vec<f32>, Vec<(UnitQuaternion<f64>, Vector3<f64>)>)>>;
+
+/// A node's rest translation (its mesh's origin in the design frame, glTF metres).
+fn rest_of(doc: &gltf::Document, node: &str) -> Vector3<f64> {
+    let n = doc.nodes().find(|n| n.name() == Some(node)).unwrap();
+    Vector3::from(n.transform().decomposed().0.map(f64::from))
+}
 
 fn tracks(doc: &gltf::Document, blob: &[u8]) -> Tracks {
     use gltf::animation::util::ReadOutputs;
@@ -52,14 +60,17 @@ fn tracks(doc: &gltf::Document, blob: &[u8]) -> Tracks {
                 ReadOutputs::Translations(t) => {
                     tr.insert(name, t.map(|[x, y, z]| Vector3::new(x as f64, y as f64, z as f64)).collect());
                 }
-                _ => panic!("only rotation and translation channels"),
+                // The coil's morph weight: read by `weights` below.
+                ReadOutputs::MorphTargetWeights(_) => assert!(name.ends_with("spring"), "{name}: only the springs have a morph target"),
+                ReadOutputs::Scales(_) => panic!("{name}: no node is scaled"),
             }
         }
         assert_eq!(rot.keys().collect::<Vec<_>>(), tr.keys().collect::<Vec<_>>(), "a rotation and a translation for each moving node");
         let per_node = rot.into_iter().map(|(n, (times, q))| {
             let t = &tr[&n];
             assert_eq!(q.len(), t.len());
-            (n, (times, q.into_iter().zip(t.iter().copied()).collect()))
+            let rest = rest_of(doc, &n);
+            (n, (times, q.into_iter().zip(t.iter().copied()).map(|(q, t)| (q, t - q * rest)).collect()))
         });
         out.insert(a.name().unwrap().to_string(), per_node.collect());
     }
@@ -121,11 +132,13 @@ fn the_glb_reads_back_with_named_nodes_bounds_on_the_hardpoints_and_exact_keyfra
     check("chassis", &[rd.upper_front, rd.upper_rear, rd.lower_front, rd.lower_rear, [0.0, 0.0, 400.0]], 9.0);
     check("tie_rod", &[rd.tie_rod_inner, rd.tie_rod_outer], 12.0);
 
-    // Animations: bump and steer, a rotation and a translation channel for each of the 11 moving nodes.
+    // Animations: bump and steer, a rotation and a translation channel for each of the 12 moving
+    // nodes and the spring's weight; spin, the wheel and the rim.
     let tr = tracks(doc, blob);
-    assert_eq!(tr.keys().collect::<Vec<_>>(), ["bump", "steer"]);
+    assert_eq!(tr.keys().collect::<Vec<_>>(), ["bump", "spin", "steer"]);
     for a in doc.animations() {
-        assert_eq!(a.channels().count(), 22, "{:?}", a.name());
+        let want = if a.name() == Some("spin") { 4 } else { 25 };
+        assert_eq!(a.channels().count(), want, "{:?}", a.name());
     }
     assert!(!tr["bump"].contains_key("chassis") && !tr["bump"].contains_key("rack_housing"), "static parts do not move");
 
@@ -186,7 +199,8 @@ fn mirror_adds_the_right_corner_and_a_rear_has_no_steer() {
     assert!(names.contains(&"axle") && names.contains(&"right_knuckle") && names.contains(&"knuckle"), "{names:?}");
     let tr = tracks(&gl.document, gl.blob.as_deref().unwrap());
     for a in gl.document.animations() {
-        assert_eq!(a.channels().count(), 44);
+        let want = if a.name() == Some("spin") { 8 } else { 50 };
+        assert_eq!(a.channels().count(), want, "{:?}", a.name());
     }
     // The right knuckle at keyframe k is the mirror image (glTF X negated) of the left one at −rack.
     let (design, _) = load(&root().join("designs/fsae-front.yaml"));
@@ -202,7 +216,7 @@ fn mirror_adds_the_right_corner_and_a_rear_has_no_steer() {
 
     let rear = gltf::Gltf::from_slice(&export("designs/fsae-rear.yaml", false)).unwrap();
     let anims: Vec<&str> = rear.document.animations().filter_map(|a| a.name()).collect();
-    assert_eq!(anims, ["bump"]);
+    assert_eq!(anims, ["bump", "spin"]);
     assert!(!rear.document.nodes().any(|n| n.name() == Some("rack")));
 }
 
@@ -244,10 +258,11 @@ fn validate(path: &Path) -> Option<serde_json::Value> {
 fn the_khronos_validator_accepts_every_export() {
     let t = tmp();
     for (design, mirror, anims) in [
-        ("designs/fsae-front.yaml", false, 2),
-        ("designs/fsae-front.yaml", true, 2),
-        ("designs/fsae-rear.yaml", false, 1),
-        ("designs/road-front.yaml", false, 2),
+        ("designs/fsae-front.yaml", false, 3),
+        ("designs/fsae-front.yaml", true, 4),
+        ("designs/fsae-rear.yaml", false, 2),
+        ("designs/fsae-rear.yaml", true, 3),
+        ("designs/road-front.yaml", false, 3),
     ] {
         let path = t.path().join("c.glb");
         std::fs::write(&path, export(design, mirror)).unwrap();
@@ -265,4 +280,151 @@ fn the_khronos_validator_accepts_every_export() {
     std::fs::write(&path, bytes).unwrap();
     let r = validate(&path).unwrap();
     assert!(r["issues"]["numErrors"].as_u64().unwrap() > 0, "a truncated .glb must fail validation");
+}
+
+/// A node's mesh positions (glTF metres) and its morph target's displacements, if it has one.
+fn mesh_points(doc: &gltf::Document, blob: &[u8], node: &str) -> (Vec<Vector3<f64>>, Option<Vec<Vector3<f64>>>) {
+    let n = doc.nodes().find(|n| n.name() == Some(node)).unwrap_or_else(|| panic!("no node {node}"));
+    let prim = n.mesh().unwrap().primitives().next().unwrap();
+    let r = prim.reader(|_| Some(blob));
+    let v3 = |p: [f32; 3]| Vector3::new(p[0] as f64, p[1] as f64, p[2] as f64);
+    let rest = rest_of(doc, node);
+    let pos = r.read_positions().unwrap().map(|p| v3(p) + rest).collect();
+    let delta = r.read_morph_targets().next().map(|(p, _, _)| p.unwrap().map(v3).collect());
+    (pos, delta)
+}
+
+/// A node's morph weight at each keyframe of `anim`.
+fn weights(doc: &gltf::Document, blob: &[u8], anim: &str, node: &str) -> Vec<f64> {
+    use gltf::animation::util::ReadOutputs;
+    let a = doc.animations().find(|a| a.name() == Some(anim)).unwrap();
+    let ch = a.channels().find(|c| c.target().node().name() == Some(node) && c.target().property() == gltf::animation::Property::MorphTargetWeights);
+    match ch.unwrap_or_else(|| panic!("{anim}: no weights for {node}")).reader(|_| Some(blob)).read_outputs().unwrap() {
+        ReadOutputs::MorphTargetWeights(w) => w.into_f32().map(f64::from).collect(),
+        _ => unreachable!(),
+    }
+}
+
+/// The spring is a coil between its perches that closes as the damper does: at every bump keyframe
+/// its drawing, morphed by its weight and moved by its node, spans the damper's axis (from the
+/// reference's chassis eye towards its moving eye) over a length that changes exactly as the
+/// reference's damper length, from a perch that stays put on the body, at the same distance from
+/// the axis. Catches a weight of the wrong sign or scale, a wrong morph target, a coil turned
+/// about the wrong point, and a coil left at its design length.
+#[test]
+fn the_spring_closes_and_opens_with_the_damper() {
+    use crate::reference_actuation as ra;
+    for design_file in ["designs/fsae-front.yaml", "designs/road-front.yaml"] {
+        let bytes = export(design_file, false);
+        let gl = gltf::Gltf::from_slice(&bytes).unwrap();
+        let (doc, blob) = (&gl.document, gl.blob.as_deref().unwrap());
+        let (design, _) = load(&root().join(design_file));
+        let (rd, act) = (to_ref(&design), ra::to_ref(&design).expect("an actuation"));
+        let (pos, delta) = mesh_points(doc, blob, "spring");
+        let delta = delta.expect("the spring has a morph target");
+        let w = weights(doc, blob, "bump", "spring");
+        let values = wishbone::math::there_and_back(-design.travel.droop, design.travel.bump, wishbone::export::gltf::KEYFRAMES);
+        assert_eq!(w.len(), values.len());
+        let eye = g(act.damper_chassis);
+        let length0 = ra::damper_length(&rd, &act, 0.0, 0.0).unwrap();
+        // (lowest and highest point along the axis, largest distance from it), mm.
+        let extent = |k: usize, axis: Vector3<f64>| {
+            let (q, t) = tr_of(doc, blob, "bump", "spring", k);
+            let (mut lo, mut hi, mut off) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64);
+            for (p, d) in pos.iter().zip(&delta) {
+                let x = q * (p + d * w[k]) + t - eye;
+                let along = x.dot(&axis);
+                (lo, hi, off) = (lo.min(along), hi.max(along), off.max((x - axis * along).norm()));
+            }
+            (lo * 1e3, hi * 1e3, off * 1e3)
+        };
+        let axis_at = |travel: f64| {
+            let (_, ap) = ra::solve(&rd, &act, travel, 0.0).unwrap();
+            (g(ap.damper_end) - eye).normalize()
+        };
+        let (lo0, hi0, off0) = extent(0, axis_at(0.0));
+        let mut moved: f64 = 0.0;
+        for (k, travel) in values.iter().enumerate() {
+            let length = ra::damper_length(&rd, &act, *travel, 0.0).unwrap();
+            let (lo, hi, off) = extent(k, axis_at(*travel));
+            let what = format!("{design_file} keyframe {k} (travel {travel:.2} mm)");
+            assert!((lo - lo0).abs() < 2e-3, "{what}: the body's perch moved along the damper by {} mm", lo - lo0);
+            assert!(((hi - lo) - (hi0 - lo0) - (length - length0)).abs() < 2e-3, "{what}: the coil spans {} mm more than at design, the damper {} mm", (hi - lo) - (hi0 - lo0), length - length0);
+            assert!((off - off0).abs() < 2e-3, "{what}: the coil is {} mm off the damper's axis, {off0} at design", off);
+            moved = moved.max((length - length0).abs());
+        }
+        assert!(moved > 5.0, "{design_file}: the damper moves only {moved} mm over the bump clip");
+    }
+}
+
+/// A node's (rotation, translation) at keyframe `k` of `anim`.
+fn tr_of(doc: &gltf::Document, blob: &[u8], anim: &str, node: &str, k: usize) -> (UnitQuaternion<f64>, Vector3<f64>) {
+    tracks(doc, blob)[anim][node].1[k]
+}
+
+/// `spin`: the wheel and the rim (and nothing else) turn once a cycle about the wheel's spin
+/// axis, forward on both sides (the top of each wheel moves ahead), the wheel centre in place.
+#[test]
+fn spin_turns_both_wheels_forward_once_about_their_axes() {
+    let bytes = export("designs/fsae-front.yaml", true);
+    let gl = gltf::Gltf::from_slice(&bytes).unwrap();
+    let (doc, blob) = (&gl.document, gl.blob.as_deref().unwrap());
+    let tr = tracks(doc, blob);
+    assert_eq!(tr["spin"].keys().collect::<Vec<_>>(), ["right_rim", "right_wheel", "rim", "wheel"]);
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let rd = to_ref(&design);
+    let design_pose = solve_pose(&rd, 0.0, 0.0).unwrap();
+    let mirror = |v: Vector3<f64>| Vector3::new(-v.x, v.y, v.z);
+    let n = wishbone::export::gltf::SPIN_KEYFRAMES;
+    for (node, side) in [("wheel", 1.0), ("rim", 1.0), ("right_wheel", -1.0), ("right_rim", -1.0)] {
+        let place = |v: Vector3<f64>| if side < 0.0 { mirror(v) } else { v };
+        let w = place(g(rd.wheel_center));
+        let axis = place(g(design_pose.spin_axis) * 1e3);
+        let up = Vector3::new(0.0, 1.0, 0.0);
+        let top = w + (up - axis * axis.dot(&up)).normalize() * 0.2;
+        for (k, qt) in tr["spin"][node].1.iter().enumerate() {
+            let want = std::f64::consts::TAU * k as f64 / (n - 1) as f64;
+            let (q, t) = qt;
+            assert!((q * w + t - w).norm() < 1e-6, "{node} keyframe {k}: the wheel centre moved");
+            assert!((q * axis - axis).norm() < 1e-6, "{node} keyframe {k}: the spin axis turned");
+            let angle = q.angle();
+            let turned = if want > std::f64::consts::PI { std::f64::consts::TAU - want } else { want };
+            assert!((angle - turned).abs() < 1e-5, "{node} keyframe {k}: turned {angle} rad, not {turned}");
+            assert_eq!(tr["spin"][node].1.len(), n);
+            // The node's own translation stays put (its origin is the wheel centre), so a
+            // viewer's interpolation between keyframes turns the wheel without moving it.
+            let raw = t + q * rest_of(doc, node);
+            assert!((raw - rest_of(doc, node)).norm() < 1e-7, "{node} keyframe {k}: the node's translation changes");
+            if k == 1 {
+                // Forward is glTF +Z (the design's x): the top of the wheel moves ahead.
+                assert!((q * (top - w) + w - top).z > 0.05, "{node}: the wheel turns backwards");
+            }
+        }
+    }
+}
+
+/// `roll` (with --mirror): the axle at 0 → +span → −span → 0 with the body fixed; at each keyframe
+/// both wheel centres land where the reference's roll solution puts them, so that the ground
+/// through the two contact points tilts by the keyframe's roll angle.
+#[test]
+fn roll_moves_the_wheels_as_the_reference_rolls_the_axle() {
+    use crate::reference_roll::solve_roll;
+    let bytes = export("designs/fsae-front.yaml", true);
+    let gl = gltf::Gltf::from_slice(&bytes).unwrap();
+    let tr = tracks(&gl.document, gl.blob.as_deref().unwrap());
+    let (design, corner) = load(&root().join("designs/fsae-front.yaml"));
+    let rd = to_ref(&design);
+    let span = wishbone::sweep::roll_span_deg(&corner).unwrap();
+    let values = wishbone::math::there_and_back(-span, span, wishbone::export::gltf::KEYFRAMES);
+    assert!(span > 1.0);
+    let mirror = |v: Vector3<f64>| Vector3::new(-v.x, v.y, v.z);
+    for (k, phi) in values.iter().enumerate() {
+        let x = solve_roll(&rd, 0.0, phi.to_radians()).unwrap_or_else(|| panic!("the reference rolls to {phi}°"));
+        let (ql, tl) = tr["roll"]["wheel"].1[k];
+        let (qr, trr) = tr["roll"]["right_wheel"].1[k];
+        let left = ql * g(rd.wheel_center) + tl;
+        let right = qr * mirror(g(rd.wheel_center)) + trr;
+        assert!((left - g(x.left.wheel_center)).norm() * 1e3 < 2e-3, "keyframe {k} (roll {phi}°): left wheel {left:?}");
+        assert!((right - mirror(g(x.right.wheel_center))).norm() * 1e3 < 2e-3, "keyframe {k} (roll {phi}°): right wheel {right:?}");
+    }
 }
