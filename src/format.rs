@@ -14,13 +14,13 @@ pub fn decimals(v: Real, decimals: usize) -> String {
 }
 
 /// At most 6 significant digits, trailing zeros dropped: prose (captions, notes) and the tables of
-/// `check`, `tune` and the JUnit messages.
+/// `check` and `tune`. Never `-0` (a value below 1e-9 in size rounds to zero).
 pub fn display(v: Real) -> String {
     if v.abs() < 1e-12 {
         return "0".into();
     }
     let mag = v.abs().log10().floor() as i32;
-    let s = format!("{v:.*}", (5 - mag).clamp(0, 9) as usize);
+    let s = decimals(v, (5 - mag).clamp(0, 9) as usize);
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
@@ -28,17 +28,32 @@ pub fn display(v: Real) -> String {
     }
 }
 
-/// A table value at a fixed number of decimals for its unit, so columns line up.
-pub fn fixed(v: Real, unit: &str) -> String {
-    let d = match unit {
+/// The decimals a value in `unit` is shown with to people (the report's page, sheet and
+/// `summary.md`, and the JUnit messages): about what a drawing or a rig can tell apart.
+pub fn unit_decimals(unit: &str) -> usize {
+    match unit {
         "mm" => 2,
         "deg" => 3,
         "deg/mm" => 4,
         "%" => 1,
-        "N" => 1,
+        "N" | "N·m" | "kg" => 1,
+        "N/mm" => 2,
+        "Hz" => 3,
         _ => 4,
-    };
-    decimals(v, d)
+    }
+}
+
+/// A value for people: [`unit_decimals`] of its unit, never `-0` and so no `1e-14` noise (a value
+/// that rounds to zero reads as zero), so columns line up and every output shows the same digits.
+pub fn fixed(v: Real, unit: &str) -> String {
+    decimals(v, unit_decimals(unit))
+}
+
+/// A required range `lo … hi unit` at [`unit_decimals`], with more decimals where it takes them
+/// for `value` (when it lies outside) to read outside (see [`bounds_apart`]).
+pub fn bounds(lo: Real, hi: Real, unit: &str, value: Option<Real>) -> String {
+    let v = value.filter(|v| v.is_finite()).unwrap_or((lo + hi) / 2.0);
+    format!("{} {unit}", bounds_apart(v, lo, hi, unit_decimals(unit), "")).trim_end().to_string()
 }
 
 /// About three significant figures, for a legend: 123, 12.3, 1.23, 0.123.
@@ -68,7 +83,7 @@ pub fn shortest(v: Real) -> String {
 /// `7.379° is outside −7.3790° … 7.3790°` read as a contradiction (the bound was 7.378996); this
 /// gives `−7.378996° … 7.378996°`. Large or tiny bounds are written shortest (`1e300`).
 pub fn bounds_apart(value: Real, lo: Real, hi: Real, decimals: usize, unit: &str) -> String {
-    let text = |v: Real, d: usize| if v.abs() >= 1e15 || (v != 0.0 && v.abs() < 1e-9) { shortest(v) } else { format!("{v:.d$}") };
+    let text = |v: Real, d: usize| if v.abs() >= 1e15 || (v != 0.0 && v.abs() < 1e-9) { shortest(v) } else { self::decimals(v, d) };
     let shown = |v: Real, d: usize| text(v, d).parse::<Real>().unwrap_or(v);
     let mut d = decimals;
     // Outside means below lo or above hi; once the shown bound lies on the value's own side of it
@@ -214,6 +229,21 @@ mod tests {
         assert_eq!(display(2.5), "2.5");
         assert_eq!(display(40.0), "40");
         assert_eq!(display(1234567.0), "1234567");
+        // Noise below the shown digits reads as zero, never `-0` (it did for -1e-11).
+        assert_eq!(display(-1e-11), "0");
+        assert_eq!(display(-4e-10), "0");
+    }
+
+    #[test]
+    fn every_unit_has_its_digits_and_bounds_read_outside() {
+        assert_eq!(fixed(24.65321, "N/mm"), "24.65");
+        assert_eq!(fixed(3.108964, "Hz"), "3.109");
+        assert_eq!(fixed(-3e-14, "mm"), "0.00");
+        assert_eq!(bounds(-0.1, 0.1, "deg", Some(0.02)), "-0.100 … 0.100 deg");
+        assert_eq!(bounds(0.0, 6000.0, "N", None), "0.0 … 6000.0 N");
+        // A value just outside: the bound gets the digits that show it.
+        assert_eq!(bounds(-7.378996, 7.378996, "deg", Some(7.379)), "-7.378996 … 7.378996 deg");
+        assert_eq!(bounds(-0.0, 1.0, "", None), "0.0000 … 1.0000");
     }
 
     #[test]

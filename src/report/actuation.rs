@@ -120,15 +120,15 @@ pub fn rows(main: &Analysis, base: Option<&Analysis>) -> Vec<Row> {
             "negative: the damper runs out of stroke".into(),
         );
     }
-    push("Wheel rate at design".into(), &|s| s.wheel_rate.map(|v| format!("{} N/mm", fixed(v, ""))), "spring rate × motion ratio²".into());
+    push("Wheel rate at design".into(), &|s| s.wheel_rate.map(|v| format!("{} N/mm", fixed(v, "N/mm"))), "spring rate × motion ratio²".into());
     push(
         "Ride rate at design".into(),
-        &|s| s.ride_rate.map(|v| format!("{} N/mm", fixed(v, ""))),
+        &|s| s.ride_rate.map(|v| format!("{} N/mm", fixed(v, "N/mm"))),
         "wheel rate in series with the tyre".into(),
     );
     push(
         "Ride frequency at design".into(),
-        &|s| s.ride_frequency.map(|v| format!("{:.3} Hz", v)),
+        &|s| s.ride_frequency.map(|v| format!("{} Hz", fixed(v, "Hz"))),
         "√(ride rate / sprung mass) / 2π".into(),
     );
     out

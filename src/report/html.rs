@@ -11,7 +11,7 @@
 //! rectangles each.
 
 use super::summary::moved;
-use super::{display, fixed, range_text, Analysis, ChartImage, Group, ReportError, Views, KEY_METRICS, VERSION};
+use super::{display, fixed, found_text, range_text, worst_at_text, Analysis, ChartImage, Group, ReportError, Views, KEY_METRICS, VERSION};
 use crate::columns::Col;
 use crate::format::span;
 use crate::plot::Chart;
@@ -56,12 +56,68 @@ struct Page {
     groups: Vec<ChartGroup>,
     skipped_charts: Vec<Skipped>,
     sweep_note: String,
-    /// Whether the design has a rack sweep (front): the tables' "over rack" column.
+    /// Whether the design has a rack sweep (front): the tables' rack columns.
     has_rack: bool,
+    /// The poses of the tables' columns: `-30 mm` travel at full droop, `+30 mm` at full bump, the
+    /// rack's two ends.
+    poses: Poses,
+    /// Every value of the design file, by section.
+    inputs: Vec<InputGroup>,
     levers: Vec<super::sensitivity::Levers>,
     levers_chart: Img,
     /// The Loads section (SPEC §9); `None` without load cases.
     loads: Option<LoadsSection>,
+}
+
+#[derive(Serialize)]
+struct Poses {
+    droop: String,
+    bump: String,
+    rack_min: String,
+    rack_max: String,
+}
+
+#[derive(Serialize)]
+struct InputGroup {
+    title: &'static str,
+    rows: Vec<InputRow>,
+}
+
+#[derive(Serialize)]
+struct InputRow {
+    key: String,
+    value: String,
+    unit: &'static str,
+    /// The line in the file, or `default` where the file leaves the key out.
+    line: String,
+    what: String,
+}
+
+/// The Inputs section's tables: the design's inputs grouped by section, in file-section order.
+fn input_groups(main: &Analysis) -> Vec<InputGroup> {
+    let mut groups: Vec<InputGroup> = Vec::new();
+    for i in &main.inputs {
+        if groups.last().is_none_or(|g| g.title != i.section) {
+            groups.push(InputGroup { title: i.section, rows: Vec::new() });
+        }
+        groups.last_mut().expect("pushed").rows.push(InputRow {
+            key: i.key.clone(),
+            value: i.value.clone(),
+            unit: i.unit,
+            line: i.line.map_or_else(|| "default".to_string(), |l| l.to_string()),
+            what: i.what.clone(),
+        });
+    }
+    groups
+}
+
+/// A pose's signed value for a column head: `-30 mm`, `+30 mm`.
+fn pose(v: f64) -> String {
+    if v > 0.0 {
+        format!("+{} mm", display(v))
+    } else {
+        format!("{} mm", display(v))
+    }
 }
 
 #[derive(Serialize)]
@@ -104,6 +160,8 @@ struct TargetRow {
     range: String,
     value: String,
     worst: String,
+    /// Where the worst value lies (`at travel -30.00 mm, rack 0.00 mm`).
+    worst_at: String,
     baseline: Option<String>,
     /// Whether the baseline meets the same target (with `--baseline`).
     baseline_status: Option<&'static str>,
@@ -134,7 +192,13 @@ struct MetricRow {
     name: &'static str,
     unit: &'static str,
     design: String,
+    /// At full droop and full bump (the travel sweep's ends, rack 0).
+    droop: String,
+    bump: String,
     travel: String,
+    /// At the rack's two ends (travel 0).
+    rack_min: String,
+    rack_max: String,
     rack: String,
     baseline: Option<String>,
     delta: Option<String>,
@@ -156,6 +220,8 @@ struct ChartGroup {
     id: &'static str,
     title: &'static str,
     charts: Vec<Img>,
+    /// Whether a chart of the group draws a target's band.
+    bands: bool,
     /// A table of coefficients before the charts (the Roll section's); empty for the others.
     table: Vec<CoefficientRow>,
     /// A table above the charts (the spring-and-damper figures), empty for the others.
@@ -212,7 +278,8 @@ fn ident(a: &Analysis) -> Ident {
     Ident { name: id.name.clone(), file: id.file.clone(), sha256: id.sha256.clone(), axle: id.axle.as_str() }
 }
 
-fn hardpoint_info(name: &str) -> (&'static str, &'static str) {
+/// A hardpoint's seed symbol and what it is, in words.
+pub fn hardpoint_info(name: &str) -> (&'static str, &'static str) {
     match name {
         "upper_front" => ("UF", "upper arm chassis pivot, front"),
         "upper_rear" => ("UR", "upper arm chassis pivot, rear"),
@@ -256,6 +323,10 @@ fn range(r: Option<(f64, f64)>, unit: &str) -> String {
     r.map_or_else(|| "—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)))
 }
 
+fn value(v: Option<f64>, unit: &str) -> String {
+    v.map_or_else(|| "—".to_string(), |v| fixed(v, unit))
+}
+
 fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[Col]>) -> Vec<MetricRow> {
     let quantities: Vec<_> = match names {
         Some(n) => n.iter().filter_map(|&k| main.quantity(k)).collect(),
@@ -274,7 +345,11 @@ fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[Col]>) 
                 label: q.column.label,
                 name: q.column.name,
                 unit,
-                design: q.design.map_or_else(|| "—".to_string(), |v| fixed(v, unit)),
+                design: value(q.design, unit),
+                droop: value(q.droop, unit),
+                bump: value(q.bump, unit),
+                rack_min: value(q.rack_min, unit),
+                rack_max: value(q.rack_max, unit),
                 travel: range(q.travel, unit),
                 rack: range(q.rack, unit),
                 baseline: base.map(|_| bv.map_or_else(|| "—".to_string(), |v| fixed(v, unit))),
@@ -291,7 +366,6 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
         .map(|t| {
             let (label, unit) = (t.target.measure.label(), t.target.measure.unit());
             let any = t.min.is_finite();
-            let value = if any { format!("{} {unit}", span(t.min, t.max, |v| fixed(v, unit))) } else { "no value".to_string() };
             // The baseline's values over the same scope, for comparison, and whether they meet the
             // same target (a comparison shows which design fails what).
             let base_extremes = base.map(|b| match t.target.measure {
@@ -314,9 +388,10 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                 label,
                 quantity: t.target.quantity,
                 scope: t.target.scope.text(),
-                range: range_text(t.target.min, t.target.max, unit),
-                value: value.trim_end().to_string(),
+                range: range_text(t),
+                value: found_text(t),
                 worst: if any { format!("{} {unit}", fixed(t.worst(), unit)).trim_end().to_string() } else { "—".into() },
+                worst_at: worst_at_text(t),
                 baseline,
                 baseline_status: baseline_pass.map(|p| if p { "PASS" } else { "FAIL" }),
                 baseline_class: baseline_pass.map_or("", |p| if p { "pass" } else { "fail" }),
@@ -387,6 +462,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                     }
                 })
                 .collect(),
+            bands: input.charts.iter().any(|c| c.group == g && c.bands),
             table: if g == Group::Roll { roll_rows(input.roll.0, input.roll.1) } else { Vec::new() },
             spring_table: if g == Group::SpringDamper { super::actuation::rows(main, input.baseline) } else { Vec::new() },
         })
@@ -435,6 +511,11 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
         skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),
         sweep_note,
         has_rack: main.rack_span.is_some(),
+        poses: {
+            let (r0, r1) = main.rack_span.unwrap_or((0.0, 0.0));
+            Poses { droop: pose(main.travel_span.0), bump: pose(main.travel_span.1), rack_min: pose(r0), rack_max: pose(r1) }
+        },
+        inputs: input_groups(main),
         loads: (!main.loads.is_empty()).then(|| LoadsSection {
             file: main.identity.file.clone(),
             worst: super::loads::worst_rows(&main.loads),

@@ -3,17 +3,16 @@
 //!
 //! One `testsuite` (the design) in a `testsuites` root; one `testcase` per target, in file order:
 //! `name` is `QUANTITY over SCOPE` (`camber_deg over travel`), `classname` is
-//! `wishbone.FILE-STEM.SCOPE`; `system-out` gives the value (design) or the range (travel, rack) found
-//! and the required range; a failing target has a `failure` element whose `message` says the same and
+//! `wishbone.FILE-STEM.SCOPE`; `system-out` gives the value (design) or the range (travel, rack) found,
+//! the required range and the worst value with its pose (or load case); a failing target has a `failure` element whose `message` says the same and
 //! what is outside. The suite's `properties` name the file and its SHA-256. No times, no host names:
 //! the same inputs give the same bytes.
 //!
 //! Written by `wishbone report` (in the folder) and `wishbone check --junit FILE`.
 
-use super::{display, VERSION};
+use super::{fixed, VERSION};
 use crate::columns::Col;
 use crate::design::{Measure, Target};
-use crate::format::span;
 use crate::sweep::TargetResult;
 use std::fmt::Write as _;
 
@@ -49,18 +48,15 @@ pub fn case_name(r: &TargetResult) -> String {
     format!("{} over {}", r.target.quantity, r.target.scope.as_str())
 }
 
-/// What was found over the target's scope: the design value, or `min … max` over a sweep; `undefined`
-/// where the quantity has no value over the scope.
+/// What was found over the target's scope: the design value, or `min … max` over a sweep, at the
+/// report's digits ([`super::found_text`]); `no value` where the quantity has none over the scope.
 pub fn found_text(r: &TargetResult) -> String {
-    let unit = r.target.measure.unit();
-    let v = if !r.min.is_finite() || !r.max.is_finite() { "undefined".to_string() } else { span(r.min, r.max, display) };
-    format!("{v} {unit}").trim_end().to_string()
+    super::found_text(r)
 }
 
-/// The required range, `[min, max] unit`.
+/// The required range, `min … max unit`, at the report's digits ([`super::range_text`]).
 pub fn required_text(r: &TargetResult) -> String {
-    let unit = r.target.measure.unit();
-    format!("[{}, {}] {unit}", display(r.target.min), display(r.target.max)).trim_end().to_string()
+    super::range_text(r)
 }
 
 /// What the travel nearest design at which a target is outside its range means, before the number.
@@ -72,21 +68,30 @@ pub fn first_out_words(t: &Target) -> &'static str {
     }
 }
 
-/// One line on a failing target: what is outside and by how much.
+/// The worst value and where it lies: `worst -0.024 deg at travel -30.00 mm, rack 0.00 mm`.
+pub fn worst_text(r: &TargetResult) -> Option<String> {
+    let unit = r.target.measure.unit();
+    r.min.is_finite().then(|| format!("worst {} {unit} {}", fixed(r.worst(), unit), super::worst_at_text(r)).trim_end().to_string())
+}
+
+/// One line on a failing target: what is outside, by how much and where.
 pub fn failure_text(r: &TargetResult) -> String {
     let t = &r.target;
     let unit = t.measure.unit();
     let mut s = format!("{}: found {}, required {}", case_name(r), found_text(r), required_text(r));
     if r.min.is_finite() && r.max.is_finite() {
         if r.min < t.min {
-            let _ = write!(s, "; {} {unit} below the minimum", display(t.min - r.min));
+            let _ = write!(s, "; {} {unit} below the minimum", fixed(t.min - r.min, unit));
         }
         if r.max > t.max {
-            let _ = write!(s, "; {} {unit} above the maximum", display(r.max - t.max));
+            let _ = write!(s, "; {} {unit} above the maximum", fixed(r.max - t.max, unit));
         }
     }
+    if let Some(w) = worst_text(r) {
+        let _ = write!(s, "; {w}");
+    }
     if let Some(at) = r.first_out_at_travel {
-        let _ = write!(s, "; {} {} mm", first_out_words(t), display(at));
+        let _ = write!(s, "; {} {} mm", first_out_words(t), fixed(at, "mm"));
     }
     s
 }
@@ -124,7 +129,13 @@ pub fn to_xml(suite: &Suite, targets: &[TargetResult]) -> String {
         let _ = writeln!(
             x,
             "      <system-out>{}</system-out>",
-            escape(&format!("{}: found {}; required {}", if r.pass { "PASS" } else { "FAIL" }, found_text(r), required_text(r)))
+            escape(&{
+                let mut out = format!("{}: found {}; required {}", if r.pass { "PASS" } else { "FAIL" }, found_text(r), required_text(r));
+                if let Some(w) = worst_text(r) {
+                    let _ = write!(out, "; {w}");
+                }
+                out
+            })
         );
         x.push_str("    </testcase>\n");
     }

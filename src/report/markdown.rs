@@ -2,12 +2,13 @@
 //! (`cat summary.md >> "$GITHUB_STEP_SUMMARY"`) or a pull-request comment.
 //!
 //! A title; the design's file, hash and axle; the targets table (failures first, a ✅ or ❌ mark
-//! on each); the key metrics at design (with the baseline and the deltas under `--baseline`); and
+//! on each, with the worst value and its pose); the key metrics at full droop, design and full bump and
+//! at the rack's ends (at design with the baseline and the deltas under `--baseline`); and
 //! relative links to the one-page sheet, the HTML page and the other files of the folder. Text from
 //! the design files (names, paths) is escaped so it cannot break the tables or add markup. The same
 //! inputs give the same bytes.
 
-use super::{fixed, junit, Analysis, KEY_METRICS, VERSION};
+use super::{display, fixed, junit, Analysis, KEY_METRICS, VERSION};
 use std::fmt::Write as _;
 
 /// Inline text from a design file, with Markdown's punctuation escaped (`|` too, for tables) and
@@ -53,25 +54,42 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
     } else {
         let mark = if met == total { "✅" } else { "❌" };
         let _ = writeln!(m, "{mark} **{met} of {total} targets met**\n");
-        m.push_str("| | Quantity | Over | Found | Required |\n| --- | --- | --- | --- | --- |\n");
+        m.push_str("| | Quantity | Over | Found | Required | Worst |\n| --- | --- | --- | --- | --- | --- |\n");
         for r in main.targets_failures_first() {
             let _ = writeln!(
                 m,
-                "| {} | `{}` | {} | {} | {} |",
+                "| {} | `{}` | {} | {} | {} | {} |",
                 if r.pass { "✅ pass" } else { "❌ fail" },
                 r.target.quantity,
                 r.target.scope.text(),
                 escape(&junit::found_text(r)),
                 escape(&junit::required_text(r)),
+                escape(&junit::worst_text(r).map_or_else(|| "—".to_string(), |w| w.trim_start_matches("worst ").to_string())),
             );
         }
         m.push('\n');
     }
 
-    m.push_str("## Key metrics at design\n\n");
+    let pose = |v: f64| if v > 0.0 { format!("+{} mm", display(v)) } else { format!("{} mm", display(v)) };
+    let (droop, bump) = main.travel_span;
+    let rack = main.rack_span;
     match base {
-        None => m.push_str("| Quantity | Design | Unit |\n| --- | ---: | --- |\n"),
-        Some(_) => m.push_str("| Quantity | Design | Baseline | Δ | Unit |\n| --- | ---: | ---: | ---: | --- |\n"),
+        None => {
+            m.push_str("## Key metrics\n\n");
+            let _ = write!(m, "| Quantity | Full droop {} | Design | Full bump {} |", pose(droop), pose(bump));
+            if let Some((r0, r1)) = rack {
+                let _ = write!(m, " Rack {} | Rack {} |", pose(r0), pose(r1));
+            }
+            m.push_str(" Unit |\n| --- | ---: | ---: | ---: |");
+            if rack.is_some() {
+                m.push_str(" ---: | ---: |");
+            }
+            m.push_str(" --- |\n");
+        }
+        Some(_) => {
+            m.push_str("## Key metrics at design\n\n");
+            m.push_str("| Quantity | Design | Baseline | Δ | Unit |\n| --- | ---: | ---: | ---: | --- |\n");
+        }
     }
     for q in KEY_METRICS.iter().filter_map(|&k| main.quantity(k)) {
         let unit = q.column.unit;
@@ -79,7 +97,11 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
         let label = format!("{} (`{}`)", escape(q.column.label), q.column.name);
         match base {
             None => {
-                let _ = writeln!(m, "| {label} | {} | {} |", text(q.design), escape(unit));
+                let _ = write!(m, "| {label} | {} | {} | {} |", text(q.droop), text(q.design), text(q.bump));
+                if rack.is_some() {
+                    let _ = write!(m, " {} | {} |", text(q.rack_min), text(q.rack_max));
+                }
+                let _ = writeln!(m, " {} |", escape(unit));
             }
             Some(b) => {
                 let bv = b.quantity(q.column.id).and_then(|bq| bq.design);

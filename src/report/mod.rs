@@ -23,6 +23,7 @@
 
 pub mod actuation;
 pub mod html;
+pub mod inputs;
 pub mod junit;
 pub mod loads;
 pub mod markdown;
@@ -128,6 +129,12 @@ pub struct Quantity {
     pub travel: Option<(Real, Real)>,
     /// (min, max) over the default rack sweep (travel 0), front only.
     pub rack: Option<(Real, Real)>,
+    /// At full droop and full bump: the travel sweep's ends (rack 0).
+    pub droop: Option<Real>,
+    pub bump: Option<Real>,
+    /// At the rack's two ends (travel 0): its most negative and most positive rack, front only.
+    pub rack_min: Option<Real>,
+    pub rack_max: Option<Real>,
 }
 
 /// Everything the report says about one design, as plain data.
@@ -147,6 +154,8 @@ pub struct Analysis {
     pub spring: Option<actuation::SpringDamper>,
     /// Every load case solved (SPEC §9), in file order; empty without a `loads` section.
     pub loads: Vec<crate::kinematics::statics::CaseLoads>,
+    /// Every value the design file gave, with where it came from (the Inputs section).
+    pub inputs: Vec<inputs::Input>,
 }
 
 impl Analysis {
@@ -187,9 +196,19 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         _ => v,
     };
     let over = |s: &Sweep, c: &Column| extremes(s.rows.iter().filter_map(|m| c.value(m)).map(|v| unwrap(c, v)));
+    let at = |m: Option<&Metrics>, c: &Column| m.and_then(|m| c.value(m)).map(|v| unwrap(c, v));
     let quantities = columns::for_features(design.axle, design.features())
         .into_iter()
-        .map(|c| Quantity { column: c, design: c.value(&at_design), travel: over(travel, c), rack: rack.and_then(|r| over(r, c)) })
+        .map(|c| Quantity {
+            column: c,
+            design: c.value(&at_design),
+            travel: over(travel, c),
+            rack: rack.and_then(|r| over(r, c)),
+            droop: at(travel.rows.first(), c),
+            bump: at(travel.rows.last(), c),
+            rack_min: at(rack.and_then(|r| r.rows.first()), c),
+            rack_max: at(rack.and_then(|r| r.rows.last()), c),
+        })
         .collect();
     let mut hardpoints: Vec<(&'static str, Point3)> = design.hardpoints.named().to_vec();
     hardpoints.push(("wheel_center", design.wheel.center));
@@ -205,6 +224,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         rack_span: design.rack.map(|r| (r.min, r.max)),
         spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),
         loads,
+        inputs: inputs::inputs(design),
     })
 }
 
@@ -248,7 +268,7 @@ impl Group {
     }
 }
 
-/// The six charts on the sheet: the first six of these that apply.
+/// The charts on the sheet: the first [`sheet::chart_slots`] of these that apply.
 const SHEET_CHARTS: &[Chart] = &[
     Chart::Camber,
     Chart::Toe,
@@ -292,6 +312,8 @@ pub struct ChartImage {
     pub chart: Chart,
     pub group: Group,
     pub png: Vec<u8>,
+    /// Whether the chart draws a target's band (the page says what green bands are only then).
+    pub bands: bool,
 }
 
 /// The 3D views, or why there are none.
@@ -597,7 +619,8 @@ impl Stage<'_> {
                 let img = plot::render_rgb_with(&fig, CHART_SIZE, chart_sizes())?;
                 let png = encode_chart_png(&img, &fig)?;
                 self.progress.advance();
-                Ok(ChartImage { chart, group, png })
+                let bands = matches!(&fig, plot::Figure::Lines(l) if !l.bands.is_empty());
+                Ok(ChartImage { chart, group, png, bands })
             })
             .collect()
     }
@@ -697,9 +720,35 @@ pub fn write_entries<'a>(
 
 pub use crate::format::{display, fixed};
 
-/// `[min, max]` with the unit, for target ranges.
-pub fn range_text(min: Real, max: Real, unit: &str) -> String {
-    format!("{} … {} {unit}", display(min), display(max)).trim_end().to_string()
+/// A target's required range, `min … max unit`, for people (see [`crate::format::bounds`]):
+/// the same text on the page, the sheet, `summary.md` and in `targets.xml`.
+pub fn range_text(t: &TargetResult) -> String {
+    let unit = t.target.measure.unit();
+    crate::format::bounds(t.target.min, t.target.max, unit, t.min.is_finite().then(|| t.worst()))
+}
+
+/// What a target found over its scope, for people: the one value, or `min … max`, with the unit;
+/// `no value` where the quantity has none.
+pub fn found_text(t: &TargetResult) -> String {
+    let unit = t.target.measure.unit();
+    if !t.min.is_finite() || !t.max.is_finite() {
+        return "no value".into();
+    }
+    format!("{} {unit}", crate::format::span(t.min, t.max, |v| fixed(v, unit))).trim_end().to_string()
+}
+
+/// Where a target's worst value lies, in words: `at design`, `at travel -30 mm, rack 0 mm`,
+/// `in case braking`; empty where it has no value.
+pub fn worst_at_text(t: &TargetResult) -> String {
+    use crate::design::TargetScope;
+    match (&t.worst_at, t.target.scope) {
+        (None, _) => String::new(),
+        (Some(_), TargetScope::Design) => "at design".into(),
+        (Some(crate::sweep::WorstAt::Pose { travel, rack }), _) => {
+            format!("at travel {} mm, rack {} mm", fixed(*travel, "mm"), fixed(*rack, "mm"))
+        }
+        (Some(crate::sweep::WorstAt::Case(c)), _) => format!("in case {c}"),
+    }
 }
 
 #[cfg(test)]

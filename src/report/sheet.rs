@@ -1,9 +1,10 @@
 //! `report.png`: the one-page sheet a reviewer hands around the table. A4 portrait at 150 dpi:
-//! the title block and the targets' verdict, the iso view beside the targets and key metrics, then
-//! six charts. Text is drawn with plotters in the charts' embedded font, so the sheet has the same
+//! the title block and the targets' verdict, the iso view beside the targets and key metrics (at
+//! full droop, design and full bump, and at the rack's ends), four charts, then the loads' worst
+//! case and the inputs in brief. Text is drawn with plotters in the charts' embedded font, so the sheet has the same
 //! pixels on every machine; the pictures are pasted in after.
 
-use super::{fixed, range_text, Analysis, ReportError, KEY_METRICS, VERSION};
+use super::{display, fixed, range_text, Analysis, ReportError, KEY_METRICS, VERSION};
 use crate::format::span;
 use crate::plot::style;
 use image::RgbImage;
@@ -15,7 +16,7 @@ pub const SIZE: (u32, u32) = (1240, 1754);
 const MARGIN: i32 = 36;
 /// The iso view on the sheet, px.
 pub const ISO_SIZE: (u32, u32) = (470, 420);
-/// Each of the six charts, px (two columns, three rows).
+/// Each of the four charts, px (two columns, two rows).
 pub const CHART_SIZE: (u32, u32) = (576, 370);
 const TITLE_H: i32 = 104;
 const GAP: i32 = 16;
@@ -80,9 +81,11 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
         let x = MARGIN + ISO_SIZE.0 as i32 + 24;
         let y = targets_table(&root, main, x, row2, right)?;
         metrics_table(&root, main, baseline, x, y + 10, right)?;
+        let mut y = charts_top + 2 * (CHART_SIZE.1 as i32 + 8);
         if !main.loads.is_empty() {
-            loads_table(&root, main, MARGIN, charts_top + 2 * (CHART_SIZE.1 as i32 + 8), right)?;
+            y = loads_table(&root, main, MARGIN, y, right)? + GAP;
         }
+        inputs_block(&root, main, MARGIN, y, right)?;
         root.present().map_err(|e| e.to_string())
     })();
     drawn.map_err(|message| ReportError::Encode { what: "report.png".into(), message: format!("drawing the sheet: {message}") })?;
@@ -100,19 +103,34 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
     Ok(img)
 }
 
-/// How many charts the sheet has room for: six, or four when the loads' worst-case table takes
-/// the third row.
-pub fn chart_slots(main: &Analysis) -> usize {
-    if main.loads.is_empty() {
-        6
-    } else {
-        4
+/// How many charts the sheet has room for: four, the third row holding the inputs in brief (and
+/// the loads' worst case, when the design has load cases).
+pub fn chart_slots(_main: &Analysis) -> usize {
+    4
+}
+
+/// Lines of the inputs' block in each of its three columns.
+const INPUT_ROW: i32 = 16;
+
+/// The design file's values in brief ([`super::inputs::brief`]), in three columns; every one of
+/// them with its line is in index.html's Inputs section.
+fn inputs_block(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Drawn {
+    text(root, "Inputs: every value the design file gave (mm, deg; each with its line in index.html)", x, y, 17.0, style::TEXT, HPos::Left)?;
+    let lines = super::inputs::brief(&main.inputs);
+    let per_column = lines.len().div_ceil(3).max(1);
+    let width = (right - x) / 3;
+    for (i, line) in lines.iter().enumerate() {
+        let (col, row) = ((i / per_column) as i32, (i % per_column) as i32);
+        let cy = y + 26 + row * INPUT_ROW;
+        text(root, &clip(line, super::inputs::BRIEF_WIDTH + 4), x + col * width, cy, 12.0, style::TEXT, HPos::Left)?;
     }
+    Ok(())
 }
 
 /// The loads' worst case over every case (SPEC §9), in the third row: each member's largest
-/// tension and compression on the left, each chassis point's largest force on the right.
-fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Drawn {
+/// tension and compression on the left, each chassis point's largest force on the right; returns
+/// the y below it.
+fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Result<i32, String> {
     use super::loads::{member_label, newtons, worst_members, worst_pickups};
     let mid = x + (right - x) / 2;
     text(root, "Loads: worst over every case (N; tension +, compression −)", x, y, 17.0, style::TEXT, HPos::Left)?;
@@ -144,7 +162,8 @@ fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Draw
         text(root, &clip(&format!("{} {case}", newtons(*f)), 28), c3, row, 13.0, style::TEXT, HPos::Right)?;
         row += ROW;
     }
-    Ok(())
+    let members = y + ROW * (1 + worst_members(&main.loads).len() as i32);
+    Ok(row.max(members))
 }
 
 fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right: i32) -> Drawn {
@@ -191,7 +210,7 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Re
         text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right)?;
         text(
             root,
-            &format!("in {}", range_text(t.target.min, t.target.max, unit)),
+            &format!("in {}", range_text(t)),
             right - 160,
             y + 1,
             12.0,
@@ -207,46 +226,65 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Re
     Ok(y)
 }
 
+/// The key-metric table as the sheet writes it: the column heads and, per row, the label and the
+/// cells (with a baseline, design | baseline | Δ; else each quantity at full droop, design and full
+/// bump and, front, at the rack's two ends).
+pub fn metric_cells(main: &Analysis, baseline: Option<&Analysis>) -> (Vec<String>, Vec<(String, Vec<String>)>) {
+    let pose = |v: f64| if v > 0.0 { format!("+{}", display(v)) } else { display(v) };
+    let (droop, bump) = main.travel_span;
+    let mut heads: Vec<String> = match baseline {
+        Some(_) => vec!["design".into(), "baseline".into(), "Δ".into()],
+        None => vec![format!("droop {}", pose(droop)), "design".into(), format!("bump {}", pose(bump))],
+    };
+    if let (None, Some((r0, r1))) = (baseline, main.rack_span) {
+        heads.push(format!("rack {}", pose(r0)));
+        heads.push(format!("rack {}", pose(r1)));
+    }
+    let rows = KEY_METRICS
+        .iter()
+        .filter_map(|&k| main.quantity(k))
+        .map(|q| {
+            let unit = q.column.unit;
+            let value = |v: Option<f64>| v.map_or("—".to_string(), |v| fixed(v, unit));
+            let label = if unit.is_empty() { q.column.label.to_string() } else { format!("{} [{unit}]", q.column.label) };
+            let cells = match baseline {
+                Some(b) => {
+                    let bv = b.quantity(q.column.id).and_then(|bq| bq.design);
+                    let delta = match (q.design, bv) {
+                        (Some(a), Some(b)) => fixed(a - b, unit),
+                        _ => "—".into(),
+                    };
+                    vec![value(q.design), value(bv), delta]
+                }
+                None if main.rack_span.is_some() => {
+                    vec![value(q.droop), value(q.design), value(q.bump), value(q.rack_min), value(q.rack_max)]
+                }
+                None => vec![value(q.droop), value(q.design), value(q.bump)],
+            };
+            (label, cells)
+        })
+        .collect();
+    (heads, rows)
+}
+
 fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i32, y: i32, right: i32) -> Drawn {
     text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left)?;
     let y = y + 26;
-    let (c1, c2, c3) = (right - 300, right - 150, right);
-    // Columns, right-aligned at these x: with a baseline, design | baseline | Δ; else the value
-    // at design and the extremes over travel and (front) rack.
-    let has_rack = main.rack_span.is_some();
-    let heads: Vec<(&str, i32)> = match (baseline.is_some(), has_rack) {
-        (true, _) => vec![("design", c1), ("baseline", c2), ("Δ", c3)],
-        (false, true) => vec![("at design", c1), ("over travel", c2), ("over rack", c3)],
-        (false, false) => vec![("at design", c2), ("over travel", c3)],
-    };
-    for (h, cx) in &heads {
-        text(root, h, *cx, y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
+    let (heads, rows) = metric_cells(main, baseline);
+    // Columns right-aligned 74 px apart, the last at the right edge; three columns spread wider.
+    let step = if heads.len() == 3 { 148 } else { 74 };
+    let col = |i: usize| right - step * (heads.len() - 1 - i) as i32;
+    for (i, h) in heads.iter().enumerate() {
+        text(root, h, col(i), y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
     }
     let mut y = y + ROW;
-    let range =
-        |r: Option<(f64, f64)>, unit: &str| r.map_or("—".to_string(), |(lo, hi)| format!("{} … {}", fixed(lo, unit), fixed(hi, unit)));
-    for (i, q) in KEY_METRICS.iter().filter_map(|&k| main.quantity(k)).enumerate() {
+    for (i, (label, cells)) in rows.iter().enumerate() {
         if i % 2 == 0 {
             rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE)?;
         }
-        let unit = q.column.unit;
-        let label = if unit.is_empty() { q.column.label.to_string() } else { format!("{} [{unit}]", q.column.label) };
-        text(root, &clip(&label, 42), x, y, 13.0, style::TEXT, HPos::Left)?;
-        let design = q.design.map_or("—".to_string(), |v| fixed(v, unit));
-        let cells = match baseline {
-            Some(b) => {
-                let bv = b.quantity(q.column.id).and_then(|bq| bq.design);
-                let delta = match (q.design, bv) {
-                    (Some(a), Some(b)) => fixed(a - b, unit),
-                    _ => "—".into(),
-                };
-                vec![design, bv.map_or("—".to_string(), |v| fixed(v, unit)), delta]
-            }
-            None if has_rack => vec![design, range(q.travel, unit), range(q.rack, unit)],
-            None => vec![design, range(q.travel, unit)],
-        };
-        for (s, (_, cx)) in cells.iter().zip(&heads) {
-            text(root, s, *cx, y, 13.0, style::TEXT, HPos::Right)?;
+        text(root, &clip(label, 40), x, y, 13.0, style::TEXT, HPos::Left)?;
+        for (c, s) in cells.iter().enumerate() {
+            text(root, s, col(c), y, 13.0, style::TEXT, HPos::Right)?;
         }
         y += ROW;
     }

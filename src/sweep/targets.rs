@@ -17,6 +17,18 @@ pub struct TargetResult {
     /// Over the travel sweep: the travel nearest design at which the quantity is outside its range
     /// (for `damper_length_mm`, where the damper runs out of stroke).
     pub first_out_at_travel: Option<Real>,
+    /// Where [`TargetResult::worst`] was found: the pose of the scope's sweep (the design pose for
+    /// `design`) or the load case; `None` where the quantity has no value.
+    pub worst_at: Option<WorstAt>,
+}
+
+/// Where a target's worst value lies.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WorstAt {
+    /// A pose: wheel travel and rack, mm.
+    Pose { travel: Real, rack: Real },
+    /// A load case, by its name in the file.
+    Case(String),
 }
 
 impl TargetResult {
@@ -54,11 +66,15 @@ pub fn loads_for_targets(design: &Design, corner: &Corner) -> Vec<CaseLoads> {
 
 /// A load quantity's value over every case (the largest of the cases), `None` without cases.
 pub fn load_value(m: LoadMeasure, loads: &[CaseLoads]) -> Option<Real> {
-    let per_case = |c: &CaseLoads| match m {
+    loads.iter().map(|c| case_value(m, c)).reduce(Real::max)
+}
+
+/// A load quantity's value in one case.
+fn case_value(m: LoadMeasure, c: &CaseLoads) -> Real {
+    match m {
         LoadMeasure::MaxMemberForce => c.max_member_force(),
         LoadMeasure::MaxPickupForce => c.max_pickup_force(),
-    };
-    loads.iter().map(per_case).reduce(Real::max)
+    }
 }
 
 /// Every target of the design, in file order, over poses already solved: the design position, the
@@ -90,7 +106,19 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
                     .min_by(|a, b| a.abs().total_cmp(&b.abs())),
                 _ => None,
             };
-            TargetResult { target: t.clone(), min, max, pass, first_out_at_travel }
+            let mut r = TargetResult { target: t.clone(), min, max, pass, first_out_at_travel, worst_at: None };
+            if !values.is_empty() {
+                // The first pose (or case) that holds the worst value: the extremes are those very values.
+                let worst = r.worst();
+                r.worst_at = match t.measure {
+                    Measure::Column(column) => rows
+                        .iter()
+                        .find(|m| column.value(m) == Some(worst))
+                        .map(|m| WorstAt::Pose { travel: m.travel_mm, rack: m.rack_mm }),
+                    Measure::Load(m) => loads.iter().find(|c| case_value(m, c) == worst).map(|c| WorstAt::Case(c.case.clone())),
+                };
+            }
+            r
         })
         .collect()
 }
@@ -108,7 +136,7 @@ mod tests {
             min: range.0,
             max: range.1,
         };
-        TargetResult { pass: min >= range.0 && max <= range.1, target, min, max, first_out_at_travel: None }
+        TargetResult { pass: min >= range.0 && max <= range.1, target, min, max, first_out_at_travel: None, worst_at: None }
     }
 
     #[test]

@@ -116,14 +116,21 @@ fn check_junit_is_read_back_with_the_counts_and_the_failure() {
     // The library's own number, to the displayed digits: camber at design is −1.5 deg.
     let (d, c) = crate::support::load(&root().join("tests/data/impossible-target.yaml"));
     let camber = c.metrics_at(0.0, 0.0).unwrap().camber_deg;
-    assert!(
-        msg.starts_with(&format!("camber_deg over design: found {} deg, required [5, 6] deg", wishbone::report::display(camber))),
-        "{msg}"
-    );
-    assert!(msg.contains(&format!("{} deg below the minimum", wishbone::report::display(5.0 - camber))), "{msg}");
+    // At the report's digits for degrees (three decimals), the same as the page and summary.md.
+    assert!(msg.starts_with(&format!("camber_deg over design: found {camber:.3} deg, required 5.000 … 6.000 deg")), "{msg}");
+    assert!(msg.contains(&format!("{:.3} deg below the minimum", 5.0 - camber)), "{msg}");
+    assert!(msg.contains(&format!("; worst {camber:.3} deg at design")), "{msg}");
     assert_eq!(j.cases[2].failure_text, msg);
     assert!(j.cases[1].system_out.starts_with("PASS: found "), "{}", j.cases[1].system_out);
-    assert!(j.cases[1].system_out.ends_with("required [-0.1, 0.1] deg"), "{}", j.cases[1].system_out);
+    // A travel target names the pose of its worst value: a pose of the travel sweep, rack 0.
+    let out = &j.cases[1].system_out;
+    assert!(out.contains("; required -0.100 … 0.100 deg; worst "), "{out}");
+    let travel = d.default_travel();
+    let at: f64 = out.split(" at travel ").nth(1).and_then(|t| t.strip_suffix(" mm, rack 0.00 mm")).unwrap_or_else(|| panic!("{out}")).parse().unwrap();
+    let toe: Vec<f64> = travel.iter().map(|&t| c.metrics_at(t, 0.0).unwrap().toe_deg).collect();
+    let worst = toe.iter().copied().fold(f64::NAN, |w, v| if w.is_nan() || (v.abs() > w.abs()) { v } else { w });
+    let i = toe.iter().position(|&v| v == worst).unwrap();
+    assert!((travel[i] - at).abs() < 0.005, "the worst toe is at travel {}: {out}", travel[i]);
     assert_eq!(j.properties["design"], d.name);
 
     // Same inputs, same bytes; a passing design writes no failure.
@@ -283,7 +290,7 @@ fn summary_md_parses_as_gfm_and_matches_its_snapshot() {
     let o = wishbone(&["report", "designs/fsae-front.yaml", "--no-3d", "--quiet", "-o", s(&dir2)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let plain = markdown_outline(&std::fs::read_to_string(dir2.join("summary.md")).unwrap());
-    assert!(plain.contains("row Quantity | Design | Unit\n"), "{plain}");
+    assert!(plain.contains("row Quantity | Full droop -30 mm | Design | Full bump +30 mm | Rack -30 mm | Rack +30 mm | Unit\n"), "{plain}");
     assert!(!plain.contains("Baseline"));
 }
 

@@ -21,6 +21,7 @@ mod reference_loads;
 mod reference_roll;
 mod render;
 mod report;
+mod report_inputs;
 mod roll;
 mod scene;
 mod sensitivity;

@@ -75,7 +75,7 @@ fn embedded_pngs(html: &str) -> Vec<Vec<u8>> {
 
 /// The page with every data URI replaced by a placeholder (for comparing text across machines
 /// whose renders differ by a few pixels).
-fn without_images(html: &str) -> String {
+pub fn without_images(html: &str) -> String {
     let mut out = String::with_capacity(html.len() / 8);
     let mut rest = html;
     while let Some(i) = rest.find("data:image/png;base64,").or_else(|| rest.find("data:image/apng;base64,")) {
