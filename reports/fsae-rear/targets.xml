@@ -8,13 +8,13 @@
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.fsae-rear.design">
-      <system-out>PASS: found -0.0324485 deg/mm; required [-0.04, -0.01] deg/mm</system-out>
+      <system-out>PASS: found -0.0324 deg/mm; required -0.0400 … -0.0100 deg/mm; worst -0.0324 deg/mm at design</system-out>
     </testcase>
     <testcase name="toe_deg over travel" classname="wishbone.fsae-rear.travel">
-      <system-out>PASS: found 0.098935 … 0.211593 deg; required [0, 0.4] deg</system-out>
+      <system-out>PASS: found 0.099 … 0.212 deg; required 0.000 … 0.400 deg; worst 0.099 deg at travel -30.00 mm, rack 0.00 mm</system-out>
     </testcase>
     <testcase name="anti_squat_pct over design" classname="wishbone.fsae-rear.design">
-      <system-out>PASS: found 26.9032 %; required [0, 40] %</system-out>
+      <system-out>PASS: found 26.9 %; required 0.0 … 40.0 %; worst 26.9 % at design</system-out>
     </testcase>
   </testsuite>
 </testsuites>
