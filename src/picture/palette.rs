@@ -3,8 +3,8 @@
 //!
 //! The palette is in order of first appearance (row by row), so the same picture gives the same
 //! bytes. A picture with more colours gets `None` from [`encode`]; [`encode_reduced`] draws it in
-//! the colours [`crate::picture::quantize`] chooses (the 3D pictures, line charts), and [`encode_quantized`]
-//! (heat maps) keeps the 256 commonest colours, greys first, and draws the rest as their nearest.
+//! the colours [`crate::picture::quantize`] chooses (the 3D pictures, line charts), and
+//! [`encode_keeping`] (heat maps) keeps their colour map's [`Ramp`] and chooses the rest.
 
 use image::RgbImage;
 use rustc_hash::FxHashMap;
@@ -80,51 +80,46 @@ pub fn encode_reduced(img: &RgbImage, colours: usize) -> Option<Vec<u8>> {
 /// the fsae-front charts take 349 kB instead of 400 kB (the heat maps keep their 256).
 pub const LINE_CHART_COLOURS: usize = 64;
 
-/// How many palette entries [`encode_quantized`] keeps for greys (r = g = b) before any other
-/// colour: the text and its antialiasing on white are greys, and on a heat map at the size the
-/// page shows it they are rarer than the colour ramp's shades, which took every entry and drew
-/// the tick labels green.
-pub const GREYS: usize = 64;
+/// How many entries of a heat map's palette its colour map takes ([`Ramp::sample`]): evenly along
+/// it, a step of under 1 % of the colour scale, the other 128 for the text, lines and their blends.
+pub const RAMP_ENTRIES: usize = 128;
 
-/// A palette PNG of a picture with at most 256 colours: the [`GREYS`] most frequent greys and then
-/// the most frequent other colours kept (the inks, the paper and the commonest antialiasing
-/// blends), every other colour — a rare edge blend, a fine step of a shade — drawn as its nearest
-/// kept colour (squared RGB distance; ties to the more frequent). Deterministic: the palette is
-/// ordered by count, then by colour.
-pub fn encode_quantized(img: &RgbImage) -> Option<Vec<u8>> {
+/// A colour map as a palette keeps it: entries evenly along the map, and how far (squared RGB
+/// distance) any colour of the map is from its nearest entry.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Ramp {
+    pub entries: Vec<[u8; 3]>,
+    pub reach2: u32,
+}
+
+impl Ramp {
+    /// `map` (t in 0 ..= 1 to a colour) in `n` entries (2 ..= 256) at t = 0, 1/(n − 1), …, 1; the
+    /// reach measured at 4096 steps of t.
+    pub fn sample(map: impl Fn(f64) -> [u8; 3], n: usize) -> Ramp {
+        let n = n.clamp(2, 256);
+        let entries: Vec<[u8; 3]> = (0..n).map(|i| map(i as f64 / (n - 1) as f64)).collect();
+        let d2 = |a: [u8; 3], b: [u8; 3]| (0..3).map(|k| (a[k] as i32 - b[k] as i32).pow(2) as u32).sum::<u32>();
+        let reach2 = (0..=4096)
+            .map(|i| map(i as f64 / 4096.0))
+            .map(|c| entries.iter().map(|&e| d2(e, c)).min().expect("entries"))
+            .max()
+            .unwrap_or(0);
+        Ramp { entries, reach2 }
+    }
+}
+
+/// A palette PNG of a heat map: lossless with at most 256 colours; else its colour map's
+/// [`Ramp`] as entries of their own, whatever their pixel counts, and the rest of the 256 chosen
+/// for the other colours (the text, the lines, their antialiasing) by
+/// [`crate::picture::quantize::quantize_keeping`]; every pixel in its nearest entry. So every
+/// value keeps its colour, the rare ends of the map too (issue 25: a keep-the-commonest palette
+/// drew the top of viridis grey).
+pub fn encode_keeping(img: &RgbImage, ramp: &Ramp) -> Option<Vec<u8>> {
     if let Some(png) = encode(img) {
         return Some(png);
     }
-    let counts = crate::picture::quantize::colour_counts(img.as_raw());
-    let mut out = img.clone();
-    let mut last: Option<([u8; 3], [u8; 3])> = None;
-    let mut by_count = counts;
-    by_count.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
-    let grey = |c: &[u8; 3]| c[0] == c[1] && c[1] == c[2];
-    let greys: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(grey).take(GREYS).collect();
-    let others = by_count.iter().map(|c| c.0).filter(|c| !greys.contains(c)).take(256 - greys.len());
-    let kept_set: rustc_hash::FxHashSet<[u8; 3]> = greys.iter().copied().chain(others).collect();
-    // In count order, so `min_by_key` below breaks ties to the more frequent.
-    let kept: Vec<[u8; 3]> = by_count.iter().map(|c| c.0).filter(|c| kept_set.contains(c)).collect();
-    let nearest = |c: [u8; 3]| -> [u8; 3] {
-        let d = |k: &[u8; 3]| (0..3).map(|i| (c[i] as i32 - k[i] as i32).pow(2)).sum::<i32>();
-        // `min_by_key` keeps the first of equals: the more frequent colour.
-        *kept.iter().min_by_key(|k| d(k)).expect("a colour")
-    };
-    let map: FxHashMap<[u8; 3], [u8; 3]> = by_count.iter().filter(|(c, _)| !kept_set.contains(c)).map(|&(c, _)| (c, nearest(c))).collect();
-    for px in out.chunks_exact_mut(3) {
-        let rgb = [px[0], px[1], px[2]];
-        let k = match last {
-            Some((c, k)) if c == rgb => k,
-            _ => {
-                let k = map.get(&rgb).copied().unwrap_or(rgb);
-                last = Some((rgb, k));
-                k
-            }
-        };
-        px.copy_from_slice(&k);
-    }
-    encode(&out)
+    let q = crate::picture::quantize::quantize_keeping(img.as_raw(), 256, &ramp.entries, ramp.reach2);
+    write_indexed(img.width(), img.height(), &q.palette.concat(), &q.index)
 }
 
 #[cfg(test)]
@@ -140,31 +135,44 @@ mod tests {
         assert_eq!(encode(&img), Some(png), "the same bytes again");
         let many = RgbImage::from_fn(64, 64, |x, y| image::Rgb([x as u8 * 4, y as u8 * 4, 0]));
         assert_eq!(encode(&many), None, "4096 colours");
-        // Quantized: at most 256 colours, each pixel drawn in the nearest of them.
-        let q = image::load_from_memory(&encode_quantized(&many).unwrap()).unwrap().to_rgb8();
-        let kept: std::collections::HashSet<[u8; 3]> = q.pixels().map(|p| p.0).collect();
-        assert!(kept.len() <= 256 && kept.len() > 200, "{} colours", kept.len());
-        let d = |a: [u8; 3], b: [u8; 3]| (0..3).map(|i| (a[i] as i32 - b[i] as i32).pow(2)).sum::<i32>();
-        for (a, b) in q.pixels().zip(many.pixels()) {
-            assert!(kept.iter().all(|&k| d(a.0, b.0) <= d(k, b.0)), "{a:?} for {b:?}");
-            if kept.contains(&b.0) {
-                assert_eq!(a, b, "a kept colour stays");
-            }
-        }
     }
 
-    /// Rare greys (text on a colour ramp) keep their shade rather than turning into the ramp's.
+    /// A ramp's rare end keeps its colours: a picture mostly of a ramp's low quarter, one pixel
+    /// each of 400 steps of its top tenth, and 600 colours of text blends (greys in three tints).
+    /// Every pixel of the ramp is drawn within the ramp's reach of its colour, the text within 5
+    /// levels a channel. The commonest colours (the old heat-map palette) drew the rare top as
+    /// the nearest common colour; the median cut over all pixels (`quantize`) draws it as the
+    /// means of wide boxes: the test checks that it fails there.
     #[test]
-    fn greys_are_kept_before_commoner_colours() {
-        // 4096 shades of green, 4 pixels each, and 32 greys of 1 pixel each.
-        let img = RgbImage::from_fn(128, 129, |x, y| match (x, y) {
-            (x, 128) if x < 32 => image::Rgb([(x * 8) as u8; 3]),
-            (_, 128) => image::Rgb([0, 100, 30]),
-            _ => image::Rgb([(x / 2 * 4) as u8, 100 + (y / 2) as u8, 30]),
+    fn a_ramp_keeps_its_rare_end_and_the_text_its_shades() {
+        let map = |t: f64| [(40.0 + 200.0 * t) as u8, (200.0 - 150.0 * t) as u8, (60.0 + 180.0 * t * t) as u8];
+        let ramp = Ramp::sample(map, RAMP_ENTRIES);
+        let (w, h) = (400u32, 300u32);
+        let text = |i: u32| [(i % 200 + 10 * (i / 200)) as u8, (i % 200) as u8, (i % 200) as u8];
+        let img = RgbImage::from_fn(w, h, |x, y| {
+            // t on the 4096 steps the reach is measured at.
+            let at = |k: u32| image::Rgb(map(k as f64 / 4096.0));
+            if y == 299 {
+                // The ramp's top tenth, one pixel a step.
+                at(3687 + x)
+            } else if y >= 200 {
+                image::Rgb(text((x * 7 + y * 13) % 600))
+            } else {
+                // The low quarter, smooth: 80 pixels a step.
+                at((x + w * y) / 80)
+            }
         });
-        let q = image::load_from_memory(&encode_quantized(&img).unwrap()).unwrap().to_rgb8();
-        for x in 0..32 {
-            assert_eq!(q.get_pixel(x, 128), img.get_pixel(x, 128), "grey {x}");
+        let q = image::load_from_memory(&encode_keeping(&img, &ramp).unwrap()).unwrap().to_rgb8();
+        let d2 = |a: [u8; 3], b: [u8; 3]| (0..3).map(|k| (a[k] as i32 - b[k] as i32).pow(2) as u32).sum::<u32>();
+        for (x, y, p) in img.enumerate_pixels() {
+            let got = q.get_pixel(x, y).0;
+            let bound = if (200..299).contains(&y) { 75 } else { ramp.reach2 };
+            assert!(d2(got, p.0) <= bound, "({x}, {y}): {:?} drawn as {got:?} (reach² {})", p.0, ramp.reach2);
         }
+        let all = crate::picture::quantize::quantize(img.as_raw(), 256);
+        let off =
+            (0..w).filter(|&x| d2(all.palette[all.index[(299 * w + x) as usize] as usize], img.get_pixel(x, 299).0) > ramp.reach2).count();
+        assert!(off > 40, "the median cut over all pixels drew only {off} of the ramp's top 400 off its colour");
+        assert_eq!(encode_keeping(&img, &ramp), encode_keeping(&img, &ramp), "the same bytes");
     }
 }

@@ -213,55 +213,105 @@ pub fn quantize(rgb: &[u8], n: usize) -> Quantized {
     let n = n.clamp(1, 256);
     let mut entries: Vec<Entry> = colour_counts(rgb).into_iter().map(|(rgb, n)| Entry { rgb, n }).collect();
     // Each colour's entry in the palette as last found (the search's guess): with few colours,
-    // its own; else its box's, set below.
+    // its own; else its box's, set by the median cut.
     let mut guess: Vec<u16> = vec![0; entries.len()];
-
     let palette: Vec<[u8; 3]> = if entries.len() <= n {
         guess.iter_mut().zip(0..).for_each(|(g, i)| *g = i);
         entries.iter().map(|e| e.rgb).collect()
     } else {
-        // (lo, hi, moments, squared error) boxes of `entries`.
-        let all = Moments::of(&entries);
-        let mut cells = vec![(0, entries.len(), all, all.error())];
-        while cells.len() < n {
-            let Some(i) = (0..cells.len())
-                .filter(|&i| cells[i].1 - cells[i].0 > 1)
-                .max_by(|&a, &b| cells[a].3.total_cmp(&cells[b].3).then(b.cmp(&a)))
-            else {
-                break;
-            };
-            let (lo, hi, m, _) = cells[i];
-            let (cut, left) = split(&mut entries[lo..hi], &m);
-            let right = m.minus(&left);
-            cells[i] = (lo, lo + cut, left, left.error());
-            cells.push((lo + cut, hi, right, right.error()));
-        }
-        let mut means: Vec<[f32; 3]> = cells.iter().map(|c| c.2.mean()).collect();
-        for (i, &(lo, hi, _, _)) in cells.iter().enumerate() {
-            guess[lo..hi].fill(i as u16);
-        }
-        for _ in 0..LLOYD {
-            let near = Nearest::new(&means);
-            let mut acc = vec![([0f64; 3], 0u64); means.len()];
-            for (e, g) in entries.iter().zip(guess.iter_mut()) {
-                *g = near.find(e.rgb, *g as usize) as u16;
-                let a = &mut acc[*g as usize];
-                for k in 0..3 {
-                    a.0[k] += e.rgb[k] as f64 * e.n as f64;
-                }
-                a.1 += e.n;
-            }
-            for (m, (s, k)) in means.iter_mut().zip(acc) {
-                if k > 0 {
-                    *m = s.map(|v| (v / k as f64) as f32);
-                }
-            }
-        }
-        means.iter().map(|m| m.map(|v| v.round().clamp(0.0, 255.0) as u8)).collect()
+        median_cut(&mut entries, &mut guess, n)
     };
-
     let near = Nearest::new(&palette.iter().map(|p| p.map(|v| v as f32)).collect::<Vec<_>>());
     let map: FxHashMap<u32, u8> = entries.iter().zip(&guess).map(|(e, &g)| (key(e.rgb), near.find(e.rgb, g as usize) as u8)).collect();
+    Quantized { palette, index: indices(rgb, &map) }
+}
+
+/// `rgb` in at most `n` colours (1 ..= 256) of which the first are `keep` (a colour map's
+/// entries: at most `n`, the repeats dropped), whatever their pixel counts: a colour within
+/// `reach²` (squared RGB distance) of a kept entry is drawn by the kept entries, and the other
+/// entries are chosen for the other colours alone by the median cut of [`quantize`] (the text,
+/// the lines and their antialiasing). Every pixel is drawn in its nearest entry, ties to the
+/// lower index (so to a kept one). A picture of at most `n` colours keeps them exactly.
+///
+/// A heat map's colour ramp covers most of its pixels, and its ends can be rare (a corner of the
+/// plot, a few rows of the colour bar): a quantizer that minimises the error over all pixels spends
+/// no entry there, and the keep-the-commonest palette drew the top of viridis grey (issue 25).
+pub fn quantize_keeping(rgb: &[u8], n: usize, keep: &[[u8; 3]], reach2: u32) -> Quantized {
+    let n = n.clamp(1, 256);
+    let counts = colour_counts(rgb);
+    if counts.len() <= n {
+        return quantize(rgb, n);
+    }
+    let mut kept: Vec<[u8; 3]> = Vec::with_capacity(n);
+    for &c in keep {
+        if kept.len() < n && !kept.contains(&c) {
+            kept.push(c);
+        }
+    }
+    if kept.is_empty() {
+        return quantize(rgb, n);
+    }
+    let d2 = |a: [u8; 3], b: [u8; 3]| (0..3).map(|k| (a[k] as i32 - b[k] as i32).pow(2) as u32).sum::<u32>();
+    let near_kept = Nearest::new(&kept.iter().map(|p| p.map(|v| v as f32)).collect::<Vec<_>>());
+    let mut rest: Vec<Entry> =
+        counts.iter().filter(|(c, _)| d2(kept[near_kept.find(*c, 0)], *c) > reach2).map(|&(rgb, n)| Entry { rgb, n }).collect();
+    let room = n - kept.len();
+    let mut palette = kept;
+    if rest.len() <= room {
+        palette.extend(rest.iter().map(|e| e.rgb));
+    } else if room > 0 {
+        let mut guess = vec![0; rest.len()];
+        palette.extend(median_cut(&mut rest, &mut guess, room));
+    }
+    let near = Nearest::new(&palette.iter().map(|p| p.map(|v| v as f32)).collect::<Vec<_>>());
+    let map: FxHashMap<u32, u8> = counts.iter().map(|&(c, _)| (key(c), near.find(c, 0) as u8)).collect();
+    Quantized { palette, index: indices(rgb, &map) }
+}
+
+/// At most `n` colours for `entries` (more than `n`): the variance-minimising median cut and
+/// [`LLOYD`] refinements; `guess` is left as each colour's entry in the last iteration.
+fn median_cut(entries: &mut [Entry], guess: &mut [u16], n: usize) -> Vec<[u8; 3]> {
+    // (lo, hi, moments, squared error) boxes of `entries`.
+    let all = Moments::of(entries);
+    let mut cells = vec![(0, entries.len(), all, all.error())];
+    while cells.len() < n {
+        let Some(i) =
+            (0..cells.len()).filter(|&i| cells[i].1 - cells[i].0 > 1).max_by(|&a, &b| cells[a].3.total_cmp(&cells[b].3).then(b.cmp(&a)))
+        else {
+            break;
+        };
+        let (lo, hi, m, _) = cells[i];
+        let (cut, left) = split(&mut entries[lo..hi], &m);
+        let right = m.minus(&left);
+        cells[i] = (lo, lo + cut, left, left.error());
+        cells.push((lo + cut, hi, right, right.error()));
+    }
+    let mut means: Vec<[f32; 3]> = cells.iter().map(|c| c.2.mean()).collect();
+    for (i, &(lo, hi, _, _)) in cells.iter().enumerate() {
+        guess[lo..hi].fill(i as u16);
+    }
+    for _ in 0..LLOYD {
+        let near = Nearest::new(&means);
+        let mut acc = vec![([0f64; 3], 0u64); means.len()];
+        for (e, g) in entries.iter().zip(guess.iter_mut()) {
+            *g = near.find(e.rgb, *g as usize) as u16;
+            let a = &mut acc[*g as usize];
+            for k in 0..3 {
+                a.0[k] += e.rgb[k] as f64 * e.n as f64;
+            }
+            a.1 += e.n;
+        }
+        for (m, (s, k)) in means.iter_mut().zip(acc) {
+            if k > 0 {
+                *m = s.map(|v| (v / k as f64) as f32);
+            }
+        }
+    }
+    means.iter().map(|m| m.map(|v| v.round().clamp(0.0, 255.0) as u8)).collect()
+}
+
+/// Each pixel's palette index through `map` (every colour of `rgb` in it), a run at a time.
+fn indices(rgb: &[u8], map: &FxHashMap<u32, u8>) -> Vec<u8> {
     let mut index = Vec::with_capacity(rgb.len() / 3);
     let mut last: Option<(u32, u8)> = None;
     for p in rgb.chunks_exact(3) {
@@ -276,7 +326,7 @@ pub fn quantize(rgb: &[u8], n: usize) -> Quantized {
         };
         index.push(i);
     }
-    Quantized { palette, index }
+    index
 }
 
 #[cfg(test)]

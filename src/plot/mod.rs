@@ -20,7 +20,7 @@ pub mod text;
 mod travel;
 
 pub use lines::{Band, LineChart, Series};
-pub use surface::HeatMap;
+pub use surface::{colour as heat_colour, ramp as heat_ramp, HeatMap};
 
 use crate::columns::Col;
 use crate::design::{Axle, Design, DesignError, TargetScope};
@@ -341,6 +341,16 @@ impl PlotInput {
 pub enum Figure {
     Lines(LineChart),
     Heat(HeatMap),
+}
+
+impl Figure {
+    /// The colour map the figure's PNG must keep whole (a heat map's), if it has one.
+    pub fn ramp(&self) -> Option<crate::picture::palette::Ramp> {
+        match self {
+            Figure::Lines(_) => None,
+            Figure::Heat(_) => Some(surface::ramp()),
+        }
+    }
 }
 
 /// Builds the figure of `chart` from `input` (computing any sweep not yet computed).

@@ -9,17 +9,38 @@ use crate::math::Real;
 use image::RgbImage;
 use plotters::prelude::*;
 
-/// Cell colour for a normalised magnitude 0…1: white to the palette's blue; empty cells grey.
+/// Cell colour for a normalised magnitude 0…1 (at [`colour`] of its square root, so the small
+/// levers still show); empty cells (a move that breaks the linkage) grey.
 fn shade(v: Option<Real>) -> RGBColor {
     match v {
         None => RGBColor(200, 200, 200),
         Some(v) => {
-            let t = v.clamp(0.0, 1.0).sqrt();
-            let (r, g, b) = style::DESIGN.rgb();
-            let mix = |c: u8| (255.0 + (c as Real - 255.0) * t).round() as u8;
-            RGBColor(mix(r), mix(g), mix(b))
+            let [r, g, b] = colour(v.clamp(0.0, 1.0).sqrt());
+            RGBColor(r, g, b)
         }
     }
+}
+
+/// The map's colour scale at `t` in 0 ..= 1: white to the palette's blue.
+pub fn colour(t: f64) -> [u8; 3] {
+    let t = t.clamp(0.0, 1.0);
+    let (r, g, b) = style::DESIGN.rgb();
+    let mix = |c: u8| (255.0 + (c as Real - 255.0) * t).round() as u8;
+    [mix(r), mix(g), mix(b)]
+}
+
+/// The map's colour scale as its palette PNG keeps it.
+pub fn ramp() -> crate::picture::palette::Ramp {
+    crate::picture::palette::Ramp::sample(colour, crate::picture::palette::RAMP_ENTRIES)
+}
+
+/// The colour scale's ticks: these fractions of a column's largest, drawn at [`colour`] of their
+/// square roots.
+pub const SCALE_TICKS: [Real; 5] = [0.0, 0.1, 0.25, 0.5, 1.0];
+
+/// Height of the colour scale's row under the subtitle, px (its bar and its tick labels).
+pub fn scale_row(s: &Sizes) -> i32 {
+    (s.tick * 1.6) as i32
 }
 
 /// The heat map as an RGB image of `size` px. `labels` are the quantities' short names, in the
@@ -69,9 +90,29 @@ pub fn heat_map_with(rows: &[Sensitivity], size: (u32, u32), s: Sizes) -> Result
         // Two lines, so the title fits the page's 520 px slot.
         root.draw(&Text::new("What moves what: |d quantity / d coordinate|", (12, 8), font(s.title * 0.8))).map_err(|e| err(&e))?;
         let second = font(s.subtitle).color(&style::SUBTLE_TEXT);
-        root.draw(&Text::new("each column scaled to its largest", (12, 10 + (s.title * 0.95) as i32), second)).map_err(|e| err(&e))?;
+        let sub_y = 10 + (s.title * 0.95) as i32;
+        root.draw(&Text::new("each column scaled to its largest:", (12, sub_y), second)).map_err(|e| err(&e))?;
+        // The colour scale, right of the subtitle: the bar at the subtitle's height, its tick
+        // labels under it.
+        let (bx0, bx1) = (w as i32 - 12 - (s.tick * 13.0) as i32, w as i32 - 12 - (s.tick * 0.8) as i32);
+        let (by0, by1) = (sub_y + 2, sub_y + (s.subtitle * 0.8) as i32);
+        for x in bx0..bx1 {
+            let t = (x - bx0) as f64 / (bx1 - bx0 - 1) as f64;
+            let [r, g, b] = colour(t);
+            root.draw(&Rectangle::new([(x, by0), (x, by1)], RGBColor(r, g, b).filled())).map_err(|e| err(&e))?;
+        }
+        root.draw(&Rectangle::new([(bx0 - 1, by0 - 1), (bx1, by1 + 1)], style::AXIS.stroke_width(1))).map_err(|e| err(&e))?;
+        let label = font(s.tick * 0.72).pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Top,
+        ));
+        for v in SCALE_TICKS {
+            let x = bx0 + (v.sqrt() * (bx1 - bx0 - 1) as f64).round() as i32;
+            root.draw(&PathElement::new(vec![(x, by1 + 1), (x, by1 + 4)], style::AXIS.stroke_width(1))).map_err(|e| err(&e))?;
+            root.draw(&Text::new(crate::format::shortest(v), (x, by1 + 5), label.clone())).map_err(|e| err(&e))?;
+        }
         let left = (s.tick * 11.0) as i32;
-        let top = title_h + (s.tick * 9.0) as i32;
+        let top = title_h + scale_row(&s) + (s.tick * 9.0) as i32;
         let (cw, ch) =
             (((w as i32 - left - 12) / quantities.len() as i32).max(4), ((h as i32 - top - 8) / coords.len().max(1) as i32).max(2));
         // Column heads, rotated: the quantity names.

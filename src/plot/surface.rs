@@ -130,8 +130,18 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<HeatMap, PlotErr
 
 /// The colour of `t` in 0..1: the renders' viridis (`scene::colormap`).
 fn colormap(t: f64) -> RGBColor {
-    let [r, g, b] = crate::scene::colormap_rgb8(t);
+    let [r, g, b] = colour(t);
     RGBColor(r, g, b)
+}
+
+/// The heat maps' colour at `t` in 0 ..= 1 of the colour scale (viridis, 8-bit).
+pub fn colour(t: f64) -> [u8; 3] {
+    crate::scene::colormap_rgb8(t)
+}
+
+/// The heat maps' colour map as their palette PNG keeps it.
+pub fn ramp() -> crate::picture::palette::Ramp {
+    crate::picture::palette::Ramp::sample(colour, crate::picture::palette::RAMP_ENTRIES)
 }
 
 /// An axis over exactly `lo ..= hi` (a grid's extent), ticks at round values inside it.

@@ -388,12 +388,12 @@ impl Report {
 }
 
 /// A chart's PNG. A line chart in [`palette::LINE_CHART_COLOURS`] ([`palette::encode_reduced`]);
-/// a heat map (many shades of its colour ramp) by [`palette::encode_quantized`], its 256
-/// commonest colours, greys first, else [`encode_png`].
+/// a heat map in 256 colours that keep its whole colour map ([`palette::encode_keeping`]), else
+/// [`encode_png`].
 pub fn encode_chart_png(img: &image::RgbImage, fig: &plot::Figure) -> Result<Vec<u8>, ReportError> {
-    let png = match fig {
-        plot::Figure::Lines(_) => palette::encode_reduced(img, palette::LINE_CHART_COLOURS),
-        plot::Figure::Heat(_) => palette::encode_quantized(img),
+    let png = match fig.ramp() {
+        None => palette::encode_reduced(img, palette::LINE_CHART_COLOURS),
+        Some(ramp) => palette::encode_keeping(img, &ramp),
     };
     match png {
         Some(png) => Ok(png),
@@ -401,7 +401,16 @@ pub fn encode_chart_png(img: &image::RgbImage, fig: &plot::Figure) -> Result<Vec
     }
 }
 
-/// A rendered picture's PNG (a 3D view, the sheet, the What moves what heat map):
+/// The What moves what heat map's PNG: in 256 colours that keep its whole colour scale
+/// ([`palette::encode_keeping`]), else [`encode_png`].
+pub fn encode_sensitivity_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
+    match palette::encode_keeping(img, &plot::sensitivity::ramp()) {
+        Some(png) => Ok(png),
+        None => encode_png(img),
+    }
+}
+
+/// A rendered picture's PNG (a 3D view, the sheet):
 /// [`palette::encode_reduced`] in 256 colours, else [`encode_png`].
 pub fn encode_render_png(img: &image::RgbImage) -> Result<Vec<u8>, ReportError> {
     match palette::encode_reduced(img, 256) {
@@ -607,11 +616,12 @@ impl Stage<'_> {
     fn beside(&self) -> Result<Beside, ReportError> {
         let sens_rows = crate::kinematics::sensitivity::sensitivities(self.design);
         let levers = sensitivity::levers(&sens_rows);
-        let sensitivity_png = encode_render_png(&plot::sensitivity::heat_map_with(
+        let sensitivity_img = plot::sensitivity::heat_map_with(
             &sens_rows,
             sensitivity::chart_size(plot::sensitivity::coordinates(&sens_rows).len()),
             sensitivity::chart_sizes(),
-        )?)?;
+        )?;
+        let sensitivity_png = encode_sensitivity_png(&sensitivity_img)?;
         let roll_of =
             |d: &Design, c: &Corner| roll::RollSummary::of(c).map_err(|source| ReportError::Roll { file: d.file.clone(), error: source });
         let roll_main = roll_of(self.design, self.corner)?;

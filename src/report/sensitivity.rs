@@ -8,9 +8,10 @@ use crate::kinematics::sensitivity::Sensitivity;
 /// The chart's file in the report folder.
 pub const CHART_FILE: &str = "charts/what-moves-what.png";
 /// The chart's size, px, for `coordinates` rows: shown at this size, as the other charts; 520 px
-/// wide and 18 px a row (so the row labels read at 11.5 px) below 200 px of title and heads.
+/// wide and 18 px a row (so the row labels read at 11.5 px) below 200 px of title and heads and
+/// the colour scale's row.
 pub fn chart_size(coordinates: usize) -> (u32, u32) {
-    (520, 200 + 18 * coordinates.max(1) as u32)
+    (520, 200 + crate::plot::sensitivity::scale_row(&chart_sizes()) as u32 + 18 * coordinates.max(1) as u32)
 }
 
 /// The chart's type: 11.5 px row labels (18 px rows), 12 px column heads, a 16 px title (issue
