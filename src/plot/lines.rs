@@ -54,6 +54,10 @@ pub struct Band {
     /// Where along x it applies: `None` across the chart (a sweep target), `Some` a short span
     /// around the design point (a target at design).
     pub x: Option<(f64, f64)>,
+    /// Whether the y axis is stretched to hold it; else it is clipped to the axis, which is
+    /// scaled to the curves (the toe chart: a ±0.1° band flattened a 0.02° bump-steer curve), and
+    /// the legend says which of its edges lie beyond.
+    pub fits: bool,
 }
 
 /// A complete x–y chart.
@@ -76,7 +80,10 @@ impl LineChart {
     pub fn axes(&self) -> (Axis, Axis) {
         let xs = scale::extent(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
         let ys = scale::extent(
-            self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(self.bands.iter().flat_map(|b| [b.y.0, b.y.1])),
+            self.series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+                .chain(self.bands.iter().filter(|b| b.fits).flat_map(|b| [b.y.0, b.y.1])),
         );
         (scale::fit(xs.0, xs.1, self.x_fit), scale::fit(ys.0, ys.1, self.y_fit))
     }
@@ -94,7 +101,16 @@ impl LineChart {
                     .map(|s| LegendEntry { label: s.label.clone(), swatch: Swatch::Line { color: s.color, dashed: s.dashed } }),
             );
         }
-        out.extend(self.bands.iter().map(|b| LegendEntry { label: b.label.clone(), swatch: Swatch::Band }));
+        let (_, ya) = self.axes();
+        out.extend(self.bands.iter().map(|b| {
+            let beyond = match (b.y.0 < ya.min, b.y.1 > ya.max) {
+                (true, true) => " (both edges off the axis)",
+                (false, true) => " (its top off the axis)",
+                (true, false) => " (its bottom off the axis)",
+                (false, false) => "",
+            };
+            LegendEntry { label: format!("{}{beyond}", b.label), swatch: Swatch::Band }
+        }));
         out
     }
 }

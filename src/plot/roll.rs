@@ -46,7 +46,8 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
     let mut series = Vec::new();
     for (s, color) in subjects {
         let sweep = s.roll()?;
-        for &(column, name, dashed) in curves {
+        for (k, &(column, name, dashed)) in curves.iter().enumerate() {
+            let color = super::style::curve_colour(color, several, k);
             let pts = points(sweep, x_col, column);
             let label = match (several, name.is_empty()) {
                 (true, true) => s.label(),

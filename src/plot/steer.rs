@@ -61,16 +61,22 @@ fn spec(chart: Chart) -> Spec {
 pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
     let sp = spec(chart);
     let curves = [Curve { column: sp.column, name: "", dashed: false }];
-    let series = if chart == Chart::SteerAngle {
+    let mut series = if chart == Chart::SteerAngle {
         steer_series(input, chart)?
     } else {
         travel::series(input, chart, &curves, |s| Ok(&s.steer()?.left), Col::Rack)?
     };
     let (lo, hi) = input.main.design.rack_range();
+    let (condition, x_desc) = if chart == Chart::Ackermann {
+        series.iter_mut().for_each(|s| s.points = either_way(&s.points));
+        ("travel 0 mm · the same either way", "Rack travel either way, |y| [mm]")
+    } else {
+        ("travel 0 mm", "Rack travel, +y [mm]")
+    };
     Ok(LineChart {
         title: sp.title.to_string(),
-        subtitle: subtitle(input, chart, "travel 0 mm"),
-        x_desc: "Rack travel, +y [mm]".into(),
+        subtitle: subtitle(input, chart, condition),
+        x_desc: x_desc.into(),
         y_desc: travel::column_desc(sp.y_desc, sp.column),
         x_fit: Fit::exact(10.0),
         y_fit: Fit::new(sp.min_span),
@@ -78,6 +84,25 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
         series,
         zero_lines: true,
     })
+}
+
+/// Ackermann's points against the rack's distance from centre. Ackermann % is even in the rack
+/// (a turn either way has the same inner and outer angles, the wheels' roles swapped), and
+/// where the inner wheel changes sides, at rack 0, it has a corner: its slope is ∓c either side
+/// (fsae-front: 9.160 % at rack 0, the exact limit of the acceleration analysis, which the ratio
+/// at ±0.01 mm (9.1591 %) and ±0.1 mm (9.1506 %) approaches linearly, 0.094 %/mm). Drawn against
+/// signed rack the curve had a kink there that read as an error; against |rack| it is one smooth
+/// curve. Where both sides reach a distance, the side drawn is the one with more points.
+fn either_way(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let (neg, pos): (Vec<(f64, f64)>, Vec<(f64, f64)>) = points.iter().partition(|p| p.0 < 0.0);
+    let mut side: Vec<(f64, f64)> = if neg.len() > pos.len() { neg.iter().map(|p| (-p.0, p.1)).collect() } else { pos };
+    if let Some(z) = points.iter().find(|p| p.0 == 0.0) {
+        if !side.iter().any(|p| p.0 == 0.0) {
+            side.push(*z);
+        }
+    }
+    side.sort_by(|a, b| a.0.total_cmp(&b.0));
+    side
 }
 
 /// Left wheel solid, right wheel dashed, for each subject.
@@ -95,7 +120,7 @@ fn steer_series(input: &PlotInput, chart: Chart) -> Result<Vec<Series>, PlotErro
             label: name("right wheel (mirrored)"),
             design_point: travel::at_zero(&right),
             points: right,
-            color,
+            color: super::style::curve_colour(color, several, 1),
             dashed: true,
         });
     }

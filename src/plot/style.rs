@@ -41,6 +41,21 @@ pub mod okabe_ito {
 pub const DESIGN: RGBColor = okabe_ito::BLUE;
 /// The `--baseline` design.
 pub const BASELINE: RGBColor = okabe_ito::VERMILLION;
+/// A chart's second curve of one design (the geometric roll centre, the right wheel, the ride
+/// rate), drawn dashed over the first: without a baseline, in a colour of its own, so a curve that
+/// lies on the first still shows (issue 25: the geometric roll centre was lost under the
+/// kinematic one). With a baseline the colours tell the designs apart and the dashes the curves.
+pub const SECOND: RGBColor = okabe_ito::ORANGE;
+
+/// The colour of curve `k` (0, 1, …) of a design drawn in `design_colour`; `several`: whether a
+/// baseline is drawn too.
+pub fn curve_colour(design_colour: RGBColor, several: bool, k: usize) -> RGBColor {
+    if several || k == 0 {
+        design_colour
+    } else {
+        SECOND
+    }
+}
 /// Target bands: green, translucent, with a solid edge.
 pub const TARGET_FILL: RGBAColor = RGBAColor(0, 158, 115, 0.16);
 pub const TARGET_EDGE: RGBColor = okabe_ito::GREEN;

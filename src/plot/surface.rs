@@ -24,6 +24,9 @@ pub const GRID: (usize, usize) = (81, 61);
 pub struct SurfaceGrid {
     pub surface: Surface,
     pub lambda0_deg: f64,
+    /// Wheel travel (mm) at rack 0 at each λ of the grid; `None` where rack 0 has no pose at
+    /// some λ of it.
+    pub travel_at_rack0: Option<Vec<f64>>,
 }
 
 impl SurfaceGrid {
@@ -46,7 +49,8 @@ impl SurfaceGrid {
         }
         let lambdas = linspace(deg(lo), deg(hi), GRID.0);
         let surface = Surface::compute(corner, &lambdas, &racks)?;
-        Ok(SurfaceGrid { surface, lambda0_deg: deg(lambda0) })
+        let travel_at_rack0 = Surface::compute(corner, &lambdas, &[0.0]).ok().map(|z| z.points().map(|p| p.travel_mm).collect());
+        Ok(SurfaceGrid { surface, lambda0_deg: deg(lambda0), travel_at_rack0 })
     }
 
     /// The values of one quantity, row-major (rack, then λ).
@@ -74,6 +78,9 @@ pub struct HeatMap {
     pub design_point: (f64, f64),
     /// The baseline's contours at the same levels and its design point, in the baseline colour.
     pub baseline: Option<(String, Vec<Segment>, (f64, f64))>,
+    /// Wheel travel (mm) at rack 0 at each of `xs`, monotonic: the top axis's labels, so λ reads
+    /// as the travel it is (issue 25). `None` where rack 0 has no pose or travel turns back.
+    pub travel: Option<Vec<f64>>,
 }
 
 /// A surface chart's quantity: short name, label, unit, how to read it, the smallest colour span.
@@ -125,8 +132,41 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<HeatMap, PlotErr
         contours,
         design_point: (g.lambda0_deg, 0.0),
         baseline,
+        travel: g.travel_at_rack0.clone().filter(|t| monotonic(t)),
     })
 }
+
+/// Whether `v` (two values or more, all finite) strictly rises or strictly falls.
+fn monotonic(v: &[f64]) -> bool {
+    v.len() >= 2 && v.iter().all(|x| x.is_finite()) && (v.windows(2).all(|w| w[1] > w[0]) || v.windows(2).all(|w| w[1] < w[0]))
+}
+
+/// The x (λ) at which `travel` (monotonic, at each of `xs`) takes `t`, linear between grid
+/// points; `None` outside its range.
+fn lambda_at(xs: &[f64], travel: &[f64], t: f64) -> Option<f64> {
+    (0..xs.len() - 1).find_map(|i| {
+        let (a, b) = (travel[i], travel[i + 1]);
+        let f = (t - a) / (b - a);
+        (0.0..=1.0).contains(&f).then(|| xs[i] + f * (xs[i + 1] - xs[i]))
+    })
+}
+
+/// The top axis: wheel travel at rack 0, its ticks at round travels placed at their λ.
+pub fn travel_ticks(h: &HeatMap) -> Vec<(f64, String)> {
+    let Some(travel) = &h.travel else { return Vec::new() };
+    let (lo, hi) = scale::extent(travel.iter().copied());
+    let step = scale::nice_step(hi - lo, 6);
+    let decimals = scale::decimals_for(step);
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    (first..=last)
+        .map(|k| if k == 0 { 0.0 } else { k as f64 * step })
+        .filter_map(|t| Some((lambda_at(&h.xs, travel, t)?, scale::label(t, decimals))))
+        .collect()
+}
+
+/// The caption of the top axis.
+pub const TRAVEL_DESC: &str = "Wheel travel at rack 0, bump + [mm]";
 
 /// The colour of `t` in 0..1: the renders' viridis (`scene::colormap`).
 fn colormap(t: f64) -> RGBColor {
@@ -187,8 +227,11 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     let (xa, ya) = (axis_within(h.xs[0], h.xs[h.xs.len() - 1]), axis_within(h.ys[0], h.ys[h.ys.len() - 1]));
     let (x_area, y_area) = lines::label_areas(sz, &ya, root);
     let font = |s: f64| (style::FAMILY, s).into_font().color(&style::TEXT);
-    let mut chart = lines::plot_builder(&plot_area, sz, sz.tick * 0.8, (x_area, y_area))
-        .build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
+    // Room above the plot for the travel axis: its tick labels and its caption.
+    let top = if h.travel.is_some() { top_axis_height(sz) } else { 0 };
+    let mut builder = lines::plot_builder(&plot_area, sz, sz.tick * 0.8, (x_area, y_area));
+    builder.margin_top((sz.tick * 0.6) as u32 + top);
+    let mut chart = builder.build_cartesian_2d(scale::Ticked::from(&xa), scale::Ticked::from(&ya))?;
     let norm = |v: f64| (v - h.scale.min) / (h.scale.max - h.scale.min);
     // The fill first, then the mesh's ticks and labels over it.
     if bitmap {
@@ -238,6 +281,24 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
         .y_desc(h.y_desc.clone())
         .draw()?;
 
+    if h.travel.is_some() {
+        use plotters::style::text_anchor::{HPos, Pos, VPos};
+        let axis = style::AXIS.stroke_width(sz.px);
+        let (x0, y0) = chart.backend_coord(&(xa.min, ya.max));
+        let (x1, _) = chart.backend_coord(&(xa.max, ya.max));
+        root.draw(&PathElement::new(vec![(x0, y0), (x1, y0)], axis))?;
+        let tick_len = (sz.tick * 0.35) as i32;
+        let label = font(sz.tick).pos(Pos::new(HPos::Center, VPos::Bottom));
+        for (lambda, text) in travel_ticks(h) {
+            let (x, _) = chart.backend_coord(&(lambda, ya.max));
+            root.draw(&PathElement::new(vec![(x, y0), (x, y0 - tick_len)], axis))?;
+            root.draw(&Text::new(text, (x, y0 - tick_len - sz.px as i32), label.clone()))?;
+        }
+        let caption = font(sz.axis_desc).pos(Pos::new(HPos::Center, VPos::Bottom));
+        let cy = y0 - tick_len - (sz.tick * 1.25) as i32;
+        root.draw(&Text::new(TRAVEL_DESC, ((x0 + x1) / 2, cy), caption))?;
+    }
+
     let inside = |p: (f64, f64)| p.0 >= xa.min && p.0 <= xa.max && p.1 >= ya.min && p.1 <= ya.max;
     // Contours: dark over the light half of the map, white over the dark half; 2 px, because
     // plotters anti-aliases 1 px lines per segment and short segments then look dashed.
@@ -256,19 +317,31 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker + 2 * sz.px, WHITE.filled())))?;
     chart.draw_series(std::iter::once(Circle::new(h.design_point, sz.marker, style::DESIGN.filled())))?;
 
-    draw_colour_bar(&bar_area, h, sz, x_area)
+    draw_colour_bar(&bar_area, h, sz, x_area, top)
+}
+
+/// The height of the travel axis above a heat map's plot, drawing px: tick marks, their labels
+/// and the caption.
+fn top_axis_height(sz: &Sizes) -> u32 {
+    (sz.tick * 0.35 + sz.tick * 1.25 + sz.axis_desc * 1.3) as u32
 }
 
 /// The colour bar at the right: the scale's range, ticks at the contour levels, the caption
 /// running up its left side.
-fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, h: &HeatMap, sz: &Sizes, x_area: u32) -> DrawResult<(), DB> {
+fn draw_colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    h: &HeatMap,
+    sz: &Sizes,
+    x_area: u32,
+    top: u32,
+) -> DrawResult<(), DB> {
     use plotters::style::text_anchor::{HPos, Pos, VPos};
     let s = &h.scale;
     let font = (style::FAMILY, sz.tick).into_font().color(&style::TEXT);
     let cap_w = (sz.axis_desc * 1.8) as u32;
     let (cap, rest) = area.split_horizontally(cap_w);
     let mut bar = ChartBuilder::on(&rest)
-        .margin_top((sz.tick * 0.6) as u32)
+        .margin_top((sz.tick * 0.6) as u32 + top)
         .margin_bottom((sz.tick * 0.4) as u32 + x_area)
         .y_label_area_size(0)
         .right_y_label_area_size((sz.tick * 4.2) as u32)

@@ -18,6 +18,10 @@ const fn curve(column: Col) -> Curve {
     Curve { column, name: "", dashed: false }
 }
 
+/// The toe chart's smallest y span, deg: a bump-steer curve of a few hundredths of a degree
+/// fills half the plot (its target band, typically ±0.1°, does not stretch the axis).
+pub const TOE_SPAN: f64 = 0.05;
+
 /// What a travel chart shows.
 pub(super) struct Spec {
     pub title: &'static str,
@@ -32,7 +36,7 @@ fn spec(chart: Chart) -> Spec {
     let one = |title, column, min_span| Spec { title, y_desc: "", curves: vec![curve(column)], min_span };
     match chart {
         Chart::Camber => one("Camber vs wheel travel", Col::Camber, 1.0),
-        Chart::Toe => Spec { y_desc: "Toe, toe-in + [deg]", ..one("Toe vs wheel travel (bump steer)", Col::Toe, 0.5) },
+        Chart::Toe => Spec { y_desc: "Toe, toe-in + [deg]", ..one("Toe vs wheel travel (bump steer)", Col::Toe, TOE_SPAN) },
         Chart::Caster => one("Caster vs wheel travel", Col::Caster, 1.0),
         Chart::Kpi => one("Kingpin inclination vs wheel travel", Col::Kpi, 1.0),
         Chart::ScrubRadius => one("Scrub radius vs wheel travel", Col::ScrubRadius, 10.0),
@@ -105,7 +109,8 @@ pub(super) fn series(
     let mut out = Vec::new();
     for (s, color) in subjects {
         let sweep = sweep_of(s)?;
-        for c in curves {
+        for (k, c) in curves.iter().enumerate() {
+            let color = super::style::curve_colour(color, several, k);
             let pts = points(sweep, x_column, c.column);
             let label = match (several, c.name.is_empty()) {
                 (true, true) => s.label(),
@@ -125,7 +130,7 @@ pub(super) fn bands(input: &PlotInput, curves: &[Curve], scope: TargetScope, x_s
         for (sc, min, max, label) in input.main.bands(c.column, scope, c.column.unit()) {
             // A target at design is a short bar around x = 0; a sweep target spans the chart.
             let x = (sc == TargetScope::Design).then(|| (-0.04 * x_span, 0.04 * x_span));
-            out.push(Band { label, y: (min, max), x });
+            out.push(Band { label, y: (min, max), x, fits: true });
         }
     }
     out
@@ -151,7 +156,11 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
         y_desc: column_desc(sp.y_desc, sp.curves[0].column),
         x_fit: Fit::exact(10.0),
         y_fit: Fit::new(sp.min_span),
-        bands: bands(input, &sp.curves, TargetScope::Travel, x_span),
+        bands: bands(input, &sp.curves, TargetScope::Travel, x_span)
+            .into_iter()
+            // Bump steer is read off the curve: the axis is the curve's, the band clipped to it.
+            .map(|b| Band { fits: chart != Chart::Toe, ..b })
+            .collect(),
         series,
         zero_lines: true,
     })

@@ -241,8 +241,15 @@ fn a_rerun_gives_the_same_bytes() {
 fn flat_curves_keep_their_minimum_span() {
     // Scrub radius of the road design barely moves with travel: at least 10 mm is shown, so
     // it reads as the flat line it is.
-    let spans =
-        [("camber", 1.0), ("toe", 0.5), ("caster", 1.0), ("kpi", 1.0), ("scrub-radius", 10.0), ("half-track", 10.0), ("camber-gain", 0.02)];
+    let spans = [
+        ("camber", 1.0),
+        ("toe", 0.05),
+        ("caster", 1.0),
+        ("kpi", 1.0),
+        ("scrub-radius", 10.0),
+        ("half-track", 10.0),
+        ("camber-gain", 0.02),
+    ];
     for d in ["fsae-front", "fsae-rear", "road-front"] {
         let input = input(d, None);
         for (name, min) in spans {
