@@ -96,10 +96,11 @@ pub fn heat_map_with(rows: &[Sensitivity], size: (u32, u32), s: Sizes) -> Result
         // labels under it.
         let (bx0, bx1) = (w as i32 - 12 - (s.tick * 13.0) as i32, w as i32 - 12 - (s.tick * 0.8) as i32);
         let (by0, by1) = (sub_y + 2, sub_y + (s.subtitle * 0.8) as i32);
+        // Two pixels wide each (a one-pixel filled rectangle draws nothing), the next over it.
         for x in bx0..bx1 {
             let t = (x - bx0) as f64 / (bx1 - bx0 - 1) as f64;
             let [r, g, b] = colour(t);
-            root.draw(&Rectangle::new([(x, by0), (x, by1)], RGBColor(r, g, b).filled())).map_err(|e| err(&e))?;
+            root.draw(&Rectangle::new([(x, by0), (x + 1, by1)], RGBColor(r, g, b).filled())).map_err(|e| err(&e))?;
         }
         root.draw(&Rectangle::new([(bx0 - 1, by0 - 1), (bx1, by1 + 1)], style::AXIS.stroke_width(1))).map_err(|e| err(&e))?;
         let label = font(s.tick * 0.72).pos(plotters::style::text_anchor::Pos::new(

@@ -283,6 +283,35 @@ fn targets_are_drawn_as_bands_and_baselines_add_series() {
     assert!(Chart::all().all(|c| c.family() != Family::Surface || c.not_applicable(&subject("fsae-rear").design).is_some()));
 }
 
+/// Issue 25's reader pass, the charts: the toe chart's axis is its curve's (the ±0.1° band
+/// stretched it to ±0.3° and flattened a 0.02° curve), the band clipped and the legend saying so;
+/// Ackermann against |rack|, one smooth side (against signed rack it has a corner at 0, where the
+/// inner wheel changes sides); a design's two curves in two colours (the geometric roll centre
+/// was lost under the kinematic one); the surface charts' travel at rack 0, 0 at the design's λ.
+#[test]
+fn charts_read_right() {
+    let fsae = input("fsae-front", None);
+    let Figure::Lines(toe) = plot::figure(Chart::Toe, &fsae).unwrap() else { panic!() };
+    let (_, y) = toe.axes();
+    assert!(y.max - y.min < 0.1, "toe axis {} … {}: stretched past the curve", y.min, y.max);
+    assert!(toe.legend().iter().any(|e| e.label.contains("both edges off the axis")), "{:?}", toe.legend());
+    let Figure::Lines(ack) = plot::figure(Chart::Ackermann, &fsae).unwrap() else { panic!() };
+    let p = &ack.series[0].points;
+    assert!(p[0].0 == 0.0 && p.windows(2).all(|w| w[1].0 > w[0].0), "Ackermann from rack 0 outwards: {p:?}");
+    for chart in [Chart::RollCentre, Chart::SteerAngle, Chart::RollCamber] {
+        let Figure::Lines(c) = plot::figure(chart, &fsae).unwrap() else { panic!() };
+        assert_ne!(c.series[0].color, c.series[1].color, "{chart:?}: one design's two curves in one colour");
+    }
+    let Figure::Lines(c) = plot::figure(Chart::RollCentre, &input("fsae-front", Some("road-front"))).unwrap() else { panic!() };
+    assert_eq!(c.series[2].color, c.series[3].color, "with a baseline the colour is the design's");
+    let Figure::Heat(h) = plot::figure(Chart::SurfaceCamber, &fsae).unwrap() else { panic!() };
+    let t = h.travel.as_ref().expect("travel at rack 0 over λ");
+    let i = h.xs.iter().position(|&x| x > h.design_point.0).unwrap();
+    let f = (h.design_point.0 - h.xs[i - 1]) / (h.xs[i] - h.xs[i - 1]);
+    let at_design = t[i - 1] + f * (t[i] - t[i - 1]);
+    assert!(at_design.abs() < 0.5, "travel {at_design} mm at the design's λ");
+}
+
 fn wishbone(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_wishbone")).args(args).current_dir(env!("CARGO_MANIFEST_DIR")).output().unwrap()
 }
