@@ -94,7 +94,7 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
 /// signed rack the curve had a kink there that read as an error; against |rack| it is one smooth
 /// curve. Where both sides reach a distance, the side drawn is the one with more points.
 fn either_way(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    let (neg, pos): (Vec<(f64, f64)>, Vec<(f64, f64)>) = points.iter().partition(|p| p.0 < 0.0);
+    let (neg, pos) = points.iter().copied().partition::<Vec<(f64, f64)>, _>(|p| p.0 < 0.0);
     let mut side: Vec<(f64, f64)> = if neg.len() > pos.len() { neg.iter().map(|p| (-p.0, p.1)).collect() } else { pos };
     if let Some(z) = points.iter().find(|p| p.0 == 0.0) {
         if !side.iter().any(|p| p.0 == 0.0) {
