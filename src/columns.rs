@@ -44,6 +44,22 @@ pub enum Applies {
     WithMass,
 }
 
+impl Applies {
+    /// Which designs have the column, in a word or two (`wishbone columns`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Applies::All => "all",
+            Applies::Front => "front",
+            Applies::FrontWithVehicle => "front+vehicle",
+            Applies::RearWithVehicle => "rear+vehicle",
+            Applies::WithActuation => "actuation",
+            Applies::WithRocker => "rocker",
+            Applies::WithSpring => "spring",
+            Applies::WithMass => "spring+mass",
+        }
+    }
+}
+
 /// What a design has beyond its axle, for which columns apply (`Features::new` is beside the
 /// design's `Actuation`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -91,6 +107,8 @@ pub struct Column {
     pub unit: &'static str,
     /// A short human label (charts, tables).
     pub label: &'static str,
+    /// A one-line definition with its sign convention (`wishbone columns`).
+    pub definition: &'static str,
     pub applies: Applies,
     pub kind: Kind,
 }
@@ -119,7 +137,7 @@ impl Column {
 
 /// The id enum and [`ALL`] from one list, so they cannot disagree: `ALL[id as usize].id == id`.
 macro_rules! catalogue {
-    ($($id:ident: $name:literal, $unit:literal, $label:literal, $applies:ident, $kind:ident;)*) => {
+    ($($id:ident: $name:literal, $unit:literal, $label:literal, $applies:ident, $kind:ident, $definition:literal;)*) => {
         /// A column of the catalogue, by a name the compiler checks.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum Col {
@@ -147,69 +165,152 @@ macro_rules! catalogue {
                     $(Col::$id => $label,)*
                 }
             }
+
+            /// The column's one-line definition (`wishbone columns`; docs/columns.md has the full one).
+            pub const fn definition(self) -> &'static str {
+                match self {
+                    $(Col::$id => $definition,)*
+                }
+            }
         }
 
         /// Every column, in output order: SPEC §3 first, then the extras.
         pub static ALL: &[Column] = &[
-            $(Column { id: Col::$id, name: $name, unit: $unit, label: $label, applies: Applies::$applies, kind: Kind::$kind },)*
+            $(Column { id: Col::$id, name: $name, unit: $unit, label: $label, definition: $definition, applies: Applies::$applies, kind: Kind::$kind },)*
         ];
     };
 }
 
 catalogue! {
-    Travel: "travel_mm", "mm", "Wheel travel", All, Position;
-    Rack: "rack_mm", "mm", "Rack travel", All, Position;
-    Lambda: "lambda_deg", "deg", "Lower arm angle λ", All, Angle;
-    Tau: "tau_deg", "deg", "Upper arm angle τ", All, Angle;
-    Rho: "rho_deg", "deg", "Steering arm angle ρ", All, Angle;
-    WheelCenterX: "wheel_center_x_mm", "mm", "Wheel centre x", All, Position;
-    WheelCenterY: "wheel_center_y_mm", "mm", "Wheel centre y", All, Position;
-    WheelCenterZ: "wheel_center_z_mm", "mm", "Wheel centre z", All, Position;
-    Camber: "camber_deg", "deg", "Camber", All, Angle;
-    Toe: "toe_deg", "deg", "Toe (in +)", All, Angle;
-    Steer: "steer_deg", "deg", "Steer angle (left +)", All, Angle;
-    Caster: "caster_deg", "deg", "Caster", All, Angle;
-    Kpi: "kpi_deg", "deg", "Kingpin inclination", All, Angle;
-    ScrubRadius: "scrub_radius_mm", "mm", "Scrub radius", All, Position;
-    Trail: "trail_mm", "mm", "Trail (ground)", All, Position;
-    ContactX: "contact_x_mm", "mm", "Contact point x", All, Position;
-    ContactY: "contact_y_mm", "mm", "Contact point y", All, Position;
-    ContactZ: "contact_z_mm", "mm", "Contact point z", All, Position;
-    KingpinOffsetWc: "kingpin_offset_wc_mm", "mm", "Kingpin offset at wheel centre", All, Position;
-    CamberGain: "camber_gain_deg_per_mm", "deg/mm", "Camber gain", All, Derivative;
-    BumpSteer: "bump_steer_deg_per_mm", "deg/mm", "Bump steer", All, Derivative;
-    RollCenterZ: "roll_center_z_mm", "mm", "Roll centre height (kinematic)", All, Derivative;
-    RollCenterGeometricZ: "roll_center_geometric_z_mm", "mm", "Roll centre height (geometric)", All, Position;
-    AntiDive: "anti_dive_pct", "%", "Anti-dive", FrontWithVehicle, Derivative;
-    AntiSquat: "anti_squat_pct", "%", "Anti-squat", RearWithVehicle, Derivative;
-    Ackermann: "ackermann_pct", "%", "Ackermann", FrontWithVehicle, Derivative;
-    SteerRatio: "steer_ratio_deg_per_mm", "deg/mm", "Steering ratio (steer per rack)", Front, Derivative;
-    Rocker: "rocker_deg", "deg", "Rocker angle", WithRocker, Angle;
-    DamperLength: "damper_length_mm", "mm", "Damper length (eye to eye)", WithActuation, Position;
-    DamperCompression: "damper_compression_mm", "mm", "Damper compression", WithActuation, Position;
-    MotionRatio: "motion_ratio", "", "Motion ratio (damper / wheel)", WithActuation, Derivative;
-    WheelRate: "wheel_rate_n_per_mm", "N/mm", "Wheel rate", WithSpring, Derivative;
-    RideRate: "ride_rate_n_per_mm", "N/mm", "Ride rate", WithSpring, Derivative;
-    RideFrequency: "ride_frequency_hz", "Hz", "Ride frequency", WithMass, Derivative;
-    TrailNormal: "trail_normal_mm", "mm", "Trail normal to kingpin", All, Position;
-    HalfTrackChange: "half_track_change_mm", "mm", "Half-track change", All, Position;
-    WheelbaseChange: "wheelbase_change_mm", "mm", "Wheelbase change", All, Position;
-    SpinAxisX: "spin_axis_x", "", "Spin axis x", All, Direction;
-    SpinAxisY: "spin_axis_y", "", "Spin axis y", All, Direction;
-    SpinAxisZ: "spin_axis_z", "", "Spin axis z", All, Direction;
-    UpperBallX: "upper_ball_x_mm", "mm", "Upper ball joint x", All, Position;
-    UpperBallY: "upper_ball_y_mm", "mm", "Upper ball joint y", All, Position;
-    UpperBallZ: "upper_ball_z_mm", "mm", "Upper ball joint z", All, Position;
-    LowerBallX: "lower_ball_x_mm", "mm", "Lower ball joint x", All, Position;
-    LowerBallY: "lower_ball_y_mm", "mm", "Lower ball joint y", All, Position;
-    LowerBallZ: "lower_ball_z_mm", "mm", "Lower ball joint z", All, Position;
-    TieRodOuterX: "tie_rod_outer_x_mm", "mm", "Tie-rod outer joint x", All, Position;
-    TieRodOuterY: "tie_rod_outer_y_mm", "mm", "Tie-rod outer joint y", All, Position;
-    TieRodOuterZ: "tie_rod_outer_z_mm", "mm", "Tie-rod outer joint z", All, Position;
-    TieRodInnerX: "tie_rod_inner_x_mm", "mm", "Tie-rod inner joint x", All, Position;
-    TieRodInnerY: "tie_rod_inner_y_mm", "mm", "Tie-rod inner joint y", All, Position;
-    TieRodInnerZ: "tie_rod_inner_z_mm", "mm", "Tie-rod inner joint z", All, Position;
+    Travel: "travel_mm", "mm", "Wheel travel", All, Position,
+        "W_z − W_z at design, + in bump; in a sweep the requested value exactly (W_z is solved to it)";
+    Rack: "rack_mm", "mm", "Rack travel", All, Position,
+        "rack displacement along +y moving the tie rod's inner joint (0 on a rear corner)";
+    Lambda: "lambda_deg", "deg", "Lower arm angle λ", All, Angle,
+        "lower arm angle λ about its pivot axis, from horizontal in ΣTD, + arm up";
+    Tau: "tau_deg", "deg", "Upper arm angle τ", All, Angle,
+        "upper arm angle τ about its pivot axis, from horizontal in ΣTU, + arm up";
+    Rho: "rho_deg", "deg", "Steering arm angle ρ", All, Angle,
+        "steering arm angle ρ: the tie-rod joint's angle about the kingpin in ΣTK";
+    WheelCenterX: "wheel_center_x_mm", "mm", "Wheel centre x", All, Position,
+        "W_x, the wheel centre";
+    WheelCenterY: "wheel_center_y_mm", "mm", "Wheel centre y", All, Position,
+        "W_y, the wheel centre";
+    WheelCenterZ: "wheel_center_z_mm", "mm", "Wheel centre z", All, Position,
+        "W_z, the wheel centre";
+    Camber: "camber_deg", "deg", "Camber", All, Angle,
+        "−asin(a_z), a the spin axis (outboard): + with the wheel's top leaning outboard";
+    Toe: "toe_deg", "deg", "Toe (in +)", All, Angle,
+        "atan2(a_x, a_y): + toe-in (the wheel's front turned inboard)";
+    Steer: "steer_deg", "deg", "Steer angle (left +)", All, Angle,
+        "heading change from design about +z (toe at design − toe): + turns the car left";
+    Caster: "caster_deg", "deg", "Caster", All, Angle,
+        "atan2(−k_x, k_z), k the kingpin axis KD→KU: + with the kingpin's top rearward";
+    Kpi: "kpi_deg", "deg", "Kingpin inclination", All, Angle,
+        "atan2(−k_y, k_z): + with the kingpin's top inboard";
+    ScrubRadius: "scrub_radius_mm", "mm", "Scrub radius", All, Position,
+        "(C − G)·l at the ground, G the kingpin's ground point: + when G is inboard of C";
+    Trail: "trail_mm", "mm", "Trail (ground)", All, Position,
+        "(G − C)·h along the wheel's ground line: + when G is ahead of C";
+    ContactX: "contact_x_mm", "mm", "Contact point x", All, Position,
+        "C_x, the contact point (lowest point of the wheel's circle)";
+    ContactY: "contact_y_mm", "mm", "Contact point y", All, Position,
+        "C_y, the contact point";
+    ContactZ: "contact_z_mm", "mm", "Contact point z", All, Position,
+        "C_z, the contact point (the ground's height)";
+    KingpinOffsetWc: "kingpin_offset_wc_mm", "mm", "Kingpin offset at wheel centre", All, Position,
+        "(W − kingpin point at W's height)·l: + when the kingpin is inboard of W";
+    CamberGain: "camber_gain_deg_per_mm", "deg/mm", "Camber gain", All, Derivative,
+        "d camber / d travel at the pose, rack held";
+    BumpSteer: "bump_steer_deg_per_mm", "deg/mm", "Bump steer", All, Derivative,
+        "d toe / d travel at the pose, rack held";
+    RollCenterZ: "roll_center_z_mm", "mm", "Roll centre height (kinematic)", All, Derivative,
+        "kinematic roll centre height above C_z in symmetric heave, from the contact point's velocity";
+    RollCenterGeometricZ: "roll_center_geometric_z_mm", "mm", "Roll centre height (geometric)", All, Position,
+        "roll centre height above C_z from the two arm planes' front-view instant centre";
+    AntiDive: "anti_dive_pct", "%", "Anti-dive", FrontWithVehicle, Derivative,
+        "100·(v_x/v_z)·wheelbase/cg_height·brake_front_fraction, v = d C / d travel (outboard brakes)";
+    AntiSquat: "anti_squat_pct", "%", "Anti-squat", RearWithVehicle, Derivative,
+        "100·(−v_x/v_z)·wheelbase/cg_height, v = d W / d travel (inboard drive)";
+    Ackermann: "ackermann_pct", "%", "Ackermann", FrontWithVehicle, Derivative,
+        "100·(δ_inner − δ_outer)/(δ_inner,ideal − δ_outer), the right wheel the mirror at −rack";
+    SteerRatio: "steer_ratio_deg_per_mm", "deg/mm", "Steering ratio (steer per rack)", Front, Derivative,
+        "d steer / d rack at the pose, travel held";
+    Rocker: "rocker_deg", "deg", "Rocker angle", WithRocker, Angle,
+        "rocker rotation from design, right hand about rocker_axis[0]→[1]";
+    DamperLength: "damper_length_mm", "mm", "Damper length (eye to eye)", WithActuation, Position,
+        "eye-to-eye length |damper end − damper_chassis|";
+    DamperCompression: "damper_compression_mm", "mm", "Damper compression", WithActuation, Position,
+        "damper length at design − length: + as the damper shortens";
+    MotionRatio: "motion_ratio", "", "Motion ratio (damper / wheel)", WithActuation, Derivative,
+        "d damper_compression / d travel (damper over wheel), rack held";
+    WheelRate: "wheel_rate_n_per_mm", "N/mm", "Wheel rate", WithSpring, Derivative,
+        "spring_rate · motion_ratio²";
+    RideRate: "ride_rate_n_per_mm", "N/mm", "Ride rate", WithSpring, Derivative,
+        "wheel rate in series with the tyre: wr·tr/(wr + tr); the wheel rate without a tyre rate";
+    RideFrequency: "ride_frequency_hz", "Hz", "Ride frequency", WithMass, Derivative,
+        "√(1000 · ride_rate / sprung_mass_kg) / 2π";
+    TrailNormal: "trail_normal_mm", "mm", "Trail normal to kingpin", All, Position,
+        "trail_mm · cos(caster): the lever arm square to the kingpin (some tools' mechanical trail)";
+    HalfTrackChange: "half_track_change_mm", "mm", "Half-track change", All, Position,
+        "C_y − C_y at design: + as the contact point moves outboard";
+    WheelbaseChange: "wheelbase_change_mm", "mm", "Wheelbase change", All, Position,
+        "C_x − C_x at design: + as the contact point moves forward";
+    SpinAxisX: "spin_axis_x", "", "Spin axis x", All, Direction,
+        "a_x, the spin axis (unit, outboard)";
+    SpinAxisY: "spin_axis_y", "", "Spin axis y", All, Direction,
+        "a_y, the spin axis (unit, outboard)";
+    SpinAxisZ: "spin_axis_z", "", "Spin axis z", All, Direction,
+        "a_z, the spin axis (unit, outboard)";
+    UpperBallX: "upper_ball_x_mm", "mm", "Upper ball joint x", All, Position,
+        "KU_x, the upper ball joint";
+    UpperBallY: "upper_ball_y_mm", "mm", "Upper ball joint y", All, Position,
+        "KU_y, the upper ball joint";
+    UpperBallZ: "upper_ball_z_mm", "mm", "Upper ball joint z", All, Position,
+        "KU_z, the upper ball joint";
+    LowerBallX: "lower_ball_x_mm", "mm", "Lower ball joint x", All, Position,
+        "KD_x, the lower ball joint";
+    LowerBallY: "lower_ball_y_mm", "mm", "Lower ball joint y", All, Position,
+        "KD_y, the lower ball joint";
+    LowerBallZ: "lower_ball_z_mm", "mm", "Lower ball joint z", All, Position,
+        "KD_z, the lower ball joint";
+    TieRodOuterX: "tie_rod_outer_x_mm", "mm", "Tie-rod outer joint x", All, Position,
+        "WCT_x, the tie-rod joint on the knuckle";
+    TieRodOuterY: "tie_rod_outer_y_mm", "mm", "Tie-rod outer joint y", All, Position,
+        "WCT_y, the tie-rod joint on the knuckle";
+    TieRodOuterZ: "tie_rod_outer_z_mm", "mm", "Tie-rod outer joint z", All, Position,
+        "WCT_z, the tie-rod joint on the knuckle";
+    TieRodInnerX: "tie_rod_inner_x_mm", "mm", "Tie-rod inner joint x", All, Position,
+        "RAT_x, the tie rod's inner joint (moved by the rack)";
+    TieRodInnerY: "tie_rod_inner_y_mm", "mm", "Tie-rod inner joint y", All, Position,
+        "RAT_y, the tie rod's inner joint (moved by the rack)";
+    TieRodInnerZ: "tie_rod_inner_z_mm", "mm", "Tie-rod inner joint z", All, Position,
+        "RAT_z, the tie rod's inner joint (moved by the rack)";
 }
+
+/// The columns of `wishbone loads` (docs/loads.md): name, unit, one-line definition, in output
+/// order (a test holds them to the table's header).
+pub const LOADS_DEFINITIONS: [(&str, &str, &str); 10] = [
+    ("case", "", "the load case's name, as in the design's `loads` section"),
+    ("item", "", "the chassis point, joint or member the row is about"),
+    ("x_mm", "mm", "the item's position at the case's pose, x (empty for a member)"),
+    ("y_mm", "mm", "the item's position at the case's pose, y"),
+    ("z_mm", "mm", "the item's position at the case's pose, z"),
+    ("axial_n", "N", "a member's tension (spring: compression) or, at an arm pivot, the force along the leg to its ball joint, + pulling"),
+    ("force_x_n", "N", "the force's x component: on the chassis at a chassis point, on the knuckle or arm at a joint"),
+    ("force_y_n", "N", "the force's y component"),
+    ("force_z_n", "N", "the force's z component"),
+    ("shear_n", "N", "at an arm pivot: the magnitude of the force square to the leg (empty elsewhere)"),
+];
+
+/// The columns of `wishbone sensitivity` (docs/sensitivity.md), as [`LOADS_DEFINITIONS`].
+pub const SENSITIVITY_DEFINITIONS: [(&str, &str, &str); 5] = [
+    ("point", "", "the point moved: a hardpoint, `wheel.center` or `actuation.…`, in file order"),
+    ("axis", "", "the coordinate moved: x, y or z"),
+    ("quantity", "", "the design-position column differentiated"),
+    ("unit", "", "the quantity's unit per mm, e.g. (deg/mm)/mm"),
+    ("per_mm", "see unit", "d quantity / d coordinate, everything else held; empty where the move breaks the linkage"),
+];
 
 impl Col {
     /// The catalogue entry.
@@ -236,7 +337,7 @@ pub fn for_features(axle: Axle, has: Features) -> Vec<&'static Column> {
 
 /// The roll columns' id enum, [`RollCol::ALL`] and [`ROLL_COLUMNS`] from one list.
 macro_rules! roll_catalogue {
-    ($($id:ident: $name:literal;)*) => {
+    ($($id:ident: $name:literal, $unit:literal, $definition:literal;)*) => {
         /// A column of `wishbone roll` (SPEC §6), by a name the compiler checks; its value at a
         /// roll point is `RollPoint::get` (beside the roll sweep).
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -254,6 +355,20 @@ macro_rules! roll_catalogue {
                     $(RollCol::$id => $name,)*
                 }
             }
+
+            /// The column's unit.
+            pub const fn unit(self) -> &'static str {
+                match self {
+                    $(RollCol::$id => $unit,)*
+                }
+            }
+
+            /// The column's one-line definition (`wishbone columns`).
+            pub const fn definition(self) -> &'static str {
+                match self {
+                    $(RollCol::$id => $definition,)*
+                }
+            }
         }
 
         /// The columns of `wishbone roll`, in output order.
@@ -262,21 +377,21 @@ macro_rules! roll_catalogue {
 }
 
 roll_catalogue! {
-    Roll: "roll_deg";
-    Rack: "rack_mm";
-    TravelLeft: "travel_left_mm";
-    TravelRight: "travel_right_mm";
-    CamberGroundLeft: "camber_ground_left_deg";
-    CamberGroundRight: "camber_ground_right_deg";
-    ToeLeft: "toe_left_deg";
-    ToeRight: "toe_right_deg";
-    RollSteer: "roll_steer_deg";
-    RollCenterY: "roll_center_y_mm";
-    RollCenterHeight: "roll_center_height_mm";
-    Track: "track_mm";
-    RollCamberLeft: "roll_camber_left_deg_per_deg";
-    RollCamberRight: "roll_camber_right_deg_per_deg";
-    RollSteerRate: "roll_steer_deg_per_deg";
+    Roll: "roll_deg", "deg", "roll angle φ = atan2(C_z,R − C_z,L, C_y,L − C_y,R): + with the body's left side up; the requested value";
+    Rack: "rack_mm", "mm", "the left wheel's rack (the right wheel is the mirror at −rack)";
+    TravelLeft: "travel_left_mm", "mm", "the left wheel's travel, −s";
+    TravelRight: "travel_right_mm", "mm", "the right wheel's travel, +s";
+    CamberGroundLeft: "camber_ground_left_deg", "deg", "−asin(a_L·n), n the normal of the ground line through C_L and C_R: + top outboard";
+    CamberGroundRight: "camber_ground_right_deg", "deg", "−asin(a_R·n), the right wheel's spin axis outboard (−y): + top outboard";
+    ToeLeft: "toe_left_deg", "deg", "the left wheel's toe, + toe-in (as toe_deg)";
+    ToeRight: "toe_right_deg", "deg", "the right wheel's toe, + toe-in";
+    RollSteer: "roll_steer_deg", "deg", "(toe_R − toe_L)/2, the mean steer: + to the left";
+    RollCenterY: "roll_center_y_mm", "mm", "RC_y, where the two sides' front-view lines meet: + left; empty where they are parallel";
+    RollCenterHeight: "roll_center_height_mm", "mm", "(RC − C_L)·n, above the ground line; empty where the lines are parallel";
+    Track: "track_mm", "mm", "|C_L − C_R|";
+    RollCamberLeft: "roll_camber_left_deg_per_deg", "deg/deg", "d camber_ground_left / d φ";
+    RollCamberRight: "roll_camber_right_deg_per_deg", "deg/deg", "d camber_ground_right / d φ";
+    RollSteerRate: "roll_steer_deg_per_deg", "deg/deg", "d roll_steer / d φ";
 }
 
 #[cfg(test)]
@@ -288,7 +403,8 @@ mod tests {
         for (i, c) in ALL.iter().enumerate() {
             assert_eq!(c.id as usize, i, "{}", c.name);
             assert_eq!(c.id.column().name, c.name);
-            assert_eq!((c.id.name(), c.id.unit(), c.id.label()), (c.name, c.unit, c.label));
+            assert_eq!((c.id.name(), c.id.unit(), c.id.label(), c.id.definition()), (c.name, c.unit, c.label, c.definition));
+            assert!(!c.definition.is_empty() && !c.definition.contains('\n'), "{}: one line", c.name);
             assert_eq!(by_name(c.name).map(|b| b.id), Some(c.id));
         }
     }

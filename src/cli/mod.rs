@@ -1,5 +1,6 @@
 //! The command line (SPEC §4): clap types, turned into calls on the library.
 
+mod columns;
 mod tune;
 
 use anyhow::{Context, Result};
@@ -136,6 +137,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone tune designs/fsae-front.yaml --free tie_rod_inner.z \\\n      --minimize toe_deg -o tuned.yaml\n  wishbone tune designs/road-front.yaml \\\n      --free tie_rod_inner.y,tie_rod_inner.z --limit 5 -o tuned.yaml\nTUNED.yaml is the input with only those numbers rewritten (comments and layout kept).\nExit status: 0 every target met, 1 a target still fails (the file is still written), 2 bad input."
     )]
     Tune(TuneArgs),
+    /// Every output column with its unit and a one-line definition (docs/columns.md has the full ones).
+    #[command(
+        after_help = "Examples:\n  wishbone columns\n  wishbone columns | grep camber\nTables: sweep (also check, targets and --minimize; surface: those marked S), roll, loads, sensitivity.\nApplies: all, front, front+vehicle, rear+vehicle, actuation, rocker, spring, spring+mass; roll columns need an axle."
+    )]
+    Columns,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -423,6 +429,9 @@ pub struct RenderArgs {
     /// ground line tilted and the roll centre marked. --rack steers both wheels.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true, requires = "mirror", conflicts_with_all = ["travel", "ghost", "surface"])]
     pub roll: Option<Real>,
+    /// Write each hardpoint's name (and the seed's symbol) beside it, and the body axes (docs/conventions.md).
+    #[arg(long, conflicts_with_all = ["surface", "roll"])]
+    pub labels: bool,
     /// The PNG to write (atomically).
     #[arg(short, long, value_name = "FILE.png")]
     pub output: PathBuf,
@@ -584,6 +593,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Loads(a) => loads(&a),
         Command::Sensitivity(a) => tune::sensitivity(&a),
         Command::Tune(a) => tune::tune(&a),
+        Command::Columns => print_out(&columns::listing()).map(|_| Outcome::Ok),
     }
 }
 
@@ -679,14 +689,52 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
     let (w, h) = a.size;
     let camera = Camera::for_scene(view, &scene, w, h);
     let renderer = wishbone::render::Renderer::new().map_err(environment)?;
-    let img = renderer.render(&scene, &camera, w, h).map_err(|e| match e {
+    let mut img = renderer.render(&scene, &camera, w, h).map_err(|e| match e {
         // Larger than this adapter can draw: the request, not the machine, has to change.
         wishbone::render::RenderError::Size { .. } => bad_input(e),
         e => environment(e),
     })?;
+    if a.labels {
+        wishbone::render::labels::draw(&mut img, &camera, &hardpoint_labels(&design, &pose));
+    }
     let png = wishbone::picture::encode_png(&wishbone::picture::into_rgb(img)).map_err(environment)?;
     output::write_bytes(&a.output, &Inputs::new([&a.design]), &png).map_err(output_failure)?;
     Ok(Outcome::Ok)
+}
+
+/// The hardpoints and the wheel centre where `pose` puts them, named as in the design file with
+/// the seed's symbol (docs/method.md) — the chassis points stay, the knuckle's joints and the rack
+/// end move with the pose — and the contact point and the origin (docs/conventions.md).
+fn hardpoint_labels(design: &Design, pose: &wishbone::kinematics::Pose) -> Vec<wishbone::render::labels::Label> {
+    use wishbone::render::labels::Label;
+    let moved = |name: &str, at| match name {
+        "upper_ball" => pose.upper_ball,
+        "lower_ball" => pose.lower_ball,
+        "tie_rod_inner" => pose.tie_rod_inner,
+        "tie_rod_outer" => pose.tie_rod_outer,
+        _ => at,
+    };
+    let symbol = |name: &str| match name {
+        "upper_front" => "UF",
+        "upper_rear" => "UR",
+        "upper_ball" => "KU",
+        "lower_front" => "DF",
+        "lower_rear" => "DR",
+        "lower_ball" => "KD",
+        "tie_rod_inner" => "RAT",
+        _ => "WCT",
+    };
+    let mut labels: Vec<Label> = design
+        .hardpoints
+        .named()
+        .into_iter()
+        .map(|(name, at)| Label { text: format!("{name} ({})", symbol(name)), at: moved(name, at) })
+        .collect();
+    labels.push(Label { text: "wheel.center (W)".into(), at: pose.wheel_center });
+    let ground = wishbone::kinematics::ground(pose, design.wheel.radius);
+    labels.push(Label { text: "contact point (C)".into(), at: ground.contact });
+    labels.push(Label { text: "origin (0, 0, 0)".into(), at: wishbone::math::Point3::origin() });
+    labels
 }
 
 fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {

@@ -11,6 +11,7 @@
 //! `WISHBONE_ADAPTER=cpu` (or [`Renderer::with_choice`]) takes only a software adapter, so that a
 //! machine with a GPU draws the pixels the golden images hold.
 
+pub mod labels;
 mod overlay;
 pub mod tessellate;
 

@@ -1,0 +1,51 @@
+//! `wishbone columns`: every output column with its unit and one-line definition, from the
+//! column registry (`wishbone::columns`), table by table in output order.
+
+use std::fmt::Write;
+use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, SENSITIVITY_DEFINITIONS};
+use wishbone::sweep::SURFACE_COLUMNS;
+
+/// The listing `wishbone columns` prints.
+pub fn listing() -> String {
+    let mut out = String::new();
+    let row = |out: &mut String, name: &str, unit: &str, applies: &str, definition: &str| {
+        let _ = writeln!(out, "  {name:<30} {unit:<8} {applies:<16} {definition}");
+    };
+    let _ = writeln!(
+        out,
+        "Units: mm and degrees (ISO 8855 body axes: x forward, y left, z up); definitions and signs in full: docs/columns.md.\n"
+    );
+    let _ = writeln!(out, "wishbone sweep (also check, targets, tune --minimize; S: also wishbone surface)");
+    for c in ALL {
+        let applies = if SURFACE_COLUMNS.contains(&c.name) { format!("{} S", c.applies.name()) } else { c.applies.name().to_string() };
+        row(&mut out, c.name, c.unit, &applies, c.definition);
+    }
+    let _ = writeln!(out, "\nwishbone roll (the axle: the corner and its mirror in y = 0)");
+    for c in RollCol::ALL {
+        row(&mut out, c.name(), c.unit(), "all", c.definition());
+    }
+    let _ = writeln!(out, "\nwishbone loads (N; docs/loads.md)");
+    for (name, unit, definition) in LOADS_DEFINITIONS {
+        row(&mut out, name, unit, "loads", definition);
+    }
+    let _ = writeln!(out, "\nwishbone sensitivity (docs/sensitivity.md)");
+    for (name, unit, definition) in SENSITIVITY_DEFINITIONS {
+        row(&mut out, name, unit, "all", definition);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use wishbone::sweep::{LOADS_COLUMNS, ROLL_COLUMNS, SENSITIVITY_COLUMNS};
+
+    /// The definitions name the tables' own columns, in their order.
+    #[test]
+    fn the_definitions_follow_the_tables() {
+        let names = |d: &[(&str, &str, &str)]| d.iter().map(|r| r.0.to_string()).collect::<Vec<_>>();
+        assert_eq!(names(&wishbone::columns::LOADS_DEFINITIONS), LOADS_COLUMNS);
+        assert_eq!(names(&wishbone::columns::SENSITIVITY_DEFINITIONS), SENSITIVITY_COLUMNS);
+        let roll: Vec<&str> = wishbone::columns::RollCol::ALL.iter().map(|c| c.name()).collect();
+        assert_eq!(roll, ROLL_COLUMNS);
+    }
+}
