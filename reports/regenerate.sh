@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates reports/<design>/ for every design in designs/ (the example reports are committed;
-# `cargo test` checks they are current). Run from anywhere:
+# Regenerates reports/<design>/ for every design in designs/ and the labelled picture of the
+# hardpoints in docs/ (all committed; `cargo test` checks they are current). Run from anywhere:
 #   reports/regenerate.sh
 # The renders are made with software Vulkan and the CPU adapter pinned (as CI has it), so they
 # match across machines within the tests' image tolerance. A design whose target fails (exit 1) still gets its report.
@@ -20,3 +20,6 @@ for design in designs/*.yaml; do
   fi
   echo "reports/$stem"
 done
+# The picture of docs/conventions.md (tests/it/docs.rs runs this very line to check it is current).
+target/release/wishbone render designs/fsae-front.yaml --view iso --labels --size 1200x900 -o docs/hardpoints.png
+echo docs/hardpoints.png

@@ -5,6 +5,7 @@ mod agreement;
 mod animate;
 mod bad_input;
 mod ci;
+mod docs;
 mod edges;
 mod export;
 mod fuzz;
