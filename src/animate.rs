@@ -22,7 +22,7 @@ pub enum Motion {
     Bump,
     /// Rack 0 → max → min → 0, at design travel (front only).
     Steer,
-    /// The axle (SPEC §6) at roll 0 → +3° → −3° → 0, rack 0, both corners from ahead.
+    /// The axle (docs/roll.md) at roll 0 → +3° → −3° → 0, rack 0, both corners from ahead.
     Roll,
 }
 

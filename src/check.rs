@@ -1,4 +1,4 @@
-//! `wishbone check` (SPEC §4): the design's reach, its design-position table and its targets, as
+//! `wishbone check` (docs/commands.md): the design's reach, its design-position table and its targets, as
 //! the text the command prints and the JUnit XML of `--junit`. The command line only loads the
 //! design, writes what this returns and sets the exit status.
 
@@ -85,7 +85,7 @@ pub fn check(design: &Design, corner: &Corner) -> Result<Check, PoseError> {
     Ok(Check { text: out, results, junit })
 }
 
-/// The load cases (SPEC §9) in brief: each member's force, the spring, the rack, and the largest
+/// The load cases (docs/loads.md) in brief: each member's force, the spring, the rack, and the largest
 /// member and chassis-point forces; `wishbone loads` gives every row.
 fn write_loads(out: &mut String, design: &Design, corner: &Corner) -> Result<(), PoseError> {
     use crate::kinematics::statics::{self, ItemKind, StaticsError};

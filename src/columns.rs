@@ -1,4 +1,4 @@
-//! The column catalogue: every quantity a sweep writes, by its SPEC §3 name, in output order, with
+//! The column catalogue: every quantity a sweep writes, by its docs/columns.md name, in output order, with
 //! a typed id per column ([`Col`]) so that code names a column by a value the compiler checks.
 //!
 //! A leaf: the design (target validation) and the kinematics (the value of each column at a pose,
@@ -34,7 +34,7 @@ pub enum Applies {
     Front,
     FrontWithVehicle,
     RearWithVehicle,
-    /// With an `actuation` section (SPEC §5).
+    /// With an `actuation` section (docs/actuation.md).
     WithActuation,
     /// With an actuation of `kind: rocker`.
     WithRocker,
@@ -145,7 +145,7 @@ macro_rules! catalogue {
         }
 
         impl Col {
-            /// The column's SPEC §3 name (usable in constants).
+            /// The column's docs/columns.md name (usable in constants).
             pub const fn name(self) -> &'static str {
                 match self {
                     $(Col::$id => $name,)*
@@ -174,7 +174,7 @@ macro_rules! catalogue {
             }
         }
 
-        /// Every column, in output order: SPEC §3 first, then the extras.
+        /// Every column, in output order: docs/columns.md first, then the extras.
         pub static ALL: &[Column] = &[
             $(Column { id: Col::$id, name: $name, unit: $unit, label: $label, definition: $definition, applies: Applies::$applies, kind: Kind::$kind },)*
         ];
@@ -338,7 +338,7 @@ pub fn for_features(axle: Axle, has: Features) -> Vec<&'static Column> {
 /// The roll columns' id enum, [`RollCol::ALL`] and [`ROLL_COLUMNS`] from one list.
 macro_rules! roll_catalogue {
     ($($id:ident: $name:literal, $unit:literal, $definition:literal;)*) => {
-        /// A column of `wishbone roll` (SPEC §6), by a name the compiler checks; its value at a
+        /// A column of `wishbone roll` (docs/roll.md), by a name the compiler checks; its value at a
         /// roll point is `RollPoint::get` (beside the roll sweep).
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
         pub enum RollCol {
@@ -349,7 +349,7 @@ macro_rules! roll_catalogue {
             /// Every roll column, in output order.
             pub const ALL: [RollCol; [$($name),*].len()] = [$(RollCol::$id),*];
 
-            /// The column's SPEC §6 name.
+            /// The column's docs/roll.md name.
             pub const fn name(self) -> &'static str {
                 match self {
                     $(RollCol::$id => $name,)*

@@ -1,19 +1,19 @@
 //! # wishbone
 //!
 //! Closed-form kinematics of one corner of an SLA (short-long arm) double-wishbone suspension, after
-//! the spatial four-bar method of `suspension-model-chapter3` (the seed): τ(λ) and ρ(λ, rack) from
+//! the spatial four-bar method of the seed (docs/method.md): τ(λ) and ρ(λ, rack) from
 //! `A cos + B sin + C = 0` by the half-angle substitution.
 //!
 //! The pipeline: a [`design::Design`] (validated YAML) → a [`kinematics::Corner`] (the seed's frames
 //! and lengths) → [`kinematics::Pose`]s by (λ, rack) or by (travel, rack) → [`kinematics::Metrics`]
-//! (every SPEC §3 quantity) → [`sweep::Sweep`]s and the [`sweep::Surface`].
+//! (every docs/columns.md quantity) → [`sweep::Sweep`]s and the [`sweep::Surface`].
 //!
 //! The column catalogue, [`columns`], is a leaf that the design (target validation) and the
 //! kinematics (each column's value at a pose, [`Metrics::get`]) both use: code names a column by
 //! its typed id [`columns::Col`], users by its SPEC name ([`columns::by_name`]). Numbers for
 //! people go through [`format`]; `wishbone check` is [`check::check`].
 //!
-//! Conventions (SPEC §1): ISO 8855 body axes, x forward, y left, z up; mm and degrees at the edges
+//! Conventions (docs/conventions.md): ISO 8855 body axes, x forward, y left, z up; mm and degrees at the edges
 //! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
 
 pub mod animate;
@@ -59,7 +59,7 @@ pub fn check_design(design: &Design, corner: &Corner) -> Result<(), DesignError>
     check_load_cases(design, corner)
 }
 
-/// Every load case (SPEC §9) must have an answer: its pose reachable and not a dead centre. The
+/// Every load case (docs/loads.md) must have an answer: its pose reachable and not a dead centre. The
 /// error names the case's key.
 pub fn check_load_cases(design: &Design, corner: &Corner) -> Result<(), DesignError> {
     kinematics::statics::solve_all(design, corner)

@@ -1,5 +1,5 @@
 //! `wishbone`: a thin edge over the library. Parses flags, runs the command, maps the result to
-//! SPEC §4's exit status.
+//! docs/commands.md's exit status.
 
 mod cli;
 

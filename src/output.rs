@@ -44,7 +44,7 @@ pub enum OutputError {
 }
 
 impl OutputError {
-    /// SPEC §4's exit status: 2 for a request that cannot make sense (an input as the output, a
+    /// docs/commands.md's exit status: 2 for a request that cannot make sense (an input as the output, a
     /// folder as a file, a missing parent folder), 3 for the environment (disk full, read-only
     /// file system, no permission).
     pub fn exit_code(&self) -> u8 {

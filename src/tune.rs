@@ -1,4 +1,4 @@
-//! `wishbone tune` (SPEC §7): move the named coordinates, each within ±limit of the file's value,
+//! `wishbone tune` (docs/sensitivity.md): move the named coordinates, each within ±limit of the file's value,
 //! so that every target of the design is met and, optionally, one column is as flat as possible
 //! over the design's travel sweep; then write the file back with only those numbers changed.
 //!
@@ -146,7 +146,7 @@ pub fn job(design: &Design, free: &[String], limit_mm: Real, minimize: Option<&s
         None => None,
         Some(name) => {
             let c = columns::by_name(name).ok_or_else(|| {
-                TuneError::Column(name.into(), "no such column; it names a column of `wishbone sweep` (SPEC §3), e.g. toe_deg".into())
+                TuneError::Column(name.into(), "no such column; it names a column of `wishbone sweep` (docs/columns.md), e.g. toe_deg".into())
             })?;
             if !c.applies_to(design.axle, design.features()) {
                 return Err(TuneError::Column(name.into(), "that column does not apply to this design".into()));

@@ -1,4 +1,4 @@
-//! The command line (SPEC §4): clap types, turned into calls on the library.
+//! The command line (docs/commands.md): clap types, turned into calls on the library.
 
 mod columns;
 mod tune;
@@ -13,7 +13,7 @@ use wishbone::output::{self, Inputs, OutputError};
 use wishbone::sweep::{self, write_csv, write_json, Surface, SweepStream, Table};
 use wishbone::Corner;
 
-/// How a command ended, as SPEC §4's exit status.
+/// How a command ended, as docs/commands.md's exit status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
     /// 0: success.
@@ -77,12 +77,12 @@ pub enum Command {
         after_help = "Examples:\n  wishbone check designs/fsae-front.yaml\n  wishbone check designs/fsae-front.yaml --junit targets.xml"
     )]
     Check(CheckArgs),
-    /// Every SPEC §3 column at each (rack, travel) pose, rows ordered by rack then travel.
+    /// Every docs/columns.md column at each (rack, travel) pose, rows ordered by rack then travel.
     #[command(
         after_help = "Examples:\n  wishbone sweep designs/fsae-front.yaml\n  wishbone sweep designs/fsae-front.yaml --travel -30:30:7 --rack -20,0,20 \\\n      -o sweep.csv\n  wishbone sweep designs/fsae-rear.yaml --travel -25:25:11 --format json"
     )]
     Sweep(SweepArgs),
-    /// The axle in roll (SPEC §6): the corner and its mirror in equal and opposite travel, one row per (rack, roll angle).
+    /// The axle in roll (docs/roll.md): the corner and its mirror in equal and opposite travel, one row per (rack, roll angle).
     #[command(
         after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 \\\n      -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
     )]
@@ -122,12 +122,12 @@ pub enum Command {
         after_help = "Examples:\n  wishbone animate designs/fsae-front.yaml --motion bump -o bump.png\n  wishbone animate designs/fsae-front.yaml --motion steer --view top \\\n      --frames 32 --size 640x480 -o steer.png\n  wishbone animate designs/fsae-front.yaml --motion roll -o roll.png\nThe design pose is drawn translucent under the moving one; each frame's caption gives its travel, rack or roll angle. One loop takes 2.4 s. Without a graphics adapter this exits 3."
     )]
     Animate(AnimateArgs),
-    /// The force in every link and at every chassis point for the design's load cases (SPEC §9), one row per (case, item).
+    /// The force in every link and at every chassis point for the design's load cases (docs/loads.md), one row per (case, item).
     #[command(
         after_help = "Examples:\n  wishbone loads designs/fsae-front.yaml\n  wishbone loads designs/road-front.yaml --case bump,braking --format json\n  wishbone loads designs/fsae-front.yaml --format parquet -o loads.parquet\nColumns: case, item, x_mm, y_mm, z_mm, axial_n, force_x_n, force_y_n, force_z_n, shear_n.\nChassis points (upper_front … damper_chassis): the force the suspension puts on the chassis; joints (upper_ball, lower_ball, tie_rod_outer, rod_outer or damper_outer): the force on the knuckle or arm; members (tie_rod, rod, damper): axial_n, tension positive; spring: axial_n, compression positive; rack: the force along +y that holds it still. At the arm pivots axial_n is along the leg to the ball joint (tension positive) and shear_n the rest. N, mm, body axes; each case at its own pose."
     )]
     Loads(LoadsArgs),
-    /// Which hardpoint to move (SPEC §7): d quantity / d coordinate for every coordinate of every point of the file.
+    /// Which hardpoint to move (docs/sensitivity.md): d quantity / d coordinate for every coordinate of every point of the file.
     #[command(
         after_help = "Examples:\n  wishbone sensitivity designs/fsae-front.yaml\n  wishbone sensitivity designs/fsae-rear.yaml --format json -o sens.json\nColumns: point, axis, quantity, unit, per_mm (quantity units per mm of the coordinate; empty where the move breaks the linkage).\nMethod: Richardson-extrapolated central differences of re-solved designs (steps 1, 0.5, 0.25 mm)."
     )]
@@ -150,13 +150,13 @@ pub enum MotionArg {
     Bump,
     /// Rack 0 → max → min → 0 (design travel; front only).
     Steer,
-    /// The whole axle (SPEC §6) rolled 0 → +3° → −3° → 0, from ahead by default.
+    /// The whole axle (docs/roll.md) rolled 0 → +3° → −3° → 0, from ahead by default.
     Roll,
 }
 
 #[derive(Debug, Args)]
 pub struct AnimateArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// The motion.
     #[arg(long, value_enum)]
@@ -177,7 +177,7 @@ pub struct AnimateArgs {
 
 #[derive(Debug, Args)]
 pub struct ExportArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Add the mirrored right corner (the whole axle; its nodes are named right_…).
     #[arg(long)]
@@ -189,7 +189,7 @@ pub struct ExportArgs {
 
 #[derive(Debug, Args)]
 pub struct LoadsArgs {
-    /// The design file (YAML, SPEC §2) with a `loads` section (SPEC §9).
+    /// The design file (YAML, docs/design-file.md) with a `loads` section (docs/loads.md).
     pub design: PathBuf,
     /// Only these cases (by name, repeated or comma-separated), in the file's order. Default: every case.
     #[arg(long, value_name = "NAME", value_delimiter = ',')]
@@ -200,7 +200,7 @@ pub struct LoadsArgs {
 
 #[derive(Debug, Args)]
 pub struct SensitivityArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     #[command(flatten)]
     pub out: TableOut,
@@ -208,7 +208,7 @@ pub struct SensitivityArgs {
 
 #[derive(Debug, Args)]
 pub struct TuneArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// The coordinates to move: POINT.AXIS[,POINT.AXIS…], POINT as `wishbone sensitivity` names it (e.g. tie_rod_inner.z, wheel.center.x, actuation.rod_outer.y).
     #[arg(long, value_name = "POINT.AXIS,…", required = true)]
@@ -226,7 +226,7 @@ pub struct TuneArgs {
 
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Also write the targets as JUnit XML to FILE (one test case per target, for CI's test reporters).
     #[arg(long, value_name = "FILE")]
@@ -288,7 +288,7 @@ pub enum DataFormat {
 
 #[derive(Debug, Args)]
 pub struct SweepArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Wheel travel, mm (W_z − W_z at design, + bump): MIN:MAX:N or a comma list. Default: the design's -droop:bump:61.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
@@ -302,7 +302,7 @@ pub struct SweepArgs {
 
 #[derive(Debug, Args)]
 pub struct RollArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Roll angle φ, degrees (+ the body's left side up): MIN:MAX:N or a comma list. Default: -3:3:61.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
@@ -316,7 +316,7 @@ pub struct RollArgs {
 
 #[derive(Debug, Args)]
 pub struct SurfaceArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Lower-arm angle λ, degrees, absolute (as lambda_deg): MIN:MAX:N or a comma list.
     #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
@@ -330,7 +330,7 @@ pub struct SurfaceArgs {
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// A second design to compare with: every chart overlays both, the tables show both and the deltas.
     #[arg(long, value_name = "OTHER.yaml")]
@@ -352,7 +352,7 @@ pub struct Values(pub Vec<Real>);
 
 #[derive(Debug, Args)]
 pub struct PlotArgs {
-    /// The design file (YAML, SPEC §2); not needed with --list.
+    /// The design file (YAML, docs/design-file.md); not needed with --list.
     #[arg(required_unless_present = "list")]
     pub design: Option<PathBuf>,
     /// The chart to draw (see --list).
@@ -402,7 +402,7 @@ pub enum SurfaceMetricArg {
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
-    /// The design file (YAML, SPEC §2).
+    /// The design file (YAML, docs/design-file.md).
     pub design: PathBuf,
     /// Which view.
     #[arg(long, value_enum, default_value_t = ViewArg::Iso)]
@@ -425,7 +425,7 @@ pub struct RenderArgs {
     /// Add the mirrored right corner (a full-axle picture, best in the front view).
     #[arg(long)]
     pub mirror: bool,
-    /// With --mirror: the whole axle at this roll angle, degrees (SPEC §6: left travel −s, right +s), the
+    /// With --mirror: the whole axle at this roll angle, degrees (docs/roll.md: left travel −s, right +s), the
     /// ground line tilted and the roll centre marked. --rack steers both wheels.
     #[arg(long, value_name = "DEG", allow_hyphen_values = true, requires = "mirror", conflicts_with_all = ["travel", "ghost", "surface"])]
     pub roll: Option<Real>,
@@ -603,7 +603,7 @@ fn loads(a: &LoadsArgs) -> Result<Outcome, Failure> {
     let (mut design, corner) = load(&a.design)?;
     if design.loads.is_empty() {
         return Err(bad_input(anyhow::anyhow!(
-            "{}: the design has no `loads` section (SPEC §9: named cases, e.g. `bump: {{ force: [0, 0, 3000] }}`)",
+            "{}: the design has no `loads` section (docs/loads.md: named cases, e.g. `bump: {{ force: [0, 0, 3000] }}`)",
             design.file
         )));
     }

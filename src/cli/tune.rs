@@ -1,4 +1,4 @@
-//! `wishbone sensitivity` and `wishbone tune` (SPEC §7) at the edge: flags to a job, tables out.
+//! `wishbone sensitivity` and `wishbone tune` (docs/sensitivity.md) at the edge: flags to a job, tables out.
 
 use super::{bad_input, environment, load, output_failure, print_out, Failure, Format, Outcome, SensitivityArgs, TuneArgs};
 use anyhow::Context;

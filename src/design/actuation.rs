@@ -1,4 +1,4 @@
-//! The optional `actuation` section (SPEC §5): a pushrod or pullrod driving a rocker that drives
+//! The optional `actuation` section (docs/actuation.md): a pushrod or pullrod driving a rocker that drives
 //! the damper, or a damper acting straight on the suspension. Validated here, posed in
 //! `kinematics::actuation`.
 

@@ -1,4 +1,4 @@
-//! The optional `loads` section (SPEC §9): named load cases at the contact point, each with its
+//! The optional `loads` section (docs/loads.md): named load cases at the contact point, each with its
 //! pose. Validated here; solved in `kinematics::statics`.
 
 use super::raw::RawLoads;
@@ -37,7 +37,7 @@ impl Validator<'_> {
         if !has_actuation {
             return Err(self.error(
                 "loads",
-                "a corner without an `actuation` section cannot carry a load: nothing holds the wheel up (add the spring and damper, SPEC §5)",
+                "a corner without an `actuation` section cannot carry a load: nothing holds the wheel up (add the spring and damper, docs/actuation.md)",
             ));
         }
         if raw.0.is_empty() {

@@ -1,4 +1,4 @@
-//! The design file (SPEC §2): one LEFT corner as hardpoints, read with serde_yaml into a validated
+//! The design file (docs/design-file.md): one LEFT corner as hardpoints, read with serde_yaml into a validated
 //! [`Design`]. Every rejection is a [`DesignError`] naming the file, the key and, where known, the
 //! line and column.
 
@@ -105,7 +105,7 @@ pub enum TargetScope {
     Travel,
     /// Every pose of the default rack sweep (travel 0), front only.
     Rack,
-    /// Every load case of the `loads` section (SPEC §9).
+    /// Every load case of the `loads` section (docs/loads.md).
     Loads,
 }
 
@@ -131,7 +131,7 @@ impl TargetScope {
     }
 }
 
-/// A quantity over every load case (SPEC §9) that a target can bound.
+/// A quantity over every load case (docs/loads.md) that a target can bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LoadMeasure {
     /// `max_member_force_n`: the largest axial force, tension or compression, in any member (the
@@ -200,7 +200,7 @@ impl Measure {
     }
 }
 
-/// A design target: `quantity` (a SPEC §3 column, or a SPEC §9 load quantity) must lie in
+/// A design target: `quantity` (a docs/columns.md column, or a docs/loads.md load quantity) must lie in
 /// `[min, max]` over `scope`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Target {
@@ -227,9 +227,9 @@ pub struct Design {
     pub rack: Option<RackTravel>,
     pub vehicle: Option<Vehicle>,
     pub targets: Vec<Target>,
-    /// The spring and damper (SPEC §5), when the file has an `actuation` section.
+    /// The spring and damper (docs/actuation.md), when the file has an `actuation` section.
     pub actuation: Option<Actuation>,
-    /// The load cases (SPEC §9), in file order; empty without a `loads` section.
+    /// The load cases (docs/loads.md), in file order; empty without a `loads` section.
     pub loads: Vec<LoadCase>,
     source: String,
 }
@@ -624,7 +624,7 @@ impl Validator<'_> {
                 continue;
             }
             let Some(column) = columns::by_name(&name) else {
-                return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see SPEC §3), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg, or a load quantity (max_member_force_n, max_pickup_force_n)")));
+                return Err(self.error(&key, format!("unknown quantity `{name}`; targets name a column of `wishbone sweep` (see docs/columns.md), e.g. camber_gain_deg_per_mm, scrub_radius_mm, toe_deg, or a load quantity (max_member_force_n, max_pickup_force_n)")));
             };
             if t.single {
                 return Err(self.error(&key, format!("`{name}` needs a range [min, max] (one number bounds only the load targets)")));
@@ -656,7 +656,7 @@ impl Validator<'_> {
             }
             targets.push(Target { quantity: column.name, measure: Measure::Column(column.id), scope, min, max });
         }
-        // The damper's stroke limits are a target over the travel sweep (SPEC §5).
+        // The damper's stroke limits are a target over the travel sweep (docs/actuation.md).
         if let Some((min, max)) = actuation.and_then(|a| a.damper_length) {
             targets.push(Target {
                 quantity: Col::DamperLength.name(),
@@ -683,7 +683,7 @@ impl Validator<'_> {
         })
     }
 
-    /// A load target (SPEC §9): one number (the largest allowed) or a range, over every case.
+    /// A load target (docs/loads.md): one number (the largest allowed) or a range, over every case.
     fn load_target(&self, key: &str, m: LoadMeasure, t: &raw::RawTarget, has_loads: bool) -> Result<Target, DesignError> {
         if !has_loads {
             return Err(self.error(key, format!("`{}` bounds the load cases, and the design has no `loads` section", m.name())));

@@ -1,4 +1,4 @@
-//! The design file exactly as written (SPEC §2), before validation. serde_yaml lives here.
+//! The design file exactly as written (docs/design-file.md), before validation. serde_yaml lives here.
 
 use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
@@ -78,7 +78,7 @@ pub struct RawVehicle {
     pub brake_front_fraction: Option<f64>,
 }
 
-/// `actuation:` (SPEC §5); which points a kind needs is checked in `actuation.rs`.
+/// `actuation:` (docs/actuation.md); which points a kind needs is checked in `actuation.rs`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawActuation {
@@ -148,10 +148,10 @@ impl<'de, T: Deserialize<'de>> Deserialize<'de> for Ordered<T> {
     }
 }
 
-/// `targets:` in file order (a mapping from a SPEC §3 column to its allowed range).
+/// `targets:` in file order (a mapping from a docs/columns.md column to its allowed range).
 pub type RawTargets = Ordered<RawTarget>;
 
-/// `loads:` in file order (SPEC §9): a mapping from a case's name to the case.
+/// `loads:` in file order (docs/loads.md): a mapping from a case's name to the case.
 pub type RawLoads = Ordered<RawLoadCase>;
 
 /// One load case: a force at the contact point, optionally a moment and a pose.
@@ -169,7 +169,7 @@ pub struct RawLoadCase {
 }
 
 /// One target: `[min, max]` at design, `{ over: travel|rack|design, range: [min, max] }`, or (a
-/// load target, SPEC §9) a single number: the largest value allowed.
+/// load target, docs/loads.md) a single number: the largest value allowed.
 #[derive(Debug, Clone)]
 pub struct RawTarget {
     pub over: Option<String>,

@@ -7,7 +7,7 @@
 //! design gives the same bytes.
 //!
 //! Units and axes: glTF is metres, +Y up, +Z forward, +X left; the design is mm, x forward, y left,
-//! z up (SPEC §1). A design point (x, y, z) mm is the glTF point (y, z, x) / 1000 — a proper rotation,
+//! z up (docs/conventions.md). A design point (x, y, z) mm is the glTF point (y, z, x) / 1000 — a proper rotation,
 //! nothing mirrored.
 //!
 //! Nodes, each a rigid body with its own mesh and material (named alike, in the report's palette),

@@ -1,4 +1,4 @@
-//! The spring and damper (SPEC §5) on the closed-form corner.
+//! The spring and damper (docs/actuation.md) on the closed-form corner.
 //!
 //! The joint on the driving part E follows its part: the lower arm turns about its pivot axis by
 //! λ − λ₀, the upper arm by τ − τ₀, the knuckle by its rigid motion. A direct-acting damper runs
@@ -96,7 +96,7 @@ pub struct PartRates {
     pub knuckle_joint: Vector3,
 }
 
-/// The SPEC §5 quantities at one pose.
+/// The docs/actuation.md quantities at one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuationMetrics {
     pub pose: ActuationPose,
@@ -184,7 +184,7 @@ impl Linkage {
         self.rocker.as_ref().map(|r| r.coefficients(pose.part_joint))
     }
 
-    /// The SPEC §5 quantities at a pose, with the driving parts' rates per mm of travel.
+    /// The docs/actuation.md quantities at a pose, with the driving parts' rates per mm of travel.
     pub fn metrics(&self, pose: &ActuationPose, rates: &PartRates) -> ActuationMetrics {
         let e = pose.part_joint;
         let v_part = match (self.spec.driven_by, &self.arm) {

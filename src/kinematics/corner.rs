@@ -1,12 +1,12 @@
 //! The seed's closed form (chapter 3): the SLA corner as a spatial four-bar.
 //!
-//! Stage 1 ([`Corner::arms`]): the lower arm angle λ fixes KD (eq. 3.2); the upper ball KU must sit
-//! at the knuckle length d from it, which in ΣTU is `A cos τ + B sin τ + C = 0` (eq. 3.5, 3.6),
-//! solved for τ(λ) by the half-angle substitution. KU, KD give the kingpin (eq. 3.10).
+//! Stage 1 ([`Corner::arms`]): the lower arm angle λ fixes KD (docs/method.md eq. 3.2); the upper ball KU must sit
+//! at the knuckle length d from it, which in ΣTU is `A cos τ + B sin τ + C = 0` (docs/method.md eq. 3.5, 3.6),
+//! solved for τ(λ) by the half-angle substitution. KU, KD give the kingpin (docs/method.md eq. 3.10).
 //! Stage 2 ([`ArmPose::knuckle`]): in ΣTK the tie-rod joint WCT runs on a circle of radius r about
-//! the kingpin; the tie rod of length Lt from RAT (moved by the rack, eq. 3.12) gives
-//! `AA cos ρ + BB sin ρ + CC = 0` (eq. 3.15, 3.17), solved the same way for ρ(λ, rack).
-//! ΣTC then carries the wheel centre W and spin axis (eq. 3.19, 3.20).
+//! the kingpin; the tie rod of length Lt from RAT (moved by the rack, docs/method.md eq. 3.12) gives
+//! `AA cos ρ + BB sin ρ + CC = 0` (docs/method.md eq. 3.15, 3.17), solved the same way for ρ(λ, rack).
+//! ΣTC then carries the wheel centre W and spin axis (docs/method.md eq. 3.19, 3.20).
 
 use super::actuation::{ActuationPose, Linkage};
 use super::frames::{kingpin_axes, knuckle_axes, ArmFrame};
@@ -54,7 +54,7 @@ pub struct ClosedForm {
     a_tc: Vector3,
     /// The loaded radius.
     pub radius: Real,
-    /// The spring and damper (SPEC §5), when the design has them.
+    /// The spring and damper (docs/actuation.md), when the design has them.
     actuation: Option<Linkage>,
 }
 
@@ -207,7 +207,7 @@ impl ClosedForm {
         (self.wheel_center0, self.spin_axis0)
     }
 
-    /// A, B, C of eq. 3.6 for the lower ball at `kd`: |KU(τ) − KD|² = d² in ΣTU.
+    /// A, B, C of docs/method.md eq. 3.6 for the lower ball at `kd`: |KU(τ) − KD|² = d² in ΣTU.
     fn tau_coefficients(&self, kd: Point3) -> (Real, Real, Real) {
         let p = self.upper.axes.transpose() * (kd - self.upper.origin);
         let lu = self.upper.length;
@@ -215,7 +215,7 @@ impl ClosedForm {
         (-2.0 * lu * p.y, -2.0 * lu * p.z, lu * lu + p.norm_squared() - d * d)
     }
 
-    /// AA, BB, CC of eq. 3.17: |WCT(ρ) − RAT|² = Lt² in ΣTK.
+    /// AA, BB, CC of docs/method.md eq. 3.17: |WCT(ρ) − RAT|² = Lt² in ΣTK.
     fn rho_coefficients(&self, arms: &ArmPose, rack: Real) -> (Real, Real, Real) {
         let rat = self.tie_rod_inner + Vector3::new(0.0, rack, 0.0);
         let q = arms.tk.transpose() * (rat - arms.ko);
@@ -235,7 +235,7 @@ impl ClosedForm {
     fn try_joints(&self, lambda: Real) -> Option<(Real, ArmPose)> {
         let kd = self.lower.ball_at(lambda);
         let (a, b, c) = self.tau_coefficients(kd);
-        // KU from cos τ, sin τ of the half angle (eq. 3.7), without a trigonometric call.
+        // KU from cos τ, sin τ of the half angle (docs/method.md eq. 3.7), without a trigonometric call.
         let t = trig::solve_half_angle(a, b, c, self.tau_branch)?;
         let (ct, st) = trig::cos_sin_of_half_angle(t);
         let lu = self.upper.length;
@@ -377,7 +377,7 @@ impl ClosedForm {
         Some((t, arms.tk * Vector3::new(c, s, 0.0)))
     }
 
-    /// Only the wheel at (arms, rack): ρ, W and the spin axis, by ΣTC (eq. 3.19, 3.20), without the
+    /// Only the wheel at (arms, rack): ρ, W and the spin axis, by ΣTC (docs/method.md eq. 3.19, 3.20), without the
     /// knuckle's full motion — the seed's surface at the least cost per point.
     pub fn wheel(&self, arms: &ArmPose, rack: Real) -> Option<WheelPose> {
         let (t, x) = self.steering_radial(arms, rack)?;

@@ -9,7 +9,7 @@ use crate::math::{up, Matrix3, Point3, Real, Vector3};
 /// x lies along the pivot axis, y is horizontal ⟂ x pointing outboard (+y), z ⟂ both pointing up
 /// (the frame is kept right-handed by choosing x's sense). Origin O (the seed's OU/OD) is the ball
 /// joint's projection on the axis, so the ball joint runs on the circle
-/// `O + L (cos θ y + sin θ z)` (eq. 3.1, 3.2), θ positive with the arm up.
+/// `O + L (cos θ y + sin θ z)` (docs/method.md eq. 3.1, 3.2), θ positive with the arm up.
 #[derive(Debug, Clone, Copy)]
 pub struct ArmFrame {
     /// O, the arm's inner pivot on the axis.
@@ -43,7 +43,7 @@ impl ArmFrame {
         v.dot(&self.axes.column(2)).atan2(v.dot(&self.axes.column(1)))
     }
 
-    /// The ball joint at arm angle `theta` (eq. 3.8, 3.9).
+    /// The ball joint at arm angle `theta` (docs/method.md eq. 3.8, 3.9).
     pub fn ball_at(&self, theta: Real) -> Point3 {
         let (s, c) = theta.sin_cos();
         self.origin + self.axes * Vector3::new(0.0, self.length * c, self.length * s)

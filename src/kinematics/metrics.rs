@@ -1,4 +1,4 @@
-//! Every quantity of SPEC §3 at a pose, with exactly its definition and sign.
+//! Every quantity of docs/columns.md at a pose, with exactly its definition and sign.
 //!
 //! Derivatives with respect to travel hold the rack, those with respect to the rack hold the travel:
 //! both exact, from the velocity analysis of the closed form (src/kinematics/velocity.rs), not by
@@ -56,7 +56,7 @@ pub fn kpi_deg(k: &UnitVector3) -> Real {
     deg((-k.y).atan2(k.z))
 }
 
-/// All of SPEC §3 (and the extras engineers expect beside it) at one pose.
+/// All of docs/columns.md (and the extras engineers expect beside it) at one pose.
 #[derive(Debug, Clone, Copy)]
 pub struct Metrics {
     pub pose: Pose,
@@ -94,14 +94,14 @@ pub struct Metrics {
     pub lower_ball: Point3,
     pub tie_rod_outer: Point3,
     pub tie_rod_inner: Point3,
-    /// The spring and damper (SPEC §5), when the design has them.
+    /// The spring and damper (docs/actuation.md), when the design has them.
     pub actuation: Option<ActuationMetrics>,
 }
 
 impl Metrics {
     /// The same metrics labelled with the travel that was asked for: W_z is solved to it to the
     /// last bit, but W_z − W_z(design) in floating point may differ from it in the last digits
-    /// (SPEC §3: `travel_mm` is the requested value).
+    /// (docs/columns.md: `travel_mm` is the requested value).
     pub fn at_travel(mut self, travel: Real) -> Metrics {
         self.travel_mm = travel;
         self

@@ -1,4 +1,4 @@
-//! The seed's closed-form kinematics: arm angles, kingpin, knuckle frame; and the SPEC §3 metrics.
+//! The seed's closed-form kinematics: arm angles, kingpin, knuckle frame; and the docs/columns.md metrics.
 
 pub mod actuation;
 pub mod columns;

@@ -1,4 +1,4 @@
-//! The axle in roll (SPEC §6): the design's left corner and its mirror in y = 0, in equal and
+//! The axle in roll (docs/roll.md): the design's left corner and its mirror in y = 0, in equal and
 //! opposite wheel travel (left −s, right +s) with the body fixed.
 //!
 //! The right wheel at travel t and rack r is the mirror of the left corner at travel t and rack −r,
@@ -82,7 +82,7 @@ pub struct RollSlice<'a> {
     s_max: Real,
 }
 
-/// Everything SPEC §6 gives at one roll angle, with the poses that produced it.
+/// Everything docs/roll.md gives at one roll angle, with the poses that produced it.
 #[derive(Debug, Clone, Copy)]
 pub struct RollPoint {
     pub roll_deg: Real,
@@ -169,7 +169,7 @@ impl Corner {
         Ok(RollSlice { corner: self, rack, left, right, s_min: (-lmax).max(rmin), s_max: (-lmin).min(rmax) })
     }
 
-    /// Every SPEC §6 quantity at roll angle `roll_deg` and `rack`.
+    /// Every docs/roll.md quantity at roll angle `roll_deg` and `rack`.
     pub fn roll_point(&self, roll_deg: Real, rack: Real) -> Result<RollPoint, RollError> {
         if !roll_deg.is_finite() {
             return Err(RollError::NotFinite);
@@ -237,7 +237,7 @@ impl RollSlice<'_> {
         Ok(brent(self.s_min, self.s_max, fa, fb, f)?)
     }
 
-    /// Every SPEC §6 quantity at roll angle `roll_deg`.
+    /// Every docs/roll.md quantity at roll angle `roll_deg`.
     pub fn point(&self, roll_deg: Real) -> Result<RollPoint, RollError> {
         let s = self.solve_s(roll_deg)?;
         let x = self.sides(s)?;

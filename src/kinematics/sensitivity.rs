@@ -1,4 +1,4 @@
-//! Which hardpoint to move (SPEC §7): the derivative of each design-position quantity with respect
+//! Which hardpoint to move (docs/sensitivity.md): the derivative of each design-position quantity with respect
 //! to each coordinate of each point of the design file, everything else held.
 //!
 //! Method: Richardson-extrapolated central differences of re-solved designs. For a coordinate x the
@@ -15,7 +15,7 @@ use crate::columns::{Col, Column};
 use crate::design::{Design, Drive};
 use crate::math::{Point3, Real};
 
-/// The design-position quantities of SPEC §7, in output order (those that apply to a design).
+/// The design-position quantities of docs/sensitivity.md, in output order (those that apply to a design).
 pub const QUANTITIES: &[Col] = &[
     Col::CamberGain,
     Col::BumpSteer,

@@ -1,4 +1,4 @@
-//! Quasi-static loads (SPEC §9): the force in every link and at every chassis point of the corner,
+//! Quasi-static loads (docs/loads.md): the force in every link and at every chassis point of the corner,
 //! for a load on the wheel at the contact point, at the pose's exact geometry.
 //!
 //! The bodies: the knuckle (wheel, hub and upright), the upper and lower arm (each turning about
@@ -25,7 +25,7 @@
 //!
 //! **The pivots.** With x known, each arm's (and the rocker's) applied forces sum to F_a with moment
 //! M_a about its first pivot P₁. The pivots' reactions p₁ + p₂ = −F_a and (P₂ − P₁) × p₂ = −M_a
-//! leave one degree undetermined, the split of the component along the axis d = P₂ − P₁; SPEC §9
+//! leave one degree undetermined, the split of the component along the axis d = P₂ − P₁; docs/loads.md
 //! shares it equally. Then (M_a · d = 0 by the axis equation above)
 //! `p₂ = (d × M_a)/|d|² − u (F_a · u)/2` and `p₁ = −F_a − p₂`.
 //!
@@ -57,7 +57,7 @@ pub enum ItemKind {
     Rack,
 }
 
-/// One row of the loads table (SPEC §9).
+/// One row of the loads table (docs/loads.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Item {
     /// The item's name: a hardpoint's key, a member or `spring`, `rack`, `contact`.

@@ -7,10 +7,10 @@
 //!
 //! - KD moves at `t_D λ'`, `t_D = x̂_D × (KD − O_D)`; KU at `t_U τ'`, `t_U = x̂_U × (KU − O_U)`;
 //! - KU is on the knuckle: `t_U τ' = t_D λ' + ω × (KU − KD)` (three equations; their component
-//!   along the kingpin is d(|KU − KD|²)/dt = 0, eq. 3.6 differentiated: τ' = −(A'cos τ + B'sin τ
+//!   along the kingpin is d(|KU − KD|²)/dt = 0, docs/method.md eq. 3.6 differentiated: τ' = −(A'cos τ + B'sin τ
 //!   + C')/(−A sin τ + B cos τ) in the seed's terms);
 //! - the tie rod keeps its length: `(WCT − RAT)·(v_WCT − v_RAT) = 0`, with
-//!   `v_WCT = t_D λ' + ω × (WCT − KD)` and `v_RAT = ŷ·rack'` (eq. 3.17 differentiated, which fixes
+//!   `v_WCT = t_D λ' + ω × (WCT − KD)` and `v_RAT = ŷ·rack'` (docs/method.md eq. 3.17 differentiated, which fixes
 //!   ρ', the knuckle's turn about the kingpin);
 //! - and the input: wheel travel `ẑ·v_W = 1` with the rack held, or rack' = 1 with the travel held
 //!   (`ẑ·v_W = 0`).

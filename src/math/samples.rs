@@ -1,9 +1,9 @@
-//! Sample points of a range: evenly spaced ([`linspace`], the `MIN:MAX:N` of SPEC §4) and a motion
+//! Sample points of a range: evenly spaced ([`linspace`], the `MIN:MAX:N` of docs/commands.md) and a motion
 //! that goes there and back ([`there_and_back`], the animations' and the glTF's loops).
 
 use super::Real;
 
-/// `n` evenly spaced values from `min` to `max`, both included (the `MIN:MAX:N` of SPEC §4).
+/// `n` evenly spaced values from `min` to `max`, both included (the `MIN:MAX:N` of docs/commands.md).
 pub fn linspace(min: Real, max: Real, n: usize) -> Vec<Real> {
     match n {
         0 => Vec::new(),

@@ -1,4 +1,4 @@
-//! `A cos θ + B sin θ + C = 0`, solved as the seed does (eq. 3.5–3.7): with t = tan(θ/2),
+//! `A cos θ + B sin θ + C = 0`, solved as the seed does (docs/method.md eq. 3.5–3.7): with t = tan(θ/2),
 //! cos θ = (1 − t²)/(1 + t²) and sin θ = 2t/(1 + t²), the equation becomes the quadratic
 //! `(C − A) t² + 2B t + (A + C) = 0`, whose roots are
 //! `t = (−B + σ√D)/(C − A) = (A + C)/(−B − σ√D)`, with `D = A² + B² − C²` and σ = ±1 the branch.
@@ -20,7 +20,7 @@ pub const T_AT_PI: Real = 1e150;
 /// centre (the double root): [`solve_half_angle`] and the surface's SIMD kernel share it.
 pub const DEAD_CENTRE_ROUNDING: Real = 4.0 * Real::EPSILON;
 
-/// cos θ and sin θ from t = tan(θ/2) (eq. 3.7), without a trigonometric call; t = ±∞ is θ = π.
+/// cos θ and sin θ from t = tan(θ/2) (docs/method.md eq. 3.7), without a trigonometric call; t = ±∞ is θ = π.
 pub fn cos_sin_of_half_angle(t: Real) -> (Real, Real) {
     if t.is_nan() || t.abs() >= T_AT_PI {
         return (-1.0, 0.0);

@@ -1,4 +1,4 @@
-//! Spring-and-damper charts (SPEC §5) against wheel travel: the motion ratio, the damper's length
+//! Spring-and-damper charts (docs/actuation.md) against wheel travel: the motion ratio, the damper's length
 //! with its stroke limits, and the wheel and ride rates. The design's targets on these columns
 //! (the `damper_length` limits among them) are drawn as bands.
 
@@ -17,7 +17,7 @@ pub(super) fn is_actuation(chart: Chart) -> bool {
 /// Why an actuation chart does not apply to `design`, if it does not.
 pub(super) fn not_applicable(chart: Chart, design: &Design) -> Option<String> {
     match &design.actuation {
-        None => Some("it needs the design's `actuation` section (SPEC §5), which this design does not give".into()),
+        None => Some("it needs the design's `actuation` section (docs/actuation.md), which this design does not give".into()),
         Some(a) if chart == Chart::WheelRate && a.spring_rate_n_per_mm.is_none() => {
             Some("the wheel rate needs `actuation.spring_rate_n_per_mm`, which this design does not give".into())
         }

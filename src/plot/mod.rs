@@ -43,7 +43,7 @@ pub enum Family {
     Path,
     /// Heat maps over the seed's (λ, rack) grid, front only.
     Surface,
-    /// The axle in roll (SPEC §6): against the roll angle, rack 0.
+    /// The axle in roll (docs/roll.md): against the roll angle, rack 0.
     Roll,
 }
 

@@ -1,4 +1,4 @@
-//! Charts of the axle in roll (SPEC §6), over the default roll sweep (−3° … 3°, rack 0): camber
+//! Charts of the axle in roll (docs/roll.md), over the default roll sweep (−3° … 3°, rack 0): camber
 //! to the ground of both wheels and roll steer against the roll angle, and the roll centre's path
 //! in the front view (one point per roll angle).
 

@@ -1,4 +1,4 @@
-//! "What moves what" (SPEC §7): a heat map of |d quantity / d coordinate| with one column per
+//! "What moves what" (docs/sensitivity.md): a heat map of |d quantity / d coordinate| with one column per
 //! quantity and one row per coordinate (point and axis, in file order), each column normalised by
 //! its largest entry, so the strongest levers of every quantity read as the darkest cells.
 

@@ -1,4 +1,4 @@
-//! The report's "Spring and damper" table (SPEC §5): the motion ratio at full droop, design and
+//! The report's "Spring and damper" table (docs/actuation.md): the motion ratio at full droop, design and
 //! full bump and its progression, the damper's stroke over the travel sweep against its limits,
 //! and the rates and ride frequency at design.
 

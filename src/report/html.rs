@@ -32,7 +32,7 @@ pub struct PageInput<'a> {
     pub roll: (&'a super::roll::RollSummary, Option<&'a super::roll::RollSummary>),
     /// The motion animations (APNG) shown beside the views.
     pub animations: &'a [super::Animation],
-    /// What moves what (SPEC §7): each quantity's strongest levers and the heat map's PNG.
+    /// What moves what (docs/sensitivity.md): each quantity's strongest levers and the heat map's PNG.
     pub levers: (&'a [super::sensitivity::Levers], &'a [u8]),
     /// Each load case's coloured view (PNG), in case order; empty without views.
     pub load_views: &'a [Vec<u8>],
@@ -60,7 +60,7 @@ struct Page {
     has_rack: bool,
     levers: Vec<super::sensitivity::Levers>,
     levers_chart: Img,
-    /// The Loads section (SPEC §9); `None` without load cases.
+    /// The Loads section (docs/loads.md); `None` without load cases.
     loads: Option<LoadsSection>,
 }
 

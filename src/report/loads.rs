@@ -1,4 +1,4 @@
-//! The report's Loads section (SPEC §9): per case a table of member forces and of the forces at
+//! The report's Loads section (docs/loads.md): per case a table of member forces and of the forces at
 //! every point, with its coloured view; and the worst tension and compression of each member over
 //! every case (the page, the sheet and `summary.md` carry that table).
 

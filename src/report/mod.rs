@@ -1,7 +1,7 @@
 //! The design report (`wishbone report`): one folder a reviewer opens or CI publishes.
 //!
 //! The pipeline: inputs (a design, optionally a baseline) → an [`Analysis`] of each (plain data:
-//! identity, hardpoints, every SPEC §3 quantity at design with its extremes over the travel and
+//! identity, hardpoints, every docs/columns.md quantity at design with its extremes over the travel and
 //! rack sweeps, the targets) → images (the 3D views through [`views`], the charts through
 //! [`crate::plot`], the one-page sheet through [`sheet`]) → the files of the folder
 //! ([`html`], [`summary`], `sweep.csv`) → [`write`], which assembles them in a temporary folder
@@ -96,7 +96,7 @@ pub enum ReportError {
 }
 
 impl ReportError {
-    /// SPEC §4's exit status: 3 when the machine cannot render, encode or write (no adapter, a
+    /// docs/commands.md's exit status: 3 when the machine cannot render, encode or write (no adapter, a
     /// graphics failure, disk full, read-only), 2 for bad input (the designs, an output that would
     /// replace an input or someone's folder).
     pub fn exit_code(&self) -> u8 {
@@ -119,7 +119,7 @@ pub struct Identity {
     pub axle: Axle,
 }
 
-/// One SPEC §3 quantity of a design: its value at design and its extremes over the sweeps.
+/// One docs/columns.md quantity of a design: its value at design and its extremes over the sweeps.
 #[derive(Debug, Clone)]
 pub struct Quantity {
     pub column: &'static Column,
@@ -143,9 +143,9 @@ pub struct Analysis {
     /// (−droop, +bump) and the rack range, mm: the sweeps' spans.
     pub travel_span: (Real, Real),
     pub rack_span: Option<(Real, Real)>,
-    /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
+    /// The spring and damper over the travel sweep (docs/actuation.md), when the design has them.
     pub spring: Option<actuation::SpringDamper>,
-    /// Every load case solved (SPEC §9), in file order; empty without a `loads` section.
+    /// Every load case solved (docs/loads.md), in file order; empty without a `loads` section.
     pub loads: Vec<crate::kinematics::statics::CaseLoads>,
 }
 
@@ -214,7 +214,7 @@ pub enum Group {
     RideBump,
     Steering,
     RollAnti,
-    /// The axle in roll (SPEC §6).
+    /// The axle in roll (docs/roll.md).
     Roll,
     Surface,
     SpringDamper,
@@ -254,7 +254,7 @@ const SHEET_CHARTS: &[Chart] = &[
     Chart::Toe,
     Chart::RollCentre,
     Chart::SteerAngle,
-    // With an actuation (SPEC §5) the sheet shows the spring: these take the last two places.
+    // With an actuation (docs/actuation.md) the sheet shows the spring: these take the last two places.
     Chart::MotionRatio,
     Chart::WheelRate,
     Chart::Ackermann,
@@ -481,7 +481,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     };
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
-    // and What moves what (SPEC §7: some hundreds of re-solved designs) beside them, so no core
+    // and What moves what (docs/sensitivity.md: some hundreds of re-solved designs) beside them, so no core
     // waits for another stage.
     let ((drawn, charts), beside) =
         rayon::join(|| rayon::join(|| stage.draw_3d(opening), || stage.draw_charts(&charts_wanted)), || stage.beside());
@@ -602,7 +602,7 @@ impl Stage<'_> {
             .collect()
     }
 
-    /// What moves what (SPEC §7): the design's sensitivities, in words and as a heat map; and the
+    /// What moves what (docs/sensitivity.md): the design's sensitivities, in words and as a heat map; and the
     /// rest that needs neither views nor charts (roll, the glTF).
     fn beside(&self) -> Result<Beside, ReportError> {
         let sens_rows = crate::kinematics::sensitivity::sensitivities(self.design);

@@ -1,4 +1,4 @@
-//! The report's "Roll" section (SPEC §6): the axle's roll coefficients beside its roll charts.
+//! The report's "Roll" section (docs/roll.md): the axle's roll coefficients beside its roll charts.
 
 use crate::kinematics::{Corner, RollError};
 use crate::math::Real;

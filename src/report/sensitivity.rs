@@ -1,4 +1,4 @@
-//! The report's "What moves what" section (SPEC §7): for each quantity of `wishbone sensitivity`,
+//! The report's "What moves what" section (docs/sensitivity.md): for each quantity of `wishbone sensitivity`,
 //! the three coordinate moves with the most effect, in an engineer's words, beside a heat map of
 //! every |derivative| (each quantity scaled to its largest).
 

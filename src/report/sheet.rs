@@ -110,7 +110,7 @@ pub fn chart_slots(main: &Analysis) -> usize {
     }
 }
 
-/// The loads' worst case over every case (SPEC §9), in the third row: each member's largest
+/// The loads' worst case over every case (docs/loads.md), in the third row: each member's largest
 /// tension and compression on the left, each chassis point's largest force on the right.
 fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Drawn {
     use super::loads::{member_label, newtons, worst_members, worst_pickups};

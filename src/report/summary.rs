@@ -31,14 +31,14 @@ struct Summary {
     wishbone_version: &'static str,
     design: DesignJson,
     targets: TargetsJson,
-    /// Every SPEC §3 column that applies, by name.
+    /// Every docs/columns.md column that applies, by name.
     quantities: Ordered<QuantityJson>,
     gains_at_design: Ordered<Option<Real>>,
     sweeps: SweepsJson,
-    /// The spring and damper over the travel sweep (SPEC §5), when the design has them.
+    /// The spring and damper over the travel sweep (docs/actuation.md), when the design has them.
     #[serde(skip_serializing_if = "Option::is_none")]
     spring_damper: Option<SpringJson>,
-    /// The load cases (SPEC §9), when the design has them: every row of `wishbone loads`.
+    /// The load cases (docs/loads.md), when the design has them: every row of `wishbone loads`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     loads: Vec<CaseJson>,
     baseline: Option<BaselineJson>,

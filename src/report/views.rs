@@ -124,7 +124,7 @@ impl ViewRenderer {
         Ok((out, sheet_iso))
     }
 
-    /// One iso view per load case (SPEC §9) at the case's pose, every member coloured by its axial
+    /// One iso view per load case (docs/loads.md) at the case's pose, every member coloured by its axial
     /// force on one scale for all cases (± the largest member force of any case), so the pictures
     /// compare; in case order.
     pub fn render_loads(&self, design: &Design, corner: &Corner, loads: &[CaseLoads]) -> Result<Vec<RgbaImage>, ViewError> {

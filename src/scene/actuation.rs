@@ -1,4 +1,4 @@
-//! The spring and damper in the picture (SPEC §5): the rod, the rocker (a plate through its three
+//! The spring and damper in the picture (docs/actuation.md): the rod, the rocker (a plate through its three
 //! joints and its pivot axis) and the damper (body, shaft and, with a spring rate, a coil).
 
 use super::{palette, with_alpha, PartKind, Scene, Shape, Sizes};

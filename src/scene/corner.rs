@@ -38,7 +38,7 @@ impl Scene {
         scene
     }
 
-    /// The whole axle at a roll point (SPEC §6): the left corner and the mirrored right one, the
+    /// The whole axle at a roll point (docs/roll.md): the left corner and the mirrored right one, the
     /// ground line through both contact points (tilted by the roll angle), and (with markers) each
     /// side's instant-centre line dashed from its contact point to the roll centre.
     pub fn rolled(design: &Design, corner: &Corner, point: &RollPoint, options: SceneOptions) -> Scene {

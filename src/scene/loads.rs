@@ -1,4 +1,4 @@
-//! A load case in the picture (SPEC §9): the corner at the case's pose with every member coloured
+//! A load case in the picture (docs/loads.md): the corner at the case's pose with every member coloured
 //! by its axial force on a diverging scale (compression blue, tension red, the scale shown), the
 //! parts that carry no single axial force in neutral grey, and the case's force drawn as an arrow
 //! at the contact point.

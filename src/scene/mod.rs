@@ -1,7 +1,7 @@
 //! A picture of the corner as plain geometry: pose → tubes, spheres, plates, the wheel, markers and
 //! the camera that frames them. Pure: no wgpu, no files, no environment; `render` draws it.
 //!
-//! Vehicle axes (SPEC §1): x forward, y left, z up, mm. Colours are display RGB in 0–1 with an alpha
+//! Vehicle axes (docs/conventions.md): x forward, y left, z up, mm. Colours are display RGB in 0–1 with an alpha
 //! (`< 1` draws the part translucent, after every opaque part).
 //!
 //! The parts: `shapes` (what a part is and its box), `palette`, the builders (`corner`: a pose,

@@ -18,7 +18,7 @@ pub enum PartKind {
     Marker,
     Axes,
     Surface,
-    /// The pushrod or pullrod (SPEC §5).
+    /// The pushrod or pullrod (docs/actuation.md).
     Rod,
     Rocker,
     Damper,

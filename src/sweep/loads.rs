@@ -1,10 +1,10 @@
-//! The loads table (`wishbone loads`, SPEC §9): one row per (case, item), cases in file order.
+//! The loads table (`wishbone loads`, docs/loads.md): one row per (case, item), cases in file order.
 
 use super::table::Table;
 use crate::kinematics::statics::CaseLoads;
 use crate::math::Real;
 
-/// The table's columns: the two text columns, then the numbers (`shear_n` last, beyond SPEC §9's
+/// The table's columns: the two text columns, then the numbers (`shear_n` last, beyond docs/loads.md's
 /// list, empty except at the arm pivots).
 pub const LOADS_COLUMNS: [&str; 10] = ["case", "item", "x_mm", "y_mm", "z_mm", "axial_n", "force_x_n", "force_y_n", "force_z_n", "shear_n"];
 

@@ -59,7 +59,7 @@ pub fn grid_too_large(what: &str, a: usize, b: usize, max: usize) -> Option<Stri
 }
 
 /// The columns of a sweep over `racks`: `ackermann_pct` only where the sweep steers (some rack ≠ 0),
-/// as SPEC §3 has it.
+/// as docs/columns.md has it.
 fn sweep_columns(corner: &Corner, racks: &[Real]) -> Vec<&'static Column> {
     let steers = racks.iter().any(|&r| r != 0.0);
     columns::for_features(corner.axle, corner.features()).into_iter().filter(|c| c.id != Col::Ackermann || steers).collect()
@@ -193,7 +193,7 @@ impl Table for SweepStream<'_> {
 
 impl Sweep {
     /// Every pose of `travels × racks`, rows ordered by rack then travel. `ackermann_pct` is
-    /// included only where the sweep steers (some rack ≠ 0), as SPEC §3 has it.
+    /// included only where the sweep steers (some rack ≠ 0), as docs/columns.md has it.
     pub fn run(corner: &Corner, travels: &[Real], racks: &[Real]) -> Result<Sweep, PoseError> {
         let columns = sweep_columns(corner, racks);
         let slices = racks.par_iter().map(|&r| corner.at_rack(r)).collect::<Result<Vec<_>, _>>()?;

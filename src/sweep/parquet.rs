@@ -26,7 +26,7 @@ use std::sync::Arc;
 /// Rows per row group: 16 columns of 2¹⁷ doubles are 16 MiB, a common row-group size.
 pub const ROW_GROUP: usize = 1 << 17;
 
-/// The unit of a column, from its name's suffix (SPEC §1: every name ends in its unit): `deg`, `mm`,
+/// The unit of a column, from its name's suffix (docs/conventions.md: every name ends in its unit): `deg`, `mm`,
 /// `deg/mm`, `deg/deg`, `N/mm`, `Hz`, `%`, `N`, and `1` for a dimensionless one (a unit vector's
 /// component, a ratio).
 pub fn unit_of(column: &str) -> &'static str {

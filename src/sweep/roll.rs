@@ -1,4 +1,4 @@
-//! The roll sweep (SPEC §6): one row per (rack, roll angle), rows ordered by rack then roll.
+//! The roll sweep (docs/roll.md): one row per (rack, roll angle), rows ordered by rack then roll.
 
 use super::{linspace, Table};
 pub use crate::columns::{RollCol, ROLL_COLUMNS};

@@ -1,4 +1,4 @@
-//! The table of `wishbone sensitivity` (SPEC §7): `point, axis, quantity, unit, per_mm`, through
+//! The table of `wishbone sensitivity` (docs/sensitivity.md): `point, axis, quantity, unit, per_mm`, through
 //! the writers every table uses (issue 27: it had a CSV and a JSON writer of its own).
 
 use super::table::Table;

@@ -110,7 +110,7 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
     let (w_tc, a_tc) = (c.w_tc.map(s), c.a_tc.map(s));
     let mut reachable = true;
     for (b, a) in arms.iter().enumerate() {
-        // ρ: AA cos ρ + BB sin ρ + CC = 0 with q = ΣTKᵀ (RAT − KO) (eq. 3.17).
+        // ρ: AA cos ρ + BB sin ρ + CC = 0 with q = ΣTKᵀ (RAT − KO) (docs/method.md eq. 3.17).
         let v = [rat[0] - a.ko[0], rat[1] - a.ko[1], rat[2] - a.ko[2]];
         let dot = |e: &[f64x4; 3]| e[0] * v[0] + e[1] * v[1] + e[2] * v[2];
         let (qx, qy, qz) = (dot(&a.tk_x), dot(&a.tk_y), dot(&a.k));
@@ -131,7 +131,7 @@ fn wheel_row(arms: &[ArmLanes], c: &SteeringConstants, rack: Real, n: usize, row
         let dd = one + half;
         let pi = t.is_nan() | t.abs().cmp_ge(s(crate::math::trig::T_AT_PI));
         let (cos, sin) = (pi.blend(s(-1.0), (one - half) / dd), pi.blend(zero, (two * t) / dd));
-        // ΣTC: x along the steering radius, z = k, y = z × x (eq. 3.19, 3.20).
+        // ΣTC: x along the steering radius, z = k, y = z × x (docs/method.md eq. 3.19, 3.20).
         let x: [f64x4; 3] = std::array::from_fn(|i| a.tk_x[i] * cos + a.tk_y[i] * sin);
         let z = &a.k;
         let y = [z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]];

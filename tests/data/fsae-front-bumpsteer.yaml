@@ -1,4 +1,4 @@
-# The SPEC §2 sample with a bump-steer problem: the rack end sits 6 mm too high, so the toe runs
+# The docs/design-file.md sample with a bump-steer problem: the rack end sits 6 mm too high, so the toe runs
 # out of its target over travel. `wishbone tune --free tie_rod_inner.z --minimize toe_deg` fixes it.
 # tie_rod_inner is written as a block sequence (with comments) to test the in-place editor.
 name: Sample FSAE front left          # free text, shown in reports

@@ -1,4 +1,4 @@
-# tests/it/report.rs: the SPEC §2 sample with a target it cannot meet (exit 1, report still written).
+# tests/it/report.rs: the docs/design-file.md sample with a target it cannot meet (exit 1, report still written).
 name: Sample FSAE front left, impossible camber target
 axle: front                           # front | rear
 hardpoints:                           # [x, y, z] mm, design (static) position

@@ -1,4 +1,4 @@
-//! The spring and damper (SPEC §5) against the independent reference (reference_actuation.rs),
+//! The spring and damper (docs/actuation.md) against the independent reference (reference_actuation.rs),
 //! its derivative, the link lengths over the reachable range, and the SPEC's sample numbers.
 
 use crate::reference_actuation as refact;
@@ -11,7 +11,7 @@ use wishbone::math::{Point3, Real};
 use wishbone::sweep::{linspace, Sweep};
 use wishbone::{Corner, Pose};
 
-/// The SPEC §5 columns: the agreement test of §3 leaves them to this file.
+/// The docs/actuation.md columns: the agreement test of §3 leaves them to this file.
 pub const COLUMNS: &[&str] = &[
     "rocker_deg",
     "damper_length_mm",
@@ -22,7 +22,7 @@ pub const COLUMNS: &[&str] = &[
     "ride_frequency_hz",
 ];
 
-/// The worst disagreement of each SPEC §5 column with the reference, measured over the grids of
+/// The worst disagreement of each docs/actuation.md column with the reference, measured over the grids of
 /// the two tests below (every bundled design with an actuation, and the four driving parts),
 /// rounded up to two figures: mm or degrees, relative (to the value, at least 1e-3) for the motion
 /// ratio and the rates from it. The positions agree to rounding; the motion ratio to about 2e-10,
@@ -39,7 +39,7 @@ const MEASURED: &[(&str, f64)] = &[
     ("ride_frequency_hz", 1.4e-10),
 ];
 
-/// Every SPEC §5 column of `design` against the reference over a travel × rack grid, each to its
+/// Every docs/actuation.md column of `design` against the reference over a travel × rack grid, each to its
 /// tolerance ([`MEASURED`]). The worst error.
 fn agree_with_reference(what: &str, design: &wishbone::Design, corner: &Corner, travels: &[Real], racks: &[Real]) -> (f64, String) {
     let a = refact::to_ref(design).expect("an actuation");
@@ -439,5 +439,5 @@ fn the_report_has_a_spring_and_damper_section() {
     assert!(matches!(out.status.code(), Some(0 | 1)), "{}", stderr(&out));
     let rear = std::fs::read_to_string(rear_dir.join("index.html")).unwrap();
     assert!(!rear.contains("<h2>Spring and damper</h2>"));
-    assert!(rear.contains("<code>motion-ratio</code>: it needs the design") && rear.contains("`actuation` section (SPEC §5)"));
+    assert!(rear.contains("<code>motion-ratio</code>: it needs the design") && rear.contains("`actuation` section (docs&#x2f;actuation.md)"));
 }

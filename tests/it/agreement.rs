@@ -1,4 +1,4 @@
-//! Every SPEC §3 column against the independent Newton solver (tests/it/reference.rs), over a
+//! Every docs/columns.md column against the independent Newton solver (tests/it/reference.rs), over a
 //! travel × rack grid for every bundled design, each column to a tolerance of its own: a hundred
 //! times the worst disagreement measured on that grid ([`MEASURED`]).
 
@@ -15,7 +15,7 @@ use wishbone::sweep::{linspace, Sweep};
 /// angles, the component for directions, relative (see [`disagreement`]) for derivative columns.
 /// The reference's derivatives are exact (the implicit-function theorem on its Newton Jacobian),
 /// so the derivative columns agree as well as the positions do, to rounding: 1e-13 to 1e-15,
-/// where SPEC §3's 1e-4 relative let a gain off by 2e-5 pass. The one exception is Ackermann at
+/// where docs/columns.md's 1e-4 relative let a gain off by 2e-5 pass. The one exception is Ackermann at
 /// rack 0, a limit the reference takes by Richardson extrapolation of differences of its exact δ′
 /// (steps 1 and 0.5 mm), good to about 1e-7; it is its own row. Columns measured as exact (the
 /// inputs, the rack-shifted inner tie-rod point) get an ulp-sized floor.
@@ -133,7 +133,7 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
                 .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
             for c in &sweep.columns {
                 if crate::actuation::COLUMNS.contains(&c.name) {
-                    continue; // SPEC §5: checked against its own reference in actuation.rs
+                    continue; // docs/actuation.md: checked against its own reference in actuation.rs
                 }
                 let ours = c.value(m).unwrap_or_else(|| panic!("{} has no value", c.name));
                 let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks column {}", c.name));
@@ -206,7 +206,7 @@ fn sweep_command_prints_every_column_for_21_poses() {
         let q = reference::quantities(&r, row[ti], row[ri]).unwrap();
         for (name, v) in header.iter().zip(row) {
             if crate::actuation::COLUMNS.contains(name) {
-                continue; // SPEC §5: checked in actuation.rs
+                continue; // docs/actuation.md: checked in actuation.rs
             }
             // The CSV's numbers are the shortest that read back to the same f64: the library's.
             let want = q[name];

@@ -31,7 +31,7 @@ const CASES: &[(&str, &str, &str)] = &[
     ("empty", "tests/data/bad/empty.yaml: ", "the design file is empty"),
     ("not-a-mapping", "tests/data/bad/not-a-mapping.yaml:1:1: ", "expected a mapping"),
     ("name-too-long", "tests/data/bad/name-too-long.yaml:2:1: name: ", "239 characters: a design's name is at most 200"),
-    // The `actuation` section (SPEC §5).
+    // The `actuation` section (docs/actuation.md).
     ("actuation-missing-key", "tests/data/bad/actuation-missing-key.yaml:29:1: actuation: ", "missing field `rocker_rod`"),
     ("actuation-unknown-key", "tests/data/bad/actuation-unknown-key.yaml:34:3: actuation: ", "unknown field `rocker_pivot`"),
     ("actuation-bad-kind", "tests/data/bad/actuation-bad-kind.yaml:30:9: actuation.kind: ", "unknown variant `torsion_bar`"),
@@ -65,7 +65,7 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("actuation-damper-limits", "tests/data/bad/actuation-damper-limits.yaml:38:3: actuation.damper_length: ", "min < max"),
     ("actuation-not-finite", "tests/data/bad/actuation-not-finite.yaml:34:3: actuation.rocker_rod[1]: ", "not a finite number"),
-    // The `loads` section and the load targets (SPEC §9).
+    // The `loads` section and the load targets (docs/loads.md).
     ("loads-without-actuation", "tests/data/bad/loads-without-actuation.yaml:29:1: loads: ", "cannot carry a load"),
     ("loads-unknown-key", "tests/data/bad/loads-unknown-key.yaml:39:32: loads.bump: ", "unknown field `torque`"),
     ("loads-not-finite", "tests/data/bad/loads-not-finite.yaml:39:11: loads.bump.force[2]: ", "not a finite number"),

@@ -271,3 +271,52 @@ fn the_readme_first_session_runs() {
         assert!(t.path().join("report/index.html").is_file());
     }
 }
+
+/// Every reference to the contract in src/, tests/ and the README points to a page of the project
+/// (tools/respec.py rewrote the old references to the contract's sections): none is left, and
+/// every equation the code cites by the seed's number is in docs/method.md under that number.
+#[test]
+fn every_reference_points_into_the_project() {
+    let needle = concat!("SPEC ", "§");
+    let method = read("docs/method.md");
+    let mut stale = Vec::new();
+    let mut files = vec![root().join("README.md"), root().join("benches/README.md")];
+    let mut dirs = vec![root().join("src"), root().join("tests"), root().join("docs")];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| ["rs", "md", "html", "yaml", "sh"].iter().any(|k| x == *k)) {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    for p in &files {
+        let Ok(text) = std::fs::read_to_string(p) else { continue };
+        let rel = p.strip_prefix(root()).unwrap().display().to_string();
+        for (i, line) in text.lines().enumerate() {
+            if line.contains(needle) {
+                stale.push(format!("{rel}:{}: {}", i + 1, line.trim()));
+            }
+            // An equation cited by the seed's number names docs/method.md, which must hold it.
+            let eq = concat!("eq", ". 3.");
+            let mut rest = line;
+            while let Some(at) = rest.find(eq) {
+                let before = &rest[..at];
+                let number: String = rest[at + 4..].chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
+                let number = number.trim_end_matches('.');
+                if !before.ends_with("docs/method.md ") && !rel.starts_with("docs/") {
+                    stale.push(format!("{rel}:{}: eq. {number} does not name docs/method.md", i + 1));
+                }
+                if !method.contains(&format!("({number})")) {
+                    stale.push(format!("{rel}:{}: eq. {number} is not in docs/method.md", i + 1));
+                }
+                rest = &rest[at + 6..];
+            }
+        }
+    }
+    assert!(files.len() > 100, "{} files read", files.len());
+    assert!(stale.is_empty(), "references outside the project (run tools/respec.py):\n  {}", stale.join("\n  "));
+}

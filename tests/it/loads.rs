@@ -1,4 +1,4 @@
-//! Loads (SPEC §9, issue 23): the product's statics against the independent full-system reference
+//! Loads (docs/loads.md, issue 23): the product's statics against the independent full-system reference
 //! (`reference_loads.rs`), every body's balance from the rows alone, the spring against virtual
 //! work on the kinematics, the two-force members along their lines, a corner whose answer is
 //! worked out by hand below, dead centres refused, the command's table in every format, and load
@@ -139,7 +139,7 @@ fn parse_csv(text: &str) -> Vec<((String, String), Row)> {
         .collect()
 }
 
-/// SPEC §9's worked example (`examples/loads-front.yaml`: the bundled FSAE front corner and its
+/// docs/loads.md's worked example (`examples/loads-front.yaml`: the bundled FSAE front corner and its
 /// cases; its anti-roll bar carries nothing in one corner's statics), through the command.
 #[test]
 fn the_command_prints_the_worked_example() {
@@ -161,7 +161,7 @@ fn the_command_prints_the_worked_example() {
         let got = axial(case, item);
         assert!(close(got, want, digits), "{case} {item}: {got}, SPEC prints {want}");
     }
-    // Cases in file order, items as SPEC §9 lists them (a rocker corner: no damper_outer).
+    // Cases in file order, items as docs/loads.md lists them (a rocker corner: no damper_outer).
     let order: Vec<(String, String)> = parse_csv(&stdout(&out)).into_iter().map(|r| r.0).collect();
     let cases: Vec<&str> = order.iter().map(|(c, _)| c.as_str()).fold(Vec::new(), |mut v, c| {
         if v.last() != Some(&c) {
@@ -284,7 +284,7 @@ fn every_body_balances_from_the_rows() {
                     forces.push((x, -g));
                 }
                 check("rocker", &forces, Vector3::zeros(), r.axis[0]);
-                // The pivots share the component along the rocker's axis equally (SPEC §9).
+                // The pivots share the component along the rocker's axis equally (docs/loads.md).
                 let u = (r.axis[1] - r.axis[0]).normalize();
                 let (a0, a1) = (at("rocker_axis_0").1.dot(&u), at("rocker_axis_1").1.dot(&u));
                 assert!((a0 - a1).abs() < 1e-9 * scale, "{label} {}: rocker axial {a0} vs {a1}", case.name);

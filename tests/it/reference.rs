@@ -223,7 +223,7 @@ impl RefPose {
     }
 }
 
-/// The sample design of SPEC §2 (front left, with vehicle).
+/// The sample design of docs/design-file.md (front left, with vehicle).
 pub fn sample_design() -> RefDesign {
     RefDesign {
         front: true,
@@ -528,7 +528,7 @@ pub fn contact_point(w: [f64; 3], a: [f64; 3], radius: f64) -> [f64; 3] {
     add(w, scale(unit(down), radius))
 }
 
-/// Arm angle (deg) per SPEC §3: x along the pivot axis, y horizontal ⟂ x outboard, z ⟂ both up.
+/// Arm angle (deg) per docs/columns.md: x along the pivot axis, y horizontal ⟂ x outboard, z ⟂ both up.
 fn arm_angle_deg(front: V3, rear: V3, ball: V3) -> f64 {
     let x = unit(sub(front, rear));
     let mut y = unit(cross(ZHAT, x));
@@ -543,7 +543,7 @@ fn arm_angle_deg(front: V3, rear: V3, ball: V3) -> f64 {
     dot(v, z).atan2(dot(v, y)).to_degrees()
 }
 
-/// ρ (deg) per SPEC §3: ΣTK with z = k, y = unit(k × x̂), x = y × z.
+/// ρ (deg) per docs/columns.md: ΣTK with z = k, y = unit(k × x̂), x = y × z.
 fn rho_deg(ku: V3, kd: V3, wct: V3) -> f64 {
     let k = unit(sub(ku, kd));
     let y = unit(cross(k, XHAT));
@@ -858,7 +858,7 @@ mod tests {
     use super::*;
 
     fn sample() -> RefDesign {
-        // SPEC §2, hard-coded
+        // docs/design-file.md, hard-coded
         RefDesign {
             front: true,
             upper_front: [130.0, 250.0, 300.0],

@@ -1,4 +1,4 @@
-//! Independent numerical reference for the spring and damper (SPEC §5).
+//! Independent numerical reference for the spring and damper (docs/actuation.md).
 //!
 //! Shares nothing with the product's closed form: the corner's pose comes from the Newton solver
 //! of `reference.rs`; the driving part's motion is read off that solution (an arm's rotation from
@@ -167,7 +167,7 @@ pub fn damper_length(d: &RefDesign, a: &RefActuation, travel: f64, rack: f64) ->
     solve(d, a, travel, rack).map(|(_, s)| norm(sub(s.damper_end, a.damper_chassis)))
 }
 
-/// The SPEC §5 columns at (travel, rack).
+/// The docs/actuation.md columns at (travel, rack).
 pub fn quantities(d: &RefDesign, a: &RefActuation, travel: f64, rack: f64) -> Option<BTreeMap<&'static str, f64>> {
     let (_, s) = solve(d, a, travel, rack)?;
     let l0 = norm(sub(a.rocker.map_or(a.joint, |r| r.damper), a.damper_chassis));

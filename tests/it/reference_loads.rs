@@ -1,4 +1,4 @@
-//! Independent reference for the quasi-static loads of a corner (SPEC §9).
+//! Independent reference for the quasi-static loads of a corner (docs/loads.md).
 //!
 //! Shares nothing with the product's solver: the pose comes from the Newton solver of
 //! `reference.rs` and the actuation (rocker angle, damper end) from `reference_actuation.rs`; the
@@ -48,7 +48,7 @@ pub struct RefLoadCase {
     pub rack: f64,
 }
 
-/// One row of SPEC §9's table: where (pose position), the force vector (N), the axial force (N).
+/// One row of docs/loads.md's table: where (pose position), the force vector (N), the axial force (N).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RefItem {
     pub position: Option<V3>,
@@ -56,7 +56,7 @@ pub struct RefItem {
     pub axial: Option<f64>,
 }
 
-/// Every item of the corner, by SPEC §9's name, and the contact point C of the pose.
+/// Every item of the corner, by docs/loads.md's name, and the contact point C of the pose.
 #[derive(Debug, Clone)]
 pub struct RefLoads {
     pub items: BTreeMap<&'static str, RefItem>,

@@ -1,4 +1,4 @@
-//! Independent reference for the axle in roll (SPEC §6), on the Newton solver of `reference.rs`.
+//! Independent reference for the axle in roll (docs/roll.md), on the Newton solver of `reference.rs`.
 //!
 //! Nothing here calls the library: each wheel is the Newton solution of its own corner (the right
 //! one as the left corner at (s, −rack), mirrored in y = 0), s is found by bisection on the roll
@@ -104,7 +104,7 @@ pub fn roll_center(d: &RefDesign, x: &RefSides) -> Option<(f64, Option<(f64, f64
     Some((sine, Some((x.cl[1] + t * el[0], x.cl[2] + t * el[1]))))
 }
 
-/// Every SPEC §6 column at (roll_deg, rack): `None` where the reference cannot reach; a column
+/// Every docs/roll.md column at (roll_deg, rack): `None` where the reference cannot reach; a column
 /// maps to `None` where the roll centre is undefined.
 pub fn roll_quantities(d: &RefDesign, roll_deg: f64, rack: f64) -> Option<BTreeMap<&'static str, Option<f64>>> {
     let x = solve_roll(d, rack, roll_deg.to_radians())?;

@@ -59,7 +59,7 @@ pub(crate) enum Mode {
     },
     Ghost,
     Surface(SurfaceMetric),
-    /// The whole axle rolled by `roll` degrees (SPEC §6), at rack 0.
+    /// The whole axle rolled by `roll` degrees (docs/roll.md), at rack 0.
     Roll {
         roll: f64,
     },

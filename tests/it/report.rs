@@ -152,7 +152,7 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
-    // The file's three on columns, its load target (SPEC §9) and the damper's stroke limits (SPEC §5).
+    // The file's three on columns, its load target (docs/loads.md) and the damper's stroke limits (docs/actuation.md).
     assert_eq!(targets["total"], 5);
     assert_eq!(targets["met"], 5);
     let load_target = targets["results"].as_array().unwrap().iter().find(|r| r["quantity"] == "max_member_force_n").unwrap();

@@ -1,4 +1,4 @@
-//! The axle in roll (SPEC §6) against the independent reference (tests/it/reference_roll.rs), the
+//! The axle in roll (docs/roll.md) against the independent reference (tests/it/reference_roll.rs), the
 //! symmetries, and the `roll` command's contract.
 
 use crate::reference_roll::{roll_center, roll_quantities, solve_roll};
@@ -6,7 +6,7 @@ use crate::support::{agreement_tolerance, bundled_designs, load, root, stderr, s
 use wishbone::kinematics::{Pose, RollPoint};
 use wishbone::sweep::{RollSweep, ROLL_COLUMNS};
 
-/// SPEC §6's columns, in order.
+/// docs/roll.md's columns, in order.
 const SPEC_COLUMNS: [&str; 15] = [
     "roll_deg",
     "rack_mm",
@@ -30,7 +30,7 @@ const SPEC_COLUMNS: [&str; 15] = [
 /// up to two figures: mm or degrees, relative (to the value, at least 1e-3) for the d/dφ
 /// coefficients. The positions and angles agree to rounding; the coefficients to 1e-9–1e-8, the
 /// truncation of the reference's Richardson-extrapolated differences in φ (steps 0.2° and 0.1°),
-/// where SPEC §3's 1e-4 let a coefficient off by 5e-5 pass. Each tolerance is a hundred times its
+/// where docs/columns.md's 1e-4 let a coefficient off by 5e-5 pass. Each tolerance is a hundred times its
 /// row (`support::agreement_tolerance`).
 const MEASURED: &[(&str, f64)] = &[
     ("roll_deg", 8.1e-15),
@@ -411,7 +411,7 @@ fn every_committed_report_has_the_roll_section() {
 }
 
 /// The d/dφ coefficients are exact (the corners' travel rates): against the reference's
-/// Richardson-extrapolated differences in φ they agree far inside SPEC §3's 1e-4, to 1e-7 relative.
+/// Richardson-extrapolated differences in φ they agree far inside docs/columns.md's 1e-4, to 1e-7 relative.
 #[test]
 fn roll_coefficients_are_exact() {
     let mut worst = (0.0f64, String::new());

@@ -1,4 +1,4 @@
-//! SPEC §7 `wishbone sensitivity`: every derivative against the independent Newton solver's
+//! docs/sensitivity.md `wishbone sensitivity`: every derivative against the independent Newton solver's
 //! quantities on moved designs (Richardson-extrapolated central differences computed here, on the
 //! reference), the O(h²) convergence of plain central differences, and the command's table.
 
@@ -9,7 +9,7 @@ use wishbone::design::Design;
 use wishbone::kinematics::sensitivity::{self, Coordinate};
 
 /// The reference design's point called `name` (as `sensitivity` names it), or `None` for the
-/// actuation points (the reference of SPEC §3 has no rocker).
+/// actuation points (the reference of docs/columns.md has no rocker).
 fn ref_point<'a>(r: &'a mut RefDesign, name: &str) -> Option<&'a mut [f64; 3]> {
     Some(match name {
         "upper_front" => &mut r.upper_front,
@@ -116,7 +116,7 @@ fn the_richardson_error_estimates_are_below_1e_6_relative() {
     }
 }
 
-/// The motion ratio (SPEC §5) and the actuation points: against plain central differences of
+/// The motion ratio (docs/actuation.md) and the actuation points: against plain central differences of
 /// re-solved designs at a small step, which carry their own O(h²) error (bounded here by h²·scale).
 #[test]
 fn motion_ratio_sensitivities_match_small_step_differences() {

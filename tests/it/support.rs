@@ -120,7 +120,7 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// The SPEC §2 sample, as text, for tests that edit it.
+/// The docs/design-file.md sample, as text, for tests that edit it.
 pub fn sample_yaml() -> String {
     std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
 }

@@ -1,4 +1,4 @@
-//! SPEC §7 `wishbone tune`: fixes a bump-steer problem moving only the named coordinates, never
+//! docs/sensitivity.md `wishbone tune`: fixes a bump-steer problem moving only the named coordinates, never
 //! past the limit, never writing a design that does not assemble, every other byte of the file kept.
 
 use crate::reference;
@@ -140,7 +140,7 @@ fn tune_never_moves_past_the_limit_nor_writes_a_design_that_does_not_assemble() 
     }
 }
 
-/// A load case near the edge of reach (SPEC §9: every case must solve for the design to load):
+/// A load case near the edge of reach (docs/loads.md: every case must solve for the design to load):
 /// the tuned file still loads (issue 23's review: `tune` wrote a file that every other command
 /// refused). A KPI target out of reach pulls the upper ball down to the limit, which takes the
 /// bump reach from 77.28 to 76.96 mm, past the case at 77.2 mm; without a load target nothing

@@ -1,4 +1,4 @@
-//! SPEC §7 `wishbone tune` keeps what was met (issue 27, item 6): a target met by the input is met by
+//! docs/sensitivity.md `wishbone tune` keeps what was met (issue 27, item 6): a target met by the input is met by
 //! the tuned file, at every pose it is checked at, however hard `--minimize` pulls; a target that
 //! cannot be met without losing one is reported (exit 1), never traded for it. The two reported
 //! cases (road-front with every coordinate free at `--limit 50`, which ended with a scrub radius of

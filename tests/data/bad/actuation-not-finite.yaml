@@ -1,4 +1,4 @@
-# The sample front-left corner of SPEC §2: a Formula Student front corner on 13" wheels.
+# The sample front-left corner of docs/design-file.md: a Formula Student front corner on 13" wheels.
 name: Sample FSAE front left          # free text, shown in reports
 axle: front                           # front | rear
 hardpoints:                           # [x, y, z] mm, design (static) position
