@@ -21,6 +21,9 @@ pub struct Label {
 /// x, y, width, height in pixels.
 pub type Rect = (i64, i64, i64, i64);
 
+/// A line's two ends, in pixels.
+type Leader = ((f64, f64), (f64, f64));
+
 fn overlaps(a: &Rect, b: &Rect) -> bool {
     a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
 }
@@ -118,7 +121,8 @@ pub fn draw(img: &mut RgbaImage, camera: &Camera, labels: &[Label]) -> Vec<Optio
     taken.push(axes(img, camera, u));
     // The points themselves (a marker's worth about each), so that no label hides one.
     let marks: Vec<Rect> = points.iter().map(|p| (p.0 as i64 - 5 * u, p.1 as i64 - 5 * u, 10 * u, 10 * u)).collect();
-    let mut placed: Vec<(Rect, (f64, f64), (f64, f64))> = Vec::new();
+    // Each placed box with its leader (from the point to the box's nearest edge).
+    let mut placed: Vec<(Rect, Leader)> = Vec::new();
     let mut boxes: Vec<Option<Rect>> = Vec::new();
     for (i, (label, &p)) in labels.iter().zip(&points).enumerate() {
         let (tw, th) = (text_width(&label.text, u) + 6 * u, 16 * u);
@@ -140,7 +144,7 @@ pub fn draw(img: &mut RgbaImage, camera: &Camera, labels: &[Label]) -> Vec<Optio
                 if r.0 < 0 || r.1 < 0 || r.0 + r.2 > w || r.1 + r.3 > h {
                     continue;
                 }
-                let clash = taken.iter().chain(placed.iter().map(|(r, _, _)| r)).filter(|t| overlaps(t, &r)).count()
+                let clash = taken.iter().chain(placed.iter().map(|(r, _)| r)).filter(|t| overlaps(t, &r)).count()
                     + marks.iter().enumerate().filter(|&(j, m)| j != i && overlaps(m, &r)).count();
                 if clash == 0 {
                     best = Some((0, r, d));
@@ -154,11 +158,11 @@ pub fn draw(img: &mut RgbaImage, camera: &Camera, labels: &[Label]) -> Vec<Optio
         if let Some((_, r, _)) = best {
             // The leader ends on the box's edge nearest the point.
             let end = ((p.0.clamp(r.0 as f64, (r.0 + r.2) as f64)), (p.1.clamp(r.1 as f64, (r.1 + r.3) as f64)));
-            placed.push((r, p, end));
+            placed.push((r, (p, end)));
         }
         boxes.push(best.map(|(_, r, _)| r));
     }
-    for (_, p, end) in &placed {
+    for (_, (p, end)) in &placed {
         line(img, *p, *end, u, INK);
     }
     for p in &points {
