@@ -127,7 +127,7 @@ fn inputs_block(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Dra
     Ok(())
 }
 
-/// The loads' worst case over every case (SPEC §9), in the third row: each member's largest
+/// The loads' worst case over every case (docs/loads.md), in the third row: each member's largest
 /// tension and compression on the left, each chassis point's largest force on the right; returns
 /// the y below it.
 fn loads_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Result<i32, String> {
