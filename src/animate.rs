@@ -139,7 +139,9 @@ pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Reque
     let (lo, hi) = values.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
     let mut framing = ghost.clone();
     for v in [lo, hi] {
-        framing.parts.extend(scene_at(design, corner, req.motion, v)?.parts);
+        let extreme = scene_at(design, corner, req.motion, v)?;
+        framing.parts.extend(extreme.parts);
+        framing.dimensions.extend(extreme.dimensions);
     }
     let camera = Camera::for_scene(req.view, &framing, w, h);
     // There and back passes most values twice (every one, when the range is symmetric and the

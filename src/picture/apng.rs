@@ -17,9 +17,10 @@ fn palette(frames: &[RgbaImage]) -> super::quantize::Quantized {
     super::quantize::quantize(&rgb, COLOURS)
 }
 
-/// The colours of an animation: moving, at its small size, 64 look as the views' 256 do (the
-/// tyre's shading a step coarser), and the fsae-front animations take 153 kB instead of 199 kB.
-pub const COLOURS: usize = 64;
+/// The colours of an animation: moving, 48 look as the views' 256 do (the tyre's shading a step
+/// coarser). At the views' size and 24 frames (issue 25) the fsae-front bump takes 377 kB in 48
+/// against 395 kB in 64 (and 359 kB with deflate level 9).
+pub const COLOURS: usize = 48;
 
 /// The transparent index (after the palette's [`COLOURS`]): after the first frame, a pixel the
 /// same as in the frame before.
@@ -46,8 +47,9 @@ pub fn encode(frames: &[RgbaImage], cycle_s: Real) -> Result<Vec<u8>, EncodeErro
         enc.set_depth(png::BitDepth::Eight);
         enc.set_palette(pal);
         enc.set_trns(trns);
-        // Level 7 (zlib-rs): 2 % more bytes than level 9 in 60 % of its time.
-        enc.set_deflate_compression(png::DeflateCompression::Level(7));
+        // Level 9 (zlib-rs): 5 % fewer bytes than level 7 for 24 frames of 520 × 416, which the
+        // report's budget needs (issue 25).
+        enc.set_deflate_compression(png::DeflateCompression::Level(9));
         enc.set_filter(png::Filter::NoFilter);
         enc.set_animated(frames.len() as u32, 0).map_err(enc_err)?;
         let delay_ms = ((cycle_s * 1000.0 / frames.len() as Real).round() as u16).max(1);

@@ -599,6 +599,30 @@ impl Renderer {
     }
 }
 
+/// A dimension or label the overlay wrote over a picture: its text, the box it took (x, y, width,
+/// height, px) and the lines drawn for it (pixel coordinates, the picture's top left at 0, 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Annotation {
+    pub text: String,
+    pub rect: (i64, i64, i64, i64),
+    pub lines: Vec<((f64, f64), (f64, f64))>,
+}
+
+/// Where the overlay puts `scene`'s dimensions and labels in a `width` × `height` picture through
+/// `camera`, as [`Renderer::render`] draws them (no device needed: the overlay is drawn on the CPU).
+pub fn annotations(scene: &Scene, camera: &Camera, width: u32, height: u32) -> Vec<Annotation> {
+    let grid = grid_for(scene, camera);
+    let (_, minor_shown) = grid_lines(&grid, camera, height);
+    let mut img = RgbaImage::from_pixel(width, height, image::Rgba([255, 255, 255, 255]));
+    overlay::annotate(&mut img, scene, camera, &grid, minor_shown)
+}
+
+/// The type size of the overlay's key, labels and dimensions in a picture `height` px tall, px of
+/// ab_glyph's scale (ascent to descent: 1.164 em of DejaVu Sans).
+pub fn overlay_type_px(height: u32) -> f32 {
+    overlay::TYPE_PX * overlay::scale_for(height) as f32
+}
+
 /// Bytes a readback row of a `width` px drawing takes (wgpu aligns rows of a copy).
 fn padded_row(width: u32) -> u32 {
     let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;

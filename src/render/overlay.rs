@@ -1,10 +1,11 @@
 //! What is drawn over the rendered picture on the CPU: a key of the parts' colours, the view and
-//! grid spacing (the scale), and the surface's colour legend, in the embedded DejaVu Sans
-//! (rasterised on the CPU, so the same pixels on every machine).
+//! grid spacing (the scale), the surface's colour legend, the view's dimensions and the labels of
+//! the scene (the ghosts' names), in the embedded DejaVu Sans (rasterised on the CPU, so the same
+//! pixels on every machine).
 
 use crate::format::shortest as fmt_mm;
 use crate::math::Point3;
-use crate::scene::{palette, Camera, GridPlane, PartKind, Projection, Rgba, Scene};
+use crate::scene::{palette, Camera, DimensionShape, GridPlane, PartKind, Projection, Rgba, Scene};
 use ab_glyph::PxScale;
 use image::{Rgba as Px, RgbaImage};
 
@@ -35,9 +36,30 @@ fn veil(img: &mut RgbaImage, x: i64, y: i64, w: i64, h: i64) {
     }
 }
 
-/// The font size for text `scale` (1 at up to ~800 px wide pictures): cap height ≈ 7·scale px.
+/// The type at `scale` 1 (pictures up to 1119 px tall), px of ab_glyph's scale (DejaVu Sans'
+/// ascent to descent, 1.164 em): an em of 12.0 px, so the key and the labels read at no less than
+/// the page's 11 px small print where the page shows a picture at its own size (issue 25; it was
+/// 9.6, an 8.2 px em).
+pub const TYPE_PX: f32 = 14.0;
+
+/// The font size for text `scale` (1 up to 1119 px tall pictures, then 2, …).
 fn font_scale(scale: i64) -> PxScale {
-    PxScale::from(9.6 * scale as f32)
+    PxScale::from(TYPE_PX * scale as f32)
+}
+
+/// DejaVu Sans' cap height (1493 of its 2384 units ascent to descent) at `scale`, px.
+fn cap(scale: i64) -> i64 {
+    (0.6263 * TYPE_PX * scale as f32).round() as i64
+}
+
+/// Its descender ('p': 426 units) at `scale`, px, rounded up.
+fn desc(scale: i64) -> i64 {
+    (0.1787 * TYPE_PX * scale as f32).ceil() as i64
+}
+
+/// The height of a one-line label's box: the text and a pixel a scale above and below.
+fn label_h(scale: i64) -> i64 {
+    cap(scale) + desc(scale) + 2 * scale
 }
 
 /// Text width in pixels at `scale`.
@@ -45,18 +67,24 @@ fn text_width(s: &str, scale: i64) -> i64 {
     crate::picture::font::width(s, font_scale(scale)).ceil() as i64
 }
 
-/// Draws `s` anti-aliased with its capitals' tops at `y` (cap height ≈ 7·scale px).
+/// Draws `s` anti-aliased with its capitals' tops at `y` (see [`cap`]).
 fn text(img: &mut RgbaImage, x: i64, y: i64, s: &str, scale: i64, c: Px<u8>) {
-    crate::picture::font::draw_text(img, s, font_scale(scale), (x as f32, y as f32 + 7.0 * scale as f32), [c[0], c[1], c[2]]);
+    crate::picture::font::draw_text(img, s, font_scale(scale), (x as f32, (y + cap(scale)) as f32), [c[0], c[1], c[2]]);
 }
 
-/// The part key, the scale note (naming the grid lines drawn) and the legend.
-pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &GridPlane, minor_shown: bool) {
+/// The scale of the overlay's type and lines for a picture `height` px tall.
+pub fn scale_for(height: u32) -> i64 {
+    (height as i64 / 560).clamp(1, 4)
+}
+
+/// The part key, the scale note (naming the grid lines drawn), the legend, the view's dimensions
+/// and the scene's labels; returns where the dimensions and labels went.
+pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &GridPlane, minor_shown: bool) -> Vec<super::Annotation> {
     let mut taken: Vec<Rect> = Vec::new();
     let (w, h) = (img.width() as i64, img.height() as i64);
-    let scale = (h / 560).clamp(1, 4);
+    let scale = scale_for(img.height());
     let pad = 8 * scale;
-    let line = 10 * scale;
+    let line = cap(scale) + desc(scale) + scale;
 
     // The scale: which view, and what the grid's lines are.
     let projection = match camera.projection {
@@ -76,36 +104,26 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     };
     let note = format!("{} view ({projection})   grid {spacing}, {plane}", camera.view.name());
     let nw = text_width(&note, scale);
-    let r = (pad - 3 * scale, h - pad - 7 * scale - 3 * scale, nw + 6 * scale, 13 * scale);
+    let top = h - pad - cap(scale);
+    let r = (pad - 3 * scale, top - 3 * scale, nw + 6 * scale, cap(scale) + desc(scale) + 4 * scale);
     taken.push(r);
     veil(img, r.0, r.1, r.2, r.3);
-    text(img, pad, h - pad - 7 * scale, &note, scale, INK);
+    text(img, pad, top, &note, scale, INK);
 
     // The part key, for the kinds present.
-    let entries: [(PartKind, &str, Rgba); 11] = [
-        (PartKind::UpperArm, "upper arm", palette::UPPER_ARM),
-        (PartKind::LowerArm, "lower arm", palette::LOWER_ARM),
-        (PartKind::TieRod, "tie rod", palette::TIE_ROD),
-        (PartKind::Knuckle, "knuckle", palette::KNUCKLE),
-        (PartKind::Rack, "rack", palette::RACK),
-        (PartKind::KingpinAxis, "kingpin axis", palette::KINGPIN),
-        (PartKind::Rod, "push/pull rod", palette::ROD),
-        (PartKind::Rocker, "rocker", palette::ROCKER),
-        (PartKind::Damper, "damper", palette::DAMPER_BODY),
-        (PartKind::Marker, "roll centre", palette::ROLL_CENTER),
-        (PartKind::Marker, "contact point", palette::CONTACT),
-    ];
+    let entries: &[(PartKind, &str, Rgba)] = &palette::KEY;
     let present: Vec<_> =
         entries.iter().filter(|(k, _, c)| scene.parts.iter().any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))).collect();
     if scene.legend.is_none() && !present.is_empty() {
-        let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + 12 * scale;
-        let r = (pad - 3 * scale, pad - 3 * scale, kw + 6 * scale, present.len() as i64 * line + 5 * scale);
+        let swatch = cap(scale);
+        let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + swatch + 5 * scale;
+        let r = (pad - 3 * scale, pad - 3 * scale, kw + 6 * scale, present.len() as i64 * line + 4 * scale);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
         for (i, (_, name, c)) in present.iter().enumerate() {
             let y = pad + i as i64 * line;
-            fill(img, pad, y, 8 * scale, 7 * scale, px(*c));
-            text(img, pad + 12 * scale, y, name, scale, INK);
+            fill(img, pad, y, swatch, swatch, px(*c));
+            text(img, pad + swatch + 5 * scale, y, name, scale, INK);
         }
     }
 
@@ -120,10 +138,11 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
         let block_w = (bar_w + 6 * scale + label_w).max(title_w);
         let x = w - pad - block_w;
         let y = (h - bar_h) / 2;
-        let r = (x - 4 * scale, y - 22 * scale, block_w + 8 * scale, bar_h + 30 * scale);
+        let title_y = y - cap(scale) - desc(scale) - 5 * scale;
+        let r = (x - 4 * scale, title_y - 4 * scale, block_w + 8 * scale, bar_h + (y - title_y) + 12 * scale);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
-        text(img, x, y - 18 * scale, &legend.title, scale, INK);
+        text(img, x, title_y, &legend.title, scale, INK);
         for r in 0..bar_h {
             let t = 1.0 - r as f32 / (bar_h - 1).max(1) as f32;
             fill(img, x, y + r, bar_w, 1, px(legend.scale.color(t)));
@@ -132,12 +151,15 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
         for (v, l) in ticks.iter().zip(&labels) {
             let ly = y + ((bar_h - 1) as f64 * (legend.max - v) / span).round() as i64;
             fill(img, x + bar_w - 3 * scale, ly, 3 * scale, scale, INK);
-            text(img, x + bar_w + 4 * scale, ly - 3 * scale, l, scale, INK);
+            text(img, x + bar_w + 4 * scale, ly - cap(scale) / 2, l, scale, INK);
         }
     }
 
+    let mut placed = dimensions(img, scene, camera, scale, &mut taken);
+    placed.extend(labels(img, scene, camera, scale, &mut taken));
     edge_axes(img, scene, camera, scale, &mut taken);
     grid_labels(img, grid, camera, scale, &mut taken);
+    placed
 }
 
 /// x, y, width, height in pixels.
@@ -184,10 +206,11 @@ fn grid_labels(img: &mut RgbaImage, grid: &GridPlane, camera: &Camera, scale: i6
             // Upright lines are labelled at the top; level ones at the right, else the left.
             let candidates: Vec<Rect> = if upright {
                 let x = pa.0.round() as i64 + 3 * scale;
-                vec![(x - scale, pad - scale, tw + 2 * scale, 9 * scale)]
+                vec![(x - scale, pad - scale, tw + 2 * scale, label_h(scale))]
             } else {
-                let y = pa.1.round() as i64 - 9 * scale;
-                vec![(w - pad - tw - scale, y - scale, tw + 2 * scale, 9 * scale), (pad - scale, y - scale, tw + 2 * scale, 9 * scale)]
+                let y = pa.1.round() as i64 - label_h(scale);
+                let lh = label_h(scale);
+                vec![(w - pad - tw - scale, y - scale, tw + 2 * scale, lh), (pad - scale, y - scale, tw + 2 * scale, lh)]
             };
             let fits = |r: &Rect| {
                 let inside = r.0 >= 0 && r.1 >= 0 && r.0 + r.2 <= w && r.1 + r.3 <= h;
@@ -253,7 +276,7 @@ fn edge_axes(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, ta
     };
     let s = scale as f64;
     let (tick_len, gap) = (5.0 * s, 3.0 * s);
-    let th = 9 * scale;
+    let th = label_h(scale);
     for axis in &scene.edge_axes {
         let (Some(&lo), Some(&hi)) = (axis.values.first(), axis.values.last()) else { continue };
         let mut best: Option<(usize, Vec<Placed>)> = None;
@@ -319,6 +342,121 @@ fn edge_axes(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, ta
             taken.push(q.rect);
         }
     }
+}
+
+/// A point's pixel coordinates in a `w` × `h` picture through `camera`.
+fn to_px(camera: &Camera, (w, h): (i64, i64), p: &Point3) -> (f64, f64) {
+    let q = camera.project(p);
+    ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64)
+}
+
+/// The unit screen direction of the world direction `d` at `p` (down the screen when it has none).
+fn screen_dir(camera: &Camera, size: (i64, i64), p: &Point3, d: &crate::math::Vector3) -> (f64, f64) {
+    let (a, b) = (to_px(camera, size, p), to_px(camera, size, &(p + d * 10.0)));
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let n = (dx * dx + dy * dy).sqrt();
+    if n > 1e-9 {
+        (dx / n, dy / n)
+    } else {
+        (0.0, 1.0)
+    }
+}
+
+/// `d` turned by `deg` on the screen (y down: positive turns clockwise).
+fn turned(d: (f64, f64), deg: f64) -> (f64, f64) {
+    let (s, c) = deg.to_radians().sin_cos();
+    (d.0 * c - d.1 * s, d.0 * s + d.1 * c)
+}
+
+/// A label's box beside the anchor `a`: on the side `d` points to if it fits (inside the picture,
+/// clear of `taken`), else turned a little, then square, then opposite; else where it overlaps
+/// the fewest.
+fn place(a: (f64, f64), d: (f64, f64), gap: f64, tw: i64, th: i64, (w, h): (i64, i64), taken: &[Rect]) -> Rect {
+    let candidates: Vec<Rect> =
+        [0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0, 180.0].iter().map(|&t| beside(a, turned(d, t), gap, tw, th)).collect();
+    let inside = |r: &Rect| r.0 >= 0 && r.1 >= 0 && r.0 + r.2 <= w && r.1 + r.3 <= h;
+    // Clear by 3 px, so that two names side by side do not read as one.
+    let clashes = |r: &Rect| taken.iter().filter(|t| overlaps(t, &(r.0 - 3, r.1 - 1, r.2 + 6, r.3 + 2))).count();
+    candidates
+        .iter()
+        .filter(|r| inside(r))
+        .min_by_key(|r| clashes(r))
+        .or(candidates.first())
+        .copied()
+        .expect("ten candidates")
+}
+
+/// The view's dimensions ([`crate::scene::Dimension`]): lines in the scene's plane projected, and
+/// each value on a veil beside them, clear of the key, the note and each other where it can be.
+fn dimensions(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) -> Vec<super::Annotation> {
+    let size = (img.width() as i64, img.height() as i64);
+    let s = scale as f64;
+    let mut out = Vec::new();
+    for d in scene.dimensions.iter().filter(|d| d.view == camera.view) {
+        let p = |q: &Point3| to_px(camera, size, q);
+        let mut lines = Vec::new();
+        match &d.shape {
+            DimensionShape::Angle { vertex, from, to, length, radius } => {
+                // The reference (the vertical) dashed, the measured ray solid, the arc between.
+                let (v, f) = (p(vertex), p(&(vertex + from * *length)));
+                // An odd number of dash lengths, so that dashes start and end the ray.
+                let n = ((f.0 - v.0).hypot(f.1 - v.1) / (6.0 * s)).floor().max(1.0) as usize | 1;
+                for k in (0..n).step_by(2) {
+                    let t = |k: usize| k as f64 / n as f64;
+                    let at = |t: f64| (v.0 + (f.0 - v.0) * t, v.1 + (f.1 - v.1) * t);
+                    lines.push((at(t(k)), at(t(k + 1))));
+                }
+                lines.push((v, p(&(vertex + to * *length))));
+                let arc: Vec<(f64, f64)> =
+                    (0..=24).map(|k| k as f64 / 24.0).map(|t| p(&(vertex + (from * (1.0 - t) + to * t).normalize() * *radius))).collect();
+                lines.extend(arc.windows(2).map(|w| (w[0], w[1])));
+            }
+            DimensionShape::Distance { a, b, offset } => {
+                // Extension lines past the dimension line, which ends in ticks across it.
+                let (pa, pb) = (p(&(a + offset)), p(&(b + offset)));
+                lines.push((p(a), p(&(a + offset * 1.25))));
+                lines.push((p(b), p(&(b + offset * 1.25))));
+                lines.push((pa, pb));
+                let up = screen_dir(camera, size, a, &-offset);
+                let tick = 4.0 * s;
+                for e in [pa, pb] {
+                    lines.push(((e.0 - up.0 * tick, e.1 - up.1 * tick), (e.0 + up.0 * tick, e.1 + up.1 * tick)));
+                }
+            }
+        }
+        for (a, b) in &lines {
+            line(img, *a, *b, scale, INK);
+        }
+        let (tw, th) = (text_width(&d.label, scale) + 2 * scale, label_h(scale));
+        let anchor = p(&d.label_at);
+        let rect = place(anchor, screen_dir(camera, size, &d.label_at, &d.label_dir), 4.0 * s, tw, th, size, taken);
+        veil(img, rect.0, rect.1, rect.2, rect.3);
+        text(img, rect.0 + scale, rect.1 + scale, &d.label, scale, INK);
+        taken.push(rect);
+        out.push(super::Annotation { text: d.label.clone(), rect, lines });
+    }
+    out
+}
+
+/// The scene's labels: each name on a veil a leader's length from its point, on its side where
+/// it fits, joined to the point by the leader.
+fn labels(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) -> Vec<super::Annotation> {
+    let size = (img.width() as i64, img.height() as i64);
+    let mut out = Vec::new();
+    for l in &scene.labels {
+        let a = to_px(camera, size, &l.at);
+        let (tw, th) = (text_width(&l.text, scale) + 2 * scale, label_h(scale));
+        let rect = place(a, screen_dir(camera, size, &l.at, &l.toward), 14.0 * scale as f64, tw, th, size, taken);
+        // The leader: from the point to the nearest point of the box.
+        let near = ((a.0).clamp(rect.0 as f64, (rect.0 + rect.2) as f64), (a.1).clamp(rect.1 as f64, (rect.1 + rect.3) as f64));
+        line(img, a, near, scale, INK);
+        fill(img, a.0.round() as i64 - scale, a.1.round() as i64 - scale, 2 * scale + 1, 2 * scale + 1, INK);
+        veil(img, rect.0, rect.1, rect.2, rect.3);
+        text(img, rect.0 + scale, rect.1 + scale, &l.text, scale, INK);
+        taken.push(rect);
+        out.push(super::Annotation { text: l.text.clone(), rect, lines: vec![(a, near)] });
+    }
+    out
 }
 
 /// A straight line `width` pixels thick from `a` to `b` (pixel coordinates).

@@ -313,10 +313,11 @@ pub struct Animation {
     pub size: (u32, u32),
 }
 
-/// The page's animations: frames per loop and pixel size, chosen for the report's size budget
-/// (about 170 kB a motion for the FSAE corner, and a third more again as base64 in the page).
-pub const ANIMATION_FRAMES: usize = 12;
-pub const ANIMATION_SIZE: (u32, u32) = (320, 240);
+/// The page's animations: frames per loop and pixel size. Issue 25: smooth, at the views' size,
+/// 24 frames a 2.4 s loop (10 a second; it was 12 frames of 320 × 240, which jumped), as the views
+/// show the corner, its key at the views' type.
+pub const ANIMATION_FRAMES: usize = 24;
+pub const ANIMATION_SIZE: (u32, u32) = views::VIEW_SIZE;
 
 /// The bump and (front) steer animations, drawn on `renderer`: one motion's frames are encoded
 /// on another thread while the next motion's are drawn.

@@ -78,10 +78,15 @@ impl Camera {
     }
 
     /// The camera of `view` for `scene`: framed on the corners of each part's own box (tighter
-    /// than the scene's box in perspective, and as safe).
+    /// than the scene's box in perspective, and as safe), and on the view's dimensions.
     pub fn for_scene(view: View, scene: &Scene, width: u32, height: u32) -> Camera {
-        let points: Vec<Point3> = scene.parts.iter().flat_map(|p| p.bounds().corners()).collect();
-        Camera::frame_points(view, &scene.bounds(), &points, width, height)
+        let mut points: Vec<Point3> = scene.parts.iter().flat_map(|p| p.bounds().corners()).collect();
+        let mut bounds = scene.bounds();
+        for p in scene.dimensions.iter().filter(|d| d.view == view).flat_map(|d| d.extent()) {
+            bounds.add(&p);
+            points.push(p);
+        }
+        Camera::frame_points(view, &bounds, &points, width, height)
     }
 
     /// The camera of `view` that shows every one of `points` (all inside `bounds`).

@@ -15,6 +15,30 @@ fn roll_center_height(corner: &Corner, pose: &Pose, contact: &Point3) -> Real {
     contact.y * v.y / v.z
 }
 
+/// Which extreme a ghost is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Ghost {
+    Bump,
+    Droop,
+    Lock,
+}
+
+/// The names of [`Scene::ghosted`]'s ghosts, in its order: full bump, full droop and (front, with a
+/// rack) the full locks at the rack's ends, each with its travel or rack as the caption gives it.
+fn ghost_names(design: &Design) -> Vec<(Ghost, String)> {
+    let mm = crate::format::display;
+    let mut names = vec![
+        (Ghost::Bump, format!("full bump +{} mm", mm(design.travel.bump))),
+        (Ghost::Droop, format!("full droop −{} mm", mm(design.travel.droop))),
+    ];
+    if let (Axle::Front, Some(r)) = (design.axle, design.rack) {
+        let signed = |v: Real| if v < 0.0 { format!("−{}", mm(-v)) } else { format!("+{}", mm(v)) };
+        names.push((Ghost::Lock, format!("full lock, rack {} mm", signed(r.min))));
+        names.push((Ghost::Lock, format!("full lock, rack {} mm", signed(r.max))));
+    }
+    names
+}
+
 impl Scene {
     /// The corner at `pose`: chassis pickups, arms, ball joints, knuckle, tie rod, rack, kingpin
     /// axis, wheel, and (with `options`) markers, axes and the mirrored right corner.
@@ -81,8 +105,19 @@ impl Scene {
             ghosts.push(corner.pose_at_travel(travel, r.min)?);
             ghosts.push(corner.pose_at_travel(travel, r.max)?);
         }
-        for g in &ghosts {
+        let r = design.wheel.radius;
+        let names = ghost_names(design);
+        for (g, name) in ghosts.iter().zip(names) {
             scene.add_corner(design, corner, g, 0.35, false);
+            // Each ghost named at its tyre: bump at the top, droop at the bottom, a lock at the
+            // tyre's leading edge (heading h), which the lock swings furthest.
+            let h = crate::kinematics::ground(g, corner.radius).heading;
+            let (at, toward) = match name.0 {
+                Ghost::Bump => (g.wheel_center + Vector3::z() * r, Vector3::z()),
+                Ghost::Droop => (g.wheel_center - Vector3::z() * r, -Vector3::z()),
+                Ghost::Lock => (g.wheel_center + h * r, h),
+            };
+            scene.labels.push(super::Label { text: name.1, at, toward });
         }
         Ok(scene)
     }
@@ -196,6 +231,7 @@ impl Scene {
             self.push(PartKind::Marker, palette::ROLL_CENTER, Shape::Sphere { center: rc, radius: sz.marker * 1.2 });
             self.dashed(PartKind::Marker, palette::ROLL_CENTER, c, rc, sz.line, 10.0);
         }
+        self.dimensions.extend(super::dimensions(design, corner, pose));
     }
 
     /// An x-y-z triad (x forward red, y left green, z up blue) beside the parts, on the ground.

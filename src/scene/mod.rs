@@ -15,6 +15,7 @@ mod actuation;
 mod camera;
 mod colormap;
 mod corner;
+mod dimensions;
 mod grid;
 mod loads;
 pub mod palette;
@@ -24,6 +25,7 @@ mod surface;
 pub use camera::{Camera, Projection, View};
 pub use colormap::{colormap, colormap_rgb8, diverging};
 pub use grid::{grid_for, GridPlane};
+pub use dimensions::dimensions;
 pub use shapes::{Aabb, Part, PartKind, Shape};
 pub use surface::{default_surface, surface_lambda_span, SurfaceMetric};
 
@@ -91,6 +93,55 @@ pub struct Scene {
     pub z_datum: (Real, &'static str),
     /// Axes drawn on the parts themselves (the surface's λ and rack), ticked by the overlay.
     pub edge_axes: Vec<EdgeAxis>,
+    /// What a view's caption promises, measured in it (camber, KPI, scrub radius from ahead;
+    /// caster, trail from the side): drawn over the picture by the overlay, in that view only.
+    pub dimensions: Vec<Dimension>,
+    /// Names beside points of the picture (the ghosts' poses), each joined to its point.
+    pub labels: Vec<Label>,
+}
+
+/// A dimension of one view, in vehicle coordinates: its lines lie in the view's plane, and its
+/// label is the value the tables show (the same closed form, the same digits).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dimension {
+    /// The only view it is drawn in.
+    pub view: View,
+    pub shape: DimensionShape,
+    /// e.g. `KPI 8.213°`.
+    pub label: String,
+    /// Where the label goes: beside this point, on the side `label_dir` points to.
+    pub label_at: Point3,
+    pub label_dir: Vector3,
+}
+
+/// What a [`Dimension`] draws.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DimensionShape {
+    /// The angle at `vertex` from the reference ray `from` (dashed: the vertical) to the measured
+    /// ray `to` (units), both `length` mm long, with an arc between them `radius` mm from the vertex.
+    Angle { vertex: Point3, from: Vector3, to: Vector3, length: Real, radius: Real },
+    /// The distance from `a` to `b`: a line `offset` away from them, with extension lines from each.
+    Distance { a: Point3, b: Point3, offset: Vector3 },
+}
+
+impl Dimension {
+    /// The points it reaches, with room for its label past a distance's line: what a camera of
+    /// its view frames besides the parts.
+    pub fn extent(&self) -> Vec<Point3> {
+        match &self.shape {
+            DimensionShape::Angle { vertex, from, to, length, .. } => vec![*vertex, vertex + from * *length, vertex + to * *length],
+            DimensionShape::Distance { a, b, offset } => vec![*a, *b, a + offset * 2.4, b + offset * 2.4],
+        }
+    }
+}
+
+/// A name written beside a point of the picture, with a leader line to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    pub text: String,
+    pub at: Point3,
+    /// The side of the point it is written on, preferably (a direction in vehicle axes).
+    pub toward: Vector3,
 }
 
 /// A parameter's axis along an edge of a part (λ or rack along the surface's edges): the overlay
@@ -132,7 +183,16 @@ fn with_alpha(c: Rgba, a: f32) -> Rgba {
 impl Scene {
     /// An empty scene with its ground at `ground_z`.
     pub fn new(ground_z: Real) -> Scene {
-        Scene { parts: Vec::new(), ground_z, legend: None, grid: (10.0, 100.0), z_datum: (ground_z, "the ground"), edge_axes: Vec::new() }
+        Scene {
+            parts: Vec::new(),
+            ground_z,
+            legend: None,
+            grid: (10.0, 100.0),
+            z_datum: (ground_z, "the ground"),
+            edge_axes: Vec::new(),
+            dimensions: Vec::new(),
+            labels: Vec::new(),
+        }
     }
 
     pub fn push(&mut self, kind: PartKind, color: Rgba, shape: Shape) {

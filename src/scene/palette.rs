@@ -1,6 +1,7 @@
-//! The palette: Okabe–Ito hues (distinct under the common colour-vision deficiencies).
+//! The palette: Okabe–Ito hues (distinct under the common colour-vision deficiencies), and the
+//! key the pictures print of it ([`KEY`]).
 
-use super::Rgba;
+use super::{PartKind, Rgba};
 pub const UPPER_ARM: Rgba = [0.0, 0.447, 0.698, 1.0];
 pub const LOWER_ARM: Rgba = [0.835, 0.369, 0.0, 1.0];
 pub const TIE_ROD: Rgba = [0.0, 0.62, 0.451, 1.0];
@@ -19,8 +20,27 @@ pub const ROLL_CENTER: Rgba = [0.80, 0.475, 0.655, 1.0];
 pub const AXIS_X: Rgba = [0.85, 0.15, 0.15, 1.0];
 pub const AXIS_Y: Rgba = [0.15, 0.60, 0.20, 1.0];
 pub const AXIS_Z: Rgba = [0.15, 0.30, 0.85, 1.0];
-pub const ROD: Rgba = [0.42, 0.42, 0.46, 1.0];
+/// Steel, light: apart from the damper's brown and the contact point's black in lightness (issue
+/// 25: the grey rod, the dark grey damper and the black contact point read as one colour in the key).
+pub const ROD: Rgba = [0.60, 0.62, 0.66, 1.0];
 pub const ROCKER: Rgba = [0.55, 0.27, 0.68, 1.0];
-pub const DAMPER_BODY: Rgba = [0.25, 0.27, 0.31, 1.0];
+/// Brown: a hue of its own beside the grey rod and the black contact point.
+pub const DAMPER_BODY: Rgba = [0.50, 0.30, 0.12, 1.0];
 pub const DAMPER_SHAFT: Rgba = [0.78, 0.80, 0.83, 1.0];
 pub const SPRING: Rgba = [0.93, 0.76, 0.10, 1.0];
+
+/// The key of the parts' colours the pictures print, in its order: the part kind, its name and
+/// the colour of its swatch (markers are told apart by colour: both are [`PartKind::Marker`]).
+pub const KEY: [(PartKind, &str, Rgba); 11] = [
+    (PartKind::UpperArm, "upper arm", UPPER_ARM),
+    (PartKind::LowerArm, "lower arm", LOWER_ARM),
+    (PartKind::TieRod, "tie rod", TIE_ROD),
+    (PartKind::Knuckle, "knuckle", KNUCKLE),
+    (PartKind::Rack, "rack", RACK),
+    (PartKind::KingpinAxis, "kingpin axis", KINGPIN),
+    (PartKind::Rod, "push/pull rod", ROD),
+    (PartKind::Rocker, "rocker", ROCKER),
+    (PartKind::Damper, "damper", DAMPER_BODY),
+    (PartKind::Marker, "roll centre", ROLL_CENTER),
+    (PartKind::Marker, "contact point", CONTACT),
+];

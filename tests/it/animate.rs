@@ -263,3 +263,30 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
     assert!(matches!(c.output().unwrap().status.code(), Some(0 | 1)));
     assert!(rear.join("animations/bump.png").is_file() && !rear.join("animations/steer.png").exists());
 }
+
+/// Issue 25: the page's animations are smooth and read as the views do: at least 24 frames a loop
+/// (there and back: 12 a way), at the views' size, each frame's key at the views' 11 px type
+/// (measured in the frame, as the views' is); and the committed report's APNGs are those frames.
+#[test]
+fn the_pages_animations_are_smooth_at_the_views_size() {
+    use wishbone::animate::{frames, Motion, Request};
+    use wishbone::report::{ANIMATION_FRAMES, ANIMATION_SIZE};
+    const { assert!(ANIMATION_FRAMES >= 24, "fewer than 24 frames a loop") };
+    assert_eq!(ANIMATION_SIZE, wishbone::report::views::VIEW_SIZE);
+    let (d, c) = wishbone::load(&crate::render::design("fsae-front.yaml")).unwrap();
+    let req = Request { motion: Motion::Bump, frames: ANIMATION_FRAMES, view: wishbone::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
+    let drawn = frames(crate::render::renderer(), &d, &c, &req).unwrap();
+    assert_eq!(drawn.len(), ANIMATION_FRAMES);
+    for k in [0, ANIMATION_FRAMES / 4] {
+        crate::render::assert_key_reads_at_11_px(&drawn[k], 11, &format!("bump frame {k}"));
+    }
+    for (stem, motions) in [("fsae-front", &["bump", "steer"][..]), ("fsae-rear", &["bump"][..])] {
+        for m in motions {
+            let bytes = std::fs::read(root().join("reports").join(stem).join("animations").join(format!("{m}.png"))).unwrap();
+            let (n, _, delays, frames) = decode_apng(&bytes);
+            assert_eq!(n as usize, ANIMATION_FRAMES, "reports/{stem}/animations/{m}.png");
+            assert_eq!(frames[0].dimensions(), ANIMATION_SIZE, "reports/{stem}/animations/{m}.png");
+            assert!(delays.iter().all(|&s| (s - 0.1).abs() < 1e-9), "reports/{stem}/animations/{m}.png: {delays:?}");
+        }
+    }
+}

@@ -13,7 +13,7 @@ use std::sync::OnceLock;
 use wishbone::picture::diff::Tolerance;
 use wishbone::picture::{encode_png, to_rgb};
 use wishbone::render::{AdapterChoice, Renderer, SHADERS};
-use wishbone::scene::{default_surface, Camera, Scene, SceneOptions, SurfaceMetric, View};
+use wishbone::scene::{default_surface, palette, Camera, Scene, SceneOptions, SurfaceMetric, View};
 
 /// Golden tolerance (FLIP): a mean error of at most 0.002 and at most 0.1 at the 99.99th
 /// percentile (all but the worst 31 of 640 × 480 pixels). On one machine and backend the renders
@@ -314,4 +314,127 @@ fn diff_command_exit_statuses() {
         assert!(stderr.contains(why), "{stderr}");
     }
     assert_eq!(diff(&[&p("a.png"), &p("b.png")], &["--metric", "pixel", "--tolerance", "8/300%"]).0, Some(2));
+}
+
+/// The rows of `img` in the key's text column (right of the swatches, `x0..x1`) that hold ink
+/// (a pixel darker than 140 in every channel: the key's INK, not its anti-aliased fringe), as runs
+/// of consecutive rows: one run a line of the key, each its height in px.
+fn ink_runs(img: &image::RgbaImage, x0: u32, x1: u32, y1: u32) -> Vec<(u32, u32)> {
+    let inked = |y: u32| (x0..x1.min(img.width())).any(|x| img.get_pixel(x, y).0[..3].iter().all(|&c| c < 140));
+    let mut runs: Vec<(u32, u32)> = Vec::new();
+    for y in 0..y1.min(img.height()) {
+        if inked(y) {
+            match runs.last_mut() {
+                Some((start, len)) if *start + *len == y => *len += 1,
+                _ => runs.push((y, 1)),
+            }
+        }
+    }
+    runs
+}
+
+/// Issue 25: the key reads at the page's 11 px small print in the views at the size the page
+/// shows them. Measured in the picture: each line of the key is a run of inked rows, and the
+/// the key's 'push/pull rod' (the l's ascender to the p's descender, 0.968 em in DejaVu Sans) is
+/// at least 11 px, so the em is at least 11.4 px. The key as it was (9.6 px type, an 8.2 px em)
+/// measured 8 px and fails.
+pub(crate) fn assert_key_reads_at_11_px(img: &image::RgbaImage, entries: usize, what: &str) {
+    // The key's text starts right of its swatches (8 px in, a cap height wide, 5 px gap).
+    // Runs of one or two rows are the dots of i's (the key's lines are 3 px apart or less).
+    let runs: Vec<_> = ink_runs(img, 24, 130, img.height() / 2).into_iter().filter(|r| r.1 > 2).collect();
+    assert_eq!(runs.len(), entries, "{what}: {} lines of ink in the key, {entries} entries: {runs:?}", runs.len());
+    let rod = palette::KEY.iter().position(|e| e.1 == "push/pull rod").unwrap();
+    assert!(runs[rod].1 >= 11, "{what}: the key's 'push/pull rod' is {} px of ink: {runs:?}", runs[rod].1);
+}
+
+#[test]
+fn the_key_reads_at_11_px_in_the_views() {
+    let (w, h) = wishbone::report::views::VIEW_SIZE;
+    assert!(wishbone::render::overlay_type_px(h) / 1.164 >= 11.0, "the type's em");
+    for view in [View::Front, View::Iso] {
+        let s = scene("fsae-front.yaml", &DESIGN);
+        let cam = Camera::for_scene(view, &s, w, h);
+        let img = renderer().render(&s, &cam, w, h).unwrap();
+        assert_key_reads_at_11_px(&img, 11, view.name());
+    }
+}
+
+/// The front and side views' dimensions are drawn where the scene's points project: the scrub
+/// radius's and trail's extension lines rise from G and C on the ground (and the foot of the
+/// other on its line), the angles' rays from G and C; each label inside the picture and clear of
+/// the others; and the lines are in the picture's pixels (the overlay's ink on them).
+#[test]
+fn dimensions_are_drawn_on_the_projected_points() {
+    use wishbone::scene::DimensionShape;
+    let (w, h) = wishbone::report::views::VIEW_SIZE;
+    let (d, c) = wishbone::load(&design("fsae-front.yaml")).unwrap();
+    let pose = *c.design_pose();
+    let s = Scene::from_pose(&d, &c, &pose, SceneOptions::default());
+    for view in [View::Front, View::Side, View::Top] {
+        let cam = Camera::for_scene(view, &s, w, h);
+        let px = |p: &wishbone::math::Point3| {
+            let q = cam.project(p);
+            ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64)
+        };
+        let placed = wishbone::render::annotations(&s, &cam, w, h);
+        let dims: Vec<_> = s.dimensions.iter().filter(|x| x.view == view).collect();
+        assert_eq!(placed.len(), dims.len(), "{}: {placed:?}", view.name());
+        assert_eq!(dims.len(), match view { View::Front => 3, View::Side => 2, _ => 0 }, "{}", view.name());
+        let img = renderer().render(&s, &cam, w, h).unwrap();
+        let near = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1) < 1e-6;
+        for (dim, a) in dims.iter().zip(&placed) {
+            assert_eq!(a.text, dim.label);
+            let (x, y, rw, rh) = a.rect;
+            assert!(x >= 0 && y >= 0 && x + rw <= w as i64 && y + rh <= h as i64, "{}: `{}` at {:?}", view.name(), a.text, a.rect);
+            let ends: Vec<(f64, f64)> = match &dim.shape {
+                DimensionShape::Angle { vertex, from, to, length, .. } => {
+                    vec![px(vertex), px(&(vertex + from * *length)), px(&(vertex + to * *length))]
+                }
+                DimensionShape::Distance { a, b, .. } => vec![px(a), px(b)],
+            };
+            for e in &ends {
+                assert!(a.lines.iter().any(|l| near(l.0, *e) || near(l.1, *e)), "{}: `{}` has no line ending at {e:?}", view.name(), a.text);
+            }
+            // Ink on the line it drew first (an extension line, or the reference ray).
+            let ((x0, y0), (x1, y1)) = a.lines[0];
+            let (mx, my) = ((x0 + (x1 - x0) * 0.3).round() as u32, (y0 + (y1 - y0) * 0.3).round() as u32);
+            let p = img.get_pixel(mx, my).0;
+            assert!(p[..3].iter().all(|&c| c < 90), "{}: `{}`: no ink at ({mx}, {my}) on its line: {p:?}", view.name(), a.text);
+        }
+        for (i, a) in placed.iter().enumerate() {
+            for b in &placed[i + 1..] {
+                let (p, q) = (a.rect, b.rect);
+                let clear = p.0 + p.2 <= q.0 || q.0 + q.2 <= p.0 || p.1 + p.3 <= q.1 || q.1 + q.3 <= p.1;
+                assert!(clear, "{}: `{}` {p:?} overlaps `{}` {q:?}", view.name(), a.text, b.text);
+            }
+        }
+    }
+}
+
+/// The ghosted view names its poses in the picture: each label's leader starts at its ghost's
+/// point as projected, and its box is in the picture, clear of the other names.
+#[test]
+fn the_ghosted_view_names_its_poses() {
+    let (w, h) = wishbone::report::views::VIEW_SIZE;
+    for file in ["fsae-front.yaml", "road-front.yaml", "fsae-rear.yaml"] {
+        let s = scene(file, &Mode::Ghost);
+        let cam = Camera::for_scene(View::Iso, &s, w, h);
+        let placed = wishbone::render::annotations(&s, &cam, w, h);
+        assert_eq!(placed.len(), s.labels.len(), "{file}");
+        assert!(s.labels.len() >= 2);
+        for (l, a) in s.labels.iter().zip(&placed) {
+            assert_eq!(a.text, l.text);
+            let q = cam.project(&l.at);
+            let at = ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64);
+            assert!((a.lines[0].0 .0 - at.0).hypot(a.lines[0].0 .1 - at.1) < 1e-6, "{file}: `{}`'s leader", l.text);
+            let (x, y, rw, rh) = a.rect;
+            assert!(x >= 0 && y >= 0 && x + rw <= w as i64 && y + rh <= h as i64, "{file}: `{}` at {:?}", a.text, a.rect);
+        }
+        for (i, a) in placed.iter().enumerate() {
+            for b in &placed[i + 1..] {
+                let (p, q) = (a.rect, b.rect);
+                assert!(p.0 + p.2 <= q.0 || q.0 + q.2 <= p.0 || p.1 + p.3 <= q.1 || q.1 + q.3 <= p.1, "{file}: `{}` overlaps `{}`", a.text, b.text);
+            }
+        }
+    }
 }
