@@ -246,9 +246,12 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
         assert_eq!(bytes, &std::fs::read(dir.join(format!("animations/{name}.png"))).unwrap(), "{name}: the page's is the file's");
         let (n, plays, delays, frames) = decode_apng(bytes);
         assert_eq!((n as usize, plays), (wishbone::report::ANIMATION_FRAMES, 0));
-        assert!(delays.iter().all(|d| (d - 0.2).abs() < 1e-9));
+        let delay = 2.4 / wishbone::report::ANIMATION_FRAMES as f64;
+        assert!(delays.iter().all(|d| (d - delay).abs() < 1e-9), "{name}: {delays:?}");
         assert_eq!(frames[0].dimensions(), wishbone::report::ANIMATION_SIZE);
-        assert!(bytes.len() < 250_000, "{name}: {} bytes", bytes.len());
+        // 24 frames of 520 × 416 (issue 25): bump 359 kB, steer 196 kB here (250 kB held 12 of
+        // 320 × 240, 100 and 58 kB).
+        assert!(bytes.len() < 400_000, "{name}: {} bytes", bytes.len());
     }
     // Beside the still views, in the views section.
     let views = html.find("<section id=\"views\">").unwrap();

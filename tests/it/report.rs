@@ -486,7 +486,7 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 /// frames of 520 × 416 instead of 12 of 320 × 240) up to 1 MB: they took fsae-front from 2.17 to
 /// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64).
 #[test]
-fn committed_reports_are_at_most_2_mb_each() {
+fn committed_reports_are_at_most_3_mb_each() {
     for (stem, design) in committed_reports() {
         let dir = root().join("reports").join(&stem);
         let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
