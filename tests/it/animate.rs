@@ -246,9 +246,12 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
         assert_eq!(bytes, &std::fs::read(dir.join(format!("animations/{name}.png"))).unwrap(), "{name}: the page's is the file's");
         let (n, plays, delays, frames) = decode_apng(bytes);
         assert_eq!((n as usize, plays), (wishbone::report::ANIMATION_FRAMES, 0));
-        assert!(delays.iter().all(|d| (d - 0.2).abs() < 1e-9));
+        let delay = 2.4 / wishbone::report::ANIMATION_FRAMES as f64;
+        assert!(delays.iter().all(|d| (d - delay).abs() < 1e-9), "{name}: {delays:?}");
         assert_eq!(frames[0].dimensions(), wishbone::report::ANIMATION_SIZE);
-        assert!(bytes.len() < 250_000, "{name}: {} bytes", bytes.len());
+        // 24 frames of 520 × 416 (issue 25): bump 359 kB, steer 196 kB here (250 kB held 12 of
+        // 320 × 240, 100 and 58 kB).
+        assert!(bytes.len() < 400_000, "{name}: {} bytes", bytes.len());
     }
     // Beside the still views, in the views section.
     let views = html.find("<section id=\"views\">").unwrap();
@@ -262,4 +265,31 @@ fn the_report_page_plays_the_bump_and_steer_animations() {
     crate::support::pin_adapter(&mut c);
     assert!(matches!(c.output().unwrap().status.code(), Some(0 | 1)));
     assert!(rear.join("animations/bump.png").is_file() && !rear.join("animations/steer.png").exists());
+}
+
+/// Issue 25: the page's animations are smooth and read as the views do: at least 24 frames a loop
+/// (there and back: 12 a way), at the views' size, each frame's key at the views' 11 px type
+/// (measured in the frame, as the views' is); and the committed report's APNGs are those frames.
+#[test]
+fn the_pages_animations_are_smooth_at_the_views_size() {
+    use wishbone::animate::{frames, Motion, Request};
+    use wishbone::report::{ANIMATION_FRAMES, ANIMATION_SIZE};
+    const { assert!(ANIMATION_FRAMES >= 24, "fewer than 24 frames a loop") };
+    assert_eq!(ANIMATION_SIZE, wishbone::report::views::VIEW_SIZE);
+    let (d, c) = wishbone::load(&crate::render::design("fsae-front.yaml")).unwrap();
+    let req = Request { motion: Motion::Bump, frames: ANIMATION_FRAMES, view: wishbone::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
+    let drawn = frames(crate::render::renderer(), &d, &c, &req).unwrap();
+    assert_eq!(drawn.len(), ANIMATION_FRAMES);
+    for k in [0, ANIMATION_FRAMES / 4] {
+        crate::render::assert_key_reads_at_11_px(&drawn[k], 11, &format!("bump frame {k}"));
+    }
+    for (stem, motions) in [("fsae-front", &["bump", "steer"][..]), ("fsae-rear", &["bump"][..])] {
+        for m in motions {
+            let bytes = std::fs::read(root().join("reports").join(stem).join("animations").join(format!("{m}.png"))).unwrap();
+            let (n, _, delays, frames) = decode_apng(&bytes);
+            assert_eq!(n as usize, ANIMATION_FRAMES, "reports/{stem}/animations/{m}.png");
+            assert_eq!(frames[0].dimensions(), ANIMATION_SIZE, "reports/{stem}/animations/{m}.png");
+            assert!(delays.iter().all(|&s| (s - 0.1).abs() < 1e-9), "reports/{stem}/animations/{m}.png: {delays:?}");
+        }
+    }
 }
