@@ -19,7 +19,18 @@ pub fn display(v: Real) -> String {
     if v.abs() < 1e-12 {
         return "0".into();
     }
+    if !v.is_finite() {
+        return v.to_string();
+    }
     let mag = v.abs().log10().floor() as i32;
+    if mag >= 12 {
+        // Beyond any length, force or angle a design has: six significant digits in powers of
+        // ten, not a line of 300 digits (a target's bound of 1e308, a flag's huge value).
+        let s = format!("{v:.5e}");
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+        return format!("{mantissa}e{exponent}");
+    }
     let s = decimals(v, (5 - mag).clamp(0, 9) as usize);
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -229,6 +240,11 @@ mod tests {
         assert_eq!(display(2.5), "2.5");
         assert_eq!(display(40.0), "40");
         assert_eq!(display(1234567.0), "1234567");
+        // Huge values in powers of ten (1e308 printed 309 digits), still six significant digits.
+        assert_eq!(display(1e308), "1e308");
+        assert_eq!(display(-1.2345678e15), "-1.23457e15");
+        assert_eq!(display(999_999_999_999.0), "999999999999");
+        assert_eq!(display(f64::INFINITY), "inf");
         // Noise below the shown digits reads as zero, never `-0` (it did for -1e-11).
         assert_eq!(display(-1e-11), "0");
         assert_eq!(display(-4e-10), "0");

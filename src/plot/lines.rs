@@ -60,6 +60,11 @@ pub struct Band {
     pub fits: bool,
 }
 
+/// How far past the curves a target band's edge still widens the axis, in the curves' size (the
+/// largest of their span, their largest magnitude and the axis's smallest span): a band of 0 … 40 mm
+/// round a 30 mm scrub radius is drawn whole, one of ±1e308 (or ±1000 round a 1 mm curve) clipped.
+pub const BAND_REACH: f64 = 10.0;
+
 /// A complete x–y chart.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineChart {
@@ -76,15 +81,18 @@ pub struct LineChart {
 }
 
 impl LineChart {
-    /// The x and y axes that hold every series and band.
+    /// The x and y axes that hold every series and, where it `fits`, each band edge within
+    /// [`BAND_REACH`] of the curves: an edge further off (a target of [−1e308, 1e308] aborted the
+    /// report counting ticks) would flatten the curve into a line, so the band is clipped there
+    /// and its legend entry says which edge is off the axis.
     pub fn axes(&self) -> (Axis, Axis) {
         let xs = scale::extent(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-        let ys = scale::extent(
-            self.series
-                .iter()
-                .flat_map(|s| s.points.iter().map(|p| p.1))
-                .chain(self.bands.iter().filter(|b| b.fits).flat_map(|b| [b.y.0, b.y.1])),
-        );
+        let data = scale::extent(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+        let size = (data.1 - data.0).max(self.y_fit.min_span).max(data.0.abs()).max(data.1.abs());
+        let reach = if data.0 <= data.1 { BAND_REACH * size } else { f64::INFINITY };
+        let near = |e: f64| e.is_finite() && (data.0 > data.1 || (e >= data.0 - reach && e <= data.1 + reach));
+        let edges = self.bands.iter().filter(|b| b.fits).flat_map(|b| [b.y.0, b.y.1]).filter(|&e| near(e));
+        let ys = scale::extent(self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(edges));
         (scale::fit(xs.0, xs.1, self.x_fit), scale::fit(ys.0, ys.1, self.y_fit))
     }
 
@@ -282,4 +290,50 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chart(band: (f64, f64)) -> LineChart {
+        LineChart {
+            title: String::new(),
+            subtitle: String::new(),
+            x_desc: String::new(),
+            y_desc: String::new(),
+            x_fit: Fit::exact(10.0),
+            y_fit: Fit::new(0.1),
+            series: vec![Series {
+                label: "design".into(),
+                points: (0..=10).map(|i| (i as f64, i as f64 / 10.0)).collect(),
+                color: style::DESIGN,
+                dashed: false,
+                design_point: None,
+            }],
+            bands: vec![Band { label: "target".into(), y: band, x: None, fits: true }],
+            zero_lines: true,
+        }
+    }
+
+    #[test]
+    fn a_band_far_off_the_curve_is_clipped_and_the_legend_says_so() {
+        // Within reach (10 × the curve's size, here 1, past it): the axis holds the band.
+        let (_, y) = chart((-5.0, 9.0)).axes();
+        assert!(y.min <= -5.0 && y.max >= 9.0, "{y:?}");
+        assert_eq!(chart((-5.0, 9.0)).legend().last().unwrap().label, "target");
+        // Far off (a target of ±1e308 aborted the report; ±50 flattens the curve to a line):
+        // the curve's axis, the band clipped.
+        for far in [(-1e308, 1e308), (-50.0, 50.0), (f64::NEG_INFINITY, f64::INFINITY)] {
+            let c = chart(far);
+            let (_, y) = c.axes();
+            assert!(y.min >= -0.5 && y.max <= 1.5, "{far:?}: {y:?}");
+            assert_eq!(c.legend().last().unwrap().label, "target (both edges off the axis)", "{far:?}");
+        }
+        // One edge near, one far.
+        let c = chart((-0.2, 1e9));
+        let (_, y) = c.axes();
+        assert!(y.min <= -0.2 && y.max <= 1.5, "{y:?}");
+        assert_eq!(c.legend().last().unwrap().label, "target (its top off the axis)");
+    }
 }

@@ -67,7 +67,8 @@ pub fn decimals_for(step: f64) -> usize {
 /// The axis for data spanning `lo ..= hi` (non-finite values are ignored by the caller; with no
 /// data, `lo > hi` and a unit range around 0 is shown).
 pub fn fit(lo: f64, hi: f64, fit: Fit) -> Axis {
-    let (mut lo, mut hi) = if lo.is_finite() && hi.is_finite() && lo <= hi { (lo, hi) } else { (-0.5, 0.5) };
+    // A span past f64's range (ends near ±1.8e308) has no ticks to count: shown as no data.
+    let (mut lo, mut hi) = if lo.is_finite() && hi.is_finite() && lo <= hi && ((hi - lo) * 4.0).is_finite() { (lo, hi) } else { (-0.5, 0.5) };
     let span = hi - lo;
     if span < fit.min_span {
         let c = 0.5 * (lo + hi);
@@ -148,6 +149,17 @@ impl plotters::coord::ranged1d::Ranged for Ticked {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn spans_past_f64_are_shown_as_no_data() {
+        // ±1e308's span overflows to ∞: no step divides it (a report aborted counting its ticks).
+        for (lo, hi) in [(-1e308, 1e308), (-f64::MAX, f64::MAX), (f64::MIN, 0.0), (0.0, 9e307)] {
+            let a = fit(lo, hi, Fit::new(0.1));
+            assert!(a.ticks.len() <= 12 && a.min.is_finite() && a.max.is_finite(), "{lo} … {hi}: {a:?}");
+        }
+        let a = fit(-1e300, 1e300, Fit::new(0.1));
+        assert!(a.min <= -1e300 && a.max >= 1e300, "a span f64 holds is still fitted: {a:?}");
+    }
 
     #[test]
     fn travel_axis_is_exact_and_round() {

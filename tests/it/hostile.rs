@@ -1107,3 +1107,40 @@ fn every_failure_message_says_each_thing_once() {
     }
     assert!(checked > 50, "only {checked} failure messages seen");
 }
+
+/// Legal but huge target bounds (`[-1e308, 1e308]`, and a sweep target of ±1e300): the report
+/// drew its chart on an axis from −∞ to ∞ and aborted ("capacity overflow" counting its ticks).
+/// Now the charts keep their curves' axis (the band clipped, the legend says so: the plot unit
+/// tests), and every text shows the bounds in a few digits, not 309.
+#[test]
+fn huge_target_bounds_are_drawn_clipped_and_printed_short() {
+    let (t, design) = scratch();
+    let sample = sample_yaml();
+    let at = sample.find("\ntargets:").expect("the sample has a targets section");
+    let line_end = at + 1 + sample[at + 1..].find('\n').unwrap();
+    let text = format!(
+        "{}\n  kpi_deg: [-1e308, 1e308]\n  caster_deg: {{ over: travel, range: [-1e300, 1e300] }}{}",
+        &sample[..line_end],
+        &sample[line_end..]
+    );
+    assert!(text.contains("kpi_deg: [-1e308"), "the sample has a targets section");
+    std::fs::write(&design, text).unwrap();
+    let o = run_in(t.path(), &["report", "d.yaml", "-o", "r", "--no-3d", "--quiet"]);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "exit {:?}: {}", o.status.code(), stderr(&o));
+    let o2 = run_in(t.path(), &["check", "d.yaml", "--junit", "j.xml"]);
+    assert!(matches!(o2.status.code(), Some(0 | 1)), "{}", stderr(&o2));
+    for f in ["r/index.html", "r/summary.md", "r/targets.xml", "j.xml"] {
+        let s = std::fs::read_to_string(t.path().join(f)).unwrap();
+        assert!(!has_long_number(&s), "{f} prints a number of 40 digits or more");
+    }
+    assert!(!has_long_number(&stdout(&o2)), "check prints a number of 40 digits or more");
+}
+
+/// Whether `s` holds a run of 40 or more digits.
+fn has_long_number(s: &str) -> bool {
+    let mut run = 0;
+    s.chars().any(|c| {
+        run = if c.is_ascii_digit() { run + 1 } else { 0 };
+        run >= 40
+    })
+}
