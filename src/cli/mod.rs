@@ -341,9 +341,17 @@ pub struct ReportArgs {
     /// Leave out the 3D views (no graphics adapter needed); the page says they were skipped.
     #[arg(long)]
     pub no_3d: bool,
+    /// Where the report folder is published (an http(s) URL): summary.md links its files as URL/FILE
+    /// (without it, summary.md names them, for a job summary cannot follow a link into the artifact).
+    #[arg(long, value_name = "URL", value_parser = parse_link_base)]
+    pub link_base: Option<String>,
     /// No progress on stderr.
     #[arg(short, long)]
     pub quiet: bool,
+}
+
+fn parse_link_base(s: &str) -> Result<String, String> {
+    wishbone::report::markdown::link_base(s)
 }
 
 /// The values of a range flag.
@@ -796,7 +804,7 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
         Options,
     };
     let progress = Progress::new(Mode::detect(a.quiet));
-    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d };
+    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone() };
     let fail = |e: report::ReportError| {
         progress.abandon();
         Failure { code: e.exit_code(), source: e.into() }

@@ -54,6 +54,7 @@ struct Page {
     animations: Vec<Img>,
     views_skipped: Option<String>,
     groups: Vec<ChartGroup>,
+    /// The charts that do not apply, grouped by their reason (each reason said once).
     skipped_charts: Vec<Skipped>,
     sweep_note: String,
     /// Whether the design has a rack sweep (front): the tables' rack columns.
@@ -220,8 +221,9 @@ struct ChartGroup {
     id: &'static str,
     title: &'static str,
     charts: Vec<Img>,
-    /// Whether a chart of the group draws a target's band.
-    bands: bool,
+    /// The charts of the group that draw a target's band (the lead says what green bands are only
+    /// where they are drawn, naming those charts).
+    bands: Vec<&'static str>,
     /// A table of coefficients before the charts (the Roll section's); empty for the others.
     table: Vec<CoefficientRow>,
     /// A table above the charts (the spring-and-damper figures), empty for the others.
@@ -239,25 +241,35 @@ struct CoefficientRow {
 
 /// The Roll section's coefficients, formatted; an undefined one (parallel roll-centre lines) reads "—".
 fn roll_rows(design: &super::roll::RollSummary, baseline: Option<&super::roll::RollSummary>) -> Vec<CoefficientRow> {
-    let text = |v: Option<f64>| v.map_or_else(|| "—".to_string(), display);
     design
         .rows()
         .into_iter()
         .enumerate()
-        .map(|(i, (label, unit, value, how))| CoefficientRow {
-            label,
-            unit,
-            value: text(value),
-            baseline: baseline.map(|b| text(b.rows()[i].2)),
-            how,
+        .map(|(i, (label, unit, value, how))| {
+            let text = |v: Option<f64>| v.map_or_else(|| "—".to_string(), |v| fixed(v, unit));
+            CoefficientRow { label, unit, value: text(value), baseline: baseline.map(|b| text(b.rows()[i].2)), how }
         })
         .collect()
 }
 
+/// The charts that do not apply for one reason.
 #[derive(Serialize)]
 struct Skipped {
-    name: &'static str,
+    names: Vec<&'static str>,
     reason: String,
+}
+
+/// `skipped` grouped by reason, in the order each reason first appears (a rear corner's page said
+/// "a rear corner has no rack" ten times, once a chart).
+fn skipped_by_reason(skipped: &[(Chart, String)]) -> Vec<Skipped> {
+    let mut out: Vec<Skipped> = Vec::new();
+    for (c, reason) in skipped {
+        match out.iter_mut().find(|s| &s.reason == reason) {
+            Some(s) => s.names.push(c.name()),
+            None => out.push(Skipped { names: vec![c.name()], reason: reason.clone() }),
+        }
+    }
+    out
 }
 
 fn data_uri(png: &[u8]) -> Value {
@@ -462,7 +474,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                     }
                 })
                 .collect(),
-            bands: input.charts.iter().any(|c| c.group == g && c.bands),
+            bands: input.charts.iter().filter(|c| c.group == g && c.bands).map(|c| c.chart.name()).collect(),
             table: if g == Group::Roll { roll_rows(input.roll.0, input.roll.1) } else { Vec::new() },
             spring_table: if g == Group::SpringDamper { super::actuation::rows(main, input.baseline) } else { Vec::new() },
         })
@@ -508,7 +520,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
             .collect(),
         views_skipped,
         groups,
-        skipped_charts: input.skipped_charts.iter().map(|(c, r)| Skipped { name: c.name(), reason: r.clone() }).collect(),
+        skipped_charts: skipped_by_reason(input.skipped_charts),
         sweep_note,
         has_rack: main.rack_span.is_some(),
         poses: {
@@ -527,7 +539,8 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                         let (width, height) = png_size(png);
                         Img {
                             title: format!("Loads: {}", case.name),
-                            caption: "every member coloured by its axial force, blue compression, red tension, one scale for every case; the arrow is the case's force at the contact point".into(),
+                            // Named for its case, so the page does not say one sentence once a case.
+                            caption: format!("{}'s members coloured by their axial force, blue compression, red tension, one scale for every case; the arrow is its force at the contact point", case.name),
                             file: format!("views/{}", super::loads::view_file(&case.name)),
                             src: data_uri(png),
                             width,

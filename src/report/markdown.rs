@@ -3,12 +3,17 @@
 //!
 //! A title; the design's file, hash and axle; the targets table (failures first, a ✅ or ❌ mark
 //! on each, with the worst value and its pose); the key metrics at full droop, design and full bump and
-//! at the rack's ends (at design with the baseline and the deltas under `--baseline`); and
-//! relative links to the one-page sheet, the HTML page and the other files of the folder. Text from
-//! the design files (names, paths) is escaped so it cannot break the tables or add markup. The same
-//! inputs give the same bytes.
+//! at the rack's ends (at design with the baseline and the deltas under `--baseline`); the spring
+//! (motion ratio, wheel rate, ride frequency) where the design has an actuation and the axle in
+//! roll (roll camber, roll-centre height and migration); and the folder's files by name. A job
+//! summary cannot follow a link relative to the folder (it is an artifact, not a web page), so the
+//! files are named, not linked, unless `wishbone report --link-base URL` says where the folder is
+//! published: then each is a link to `URL/FILE`. Text from the design files (names, paths) is
+//! escaped so it cannot break the tables or add markup. The same inputs give the same bytes.
 
+use super::roll::RollSummary;
 use super::{display, fixed, junit, Analysis, KEY_METRICS, VERSION};
+use crate::columns::Col;
 use std::fmt::Write as _;
 
 /// Inline text from a design file, with Markdown's punctuation escaped (`|` too, for tables) and
@@ -29,15 +34,40 @@ pub fn escape(s: &str) -> String {
     out
 }
 
-/// Which of the folder's files the links name (those that exist in it).
+/// Which of the folder's files the summary names, and where the folder is published.
 #[derive(Debug, Clone, Copy)]
-pub struct Links {
+pub struct Links<'a> {
     /// `corner.glb` is in the folder.
     pub glb: bool,
+    /// `--link-base`, checked by [`link_base`]: the files are links to `BASE/FILE`; without it
+    /// they are named only.
+    pub base: Option<&'a str>,
 }
 
-/// The Markdown summary of `main` (compared with `base`).
-pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String {
+/// `--link-base URL`, checked: an absolute `http://` or `https://` URL with a host, no query and no
+/// fragment (a file name is appended to it), of URL characters that need no escaping in a Markdown
+/// link (no spaces, quotes, brackets or parentheses; percent-escapes are kept). Returns it without
+/// its trailing `/`.
+pub fn link_base(s: &str) -> Result<String, String> {
+    let rest = s.strip_prefix("https://").or_else(|| s.strip_prefix("http://"));
+    let Some(rest) = rest else { return Err("the link base must be an absolute http:// or https:// URL".into()) };
+    if rest.is_empty() || rest.starts_with('/') {
+        return Err("the link base has no host".into());
+    }
+    if let Some((i, c)) = s.char_indices().find(|&(_, c)| !(c.is_ascii_alphanumeric() || "-._~:/%@!$&*+,;=".contains(c))) {
+        let what = match c {
+            '?' => "a query".to_string(),
+            '#' => "a fragment".to_string(),
+            c => format!("{c:?}"),
+        };
+        return Err(format!("the link base holds {what} at character {}: a file name is appended to it as `BASE/FILE`", i + 1));
+    }
+    Ok(s.trim_end_matches('/').to_string())
+}
+
+/// The Markdown summary of `main` (compared with `base`), with the axle-in-roll coefficients of
+/// each (`roll`).
+pub fn render(main: &Analysis, base: Option<&Analysis>, roll: (&RollSummary, Option<&RollSummary>), links: Links) -> String {
     let mut m = String::new();
     let id = &main.identity;
     let _ = writeln!(m, "# wishbone report: {}\n", escape(&id.name));
@@ -122,20 +152,99 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, links: Links) -> String 
     }
     m.push('\n');
 
+    spring_and_roll(&mut m, main, base, roll);
+
     m.push_str("## Files\n\n");
-    m.push_str("- [The report page](index.html) (self-contained HTML)\n");
-    m.push_str("- [The one-page sheet](report.png) (A4 PNG)\n");
-    m.push_str("- [The numbers](summary.json) (JSON) and [the travel sweep](sweep.csv) (CSV)\n");
-    m.push_str("- [The targets](targets.xml) (JUnit XML)\n");
+    m.push_str(if links.base.is_some() {
+        "The report folder, published with this run:\n\n"
+    } else {
+        "In the report folder (this run's artifact):\n\n"
+    });
+    let mut files = vec![
+        ("index.html", "the report page (self-contained HTML)"),
+        ("report.png", "the one-page sheet (A4 PNG)"),
+        ("summary.json", "every number at full precision (JSON)"),
+        ("sweep.csv", "the travel sweep at rack 0 (CSV)"),
+        ("targets.xml", "the targets (JUnit XML)"),
+    ];
     if links.glb {
-        m.push_str("- [The linkage in 3D](corner.glb) (glTF 2.0, with the bump and steer motions)\n");
+        files.push(("corner.glb", "the linkage in 3D (glTF 2.0, with the bump and steer motions)"));
+    }
+    for (file, what) in files {
+        match links.base {
+            Some(b) => {
+                let _ = writeln!(m, "- [`{file}`]({b}/{file}): {what}");
+            }
+            None => {
+                let _ = writeln!(m, "- `{file}`: {what}");
+            }
+        }
     }
     m
+}
+
+/// The spring at design (with an actuation) and the axle in roll: a table of each, the baseline's
+/// values beside under `--baseline`. Digits as everywhere ([`fixed`] of the unit).
+fn spring_and_roll(m: &mut String, main: &Analysis, base: Option<&Analysis>, roll: (&RollSummary, Option<&RollSummary>)) {
+    let head = |m: &mut String, title: &str| {
+        let _ = writeln!(m, "## {title}\n");
+        if base.is_some() {
+            m.push_str("| Quantity | Design | Baseline | Unit |\n| --- | ---: | ---: | --- |\n");
+        } else {
+            m.push_str("| Quantity | Design | Unit |\n| --- | ---: | --- |\n");
+        }
+    };
+    let row = |m: &mut String, label: &str, unit: &str, v: Option<f64>, b: Option<Option<f64>>| {
+        let text = |v: Option<f64>| v.map_or_else(|| "—".to_string(), |v| fixed(v, unit));
+        let _ = write!(m, "| {label} | {} |", text(v));
+        if let Some(b) = b {
+            let _ = write!(m, " {} |", text(b));
+        }
+        let _ = writeln!(m, " {} |", escape(unit));
+    };
+    if let Some(s) = &main.spring {
+        let bs = base.map(|b| b.spring.as_ref());
+        head(m, "Spring at design");
+        row(m, "Motion ratio (damper / wheel)", "", Some(s.motion_ratio[1]), bs.map(|b| b.map(|b| b.motion_ratio[1])));
+        row(m, "Wheel rate", "N/mm", s.wheel_rate, bs.map(|b| b.and_then(|b| b.wheel_rate)));
+        row(m, "Ride frequency", "Hz", s.ride_frequency, bs.map(|b| b.and_then(|b| b.ride_frequency)));
+        m.push('\n');
+    }
+    head(m, "Axle in roll");
+    let at_design = |a: &Analysis| a.quantity(Col::RollCenterZ).and_then(|q| q.design);
+    let (r, br) = roll;
+    let bv = |f: &dyn Fn(&RollSummary) -> Option<f64>| base.map(|_| br.and_then(f));
+    row(m, "Roll-centre height at design (kinematic)", "mm", at_design(main), base.map(at_design));
+    for (i, (label, unit, v, _)) in r.rows().into_iter().enumerate() {
+        row(m, label, unit, v, bv(&|b: &RollSummary| b.rows()[i].2));
+    }
+    m.push('\n');
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_link_base_is_an_absolute_url_that_takes_a_file_name() {
+        assert_eq!(link_base("https://example.org/run/42/").unwrap(), "https://example.org/run/42");
+        assert_eq!(link_base("http://h:8080/a%20b").unwrap(), "http://h:8080/a%20b");
+        for bad in [
+            "",
+            "report",
+            "./report",
+            "ftp://h/x",
+            "https://",
+            "https:///x",
+            "https://h/a b",
+            "https://h/x?y=1",
+            "https://h/#x",
+            "https://h/(x)",
+            "javascript:alert(1)",
+        ] {
+            assert!(link_base(bad).is_err(), "{bad:?} was taken");
+        }
+    }
 
     #[test]
     fn escape_keeps_tables_whole() {

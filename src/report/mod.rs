@@ -73,6 +73,9 @@ pub struct Options {
     pub baseline: Option<PathBuf>,
     /// Leave out the 3D views (no graphics adapter needed); the page says so.
     pub no_3d: bool,
+    /// Where the folder is published (`--link-base`, checked by [`markdown::link_base`]):
+    /// `summary.md` links its files there; without it, it names them.
+    pub link_base: Option<String>,
 }
 
 /// Why no report could be made.
@@ -247,8 +250,8 @@ impl Group {
         match self {
             Group::RideBump => "Ride and bump",
             Group::Steering => "Steering",
-            Group::RollAnti => "Roll and anti-geometry",
-            Group::Roll => "Roll",
+            Group::RollAnti => "Roll centre and anti-geometry",
+            Group::Roll => "Axle in roll",
             Group::Surface => "Kinematic surface",
             Group::SpringDamper => "Spring and damper",
         }
@@ -510,6 +513,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         input: &input,
         sheet_charts: &sheet_charts,
         progress,
+        link_base: opts.link_base.as_deref(),
     };
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
@@ -547,6 +551,8 @@ struct Stage<'a> {
     input: &'a PlotInput,
     sheet_charts: &'a [Chart],
     progress: &'a Progress,
+    /// `--link-base`, for `summary.md`.
+    link_base: Option<&'a str>,
 }
 
 /// What the renderer's thread makes: the views, the sheet's PNG, the animations and each load
@@ -678,7 +684,12 @@ impl Stage<'_> {
         let summary = summary::to_json(self.main, self.baseline);
         let id = &self.main.identity;
         let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &self.main.targets);
-        let summary_md = markdown::render(self.main, self.baseline, markdown::Links { glb: true });
+        let summary_md = markdown::render(
+            self.main,
+            self.baseline,
+            (&beside.roll.0, beside.roll.1.as_ref()),
+            markdown::Links { glb: true, base: self.link_base },
+        );
 
         let mut files = vec![
             OutFile { path: "index.html".into(), bytes: page.into_bytes() },

@@ -439,5 +439,9 @@ fn the_report_has_a_spring_and_damper_section() {
     assert!(matches!(out.status.code(), Some(0 | 1)), "{}", stderr(&out));
     let rear = std::fs::read_to_string(rear_dir.join("index.html")).unwrap();
     assert!(!rear.contains("<h2>Spring and damper</h2>"));
-    assert!(rear.contains("<code>motion-ratio</code>: it needs the design") && rear.contains("`actuation` section (docs&#x2f;actuation.md)"));
+    // (The three charts under their one reason, said once.)
+    assert!(
+        rear.contains("<code>motion-ratio</code>, <code>damper-length</code> and <code>wheel-rate</code>: it needs the design")
+            && rear.contains("`actuation` section (docs&#x2f;actuation.md)")
+    );
 }

@@ -256,11 +256,19 @@ fn summary_md_parses_as_gfm_and_matches_its_snapshot() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let md = std::fs::read_to_string(dir.join("summary.md")).unwrap();
     let outline = markdown_outline(&md);
-    // Every relative link names a file of the folder.
-    for line in outline.lines().filter_map(|l| l.strip_prefix("link ")) {
-        assert!(dir.join(line).is_file(), "summary.md links {line}, which the folder lacks");
+    // A job summary cannot follow a link into the artifact: without --link-base, no links; the
+    // files are named, and each one named is in the folder.
+    assert!(!outline.contains("\nlink "), "summary.md links without --link-base:\n{outline}");
+    let named = files_named(&outline);
+    assert!(
+        ["index.html", "report.png", "summary.json", "sweep.csv", "targets.xml", "corner.glb"]
+            .iter()
+            .all(|f| named.contains(&f.to_string())),
+        "{named:?}"
+    );
+    for f in &named {
+        assert!(dir.join(f).is_file(), "summary.md names {f}, which the folder lacks");
     }
-    assert!(outline.contains("link index.html\n") && outline.contains("link report.png\n") && outline.contains("link targets.xml\n"));
     // The targets table: a header and one row per target, each with its mark.
     let rows: Vec<&str> = outline.lines().filter(|l| l.starts_with("row ✅") || l.starts_with("row ❌")).collect();
     let (fd, fc) = crate::support::load(&root().join("designs/fsae-front.yaml"));
@@ -292,6 +300,108 @@ fn summary_md_parses_as_gfm_and_matches_its_snapshot() {
     let plain = markdown_outline(&std::fs::read_to_string(dir2.join("summary.md")).unwrap());
     assert!(plain.contains("row Quantity | Full droop -30 mm | Design | Full bump +30 mm | Rack -30 mm | Rack +30 mm | Unit\n"), "{plain}");
     assert!(!plain.contains("Baseline"));
+}
+
+/// The files the Files section names: each item's leading `FILE`.
+fn files_named(outline: &str) -> Vec<String> {
+    let files = &outline[outline.find("H2 Files\n").expect("a Files section")..];
+    files.lines().filter_map(|l| l.strip_prefix("item `")).map(|l| l[..l.find('`').unwrap()].to_string()).collect()
+}
+
+/// `--link-base URL`: each file of the Files section is a link to `URL/FILE` (one `/` between,
+/// whether or not the URL ends in one), and only those; a base that cannot take a file name is
+/// refused with exit 2, naming the flag, before anything is written.
+#[test]
+fn summary_md_links_its_files_under_link_base_only() {
+    let t = tmp();
+    let dir = t.path().join("r");
+    let o = wishbone(&[
+        "report",
+        "designs/fsae-rear.yaml",
+        "--no-3d",
+        "--quiet",
+        "--link-base",
+        "https://ci.example.org/runs/7/report/",
+        "-o",
+        s(&dir),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let outline = markdown_outline(&std::fs::read_to_string(dir.join("summary.md")).unwrap());
+    let links: Vec<&str> = outline.lines().filter_map(|l| l.strip_prefix("link ")).collect();
+    let named = files_named(&outline);
+    let want: Vec<String> = named.iter().map(|f| format!("https://ci.example.org/runs/7/report/{f}")).collect();
+    assert_eq!(links, want, "{outline}");
+    assert_eq!(named.len(), 6, "{outline}");
+    for f in &named {
+        assert!(dir.join(f).is_file(), "summary.md links {f}, which the folder lacks");
+    }
+    // The rest of the document is the same as without the flag.
+    let plain_dir = t.path().join("plain");
+    let o = wishbone(&["report", "designs/fsae-rear.yaml", "--no-3d", "--quiet", "-o", s(&plain_dir)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let plain = markdown_outline(&std::fs::read_to_string(plain_dir.join("summary.md")).unwrap());
+    let strip = |o: &str| {
+        o.lines()
+            .filter(|l| !l.starts_with("link ") && !l.starts_with("p The report folder") && !l.starts_with("p In the report folder"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(strip(&outline), strip(&plain));
+
+    for bad in ["report", "ftp://h/x", "https://h/a b", "https://h/x?run=7", "https://h/(x)"] {
+        let out = t.path().join("bad");
+        let o = wishbone(&["report", "designs/fsae-rear.yaml", "--no-3d", "--quiet", "--link-base", bad, "-o", s(&out)]);
+        assert_eq!(o.status.code(), Some(2), "--link-base {bad}: {}", stderr(&o));
+        assert!(stderr(&o).contains("--link-base"), "{}", stderr(&o));
+        assert!(!out.exists(), "a report was written with --link-base {bad}");
+    }
+}
+
+/// A table row of the outline whose first cell is `label`, its cells.
+fn md_row<'a>(outline: &'a str, label: &str) -> Vec<&'a str> {
+    let line = outline
+        .lines()
+        .find(|l| l.strip_prefix("row ").is_some_and(|r| r.starts_with(&format!("{label} |"))))
+        .unwrap_or_else(|| panic!("no row `{label}` in\n{outline}"));
+    line["row ".len()..].split(" | ").collect()
+}
+
+/// summary.md's spring and roll numbers are the library's: the motion ratio, wheel rate and ride
+/// frequency at design (the travel sweep's pose 0), the roll camber and roll-centre migration from
+/// the axle's roll points at 0 and ±3°, the roll centre's height at design; at the report's digits
+/// (src/format.rs). A design without an actuation has no spring table.
+#[test]
+fn summary_md_carries_the_spring_and_roll_numbers() {
+    use wishbone::format::fixed;
+    let t = tmp();
+    for (file, spring) in [("designs/fsae-front.yaml", true), ("designs/road-front.yaml", true), ("designs/fsae-rear.yaml", false)] {
+        let dir = t.path().join(file.replace('/', "-"));
+        let o = wishbone(&["report", file, "--no-3d", "--quiet", "-o", s(&dir)]);
+        assert!(o.status.code().is_some_and(|c| c <= 1), "{}", stderr(&o));
+        let outline = markdown_outline(&std::fs::read_to_string(dir.join("summary.md")).unwrap());
+        let (_, corner) = crate::support::load(&root().join(file));
+        // The design pose, as `wishbone sweep` writes its row at travel 0, rack 0.
+        let at = &corner.metrics_at(0.0, 0.0).unwrap();
+        assert!(outline.contains("H2 Spring at design\n") == spring, "{file}: {outline}");
+        if spring {
+            let a = at.actuation.unwrap();
+            assert_eq!(md_row(&outline, "Motion ratio (damper / wheel)")[1], fixed(a.motion_ratio, ""), "{file}");
+            assert_eq!(md_row(&outline, "Wheel rate")[1], fixed(a.wheel_rate_n_per_mm.unwrap(), "N/mm"), "{file}");
+            assert_eq!(md_row(&outline, "Ride frequency")[1], fixed(a.ride_frequency_hz.unwrap(), "Hz"), "{file}");
+            assert_eq!(md_row(&outline, "Wheel rate")[2], "N/mm");
+        }
+        assert!(outline.contains("H2 Axle in roll\n"), "{file}");
+        let p0 = corner.roll_point(0.0, 0.0).unwrap();
+        let (up, down) = (corner.roll_point(3.0, 0.0).unwrap(), corner.roll_point(-3.0, 0.0).unwrap());
+        let cell = |label: &str| md_row(&outline, label)[1].to_string();
+        assert_eq!(cell("Roll camber, outer wheel"), fixed(p0.roll_camber_right_deg_per_deg, "deg/deg"), "{file}");
+        assert_eq!(cell("Roll camber, inner wheel"), fixed(p0.roll_camber_left_deg_per_deg, "deg/deg"), "{file}");
+        let lateral = (up.roll_center_y_mm().unwrap() - down.roll_center_y_mm().unwrap()) / 6.0;
+        let vertical = (up.roll_center_height_mm.unwrap() - p0.roll_center_height_mm.unwrap()) / 3.0;
+        assert_eq!(cell("Roll-centre migration, lateral"), fixed(lateral, "mm/deg"), "{file}");
+        assert_eq!(cell("Roll-centre migration, vertical"), fixed(vertical, "mm/deg"), "{file}");
+        assert_eq!(cell("Roll-centre height at design (kinematic)"), fixed(at.roll_center_z_mm, "mm"), "{file}");
+    }
 }
 
 /// The fenced ```yaml block that follows the line `marker` in the README, parsed.

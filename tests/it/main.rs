@@ -24,6 +24,7 @@ mod reference_roll;
 mod render;
 mod report;
 mod report_inputs;
+mod report_page;
 mod roll;
 mod scene;
 mod sensitivity;

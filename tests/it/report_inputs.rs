@@ -227,7 +227,8 @@ fn one_number_policy_across_page_sheet_markdown_and_junit() {
     let (heads, sheet_rows) = wishbone::report::sheet::metric_cells(&a, None);
     assert_eq!(heads, ["droop -30", "design", "bump +30", "rack -30", "rack +30"]);
     let metrics = section(&html, "metrics");
-    let key_table = &metrics[..metrics.find("<h3>Every quantity</h3>").unwrap()];
+    // The section holds the key metrics alone (every quantity is in the appendix).
+    let key_table = metrics;
     let page_rows: Vec<Vec<String>> = key_table.split("<tr>").skip(1).map(cells).filter(|c| !c.is_empty()).collect();
     let md_rows: Vec<Vec<String>> = md
         .lines()

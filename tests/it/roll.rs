@@ -381,14 +381,14 @@ fn roll_charts_plot_the_roll_sweep_one_point_per_angle() {
 /// which are the library's roll points at 0° and ±3°.
 #[test]
 fn every_committed_report_has_the_roll_section() {
-    use wishbone::report::{display, roll::RollSummary};
+    use wishbone::report::{fixed, roll::RollSummary};
     for path in bundled_designs() {
         let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
         let dir = root().join("reports").join(&stem);
         let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
         let start = html.find("<section id=\"charts-axle-roll\">").unwrap_or_else(|| panic!("reports/{stem}: no Roll section"));
         let section = &html[start..start + html[start..].find("</section>").unwrap()];
-        assert!(section.contains("<h2>Roll</h2>"), "reports/{stem}");
+        assert!(section.contains("<h2>Axle in roll</h2>"), "reports/{stem}");
         for chart in ["roll-camber", "roll-steer", "roll-centre-path"] {
             assert!(dir.join(format!("charts/{chart}.png")).is_file(), "reports/{stem}: charts/{chart}.png");
             assert!(section.contains(&format!("charts&#x2f;{chart}.png")), "reports/{stem}: {chart} not in the Roll section");
@@ -401,10 +401,10 @@ fn every_committed_report_has_the_roll_section() {
         assert_eq!(s.camber_inner, p0.roll_camber_left_deg_per_deg);
         assert_eq!(s.rc_lateral, Some((up.roll_center_y_mm().unwrap() - down.roll_center_y_mm().unwrap()) / 6.0));
         assert_eq!(s.rc_vertical, Some((up.roll_center_height_mm.unwrap() - p0.roll_center_height_mm.unwrap()) / 3.0));
-        for (label, _, v, _) in s.rows() {
+        for (label, unit, v, _) in s.rows() {
             let cell = format!("<td>{label}</td><td class=\"unit\">");
             let at = section.find(&cell).unwrap_or_else(|| panic!("reports/{stem}: no row `{label}`"));
-            let want = format!("<td class=\"num\">{}</td>", display(v.unwrap()));
+            let want = format!("<td class=\"num\">{}</td>", fixed(v.unwrap(), unit));
             assert!(section[at..].split("</tr>").next().unwrap().contains(&want), "reports/{stem}: {label} should read {want}");
         }
     }
