@@ -22,6 +22,7 @@ vehicle:
   wheelbase: 2700
   cg_height: 520
   brake_front_fraction: 0.7
+  drive_front_fraction: 1.0          # front-wheel drive: anti-lift
 targets:
   camber_gain_deg_per_mm: [-0.03, -0.005]
   scrub_radius_mm: [-10, 60]

@@ -33,6 +33,8 @@ pub enum Applies {
     All,
     Front,
     FrontWithVehicle,
+    /// Front, with `vehicle.drive_front_fraction`.
+    FrontWithDrive,
     RearWithVehicle,
     /// With an `actuation` section (docs/actuation.md).
     WithActuation,
@@ -51,6 +53,7 @@ impl Applies {
             Applies::All => "all",
             Applies::Front => "front",
             Applies::FrontWithVehicle => "front+vehicle",
+            Applies::FrontWithDrive => "front+drive",
             Applies::RearWithVehicle => "rear+vehicle",
             Applies::WithActuation => "actuation",
             Applies::WithRocker => "rocker",
@@ -65,6 +68,8 @@ impl Applies {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Features {
     pub vehicle: bool,
+    /// `vehicle.drive_front_fraction` is given.
+    pub drive: bool,
     pub actuation: bool,
     pub rocker: bool,
     pub spring: bool,
@@ -72,9 +77,10 @@ pub struct Features {
 }
 
 impl Features {
-    /// What the design lacks for an actuation column, for messages (empty otherwise).
+    /// What the design lacks for an actuation or drive column, for messages (empty otherwise).
     pub fn missing_for(&self, c: &Column) -> &'static str {
         match c.applies {
+            Applies::FrontWithDrive if self.vehicle && !self.drive => ", no `vehicle.drive_front_fraction`",
             Applies::WithActuation if !self.actuation => ", no `actuation`",
             Applies::WithRocker if !self.rocker => ", no rocker (`actuation.kind: rocker`)",
             Applies::WithSpring if !self.spring => ", no `actuation.spring_rate_n_per_mm`",
@@ -126,6 +132,7 @@ impl Column {
             Applies::All => true,
             Applies::Front => axle == Axle::Front,
             Applies::FrontWithVehicle => axle == Axle::Front && has.vehicle,
+            Applies::FrontWithDrive => axle == Axle::Front && has.drive,
             Applies::RearWithVehicle => axle == Axle::Rear && has.vehicle,
             Applies::WithActuation => has.actuation,
             Applies::WithRocker => has.rocker,
@@ -236,6 +243,22 @@ catalogue! {
         "100·(δ_inner − δ_outer)/(δ_inner,ideal − δ_outer), the right wheel the mirror at −rack";
     SteerRatio: "steer_ratio_deg_per_mm", "deg/mm", "Steering ratio (steer per rack)", Front, Derivative,
         "d steer / d rack at the pose, travel held";
+    FvIcY: "fv_ic_y_mm", "mm", "Front-view instant centre y", All, Derivative,
+        "IC_y = C_y − v_z/ω_x, v = d C / d travel, ω the knuckle's rate; empty where ω_x = 0 (to 1e-9·|v|)";
+    FvIcZ: "fv_ic_z_mm", "mm", "Front-view instant centre z", All, Derivative,
+        "IC_z = C_z + v_y/ω_x, the knuckle's front-view instant centre; empty where ω_x = 0";
+    Fvsa: "fvsa_mm", "mm", "Front-view swing arm", All, Derivative,
+        "|IC_y − C_y| = |v_z/ω_x|, the front-view swing-arm length; empty where ω_x = 0";
+    SvIcX: "sv_ic_x_mm", "mm", "Side-view instant centre x", All, Derivative,
+        "IC_x = C_x + v_z/ω_y, the knuckle's side-view instant centre; empty where ω_y = 0 (to 1e-9·|v|)";
+    SvIcZ: "sv_ic_z_mm", "mm", "Side-view instant centre z", All, Derivative,
+        "IC_z = C_z − v_x/ω_y, the knuckle's side-view instant centre; empty where ω_y = 0";
+    Svsa: "svsa_mm", "mm", "Side-view swing arm", All, Derivative,
+        "|IC_x − C_x| = |v_z/ω_y|, the side-view swing-arm length; empty where ω_y = 0";
+    ToeMm: "toe_mm", "mm", "Toe at the rim (in +)", All, Position,
+        "D·sin(toe), D = 2·radius (no rim diameter in the design file yet): + toe-in";
+    AntiLift: "anti_lift_pct", "%", "Anti-lift (drive)", FrontWithDrive, Derivative,
+        "100·(v_x/v_z)·wheelbase/cg_height·drive_front_fraction, v = d W / d travel (drive torque on the chassis)";
     Rocker: "rocker_deg", "deg", "Rocker angle", WithRocker, Angle,
         "rocker rotation from design, right hand about rocker_axis[0]→[1]";
     DamperLength: "damper_length_mm", "mm", "Damper length (eye to eye)", WithActuation, Position,

@@ -252,15 +252,16 @@ impl Validator<'_> {
 impl super::Design {
     /// What this design has beyond its axle (for which columns apply).
     pub fn features(&self) -> Features {
-        Features::new(self.vehicle.is_some(), self.actuation.as_ref())
+        Features::new(self.vehicle.as_ref(), self.actuation.as_ref())
     }
 }
 
 impl Features {
-    /// The features of a design with or without `vehicle`, and its `actuation` section if any.
-    pub fn new(vehicle: bool, actuation: Option<&Actuation>) -> Features {
+    /// The features of a design with its `vehicle` and `actuation` sections, if any.
+    pub fn new(vehicle: Option<&super::Vehicle>, actuation: Option<&Actuation>) -> Features {
         Features {
-            vehicle,
+            vehicle: vehicle.is_some(),
+            drive: vehicle.is_some_and(|v| v.drive_front_fraction.is_some()),
             actuation: actuation.is_some(),
             rocker: actuation.is_some_and(|a| a.rocker().is_some()),
             spring: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some()),

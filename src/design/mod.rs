@@ -93,6 +93,8 @@ pub struct Vehicle {
     pub cg_height: Real,
     /// Share of the braking force on the front axle, 0..1.
     pub brake_front_fraction: Real,
+    /// Share of the drive force on the front axle, 0..1, where the file gives it (anti-lift).
+    pub drive_front_fraction: Option<Real>,
 }
 
 /// Which poses a target constrains.
@@ -603,16 +605,21 @@ impl Validator<'_> {
                 if !(0.0..=1.0).contains(&brake) {
                     return Err(self.error("vehicle.brake_front_fraction", format!("must lie in [0, 1] (got {})", shortest(brake))));
                 }
+                let drive = v.drive_front_fraction.map(|d| self.finite("vehicle.drive_front_fraction", d)).transpose()?;
+                if let Some(d) = drive.filter(|d| !(0.0..=1.0).contains(d)) {
+                    return Err(self.error("vehicle.drive_front_fraction", format!("must lie in [0, 1] (got {})", shortest(d))));
+                }
                 Some(Vehicle {
                     wheelbase: self.positive("vehicle.wheelbase", v.wheelbase)?,
                     cg_height: self.positive("vehicle.cg_height", v.cg_height)?,
                     brake_front_fraction: brake,
+                    drive_front_fraction: drive,
                 })
             }
         };
 
         let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
-        let features = Features::new(vehicle.is_some(), actuation.as_ref());
+        let features = Features::new(vehicle.as_ref(), actuation.as_ref());
 
         let loads = raw.loads.as_ref().map(|l| self.loads(l, axle, actuation.is_some())).transpose()?.unwrap_or_default();
 

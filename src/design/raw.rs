@@ -76,6 +76,8 @@ pub struct RawVehicle {
     pub cg_height: f64,
     /// Front only (anti-dive); a rear corner may leave it out.
     pub brake_front_fraction: Option<f64>,
+    /// Optional: the front axle's share of the drive force (anti-lift).
+    pub drive_front_fraction: Option<f64>,
 }
 
 /// `actuation:` (docs/actuation.md); which points a kind needs is checked in `actuation.rs`.

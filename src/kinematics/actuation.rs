@@ -239,6 +239,6 @@ impl RockerGeometry {
 impl super::Corner {
     /// What this corner has beyond its axle (for which columns apply).
     pub fn features(&self) -> crate::columns::Features {
-        crate::columns::Features::new(self.vehicle.is_some(), self.actuation().map(|l| &l.spec))
+        crate::columns::Features::new(self.vehicle.as_ref(), self.actuation().map(|l| &l.spec))
     }
 }

@@ -87,6 +87,14 @@ pub struct Metrics {
     pub ackermann_pct: Option<Real>,
     /// d steer / d rack, travel held (front).
     pub steer_ratio_deg_per_mm: Option<Real>,
+    /// The knuckle's front-view instant centre (y, z), `None` where ω_x = 0 ([`InstantCentres`]).
+    pub front_view_ic: Option<(Real, Real)>,
+    /// The knuckle's side-view instant centre (x, z), `None` where ω_y = 0.
+    pub side_view_ic: Option<(Real, Real)>,
+    /// D·sin(toe), D = 2·radius: toe as a length at the rim, + toe-in.
+    pub toe_mm: Real,
+    /// Front, with `vehicle.drive_front_fraction`.
+    pub anti_lift_pct: Option<Real>,
     pub half_track_change_mm: Real,
     pub wheelbase_change_mm: Real,
     pub spin_axis: Vector3,
@@ -105,6 +113,31 @@ impl Metrics {
     pub fn at_travel(mut self, travel: Real) -> Metrics {
         self.travel_mm = travel;
         self
+    }
+}
+
+/// A view's rotation is taken as zero (its instant centre at infinity, the column empty) where
+/// |ω| ≤ this × |v| per mm: a swing arm of over 1e9 mm, ω = 0 to rounding (a parallelogram
+/// linkage in that view).
+pub const SWING_ARM_LIMIT_MM: Real = 1e9;
+
+/// The knuckle's instant centres in front and side view, from the velocity v of the knuckle point
+/// at C and the knuckle's angular velocity ω (both per mm of travel): a knuckle point P moves at
+/// ω × (P − IC) in a view, so in front view (y, z) = C + (−v_z/ω_x, v_y/ω_x) and in side view
+/// (x, z) = C + (v_z/ω_y, −v_x/ω_y).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InstantCentres {
+    pub front_view: Option<(Real, Real)>,
+    pub side_view: Option<(Real, Real)>,
+}
+
+impl InstantCentres {
+    pub fn new(c: &Point3, v: &Vector3, omega: &Vector3) -> InstantCentres {
+        let turns = |w: Real| w.abs() * SWING_ARM_LIMIT_MM > v.norm();
+        InstantCentres {
+            front_view: turns(omega.x).then(|| (c.y - v.z / omega.x, c.z + v.y / omega.x)),
+            side_view: turns(omega.y).then(|| (c.x + v.z / omega.y, c.z - v.x / omega.y)),
+        }
     }
 }
 
@@ -197,6 +230,7 @@ impl Corner {
             None => (0.0, 0.0, Vector3::z(), Vector3::z()),
         };
         let roll_center = g.contact.y * v_contact.y / v_contact.z;
+        let centres = rates.map(|r| InstantCentres::new(&g.contact, &v_contact, &r.travel.omega));
 
         let actuation = self.actuation().zip(pose.actuation).map(|(linkage, at)| {
             let rates = match &rates {
@@ -213,6 +247,11 @@ impl Corner {
             }
             (Axle::Rear, Some(v)) => (None, Some(100.0 * (-v_wheel.x / v_wheel.z) * v.wheelbase / v.cg_height)),
             _ => (None, None),
+        };
+        // The drive torque is reacted by the chassis (inboard drive shafts): v at W, as anti-squat.
+        let anti_lift = match (self.axle, vehicle.and_then(|v| v.drive_front_fraction.map(|d| (v, d)))) {
+            (Axle::Front, Some((v, drive))) => Some(100.0 * (v_wheel.x / v_wheel.z) * v.wheelbase / v.cg_height * drive),
+            _ => None,
         };
 
         // d steer / d rack at fixed travel, steer = toe(design) − toe.
@@ -260,6 +299,10 @@ impl Corner {
             anti_squat_pct: anti_squat,
             ackermann_pct: ackermann,
             steer_ratio_deg_per_mm: steer_ratio,
+            front_view_ic: centres.and_then(|c| c.front_view),
+            side_view_ic: centres.and_then(|c| c.side_view),
+            toe_mm: 2.0 * self.radius * toe.to_radians().sin(),
+            anti_lift_pct: anti_lift.filter(|_| rates.is_some()),
             half_track_change_mm: g.contact.y - g0.contact.y,
             wheelbase_change_mm: g.contact.x - g0.contact.x,
             spin_axis: pose.spin_axis.into_inner(),

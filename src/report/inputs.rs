@@ -82,6 +82,9 @@ pub fn inputs(design: &Design) -> Vec<Input> {
         if design.axle == Axle::Front || line_of(src, "vehicle.brake_front_fraction").is_some() {
             push("Vehicle", "vehicle.brake_front_fraction".into(), num(v.brake_front_fraction), "", "share of the braking force on the front axle");
         }
+        if let Some(d) = v.drive_front_fraction {
+            push("Vehicle", "vehicle.drive_front_fraction".into(), num(d), "", "share of the drive force on the front axle");
+        }
     }
     if let Some(a) = &design.actuation {
         let kind = match a.drive {
@@ -153,6 +156,7 @@ fn brief_label(key: &str) -> &str {
         "actuation.sprung_mass_kg" => "mass",
         "actuation.tyre_rate_n_per_mm" => "tyre",
         "vehicle.brake_front_fraction" => "brake front",
+        "vehicle.drive_front_fraction" => "drive front",
         "wheel.camber_deg" => "camber",
         "wheel.toe_deg" => "toe",
         _ => key.rsplit('.').next().unwrap_or(key),

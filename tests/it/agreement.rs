@@ -51,6 +51,14 @@ const MEASURED: &[(&str, f64)] = &[
     ("ackermann_pct", 2.9e-12),
     ("ackermann_pct at rack 0", 5.5e-8),
     ("steer_ratio_deg_per_mm", 1.7e-15),
+    ("fv_ic_y_mm", 3.6e-14),
+    ("fv_ic_z_mm", 4.4e-14),
+    ("fvsa_mm", 3.7e-14),
+    ("sv_ic_x_mm", 1.3e-13),
+    ("sv_ic_z_mm", 1.4e-13),
+    ("svsa_mm", 1.3e-13),
+    ("toe_mm", 1.8e-12),
+    ("anti_lift_pct", 6.2e-15),
     ("spin_axis_x", 3.8e-15),
     ("spin_axis_y", 8.9e-16),
     ("spin_axis_z", 1.2e-15),
@@ -115,6 +123,7 @@ pub fn parallel_arms() -> (std::path::PathBuf, wishbone::Design, wishbone::Corne
 fn every_column_matches_the_newton_solution_on_a_grid() {
     // Per row of MEASURED: the worst disagreement, and where.
     let mut worst: BTreeMap<String, (f64, String)> = BTreeMap::new();
+    let mut empty = std::collections::BTreeSet::new();
     let designs = bundled_designs().into_iter().map(|p| {
         let (d, c) = load(&p);
         (p, d, c)
@@ -135,11 +144,18 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
                 if crate::actuation::COLUMNS.contains(&c.name) {
                     continue; // docs/actuation.md: checked against its own reference in actuation.rs
                 }
-                let ours = c.value(m).unwrap_or_else(|| panic!("{} has no value", c.name));
-                let theirs = *q.get(c.name).unwrap_or_else(|| panic!("reference lacks column {}", c.name));
+                let at = format!("{} travel {} rack {}", path.display(), m.travel_mm, m.rack_mm);
+                // Empty (an instant centre at infinity) exactly where the reference's is.
+                let (ours, theirs) = match (c.value(m), q.get(c.name)) {
+                    (Some(ours), Some(theirs)) => (ours, *theirs),
+                    (None, None) if EMPTY_AT_INFINITY.contains(&c.name) => {
+                        empty.insert(c.name);
+                        continue;
+                    }
+                    (ours, theirs) => panic!("{at}: {}: closed form {ours:?}, reference {theirs:?}", c.name),
+                };
                 let (row, err) = (row_of(c.name, m.rack_mm), disagreement(c.name, ours, theirs));
                 let tol = tolerance(&row);
-                let at = format!("{} travel {} rack {}", path.display(), m.travel_mm, m.rack_mm);
                 assert!(err <= tol, "{at}: {}: closed form {ours}, Newton {theirs} (error {err:e}, tolerance {tol:e})", c.name);
                 let w = worst.entry(row).or_default();
                 if err > w.0 || w.1.is_empty() {
@@ -154,7 +170,13 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
     }
     let missing: Vec<_> = MEASURED.iter().filter(|m| !worst.contains_key(m.0)).map(|m| m.0).collect();
     assert!(missing.is_empty(), "MEASURED has rows no design reaches: {missing:?}");
+    // The parallel arms turn in neither view: their instant centres are at infinity.
+    assert_eq!(empty.into_iter().collect::<Vec<_>>(), EMPTY_AT_INFINITY, "the empty branch of the instant centres");
 }
+
+/// The columns that are empty where the knuckle does not turn in their view (docs/columns.md): the
+/// grid reaches that branch with [`parallel_arms`], a parallelogram in front and side view.
+const EMPTY_AT_INFINITY: [&str; 6] = ["fv_ic_y_mm", "fv_ic_z_mm", "fvsa_mm", "sv_ic_x_mm", "sv_ic_z_mm", "svsa_mm"];
 
 /// The acceptance command: 21 poses, every column, matching the Newton solution.
 #[test]

@@ -14,6 +14,7 @@ mod golden;
 mod help;
 mod hostile;
 mod loads;
+mod more_columns;
 mod parquet;
 mod plot;
 mod properties;

@@ -168,6 +168,8 @@ pub struct RefVehicle {
     pub wheelbase: f64,
     pub cg_height: f64,
     pub brake_front_fraction: f64,
+    /// The front axle's share of the drive force, where the design gives it (anti-lift).
+    pub drive_front_fraction: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -239,7 +241,7 @@ pub fn sample_design() -> RefDesign {
         radius: 228.0,
         camber_deg: -1.5,
         toe_deg: 0.0,
-        vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65 }),
+        vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65, drive_front_fraction: None }),
     }
 }
 
@@ -631,6 +633,30 @@ pub fn ackermann_from_angles(dl: f64, dr: f64, track_over_wheelbase: f64) -> f64
     100.0 * (inner - outer) / (ideal - outer)
 }
 
+/// A point in one view's plane: (y, z) in front view, (x, z) in side view.
+type ViewPoint = (f64, f64);
+
+/// The knuckle's instant centres in front view (the plane x = C_x: its point whose velocity has
+/// no y and z component, as (y, z)) and in side view (the plane y = C_y: no x and z component, as
+/// (x, z)), each solved from the twist directly. None where the view's rotation (ω_x, ω_y) is
+/// zero to rounding: |ω| · 1e9 mm ≤ |v_C| (docs/columns.md), a swing arm over 1e9 mm.
+fn instant_centres(tw: &Twist, c: V3) -> (Option<ViewPoint>, Option<ViewPoint>) {
+    let (w, u, o) = (tw.omega, tw.u, tw.o);
+    let speed = norm(tw.velocity(c));
+    let turns = |wi: f64| wi.abs() * 1e9 > speed;
+    // v_y = ω_z (x − o_x) − ω_x (z − o_z) + u_y = 0 and v_z = ω_x (y − o_y) − ω_y (x − o_x) + u_z = 0 at x = C_x.
+    let front = turns(w[0]).then(|| {
+        let dx = c[0] - o[0];
+        (o[1] + (w[1] * dx - u[2]) / w[0], o[2] + (w[2] * dx + u[1]) / w[0])
+    });
+    // v_x = ω_y (z − o_z) − ω_z (y − o_y) + u_x = 0 and v_z = 0 at y = C_y.
+    let side = turns(w[1]).then(|| {
+        let dy = c[1] - o[1];
+        (o[0] + (w[0] * dy + u[2]) / w[1], o[2] + (w[2] * dy - u[0]) / w[1])
+    });
+    (front, side)
+}
+
 /// Every column, by name, at the pose (travel, rack).  None if unreachable.
 ///
 /// Columns: travel_mm, rack_mm, lambda_deg, tau_deg, rho_deg, wheel_center_{x,y,z}_mm, camber_deg,
@@ -638,7 +664,9 @@ pub fn ackermann_from_angles(dl: f64, dr: f64, track_over_wheelbase: f64) -> f64
 /// contact_{x,y,z}_mm, kingpin_offset_wc_mm, camber_gain_deg_per_mm, bump_steer_deg_per_mm,
 /// roll_center_z_mm, roll_center_geometric_z_mm, half_track_change_mm, wheelbase_change_mm,
 /// spin_axis_{x,y,z}, {upper_ball,lower_ball,tie_rod_outer,tie_rod_inner}_{x,y,z}_mm;
+/// fv_ic_{y,z}_mm, fvsa_mm, sv_ic_{x,z}_mm, svsa_mm (where the view turns), toe_mm;
 /// front: steer_ratio_deg_per_mm; with vehicle: anti_dive_pct (front) / anti_squat_pct (rear);
+/// front with vehicle.drive_front_fraction: anti_lift_pct;
 /// front with vehicle: ackermann_pct, and ackermann_literal_pct (angles = steer_deg itself,
 /// only where rack ≠ 0).
 pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMap<&'static str, f64>> {
@@ -667,6 +695,10 @@ pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMa
     ins(&mut m, "wheel_center_z_mm", w[2]);
     ins(&mut m, "camber_deg", camber_rad(a).to_degrees());
     ins(&mut m, "toe_deg", toe_rad(a).to_degrees());
+    // Toe at the rim: the wheel's horizontal diameter (2·radius along the heading h, about W) has
+    // its rear end this far outboard of its front end.
+    let (front_rim, rear_rim) = (add(w, scale(h, d.radius)), sub(w, scale(h, d.radius)));
+    ins(&mut m, "toe_mm", rear_rim[1] - front_rim[1]);
     ins(&mut m, "steer_deg", steer_rad(d, &p).to_degrees());
     let caster = (-k[0]).atan2(k[2]);
     ins(&mut m, "caster_deg", caster.to_degrees());
@@ -703,6 +735,23 @@ pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMa
         ins(&mut m, "bump_steer_deg_per_mm", toe_rate(a, ad).to_degrees());
         let vc = tw.velocity(c);
         ins(&mut m, "roll_center_z_mm", c[1] * vc[1] / vc[2]);
+        let (fv, sv) = instant_centres(&tw, c);
+        if let Some((y, z)) = fv {
+            ins(&mut m, "fv_ic_y_mm", y);
+            ins(&mut m, "fv_ic_z_mm", z);
+            ins(&mut m, "fvsa_mm", (y - c[1]).abs());
+        }
+        if let Some((x, z)) = sv {
+            ins(&mut m, "sv_ic_x_mm", x);
+            ins(&mut m, "sv_ic_z_mm", z);
+            ins(&mut m, "svsa_mm", (x - c[0]).abs());
+        }
+        if let (true, Some(v)) = (d.front, d.vehicle.as_ref()) {
+            if let Some(drive) = v.drive_front_fraction {
+                let vw = tw.velocity(w);
+                ins(&mut m, "anti_lift_pct", 100.0 * (vw[0] / vw[2]) * v.wheelbase / v.cg_height * drive);
+            }
+        }
         if let Some(v) = d.vehicle.as_ref() {
             if d.front {
                 ins(&mut m, "anti_dive_pct", 100.0 * (vc[0] / vc[2]) * v.wheelbase / v.cg_height * v.brake_front_fraction);
@@ -873,7 +922,7 @@ mod tests {
             radius: 228.0,
             camber_deg: -1.5,
             toe_deg: 0.0,
-            vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65 }),
+            vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65, drive_front_fraction: None }),
         }
     }
 

@@ -120,6 +120,9 @@ fn design_values(d: &Design) -> Vec<(String, Result<Vec<f64>, String>)> {
         if d.axle == wishbone::design::Axle::Front || line_in(d.source(), "vehicle.brake_front_fraction").is_some() {
             out.push(("vehicle.brake_front_fraction".into(), Ok(vec![v.brake_front_fraction])));
         }
+        if let Some(d) = v.drive_front_fraction {
+            out.push(("vehicle.drive_front_fraction".into(), Ok(vec![d])));
+        }
     }
     if let Some(a) = &d.actuation {
         out.push(("actuation.driven_by".into(), Err(a.driven_by.as_str().into())));

@@ -55,6 +55,7 @@ pub fn to_ref(d: &Design) -> RefDesign {
             wheelbase: v.wheelbase,
             cg_height: v.cg_height,
             brake_front_fraction: v.brake_front_fraction,
+            drive_front_fraction: v.drive_front_fraction,
         }),
     }
 }
