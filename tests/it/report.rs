@@ -484,16 +484,18 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 /// coloured view in the page (base64) and in `views/` (some 24 kB a view in 256 colours), its two
 /// tables and its rows in `summary.json`. It was 2 MB; issue 25 gave the smooth animations (24
 /// frames of 520 × 416 instead of 12 of 320 × 240) up to 1 MB: they took fsae-front from 2.17 to
-/// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64).
+/// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64). Issue 25
+/// item 5's eight sweep columns (instant centres, swing arms, toe_mm, anti-lift) add 25 kB: some
+/// 15 kB on road-front, in `sweep.csv`, `summary.json` and the page's quantity table.
 #[test]
 fn committed_reports_are_at_most_3_mb_each() {
     for (stem, design) in committed_reports() {
         let dir = root().join("reports").join(&stem);
         let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
         let cases = wishbone::Design::load(&design).unwrap().loads.len() as u64;
-        let budget = 3_000_000 + 75_000 * cases;
+        let budget = 3_025_000 + 75_000 * cases;
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
-        assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes, over its budget of {budget} (3 MB and 75 kB a load case)");
+        assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
     }
 }
 
