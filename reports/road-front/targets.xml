@@ -4,7 +4,7 @@
     <properties>
       <property name="design" value="Road car front left (17 in)"/>
       <property name="file" value="designs/road-front.yaml"/>
-      <property name="sha256" value="c5255f8b8f9960e02ae7aeccb4f9e7b69a3047e3b80a17ebbaab0c74f65928b4"/>
+      <property name="sha256" value="f60239ceea9801ecb91459413adf7ead649cd2001087f18431ecb74486e84abc"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.road-front.design">
