@@ -146,7 +146,10 @@ pub fn job(design: &Design, free: &[String], limit_mm: Real, minimize: Option<&s
         None => None,
         Some(name) => {
             let c = columns::by_name(name).ok_or_else(|| {
-                TuneError::Column(name.into(), "no such column; it names a column of `wishbone sweep` (docs/columns.md), e.g. toe_deg".into())
+                TuneError::Column(
+                    name.into(),
+                    "no such column; it names a column of `wishbone sweep` (docs/columns.md), e.g. toe_deg".into(),
+                )
             })?;
             if !c.applies_to(design.axle, design.features()) {
                 return Err(TuneError::Column(name.into(), "that column does not apply to this design".into()));

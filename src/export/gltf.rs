@@ -154,7 +154,9 @@ fn coil_parts(chassis: Point3, dir: UnitVector3, length0: Real, length: Real, bo
     }
     let at = |i: usize, k: usize| (i * WIRE_SIDES + k % WIRE_SIDES) as u32;
     let triangles = (0..steps)
-        .flat_map(|i| (0..WIRE_SIDES).flat_map(move |k| [[at(i, k), at(i + 1, k), at(i + 1, k + 1)], [at(i, k), at(i + 1, k + 1), at(i, k + 1)]]))
+        .flat_map(|i| {
+            (0..WIRE_SIDES).flat_map(move |k| [[at(i, k), at(i + 1, k), at(i + 1, k + 1)], [at(i, k), at(i + 1, k + 1), at(i, k + 1)]])
+        })
         .collect();
     let colors = vec![palette::SPRING; positions.len()];
     vec![Shape::Mesh { positions, colors, triangles }]
@@ -250,8 +252,18 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
         .collect();
     let tyre = Shape::Tyre { center: w, axis: a, radius: r, inner_radius: rim_r, width: wd };
     let mut out = vec![
-        Body::new("upper_arm", palette::UPPER_ARM, vec![tube(hp.upper_front, ku, arm), tube(hp.upper_rear, ku, arm)], Motion::Frame([UpperFront, UpperRear, UpperBall])),
-        Body::new("lower_arm", palette::LOWER_ARM, vec![tube(hp.lower_front, kd, arm), tube(hp.lower_rear, kd, arm)], Motion::Frame([LowerFront, LowerRear, LowerBall])),
+        Body::new(
+            "upper_arm",
+            palette::UPPER_ARM,
+            vec![tube(hp.upper_front, ku, arm), tube(hp.upper_rear, ku, arm)],
+            Motion::Frame([UpperFront, UpperRear, UpperBall]),
+        ),
+        Body::new(
+            "lower_arm",
+            palette::LOWER_ARM,
+            vec![tube(hp.lower_front, kd, arm), tube(hp.lower_rear, kd, arm)],
+            Motion::Frame([LowerFront, LowerRear, LowerBall]),
+        ),
         Body::new("knuckle", palette::KNUCKLE, knuckle_parts, knuckle_frame),
         Body { spins: true, pivot: Some(w), ..Body::new("wheel", palette::TYRE, vec![tyre], knuckle_frame) },
         Body { spins: true, pivot: Some(w), double_sided: true, ..Body::new("rim", palette::RIM_FLANGE, rim_parts, knuckle_frame) },
@@ -276,15 +288,20 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
             let pivot = rk.axis[0] + u * (mid - rk.axis[0]).dot(&u);
             let rod_parts = vec![tube(ap.part_joint, rod, tie * 0.9), sphere(ap.part_joint, ball * 0.75), sphere(rod, ball * 0.75)];
             out.push(Body::new("rod", palette::ROD, rod_parts, Motion::Link(PartJoint, RockerRod)));
-            let rocker_parts =
-                vec![Shape::Plate { corners: [pivot, rod, end], thickness: knuckle }, tube(pivot, rod, knuckle * 0.7), tube(pivot, end, knuckle * 0.7)];
+            let rocker_parts = vec![
+                Shape::Plate { corners: [pivot, rod, end], thickness: knuckle },
+                tube(pivot, rod, knuckle * 0.7),
+                tube(pivot, end, knuckle * 0.7),
+            ];
             out.push(Body::new("rocker", palette::ROCKER, rocker_parts, Motion::Frame([RockerAxis0, RockerAxis1, RockerRod])));
         }
         let length0 = spec.design_damper_length();
         let dir = (end - chassis_eye) / length0.max(1e-9);
         let body_r = arm * 1.5;
-        let mut body_parts =
-            vec![tube(chassis_eye + dir * (body_r * 0.8), chassis_eye + dir * (0.55 * length0), body_r), sphere(chassis_eye, body_r * 0.75)];
+        let mut body_parts = vec![
+            tube(chassis_eye + dir * (body_r * 0.8), chassis_eye + dir * (0.55 * length0), body_r),
+            sphere(chassis_eye, body_r * 0.75),
+        ];
         let mut shaft_parts = vec![tube(end - dir * (0.6 * length0), end, arm * 0.55), sphere(end, body_r * 0.75)];
         let unit = UnitVector3::new_normalize(end - chassis_eye);
         let line = 1.6 * s;
@@ -468,14 +485,20 @@ pub fn export(design: &Design, corner: &Corner, mirror: bool) -> Result<Vec<u8>,
             .collect::<Result<_, PoseError>>()
             .map_err(err)
     };
-    let mut clips =
-        vec![Clip { name: "bump", frames: posed(there_and_back(-design.travel.droop, design.travel.bump, KEYFRAMES), &|t| (t, 0.0))?, spin_only: false }];
+    let mut clips = vec![Clip {
+        name: "bump",
+        frames: posed(there_and_back(-design.travel.droop, design.travel.bump, KEYFRAMES), &|t| (t, 0.0))?,
+        spin_only: false,
+    }];
     if let (Axle::Front, Some(r)) = (design.axle, design.rack) {
         clips.push(Clip { name: "steer", frames: posed(there_and_back(r.min, r.max, KEYFRAMES), &|x| (0.0, x))?, spin_only: false });
     }
     // One forward turn of the wheels at design, a turn a cycle.
-    let turn = (0..SPIN_KEYFRAMES)
-        .map(|k| Frame { left: design_pose, right: design_pose, spin: std::f64::consts::TAU * k as Real / (SPIN_KEYFRAMES - 1) as Real });
+    let turn = (0..SPIN_KEYFRAMES).map(|k| Frame {
+        left: design_pose,
+        right: design_pose,
+        spin: std::f64::consts::TAU * k as Real / (SPIN_KEYFRAMES - 1) as Real,
+    });
     clips.push(Clip { name: "spin", frames: turn.collect(), spin_only: true });
     if mirror {
         // The axle in roll as `wishbone roll` defines it (the body fixed, the wheels in equal and

@@ -68,7 +68,8 @@ pub fn decimals_for(step: f64) -> usize {
 /// data, `lo > hi` and a unit range around 0 is shown).
 pub fn fit(lo: f64, hi: f64, fit: Fit) -> Axis {
     // A span past f64's range (ends near ±1.8e308) has no ticks to count: shown as no data.
-    let (mut lo, mut hi) = if lo.is_finite() && hi.is_finite() && lo <= hi && ((hi - lo) * 4.0).is_finite() { (lo, hi) } else { (-0.5, 0.5) };
+    let (mut lo, mut hi) =
+        if lo.is_finite() && hi.is_finite() && lo <= hi && ((hi - lo) * 4.0).is_finite() { (lo, hi) } else { (-0.5, 0.5) };
     let span = hi - lo;
     if span < fit.min_span {
         let c = 0.5 * (lo + hi);

@@ -377,13 +377,7 @@ fn place(a: (f64, f64), d: (f64, f64), gap: f64, tw: i64, th: i64, (w, h): (i64,
     let inside = |r: &Rect| r.0 >= 0 && r.1 >= 0 && r.0 + r.2 <= w && r.1 + r.3 <= h;
     // Clear by 3 px, so that two names side by side do not read as one.
     let clashes = |r: &Rect| taken.iter().filter(|t| overlaps(t, &(r.0 - 3, r.1 - 1, r.2 + 6, r.3 + 2))).count();
-    candidates
-        .iter()
-        .filter(|r| inside(r))
-        .min_by_key(|r| clashes(r))
-        .or(candidates.first())
-        .copied()
-        .expect("ten candidates")
+    candidates.iter().filter(|r| inside(r)).min_by_key(|r| clashes(r)).or(candidates.first()).copied().expect("ten candidates")
 }
 
 /// The view's dimensions ([`crate::scene::Dimension`]): lines in the scene's plane projected, and

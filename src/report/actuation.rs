@@ -120,7 +120,11 @@ pub fn rows(main: &Analysis, base: Option<&Analysis>) -> Vec<Row> {
             "negative: the damper runs out of stroke".into(),
         );
     }
-    push("Wheel rate at design".into(), &|s| s.wheel_rate.map(|v| format!("{} N/mm", fixed(v, "N/mm"))), "spring rate × motion ratio²".into());
+    push(
+        "Wheel rate at design".into(),
+        &|s| s.wheel_rate.map(|v| format!("{} N/mm", fixed(v, "N/mm"))),
+        "spring rate × motion ratio²".into(),
+    );
     push(
         "Ride rate at design".into(),
         &|s| s.ride_rate.map(|v| format!("{} N/mm", fixed(v, "N/mm"))),

@@ -80,7 +80,13 @@ pub fn inputs(design: &Design) -> Vec<Input> {
         push("Vehicle", "vehicle.wheelbase".into(), num(v.wheelbase), "mm", "wheelbase");
         push("Vehicle", "vehicle.cg_height".into(), num(v.cg_height), "mm", "centre of gravity above the ground");
         if design.axle == Axle::Front || line_of(src, "vehicle.brake_front_fraction").is_some() {
-            push("Vehicle", "vehicle.brake_front_fraction".into(), num(v.brake_front_fraction), "", "share of the braking force on the front axle");
+            push(
+                "Vehicle",
+                "vehicle.brake_front_fraction".into(),
+                num(v.brake_front_fraction),
+                "",
+                "share of the braking force on the front axle",
+            );
         }
         if let Some(d) = v.drive_front_fraction {
             push("Vehicle", "vehicle.drive_front_fraction".into(), num(d), "", "share of the drive force on the front axle");
@@ -91,7 +97,13 @@ pub fn inputs(design: &Design) -> Vec<Input> {
             Drive::Rocker(_) => "rocker",
             Drive::Direct { .. } => "direct",
         };
-        push("Actuation", "actuation.kind".into(), kind.into(), "", "rocker: a rod drives a rocker that drives the damper; direct: the damper on the suspension");
+        push(
+            "Actuation",
+            "actuation.kind".into(),
+            kind.into(),
+            "",
+            "rocker: a rod drives a rocker that drives the damper; direct: the damper on the suspension",
+        );
         push("Actuation", "actuation.driven_by".into(), a.driven_by.as_str().into(), "", "the part that drives it");
         match a.drive {
             Drive::Rocker(r) => {
@@ -130,7 +142,13 @@ pub fn inputs(design: &Design) -> Vec<Input> {
     for c in &design.loads {
         let key = |k: &str| format!("loads.{}.{k}", c.name);
         let f = &c.force;
-        push("Loads", key("force"), format!("[{}, {}, {}]", num(f.x), num(f.y), num(f.z)), "N", "on the wheel at the contact point, body axes");
+        push(
+            "Loads",
+            key("force"),
+            format!("[{}, {}, {}]", num(f.x), num(f.y), num(f.z)),
+            "N",
+            "on the wheel at the contact point, body axes",
+        );
         let m = &c.moment_nm;
         push("Loads", key("moment"), format!("[{}, {}, {}]", num(m.x), num(m.y), num(m.z)), "N·m", "about the contact point");
         push("Loads", key("travel"), num(c.travel), "mm", "the case's pose: wheel travel");
@@ -243,12 +261,18 @@ mod tests {
         let all = inputs(&design);
         let brief = brief(&all).join("\n");
         let numbers = |s: &str| -> Vec<String> {
-            s.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e')).filter(|t| t.parse::<f64>().is_ok()).map(String::from).collect()
+            s.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e'))
+                .filter(|t| t.parse::<f64>().is_ok())
+                .map(String::from)
+                .collect()
         };
         let mut shown = numbers(&brief);
         for i in all.iter().filter(|i| i.line.is_some() && !matches!(i.section, "Design" | "Targets")) {
             for n in numbers(&i.value) {
-                let at = shown.iter().position(|s| *s == n).unwrap_or_else(|| panic!("{} = {} lacks {n} in the brief:\n{brief}", i.key, i.value));
+                let at = shown
+                    .iter()
+                    .position(|s| *s == n)
+                    .unwrap_or_else(|| panic!("{} = {} lacks {n} in the brief:\n{brief}", i.key, i.value));
                 shown.remove(at);
             }
         }

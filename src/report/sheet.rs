@@ -115,7 +115,15 @@ const INPUT_ROW: i32 = 16;
 /// The design file's values in brief ([`super::inputs::brief`]), in three columns; every one of
 /// them with its line is in index.html's Inputs section.
 fn inputs_block(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Drawn {
-    text(root, "Inputs: every value the design file gave (mm, deg; each with its line in index.html)", x, y, 17.0, style::TEXT, HPos::Left)?;
+    text(
+        root,
+        "Inputs: every value the design file gave (mm, deg; each with its line in index.html)",
+        x,
+        y,
+        17.0,
+        style::TEXT,
+        HPos::Left,
+    )?;
     let lines = super::inputs::brief(&main.inputs);
     let per_column = lines.len().div_ceil(3).max(1);
     let width = (right - x) / 3;
@@ -208,15 +216,7 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Re
         text(root, &clip(&format!("{label} {}", t.target.scope.text()), 34), x + 52, y + 1, 13.0, style::TEXT, HPos::Left)?;
         let value = if !t.min.is_finite() { "no value".to_string() } else { span(t.min, t.max, |v| fixed(v, unit)) };
         text(root, &value, right - 170, y + 1, 13.0, color, HPos::Right)?;
-        text(
-            root,
-            &format!("in {}", range_text(t)),
-            right - 160,
-            y + 1,
-            12.0,
-            style::SUBTLE_TEXT,
-            HPos::Left,
-        )?;
+        text(root, &format!("in {}", range_text(t)), right - 160, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
         y += ROW;
     }
     if sorted.len() > MAX_ROWS {

@@ -24,8 +24,8 @@ mod surface;
 
 pub use camera::{Camera, Projection, View};
 pub use colormap::{colormap, colormap_rgb8, diverging};
-pub use grid::{grid_for, GridPlane};
 pub use dimensions::dimensions;
+pub use grid::{grid_for, GridPlane};
 pub use shapes::{Aabb, Part, PartKind, Shape};
 pub use surface::{default_surface, surface_lambda_span, SurfaceMetric};
 

@@ -111,10 +111,9 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
                 // The first pose (or case) that holds the worst value: the extremes are those very values.
                 let worst = r.worst();
                 r.worst_at = match t.measure {
-                    Measure::Column(column) => rows
-                        .iter()
-                        .find(|m| column.value(m) == Some(worst))
-                        .map(|m| WorstAt::Pose { travel: m.travel_mm, rack: m.rack_mm }),
+                    Measure::Column(column) => {
+                        rows.iter().find(|m| column.value(m) == Some(worst)).map(|m| WorstAt::Pose { travel: m.travel_mm, rack: m.rack_mm })
+                    }
                     Measure::Load(m) => loads.iter().find(|c| case_value(m, c) == worst).map(|c| WorstAt::Case(c.case.clone())),
                 };
             }

@@ -277,7 +277,8 @@ fn the_pages_animations_are_smooth_at_the_views_size() {
     const { assert!(ANIMATION_FRAMES >= 24, "fewer than 24 frames a loop") };
     assert_eq!(ANIMATION_SIZE, wishbone::report::views::VIEW_SIZE);
     let (d, c) = wishbone::load(&crate::render::design("fsae-front.yaml")).unwrap();
-    let req = Request { motion: Motion::Bump, frames: ANIMATION_FRAMES, view: wishbone::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
+    let req =
+        Request { motion: Motion::Bump, frames: ANIMATION_FRAMES, view: wishbone::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
     let drawn = frames(crate::render::renderer(), &d, &c, &req).unwrap();
     assert_eq!(drawn.len(), ANIMATION_FRAMES);
     for k in [0, ANIMATION_FRAMES / 4] {

@@ -126,7 +126,13 @@ fn check_junit_is_read_back_with_the_counts_and_the_failure() {
     let out = &j.cases[1].system_out;
     assert!(out.contains("; required -0.100 … 0.100 deg; worst "), "{out}");
     let travel = d.default_travel();
-    let at: f64 = out.split(" at travel ").nth(1).and_then(|t| t.strip_suffix(" mm, rack 0.00 mm")).unwrap_or_else(|| panic!("{out}")).parse().unwrap();
+    let at: f64 = out
+        .split(" at travel ")
+        .nth(1)
+        .and_then(|t| t.strip_suffix(" mm, rack 0.00 mm"))
+        .unwrap_or_else(|| panic!("{out}"))
+        .parse()
+        .unwrap();
     let toe: Vec<f64> = travel.iter().map(|&t| c.metrics_at(t, 0.0).unwrap().toe_deg).collect();
     let worst = toe.iter().copied().fold(f64::NAN, |w, v| if w.is_nan() || (v.abs() > w.abs()) { v } else { w });
     let i = toe.iter().position(|&v| v == worst).unwrap();

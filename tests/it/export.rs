@@ -298,7 +298,9 @@ fn mesh_points(doc: &gltf::Document, blob: &[u8], node: &str) -> (Vec<Vector3<f6
 fn weights(doc: &gltf::Document, blob: &[u8], anim: &str, node: &str) -> Vec<f64> {
     use gltf::animation::util::ReadOutputs;
     let a = doc.animations().find(|a| a.name() == Some(anim)).unwrap();
-    let ch = a.channels().find(|c| c.target().node().name() == Some(node) && c.target().property() == gltf::animation::Property::MorphTargetWeights);
+    let ch = a
+        .channels()
+        .find(|c| c.target().node().name() == Some(node) && c.target().property() == gltf::animation::Property::MorphTargetWeights);
     match ch.unwrap_or_else(|| panic!("{anim}: no weights for {node}")).reader(|_| Some(blob)).read_outputs().unwrap() {
         ReadOutputs::MorphTargetWeights(w) => w.into_f32().map(f64::from).collect(),
         _ => unreachable!(),
@@ -349,7 +351,12 @@ fn the_spring_closes_and_opens_with_the_damper() {
             let (lo, hi, off) = extent(k, axis_at(*travel));
             let what = format!("{design_file} keyframe {k} (travel {travel:.2} mm)");
             assert!((lo - lo0).abs() < 2e-3, "{what}: the body's perch moved along the damper by {} mm", lo - lo0);
-            assert!(((hi - lo) - (hi0 - lo0) - (length - length0)).abs() < 2e-3, "{what}: the coil spans {} mm more than at design, the damper {} mm", (hi - lo) - (hi0 - lo0), length - length0);
+            assert!(
+                ((hi - lo) - (hi0 - lo0) - (length - length0)).abs() < 2e-3,
+                "{what}: the coil spans {} mm more than at design, the damper {} mm",
+                (hi - lo) - (hi0 - lo0),
+                length - length0
+            );
             assert!((off - off0).abs() < 2e-3, "{what}: the coil is {} mm off the damper's axis, {off0} at design", off);
             moved = moved.max((length - length0).abs());
         }

@@ -379,7 +379,16 @@ fn dimensions_are_drawn_on_the_projected_points() {
         let placed = wishbone::render::annotations(&s, &cam, w, h);
         let dims: Vec<_> = s.dimensions.iter().filter(|x| x.view == view).collect();
         assert_eq!(placed.len(), dims.len(), "{}: {placed:?}", view.name());
-        assert_eq!(dims.len(), match view { View::Front => 3, View::Side => 2, _ => 0 }, "{}", view.name());
+        assert_eq!(
+            dims.len(),
+            match view {
+                View::Front => 3,
+                View::Side => 2,
+                _ => 0,
+            },
+            "{}",
+            view.name()
+        );
         let img = renderer().render(&s, &cam, w, h).unwrap();
         let near = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1) < 1e-6;
         for (dim, a) in dims.iter().zip(&placed) {
@@ -393,7 +402,12 @@ fn dimensions_are_drawn_on_the_projected_points() {
                 DimensionShape::Distance { a, b, .. } => vec![px(a), px(b)],
             };
             for e in &ends {
-                assert!(a.lines.iter().any(|l| near(l.0, *e) || near(l.1, *e)), "{}: `{}` has no line ending at {e:?}", view.name(), a.text);
+                assert!(
+                    a.lines.iter().any(|l| near(l.0, *e) || near(l.1, *e)),
+                    "{}: `{}` has no line ending at {e:?}",
+                    view.name(),
+                    a.text
+                );
             }
             // Ink on the line it drew first (an extension line, or the reference ray).
             let ((x0, y0), (x1, y1)) = a.lines[0];
@@ -433,7 +447,12 @@ fn the_ghosted_view_names_its_poses() {
         for (i, a) in placed.iter().enumerate() {
             for b in &placed[i + 1..] {
                 let (p, q) = (a.rect, b.rect);
-                assert!(p.0 + p.2 <= q.0 || q.0 + q.2 <= p.0 || p.1 + p.3 <= q.1 || q.1 + q.3 <= p.1, "{file}: `{}` overlaps `{}`", a.text, b.text);
+                assert!(
+                    p.0 + p.2 <= q.0 || q.0 + q.2 <= p.0 || p.1 + p.3 <= q.1 || q.1 + q.3 <= p.1,
+                    "{file}: `{}` overlaps `{}`",
+                    a.text,
+                    b.text
+                );
             }
         }
     }
