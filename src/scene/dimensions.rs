@@ -6,7 +6,7 @@ use super::{Dimension, DimensionShape, View};
 use crate::design::Design;
 use crate::format::fixed;
 use crate::kinematics::{camber_deg, caster_deg, ground, kpi_deg, Corner, Pose};
-use crate::math::{Real, Vector3};
+use crate::math::{Point3, Real, Vector3};
 
 /// `v` with its component along `axis` (x for the front view, y for the side) dropped, unit: the
 /// direction as the view sees it.
@@ -51,48 +51,35 @@ pub fn dimensions(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Dimensio
         label_dir: z,
     });
 
-    // KPI, from ahead.
-    let k_front = in_view(k, x);
-    let len = kp_len(&k_front);
-    let bisector = (z + k_front).normalize();
-    out.push(Dimension {
-        view: View::Front,
-        shape: DimensionShape::Angle { vertex: kg, from: z, to: k_front, length: len, radius: 0.55 * len },
-        label: format!("KPI {}", deg(kpi_deg(&pose.kingpin))),
-        label_at: kg + bisector * (0.55 * len),
-        label_dir: in_view(bisector - z * 0.9, x),
-    });
-
+    // The kingpin's angle from the vertical in a view (KPI from ahead, caster from the side),
+    // drawn at its ground point.
+    let kingpin_angle = |view: View, axis: Vector3, label: String| {
+        let k_view = in_view(k, axis);
+        let len = kp_len(&k_view);
+        let bisector = (z + k_view).normalize();
+        Dimension {
+            view,
+            shape: DimensionShape::Angle { vertex: kg, from: z, to: k_view, length: len, radius: 0.55 * len },
+            label,
+            label_at: kg + bisector * (0.55 * len),
+            label_dir: in_view(bisector - z * 0.9, axis),
+        }
+    };
+    // A distance along the ground from `from`, drawn below it.
+    let along_ground = |view: View, from: Point3, dir: Vector3, length: Real, label: String| Dimension {
+        view,
+        shape: DimensionShape::Distance { a: from, b: from + dir * length, offset: below },
+        label,
+        label_at: from + dir * (0.5 * length) + below,
+        label_dir: -z,
+    };
+    out.push(kingpin_angle(View::Front, x, format!("KPI {}", deg(kpi_deg(&pose.kingpin)))));
     // Scrub radius: G to the foot of C on G's lateral line.
     let scrub = (c - kg).dot(&g.lateral);
-    out.push(Dimension {
-        view: View::Front,
-        shape: DimensionShape::Distance { a: kg, b: kg + g.lateral * scrub, offset: below },
-        label: format!("scrub radius {}", mm(scrub)),
-        label_at: kg + g.lateral * (0.5 * scrub) + below,
-        label_dir: -z,
-    });
-
-    // Caster, from the side.
-    let k_side = in_view(k, y);
-    let len = kp_len(&k_side);
-    let bisector = (z + k_side).normalize();
-    out.push(Dimension {
-        view: View::Side,
-        shape: DimensionShape::Angle { vertex: kg, from: z, to: k_side, length: len, radius: 0.55 * len },
-        label: format!("caster {}", deg(caster_deg(&pose.kingpin))),
-        label_at: kg + bisector * (0.55 * len),
-        label_dir: in_view(bisector - z * 0.9, y),
-    });
-
+    out.push(along_ground(View::Front, kg, g.lateral, scrub, format!("scrub radius {}", mm(scrub))));
+    out.push(kingpin_angle(View::Side, y, format!("caster {}", deg(caster_deg(&pose.kingpin)))));
     // Trail: C to the foot of G on C's heading line.
     let trail = (kg - c).dot(&g.heading);
-    out.push(Dimension {
-        view: View::Side,
-        shape: DimensionShape::Distance { a: c, b: c + g.heading * trail, offset: below },
-        label: format!("trail {}", mm(trail)),
-        label_at: c + g.heading * (0.5 * trail) + below,
-        label_dir: -z,
-    });
+    out.push(along_ground(View::Side, c, g.heading, trail, format!("trail {}", mm(trail))));
     out
 }

@@ -2,6 +2,7 @@
 //! each quantity at full droop, design and full bump (and at the rack's ends) rather than a bare
 //! range, and one number policy across the page, the sheet, `summary.md` and `targets.xml`.
 
+use crate::support::html_text;
 use std::path::Path;
 use std::process::Command;
 use wishbone::design::{Design, Drive};
@@ -41,18 +42,7 @@ fn cells(row: &str) -> Vec<String> {
         .skip(1)
         .map(|c| {
             let c = &c[c.find('>').unwrap() + 1..];
-            let c = c.split("</td>").next().unwrap();
-            let mut out = String::new();
-            let mut in_tag = false;
-            for ch in c.chars() {
-                match ch {
-                    '<' => in_tag = true,
-                    '>' => in_tag = false,
-                    _ if !in_tag => out.push(ch),
-                    _ => {}
-                }
-            }
-            out.replace("&#x2f;", "/").replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"")
+            html_text(c.split("</td>").next().unwrap())
         })
         .collect()
 }

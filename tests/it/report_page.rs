@@ -3,7 +3,7 @@
 //! quantity in an appendix, last; and a page that says each thing once (a rear corner's page said
 //! "a rear corner has no rack" for each of ten charts).
 
-use crate::support::{root, stderr};
+use crate::support::{html_text, root, stderr};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
@@ -20,26 +20,6 @@ fn page(dir: &Path, args: &[&str]) -> String {
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     std::fs::read_to_string(out.join("index.html")).unwrap()
-}
-
-/// The text of `html` with its tags dropped and the entities the escaper writes read back.
-fn text(html: &str) -> String {
-    let mut out = String::new();
-    let mut in_tag = false;
-    for c in html.chars() {
-        match c {
-            '<' => in_tag = true,
-            '>' => in_tag = false,
-            c if !in_tag => out.push(c),
-            _ => {}
-        }
-    }
-    out.replace("&#x2f;", "/")
-        .replace("&#x27;", "'")
-        .replace("&quot;", "\"")
-        .replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&amp;", "&")
 }
 
 /// Each `<tag …>…</tag>` element's inner HTML, in page order.
@@ -80,7 +60,7 @@ fn sections(html: &str) -> Vec<(String, String)> {
         let end = body.find("</section>").unwrap();
         let h2 = elements(&body[..end], "h2");
         assert_eq!(h2.len(), 1, "section {id} has {} h2 headings", h2.len());
-        out.push((id, text(h2[0])));
+        out.push((id, html_text(h2[0])));
         rest = &body[end..];
     }
     out
@@ -93,7 +73,7 @@ fn toc(html: &str) -> Vec<(String, String)> {
     elements(nav[0], "a")
         .into_iter()
         .zip(nav[0].match_indices("<a ").map(|(i, _)| attr(&nav[0][i..], "href").unwrap().to_string()))
-        .map(|(a, href)| (href, text(a)))
+        .map(|(a, href)| (href, html_text(a)))
         .collect()
 }
 
@@ -155,7 +135,7 @@ fn sentences(html: &str) -> Vec<String> {
     let mut out = Vec::new();
     for tag in ["p", "li", "figcaption"] {
         for e in elements(html, tag) {
-            let t = text(e).split_whitespace().collect::<Vec<_>>().join(" ");
+            let t = html_text(e).split_whitespace().collect::<Vec<_>>().join(" ");
             // Sentences, and the clauses after a colon (`chart: reason` said once a chart is the
             // reason said again); short ones (`the axle in roll`) are names, not statements.
             for s in t.split_inclusive(". ").flat_map(|s| s.split(": ")) {
@@ -185,8 +165,8 @@ fn the_rear_page_says_each_thing_once() {
     assert_no_sentence_repeats(&rear, "fsae-rear's page");
     // The charts that do not apply, each reason once with its charts.
     let no_rack = "a rear corner has no rack, so there is no steering sweep or (λ, rack) surface";
-    assert_eq!(text(&rear).matches(no_rack).count(), 1);
-    let item = elements(&rear, "li").into_iter().map(text).find(|l| l.contains(no_rack)).unwrap();
+    assert_eq!(html_text(&rear).matches(no_rack).count(), 1);
+    let item = elements(&rear, "li").into_iter().map(html_text).find(|l| l.contains(no_rack)).unwrap();
     for chart in ["steer-angle", "ackermann", "steer-ratio", "camber-steer", "caster-steer", "surface-camber", "surface-wz"] {
         assert!(item.contains(chart), "`{chart}` is not listed with its reason: {item}");
     }
@@ -199,7 +179,7 @@ fn the_rear_page_says_each_thing_once() {
     let front = page(t.path(), &["designs/fsae-front.yaml"]);
     assert_no_sentence_repeats(&front, "fsae-front's page");
     for sec in elements(&front, "section") {
-        let lead = elements(sec, "p").first().map(|p| text(p)).unwrap_or_default();
+        let lead = elements(sec, "p").first().map(|p| html_text(p)).unwrap_or_default();
         let charts: Vec<&str> =
             sec.match_indices("alt=\"chart ").map(|(i, _)| &sec[i + 11..i + 11 + sec[i + 11..].find('"').unwrap()]).collect();
         if let Some(at) = lead.find("Green bands") {
@@ -209,5 +189,5 @@ fn the_rear_page_says_each_thing_once() {
     }
     // fsae-front's toe (over travel) and camber-gain (at design) targets are drawn in Ride and bump.
     let ride = elements(&front, "section").into_iter().find(|s| s.contains("<h2>Ride and bump</h2>")).unwrap();
-    assert!(text(ride).contains("Green bands are the design's targets, on toe and camber-gain."), "{}", text(ride));
+    assert!(html_text(ride).contains("Green bands are the design's targets, on toe and camber-gain."), "{}", html_text(ride));
 }
