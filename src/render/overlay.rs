@@ -174,10 +174,7 @@ fn overlaps(a: &Rect, b: &Rect) -> bool {
 fn grid_labels(img: &mut RgbaImage, grid: &GridPlane, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) {
     use crate::scene::View;
     let (w, h) = (img.width() as i64, img.height() as i64);
-    let to_px = |p: &crate::math::Point3| {
-        let q = camera.project(p);
-        ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64)
-    };
+    let to_px = |p: &Point3| to_px(camera, (w, h), p);
     // The world axis each grid direction measures, and the sign from grid to world coordinates.
     let (u_axis, u_sign, v_axis) = match camera.view {
         View::Front => ("y", 1.0, "z"),
@@ -270,10 +267,7 @@ fn beside(a: (f64, f64), d: (f64, f64), gap: f64, tw: i64, th: i64) -> Rect {
 /// edges, the one where most labels fit (inside the image, clear of the key and the legend).
 fn edge_axes(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) {
     let (w, h) = (img.width() as i64, img.height() as i64);
-    let to_px = |p: &Point3| {
-        let q = camera.project(p);
-        ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64)
-    };
+    let to_px = |p: &Point3| to_px(camera, (w, h), p);
     let s = scale as f64;
     let (tick_len, gap) = (5.0 * s, 3.0 * s);
     let th = label_h(scale);
@@ -283,16 +277,7 @@ fn edge_axes(img: &mut RgbaImage, scene: &Scene, camera: &Camera, scale: i64, ta
         for (points, outward) in &axis.edges {
             let length: f64 = points.windows(2).map(|p| (p[1] - p[0]).norm()).sum();
             // The screen direction away from the edge at `p`: `outward` projected.
-            let dir = |p: &Point3| {
-                let (a, b) = (to_px(p), to_px(&(p + outward * (0.05 * length.max(1e-6)))));
-                let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-                let n = (dx * dx + dy * dy).sqrt();
-                if n > 1e-6 {
-                    (dx / n, dy / n)
-                } else {
-                    (0.0, 1.0)
-                }
-            };
+            let dir = |p: &Point3| screen_step_dir(camera, (w, h), p, &(outward * (0.05 * length.max(1e-6))), 1e-6);
             // Fewer ticks where the edge is short on screen: the most (up to six intervals) whose
             // labels keep clear of each other.
             let mut chosen: Vec<Placed> = Vec::new();
@@ -352,10 +337,16 @@ fn to_px(camera: &Camera, (w, h): (i64, i64), p: &Point3) -> (f64, f64) {
 
 /// The unit screen direction of the world direction `d` at `p` (down the screen when it has none).
 fn screen_dir(camera: &Camera, size: (i64, i64), p: &Point3, d: &crate::math::Vector3) -> (f64, f64) {
-    let (a, b) = (to_px(camera, size, p), to_px(camera, size, &(p + d * 10.0)));
+    screen_step_dir(camera, size, p, &(d * 10.0), 1e-9)
+}
+
+/// The unit screen direction from `p` to `p + step`, or down the screen where that is under
+/// `min_px` pixels long.
+fn screen_step_dir(camera: &Camera, size: (i64, i64), p: &Point3, step: &crate::math::Vector3, min_px: f64) -> (f64, f64) {
+    let (a, b) = (to_px(camera, size, p), to_px(camera, size, &(p + step)));
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let n = (dx * dx + dy * dy).sqrt();
-    if n > 1e-9 {
+    if n > min_px {
         (dx / n, dy / n)
     } else {
         (0.0, 1.0)
