@@ -36,7 +36,7 @@ use crate::kinematics::{Corner, Pose, PoseError, RollError};
 use crate::math::there_and_back;
 use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
 use crate::render::tessellate::{tessellate, Vertex};
-use crate::scene::{palette, Part, PartKind, Rgba, Shape};
+use crate::scene::{palette, Part, PartKind, Rgba, Shape, COIL_RADIUS, COIL_SEGMENTS, COIL_TURNS};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 use serde_json::{json, Value};
 
@@ -119,9 +119,7 @@ impl Body {
     }
 }
 
-/// Coil turns and straight segments per turn (as the renders draw it), and sides round its wire.
-const COIL_TURNS: usize = 7;
-const COIL_SEGMENTS: usize = 14;
+/// Sides round the coil's wire (its turns, segments and radius are the renders').
 const WIRE_SIDES: usize = 6;
 /// Spokes drawn in the rim.
 const SPOKES: usize = 5;
@@ -161,9 +159,6 @@ fn coil_parts(chassis: Point3, dir: UnitVector3, length0: Real, length: Real, bo
     let colors = vec![palette::SPRING; positions.len()];
     vec![Shape::Mesh { positions, colors, triangles }]
 }
-
-/// The coil's radius, in damper body radii.
-const COIL_RADIUS: Real = 1.9;
 
 /// The spring's perches for a damper of design length `length0` at length `length`: one on the
 /// body (carried by `damper_body`), one on the shaft (carried by `damper_shaft`).
@@ -305,26 +300,26 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
         let mut shaft_parts = vec![tube(end - dir * (0.6 * length0), end, arm * 0.55), sphere(end, body_r * 0.75)];
         let unit = UnitVector3::new_normalize(end - chassis_eye);
         let line = 1.6 * s;
-        if spec.spring_rate_n_per_mm.is_some() {
+        // With a spring rate, the coil between two seats (flat discs as wide as the coil), one on
+        // the body and one on the shaft; the coil its own body, pushed after the damper's.
+        let spring = spec.spring_rate_n_per_mm.map(|_| {
             let (lo, hi) = perches(chassis_eye, dir, length0, length0, body_r);
-            // A spring seat: a flat disc as wide as the coil, under its end.
             let seat = line * 2.2;
             let perch = |p: Point3| tube(p - dir * seat, p + dir * seat, body_r * COIL_RADIUS + line * 1.8);
             body_parts.push(perch(lo));
             shaft_parts.push(perch(hi));
-        }
-        out.push(Body::new("damper_body", palette::DAMPER_BODY, body_parts, Motion::Link(DamperChassis, DamperEnd)));
-        out.push(Body::new("damper_shaft", palette::DAMPER_SHAFT, shaft_parts, Motion::Link(DamperEnd, DamperChassis)));
-        if spec.spring_rate_n_per_mm.is_some() {
             let coil = |length: Real| coil_parts(chassis_eye, unit, length0, length, body_r, line);
             // A quarter of the coil's design length shorter: the morph target's reference.
-            let squeeze_mm = 0.25 * (0.7 * length0 - body_r * 1.4);
-            out.push(Body {
+            let squeeze_mm = 0.25 * (hi - lo).norm();
+            Body {
                 coil: Some(Coil { shorter: coil(length0 - squeeze_mm), squeeze_mm }),
                 double_sided: true,
                 ..Body::new("spring", palette::SPRING, coil(length0), Motion::Link(DamperChassis, DamperEnd))
-            });
-        }
+            }
+        });
+        out.push(Body::new("damper_body", palette::DAMPER_BODY, body_parts, Motion::Link(DamperChassis, DamperEnd)));
+        out.push(Body::new("damper_shaft", palette::DAMPER_SHAFT, shaft_parts, Motion::Link(DamperEnd, DamperChassis)));
+        out.extend(spring);
         chassis.push(Shape::Cuboid { center: chassis_eye, half: Vector3::repeat(pickup * 0.8) });
     }
     out.insert(0, Body::new("chassis", palette::CHASSIS, chassis, Motion::Static));

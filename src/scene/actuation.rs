@@ -6,9 +6,11 @@ use crate::design::{Design, DrivenBy};
 use crate::kinematics::Pose;
 use crate::math::{mirror_y, Point3, Real, UnitVector3, Vector3};
 
-/// Coil turns drawn on a spring, and straight segments per turn.
-const COIL_TURNS: usize = 7;
-const COIL_SEGMENTS: usize = 14;
+/// Coil turns drawn on a spring, straight segments per turn, and the coil's radius in damper body
+/// radii (the glTF export draws the same coil).
+pub(crate) const COIL_TURNS: usize = 7;
+pub(crate) const COIL_SEGMENTS: usize = 14;
+pub(crate) const COIL_RADIUS: Real = 1.9;
 
 impl Scene {
     /// The actuation at `pose` (nothing when the design has none); `alpha < 1` draws a ghost.
@@ -97,7 +99,7 @@ impl Scene {
         }
         // The perches: one on the body, one near the moving eye.
         let (lo, hi) = (chassis + dir * (0.3 * length0).min(length * 0.5), end - dir * (body_r * 1.4).min(length * 0.3));
-        let coil_r = body_r * 1.9;
+        let coil_r = body_r * COIL_RADIUS;
         for p in [lo, hi] {
             self.push(
                 PartKind::Damper,

@@ -12,6 +12,7 @@ use crate::design::Design;
 use crate::math::{Point3, Real, Vector3};
 
 mod actuation;
+pub(crate) use actuation::{COIL_RADIUS, COIL_SEGMENTS, COIL_TURNS};
 mod camera;
 mod colormap;
 mod corner;
