@@ -24,7 +24,8 @@ pub type Rect = (i64, i64, i64, i64);
 /// A line's two ends, in pixels.
 type Leader = ((f64, f64), (f64, f64));
 
-fn overlaps(a: &Rect, b: &Rect) -> bool {
+/// Whether two rectangles share a pixel (the overlay's labels and key use it too).
+pub(super) fn overlaps(a: &Rect, b: &Rect) -> bool {
     a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
 }
 

@@ -3,6 +3,7 @@
 //! the scene (the ghosts' names), in the embedded DejaVu Sans (rasterised on the CPU, so the same
 //! pixels on every machine).
 
+use super::labels::{overlaps, Rect};
 use crate::format::shortest as fmt_mm;
 use crate::math::Point3;
 use crate::scene::{palette, Camera, DimensionShape, GridPlane, PartKind, Projection, Rgba, Scene};
@@ -160,13 +161,6 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     edge_axes(img, scene, camera, scale, &mut taken);
     grid_labels(img, grid, camera, scale, &mut taken);
     placed
-}
-
-/// x, y, width, height in pixels.
-type Rect = (i64, i64, i64, i64);
-
-fn overlaps(a: &Rect, b: &Rect) -> bool {
-    a.0 < b.0 + b.2 && b.0 < a.0 + a.2 && a.1 < b.1 + b.3 && b.1 < a.1 + a.3
 }
 
 /// The coordinates of the major grid lines in the orthographic views, in mm, written at the image's
