@@ -246,6 +246,7 @@ fn sweep_command_prints_every_column_for_21_poses() {
 fn second_derivatives_along_the_rack_match_the_newton_solution() {
     use wishbone::kinematics::velocity::toe_curvature_deg;
     let mut worst = (0.0f64, String::new());
+    let mut worst_a = 0.0f64;
     for path in bundled_designs() {
         let (design, corner) = load(&path);
         let Some(rk) = design.rack else { continue };
@@ -269,8 +270,10 @@ fn second_derivatives_along_the_rack_match_the_newton_solution() {
                 let scale = dda.norm().max(1e-9);
                 for i in 0..3 {
                     let e = (dda[i] - want_dda[i]).abs() / scale;
+                    worst_a = worst_a.max(e);
+                    // Measured worst 8.3e-10 (the differences' O(h⁴) truncation): 5e-9, not the 1e-7 it was.
                     assert!(
-                        e <= 1e-7,
+                        e <= 5e-9,
                         "{}: a″[{i}] at travel {travel} rack {rack}: {} vs {} (rel {e:e})",
                         path.display(),
                         dda[i],
@@ -285,7 +288,8 @@ fn second_derivatives_along_the_rack_match_the_newton_solution() {
                 let want = (4.0 * d1(0.25) - d1(0.5)) / 3.0;
                 let ours = -toe_curvature_deg(&a, &da, &dda).to_radians();
                 let e = (ours - want).abs() / want.abs().max(1e-9);
-                assert!(e <= 1e-7, "{}: δ″ at travel {travel} rack {rack}: {ours} vs {want} (rel {e:e})", path.display());
+                // Measured worst 3.4e-9 (fsae-front at travel −30): 2e-8, not the 1e-7 it was.
+                assert!(e <= 2e-8, "{}: δ″ at travel {travel} rack {rack}: {ours} vs {want} (rel {e:e})", path.display());
                 if e > worst.0 {
                     worst = (e, format!("{} δ″ at travel {travel} rack {rack}", path.display()));
                 }
@@ -300,5 +304,5 @@ fn second_derivatives_along_the_rack_match_the_newton_solution() {
             }
         }
     }
-    eprintln!("worst δ″ error {:e} ({})", worst.0, worst.1);
+    eprintln!("worst δ″ error {:e} ({}), worst a″ error {worst_a:e}", worst.0, worst.1);
 }

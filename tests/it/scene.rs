@@ -23,10 +23,18 @@ fn roll_centre_marker_is_where_the_reference_puts_it() {
             let q = reference::quantities(&r, travel, 0.0).unwrap();
             let want = q["contact_z_mm"] + q["roll_center_z_mm"];
             assert!(rc.y.abs() < 1e-12, "{}: roll centre off the centreline: y = {}", path.display(), rc.y);
-            // The height is a derivative column: 1e-4 relative (docs/columns.md), of at least 1 mm.
-            let tol = 1e-4 * q["roll_center_z_mm"].abs().max(1.0);
+            // The height comes from the instant axes, which the reference builds from its own Newton
+            // poses and velocities: the two agree to 2e-14 relative on the bundled designs (measured),
+            // so 1e-10 leaves room for rounding and catches any real offset (1e-4 used to be allowed).
+            let tol = 1e-10 * (1.0 + want.abs());
             assert!((rc.z - want).abs() <= tol, "{} travel {travel}: marker at z {}, reference {want}", path.display(), rc.z);
-            assert!((rc.x - q["contact_x_mm"]).abs() < 1e-6, "{}: marker x {} vs contact {}", path.display(), rc.x, q["contact_x_mm"]);
+            assert!(
+                (rc.x - q["contact_x_mm"]).abs() <= 1e-10 * (1.0 + rc.x.abs()),
+                "{}: marker x {} vs contact {}",
+                path.display(),
+                rc.x,
+                q["contact_x_mm"]
+            );
             checked += 1;
         }
     }

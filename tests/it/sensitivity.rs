@@ -77,8 +77,10 @@ fn every_sensitivity_matches_the_newton_solution_of_moved_designs() {
             let rel = (ours - theirs).abs() / theirs.abs().max(floor);
             let what = format!("{}: d {} / d {}: ours {ours:e}, Newton {theirs:e}", path.display(), s.quantity.name, s.coordinate.label());
             // Ackermann is a second difference along the rack in both solvers, each with its own
-            // truncation and rounding near 1e-8 relative: 2e-6 for it, 1e-6 for the rest.
-            let tol = if s.quantity.name == "ackermann_pct" { 2e-6 } else { 1e-6 };
+            // truncation and rounding: measured worst 9.1e-8 relative on the bundled designs, so 5e-7.
+            // The rest are first derivatives of exact columns: measured worst 4.2e-11, so 1e-9 (this
+            // was 1e-6, which let a derivative off by a part in a million pass).
+            let tol = if s.quantity.name == "ackermann_pct" { 5e-7 } else { 1e-9 };
             assert!(rel <= tol, "{what}: relative error {rel:e}");
             let slot = if s.quantity.name == "ackermann_pct" { &mut worst_ackermann } else { &mut worst_overall };
             if rel > slot.0 {
