@@ -110,7 +110,9 @@ mod tests {
         let c = (a * a + b * b).sqrt() * (1.0 + 2.0 * Real::EPSILON);
         assert!(a * a + b * b - c * c < 0.0, "the case must round below zero");
         let t = solve(a, b, c, 1.0).expect("the dead centre is a pose");
-        assert!((a * t.cos() + b * t.sin() + c).abs() < 1e-7);
+        // The double root's residual is the 2-ulp shortfall itself (about 1.6e-16), not 1e-7.
+        let r: Real = a * t.cos() + b * t.sin() + c;
+        assert!(r.abs() <= 8.0 * Real::EPSILON * c, "residual {r:e}");
         // Clearly beyond reach is still no root.
         assert_eq!(solve(a, b, c * (1.0 + 1e-9), 1.0), None);
     }

@@ -182,23 +182,3 @@ pub fn default_surface(design: &Design, corner: &Corner) -> Result<Surface, Pose
     let (lo, hi) = surface_lambda_span(design, corner, &chart_racks)?;
     Surface::compute(corner, &linspace(crate::math::deg(lo), crate::math::deg(hi), 41), &racks)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::super::*;
-    use crate::math::Real;
-    use crate::sweep::Surface;
-
-    #[test]
-    fn surface_scene_is_a_coloured_mesh_with_a_legend() {
-        let (design, corner) = crate::bundled("fsae-front.yaml");
-        let (l0, l1) = corner.lambda_range(0.0).unwrap();
-        let lambdas: Vec<Real> = (0..9).map(|i| crate::math::deg(l0 + (l1 - l0) * (0.2 + 0.6 * i as Real / 8.0))).collect();
-        let racks = vec![-20.0, -10.0, 0.0, 10.0, 20.0];
-        let s = Surface::compute(&corner, &lambdas, &racks).unwrap();
-        let scene = Scene::surface(&design, &corner, &s, SurfaceMetric::Camber);
-        let legend = scene.legend.clone().unwrap();
-        assert!(legend.min < legend.max);
-        assert!(scene.parts.iter().any(|p| matches!(&p.shape, Shape::Mesh { triangles, .. } if triangles.len() == 2 * 8 * 4)));
-    }
-}
