@@ -25,6 +25,10 @@ struct SliceBounds {
     knots: Knots,
 }
 
+/// The λ spacing (deg) at which [`Corner::lambda_range`] looks for reach away from the design λ,
+/// at a rack where the design λ has none: a reachable interval narrower than this can be missed.
+pub const REACH_SCAN_DEG: Real = 0.25;
+
 /// Knot intervals of a [`RackSlice`] each side of the design λ: the travel solver's brackets.
 const KNOTS_EACH_SIDE: usize = 16;
 
@@ -131,15 +135,25 @@ impl Corner {
     }
 
     /// The reachable interval of λ (rad) at `rack` containing the design λ₀, found by stepping out
-    /// from λ₀ and bisecting the edge to full precision; `None` where λ₀ itself is unreachable.
+    /// from λ₀ and bisecting the edge to full precision. Where λ₀ itself is unreachable at `rack`
+    /// (a rack the tie rod reaches only in bump or droop), the reachable interval nearest λ₀
+    /// (within [`LAMBDA_SEARCH`], sampled every [`REACH_SCAN_DEG`]); `None` where there is none.
     pub fn lambda_range(&self, rack: Real) -> Option<(Real, Real)> {
         let lambda0 = self.design_pose.lambda;
-        if !self.reachable(lambda0, rack) {
-            return None;
-        }
+        let anchor = if self.reachable(lambda0, rack) { lambda0 } else { self.nearest_reachable_lambda(rack)? };
         let step = 1.0_f64.to_radians();
-        let edge = |dir: Real| roots::edge(lambda0, dir, step, LAMBDA_SEARCH, |x| self.reachable(x, rack));
+        let edge = |dir: Real| roots::edge(anchor, dir, step, LAMBDA_SEARCH, |x| self.reachable(x, rack));
         Some((edge(-1.0), edge(1.0)))
+    }
+
+    /// The reachable λ nearest the design λ₀ at `rack`, scanning out from λ₀ on both sides at once.
+    fn nearest_reachable_lambda(&self, rack: Real) -> Option<Real> {
+        let lambda0 = self.design_pose.lambda;
+        let step = REACH_SCAN_DEG.to_radians();
+        let steps = (LAMBDA_SEARCH / step).ceil() as usize;
+        (1..=steps)
+            .flat_map(|i| [-1.0, 1.0].map(|dir| lambda0 + dir * (i as Real * step).min(LAMBDA_SEARCH)))
+            .find(|&l| self.reachable(l, rack))
     }
 
     /// The reachable rack interval at lower arm angle `lambda`, by stepping out from rack 0 and
@@ -476,12 +490,12 @@ mod tests {
             let msg = super::check_design_ranges(&wide, &corner).unwrap_err().to_string();
             assert!(msg.contains(&format!("reachable at travel 0: {lo:.3} … {hi:.3} mm")), "{msg}");
         }
-        // A slice is the branch through the design λ, so travel 0 reaches no further than the
-        // design λ does (a rack whose only poses lie off that branch is refused: see the note).
+        // At a rack the design λ does not reach, the slice is the reachable λ interval nearest it:
+        // travel 0 reaches further than the design λ does (it used to be refused there).
         let (_, corner) = crate::bundled("road-front.yaml");
         let at_design = corner.rack_range_at(corner.design_pose().lambda).unwrap();
         let at_travel = corner.rack_range_at_travel(0.0).unwrap();
-        assert!(at_travel.0 >= at_design.0 && at_travel.1 <= at_design.1, "{at_design:?} {at_travel:?}");
+        assert!(at_travel.1 > at_design.1 + 1.0, "{at_design:?} {at_travel:?}");
     }
 
     /// The continuation check of the rack range says what a full search at every rack says: the

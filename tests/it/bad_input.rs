@@ -154,16 +154,27 @@ fn unreachable_poses_give_the_reachable_range() {
     // where the motion folds (0.11 mm at droop, 0.11 at bump here; see edges.rs), never beyond.
     assert!((-1e-3..=0.25).contains(&(t_lo - lo)) && (-1e-3..=0.25).contains(&(hi - t_hi)), "{e}: Newton {t_lo} … {t_hi}");
 
-    let out = wishbone(&["sweep", file, "--rack", "200"]);
+    // A rack that no travel reaches: the message gives the rack range at travel 0.
+    let out = wishbone(&["sweep", file, "--rack", "1000"]);
     assert_eq!(out.status.code(), Some(2));
     let e = stderr(&out);
-    assert!(e.contains("rack 200 mm is outside the reachable range") && e.ends_with("mm at travel 0 mm\n"), "{e}");
+    assert!(e.contains("rack 1000 mm is outside the reachable range") && e.ends_with("mm at travel 0 mm\n"), "{e}");
     let (lo, hi) = range_in(&e);
     let (r_lo, _) = reference::rack_edge(&r, 0.0, -1.0, 1e-7).unwrap();
     let (r_hi, _) = reference::rack_edge(&r, 0.0, 1.0, 1e-7).unwrap();
-    // The program's range is at the design's λ (the message says travel 0): 0.06 and 0.09 mm
-    // from the linkage's edges at travel 0 on this design. Noted as a defect; bounded here.
-    assert!((lo - r_lo).abs() <= 0.1 && (hi - r_hi).abs() <= 0.1, "{e}: Newton at travel 0: {r_lo} … {r_hi}");
+    // The reference's continuation in rack stops short of the fold (0.063 and 0.069 mm here; see
+    // edges.rs, where the library's edge itself is solved afresh by the reference), never beyond.
+    assert!((-1e-3..=0.1).contains(&(r_lo - lo)) && (-1e-3..=0.1).contains(&(hi - r_hi)), "{e}: Newton at travel 0: {r_lo} … {r_hi}");
+    // A rack the design's travel does not reach, but bump does (the wheel far up and steered
+    // hard): the travels it has are named, not refused as beyond reach.
+    let out = wishbone(&["sweep", file, "--rack", "200"]);
+    assert_eq!(out.status.code(), Some(2));
+    let e = stderr(&out);
+    assert!(e.contains("travel -30 mm at rack 200 mm is outside the reachable range"), "{e}");
+    let (lo, hi) = range_in(&e);
+    assert!(lo > 30.0 && hi > lo, "{e}");
+    let mid = format!("{}", 0.5 * (lo + hi));
+    assert_eq!(wishbone(&["sweep", file, "--rack", "200", "--travel", &mid]).status.code(), Some(0), "travel {mid} at rack 200");
 
     let out = wishbone(&["surface", file, "--lambda", "0,170"]);
     assert_eq!(out.status.code(), Some(2));

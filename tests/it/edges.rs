@@ -149,32 +149,47 @@ fn poses_at_the_travel_edges_match_the_reference_closer() {
     travel_edges(&CLOSER);
 }
 
+/// The rack edges at droop, design and bump: the library's reachable rack range at a travel (the
+/// racks `wishbone sweep --travel T --rack R` accepts) against the Newton edge at that travel, and
+/// poses just inside it against the reference. Where the tie rod reaches further at bump or droop
+/// than at the design's λ, the library follows it (it used to stop at the design λ's reach, so a
+/// pose the linkage reaches was refused; this test then allowed 2 mm at travel 0 only).
 #[test]
 fn poses_at_the_rack_edges_match_the_reference() {
     let mut poses = 0;
+    let mut beyond_design_reach = 0;
     let mut worst = 0.0f64;
     for (path, design, corner) in bundled_linkages() {
         if design.rack.is_none() {
             continue;
         }
         let r = to_ref(&design);
-        // Travel 0 only: the library takes the reachable rack range at the design's λ for every
-        // travel (`wishbone sweep --travel 20 --rack R` refuses an R beyond it "at travel 0 mm"),
-        // so near the edge of another travel's range it refuses poses the linkage reaches.
-        for travel in [0.0] {
-            let (rmin, rmax) = corner.at_rack(0.0).map(|_| corner.rack_range_at(corner.design_pose().lambda).unwrap()).unwrap();
+        let (t0, t1) = (-design.travel.droop, design.travel.bump);
+        let lambda0 = corner.design_pose().lambda;
+        let at_design = corner.rack_range_at(lambda0).unwrap();
+        for travel in [t0, 0.0, t1] {
+            let (rmin, rmax) = corner.rack_range_at_travel(travel).unwrap();
             for dir in [-1.0, 1.0] {
-                // The library's rack range is at fixed λ, the reference's edge at fixed travel:
-                // each pose near the reference's edge must be reachable by the library too.
-                let (edge, _) = reference::rack_edge(&r, travel, dir, 1e-6).expect("an edge");
+                let (edge, _) = reference::rack_edge(&r, travel, dir, 1e-7).expect("an edge");
                 let ours = if dir < 0.0 { rmin } else { rmax };
-                eprintln!("{}: rack edge {ours} (library, at the design λ) vs {edge} (Newton, at travel 0)", path.display());
-                // Inside both: the library's range is at the design's λ, the linkage's at travel 0
-                // (they differ by 0.09 mm on fsae-front, 1.7 mm on road-front).
-                let near = if dir < 0.0 { ours.max(edge) } else { ours.min(edge) };
-                assert!((ours - edge).abs() < 2.0, "{}: rack edge {ours} vs Newton {edge}", path.display());
+                eprintln!("{}: travel {travel}: rack edge {ours} (library) vs {edge} (Newton continuation)", path.display());
+                // The reference's continuation in rack stops a little short of a fold (its Newton
+                // steps from the last pose fail there), so its edge bounds the library's from inside;
+                // at the library's edge itself the reference, solving afresh, has the pose. (Beyond
+                // it the reference may still converge, onto the tie rod's other assembly branch: on
+                // road-front at travel 80 the wheel is then steered 150°; the library keeps to the
+                // design's branches.)
+                let label = format!("{} travel {travel}", path.display());
+                assert!(dir * (ours - edge) > -1e-6 && (ours - edge).abs() < 0.2, "{label}: rack edge {ours} vs Newton {edge}");
+                assert!(
+                    reference::solve_pose(&r, travel, ours - dir * 1e-6).is_some(),
+                    "{label}: the reference has no pose at the library's edge {ours}"
+                );
+                if dir * (ours - if dir < 0.0 { at_design.0 } else { at_design.1 }) > 0.5 {
+                    beyond_design_reach += 1;
+                }
                 for inside in INSIDE {
-                    let rack = near - dir * inside;
+                    let rack = ours - dir * inside;
                     let label = format!("{} travel {travel} rack {rack} ({inside} mm inside the edge)", path.display());
                     check_pose(&label, &corner, &r, travel, rack, &mut worst);
                     let p = reference::solve_pose(&r, travel, rack).unwrap();
@@ -187,8 +202,12 @@ fn poses_at_the_rack_edges_match_the_reference() {
             }
         }
     }
-    eprintln!("{poses} rack-edge poses; worst derivative-column error {worst:e}");
-    assert!(poses >= 2 * 2, "{poses}");
+    eprintln!("{poses} rack-edge poses ({beyond_design_reach} edges beyond the design λ's reach); worst derivative-column error {worst:e}");
+    assert!(poses >= 2 * 2 * 3, "{poses}");
+    assert!(
+        beyond_design_reach > 0,
+        "no bundled design reaches further in rack at bump or droop than at the design λ: the test shows nothing new"
+    );
 }
 
 /// `wishbone surface` (its own path: λ in, a grid of poses out) against the reference at every

@@ -397,7 +397,7 @@ fn messages_echo_numbers_short_and_show_the_value_outside_its_bounds() {
     let (_, corner) = crate::support::load(&dir.join("d.yaml"));
     let (_, bump) = corner.at_rack(0.0).unwrap().travel_range();
     let (_, roll_hi) = corner.roll_at_rack(0.0).unwrap().roll_range_deg().unwrap();
-    let rack_hi = corner.rack_range_at(corner.design_pose().lambda).unwrap().1;
+    let rack_hi = corner.rack_range_at_travel(0.0).unwrap().1;
     let bounds = |err: &str, unit: &str| -> (f64, f64) {
         let r = err.split("reachable ").nth(1).unwrap();
         let r = r.split_once("range ").unwrap().1;
