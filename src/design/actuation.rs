@@ -2,11 +2,12 @@
 //! the damper, or a damper acting straight on the suspension. Validated here, posed in
 //! `kinematics::actuation`.
 
-use super::raw::{RawActuation, RawActuationKind, RawDrivenBy};
+use super::raw::{RawActuation, RawActuationKind, RawAntiRollBar, RawBarDrivenBy, RawDrivenBy};
 use super::{DesignError, Validator, COINCIDENT_MM};
 use crate::columns::Features;
+use crate::format::shortest;
 use crate::math::trig;
-use crate::math::{Point3, Real};
+use crate::math::{Point3, Real, Vector3};
 
 /// The suspension part that drives the rod (rocker) or the damper (direct).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -57,6 +58,97 @@ pub enum Drive {
     },
 }
 
+/// Where an anti-roll bar's drop link hangs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BarDrivenBy {
+    /// On the rocker (an actuation of `kind: rocker` only).
+    Rocker,
+    /// On the lower arm.
+    LowerArm,
+    /// On the upper arm.
+    UpperArm,
+    /// On the knuckle.
+    Knuckle,
+}
+
+impl BarDrivenBy {
+    /// `rocker`, `lower_arm`, `upper_arm` or `knuckle`, as in the design file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BarDrivenBy::Rocker => "rocker",
+            BarDrivenBy::LowerArm => "lower_arm",
+            BarDrivenBy::UpperArm => "upper_arm",
+            BarDrivenBy::Knuckle => "knuckle",
+        }
+    }
+}
+
+/// A round torsion shaft, mm and GPa.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shaft {
+    pub outer_diameter: Real,
+    /// 0 for a solid bar.
+    pub inner_diameter: Real,
+    pub length: Real,
+    pub shear_modulus_gpa: Real,
+}
+
+impl Shaft {
+    /// G·J/L in N·m/rad, J = π(Do⁴ − Di⁴)/32: with G in GPa, J in mm⁴ and L in mm the powers of ten
+    /// cancel (10⁹·10⁻¹²/10⁻³ = 1).
+    pub fn rate_nm_per_rad(&self) -> Real {
+        let j = std::f64::consts::PI * (self.outer_diameter.powi(4) - self.inner_diameter.powi(4)) / 32.0;
+        self.shear_modulus_gpa * j / self.length
+    }
+}
+
+/// How stiff the bar is in torsion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BarRate {
+    /// `rate_nm_per_deg`, as given.
+    Given { nm_per_deg: Real },
+    /// `shaft`: G·J/L.
+    Shaft(Shaft),
+}
+
+/// The anti-roll bar of a corner (docs/actuation.md): a drop link from a point on the driving part
+/// to a lever on the bar, which turns about its axis; the other side is the mirror image.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AntiRollBar {
+    pub driven_by: BarDrivenBy,
+    /// The drop link's joint on the driving part, at design.
+    pub link_outer: Point3,
+    /// Two points on the bar's axis; the lever angle β is right-handed about `lever_axis[0] → [1]`.
+    pub lever_axis: [Point3; 2],
+    /// The drop link's joint on the lever, at design.
+    pub lever_end: Point3,
+    pub rate: BarRate,
+}
+
+impl AntiRollBar {
+    /// The bar's torsional rate, one lever turned against the other, N·m/rad.
+    pub fn rate_nm_per_rad(&self) -> Real {
+        match self.rate {
+            BarRate::Given { nm_per_deg } => nm_per_deg.to_degrees(),
+            BarRate::Shaft(s) => s.rate_nm_per_rad(),
+        }
+    }
+
+    /// The same in N·m/deg.
+    pub fn rate_nm_per_deg(&self) -> Real {
+        match self.rate {
+            BarRate::Given { nm_per_deg } => nm_per_deg,
+            BarRate::Shaft(s) => s.rate_nm_per_rad().to_radians(),
+        }
+    }
+
+    /// The drop link's length, mm.
+    pub fn link_length(&self) -> Real {
+        (self.lever_end - self.link_outer).norm()
+    }
+}
+
 /// The validated `actuation` section.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Actuation {
@@ -72,6 +164,8 @@ pub struct Actuation {
     pub sprung_mass_kg: Option<Real>,
     /// Vertical tyre rate, N/mm (needs a spring rate).
     pub tyre_rate_n_per_mm: Option<Real>,
+    /// The anti-roll bar, when the section has one.
+    pub anti_roll_bar: Option<AntiRollBar>,
 }
 
 impl Actuation {
@@ -125,6 +219,18 @@ impl Actuation {
 /// Below this the rod is taken as in line with the rocker's arc at design (the dimensionless
 /// discriminant of the rocker equation, `B²/(A² + B²)` there).
 const DEAD_CENTRE_MARGIN: Real = 1e-8;
+
+/// The dimensionless margin (`trig::margin`) of `A cos θ + B sin θ + C = 0` at θ = 0 for a crank
+/// joint `on_crank` turning about the axis through `origin` along unit `u`, tied by a link to `other`:
+/// near 0 the link is in line with the crank's arm (a dead centre).
+fn crank_margin(origin: Point3, u: Vector3, on_crank: Point3, other: Point3) -> Real {
+    let v = on_crank - origin;
+    let a = v - u * v.dot(&u);
+    let q = (on_crank - a) - other;
+    let (ca, cb) = (2.0 * q.dot(&a), 2.0 * q.dot(&u.cross(&a)));
+    let cc = q.norm_squared() + a.norm_squared() - (on_crank - other).norm_squared();
+    trig::margin(ca, cb, cc)
+}
 
 impl Validator<'_> {
     pub(super) fn actuation(&self, raw: &RawActuation) -> Result<Actuation, DesignError> {
@@ -182,11 +288,7 @@ impl Validator<'_> {
                 }
                 // θ = 0 is a root by construction; where the rod is square to the rocker's arc the
                 // two roots meet and the rocker can go either way.
-                let a = off_axis(rocker_rod);
-                let q = (rocker_rod - a) - rod_outer;
-                let (ca, cb) = (2.0 * q.dot(&a), 2.0 * q.dot(&u.cross(&a)));
-                let cc = q.norm_squared() + a.norm_squared() - (rocker_rod - rod_outer).norm_squared();
-                if trig::margin(ca, cb, cc) < DEAD_CENTRE_MARGIN {
+                if crank_margin(axis[0], u, rocker_rod, rod_outer) < DEAD_CENTRE_MARGIN {
                     return Err(self.error(
                         "actuation.rocker_rod",
                         "the linkage cannot close at design: the rod is square to the rocker's arm (a dead centre), so the rocker angle has no unique branch",
@@ -237,7 +339,9 @@ impl Validator<'_> {
                 Some((lo, hi))
             }
         };
+        let anti_roll_bar = raw.anti_roll_bar.as_ref().map(|b| self.anti_roll_bar(b, matches!(drive, Drive::Rocker(_)))).transpose()?;
         Ok(Actuation {
+            anti_roll_bar,
             driven_by,
             drive,
             damper_chassis,
@@ -246,6 +350,86 @@ impl Validator<'_> {
             sprung_mass_kg: mass,
             tyre_rate_n_per_mm: tyre,
         })
+    }
+}
+
+impl Validator<'_> {
+    /// `actuation.anti_roll_bar`; `has_rocker`: the actuation is `kind: rocker`.
+    fn anti_roll_bar(&self, raw: &RawAntiRollBar, has_rocker: bool) -> Result<AntiRollBar, DesignError> {
+        const KEY: &str = "actuation.anti_roll_bar";
+        let key = |k: &str| format!("{KEY}.{k}");
+        let driven_by = match raw.driven_by {
+            RawBarDrivenBy::Rocker if !has_rocker => {
+                return Err(self.error(
+                    &key("driven_by"),
+                    "`rocker`, but the actuation has no rocker (`kind: direct`): hang the drop link on lower_arm, upper_arm or knuckle",
+                ))
+            }
+            RawBarDrivenBy::Rocker => BarDrivenBy::Rocker,
+            RawBarDrivenBy::LowerArm => BarDrivenBy::LowerArm,
+            RawBarDrivenBy::UpperArm => BarDrivenBy::UpperArm,
+            RawBarDrivenBy::Knuckle => BarDrivenBy::Knuckle,
+        };
+        let link_outer = self.point(&key("link_outer"), raw.link_outer)?;
+        let lever_axis = [self.point(&key("lever_axis[0]"), raw.lever_axis[0])?, self.point(&key("lever_axis[1]"), raw.lever_axis[1])?];
+        let lever_end = self.point(&key("lever_end"), raw.lever_end)?;
+        if (lever_axis[1] - lever_axis[0]).norm() < COINCIDENT_MM {
+            return Err(self.error(&key("lever_axis"), "its two points coincide: the bar's axis has zero length"));
+        }
+        let u = (lever_axis[1] - lever_axis[0]).normalize();
+        let v = lever_end - lever_axis[0];
+        if (v - u * v.dot(&u)).norm() < COINCIDENT_MM {
+            return Err(self.error(&key("lever_end"), "lies on the bar's axis (lever_axis): the lever has no arm"));
+        }
+        if (lever_end - link_outer).norm() < COINCIDENT_MM {
+            return Err(self.error(&key("lever_end"), "coincides with link_outer: the drop link has zero length"));
+        }
+        // β = 0 is a root by construction; with the link in line with the lever's arm the two roots
+        // meet and the lever can go either way.
+        if crank_margin(lever_axis[0], u, lever_end, link_outer) < DEAD_CENTRE_MARGIN {
+            return Err(self.error(
+                &key("lever_end"),
+                "the drop link cannot reach the lever at design: the link is in line with the lever's arm (a dead centre), so the lever angle has no unique branch",
+            ));
+        }
+        let rate = match (raw.rate_nm_per_deg, &raw.shaft) {
+            (Some(_), Some(_)) => {
+                return Err(self.error(&key("shaft"), "give `rate_nm_per_deg` or `shaft`, not both"));
+            }
+            (None, None) => {
+                return Err(self.error(KEY, "missing its rate: give `rate_nm_per_deg` or `shaft: { outer_diameter, inner_diameter, length, shear_modulus_gpa }`"));
+            }
+            (Some(r), None) => {
+                let r = self.finite(&key("rate_nm_per_deg"), r)?;
+                if r <= 0.0 {
+                    return Err(self.error(&key("rate_nm_per_deg"), format!("must be greater than 0 (got {})", shortest(r))));
+                }
+                BarRate::Given { nm_per_deg: r }
+            }
+            (None, Some(s)) => {
+                let outer_diameter = self.positive(&key("shaft.outer_diameter"), s.outer_diameter)?;
+                let inner_diameter = self.length(&key("shaft.inner_diameter"), s.inner_diameter)?;
+                if inner_diameter < 0.0 {
+                    return Err(self.error(&key("shaft.inner_diameter"), format!("must be 0 (a solid bar) or more (got {})", shortest(inner_diameter))));
+                }
+                if inner_diameter >= outer_diameter {
+                    return Err(self.error(
+                        &key("shaft.inner_diameter"),
+                        format!("must be less than outer_diameter ({} mm) (got {} mm)", shortest(outer_diameter), shortest(inner_diameter)),
+                    ));
+                }
+                let length = self.positive(&key("shaft.length"), s.length)?;
+                let shear_modulus_gpa = self.finite(&key("shaft.shear_modulus_gpa"), s.shear_modulus_gpa)?;
+                if !(shear_modulus_gpa > 0.0 && shear_modulus_gpa <= 1000.0) {
+                    return Err(self.error(
+                        &key("shaft.shear_modulus_gpa"),
+                        format!("must be above 0 and at most 1000 GPa (steel is about 79) (got {})", shortest(shear_modulus_gpa)),
+                    ));
+                }
+                BarRate::Shaft(Shaft { outer_diameter, inner_diameter, length, shear_modulus_gpa })
+            }
+        };
+        Ok(AntiRollBar { driven_by, link_outer, lever_axis, lever_end, rate })
     }
 }
 

@@ -8,7 +8,7 @@ mod loads;
 mod locate;
 mod raw;
 
-pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
+pub use actuation::{Actuation, AntiRollBar, BarDrivenBy, BarRate, Drive, DrivenBy, Rocker, Shaft};
 pub use loads::{LoadCase, MAX_CASES};
 pub use locate::locate;
 

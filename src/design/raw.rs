@@ -96,6 +96,38 @@ pub struct RawActuation {
     pub damper_length: Option<[f64; 2]>,
     pub sprung_mass_kg: Option<f64>,
     pub tyre_rate_n_per_mm: Option<f64>,
+    pub anti_roll_bar: Option<RawAntiRollBar>,
+}
+
+/// `actuation.anti_roll_bar:` (docs/actuation.md); checked in `actuation.rs`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAntiRollBar {
+    pub driven_by: RawBarDrivenBy,
+    pub link_outer: [f64; 3],
+    pub lever_axis: [[f64; 3]; 2],
+    pub lever_end: [f64; 3],
+    pub rate_nm_per_deg: Option<f64>,
+    pub shaft: Option<RawShaft>,
+}
+
+/// `anti_roll_bar.shaft:` a round bar's torsion (rate = G·J/L).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShaft {
+    pub outer_diameter: f64,
+    pub inner_diameter: f64,
+    pub length: f64,
+    pub shear_modulus_gpa: f64,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RawBarDrivenBy {
+    Rocker,
+    LowerArm,
+    UpperArm,
+    Knuckle,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]

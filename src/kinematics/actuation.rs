@@ -16,7 +16,11 @@
 //! `θ' = (B − E)·E' / ((B − E)·(u × (B − Oc)))`, and the damper eye D on the rocker moves at
 //! `u × (D − O)·θ'`. E' per mm of travel is the part's own rate (λ' about the lower axis, τ' about
 //! the upper, or the knuckle point's velocity), with λ' = 1/(dW_z/dλ) from the corner.
+//!
+//! The anti-roll bar's lever and drop link (`super::arb`) are the same crank and link, on a joint of
+//! the rocker, an arm or the knuckle.
 
+use super::arb::{Bar, BarMetrics, BarPose};
 use super::frames::ArmFrame;
 use super::KnuckleMotion;
 use crate::design::{Actuation, DrivenBy};
@@ -25,37 +29,102 @@ use crate::math::{deg, Point3, Real, UnitVector3, Vector3};
 
 /// A pivot axis: a point on it and its direction.
 #[derive(Debug, Clone, Copy)]
-struct Axis {
-    origin: Point3,
-    dir: UnitVector3,
+pub(super) struct Axis {
+    pub(super) origin: Point3,
+    pub(super) dir: UnitVector3,
 }
 
 impl Axis {
+    /// The axis from `a` towards `b`.
+    pub(super) fn through(a: Point3, b: Point3) -> Axis {
+        Axis { origin: a, dir: UnitVector3::new_normalize(b - a) }
+    }
+
     /// `p` turned about the axis by the angle with cosine `c` and sine `s` (Rodrigues).
-    fn turn(&self, p: Point3, c: Real, s: Real) -> Point3 {
+    pub(super) fn turn(&self, p: Point3, c: Real, s: Real) -> Point3 {
         let u = self.dir.into_inner();
         let v = p - self.origin;
         self.origin + v * c + u.cross(&v) * s + u * (u.dot(&v) * (1.0 - c))
     }
 
     /// The velocity of `p` turning about the axis at unit rate.
-    fn tangent(&self, p: Point3) -> Vector3 {
+    pub(super) fn tangent(&self, p: Point3) -> Vector3 {
         self.dir.cross(&(p - self.origin))
+    }
+}
+
+/// A crank turning about a chassis axis, its joint B tied by a two-force link of constant length
+/// to a point E that moves with the suspension: the rocker and its rod, the bar's lever and its
+/// drop link (module docs).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Crank {
+    pub(super) axis: Axis,
+    /// Oc, the crank joint's projection on the axis.
+    center: Point3,
+    /// a = B₀ − Oc.
+    radius: Vector3,
+    /// The link's length.
+    link_length: Real,
+    /// The branch σ of the angle continuous with the design.
+    branch: Real,
+}
+
+/// A crank at one pose.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct CrankPose {
+    /// The angle from design about the axis, rad.
+    pub(super) angle: Real,
+    /// Its cosine and sine.
+    pub(super) cos: Real,
+    pub(super) sin: Real,
+    /// B, the crank's joint with the link.
+    pub(super) joint: Point3,
+}
+
+impl Crank {
+    /// The crank whose joint is at `joint` at design, turning about `axis`, linked to `other`
+    /// (at design) by a link of their distance: the angle is 0 at design, on its branch.
+    pub(super) fn new(axis: Axis, joint: Point3, other: Point3) -> Crank {
+        let u = axis.dir.into_inner();
+        let center = axis.origin + u * (joint - axis.origin).dot(&u);
+        let radius = joint - center;
+        let link_length = (joint - other).norm();
+        let mut c = Crank { axis, center, radius, link_length, branch: 1.0 };
+        let (a, b, cc) = c.coefficients(other);
+        c.branch = trig::branch_of(a, b, cc, 0.0);
+        c
+    }
+
+    /// A, B, C of `A cos θ + B sin θ + C = 0` for the link's other end at `e`.
+    pub(super) fn coefficients(&self, e: Point3) -> (Real, Real, Real) {
+        let q = self.center - e;
+        let a = self.radius;
+        let b = self.axis.dir.cross(&a);
+        (2.0 * q.dot(&a), 2.0 * q.dot(&b), q.norm_squared() + a.norm_squared() - self.link_length * self.link_length)
+    }
+
+    /// The crank with the link's other end at `e`; `None` where the link cannot reach.
+    pub(super) fn solve(&self, e: Point3) -> Option<CrankPose> {
+        let (a, b, c) = self.coefficients(e);
+        let t = trig::solve_half_angle(a, b, c, self.branch)?;
+        let (cos, sin) = trig::cos_sin_of_half_angle(t);
+        let u = self.axis.dir.into_inner();
+        let joint = self.center + self.radius * cos + u.cross(&self.radius) * sin;
+        Some(CrankPose { angle: 2.0 * t.atan(), cos, sin, joint })
+    }
+
+    /// dθ per unit input, exact (the implicit-function derivative of the module docs): the crank's
+    /// joint at `joint`, the link's other end at `e` moving at `v_e`.
+    pub(super) fn rate(&self, joint: Point3, e: Point3, v_e: Vector3) -> Real {
+        let w = joint - e;
+        w.dot(&v_e) / w.dot(&self.axis.tangent(joint))
     }
 }
 
 /// The rocker's fixed geometry.
 #[derive(Debug, Clone, Copy)]
 struct RockerGeometry {
-    axis: Axis,
-    /// Oc, the rod joint's projection on the axis.
-    rod_center: Point3,
-    /// a = B₀ − Oc.
-    rod_radius: Vector3,
-    /// Lr, the rod's length.
-    rod_length: Real,
-    /// The branch σ of θ continuous with the design.
-    branch: Real,
+    crank: Crank,
     /// The damper's joint on the rocker at design.
     damper0: Point3,
 }
@@ -70,6 +139,8 @@ pub struct Linkage {
     rocker: Option<RockerGeometry>,
     /// Eye-to-eye at design.
     damper_length0: Real,
+    /// The anti-roll bar's drop link and lever, when the section has a bar.
+    bar: Option<Bar>,
 }
 
 /// Where the actuation is at one pose.
@@ -83,6 +154,8 @@ pub struct ActuationPose {
     pub rocker_rod: Option<Point3>,
     /// The damper's moving eye (on the rocker, or E for a direct damper).
     pub damper_end: Point3,
+    /// The anti-roll bar's drop link and lever, when the design has a bar.
+    pub bar: Option<BarPose>,
 }
 
 /// Rates of the driving parts per mm of wheel travel (rack held).
@@ -94,6 +167,20 @@ pub struct PartRates {
     pub tau: Real,
     /// The velocity per mm of travel of the knuckle point at the part joint (knuckle-driven).
     pub knuckle_joint: Vector3,
+    /// The same at the bar's drop-link joint (a knuckle-driven bar).
+    pub knuckle_bar_joint: Vector3,
+}
+
+impl PartRates {
+    /// The driving parts' rates at the actuation pose `at`, from the corner's travel rates.
+    pub(super) fn of(travel: &super::velocity::Rates, at: &ActuationPose) -> PartRates {
+        PartRates {
+            lambda: travel.lambda,
+            tau: travel.tau,
+            knuckle_joint: travel.point(at.part_joint),
+            knuckle_bar_joint: at.bar.map_or(Vector3::zeros(), |b| travel.point(b.link_outer)),
+        }
+    }
 }
 
 /// The docs/actuation.md quantities at one pose.
@@ -108,6 +195,8 @@ pub struct ActuationMetrics {
     pub wheel_rate_n_per_mm: Option<Real>,
     pub ride_rate_n_per_mm: Option<Real>,
     pub ride_frequency_hz: Option<Real>,
+    /// The anti-roll bar's lever angle and rate, when the design has a bar.
+    pub bar: Option<BarMetrics>,
 }
 
 impl Linkage {
@@ -119,18 +208,20 @@ impl Linkage {
             DrivenBy::UpperArm => Some((arm_axis(upper), tau0)),
             DrivenBy::Knuckle => None,
         };
-        let rocker = spec.rocker().map(|r| {
-            let axis = Axis { origin: r.axis[0], dir: UnitVector3::new_normalize(r.axis[1] - r.axis[0]) };
-            let u = axis.dir.into_inner();
-            let rod_center = axis.origin + u * (r.rocker_rod - axis.origin).dot(&u);
-            let rod_radius = r.rocker_rod - rod_center;
-            let rod_length = (r.rocker_rod - r.rod_outer).norm();
-            let mut g = RockerGeometry { axis, rod_center, rod_radius, rod_length, branch: 1.0, damper0: r.rocker_damper };
-            let (a, b, c) = g.coefficients(r.rod_outer);
-            g.branch = trig::branch_of(a, b, c, 0.0);
-            g
+        let rocker = spec.rocker().map(|r| RockerGeometry {
+            crank: Crank::new(Axis::through(r.axis[0], r.axis[1]), r.rocker_rod, r.rod_outer),
+            damper0: r.rocker_damper,
         });
-        Linkage { spec: *spec, arm, rocker, damper_length0: spec.design_damper_length() }
+        let bar = spec.anti_roll_bar.as_ref().map(|b| {
+            let rocker_axis = spec.rocker().map(|r| Axis::through(r.axis[0], r.axis[1]));
+            Bar::new(b, rocker_axis, (arm_axis(lower), lambda0), (arm_axis(upper), tau0))
+        });
+        Linkage { spec: *spec, arm, rocker, damper_length0: spec.design_damper_length(), bar }
+    }
+
+    /// The anti-roll bar on this corner, when the design has one.
+    pub fn bar(&self) -> Option<&Bar> {
+        self.bar.as_ref()
     }
 
     /// The joint on the driving part at design.
@@ -160,28 +251,34 @@ impl Linkage {
         }
     }
 
-    /// The actuation at a pose of the corner; `None` where the rod cannot reach the rocker.
+    /// The actuation at a pose of the corner; `None` where the rod cannot reach the rocker or the
+    /// drop link the bar's lever.
     pub fn solve(&self, lambda: Real, tau: Real, knuckle: &KnuckleMotion) -> Option<ActuationPose> {
         let e = self.part_point(lambda, tau, knuckle);
-        let Some(r) = &self.rocker else {
-            return Some(ActuationPose { rocker: None, part_joint: e, rocker_rod: None, damper_end: e });
+        let (pose, rocker) = match &self.rocker {
+            None => (ActuationPose { rocker: None, part_joint: e, rocker_rod: None, damper_end: e, bar: None }, None),
+            Some(r) => {
+                let c = r.crank.solve(e)?;
+                let pose = ActuationPose {
+                    rocker: Some(c.angle),
+                    part_joint: e,
+                    rocker_rod: Some(c.joint),
+                    damper_end: r.crank.axis.turn(r.damper0, c.cos, c.sin),
+                    bar: None,
+                };
+                (pose, Some((c.cos, c.sin)))
+            }
         };
-        let (a, b, c) = r.coefficients(e);
-        let t = trig::solve_half_angle(a, b, c, r.branch)?;
-        let (cos, sin) = trig::cos_sin_of_half_angle(t);
-        let u = r.axis.dir.into_inner();
-        let rod = r.rod_center + r.rod_radius * cos + u.cross(&r.rod_radius) * sin;
-        Some(ActuationPose {
-            rocker: Some(2.0 * t.atan()),
-            part_joint: e,
-            rocker_rod: Some(rod),
-            damper_end: r.axis.turn(r.damper0, cos, sin),
-        })
+        let bar = match &self.bar {
+            Some(b) => Some(b.solve(lambda, tau, knuckle, rocker)?),
+            None => None,
+        };
+        Some(ActuationPose { bar, ..pose })
     }
 
     /// A, B, C of the rocker equation at a pose (the margin of reach is `trig::margin` of them).
     pub fn rocker_coefficients(&self, pose: &ActuationPose) -> Option<(Real, Real, Real)> {
-        self.rocker.as_ref().map(|r| r.coefficients(pose.part_joint))
+        self.rocker.as_ref().map(|r| r.crank.coefficients(pose.part_joint))
     }
 
     /// The docs/actuation.md quantities at a pose, with the driving parts' rates per mm of travel.
@@ -192,15 +289,16 @@ impl Linkage {
             (DrivenBy::UpperArm, Some((axis, _))) => axis.tangent(e) * rates.tau,
             _ => rates.knuckle_joint,
         };
-        let v_damper = match (&self.rocker, pose.rocker_rod) {
-            (Some(r), Some(rod)) => {
-                // The implicit-function derivative of θ (see the module docs).
-                let w = rod - e;
-                let theta_rate = w.dot(&v_part) / w.dot(&r.axis.tangent(rod));
-                r.axis.tangent(pose.damper_end) * theta_rate
-            }
+        // θ', the implicit-function derivative of θ (see the module docs).
+        let theta_rate = match (&self.rocker, pose.rocker_rod) {
+            (Some(r), Some(rod)) => Some(r.crank.rate(rod, e, v_part)),
+            _ => None,
+        };
+        let v_damper = match (&self.rocker, theta_rate) {
+            (Some(r), Some(rate)) => r.crank.axis.tangent(pose.damper_end) * rate,
             _ => v_part,
         };
+        let bar = self.bar.as_ref().zip(pose.bar).map(|(b, at)| b.metrics(&at, rates, theta_rate));
         let along = pose.damper_end - self.spec.damper_chassis;
         let length = along.norm();
         let motion_ratio = -(along / length).dot(&v_damper);
@@ -222,17 +320,8 @@ impl Linkage {
             wheel_rate_n_per_mm: wheel_rate,
             ride_rate_n_per_mm: ride_rate,
             ride_frequency_hz: ride_frequency,
+            bar,
         }
-    }
-}
-
-impl RockerGeometry {
-    /// A, B, C of `A cos θ + B sin θ + C = 0` for the rod's part joint at `e`.
-    fn coefficients(&self, e: Point3) -> (Real, Real, Real) {
-        let q = self.rod_center - e;
-        let a = self.rod_radius;
-        let b = self.axis.dir.cross(&a);
-        (2.0 * q.dot(&a), 2.0 * q.dot(&b), q.norm_squared() + a.norm_squared() - self.rod_length * self.rod_length)
     }
 }
 

@@ -479,7 +479,18 @@ impl Corner {
             return Err(assemble_err("the tie rod is in line with the steering arm (a dead centre of the steering)".into()));
         }
         form.rho_branch = trig::branch_of(aa, bb, cc, rho0);
-        let pose = form.knuckle(&arms, 0.0).ok_or_else(|| assemble_err("the tie rod cannot reach the knuckle".into()))?;
+        let pose = match form.knuckle(&arms, 0.0) {
+            Some(p) => p,
+            None if form.knuckle_motion(&arms, 0.0).is_none() => return Err(assemble_err("the tie rod cannot reach the knuckle".into())),
+            // The knuckle closes but the actuation does not: the rod or the bar's drop link.
+            None => {
+                let (key, what) = match design.actuation.as_ref().and_then(|a| a.anti_roll_bar.as_ref()) {
+                    Some(_) => ("actuation.anti_roll_bar", "the rod cannot reach the rocker or the drop link the bar's lever"),
+                    None => ("actuation", "the rod cannot reach the rocker"),
+                };
+                return Err(design.error_at(key, format!("the actuation cannot close at the design position: {what}")));
+            }
+        };
         // The closed form must give back the hardpoints it was built from.
         for (name, solved, given) in [
             ("upper_ball", pose.upper_ball, h.upper_ball),
@@ -496,6 +507,15 @@ impl Corner {
             let err = (a.damper_end - design.actuation.map_or(a.damper_end, |s| s.damper_end())).norm();
             if err.is_nan() || err >= 1e-6 || a.rocker.is_some_and(|t| t.abs() >= 1e-9) {
                 return Err(design.error_at("actuation", "the actuation cannot close at the design position"));
+            }
+            if let Some((b, spec)) = a.bar.zip(design.actuation.and_then(|s| s.anti_roll_bar)) {
+                let err = (b.lever_end - spec.lever_end).norm();
+                if err.is_nan() || err >= 1e-6 || b.lever.abs() >= 1e-9 {
+                    return Err(design.error_at(
+                        "actuation.anti_roll_bar",
+                        format!("the drop link cannot reach the lever at the design position (the lever solves {err:.3e} mm from lever_end)"),
+                    ));
+                }
             }
         }
         Ok(Corner { form, vehicle: design.vehicle, design_pose: pose, slices: Default::default() })

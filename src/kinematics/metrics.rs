@@ -234,7 +234,7 @@ impl Corner {
 
         let actuation = self.actuation().zip(pose.actuation).map(|(linkage, at)| {
             let rates = match &rates {
-                Some(r) => PartRates { lambda: r.travel.lambda, tau: r.travel.tau, knuckle_joint: r.travel.point(at.part_joint) },
+                Some(r) => PartRates::of(&r.travel, &at),
                 None => PartRates::default(),
             };
             linkage.metrics(&at, &rates)

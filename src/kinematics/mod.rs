@@ -1,6 +1,7 @@
 //! The seed's closed-form kinematics: arm angles, kingpin, knuckle frame; and the docs/columns.md metrics.
 
 pub mod actuation;
+pub mod arb;
 pub mod columns;
 mod corner;
 pub mod frames;

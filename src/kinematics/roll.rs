@@ -102,6 +102,9 @@ pub struct RollPoint {
     pub roll_camber_left_deg_per_deg: Real,
     pub roll_camber_right_deg_per_deg: Real,
     pub roll_steer_deg_per_deg: Real,
+    /// dψ/dφ, the anti-roll bar's twist per roll angle (rad/rad = deg/deg), when the design has a
+    /// bar; `None` without one (see [`RollPoint::arb_twist`]).
+    pub arb_twist_per_roll: Option<Real>,
     /// The left corner's pose.
     pub left: Pose,
     /// The right wheel's pose as the left corner's at (travel_right, −rack): mirror it to draw it.
@@ -115,6 +118,14 @@ impl RollPoint {
     /// `roll_center_y_mm`: RC_y, positive left.
     pub fn roll_center_y_mm(&self) -> Option<Real> {
         self.roll_center.map(|(y, _)| y)
+    }
+
+    /// ψ = β_left − β_right, the anti-roll bar's twist, rad: each lever's angle from design in its
+    /// own (mirrored) sense, the right one the left corner's β at the right wheel's unmirrored pose,
+    /// so heave (both sides at the same travel and rack 0) twists nothing. `None` without a bar.
+    pub fn arb_twist(&self) -> Option<Real> {
+        let beta = |p: &Pose| p.actuation.and_then(|a| a.bar).map(|b| b.lever);
+        Some(beta(&self.left)? - beta(&self.right_unmirrored)?)
     }
 
     /// The ground normal n = (0, sin φ, cos φ).
@@ -142,6 +153,8 @@ impl RollPoint {
             roll_camber_left_deg_per_deg: -self.roll_camber_right_deg_per_deg,
             roll_camber_right_deg_per_deg: -self.roll_camber_left_deg_per_deg,
             roll_steer_deg_per_deg: self.roll_steer_deg_per_deg,
+            // ψ changes sign with the sides, and so does φ.
+            arb_twist_per_roll: self.arb_twist_per_roll,
             left: self.right_unmirrored,
             right_unmirrored: self.left,
             contact_left: flip(self.contact_right),
@@ -244,7 +257,7 @@ impl RollSlice<'_> {
         let (camber_l, camber_r, steer) = x.angles();
         let n = Vector3::new(0.0, x.roll.sin(), x.roll.cos());
         let roll_center = self.roll_center(&x);
-        let (dl, dr, ds) = match self.exact_coefficients(&x) {
+        let ((dl, dr, ds), twist) = match self.exact_coefficients(&x) {
             Some(c) => c,
             None => self.coefficients(s)?,
         };
@@ -264,6 +277,7 @@ impl RollSlice<'_> {
             roll_camber_left_deg_per_deg: dl,
             roll_camber_right_deg_per_deg: dr,
             roll_steer_deg_per_deg: ds,
+            arb_twist_per_roll: twist,
             left: x.left,
             right_unmirrored: x.right_unmirrored,
             contact_left: x.contact_left,
@@ -295,7 +309,10 @@ impl RollSlice<'_> {
     /// (Δy Δz′ − Δz Δy′)/(Δy² + Δz²); a ground camber −asin(a·n), n = (0, sin φ, cos φ), at
     /// −(a′·n + a·n′)/√(1 − (a·n)²). `None` where the travel does not drive a side (a turning point
     /// of its travel: the differences of [`RollSlice::coefficients`] are used there).
-    fn exact_coefficients(&self, x: &Sides) -> Option<(Real, Real, Real)> {
+    ///
+    /// With a bar, dψ/dφ too: ψ = β_L − β_R moves at (−β'_L − β'_R)/(dφ/ds), β' the lever's exact
+    /// rate per mm of travel (`super::arb`).
+    fn exact_coefficients(&self, x: &Sides) -> Option<((Real, Real, Real), Option<Real>)> {
         let radius = self.corner.radius;
         // (C, dC/ds, a, da/ds) of one wheel, unmirrored, for travel moving at `dir` per unit s.
         let side = |p: &Pose, dir: Real| {
@@ -326,14 +343,20 @@ impl RollSlice<'_> {
         let toe_rate = |a: &Vector3, da: &Vector3| (a.y * da.x - a.x * da.y) / (a.x * a.x + a.y * a.y);
         let steer = 0.5 * (toe_rate(&ar_u, &dar_u) - toe_rate(&al, &dal));
         let c = (camber_rate(&al, &dal) / dphi, camber_rate(&ar, &dar) / dphi, steer / dphi);
-        (c.0.is_finite() && c.1.is_finite() && c.2.is_finite()).then_some(c)
+        let twist = match (self.corner.bar_lever(&x.left), self.corner.bar_lever(&x.right_unmirrored)) {
+            (Some(l), Some(r)) => Some((-l.lever_rate - r.lever_rate) / dphi),
+            _ => None,
+        };
+        let finite = c.0.is_finite() && c.1.is_finite() && c.2.is_finite() && twist.is_none_or(Real::is_finite);
+        finite.then_some((c, twist))
     }
 
-    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at s, by differences in s.
+    /// d/dφ of the two ground cambers and of roll steer (deg/deg) at s, and of the bar's twist
+    /// (with a bar), by differences in s.
     ///
     /// The central stencil sums differences q(s + oh) − q(s − oh): at the self-mirrored point
     /// (s = 0, rack 0) the left coefficient is then exactly minus the right one.
-    fn coefficients(&self, s: Real) -> Result<(Real, Real, Real), PoseError> {
+    fn coefficients(&self, s: Real) -> Result<((Real, Real, Real), Option<Real>), PoseError> {
         const CENTRAL: [(Real, Real); 2] = [(1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)];
         const FORWARD: [(Real, Real); 3] = [(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)];
         const BACKWARD: [(Real, Real); 3] = [(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)];
@@ -341,14 +364,15 @@ impl RollSlice<'_> {
         let q = |o: Real| {
             self.sides(s + o * H_S).map(|x| {
                 let (l, r, st) = x.angles();
-                [deg(x.roll), l, r, st]
+                let beta = |p: &Pose| p.actuation.and_then(|a| a.bar).map_or(0.0, |b| deg(b.lever));
+                [deg(x.roll), l, r, st, beta(&x.left) - beta(&x.right_unmirrored)]
             })
         };
-        let mut d = [0.0; 4];
+        let mut d = [0.0; 5];
         if inside(-2.0) && inside(2.0) {
             for (o, w) in CENTRAL {
                 let (p, m) = (q(o)?, q(-o)?);
-                for i in 0..4 {
+                for i in 0..5 {
                     d[i] += w * (p[i] - m[i]);
                 }
             }
@@ -356,11 +380,12 @@ impl RollSlice<'_> {
             let scheme = if inside(2.0) { &FORWARD } else { &BACKWARD };
             for &(o, w) in scheme {
                 let v = q(o)?;
-                for i in 0..4 {
+                for i in 0..5 {
                     d[i] += w * v[i];
                 }
             }
         }
-        Ok((d[1] / d[0], d[2] / d[0], d[3] / d[0]))
+        let twist = self.corner.bar().is_some().then(|| d[4] / d[0]);
+        Ok(((d[1] / d[0], d[2] / d[0], d[3] / d[0]), twist))
     }
 }

@@ -20,6 +20,7 @@ mod plot;
 mod properties;
 mod reference;
 mod reference_actuation;
+mod reference_arb;
 mod reference_loads;
 mod reference_roll;
 mod render;
