@@ -44,6 +44,8 @@ pub enum Applies {
     WithSpring,
     /// With a spring rate and a sprung mass.
     WithMass,
+    /// With an anti-roll bar (`actuation.anti_roll_bar`).
+    WithBar,
 }
 
 impl Applies {
@@ -59,6 +61,7 @@ impl Applies {
             Applies::WithRocker => "rocker",
             Applies::WithSpring => "spring",
             Applies::WithMass => "spring+mass",
+            Applies::WithBar => "anti-roll bar",
         }
     }
 }
@@ -74,6 +77,8 @@ pub struct Features {
     pub rocker: bool,
     pub spring: bool,
     pub mass: bool,
+    /// `actuation.anti_roll_bar` is given.
+    pub bar: bool,
 }
 
 impl Features {
@@ -85,6 +90,7 @@ impl Features {
             Applies::WithRocker if !self.rocker => ", no rocker (`actuation.kind: rocker`)",
             Applies::WithSpring if !self.spring => ", no `actuation.spring_rate_n_per_mm`",
             Applies::WithMass if !self.mass => ", no `actuation.spring_rate_n_per_mm` and `sprung_mass_kg`",
+            Applies::WithBar if !self.bar => ", no `actuation.anti_roll_bar`",
             _ => "",
         }
     }
@@ -138,6 +144,7 @@ impl Column {
             Applies::WithRocker => has.rocker,
             Applies::WithSpring => has.spring,
             Applies::WithMass => has.mass,
+            Applies::WithBar => has.bar,
         }
     }
 }
@@ -273,6 +280,10 @@ catalogue! {
         "wheel rate in series with the tyre: wr·tr/(wr + tr); the wheel rate without a tyre rate";
     RideFrequency: "ride_frequency_hz", "Hz", "Ride frequency", WithMass, Derivative,
         "√(1000 · ride_rate / sprung_mass_kg) / 2π";
+    ArbLever: "arb_lever_deg", "deg", "Anti-roll bar lever angle", WithBar, Angle,
+        "the bar's lever angle β from design, right hand about lever_axis[0]→[1]";
+    ArbLeverRate: "arb_lever_rate_deg_per_mm", "deg/mm", "Anti-roll bar lever rate", WithBar, Derivative,
+        "dβ / d travel at the pose, rack held (exact)";
     TrailNormal: "trail_normal_mm", "mm", "Trail normal to kingpin", All, Position,
         "trail_mm · cos(caster): the lever arm square to the kingpin (some tools' mechanical trail)";
     HalfTrackChange: "half_track_change_mm", "mm", "Half-track change", All, Position,
@@ -416,6 +427,11 @@ roll_catalogue! {
     RollCamberRight: "roll_camber_right_deg_per_deg", "deg/deg", "d camber_ground_right / d φ";
     RollSteerRate: "roll_steer_deg_per_deg", "deg/deg", "d roll_steer / d φ";
 }
+
+/// The column `wishbone roll` adds, after [`ROLL_COLUMNS`], for an axle with an anti-roll bar
+/// (docs/actuation.md): name, unit, one-line definition.
+pub const ROLL_BAR_COLUMN: (&str, &str, &str) =
+    ("arb_twist_deg", "deg", "ψ = β_left − β_right, the bar's twist, each lever's angle in its own mirrored sense: 0 in heave");
 
 #[cfg(test)]
 mod tests {

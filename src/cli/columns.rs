@@ -2,7 +2,7 @@
 //! column registry (`wishbone::columns`), table by table in output order.
 
 use std::fmt::Write;
-use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, SENSITIVITY_DEFINITIONS};
+use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, ROLL_BAR_COLUMN, SENSITIVITY_DEFINITIONS};
 use wishbone::sweep::SURFACE_COLUMNS;
 
 /// The listing `wishbone columns` prints.
@@ -24,6 +24,7 @@ pub fn listing() -> String {
     for c in RollCol::ALL {
         row(&mut out, c.name(), c.unit(), "all", c.definition());
     }
+    row(&mut out, ROLL_BAR_COLUMN.0, ROLL_BAR_COLUMN.1, "anti-roll bar", ROLL_BAR_COLUMN.2);
     let _ = writeln!(out, "\nwishbone loads (N; docs/loads.md)");
     for (name, unit, definition) in LOADS_DEFINITIONS {
         row(&mut out, name, unit, "loads", definition);

@@ -450,6 +450,7 @@ impl Features {
             rocker: actuation.is_some_and(|a| a.rocker().is_some()),
             spring: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some()),
             mass: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some() && a.sprung_mass_kg.is_some()),
+            bar: actuation.is_some_and(|a| a.anti_roll_bar.is_some()),
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use super::metrics::Metrics;
 use crate::columns::{Col, Column};
-use crate::math::Real;
+use crate::math::{deg, Real};
 
 impl Metrics {
     /// The value of column `c` at this pose: `None` where the column does not apply, or where the
@@ -53,6 +53,8 @@ impl Metrics {
             Col::WheelRate => self.actuation.and_then(|a| a.wheel_rate_n_per_mm),
             Col::RideRate => self.actuation.and_then(|a| a.ride_rate_n_per_mm),
             Col::RideFrequency => self.actuation.and_then(|a| a.ride_frequency_hz),
+            Col::ArbLever => self.actuation.and_then(|a| a.bar).map(|b| deg(b.lever)),
+            Col::ArbLeverRate => self.actuation.and_then(|a| a.bar).map(|b| deg(b.lever_rate)),
             Col::TrailNormal => Some(self.trail_normal_mm),
             Col::HalfTrackChange => Some(self.half_track_change_mm),
             Col::WheelbaseChange => Some(self.wheelbase_change_mm),

@@ -1,9 +1,9 @@
 //! The roll sweep (docs/roll.md): one row per (rack, roll angle), rows ordered by rack then roll.
 
 use super::{linspace, Table};
-pub use crate::columns::{RollCol, ROLL_COLUMNS};
+pub use crate::columns::{RollCol, ROLL_BAR_COLUMN, ROLL_COLUMNS};
 use crate::kinematics::{Corner, RollError, RollPoint};
-use crate::math::Real;
+use crate::math::{deg, Real};
 use rayon::prelude::*;
 
 /// The default roll angles: −3° … 3° in 61 steps.
@@ -47,8 +47,16 @@ impl RollSweep {
         self.rows.iter().map(|p| p.get(col)).collect()
     }
 
+    /// Whether the axle has an anti-roll bar (the table then has [`ROLL_BAR_COLUMN`]).
+    pub fn has_bar(&self) -> bool {
+        self.rows.first().is_some_and(|p| p.arb_twist().is_some())
+    }
+
     /// The values of a column, by its name (`None` for a name that is not a roll column).
     pub fn values(&self, name: &str) -> Option<Vec<Option<Real>>> {
+        if name == ROLL_BAR_COLUMN.0 {
+            return self.has_bar().then(|| self.rows.iter().map(|p| p.arb_twist().map(deg)).collect());
+        }
         let col = RollCol::ALL.into_iter().find(|c| c.name() == name)?;
         Some(self.column(col))
     }
@@ -79,7 +87,11 @@ impl RollPoint {
 
 impl Table for RollSweep {
     fn header(&self) -> Vec<&'static str> {
-        ROLL_COLUMNS.to_vec()
+        let mut h = ROLL_COLUMNS.to_vec();
+        if self.has_bar() {
+            h.push(ROLL_BAR_COLUMN.0);
+        }
+        h
     }
     fn len(&self) -> usize {
         self.rows.len()
@@ -87,5 +99,8 @@ impl Table for RollSweep {
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
         let p = &self.rows[i];
         out.extend(RollCol::ALL.map(|c| p.get(c)));
+        if self.has_bar() {
+            out.push(p.arb_twist().map(deg));
+        }
     }
 }

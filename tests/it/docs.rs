@@ -23,8 +23,9 @@ fn header(args: &[&str]) -> Vec<String> {
 /// the roll, the loads and the sensitivity tables, and `check`'s design-position table.
 fn written_columns() -> BTreeSet<String> {
     let mut all = BTreeSet::new();
-    for d in crate::support::bundled_designs() {
-        let rel = format!("designs/{}", d.file_name().unwrap().to_string_lossy());
+    let bundled = crate::support::bundled_designs().into_iter().map(|d| format!("designs/{}", d.file_name().unwrap().to_string_lossy()));
+    // And a corner with an anti-roll bar (its columns), while no bundled design has one.
+    for rel in bundled.chain([crate::reference_arb::CAR_FRONT.to_string()]) {
         let front = read(&rel).contains("axle: front");
         let rack = if front { vec!["--rack", "-5,0,5"] } else { vec![] };
         all.extend(header(&[&["sweep", rel.as_str(), "--travel", "-5,0,5"], &rack[..]].concat()));

@@ -3,6 +3,7 @@
 mod actuation;
 mod agreement;
 mod animate;
+mod arb_columns;
 mod bad_input;
 mod ci;
 mod colours;
