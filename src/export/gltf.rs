@@ -14,7 +14,9 @@
 //! its geometry at the design position: `chassis` (the pickups), `upper_arm`, `lower_arm`,
 //! `knuckle` (with its ball joints), `wheel` (the tyre), `rim` (with five spokes), `tie_rod`, and
 //! for a front corner `rack` and `rack_housing`; with an actuation `rod` and `rocker` (a rocker
-//! design), `damper_body`, `damper_shaft` and, with a spring rate, `spring` (the coil). All are
+//! design), `damper_body`, `damper_shaft` and, with a spring rate, `spring` (the coil); with an
+//! anti-roll bar `anti_roll_bar` (its half to the centre line and the lever, turning about the
+//! bar's axis by the lever angle) and `drop_link` (following its two joints). All are
 //! children of `corner` (`axle` with `--mirror`, where the right corner's nodes are named
 //! `right_…`). Every moving node's motion is exact at each keyframe: the arms and the rocker turn
 //! about their chassis axes, the knuckle, wheel and rim move as the knuckle does, the tie rod and
@@ -31,7 +33,7 @@
 //! roll` defines it: the body fixed, the wheels in equal and opposite travel; the span is the
 //! report's, ±3° or what the linkage reaches).
 
-use crate::design::{Axle, Design};
+use crate::design::{Axle, BarDrivenBy, Design};
 use crate::kinematics::{Corner, Pose, PoseError, RollError};
 use crate::math::there_and_back;
 use crate::math::{mirror_y, mirror_y_vec, Point3, Real, UnitVector3, Vector3};
@@ -75,6 +77,11 @@ enum Anchor {
     DamperChassis,
     RockerAxis0,
     RockerAxis1,
+    /// The anti-roll bar's drop-link joints and axis points.
+    BarLinkOuter,
+    BarLeverEnd,
+    BarAxis0,
+    BarAxis1,
 }
 
 /// How a body moves from its design position.
@@ -171,6 +178,7 @@ fn at(design: &Design, pose: &Pose, a: Anchor) -> Point3 {
     let act = design.actuation.as_ref();
     let ap = pose.actuation.as_ref();
     let rocker = act.and_then(|s| s.rocker());
+    let bar = act.and_then(|s| s.anti_roll_bar.as_ref());
     match a {
         Anchor::UpperFront => hp.upper_front,
         Anchor::UpperRear => hp.upper_rear,
@@ -186,6 +194,10 @@ fn at(design: &Design, pose: &Pose, a: Anchor) -> Point3 {
         Anchor::DamperChassis => act.map_or(Point3::origin(), |s| s.damper_chassis),
         Anchor::RockerAxis0 => rocker.map_or(Point3::origin(), |r| r.axis[0]),
         Anchor::RockerAxis1 => rocker.map_or(Point3::origin(), |r| r.axis[1]),
+        Anchor::BarLinkOuter => ap.and_then(|p| p.bar).map_or(Point3::origin(), |b| b.link_outer),
+        Anchor::BarLeverEnd => ap.and_then(|p| p.bar).map_or(Point3::origin(), |b| b.lever_end),
+        Anchor::BarAxis0 => bar.map_or(Point3::origin(), |b| b.lever_axis[0]),
+        Anchor::BarAxis1 => bar.map_or(Point3::origin(), |b| b.lever_axis[1]),
     }
 }
 
@@ -283,12 +295,32 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
             let pivot = rk.axis[0] + u * (mid - rk.axis[0]).dot(&u);
             let rod_parts = vec![tube(ap.part_joint, rod, tie * 0.9), sphere(ap.part_joint, ball * 0.75), sphere(rod, ball * 0.75)];
             out.push(Body::new("rod", palette::ROD, rod_parts, Motion::Link(PartJoint, RockerRod)));
-            let rocker_parts = vec![
+            let mut rocker_parts = vec![
                 Shape::Plate { corners: [pivot, rod, end], thickness: knuckle },
                 tube(pivot, rod, knuckle * 0.7),
                 tube(pivot, end, knuckle * 0.7),
             ];
+            // A bar's drop link on the rocker: an arm of the rocker out to its joint, as the renders draw it.
+            if let (Some(bar), Some(b)) = (spec.anti_roll_bar.as_ref(), ap.bar) {
+                if bar.driven_by == BarDrivenBy::Rocker {
+                    rocker_parts.push(tube(pivot, b.link_outer, knuckle * 0.6));
+                }
+            }
             out.push(Body::new("rocker", palette::ROCKER, rocker_parts, Motion::Frame([RockerAxis0, RockerAxis1, RockerRod])));
+        }
+        if let (Some(bar), Some(b)) = (spec.anti_roll_bar.as_ref(), ap.bar) {
+            // The bar's half to the centre line and its lever, as the renders draw them: one body
+            // turning about the bar's axis by β; the drop link follows its two joints.
+            let (a0, a1) = (bar.lever_axis[0], bar.lever_axis[1]);
+            let u = (a1 - a0).normalize();
+            let root = a0 + u * (bar.lever_end - a0).dot(&u);
+            let centre = if u.y.abs() > 1e-3 { root - u * (root.y / u.y) } else { Point3::new(root.x, 0.0, root.z) };
+            let lever_parts = vec![tube(root, centre, arm * 0.75), tube(root, b.lever_end, knuckle * 0.6), sphere(root, knuckle * 0.9)];
+            out.push(Body::new("anti_roll_bar", palette::ANTI_ROLL_BAR, lever_parts, Motion::Frame([BarAxis0, BarAxis1, BarLeverEnd])));
+            let link_parts = vec![tube(b.link_outer, b.lever_end, tie * 0.75), sphere(b.link_outer, ball * 0.6), sphere(b.lever_end, ball * 0.6)];
+            out.push(Body::new("drop_link", palette::DROP_LINK, link_parts, Motion::Link(BarLinkOuter, BarLeverEnd)));
+            let bearing = root + (centre - root).normalize() * (2.5 * knuckle).min((centre - root).norm());
+            chassis.push(Shape::Cuboid { center: bearing, half: Vector3::repeat(pickup * 0.7) });
         }
         let length0 = spec.design_damper_length();
         let dir = (end - chassis_eye) / length0.max(1e-9);

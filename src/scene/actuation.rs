@@ -1,8 +1,11 @@
 //! The spring and damper in the picture (docs/actuation.md): the rod, the rocker (a plate through its three
-//! joints and its pivot axis) and the damper (body, shaft and, with a spring rate, a coil).
+//! joints and its pivot axis) and the damper (body, shaft and, with a spring rate, a coil); and the
+//! anti-roll bar: its half from the lever to the car's centre line (the mirrored side draws the
+//! other half, so in an axle's picture the bar crosses y = 0), the lever and the drop link.
 
 use super::{palette, with_alpha, PartKind, Scene, Shape, Sizes};
-use crate::design::{Design, DrivenBy};
+use crate::design::{AntiRollBar, BarDrivenBy, Design, DrivenBy};
+use crate::kinematics::arb::BarPose;
 use crate::kinematics::Pose;
 use crate::math::{mirror_y, Point3, Real, UnitVector3, Vector3};
 
@@ -31,18 +34,8 @@ impl Scene {
             DrivenBy::UpperArm => (vec![(hp.upper_front, pose.upper_ball), (hp.upper_rear, pose.upper_ball)], palette::UPPER_ARM),
             DrivenBy::Knuckle => (vec![(pose.lower_ball, pose.upper_ball)], palette::KNUCKLE),
         };
-        let nearest = members
-            .iter()
-            .map(|&(a, b)| {
-                let (a, b) = (m(a), m(b));
-                let d = b - a;
-                let t = ((joint - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-                a + d * t
-            })
-            .min_by(|p, q| (p - joint).norm().total_cmp(&(q - joint).norm()));
-        if let Some(p) = nearest {
-            self.tube(PartKind::Bracket, c(color), p, joint, sz.arm * 0.6);
-        }
+        self.bracket(&members, m, joint, c(color), sz.arm * 0.6);
+        let mut rocker_pivot = None;
         if let (Some(r), Some(rod)) = (spec.rocker(), at.rocker_rod) {
             let rod = m(rod);
             let (a0, a1) = (m(r.axis[0]), m(r.axis[1]));
@@ -50,6 +43,7 @@ impl Scene {
             // The pivot: where the middle of the two arm joints projects on the axis.
             let mid = (rod.coords + end.coords) / 2.0;
             let pivot = a0 + u * (Point3::from(mid) - a0).dot(&u);
+            rocker_pivot = Some(pivot);
             let plate = c(palette::ROCKER);
             self.push(PartKind::Rocker, plate, Shape::Plate { corners: [pivot, rod, end], thickness: sz.knuckle });
             for p in [rod, end] {
@@ -69,9 +63,86 @@ impl Scene {
                 self.push(PartKind::BallJoint, c(palette::BALL_JOINT), Shape::Sphere { center: p, radius: sz.ball * 0.75 });
             }
         }
+        if let (Some(bar), Some(b)) = (spec.anti_roll_bar.as_ref(), at.bar) {
+            self.add_bar(design, pose, bar, &b, rocker_pivot, alpha, mirrored);
+        }
         self.add_damper(design, chassis, end, alpha);
         if !ghost {
             self.push(PartKind::Chassis, palette::CHASSIS, Shape::Cuboid { center: chassis, half: Vector3::repeat(sz.pickup * 0.8) });
+        }
+    }
+
+    /// A bracket from `joint` (drawn) to the nearest point of the nearest of `members` (design-frame
+    /// segments, drawn through `m`), so that the joint reads as carried by its part.
+    fn bracket(&mut self, members: &[(Point3, Point3)], m: impl Fn(Point3) -> Point3, joint: Point3, color: super::Rgba, radius: Real) {
+        let nearest = members
+            .iter()
+            .map(|&(a, b)| {
+                let (a, b) = (m(a), m(b));
+                let d = b - a;
+                let t = ((joint - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+                a + d * t
+            })
+            .min_by(|p, q| (p - joint).norm().total_cmp(&(q - joint).norm()));
+        if let Some(p) = nearest {
+            self.tube(PartKind::Bracket, color, p, joint, radius);
+        }
+    }
+
+    /// The anti-roll bar at `b`: its half along the axis from the lever to the centre line, the
+    /// lever, the drop link with its two joints and the bracket that carries the link's joint on
+    /// its part (`rocker_pivot`: where the rocker is drawn turning, a rocker-driven bar).
+    #[allow(clippy::too_many_arguments)]
+    fn add_bar(
+        &mut self,
+        design: &Design,
+        pose: &Pose,
+        bar: &AntiRollBar,
+        b: &BarPose,
+        rocker_pivot: Option<Point3>,
+        alpha: f32,
+        mirrored: bool,
+    ) {
+        let sz = Sizes::of(design);
+        let m = |p: Point3| if mirrored { mirror_y(p) } else { p };
+        let c = |col| with_alpha(col, alpha);
+        let (a0, a1) = (bar.lever_axis[0], bar.lever_axis[1]);
+        let u = (a1 - a0).normalize();
+        let root = a0 + u * (bar.lever_end - a0).dot(&u);
+        let (link, end) = (m(b.link_outer), m(b.lever_end));
+        if alpha >= 1.0 {
+            // The bar along its axis to where the axis meets y = 0 (both halves meet there); an
+            // axis that runs fore and aft stops square across from the root instead.
+            let centre = if u.y.abs() > 1e-3 { root - u * (root.y / u.y) } else { Point3::new(root.x, 0.0, root.z) };
+            self.tube(PartKind::AntiRollBar, palette::ANTI_ROLL_BAR, m(root), m(centre), sz.arm * 0.75);
+            // A bearing on the chassis beside the lever.
+            let bearing = root + (centre - root).normalize() * (2.5 * sz.knuckle).min((centre - root).norm());
+            self.push(PartKind::Chassis, palette::CHASSIS, Shape::Cuboid { center: m(bearing), half: Vector3::repeat(sz.pickup * 0.7) });
+        }
+        self.tube(PartKind::AntiRollBar, c(palette::ANTI_ROLL_BAR), m(root), end, sz.knuckle * 0.6);
+        self.push(PartKind::AntiRollBar, c(palette::ANTI_ROLL_BAR), Shape::Sphere { center: m(root), radius: sz.knuckle * 0.9 });
+        self.tube(PartKind::DropLink, c(palette::DROP_LINK), link, end, sz.tie_rod * 0.75);
+        for p in [link, end] {
+            self.push(PartKind::BallJoint, c(palette::BALL_JOINT), Shape::Sphere { center: p, radius: sz.ball * 0.6 });
+        }
+        let hp = &design.hardpoints;
+        let bracket_r = sz.arm * 0.5;
+        match bar.driven_by {
+            BarDrivenBy::Rocker => {
+                if let Some(pivot) = rocker_pivot {
+                    // The link's joint is on the rocker: an arm of the rocker out to it.
+                    self.tube(PartKind::Rocker, c(palette::ROCKER), pivot, link, sz.knuckle * 0.6);
+                }
+            }
+            BarDrivenBy::LowerArm => {
+                let legs = [(hp.lower_front, pose.lower_ball), (hp.lower_rear, pose.lower_ball)];
+                self.bracket(&legs, m, link, c(palette::LOWER_ARM), bracket_r);
+            }
+            BarDrivenBy::UpperArm => {
+                let legs = [(hp.upper_front, pose.upper_ball), (hp.upper_rear, pose.upper_ball)];
+                self.bracket(&legs, m, link, c(palette::UPPER_ARM), bracket_r);
+            }
+            BarDrivenBy::Knuckle => self.bracket(&[(pose.lower_ball, pose.upper_ball)], m, link, c(palette::KNUCKLE), bracket_r),
         }
     }
 
@@ -153,6 +224,58 @@ mod tests {
         let mirrored = Scene::from_pose(&design, &corner, corner.design_pose(), SceneOptions { mirror: true, ..Default::default() });
         assert_eq!(count(&mirrored, PartKind::Rod), 2);
         assert!(mirrored.parts.iter().filter(|p| p.kind == PartKind::Rod).any(|p| matches!(p.shape, Shape::Tube { a, .. } if a.y < 0.0)));
+    }
+
+    /// The car's example front corner (tests/data/car-front-arb.yaml): the bundled fsae-front.yaml with a bar on its rocker.
+    fn with_bar() -> (crate::Design, crate::Corner) {
+        let d = crate::Design::parse(include_str!("../../tests/data/car-front-arb.yaml"), "car-front-arb.yaml").unwrap();
+        let c = crate::Corner::new(&d).unwrap();
+        (d, c)
+    }
+
+    fn tubes(s: &Scene, k: PartKind) -> Vec<(crate::math::Point3, crate::math::Point3)> {
+        s.parts
+            .iter()
+            .filter(|p| p.kind == k)
+            .filter_map(|p| match p.shape {
+                Shape::Tube { a, b, .. } => Some((a, b)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_bar_its_levers_and_drop_links_are_drawn_posed_on_both_sides() {
+        let (design, corner) = with_bar();
+        let bar = design.actuation.unwrap().anti_roll_bar.unwrap();
+        let pose = corner.pose_at_travel(25.0, 0.0).unwrap();
+        let b = pose.actuation.unwrap().bar.unwrap();
+        let plain = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
+        // The drop link joins the posed joints, at its own length.
+        let links = tubes(&plain, PartKind::DropLink);
+        assert_eq!(links, vec![(b.link_outer, b.lever_end)]);
+        assert!(((b.lever_end - b.link_outer).norm() - bar.link_length()).abs() < 1e-9);
+        // The bar runs from the lever to the centre line, and the lever out to the posed lever end.
+        let bars = tubes(&plain, PartKind::AntiRollBar);
+        assert!(bars.iter().any(|(_, e)| e.y == 0.0), "the bar reaches y = 0: {bars:?}");
+        assert!(bars.iter().any(|(_, e)| *e == b.lever_end), "the lever ends at the drop link: {bars:?}");
+        // The rocker carries the link's joint.
+        assert!(tubes(&plain, PartKind::Rocker).iter().any(|(_, e)| *e == b.link_outer));
+        // Mirrored: a second link on the right side, and the two bar halves meet at the centre line.
+        let both = Scene::from_pose(&design, &corner, &pose, SceneOptions { mirror: true, ..Default::default() });
+        let links = tubes(&both, PartKind::DropLink);
+        assert_eq!(links.len(), 2);
+        assert!(links.iter().any(|(a, _)| a.y < 0.0) && links.iter().any(|(a, _)| a.y > 0.0));
+        let ends: Vec<_> = tubes(&both, PartKind::AntiRollBar).into_iter().map(|(_, e)| e).filter(|e| e.y == 0.0).collect();
+        assert_eq!(ends.len(), 2);
+        assert!((ends[0] - ends[1]).norm() < 1e-9, "the halves meet: {ends:?}");
+        // Ghosts (full bump, droop, both locks) ghost the drop link.
+        let ghosted = Scene::ghosted(&design, &corner, corner.design_pose(), SceneOptions::default()).unwrap();
+        assert_eq!(ghosted.parts.iter().filter(|p| p.kind == PartKind::DropLink && p.translucent()).count(), 4);
+        // A design without a bar draws none.
+        let (plain_design, plain_corner) = load("fsae-front.yaml");
+        let none = Scene::from_pose(&plain_design, &plain_corner, plain_corner.design_pose(), SceneOptions::default());
+        assert_eq!(count(&none, PartKind::AntiRollBar) + count(&none, PartKind::DropLink), 0);
     }
 
     #[test]

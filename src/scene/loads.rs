@@ -34,7 +34,8 @@ impl Scene {
                 (PartKind::TieRod, _) => color(axial("tie_rod")),
                 (PartKind::Rod, _) => color(axial("rod")),
                 (PartKind::Damper, Shape::Tube { .. }) | (PartKind::Spring, _) => color(axial("damper")),
-                (PartKind::Knuckle | PartKind::Rocker | PartKind::Bracket, _) => Some(NEUTRAL),
+                // The bar is not in the corner's statics (docs/loads.md): neutral, as the unloaded parts.
+                (PartKind::Knuckle | PartKind::Rocker | PartKind::Bracket | PartKind::AntiRollBar | PartKind::DropLink, _) => Some(NEUTRAL),
                 _ => None,
             };
             if let Some(c) = recoloured {

@@ -28,10 +28,14 @@ pub const ROCKER: Rgba = [0.55, 0.27, 0.68, 1.0];
 pub const DAMPER_BODY: Rgba = [0.50, 0.30, 0.12, 1.0];
 pub const DAMPER_SHAFT: Rgba = [0.78, 0.80, 0.83, 1.0];
 pub const SPRING: Rgba = [0.93, 0.76, 0.10, 1.0];
+/// Olive: a hue none of the other parts has.
+pub const ANTI_ROLL_BAR: Rgba = [0.42, 0.45, 0.08, 1.0];
+/// Khaki, lighter than the bar, as the rod is beside the rocker.
+pub const DROP_LINK: Rgba = [0.80, 0.76, 0.50, 1.0];
 
 /// The key of the parts' colours the pictures print, in its order: the part kind, its name and
 /// the colour of its swatch (markers are told apart by colour: both are [`PartKind::Marker`]).
-pub const KEY: [(PartKind, &str, Rgba); 11] = [
+pub const KEY: [(PartKind, &str, Rgba); 13] = [
     (PartKind::UpperArm, "upper arm", UPPER_ARM),
     (PartKind::LowerArm, "lower arm", LOWER_ARM),
     (PartKind::TieRod, "tie rod", TIE_ROD),
@@ -41,6 +45,8 @@ pub const KEY: [(PartKind, &str, Rgba); 11] = [
     (PartKind::Rod, "push/pull rod", ROD),
     (PartKind::Rocker, "rocker", ROCKER),
     (PartKind::Damper, "damper", DAMPER_BODY),
+    (PartKind::AntiRollBar, "anti-roll bar", ANTI_ROLL_BAR),
+    (PartKind::DropLink, "drop link", DROP_LINK),
     (PartKind::Marker, "roll centre", ROLL_CENTER),
     (PartKind::Marker, "contact point", CONTACT),
 ];

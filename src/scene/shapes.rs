@@ -25,6 +25,10 @@ pub enum PartKind {
     Spring,
     /// What carries the rod's or damper's joint on its part.
     Bracket,
+    /// The anti-roll bar and its lever (docs/actuation.md).
+    AntiRollBar,
+    /// The anti-roll bar's drop link.
+    DropLink,
 }
 
 /// A primitive shape in vehicle coordinates, mm.

@@ -13,11 +13,11 @@ fn tmp() -> tempfile::TempDir {
 }
 
 /// A design point, mm, in glTF's frame and unit (X = y, Y = z, Z = x, metres): as the README says.
-fn g(p: [f64; 3]) -> Vector3<f64> {
+pub(crate) fn g(p: [f64; 3]) -> Vector3<f64> {
     Vector3::new(p[1], p[2], p[0]) * 1e-3
 }
 
-fn export(design: &str, mirror: bool) -> Vec<u8> {
+pub(crate) fn export(design: &str, mirror: bool) -> Vec<u8> {
     let t = tmp();
     let out = t.path().join("c.glb");
     let mut args = vec!["export", design, "-o", out.to_str().unwrap()];
@@ -32,7 +32,7 @@ fn export(design: &str, mirror: bool) -> Vec<u8> {
 /// Per animation, per node name: the keyframe times and the (rotation, translation) at each, as
 /// the motion of the design-frame points (a node whose mesh is drawn about its rest translation
 /// has it taken off: point ↦ q (point − rest) + t).
-type Tracks = BTreeMap<String, BTreeMap<String, (Vec<f32>, Vec<(UnitQuaternion<f64>, Vector3<f64>)>)>>;
+pub(crate) type Tracks = BTreeMap<String, BTreeMap<String, (Vec<f32>, Vec<(UnitQuaternion<f64>, Vector3<f64>)>)>>;
 
 /// A node's rest translation (its mesh's origin in the design frame, glTF metres).
 fn rest_of(doc: &gltf::Document, node: &str) -> Vector3<f64> {
@@ -40,7 +40,7 @@ fn rest_of(doc: &gltf::Document, node: &str) -> Vector3<f64> {
     Vector3::from(n.transform().decomposed().0.map(f64::from))
 }
 
-fn tracks(doc: &gltf::Document, blob: &[u8]) -> Tracks {
+pub(crate) fn tracks(doc: &gltf::Document, blob: &[u8]) -> Tracks {
     use gltf::animation::util::ReadOutputs;
     let mut out = Tracks::new();
     for a in doc.animations() {
@@ -233,7 +233,7 @@ fn export_is_deterministic_and_refuses_bad_outputs() {
 }
 
 /// The Khronos validator's report on `path` (None, with a visible skip, where it is not installed).
-fn validate(path: &Path) -> Option<serde_json::Value> {
+pub(crate) fn validate(path: &Path) -> Option<serde_json::Value> {
     let modules = root().join(".ci/node/node_modules");
     if !modules.join("gltf-validator").is_dir() {
         assert!(!on_ci(), "the Khronos glTF validator is not installed under CI (.ci/run: npm ci in .ci/node)");

@@ -4,6 +4,7 @@ mod actuation;
 mod agreement;
 mod animate;
 mod arb_columns;
+mod arb_views;
 mod bad_input;
 mod ci;
 mod colours;
