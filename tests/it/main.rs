@@ -3,6 +3,8 @@
 mod actuation;
 mod agreement;
 mod animate;
+mod arb_columns;
+mod arb_views;
 mod bad_input;
 mod ci;
 mod colours;
@@ -20,6 +22,7 @@ mod plot;
 mod properties;
 mod reference;
 mod reference_actuation;
+mod reference_arb;
 mod reference_loads;
 mod reference_roll;
 mod render;
