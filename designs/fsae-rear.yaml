@@ -27,3 +27,14 @@ targets:
   camber_gain_deg_per_mm: [-0.04, -0.01]
   toe_deg: { over: travel, range: [0.0, 0.4] }
   anti_squat_pct: [0, 40]
+actuation:                            # a pushrod on the lower arm to a rocker, like the front's
+  kind: rocker
+  driven_by: lower_arm
+  rod_outer: [-1555, 517, 133]
+  rocker_axis: [[-1510, 230, 420], [-1590, 230, 425]]
+  rocker_rod: [-1550, 270, 480]
+  rocker_damper: [-1550, 185, 490]
+  damper_chassis: [-1550, 0, 400]
+  spring_rate_n_per_mm: 45            # stiffer than the front's 35: the rear carries more sprung mass
+  damper_length: [170, 240]
+  tyre_rate_n_per_mm: 110             # the front's tyre (same wheel)

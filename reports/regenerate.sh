@@ -11,6 +11,8 @@ export WISHBONE_ADAPTER="${WISHBONE_ADAPTER:-cpu}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
 cargo build --release --quiet
 for design in designs/*.yaml; do
+  # A car file (docs/car.md) is not a corner design.
+  case "$design" in *-car.yaml) continue ;; esac
   stem="$(basename "$design" .yaml)"
   status=0
   target/release/wishbone report "$design" -o "reports/$stem" --quiet || status=$?

@@ -17,6 +17,7 @@
 //! (radians inside); a design is one LEFT corner; travel is W_z − W_z(design), positive in bump.
 
 pub mod animate;
+pub mod car;
 pub mod check;
 pub mod columns;
 pub mod design;

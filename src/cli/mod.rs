@@ -1,5 +1,6 @@
 //! The command line (docs/commands.md): clap types, turned into calls on the library.
 
+mod car;
 mod columns;
 mod tune;
 
@@ -87,6 +88,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone roll designs/fsae-front.yaml\n  wishbone roll designs/fsae-front.yaml --roll -2:2:9 --rack -10,0,10 \\\n      -o roll.csv\n  wishbone roll designs/fsae-rear.yaml --roll 1.5 --format json\nRoll is positive when the body's left side rises; left travel is −s, right +s, the right wheel at −rack."
     )]
     Roll(RollArgs),
+    /// The whole car (docs/car.md): loads, ride, roll stiffness split, roll gradient, load transfer, LLTD and cornering states.
+    #[command(
+        after_help = "Examples:\n  wishbone car designs/fsae-car.yaml\n  wishbone car designs/fsae-car.yaml --lateral 0:2:9 --format json -o car.json\nRows: quantity, axle (front, rear or car), lateral_g (cornering states only), value, unit.\nExit status: 0 every car target met, 1 a target failed (the table is still written), 2 bad input."
+    )]
+    Car(car::CarArgs),
     /// The seed's kinematic surface: W, spin axis and wheel angles on a (λ, rack) grid (λ absolute, as lambda_deg).
     #[command(
         after_help = "Examples:\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:201 --rack \\\n      -30:30:121 -o surface.csv\n  wishbone surface designs/fsae-front.yaml --lambda -10:10:1000 --rack \\\n      -30:30:1000 --format parquet -o surface.parquet"
@@ -592,6 +598,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
             emit(&s, &a.out, &design, &Inputs::new([&a.design]))?;
             Ok(Outcome::Ok)
         }
+        Command::Car(a) => car::run(&a),
         Command::Plot(a) => plot(&a),
         Command::Render(a) => render(&a),
         Command::Diff(a) => diff(&a),

@@ -11,6 +11,7 @@ mod raw;
 pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
 pub use loads::{LoadCase, MAX_CASES};
 pub use locate::locate;
+pub use raw::{Ordered, RawTarget};
 
 pub use crate::columns::Axle;
 use crate::columns::{self, Col, Features};
@@ -357,6 +358,20 @@ impl Design {
         let digest = Sha256::digest(self.source.as_bytes());
         digest.iter().map(|b| format!("{b:02x}")).collect()
     }
+}
+
+/// Reads YAML text into `T` with the design file's checks and messages: empty text, brackets
+/// nested too deep, then serde_yaml's errors with the file, key, line and column (the car file,
+/// `src/car`, is read this way too; serde_yaml lives only in this module).
+pub fn parse_yaml<T: serde::de::DeserializeOwned>(source: &str, file: &str, what: &str) -> Result<T, DesignError> {
+    let whole = |line, column, message: String| DesignError { file: file.into(), key: String::new(), line, column, message };
+    if source.trim().is_empty() {
+        return Err(whole(None, None, format!("the {what} is empty")));
+    }
+    if let Some((line, column)) = too_deep(source) {
+        return Err(whole(Some(line), Some(column), format!("brackets nested deeper than {MAX_NESTING} levels: a {what} is not this deep")));
+    }
+    serde_yaml::from_str(source).map_err(|e| yaml_error(&e, file))
 }
 
 /// The largest design file read: a real one is a few kB; this bounds memory and parse time on any

@@ -11,12 +11,18 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Every design in `designs/`, sorted by name.
+/// Whether a file of `designs/` is a car file (docs/car.md), not a corner design: its name ends
+/// in `-car.yaml`.
+pub fn is_car_file(p: &Path) -> bool {
+    p.file_name().is_some_and(|n| n.to_string_lossy().ends_with("-car.yaml"))
+}
+
+/// Every corner design in `designs/` (not the car files), sorted by name.
 pub fn bundled_designs() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("designs"))
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml") && !is_car_file(p))
         .collect();
     v.sort();
     assert!(v.len() >= 3, "designs/ should hold at least three designs");
