@@ -235,7 +235,7 @@ pub fn solve(car: &Car, lateral_g: &[Real]) -> Result<CarValues, CarError> {
     let (kf, kr) = (per_rad(front.roll_stiffness_nm_per_deg), per_rad(rear.roll_stiffness_nm_per_deg));
     let moment = m_s * G * h * 1e-3;
     let margin = kf + kr - moment;
-    if !(margin > 0.0) {
+    if margin.is_nan() || margin <= 0.0 {
         return Err(CarError::Unstable {
             front: front.roll_stiffness_nm_per_deg,
             rear: rear.roll_stiffness_nm_per_deg,
