@@ -21,6 +21,7 @@ mod plot;
 mod properties;
 mod reference;
 mod reference_actuation;
+mod reference_arb;
 mod reference_car;
 mod reference_loads;
 mod reference_roll;
