@@ -44,6 +44,8 @@ pub enum Applies {
     WithSpring,
     /// With a spring rate and a sprung mass.
     WithMass,
+    /// With a `packaging` section (docs/packaging.md).
+    WithPackaging,
 }
 
 impl Applies {
@@ -59,6 +61,7 @@ impl Applies {
             Applies::WithRocker => "rocker",
             Applies::WithSpring => "spring",
             Applies::WithMass => "spring+mass",
+            Applies::WithPackaging => "packaging",
         }
     }
 }
@@ -74,6 +77,8 @@ pub struct Features {
     pub rocker: bool,
     pub spring: bool,
     pub mass: bool,
+    /// A `packaging` section (docs/packaging.md).
+    pub packaging: bool,
 }
 
 impl Features {
@@ -85,6 +90,7 @@ impl Features {
             Applies::WithRocker if !self.rocker => ", no rocker (`actuation.kind: rocker`)",
             Applies::WithSpring if !self.spring => ", no `actuation.spring_rate_n_per_mm`",
             Applies::WithMass if !self.mass => ", no `actuation.spring_rate_n_per_mm` and `sprung_mass_kg`",
+            Applies::WithPackaging if !self.packaging => ", no `packaging`",
             _ => "",
         }
     }
@@ -138,6 +144,7 @@ impl Column {
             Applies::WithRocker => has.rocker,
             Applies::WithSpring => has.spring,
             Applies::WithMass => has.mass,
+            Applies::WithPackaging => has.packaging,
         }
     }
 }
@@ -309,6 +316,10 @@ catalogue! {
         "RAT_y, the tie rod's inner joint (moved by the rack)";
     TieRodInnerZ: "tie_rod_inner_z_mm", "mm", "Tie-rod inner joint z", All, Position,
         "RAT_z, the tie rod's inner joint (moved by the rack)";
+    WheelClearance: "wheel_clearance_mm", "mm", "Wheel clearance", WithPackaging, Position,
+        "shortest distance from the wheel solid (rim barrel to tyre) to the nearest part, − by the depth of an overlap";
+    LinkClearance: "link_clearance_mm", "mm", "Link clearance", WithPackaging, Position,
+        "shortest distance between two capsules that share no joint (tie rod and legs, rod, damper), − by the depth of an overlap";
 }
 
 /// The columns of `wishbone loads` (docs/loads.md): name, unit, one-line definition, in output

@@ -325,6 +325,8 @@ impl<'a> Tuning<'a> {
                     TargetScope::Design | TargetScope::Loads => 1,
                     TargetScope::Travel => travel,
                     TargetScope::Rack => rack,
+                    // The smallest and the largest over travel × rack (a clearance's by its search).
+                    TargetScope::Surface => 2,
                 })
             })
             .collect();
@@ -366,16 +368,22 @@ impl Model for Tuning<'_> {
         let travel = if self.needs_travel { Sweep::run(&corner, &d.default_travel(), &[0.0]).ok()?.rows } else { Vec::new() };
         let rack = if self.needs_rack { Sweep::run(&corner, &[0.0], &d.default_rack()).ok()?.rows } else { Vec::new() };
         let loads = sweep::loads_for_targets(&d, &corner);
-        let results = targets_over(&d, &at_design, &travel, &rack, &loads);
+        let mut results = targets_over(&d, &at_design, &travel, &rack, &loads);
+        sweep::over_surface(&d, &corner, &mut results).ok()?;
         let mut signals = Vec::with_capacity(self.layout.column.end);
-        for t in &d.targets {
+        for (t, r) in d.targets.iter().zip(&results) {
             match t.measure {
+                Measure::Column(_) if t.scope == TargetScope::Surface => {
+                    let defined = r.min.is_finite();
+                    signals.push(if defined { r.min } else { Real::NAN });
+                    signals.push(if defined { r.max } else { Real::NAN });
+                }
                 Measure::Column(c) => {
                     let rows = match t.scope {
                         TargetScope::Design => std::slice::from_ref(&at_design),
                         TargetScope::Travel => &travel[..],
                         TargetScope::Rack => &rack[..],
-                        TargetScope::Loads => &[],
+                        TargetScope::Loads | TargetScope::Surface => &[],
                     };
                     signals.extend(rows.iter().map(|m| c.value(m).unwrap_or(Real::NAN)));
                 }

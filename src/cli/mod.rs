@@ -1,5 +1,6 @@
 //! The command line (docs/commands.md): clap types, turned into calls on the library.
 
+mod clearance;
 mod columns;
 mod tune;
 
@@ -137,6 +138,11 @@ pub enum Command {
         after_help = "Examples:\n  wishbone tune designs/fsae-front.yaml --free tie_rod_inner.z \\\n      --minimize toe_deg -o tuned.yaml\n  wishbone tune designs/road-front.yaml \\\n      --free tie_rod_inner.y,tie_rod_inner.z --limit 5 -o tuned.yaml\nTUNED.yaml is the input with only those numbers rewritten (comments and layout kept).\nExit status: 0 every target met, 1 a target still fails (the file is still written), 2 bad input."
     )]
     Tune(TuneArgs),
+    /// The worst wheel and link clearance over the whole travel × rack domain, with the parts and the pose (docs/packaging.md).
+    #[command(
+        after_help = "Examples:\n  wishbone clearance designs/fsae-front.yaml\n  wishbone clearance designs/fsae-front.yaml --travel -20:20:2 \\\n      --rack -10:10:2 --format json\nColumns: quantity, value_mm, parts, travel_mm, rack_mm (one row each for wheel_clearance_mm and link_clearance_mm; negative: overlap depth).\nThe domain is the range of --travel and --rack (default: the design's travel and rack ranges); the worst is found to 0.01 mm."
+    )]
+    Clearance(ClearanceArgs),
     /// Every output column with its unit and a one-line definition (docs/columns.md has the full ones).
     #[command(
         after_help = "Examples:\n  wishbone columns\n  wishbone columns | grep camber\nTables: sweep (also check, targets and --minimize; surface: those marked S), roll, loads, sensitivity.\nApplies: all, front, front+vehicle, rear+vehicle, actuation, rocker, spring, spring+mass; roll columns need an axle."
@@ -222,6 +228,24 @@ pub struct TuneArgs {
     /// The tuned design file to write (atomically; never over the input).
     #[arg(short, long, value_name = "TUNED.yaml")]
     pub output: PathBuf,
+}
+
+#[derive(Debug, Args)]
+pub struct ClearanceArgs {
+    /// The design file (YAML, docs/design-file.md) with a `packaging` section (docs/packaging.md).
+    pub design: PathBuf,
+    /// Wheel travel, mm: the domain is from the smallest to the largest value (MIN:MAX:N or a comma list). Default: -droop … bump.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub travel: Option<Values>,
+    /// Rack, mm: the domain is from the smallest to the largest value. Default: the design's rack range. Front only.
+    #[arg(long, value_name = "RANGE", allow_hyphen_values = true, value_parser = parse_range)]
+    pub rack: Option<Values>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to FILE (atomically: whole or not at all) instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -601,6 +625,7 @@ pub fn run(cli: Cli) -> Result<Outcome, Failure> {
         Command::Loads(a) => loads(&a),
         Command::Sensitivity(a) => tune::sensitivity(&a),
         Command::Tune(a) => tune::tune(&a),
+        Command::Clearance(a) => clearance::clearance(&a),
         Command::Columns => print_out(&columns::listing()).map(|_| Outcome::Ok),
     }
 }

@@ -252,7 +252,7 @@ impl Validator<'_> {
 impl super::Design {
     /// What this design has beyond its axle (for which columns apply).
     pub fn features(&self) -> Features {
-        Features::new(self.vehicle.as_ref(), self.actuation.as_ref())
+        Features { packaging: self.packaging.is_some(), ..Features::new(self.vehicle.as_ref(), self.actuation.as_ref()) }
     }
 }
 
@@ -266,6 +266,7 @@ impl Features {
             rocker: actuation.is_some_and(|a| a.rocker().is_some()),
             spring: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some()),
             mass: actuation.is_some_and(|a| a.spring_rate_n_per_mm.is_some() && a.sprung_mass_kg.is_some()),
+            packaging: false,
         }
     }
 }

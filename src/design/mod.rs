@@ -6,11 +6,13 @@ mod actuation;
 pub mod edit;
 mod loads;
 mod locate;
+mod packaging;
 mod raw;
 
 pub use actuation::{Actuation, Drive, DrivenBy, Rocker};
 pub use loads::{LoadCase, MAX_CASES};
 pub use locate::locate;
+pub use packaging::Packaging;
 
 pub use crate::columns::Axle;
 use crate::columns::{self, Col, Features};
@@ -109,6 +111,8 @@ pub enum TargetScope {
     Rack,
     /// Every load case of the `loads` section (docs/loads.md).
     Loads,
+    /// Every pose of travel × rack: the design's travel and rack ranges (docs/packaging.md).
+    Surface,
 }
 
 impl TargetScope {
@@ -119,6 +123,7 @@ impl TargetScope {
             TargetScope::Travel => "over travel",
             TargetScope::Rack => "over rack",
             TargetScope::Loads => "over every load case",
+            TargetScope::Surface => "over travel × rack",
         }
     }
 
@@ -129,6 +134,7 @@ impl TargetScope {
             TargetScope::Travel => "travel",
             TargetScope::Rack => "rack",
             TargetScope::Loads => "loads",
+            TargetScope::Surface => "surface",
         }
     }
 }
@@ -233,6 +239,8 @@ pub struct Design {
     pub actuation: Option<Actuation>,
     /// The load cases (docs/loads.md), in file order; empty without a `loads` section.
     pub loads: Vec<LoadCase>,
+    /// The wheel solid's and the parts' sizes (docs/packaging.md), when the file has a `packaging` section.
+    pub packaging: Option<Packaging>,
     source: String,
 }
 
@@ -321,6 +329,7 @@ impl Design {
             && self.targets == other.targets
             && self.actuation == other.actuation
             && self.loads == other.loads
+            && self.packaging == other.packaging
     }
 
     /// The design file's text, as read.
@@ -619,9 +628,10 @@ impl Validator<'_> {
         };
 
         let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
-        let features = Features::new(vehicle.as_ref(), actuation.as_ref());
-
         let loads = raw.loads.as_ref().map(|l| self.loads(l, axle, actuation.is_some())).transpose()?.unwrap_or_default();
+
+        let packaging = raw.packaging.as_ref().map(|p| self.packaging(p, &wheel)).transpose()?;
+        let features = Features { packaging: packaging.is_some(), ..Features::new(vehicle.as_ref(), actuation.as_ref()) };
 
         let mut targets = Vec::new();
         for (name, t) in raw.targets.map(|t| t.0).unwrap_or_default() {
@@ -652,8 +662,12 @@ impl Validator<'_> {
                 Some("travel") => TargetScope::Travel,
                 Some("rack") if axle == Axle::Front => TargetScope::Rack,
                 Some("rack") => return Err(self.error(&format!("{key}.over"), "`over: rack` needs a front (steered) corner")),
+                Some("surface") => TargetScope::Surface,
                 Some(other) => {
-                    return Err(self.error(&format!("{key}.over"), format!("unknown scope `{other}`: expected design, travel or rack")))
+                    return Err(self.error(
+                        &format!("{key}.over"),
+                        format!("unknown scope `{other}`: expected design, travel, rack or surface"),
+                    ))
                 }
             };
             let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;
@@ -686,6 +700,7 @@ impl Validator<'_> {
             targets,
             actuation,
             loads,
+            packaging,
             source: self.source.to_string(),
         })
     }

@@ -18,6 +18,25 @@ pub struct RawDesign {
     pub actuation: Option<RawActuation>,
     #[serde(default, deserialize_with = "present")]
     pub loads: Option<RawLoads>,
+    pub packaging: Option<RawPackaging>,
+}
+
+/// `packaging:` (docs/packaging.md): the wheel solid's and the parts' sizes.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPackaging {
+    pub rim_inner_diameter: f64,
+    pub tyre: RawTyre,
+    pub tubes: f64,
+    pub ball_joints: f64,
+}
+
+/// `packaging.tyre`: the unloaded tyre, centred on W.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTyre {
+    pub diameter: f64,
+    pub width: f64,
 }
 
 /// A section written with no value (`loads:` alone) read as an empty one, so that validation says

@@ -239,6 +239,9 @@ impl RockerGeometry {
 impl super::Corner {
     /// What this corner has beyond its axle (for which columns apply).
     pub fn features(&self) -> crate::columns::Features {
-        crate::columns::Features::new(self.vehicle.as_ref(), self.actuation().map(|l| &l.spec))
+        crate::columns::Features {
+            packaging: self.packaging.is_some(),
+            ..crate::columns::Features::new(self.vehicle.as_ref(), self.actuation().map(|l| &l.spec))
+        }
     }
 }

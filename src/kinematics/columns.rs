@@ -71,6 +71,8 @@ impl Metrics {
             Col::TieRodInnerX => Some(self.tie_rod_inner.x),
             Col::TieRodInnerY => Some(self.tie_rod_inner.y),
             Col::TieRodInnerZ => Some(self.tie_rod_inner.z),
+            Col::WheelClearance => self.clearance.map(|c| c.wheel_mm),
+            Col::LinkClearance => self.clearance.map(|c| c.link_mm),
         };
         v.filter(|v| v.is_finite())
     }

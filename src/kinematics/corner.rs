@@ -65,6 +65,8 @@ pub struct Corner {
     form: ClosedForm,
     /// Whole-vehicle figures, when the design gives them.
     pub vehicle: Option<Vehicle>,
+    /// The wheel solid's and the parts' sizes (docs/packaging.md), when the design gives them.
+    pub packaging: Option<crate::packaging::Solids>,
     /// The pose at design (λ₀, rack 0).
     pub(super) design_pose: Pose,
     /// [`super::RackSlice`] bounds already found, by rack (they cost a search each).
@@ -498,7 +500,7 @@ impl Corner {
                 return Err(design.error_at("actuation", "the actuation cannot close at the design position"));
             }
         }
-        Ok(Corner { form, vehicle: design.vehicle, design_pose: pose, slices: Default::default() })
+        Ok(Corner { form, vehicle: design.vehicle, packaging: crate::packaging::Solids::new(design), design_pose: pose, slices: Default::default() })
     }
 
     /// The pose at design (λ₀, rack 0).

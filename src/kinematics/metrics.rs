@@ -104,6 +104,8 @@ pub struct Metrics {
     pub tie_rod_inner: Point3,
     /// The spring and damper (docs/actuation.md), when the design has them.
     pub actuation: Option<ActuationMetrics>,
+    /// Both clearances (docs/packaging.md), when the design has a `packaging` section.
+    pub clearance: Option<crate::packaging::Clearance>,
 }
 
 impl Metrics {
@@ -311,6 +313,7 @@ impl Corner {
             tie_rod_outer: pose.tie_rod_outer,
             tie_rod_inner: pose.tie_rod_inner,
             actuation,
+            clearance: self.packaging.map(|p| p.clearance(pose)),
         }
     }
 

@@ -385,7 +385,7 @@ fn targets(main: &Analysis, base: Option<&Analysis>) -> Vec<TargetRow> {
                     crate::design::TargetScope::Design => q.design.map(|v| (v, v)),
                     crate::design::TargetScope::Travel => q.travel,
                     crate::design::TargetScope::Rack => q.rack,
-                    crate::design::TargetScope::Loads => None,
+                    crate::design::TargetScope::Loads | crate::design::TargetScope::Surface => None,
                 }),
                 crate::design::Measure::Load(m) => crate::sweep::load_value(m, &b.loads).map(|v| (v, v)),
             });

@@ -218,11 +218,14 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
     // `load` checked that every case solves; one that does not is the design's fault all the same.
     let loads = crate::kinematics::statics::solve_all(design, corner)
         .map_err(|(i, e)| ReportError::Design(design.error_at(&format!("loads.{}", design.loads[i].name), e.to_string())))?;
+    let mut targets = targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..]), &loads);
+    // `over: surface` (docs/packaging.md): the whole travel × rack domain, which no sweep above holds.
+    crate::sweep::over_surface(design, corner, &mut targets).map_err(pose_err)?;
     Ok(Analysis {
         identity: Identity { name: design.name.clone(), file: design.file.clone(), sha256: design.content_hash(), axle: design.axle },
         hardpoints,
         quantities,
-        targets: targets_over(design, &at_design, &travel.rows, rack.map_or(&[], |r| &r.rows[..]), &loads),
+        targets,
         travel_span: (-design.travel.droop, design.travel.bump),
         rack_span: design.rack.map(|r| (r.min, r.max)),
         spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),

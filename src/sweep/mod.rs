@@ -17,7 +17,7 @@ pub use sensitivity::{SensitivityTable, SENSITIVITY_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
 pub use table::{csv_field, write_csv, write_json, Table};
 
-pub use targets::{evaluate_targets, load_value, loads_for_targets, targets_over, TargetResult, WorstAt};
+pub use targets::{evaluate_targets, load_value, loads_for_targets, over_surface, targets_over, TargetResult, WorstAt};
 
 use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design};

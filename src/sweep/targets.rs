@@ -51,7 +51,57 @@ pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetRe
     let travel = if needs(TargetScope::Travel) { Sweep::run(corner, &design.default_travel(), &[0.0])?.rows } else { Vec::new() };
     let rack = if needs(TargetScope::Rack) { Sweep::run(corner, &[0.0], &design.default_rack())?.rows } else { Vec::new() };
     let loads = loads_for_targets(design, corner);
-    Ok(targets_over(design, &at_design, &travel, &rack, &loads))
+    let mut results = targets_over(design, &at_design, &travel, &rack, &loads);
+    over_surface(design, corner, &mut results)?;
+    Ok(results)
+}
+
+/// The `over: surface` targets of `results` (which [`targets_over`] leaves without values), over
+/// every pose of travel × rack (docs/packaging.md): a clearance by its worst over the domain
+/// ([`crate::packaging::worst_over`], to 0.01 mm), its largest and any other column on the grid
+/// of the design's default travel × default rack.
+pub fn over_surface(design: &Design, corner: &Corner, results: &mut [TargetResult]) -> Result<(), PoseError> {
+    use crate::columns::Col;
+    use crate::packaging::{worst_over, Domain};
+    if !results.iter().any(|r| r.target.scope == TargetScope::Surface) {
+        return Ok(());
+    }
+    let clearance = |c: Col| matches!(c, Col::WheelClearance | Col::LinkClearance);
+    let surface = |r: &&mut TargetResult| r.target.scope == TargetScope::Surface;
+    // The default travel × rack grid, where a column other than a clearance needs it (a clearance's
+    // largest value comes from the search's own coarse grid).
+    let needs_grid = results.iter().any(|r| r.target.scope == TargetScope::Surface && !r.target.measure.col().is_some_and(clearance));
+    let grid = if needs_grid { Sweep::run(corner, &design.default_travel(), &design.default_rack())?.rows } else { Vec::new() };
+    let worst = match corner.packaging {
+        Some(s) if results.iter().any(|r| r.target.scope == TargetScope::Surface && r.target.measure.col().is_some_and(clearance)) => {
+            Some(worst_over(corner, &s, &Domain::of(design))?)
+        }
+        _ => None,
+    };
+    for r in results.iter_mut().filter(surface) {
+        let Some(col) = r.target.measure.col() else { continue };
+        let mut values: Vec<(Real, Real, Real)> =
+            grid.iter().filter_map(|m| col.value(m).map(|v| (v, m.travel_mm, m.rack_mm))).collect();
+        if let Some(w) = worst.as_ref().and_then(|w| match col {
+            Col::WheelClearance => Some(&w.wheel),
+            Col::LinkClearance => Some(&w.link),
+            _ => None,
+        }) {
+            // The search's worst is the smallest value of the domain (to its tolerance); the largest
+            // is its coarse grid's.
+            values = vec![(w.value_mm, w.travel, w.rack), (w.largest_mm, Real::NAN, Real::NAN)];
+        }
+        if values.is_empty() {
+            continue;
+        }
+        let t = &r.target;
+        r.min = values.iter().map(|v| v.0).fold(Real::INFINITY, Real::min);
+        r.max = values.iter().map(|v| v.0).fold(Real::NEG_INFINITY, Real::max);
+        r.pass = r.min >= t.min && r.max <= t.max;
+        let worst = r.worst();
+        r.worst_at = values.iter().find(|v| v.0 == worst && v.1.is_finite()).map(|v| WorstAt::Pose { travel: v.1, rack: v.2 });
+    }
+    Ok(())
 }
 
 /// Every load case solved, when a target bounds them (empty otherwise, or where a case has no
@@ -89,7 +139,7 @@ pub fn targets_over(design: &Design, at_design: &Metrics, travel: &[Metrics], ra
                 TargetScope::Design => std::slice::from_ref(at_design),
                 TargetScope::Travel => travel,
                 TargetScope::Rack => rack,
-                TargetScope::Loads => &[],
+                TargetScope::Loads | TargetScope::Surface => &[],
             };
             let values: Vec<Real> = match t.measure {
                 Measure::Column(column) => rows.iter().filter_map(|m| column.value(m)).collect(),

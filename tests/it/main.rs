@@ -15,6 +15,7 @@ mod help;
 mod hostile;
 mod loads;
 mod more_columns;
+mod packaging;
 mod parquet;
 mod plot;
 mod properties;

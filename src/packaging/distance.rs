@@ -1,0 +1,293 @@
+//! Exact signed distances between the packaging solids (docs/packaging.md): the wheel's ring (an
+//! annular cylinder), capsules (a segment and a radius) and spheres. Negative by the depth of an
+//! overlap. Pure geometry, mm.
+//!
+//! Capsule–capsule is segment–segment minus the radii, closed form (Ericson, *Real-Time Collision
+//! Detection* §5.1.9). parry3d has the query, but its releases on our nalgebra 0.33 are the 0.17 line
+//! (current parry is on glam), it is f32 unless one takes the separate parry3d-f64, and it would
+//! add a second geometry stack to the build for forty lines; the ring has no primitive there anyway.
+//!
+//! The ring to a sphere is closed form; the ring to a capsule is a 1D minimum along the segment,
+//! found by branch and bound with lower bounds that hold (docs/packaging.md has the argument), so
+//! the answer is within [`RING_TOLERANCE`] of the true distance, never a guess.
+
+use crate::math::{Point3, Real, UnitVector3, Vector3};
+
+/// The ring–capsule search stops when no unexplored piece of the segment can be closer than the best
+/// point found by more than this, mm.
+pub const RING_TOLERANCE: Real = 0.0005;
+
+/// A capsule: the points within `radius` of the segment `a`–`b`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Capsule {
+    pub a: Point3,
+    pub b: Point3,
+    pub radius: Real,
+}
+
+/// A sphere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sphere {
+    pub center: Point3,
+    pub radius: Real,
+}
+
+/// The wheel solid: the points at distance `inner ≤ ρ ≤ outer` from the axis through `center`
+/// along `axis`, within ±`half_width` of `center` along it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ring {
+    pub center: Point3,
+    pub axis: UnitVector3,
+    pub inner: Real,
+    pub outer: Real,
+    pub half_width: Real,
+}
+
+impl Ring {
+    /// The signed distance from (ρ, z) to the ring's rectangle in its meridian half-plane: ρ the
+    /// distance from the axis, z along it from the centre. A solid of revolution's nearest point to
+    /// p lies in p's meridian half-plane, so this is the 3D signed distance.
+    #[inline]
+    fn meridian(&self, rho: Real, z: Real) -> Real {
+        let mid = 0.5 * (self.inner + self.outer);
+        let half = 0.5 * (self.outer - self.inner);
+        let qx = (rho - mid).abs() - half;
+        let qy = z.abs() - self.half_width;
+        let outside = qx.max(0.0).hypot(qy.max(0.0));
+        outside + qx.max(qy).min(0.0)
+    }
+
+    /// The signed distance from `p` to the ring (negative inside it).
+    pub fn signed_distance(&self, p: &Point3) -> Real {
+        let v = p - self.center;
+        let z = v.dot(&self.axis);
+        let rho = (v - self.axis.into_inner() * z).norm();
+        self.meridian(rho, z)
+    }
+
+    /// The signed distance from the ring to a sphere.
+    pub fn to_sphere(&self, s: &Sphere) -> Real {
+        self.signed_distance(&s.center) - s.radius
+    }
+
+    /// The signed distance from the ring to a capsule, to [`RING_TOLERANCE`], and the arc length
+    /// along the segment from `a` of the point found. `bound`: stop early (returning a value ≥
+    /// `bound`) once the capsule is known to be no nearer than it: the caller's best so far.
+    pub fn to_capsule(&self, c: &Capsule, bound: Real) -> (Real, Real) {
+        let (s, d) = RingSegment::new(self, c).min(bound + c.radius);
+        (d - c.radius, s)
+    }
+}
+
+/// A segment in the ring's frame: z(s) = z0 + s·dz, the radial vector r0 + s·dr (s in mm).
+struct RingSegment<'a> {
+    ring: &'a Ring,
+    len: Real,
+    z0: Real,
+    dz: Real,
+    r0: Vector3,
+    dr: Vector3,
+}
+
+impl<'a> RingSegment<'a> {
+    fn new(ring: &'a Ring, c: &Capsule) -> RingSegment<'a> {
+        let ax = ring.axis.into_inner();
+        let d = c.b - c.a;
+        let len = d.norm();
+        let u = if len > 0.0 { d / len } else { Vector3::zeros() };
+        let v = c.a - ring.center;
+        let z0 = v.dot(&ax);
+        let dz = u.dot(&ax);
+        RingSegment { ring, len, z0, dz, r0: v - ax * z0, dr: u - ax * dz }
+    }
+
+    #[inline]
+    fn rho(&self, s: Real) -> Real {
+        (self.r0 + self.dr * s).norm()
+    }
+
+    #[inline]
+    fn at(&self, s: Real) -> Real {
+        self.ring.meridian(self.rho(s), self.z0 + self.dz * s)
+    }
+
+    /// The smallest ρ on [s0, s1] (ρ(s) is the norm of an affine function: convex, closed form).
+    fn min_rho(&self, s0: Real, s1: Real) -> Real {
+        let dd = self.dr.norm_squared();
+        let s = if dd > 0.0 { (-self.r0.dot(&self.dr) / dd).clamp(s0, s1) } else { s0 };
+        self.rho(s)
+    }
+
+    /// A lower bound of the signed distance on [s0, s1], given its values f0, f1 at the ends.
+    /// Three bounds, each valid on its own (docs/packaging.md):
+    /// - Lipschitz: a signed distance changes by at most the distance moved;
+    /// - semiconcavity: where the distance is ≥ δ > 0 on the whole piece, f'' ≤ 1/δ along it,
+    ///   so f lies above its chord less (s − s0)(s1 − s)/(2δ);
+    /// - the sides: the signed distance is never below any side's signed distance (ρ − outer,
+    ///   inner − ρ, |z| − half_width), and each side's minimum on the piece is exact (ρ is convex,
+    ///   inner − ρ concave, z affine).
+    fn lower_bound(&self, s0: Real, s1: Real, f0: Real, f1: Real) -> Real {
+        let w = s1 - s0;
+        let lipschitz = 0.5 * (f0 + f1 - w);
+        if lipschitz > 0.0 {
+            let k = 1.0 / (2.0 * lipschitz);
+            // min over [0, w] of f0 + (f1 − f0)·x/w − k·x·(w − x): a convex quadratic in x.
+            let slope = (f1 - f0) / w;
+            let x = ((k * w - slope) / (2.0 * k)).clamp(0.0, w);
+            let semiconcave = f0 + slope * x - k * x * (w - x);
+            return lipschitz.max(semiconcave);
+        }
+        let r = self.ring;
+        let (rho0, rho1) = (self.rho(s0), self.rho(s1));
+        let (z0, z1) = (self.z0 + self.dz * s0, self.z0 + self.dz * s1);
+        let outer = self.min_rho(s0, s1) - r.outer;
+        let inner = r.inner - rho0.max(rho1);
+        // |z| on the piece: its minimum is 0 where z changes sign, else the smaller end.
+        let faces = if z0 * z1 <= 0.0 { -r.half_width } else { z0.abs().min(z1.abs()) - r.half_width };
+        lipschitz.max(outer).max(inner).max(faces)
+    }
+
+    /// The smallest signed distance on the segment and where (s, value), to [`RING_TOLERANCE`];
+    /// stops early with a value ≥ `bound` once no point can be below it.
+    fn min(&self, bound: Real) -> (Real, Real) {
+        let f0 = self.at(0.0);
+        if self.len == 0.0 {
+            return (0.0, f0);
+        }
+        let f1 = self.at(self.len);
+        let mut best = if f0 <= f1 { (0.0, f0) } else { (self.len, f1) };
+        // Depth first, the nearer half last (explored first); a few dozen pieces at most in practice.
+        let mut stack: Vec<(Real, Real, Real, Real)> = Vec::with_capacity(64);
+        stack.push((0.0, self.len, f0, f1));
+        let mut evaluations = 2usize;
+        while let Some((s0, s1, a, b)) = stack.pop() {
+            let cut = best.1.min(bound) - RING_TOLERANCE;
+            if self.lower_bound(s0, s1, a, b) >= cut {
+                continue;
+            }
+            let m = 0.5 * (s0 + s1);
+            let fm = self.at(m);
+            evaluations += 1;
+            if fm < best.1 {
+                best = (m, fm);
+            }
+            // A piece below the tolerance's width cannot hide a lower point (Lipschitz), and the
+            // evaluation cap only guards against a pathological input looping.
+            if s1 - s0 <= RING_TOLERANCE || evaluations > 1 << 16 {
+                continue;
+            }
+            if a < b {
+                stack.push((m, s1, fm, b));
+                stack.push((s0, m, a, fm));
+            } else {
+                stack.push((s0, m, a, fm));
+                stack.push((m, s1, fm, b));
+            }
+        }
+        best
+    }
+}
+
+/// The closest points of segments p1–q1 and p2–q2: parameters (s, t) in [0, 1] and the distance.
+pub fn segment_segment(p1: &Point3, q1: &Point3, p2: &Point3, q2: &Point3) -> (Real, Real, Real) {
+    let d1 = q1 - p1;
+    let d2 = q2 - p2;
+    let r = p1 - p2;
+    let a = d1.norm_squared();
+    let e = d2.norm_squared();
+    let f = d2.dot(&r);
+    let (s, t) = if a <= Real::EPSILON && e <= Real::EPSILON {
+        (0.0, 0.0)
+    } else if a <= Real::EPSILON {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = d1.dot(&r);
+        if e <= Real::EPSILON {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = d1.dot(&d2);
+            let denom = a * e - b * b;
+            // Parallel segments (denom 0): any s, take 0.
+            let mut s = if denom > 0.0 { ((b * f - c * e) / denom).clamp(0.0, 1.0) } else { 0.0 };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    let c1 = p1 + d1 * s;
+    let c2 = p2 + d2 * t;
+    (s, t, (c1 - c2).norm())
+}
+
+/// The signed distance between two capsules (negative by the depth of their overlap).
+pub fn capsule_capsule(x: &Capsule, y: &Capsule) -> Real {
+    segment_segment(&x.a, &x.b, &y.a, &y.b).2 - x.radius - y.radius
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::point;
+
+    fn ring() -> Ring {
+        Ring {
+            center: point([0.0, 600.0, 228.0]),
+            axis: UnitVector3::new_normalize(Vector3::new(0.05, 1.0, -0.02)),
+            inner: 165.0,
+            outer: 235.0,
+            half_width: 100.0,
+        }
+    }
+
+    /// The segment search against dense sampling of the same exact point distance: never above
+    /// the sampled minimum by more than the tolerance, never below the truth (it returns a
+    /// point's value).
+    #[test]
+    fn the_capsule_search_finds_the_sampled_minimum() {
+        let r = ring();
+        let mut worst: Real = 0.0;
+        for i in 0..400 {
+            let f = |k: u32| ((i as Real + 1.0) * (k as Real * 0.618034 + 0.1)).sin();
+            let a = point([300.0 * f(1), 600.0 + 300.0 * f(2), 228.0 + 300.0 * f(3)]);
+            let b = point([300.0 * f(4), 600.0 + 300.0 * f(5), 228.0 + 300.0 * f(6)]);
+            let c = Capsule { a, b, radius: 8.0 };
+            let (d, s) = r.to_capsule(&c, Real::INFINITY);
+            let n = 20_000;
+            let sampled = (0..=n).map(|k| r.signed_distance(&(a + (b - a) * (k as Real / n as Real)))).fold(Real::INFINITY, Real::min) - 8.0;
+            // The sampling's own error: at most half a step (Lipschitz).
+            let step = (b - a).norm() / n as Real;
+            assert!(d <= sampled + RING_TOLERANCE + 1e-12, "{i}: search {d} > sampled {sampled}");
+            assert!(d >= sampled - step / 2.0 - 1e-12, "{i}: search {d} below sampled {sampled}");
+            let at = r.signed_distance(&(a + (b - a).normalize() * s)) - 8.0;
+            assert!((at - d).abs() < 1e-9);
+            worst = worst.max(d - sampled);
+        }
+        assert!(worst < RING_TOLERANCE, "{worst}");
+    }
+
+    #[test]
+    fn segment_segment_against_sampling() {
+        for i in 0..200 {
+            let f = |k: u32| ((i as Real + 3.0) * (k as Real * 0.754877 + 0.3)).sin() * 100.0;
+            let (p1, q1, p2, q2) =
+                (point([f(1), f(2), f(3)]), point([f(4), f(5), f(6)]), point([f(7), f(8), f(9)]), point([f(10), f(11), f(12)]));
+            let (_, _, d) = segment_segment(&p1, &q1, &p2, &q2);
+            let n = 400;
+            let mut best = Real::INFINITY;
+            for j in 0..=n {
+                let x = p1 + (q1 - p1) * (j as Real / n as Real);
+                // Point to segment, exact.
+                let e = q2 - p2;
+                let t = ((x - p2).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
+                best = best.min((x - (p2 + e * t)).norm());
+            }
+            assert!(d <= best + 1e-9 && d >= best - (q1 - p1).norm() / n as Real, "{i}: {d} vs {best}");
+        }
+    }
+}
