@@ -46,6 +46,8 @@ pub enum Applies {
     WithMass,
     /// With an anti-roll bar (`actuation.anti_roll_bar`).
     WithBar,
+    /// With a `packaging` section (docs/packaging.md).
+    WithPackaging,
 }
 
 impl Applies {
@@ -62,6 +64,7 @@ impl Applies {
             Applies::WithSpring => "spring",
             Applies::WithMass => "spring+mass",
             Applies::WithBar => "anti-roll bar",
+            Applies::WithPackaging => "packaging",
         }
     }
 }
@@ -79,6 +82,8 @@ pub struct Features {
     pub mass: bool,
     /// `actuation.anti_roll_bar` is given.
     pub bar: bool,
+    /// A `packaging` section (docs/packaging.md).
+    pub packaging: bool,
 }
 
 impl Features {
@@ -91,6 +96,7 @@ impl Features {
             Applies::WithSpring if !self.spring => ", no `actuation.spring_rate_n_per_mm`",
             Applies::WithMass if !self.mass => ", no `actuation.spring_rate_n_per_mm` and `sprung_mass_kg`",
             Applies::WithBar if !self.bar => ", no `actuation.anti_roll_bar`",
+            Applies::WithPackaging if !self.packaging => ", no `packaging`",
             _ => "",
         }
     }
@@ -145,6 +151,7 @@ impl Column {
             Applies::WithSpring => has.spring,
             Applies::WithMass => has.mass,
             Applies::WithBar => has.bar,
+            Applies::WithPackaging => has.packaging,
         }
     }
 }
@@ -320,6 +327,10 @@ catalogue! {
         "RAT_y, the tie rod's inner joint (moved by the rack)";
     TieRodInnerZ: "tie_rod_inner_z_mm", "mm", "Tie-rod inner joint z", All, Position,
         "RAT_z, the tie rod's inner joint (moved by the rack)";
+    WheelClearance: "wheel_clearance_mm", "mm", "Wheel clearance", WithPackaging, Position,
+        "shortest distance from the wheel solid (rim barrel to tyre) to the nearest part, − by the depth of an overlap";
+    LinkClearance: "link_clearance_mm", "mm", "Link clearance", WithPackaging, Position,
+        "shortest distance between two capsules that share no joint (tie rod and legs, rod, damper), − by the depth of an overlap";
 }
 
 /// The columns of `wishbone loads` (docs/loads.md): name, unit, one-line definition, in output

@@ -328,6 +328,9 @@ impl Linkage {
 impl super::Corner {
     /// What this corner has beyond its axle (for which columns apply).
     pub fn features(&self) -> crate::columns::Features {
-        crate::columns::Features::new(self.vehicle.as_ref(), self.actuation().map(|l| &l.spec))
+        crate::columns::Features {
+            packaging: self.packaging.is_some(),
+            ..crate::columns::Features::new(self.vehicle.as_ref(), self.actuation().map(|l| &l.spec))
+        }
     }
 }

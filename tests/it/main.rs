@@ -18,6 +18,7 @@ mod help;
 mod hostile;
 mod loads;
 mod more_columns;
+mod packaging;
 mod parquet;
 mod plot;
 mod properties;
