@@ -168,6 +168,10 @@ impl RollPoint {
 /// closed form to about 1e-12 relative, so a real intersection is never taken for parallel lines.
 const PARALLEL: Real = 1e-9;
 
+/// d/dφ of the two ground cambers and of roll steer (deg/deg), and of the bar's twist (rad/rad =
+/// deg/deg) where the axle has a bar.
+type RollRates = ((Real, Real, Real), Option<Real>);
+
 /// The s step (mm) of the d/dφ differences: the fourth-order truncation (h/L)⁴ with L ~ 100 mm and
 /// the rounding (1e-14 / h) are both far below 1e-9 relative.
 const H_S: Real = 0.05;
@@ -312,7 +316,7 @@ impl RollSlice<'_> {
     ///
     /// With a bar, dψ/dφ too: ψ = β_L − β_R moves at (−β'_L − β'_R)/(dφ/ds), β' the lever's exact
     /// rate per mm of travel (`super::arb`).
-    fn exact_coefficients(&self, x: &Sides) -> Option<((Real, Real, Real), Option<Real>)> {
+    fn exact_coefficients(&self, x: &Sides) -> Option<RollRates> {
         let radius = self.corner.radius;
         // (C, dC/ds, a, da/ds) of one wheel, unmirrored, for travel moving at `dir` per unit s.
         let side = |p: &Pose, dir: Real| {
@@ -356,7 +360,7 @@ impl RollSlice<'_> {
     ///
     /// The central stencil sums differences q(s + oh) − q(s − oh): at the self-mirrored point
     /// (s = 0, rack 0) the left coefficient is then exactly minus the right one.
-    fn coefficients(&self, s: Real) -> Result<((Real, Real, Real), Option<Real>), PoseError> {
+    fn coefficients(&self, s: Real) -> Result<RollRates, PoseError> {
         const CENTRAL: [(Real, Real); 2] = [(1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0)];
         const FORWARD: [(Real, Real); 3] = [(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)];
         const BACKWARD: [(Real, Real); 3] = [(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)];
