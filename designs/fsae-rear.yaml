@@ -38,3 +38,9 @@ actuation:                            # a pushrod on the lower arm to a rocker, 
   spring_rate_n_per_mm: 45            # stiffer than the front's 35: the rear carries more sprung mass
   damper_length: [170, 240]
   tyre_rate_n_per_mm: 110             # the front's tyre (same wheel)
+  anti_roll_bar:                      # a U-bar on the rocker, behind the axle (docs/car.md's worked example's rear)
+    driven_by: rocker
+    link_outer: [-1550, 210, 405]
+    lever_axis: [[-1670, 210, 330], [-1670, 0, 330]]
+    lever_end: [-1550, 210, 330]
+    rate_nm_per_deg: 70

@@ -1,4 +1,4 @@
-//! The car file (docs/car.md, SPEC §8): a front and a rear corner design (paths relative to the
+//! The car file (docs/car.md): a front and a rear corner design (paths relative to the
 //! car file), the mass, the lateral accelerations to evaluate and the car's targets. Every
 //! rejection is a [`DesignError`] naming the car file, the key and its line, as a design's are.
 

@@ -1,4 +1,4 @@
-//! The whole car (docs/car.md, SPEC §8): two corners (front and rear, each with its mirror), the
+//! The whole car (docs/car.md): two corners (front and rear, each with its mirror), the
 //! mass and the anti-roll bars' coupling give the car's static loads, ride, roll stiffness, roll
 //! gradient, load transfer and its steady cornering states.
 //!

@@ -1,4 +1,4 @@
-//! The car's quantities (docs/car.md, SPEC §8) by a name the compiler checks: one list makes the id
+//! The car's quantities (docs/car.md) by a name the compiler checks: one list makes the id
 //! enum, the names, units and definitions, so that a quantity without a value does not build.
 
 /// Where a quantity lives: the whole car, each axle, or a cornering state (each lateral

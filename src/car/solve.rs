@@ -1,4 +1,4 @@
-//! The car's quantities (docs/car.md, SPEC §8) from its two corners' closed form: rates at design
+//! The car's quantities (docs/car.md) from its two corners' closed form: rates at design
 //! from the exact travel rates (src/kinematics/velocity.rs), cornering states from the axle in roll
 //! (src/kinematics/roll.rs). No finite differences.
 //!
@@ -17,7 +17,7 @@ use crate::kinematics::{ground, RollError};
 use crate::math::{deg, Real};
 use std::f64::consts::PI;
 
-/// Standard gravity, m/s² (SPEC §8).
+/// Standard gravity, m/s² (docs/car.md).
 pub const G: Real = 9.80665;
 
 /// N·mm per radian to N·m per degree.
@@ -135,10 +135,13 @@ pub enum CarError {
     Roll { lateral_g: Real, axle: &'static str, roll_deg: Real, source: RollError },
 }
 
-/// The bar's part at design: its rate (N·m/deg) and its lever's rate dβ/d travel (rad/mm); `None`
-/// for a corner without a bar.
-fn bar(_axle: &CarAxle) -> Result<Option<(Real, Real)>, CarError> {
-    Ok(None)
+/// The bar's part at design: its rate (N·m per degree of twist) and its lever's rate dβ/d travel
+/// (rad/mm, exact: src/kinematics/arb.rs); `None` for a corner without a bar.
+fn bar(axle: Axle, a: &CarAxle) -> Result<Option<(Real, Real)>, CarError> {
+    let corner = &a.corner;
+    let Some(bar) = corner.bar() else { return Ok(None) };
+    let lever = corner.bar_lever(corner.design_pose()).ok_or(CarError::NoRate(axle.as_str()))?;
+    Ok(Some((bar.rate_nm_per_rad() * PI / 180.0, lever.lever_rate)))
 }
 
 /// The static quantities of one axle that need only its corner (the mass shares come later).
@@ -164,7 +167,7 @@ fn axle_geometry(axle: Axle, a: &CarAxle) -> Result<AxleValues, CarError> {
     }
     let mr = act.motion_ratio;
     let springs = 2.0 * spring * mr * mr / (roll_rate * roll_rate) * NMM_PER_RAD_TO_NM_PER_DEG;
-    let bar = match bar(a)? {
+    let bar = match bar(axle, a)? {
         Some((rate, lever)) => {
             let twist = 2.0 * lever / roll_rate;
             rate * twist * twist

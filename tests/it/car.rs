@@ -259,3 +259,65 @@ fn bad_car_files_name_the_key() {
         assert!(!e.contains("panicked"), "{what}: {e}");
     }
 }
+
+/// docs/car.md's worked example, the contract's (tests/data/car-example: the bundled corners with rockers, springs and
+/// bars), to the digits the SPEC prints.
+#[test]
+fn the_worked_example() {
+    let path = root().join("tests/data/car-example/car.yaml");
+    let rows = product(&path);
+    let at = |q: &str, axle: &str, g: &str| rows[&(q.to_string(), axle.to_string(), g.to_string())].unwrap();
+    // `printed` has the SPEC's significant digits: the value must round to it.
+    let check = |what: &str, v: f64, printed: &str| {
+        let p: f64 = printed.parse().unwrap();
+        let digits = printed.trim_start_matches('-').replace('.', "").trim_start_matches('0').len() as i32;
+        let ulp = 10f64.powi(p.abs().log10().floor() as i32 - digits + 1);
+        assert!((v - p).abs() <= 0.5 * ulp + 1e-12, "{what}: {v} does not print as {printed}");
+    };
+    check("front springs", at("roll_stiffness_springs_nm_per_deg", "front", ""), "351.228");
+    check("front bar", at("roll_stiffness_bar_nm_per_deg", "front", ""), "593.212");
+    check("front tyres", at("roll_stiffness_tyres_nm_per_deg", "front", ""), "1409.94");
+    check("front axle", at("roll_stiffness_nm_per_deg", "front", ""), "565.585");
+    check("rear axle", at("roll_stiffness_nm_per_deg", "rear", ""), "502.355");
+    check("front roll centre", at("roll_center_height_mm", "front", ""), "25.1121");
+    check("rear roll centre", at("roll_center_height_mm", "rear", ""), "34.744");
+    check("roll axis", at("roll_axis_height_mm", "car", ""), "30.0704");
+    check("moment arm", at("roll_moment_arm_mm", "car", ""), "270.814");
+    check("roll gradient", at("roll_gradient_deg_per_g", "car", ""), "0.598042");
+    check("LLTD", at("lltd_front_pct", "car", ""), "51.1659");
+    check("front ride", at("ride_frequency_hz", "front", ""), "3.10896");
+    check("rear ride", at("ride_frequency_hz", "rear", ""), "3.31287");
+    check("front roll at 1.5 g", at("roll_deg", "front", "1.5"), "0.537214");
+    check("front outer camber at 1.5 g", at("camber_ground_outer_deg", "front", "1.5"), "-1.11416");
+    check("front inner camber at 1.5 g", at("camber_ground_inner_deg", "front", "1.5"), "-1.89079");
+    check("front inner load at 1.5 g", at("load_inner_n", "front", "1.5"), "155.134");
+    agrees(&path);
+}
+
+/// A stiffer bar on one axle moves the load transfer towards that axle, and the bar's share of
+/// the roll stiffness grows with its rate.
+#[test]
+fn a_stiff_bar_moves_lltd_towards_its_axle() {
+    let t = tmp();
+    let dir = root().join("tests/data/car-example");
+    for f in ["car.yaml", "front.yaml", "rear.yaml"] {
+        std::fs::copy(dir.join(f), t.path().join(f)).unwrap();
+    }
+    let lltd = |front_rate: &str, rear_rate: &str| {
+        for (f, rate, was) in [("front.yaml", front_rate, "rate_nm_per_deg: 120"), ("rear.yaml", rear_rate, "rate_nm_per_deg: 70")] {
+            let text = std::fs::read_to_string(dir.join(f)).unwrap().replace(was, &format!("rate_nm_per_deg: {rate}"));
+            std::fs::write(t.path().join(f), text).unwrap();
+        }
+        let rows = product(&t.path().join("car.yaml"));
+        let get = |q: &str, a: &str| rows[&(q.to_string(), a.to_string(), String::new())].unwrap();
+        (get("lltd_front_pct", "car"), get("roll_stiffness_bar_nm_per_deg", "front"), get("roll_gradient_deg_per_g", "car"))
+    };
+    let (base, bar, gradient) = lltd("120", "70");
+    let (stiff_front, stiff_bar, stiff_gradient) = lltd("600", "70");
+    let (stiff_rear, ..) = lltd("120", "600");
+    assert!(stiff_front > base + 1.0, "a stiff front bar: LLTD {stiff_front} % against {base} %");
+    assert!(stiff_rear < base - 1.0, "a stiff rear bar: LLTD {stiff_rear} % against {base} %");
+    assert!((stiff_bar / bar - 5.0).abs() < 1e-9, "K_b is proportional to the bar's rate: {stiff_bar} / {bar}");
+    assert!(stiff_gradient < gradient, "a stiffer bar rolls less: {stiff_gradient} against {gradient}");
+    agrees(&t.path().join("car.yaml"));
+}

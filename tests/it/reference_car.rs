@@ -1,4 +1,4 @@
-//! Independent reference for the whole car (docs/car.md, SPEC §8), on the Newton solvers of
+//! Independent reference for the whole car (docs/car.md), on the Newton solvers of
 //! `reference.rs` (the corner), `reference_actuation.rs` (the rocker) and `reference_roll.rs` (the
 //! axle rolled: s solved to the roll angle).
 //!

@@ -1,0 +1,48 @@
+# The bundled fsae-front.yaml with an anti-roll bar on its rocker (an example for docs/car.md).
+# The sample front-left corner of docs/design-file.md: a Formula Student front corner on 13" wheels.
+name: Sample FSAE front left          # free text, shown in reports
+axle: front                           # front | rear
+hardpoints:                           # [x, y, z] mm, design (static) position
+  upper_front:   [130, 250, 300]      # UF  upper arm chassis pivot, front
+  upper_rear:    [-130, 250, 310]     # UR  upper arm chassis pivot, rear
+  upper_ball:    [-10, 545, 340]      # KU  upper ball joint
+  lower_front:   [150, 200, 110]      # DF  lower arm chassis pivot, front
+  lower_rear:    [-150, 200, 120]     # DR  lower arm chassis pivot, rear
+  lower_ball:    [0, 565, 120]        # KD  lower ball joint
+  tie_rod_inner: [-60, 210, 140]      # RAT rack end (front) or chassis point (rear), at rack 0
+  tie_rod_outer: [-70, 555, 150]      # WCT tie-rod joint on the knuckle
+wheel:
+  center: [0, 600, 228]               # W
+  radius: 228                         # loaded radius
+  width: 180                          # for drawing only
+  camber_deg: -1.5                    # static, at design
+  toe_deg: 0.0                        # static, toe-in positive
+travel: { bump: 30, droop: 30 }       # mm, default sweep range
+rack:   { travel: [-30, 30] }         # mm, front only
+vehicle:                              # optional; enables anti-dive/anti-squat and Ackermann
+  wheelbase: 1550
+  cg_height: 280
+  brake_front_fraction: 0.65
+targets:                              # optional; checked by `report` and `check`
+  camber_gain_deg_per_mm: [-0.04, -0.01]   # at design
+  scrub_radius_mm: [0, 40]                 # at design
+  toe_deg: { over: travel, range: [-0.1, 0.1] }   # every pose of the travel sweep
+actuation:
+  kind: rocker                       # rocker: a pushrod or pullrod drives a rocker (bell crank) that drives the damper
+                                     # direct: the damper acts straight on the suspension
+  driven_by: lower_arm               # the part that drives it: lower_arm | upper_arm | knuckle
+  rod_outer: [-5, 520, 135]          # rocker: the rod's joint on that part
+  rocker_axis: [[40, 230, 420], [-40, 230, 425]]   # rocker: two points on its chassis pivot axis
+  rocker_rod: [0, 270, 480]          # rocker: the rod's joint on the rocker
+  rocker_damper: [0, 185, 490]       # rocker: the damper's joint on the rocker
+  damper_chassis: [0, 0, 400]        # the damper's chassis end
+  spring_rate_n_per_mm: 35           # optional: a coil spring on the damper axis
+  damper_length: [170, 240]          # optional: eye-to-eye limits, checked over the travel sweep
+  sprung_mass_kg: 65                 # optional, with a spring rate: ride frequency
+  tyre_rate_n_per_mm: 110            # optional: ride rate = wheel rate in series with the tyre
+  anti_roll_bar:
+    driven_by: rocker
+    link_outer: [0, 210, 405]
+    lever_axis: [[-120, 210, 330], [-120, 0, 330]]
+    lever_end: [0, 210, 330]
+    rate_nm_per_deg: 120
