@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="wishbone targets" tests="3" failures="0" errors="0" skipped="0">
-  <testsuite name="Sample FSAE rear left targets" tests="3" failures="0" errors="0" skipped="0">
+<testsuites name="wishbone targets" tests="4" failures="0" errors="0" skipped="0">
+  <testsuite name="Sample FSAE rear left targets" tests="4" failures="0" errors="0" skipped="0">
     <properties>
       <property name="design" value="Sample FSAE rear left"/>
       <property name="file" value="designs/fsae-rear.yaml"/>
-      <property name="sha256" value="2fbcc2806d23753497d100a4adab755c6e49c0f6b7d7a2d753b2f01b1498e7b7"/>
+      <property name="sha256" value="98d9b721a7ea76b2e2928502591a98aef8933a90ca1881983b34e0a3976c5cc8"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.fsae-rear.design">
@@ -15,6 +15,9 @@
     </testcase>
     <testcase name="anti_squat_pct over design" classname="wishbone.fsae-rear.design">
       <system-out>PASS: found 26.9 %; required 0.0 … 40.0 %; worst 26.9 % at design</system-out>
+    </testcase>
+    <testcase name="damper_length_mm over travel" classname="wishbone.fsae-rear.travel">
+      <system-out>PASS: found 178.62 … 231.14 mm; required 170.00 … 240.00 mm; worst 178.62 mm at travel 30.00 mm, rack 0.00 mm</system-out>
     </testcase>
   </testsuite>
 </testsuites>
