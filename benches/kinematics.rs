@@ -166,7 +166,7 @@ fn loads(c: &mut Criterion) {
     g.finish();
 }
 
-/// Packaging (docs/packaging.md) on SPEC §10's worked example: both clearances at one solved pose
+/// Packaging (docs/packaging.md) on docs/packaging.md's worked example: both clearances at one solved pose
 /// (the budget: 2 µs), and the worst of each over the whole travel × rack domain on one
 /// core (budget: 20 ms).
 fn packaging(c: &mut Criterion) {

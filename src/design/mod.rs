@@ -630,7 +630,7 @@ impl Validator<'_> {
         let actuation = raw.actuation.as_ref().map(|a| self.actuation(a)).transpose()?;
         let loads = raw.loads.as_ref().map(|l| self.loads(l, axle, actuation.is_some())).transpose()?.unwrap_or_default();
 
-        let packaging = raw.packaging.as_ref().map(|p| self.packaging(p, &wheel)).transpose()?;
+        let packaging = raw.packaging.as_ref().map(|p| self.packaging(p)).transpose()?;
         let features = Features { packaging: packaging.is_some(), ..Features::new(vehicle.as_ref(), actuation.as_ref()) };
 
         let mut targets = Vec::new();

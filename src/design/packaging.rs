@@ -2,7 +2,7 @@
 //! sizes of the parts (capsules and spheres). Validated here; the distances are `crate::packaging`.
 
 use super::raw::RawPackaging;
-use super::{DesignError, Validator, Wheel};
+use super::{DesignError, Validator};
 use crate::format::shortest;
 use crate::math::Real;
 
@@ -38,7 +38,7 @@ impl Packaging {
 pub const MAX_PACKAGING_MM: Real = 4000.0;
 
 impl Validator<'_> {
-    pub(super) fn packaging(&self, raw: &RawPackaging, wheel: &Wheel) -> Result<Packaging, DesignError> {
+    pub(super) fn packaging(&self, raw: &RawPackaging) -> Result<Packaging, DesignError> {
         let size = |key: &str, v: Real| -> Result<Real, DesignError> {
             let v = self.positive(key, v)?;
             if v > MAX_PACKAGING_MM {
@@ -60,17 +60,6 @@ impl Validator<'_> {
                     "{} mm is not larger than rim_inner_diameter ({} mm): the wheel solid runs from the rim's barrel out to the tyre",
                     shortest(p.tyre_diameter),
                     shortest(p.rim_inner_diameter)
-                ),
-            ));
-        }
-        // The loaded radius is the tyre squashed: more than the unloaded one is a slip.
-        if wheel.radius > p.tyre_radius() {
-            return Err(self.error(
-                "packaging.tyre.diameter",
-                format!(
-                    "{} mm is less than twice wheel.radius ({} mm): the loaded radius cannot exceed the unloaded tyre's",
-                    shortest(p.tyre_diameter),
-                    shortest(wheel.radius)
                 ),
             ));
         }

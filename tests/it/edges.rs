@@ -52,7 +52,7 @@ fn check_pose(label: &str, corner: &Corner, r: &RefDesign, travel: f64, rack: f6
     let sweep = Sweep::run(corner, &[travel], &[rack]).unwrap_or_else(|e| panic!("{label}: the library cannot reach it: {e}"));
     let m = &sweep.rows[0];
     let q = reference::quantities(r, travel, rack).unwrap_or_else(|| panic!("{label}: the reference cannot reach it"));
-    for c in &sweep.columns {
+    for c in sweep.columns.iter().filter(|c| !crate::packaging::COLUMNS.contains(&c.name)) {
         let (ours, theirs) = match (c.value(m), q.get(c.name)) {
             (Some(o), Some(&t)) => (o, t),
             // Ackermann needs the other wheel's pose at the opposite rack: near a rack edge

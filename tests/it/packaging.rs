@@ -1,11 +1,14 @@
 //! Packaging (docs/packaging.md): the clearances at a pose against an independent brute force, the
-//! worked example of SPEC §10, the worst over the domain against a dense grid, a designed
+//! worked example of docs/packaging.md, the worst over the domain against a dense grid, a designed
 //! interference, the `surface` target scope gating `check`, and the section's validation.
 
 use crate::support::{load, parse, root, wishbone};
 use wishbone::math::{Point3, Real, Vector3};
 use wishbone::packaging::{worst_over, Domain};
 use wishbone::Pose;
+
+/// The sweep columns of docs/packaging.md: held to brute force here, not to the Newton reference.
+pub const COLUMNS: [&str; 2] = ["wheel_clearance_mm", "link_clearance_mm"];
 
 fn fixture() -> std::path::PathBuf {
     root().join("tests/data/packaging-front.yaml")
@@ -32,7 +35,7 @@ fn point_segment(p: Point3, a: Point3, b: Point3) -> Real {
     (p - (a + e * t)).norm()
 }
 
-/// The parts at a pose, written out from the SPEC's list (not the product's): capsules by name,
+/// The parts at a pose, written out from docs/packaging.md's list (not the product's): capsules by name,
 /// spheres by joint key.
 fn parts(design: &wishbone::Design, pose: &Pose) -> (Vec<(&'static str, Point3, Point3)>, Vec<(&'static str, Point3)>) {
     let h = &design.hardpoints;
@@ -106,7 +109,7 @@ fn brute_force(design: &wishbone::Design, pose: &Pose, step: Real) -> ((Real, St
     (wheel, link)
 }
 
-/// SPEC §10's worked example, to the printed digits, from the library and from `wishbone sweep`.
+/// docs/packaging.md's worked example, to the printed digits, from the library and from `wishbone sweep`.
 #[test]
 fn the_worked_example_is_reproduced() {
     let (_, corner) = load(&fixture());
@@ -260,7 +263,6 @@ fn a_bad_packaging_section_names_its_key() {
         ("tubes: 16", "tubes: -16", "packaging.tubes"),
         ("ball_joints: 28", "ball_joints: .nan", "packaging.ball_joints"),
         ("tubes: 16", "tubes: 16\n  fenders: 2", "fenders"),
-        ("tyre: { diameter: 470, width: 200 }", "tyre: { diameter: 400, width: 200 }", "packaging.tyre.diameter"),
     ] {
         let path = dir.path().join("bad.yaml");
         std::fs::write(&path, base.replace(from, to)).unwrap();

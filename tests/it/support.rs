@@ -126,12 +126,16 @@ pub fn sample_yaml() -> String {
     std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap()
 }
 
-/// A design's text before its `actuation` section, without the load targets that need the `loads`
-/// section after it: the linkage and its other targets, to add an actuation of one's own to.
+/// A design's text before its `actuation` section, without the load and clearance targets that need
+/// the `loads` and `packaging` sections after it: the linkage and its other targets, to add an
+/// actuation of one's own to.
 pub fn before_actuation(yaml: &str) -> String {
     let head = yaml.split("actuation:").next().unwrap_or(yaml);
     head.lines()
-        .filter(|l| !["max_member_force_n", "max_pickup_force_n"].contains(&l.trim_start().split(':').next().unwrap_or("")))
+        .filter(|l| {
+            !["max_member_force_n", "max_pickup_force_n", "wheel_clearance_mm", "link_clearance_mm"]
+                .contains(&l.trim_start().split(':').next().unwrap_or(""))
+        })
         .map(|l| format!("{l}\n"))
         .collect()
 }
