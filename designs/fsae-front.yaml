@@ -27,6 +27,8 @@ targets:                              # optional; checked by `report` and `check
   scrub_radius_mm: [0, 40]                 # at design
   toe_deg: { over: travel, range: [-0.1, 0.1] }   # every pose of the travel sweep
   max_member_force_n: 6000                 # every leg, the tie rod, the rod and the damper, over every load case
+  wheel_clearance_mm: { over: surface, range: [5, 1000] }   # docs/packaging.md: over the whole travel × rack domain
+  link_clearance_mm: { over: surface, range: [3, 1000] }
 actuation:
   kind: rocker                       # rocker: a pushrod or pullrod drives a rocker (bell crank) that drives the damper
                                      # direct: the damper acts straight on the suspension
@@ -40,6 +42,11 @@ actuation:
   damper_length: [170, 240]          # optional: eye-to-eye limits, checked over the travel sweep
   sprung_mass_kg: 65                 # optional, with a spring rate: ride frequency
   tyre_rate_n_per_mm: 110            # optional: ride rate = wheel rate in series with the tyre
+packaging:                           # docs/packaging.md: 13" rims, a 470 mm FSAE slick, 16 mm tubes
+  rim_inner_diameter: 330            # the inside of the rim's barrel
+  tyre: { diameter: 470, width: 200 }   # the unloaded tyre, centred on W
+  tubes: 16                          # the legs, the tie rod, the rod and the damper
+  ball_joints: 28                    # every joint
 loads:                               # SPEC §9: N on the wheel at the contact point, body axes; the cases of SPEC's worked example
   bump:    { force: [0, 0, 3000] }                             # about 4.5 g on the 670 N static corner load
   braking: { force: [-2000, 0, 2000], travel: -10 }            # braking at about 1.4 g
