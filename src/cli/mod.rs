@@ -345,6 +345,9 @@ pub struct ReportArgs {
     /// (without it, summary.md names them, for a job summary cannot follow a link into the artifact).
     #[arg(long, value_name = "URL", value_parser = parse_link_base)]
     pub link_base: Option<String>,
+    /// The paper report.pdf (the printable handout) is laid out for.
+    #[arg(long, value_enum, default_value_t = wishbone::report::pdf::Paper::A4)]
+    pub paper: wishbone::report::pdf::Paper,
     /// No progress on stderr.
     #[arg(short, long)]
     pub quiet: bool,
@@ -804,7 +807,7 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
         Options,
     };
     let progress = Progress::new(Mode::detect(a.quiet));
-    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone() };
+    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
     let fail = |e: report::ReportError| {
         progress.abandon();
         Failure { code: e.exit_code(), source: e.into() }

@@ -391,6 +391,17 @@ fn paint<DB: DrawingBackend>(
     root.present()
 }
 
+/// Draws `fig` as vectors on any plotters backend with the sizes `sizes` (the PDF handout's charts,
+/// `report::pdf`): heat maps as rectangles, as in SVG.
+pub fn paint_vector<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    fig: &Figure,
+    sizes: style::Sizes,
+) -> Result<(), PlotError> {
+    style::ensure_font();
+    paint(root, fig, sizes, 1, false).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })
+}
+
 /// Bitmaps are drawn at this many times their size and averaged down: plotters' bitmap backend
 /// does not anti-alias lines, and a 2 × 2 box filter gives smooth curves and text, exactly and the
 /// same on every machine.

@@ -163,6 +163,7 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, roll: (&RollSummary, Opt
     let mut files = vec![
         ("index.html", "the report page (self-contained HTML)"),
         ("report.png", "the one-page sheet (A4 PNG)"),
+        ("report.pdf", "the handout for print (vector PDF)"),
         ("summary.json", "every number at full precision (JSON)"),
         ("sweep.csv", "the travel sweep at rack 0 (CSV)"),
         ("targets.xml", "the targets (JUnit XML)"),

@@ -9,7 +9,8 @@
 //!
 //! The folder:
 //! - `index.html`: self-contained (images as PNG data URIs, CSS inline, no script);
-//! - `report.png`: the one-page sheet (A4 portrait at 150 dpi);
+//! - `report.png`: the one-page sheet (A4 portrait at 150 dpi, its resolution stored);
+//! - `report.pdf`: the handout for print, vector text and charts, A4 or Letter ([`pdf`]);
 //! - `summary.json`: the numbers, at full precision;
 //! - `sweep.csv`: the default travel sweep at rack 0 (the same rows as `wishbone sweep DESIGN`);
 //! - `targets.xml`: the targets as JUnit XML, one test case each, for CI's test reporters ([`junit`]);
@@ -27,6 +28,7 @@ pub mod inputs;
 pub mod junit;
 pub mod loads;
 pub mod markdown;
+pub mod pdf;
 pub mod progress;
 pub mod roll;
 pub mod sensitivity;
@@ -76,6 +78,8 @@ pub struct Options {
     /// Where the folder is published (`--link-base`, checked by [`markdown::link_base`]):
     /// `summary.md` links its files there; without it, it names them.
     pub link_base: Option<String>,
+    /// The paper `report.pdf` is laid out for (`--paper`).
+    pub paper: pdf::Paper,
 }
 
 /// Why no report could be made.
@@ -514,6 +518,7 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
         sheet_charts: &sheet_charts,
         progress,
         link_base: opts.link_base.as_deref(),
+        paper: opts.paper,
     };
 
     // The views (one device, frame after frame) on one thread while the charts draw on the rest,
@@ -553,6 +558,8 @@ struct Stage<'a> {
     progress: &'a Progress,
     /// `--link-base`, for `summary.md`.
     link_base: Option<&'a str>,
+    /// `--paper`, for `report.pdf`.
+    paper: pdf::Paper,
 }
 
 /// What the renderer's thread makes: the views, the sheet's PNG, the animations and each load
@@ -560,6 +567,8 @@ struct Stage<'a> {
 struct Drawn3d {
     views: Views,
     sheet: Vec<u8>,
+    /// The iso view for `report.pdf` at [`pdf::PRINT_ISO_SIZE`], PNG.
+    print_iso: Option<Vec<u8>>,
     animations: Vec<Animation>,
     loads: Vec<Vec<u8>>,
 }
@@ -582,7 +591,7 @@ impl Stage<'_> {
             .par_iter()
             .map(|&c| Ok(plot::render_rgb(&plot::figure(c, self.input)?, sheet::CHART_SIZE)?))
             .collect::<Result<Vec<_>, ReportError>>()?;
-        let png = encode_render_png(&sheet::compose(self.main, self.baseline, iso, &small)?)?;
+        let png = sheet::with_resolution(&encode_render_png(&sheet::compose(self.main, self.baseline, iso, &small)?)?);
         self.progress.advance();
         Ok(png)
     }
@@ -592,7 +601,7 @@ impl Stage<'_> {
     fn draw_3d(&self, opening: Option<JoinedOnDrop<Result<views::ViewRenderer, views::ViewError>>>) -> Result<Drawn3d, ReportError> {
         let Some(opening) = opening else {
             let views = Views::Skipped("the report was made with --no-3d".into());
-            return Ok(Drawn3d { views, sheet: self.sheet(None)?, animations: Vec::new(), loads: Vec::new() });
+            return Ok(Drawn3d { views, sheet: self.sheet(None)?, print_iso: None, animations: Vec::new(), loads: Vec::new() });
         };
         let r = &opening
             .join()
@@ -601,6 +610,7 @@ impl Stage<'_> {
         self.progress.step("3D views");
         let (imgs, sheet_iso) = r.render_all(self.design, self.corner, sheet::ISO_SIZE, |_| self.progress.advance()).map_err(view_error)?;
         let sheet_iso = to_rgb(&sheet_iso);
+        let print_iso = r.render_iso(self.design, self.corner, pdf::PRINT_ISO_SIZE).map_err(view_error)?;
         self.progress.advance();
         let load_views = r.render_loads(self.design, self.corner, &self.main.loads).map_err(view_error)?;
         if !load_views.is_empty() {
@@ -618,11 +628,12 @@ impl Stage<'_> {
                     })
                     .collect::<Result<Vec<_>, ReportError>>()?;
                 let loads = load_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
-                Ok((encoded, self.sheet(Some(&sheet_iso))?, loads))
+                let (sheet, print_iso) = rayon::join(|| self.sheet(Some(&sheet_iso)), || encode_render_png(&to_rgb(&print_iso)));
+                Ok((encoded, sheet?, print_iso?, loads))
             },
         );
-        let ((encoded, sheet, loads), animations) = (rest?, animations?);
-        Ok(Drawn3d { views: Views::Rendered(encoded), sheet, animations, loads })
+        let ((encoded, sheet, print_iso, loads), animations) = (rest?, animations?);
+        Ok(Drawn3d { views: Views::Rendered(encoded), sheet, print_iso: Some(print_iso), animations, loads })
     }
 
     /// The page's charts, in parallel.
@@ -681,6 +692,11 @@ impl Stage<'_> {
             levers: (&beside.levers, &beside.sensitivity_png),
             load_views: &drawn.loads,
         })?;
+        let figures = self.sheet_charts.iter().map(|&c| plot::figure(c, self.input)).collect::<Result<Vec<_>, _>>()?;
+        let pdf = pdf::design_pdf(
+            self.paper,
+            &pdf::DesignPages { main: self.main, baseline: self.baseline, charts: &figures, iso_png: drawn.print_iso.as_deref() },
+        )?;
         let summary = summary::to_json(self.main, self.baseline);
         let id = &self.main.identity;
         let targets_xml = junit::to_xml(&junit::Suite { name: &id.name, file: &id.file, sha256: &id.sha256 }, &self.main.targets);
@@ -694,6 +710,7 @@ impl Stage<'_> {
         let mut files = vec![
             OutFile { path: "index.html".into(), bytes: page.into_bytes() },
             OutFile { path: "report.png".into(), bytes: drawn.sheet },
+            OutFile { path: "report.pdf".into(), bytes: pdf },
             OutFile { path: "summary.json".into(), bytes: summary.into_bytes() },
             OutFile { path: "sweep.csv".into(), bytes: sweep_csv },
             OutFile { path: "targets.xml".into(), bytes: targets_xml.into_bytes() },

@@ -13,6 +13,31 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The sheet, px: A4 (210 × 297 mm) at 150 dpi.
 pub const SIZE: (u32, u32) = (1240, 1754);
+/// The sheet's resolution, px a metre, as its PNG stores it (pHYs): 150 dpi, so the sheet prints at
+/// A4 size (1240 px / 5906 px/m = 209.96 mm).
+pub const PX_PER_METRE: u32 = 5906;
+
+/// `png` with its resolution stored: a pHYs chunk of [`PX_PER_METRE`] after IHDR (a PNG that has
+/// one already keeps its own).
+pub fn with_resolution(png: &[u8]) -> Vec<u8> {
+    // The signature (8 bytes), then IHDR: length, type, 13 bytes, CRC.
+    const AFTER_IHDR: usize = 8 + 4 + 4 + 13 + 4;
+    if png.len() < AFTER_IHDR || chunk_types(png).any(|t| t == b"pHYs") {
+        return png.to_vec();
+    }
+    let mut body = Vec::with_capacity(4 + 9);
+    body.extend_from_slice(b"pHYs");
+    body.extend_from_slice(&PX_PER_METRE.to_be_bytes());
+    body.extend_from_slice(&PX_PER_METRE.to_be_bytes());
+    body.push(1); // the unit: the metre
+    let mut out = Vec::with_capacity(png.len() + 21);
+    out.extend_from_slice(&png[..AFTER_IHDR]);
+    out.extend_from_slice(&9u32.to_be_bytes());
+    out.extend_from_slice(&body);
+    out.extend_from_slice(&crc32fast::hash(&body).to_be_bytes());
+    out.extend_from_slice(&png[AFTER_IHDR..]);
+    out
+}
 const MARGIN: i32 = 36;
 /// The iso view on the sheet, px.
 pub const ISO_SIZE: (u32, u32) = (470, 420);
@@ -31,6 +56,17 @@ type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plo
 
 /// A drawing error of the sheet, as text (the backend's error types differ by backend).
 type Drawn = Result<(), String>;
+
+/// The types of `png`'s chunks, in file order.
+pub fn chunk_types(png: &[u8]) -> impl Iterator<Item = &[u8]> {
+    let mut at = 8;
+    std::iter::from_fn(move || {
+        let len = u32::from_be_bytes(png.get(at..at + 4)?.try_into().ok()?) as usize;
+        let kind = png.get(at + 4..at + 8)?;
+        at += 12 + len;
+        Some(kind)
+    })
+}
 
 fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
     text_in(root, style::FAMILY, s, x, y, size, color, h)

@@ -124,6 +124,14 @@ impl ViewRenderer {
         Ok((out, sheet_iso))
     }
 
+    /// The iso view at design alone at `size` (the PDF handout's 300 dpi picture, tall enough for
+    /// the overlay's type to print legibly: `pdf::PRINT_ISO_SIZE`).
+    pub fn render_iso(&self, design: &Design, corner: &Corner, size: (u32, u32)) -> Result<RgbaImage, ViewError> {
+        let scene = Scene::from_pose(design, corner, corner.design_pose(), SceneOptions { mirror: false, markers: true, axes: true });
+        let camera = Camera::for_scene(View::Iso, &scene, size.0, size.1);
+        self.frame(&self.renderer.upload(&scene, &[(&camera, size.1)]), &(camera, size), "iso")
+    }
+
     /// One iso view per load case (docs/loads.md) at the case's pose, every member coloured by its axial
     /// force on one scale for all cases (± the largest member force of any case), so the pictures
     /// compare; in case order.

@@ -337,7 +337,7 @@ fn summary_md_links_its_files_under_link_base_only() {
     let named = files_named(&outline);
     let want: Vec<String> = named.iter().map(|f| format!("https://ci.example.org/runs/7/report/{f}")).collect();
     assert_eq!(links, want, "{outline}");
-    assert_eq!(named.len(), 6, "{outline}");
+    assert_eq!(named.len(), 7, "{outline}");
     for f in &named {
         assert!(dir.join(f).is_file(), "summary.md links {f}, which the folder lacks");
     }

@@ -16,6 +16,7 @@ mod hostile;
 mod loads;
 mod more_columns;
 mod parquet;
+mod pdf;
 mod plot;
 mod properties;
 mod reference;

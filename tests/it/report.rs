@@ -117,6 +117,7 @@ fn report_writes_every_file_well_formed() {
     for f in [
         "index.html",
         "report.png",
+        "report.pdf",
         "summary.json",
         "sweep.csv",
         "targets.xml",
@@ -488,16 +489,23 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 /// frames of 520 × 416 instead of 12 of 320 × 240) up to 1 MB: they took fsae-front from 2.17 to
 /// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64). Issue 25
 /// item 5's eight sweep columns (instant centres, swing arms, toe_mm, anti-lift) add 25 kB: some
-/// 15 kB on road-front, in `sweep.csv`, `summary.json` and the page's quantity table.
+/// 15 kB on road-front, in `sweep.csv`, `summary.json` and the page's quantity table. `report.pdf`
+/// (issue 26) is held to an allowance of its own, 300 kB.
 #[test]
 fn committed_reports_are_at_most_3_mb_each() {
     for (stem, design) in committed_reports() {
         let dir = root().join("reports").join(&stem);
         let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
         let cases = wishbone::Design::load(&design).unwrap().loads.len() as u64;
+        // report.pdf (issue 26) has its own allowance, on top: some 250 kB for its 300 dpi iso view
+        // (2180 × 1680 px in 256 colours, about 7 % of its raw bytes), 20 kB of font subset and some
+        // 15 kB of pages; 300 kB leaves room for a car report's pages, never for a second picture.
+        let pdf = std::fs::metadata(dir.join("report.pdf")).map_or(0, |m| m.len());
+        assert!(pdf <= 300_000, "reports/{stem}/report.pdf takes {pdf} bytes, over its 300 kB allowance");
+        let bytes = bytes - pdf;
         let budget = 3_025_000 + 75_000 * cases;
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
-        assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
+        assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes beside report.pdf, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
     }
 }
 
@@ -525,7 +533,7 @@ fn committed_reports_are_current() {
             o = report(&[&rel, "--quiet", "--no-3d", "-o", s(&fresh)]);
         }
         assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
-        let needs_views = |f: &str| f.starts_with("views/") || f == "report.png" || f == "index.html";
+        let needs_views = |f: &str| f.starts_with("views/") || f == "report.png" || f == "report.pdf" || f == "index.html";
         let files: Vec<String> = listing(&fresh).into_iter().filter(|f| with_views || !needs_views(f)).collect();
         let committed_files: Vec<String> = listing(&committed).into_iter().filter(|f| with_views || !needs_views(f)).collect();
         if committed_files != files {
@@ -563,6 +571,15 @@ fn committed_reports_are_current() {
                     let mut out = Vec::new();
                     json_differences(&format!("line {}", i + 1), &row(x), &row(y), &mut out);
                     stale.extend(out.into_iter().map(|d| format!("reports/{stem}/{f}: {d}")));
+                }
+            } else if f.ends_with(".pdf") {
+                // Its 3D view is a render (the same within the image tolerance, not in bytes): the
+                // text and the layout as poppler reads them (tests/it/pdf.rs checks the rest).
+                let text = |p: &Path| Command::new("pdftotext").args(["-layout", p.to_str().unwrap(), "-"]).output().map(|o| o.stdout);
+                match (text(&a), text(&b)) {
+                    (Ok(x), Ok(y)) if x != y => stale.push(format!("reports/{stem}/{f}: its text differs")),
+                    (Ok(_), Ok(_)) => {}
+                    (Err(e), _) | (_, Err(e)) => crate::support::skip(&format!("pdftotext: {e}: {f} not compared (Debian: poppler-utils)")),
                 }
             } else if f.ends_with(".glb") {
                 if std::fs::read(&a).unwrap() != std::fs::read(&b).unwrap() {
