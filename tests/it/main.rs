@@ -20,6 +20,7 @@ mod loads;
 mod more_columns;
 mod packaging;
 mod parquet;
+mod pdf;
 mod plot;
 mod properties;
 mod reference;
