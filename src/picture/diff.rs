@@ -122,11 +122,16 @@ impl FlipMap {
         if self.errors.is_empty() {
             return 0.0;
         }
-        let mut sorted = self.errors.clone();
-        sorted.sort_by(f32::total_cmp);
-        let n = sorted.len();
+        let n = self.errors.len();
         let rank = ((q.clamp(0.0, 1.0) as f64 * n as f64).ceil() as usize).clamp(1, n);
-        sorted[rank - 1]
+        // Most errors are 0 (where the pictures agree): only the others are ordered, and only as
+        // far as the rank (a selection, not a sort).
+        let mut rest: Vec<f32> = self.errors.iter().copied().filter(|&e| e != 0.0).collect();
+        let zeros = n - rest.len();
+        if rank <= zeros {
+            return 0.0;
+        }
+        *rest.select_nth_unstable_by(rank - zeros - 1, f32::total_cmp).1
     }
 
     /// The largest error.
@@ -171,6 +176,134 @@ pub fn flip(expected: &RgbaImage, actual: &RgbaImage) -> Result<FlipMap, SizeMis
     Ok(FlipMap { width: w, height: h, errors: map.to_vec() })
 }
 
+/// How far FLIP looks around a pixel at `ppd` pixels per degree, in pixels: the larger of the
+/// radii of its two filters, as FLIP computes them (`sharedflip.h`, `image.h`): the colour
+/// filter's `ceil(3 √(b_max / 2π²) · ppd)`, b_max the largest Gaussian scale parameter (0.04, the
+/// blue–yellow channel's), and the edge and point filter's `ceil(3 · ½ w · ppd)`, w = 0.082°. At
+/// the default 67 pixels per degree: 10 and 9 pixels. A pixel's error depends on the two pictures
+/// only within this distance of it (each filter is separable: a square of this radius).
+pub fn filter_radius(ppd: f32) -> u32 {
+    let pi_sq = (std::f64::consts::PI * std::f64::consts::PI) as f32;
+    let b_max = [0.0047f32, 0.0053, 0.04, 1.0e-5, 1.0e-5, 0.025].into_iter().fold(0.0, f32::max);
+    let colour = (3.0 * (b_max / (2.0 * pi_sq)).sqrt() * ppd).ceil();
+    let feature = (3.0 * (0.5 * 0.082 * ppd)).ceil();
+    colour.max(feature) as u32
+}
+
+/// The side of the tiles [`flip_tiled`] compares, pixels.
+pub const FLIP_TILE: u32 = 64;
+
+/// [`flip`], computed only where the pictures differ: the same map, value for value.
+///
+/// The picture is cut into [`FLIP_TILE`]-pixel tiles; a tile whose pixels (over white) are all
+/// equal in both pictures is skipped. A pixel farther than [`filter_radius`] from every differing
+/// pixel sees the same pixels in both pictures, so its colour and feature differences are 0 and
+/// its error is 0. The others lie within the differing tiles grown by the radius; each run of
+/// differing tiles along a row of tiles, grown by the radius, is computed by FLIP on a crop grown
+/// by the radius once more, which holds every pixel those errors depend on (where the crop meets
+/// the picture's edge, FLIP clamps at the same edge as it does on the whole picture). The runs are
+/// computed in parallel.
+pub fn flip_tiled(expected: &RgbaImage, actual: &RgbaImage) -> Result<FlipMap, SizeMismatch> {
+    let ppd = nv_flip::DEFAULT_PIXELS_PER_DEGREE;
+    flip_tiled_with(expected, actual, FLIP_TILE, filter_radius(ppd), ppd)
+}
+
+/// A rectangle of pixels: columns `x0..x1`, rows `y0..y1`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Rect {
+    x0: u32,
+    y0: u32,
+    x1: u32,
+    y1: u32,
+}
+
+impl Rect {
+    /// Grown by `m` each way, within a `w` × `h` picture.
+    fn grown(self, m: u32, w: u32, h: u32) -> Rect {
+        Rect { x0: self.x0.saturating_sub(m), y0: self.y0.saturating_sub(m), x1: (self.x1 + m).min(w), y1: (self.y1 + m).min(h) }
+    }
+}
+
+/// [`flip_tiled`] with its tile side and margin given (the test shows a margin under
+/// [`filter_radius`] gives another map).
+pub fn flip_tiled_with(expected: &RgbaImage, actual: &RgbaImage, tile: u32, margin: u32, ppd: f32) -> Result<FlipMap, SizeMismatch> {
+    use rayon::prelude::*;
+    same_size(expected, actual)?;
+    let (w, h) = expected.dimensions();
+    if w == 0 || h == 0 {
+        return Ok(FlipMap { width: w, height: h, errors: Vec::new() });
+    }
+    let tile = tile.max(1);
+    let (e, a) = rayon::join(|| over_white(expected), || over_white(actual));
+    let (cols, rows) = (w.div_ceil(tile), h.div_ceil(tile));
+    let row_bytes = 3 * w as usize;
+    // Which tiles differ, a row of tiles at a time.
+    let differs: Vec<Vec<bool>> = (0..rows)
+        .into_par_iter()
+        .map(|j| {
+            let mut d = vec![false; cols as usize];
+            for y in j * tile..((j + 1) * tile).min(h) {
+                let (er, ar) = (&e[y as usize * row_bytes..][..row_bytes], &a[y as usize * row_bytes..][..row_bytes]);
+                for (i, di) in d.iter_mut().enumerate() {
+                    if !*di {
+                        let x0 = 3 * i * tile as usize;
+                        let x1 = (3 * (i + 1) * tile as usize).min(row_bytes);
+                        *di = er[x0..x1] != ar[x0..x1];
+                    }
+                }
+            }
+            d
+        })
+        .collect();
+    // Runs of differing tiles along each row of tiles.
+    let mut runs = Vec::new();
+    for (j, d) in differs.iter().enumerate() {
+        let mut i = 0;
+        while i < d.len() {
+            if !d[i] {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i < d.len() && d[i] {
+                i += 1;
+            }
+            let (j, start, end) = (j as u32, start as u32, i as u32);
+            runs.push(Rect { x0: start * tile, y0: j * tile, x1: (end * tile).min(w), y1: ((j + 1) * tile).min(h) });
+        }
+    }
+    let crop = |img: &[u8], r: Rect| -> Vec<u8> {
+        let mut out = Vec::with_capacity(3 * ((r.x1 - r.x0) * (r.y1 - r.y0)) as usize);
+        for y in r.y0..r.y1 {
+            out.extend_from_slice(&img[y as usize * row_bytes + 3 * r.x0 as usize..y as usize * row_bytes + 3 * r.x1 as usize]);
+        }
+        out
+    };
+    // Each run's errors over the run grown by the margin, from a crop grown by it twice.
+    let parts: Vec<(Rect, Rect, Vec<f32>)> = runs
+        .par_iter()
+        .map(|&run| {
+            let out = run.grown(margin, w, h);
+            let input = out.grown(margin, w, h);
+            let (cw, ch) = (input.x1 - input.x0, input.y1 - input.y0);
+            let ce = nv_flip::FlipImageRgb8::with_data(cw, ch, &crop(&e, input));
+            let ca = nv_flip::FlipImageRgb8::with_data(cw, ch, &crop(&a, input));
+            (out, input, nv_flip::flip(ce, ca, ppd).to_vec())
+        })
+        .collect();
+    let mut errors = vec![0.0f32; w as usize * h as usize];
+    for (out, input, map) in parts {
+        let cw = (input.x1 - input.x0) as usize;
+        for y in out.y0..out.y1 {
+            let from = (y - input.y0) as usize * cw + (out.x0 - input.x0) as usize;
+            let to = y as usize * w as usize + out.x0 as usize;
+            let n = (out.x1 - out.x0) as usize;
+            errors[to..to + n].copy_from_slice(&map[from..from + n]);
+        }
+    }
+    Ok(FlipMap { width: w, height: h, errors })
+}
+
 /// What a FLIP comparison found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {
@@ -213,8 +346,9 @@ pub const FLIP_BYTES_PER_PIXEL: u64 = 90;
 pub const PIXEL_BYTES_PER_PIXEL: u64 = 24;
 
 /// Compares `actual` with `expected` under `tol`; also returns the error map.
+/// The map is [`flip_tiled`]'s: FLIP's, computed only where the pictures differ.
 pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tol: &Tolerance) -> Result<(Comparison, FlipMap), SizeMismatch> {
-    let map = flip(expected, actual)?;
+    let map = flip_tiled(expected, actual)?;
     let (mean, at_percentile, max) = (map.mean(), map.percentile(tol.percentile), map.max());
     let within = mean <= tol.mean as f64 && at_percentile <= tol.at_percentile;
     Ok((Comparison { width: map.width, height: map.height, mean, at_percentile, max, within }, map))
@@ -420,6 +554,51 @@ mod tests {
         assert_eq!(img.dimensions(), (200, 100));
         assert!(img.get_pixel(0, 0).0[..3].iter().all(|&c| c < 16), "{:?}", img.get_pixel(0, 0));
         assert_ne!(img.get_pixel(95, 45), img.get_pixel(0, 0));
+    }
+
+    /// A picture with edges everywhere (a checker over a gradient), so that every filter sees
+    /// something.
+    fn busy(w: u32, h: u32) -> RgbaImage {
+        RgbaImage::from_fn(w, h, |x, y| {
+            let c = if (x / 5 + y / 3) % 2 == 0 { 60 } else { 0 };
+            Rgba([(x * 255 / w) as u8 / 2 + c, (y * 255 / h) as u8 / 2 + c, 128, 255])
+        })
+    }
+
+    fn bits(m: &FlipMap) -> Vec<u32> {
+        m.errors.iter().map(|e| e.to_bits()).collect()
+    }
+
+    #[test]
+    fn flip_looks_ten_pixels_around_a_pixel_at_67_pixels_per_degree() {
+        assert_eq!(filter_radius(nv_flip::DEFAULT_PIXELS_PER_DEGREE), 10);
+        assert_eq!(filter_radius(20.0), 3);
+    }
+
+    /// The tiled map equals the whole picture's bit for bit, with changes at a corner, across a
+    /// tile's edge, at a run's last column and at the picture's edge; with a margin one pixel short of FLIP's radius it
+    /// does not (fails when the margin or the crop is too small, or a run is placed wrong).
+    #[test]
+    fn tiled_flip_is_the_whole_pictures_flip() {
+        let ppd = nv_flip::DEFAULT_PIXELS_PER_DEGREE;
+        let r = filter_radius(ppd);
+        let a = busy(150, 110);
+        let mut b = a.clone();
+        for (x, y) in [(0, 0), (1, 0), (63, 40), (64, 40), (79, 41), (149, 70), (100, 109)] {
+            b.put_pixel(x, y, Rgba([250, 10, 10, 255]));
+        }
+        let full = flip(&a, &b).unwrap();
+        for tile in [8, 16, 64, 1000] {
+            let tiled = flip_tiled_with(&a, &b, tile, r, ppd).unwrap();
+            assert_eq!(bits(&tiled), bits(&full), "tile {tile}");
+        }
+        assert_eq!(bits(&flip_tiled(&a, &b).unwrap()), bits(&full));
+        // (79, 41) is the last column of a run of 16-pixel tiles: its error reaches 10 pixels past
+        // it, one more than a margin of 9 computes.
+        let short = flip_tiled_with(&a, &b, 16, r - 1, ppd).unwrap();
+        assert_ne!(bits(&short), bits(&full), "a margin of {} is too small, and the test must see it", r - 1);
+        // Identical pictures: nothing computed, all zero.
+        assert!(flip_tiled(&a, &a).unwrap().errors.iter().all(|&e| e == 0.0));
     }
 
     #[test]
