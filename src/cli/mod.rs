@@ -1,6 +1,7 @@
 //! The command line (docs/commands.md): clap types, turned into calls on the library.
 
 mod columns;
+mod diff_folder;
 mod tune;
 
 use anyhow::{Context, Result};
@@ -102,9 +103,9 @@ pub enum Command {
         after_help = "Examples:\n  wishbone render designs/fsae-front.yaml -o corner.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --travel 20 \\\n      --rack 10 -o front.png\n  wishbone render designs/fsae-front.yaml --view front --mirror --roll 2 \\\n      -o roll.png\n  wishbone render designs/fsae-front.yaml --view iso --ghost -o ghost.png\n  wishbone render designs/fsae-front.yaml --surface camber --size 1200x900 \\\n      -o surface.png\nWithout a graphics adapter this exits 3; on Debian install mesa-vulkan-drivers (software Vulkan)."
     )]
     Render(RenderArgs),
-    /// Compare two PNGs for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
+    /// Compare two PNGs, or two folders of them, for image regression tests: exit 0 within the tolerance, 1 outside it, 2 on bad input.
     #[command(
-        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance mean=0.002,p99.99=0.1 \\\n      --diff-out flip.png\n  wishbone diff expected.png actual.png --metric pixel --tolerance 8/0.1%\nWith --metric flip (the default) each pixel gets NVIDIA's FLIP error (0-1, how visible the change is) and TOLERANCE is mean=M,pQ=E: the mean error at most M and the error at the Q-th percentile at most E (default mean=0.002,p99.99=0.1, the renders' golden tolerance); the diff image is the FLIP error map.\nWith --metric pixel, TOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255); the images match when at most FRACTION of the pixels differ (0.001 or 0.1%; default 8/0.1%)."
+        after_help = "Examples:\n  wishbone diff expected.png actual.png\n  wishbone diff expected.png actual.png --tolerance mean=0.002,p99.99=0.1 \\\n      --diff-out flip.png\n  wishbone diff expected.png actual.png --metric pixel --tolerance 8/0.1%\n  wishbone diff golden/ out/ -o diff-report\nTwo folders: every .png in either (recursively, by relative path) is changed, new, deleted or passed; OUT gets index.html (changed first, each with expected, actual and the difference), junit.xml (a test case a picture) and summary.md; exit 1 when any fails. Files with the same bytes, or the same decoded pixels, pass without the metric. --update copies ACTUAL's picture over EXPECTED's for each failing one (a deleted one is removed from EXPECTED); refused under CI.\nWith --metric flip (the default) each pixel gets NVIDIA's FLIP error (0-1, how visible the change is) and TOLERANCE is mean=M,pQ=E: the mean error at most M and the error at the Q-th percentile at most E (default mean=0.002,p99.99=0.1, the renders' golden tolerance); the diff image is the FLIP error map.\nWith --metric pixel, TOLERANCE is THRESHOLD[/FRACTION]: a pixel differs when a channel differs by more than THRESHOLD (0-255); the images match when at most FRACTION of the pixels differ (0.001 or 0.1%; default 8/0.1%)."
     )]
     Diff(DiffArgs),
     /// The design report: a self-contained index.html, a one-page report.png, summary.json, sweep.csv and every image.
@@ -460,6 +461,12 @@ pub struct DiffArgs {
     /// Where the difference image goes when they differ (default: ACTUAL with .diff.png).
     #[arg(long, value_name = "FILE.png")]
     pub diff_out: Option<PathBuf>,
+    /// Two folders: the folder to write the page, junit.xml and summary.md into.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    /// Two folders: copy ACTUAL's picture over EXPECTED's for every failing one (not under CI).
+    #[arg(long)]
+    pub update: bool,
 }
 
 /// `WIDTHxHEIGHT`, each 1 … 16384.
@@ -747,6 +754,12 @@ fn hardpoint_labels(design: &Design, pose: &wishbone::kinematics::Pose) -> Vec<w
 
 fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
     use wishbone::picture::diff::{compare, compare_pixels, pixel_diff_image, PixelTolerance, Tolerance};
+    if a.expected.is_dir() || a.actual.is_dir() {
+        return diff_folder::diff_folders(a);
+    }
+    if a.output.is_some() || a.update {
+        return Err(bad_input(anyhow::anyhow!("-o and --update are for two folders; for two pictures the difference image goes to --diff-out")));
+    }
     let read = |p: &Path| {
         image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input)
     };

@@ -176,10 +176,10 @@ fn junit_escapes_what_a_design_name_holds() {
 }
 
 /// What `junitparser` read: (tests, failures, [(case name, failure message)]).
-type JunitCounts = (usize, usize, Vec<(String, Option<String>)>);
+pub(crate) type JunitCounts = (usize, usize, Vec<(String, Option<String>)>);
 
 /// Runs Python's `junitparser` (installed by `.ci/run`) on `path`.
-fn junitparser(path: &Path) -> Option<JunitCounts> {
+pub(crate) fn junitparser(path: &Path) -> Option<JunitCounts> {
     let script = r#"
 import json, sys
 from junitparser import JUnitXml, Failure

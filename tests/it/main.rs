@@ -6,6 +6,7 @@ mod animate;
 mod bad_input;
 mod ci;
 mod colours;
+mod diff_folder;
 mod docs;
 mod edges;
 mod export;

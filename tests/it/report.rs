@@ -584,12 +584,12 @@ fn committed_reports_are_current() {
 
 // --- a real browser ---------------------------------------------------------------------------
 
-fn chromium() -> Option<PathBuf> {
+pub(crate) fn chromium() -> Option<PathBuf> {
     ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"].iter().map(PathBuf::from).find(|p| p.is_file())
 }
 
 /// Runs headless chromium on `page` with `extra` flags; returns (stdout, stderr).
-fn run_chromium(exe: &Path, page: &Path, extra: &[&str]) -> (String, String) {
+pub(crate) fn run_chromium(exe: &Path, page: &Path, extra: &[&str]) -> (String, String) {
     let profile = tmp();
     let o = Command::new(exe)
         .args([
@@ -614,7 +614,7 @@ fn run_chromium(exe: &Path, page: &Path, extra: &[&str]) -> (String, String) {
 
 /// The test page's probe (the shipped page has no script): records console errors and failed
 /// loads from the start, and on load writes what it found into `<pre id="wishbone-check">`.
-const PROBE: &str = r#"<script>
+pub(crate) const PROBE: &str = r#"<script>
 (function () {
   var errors = [];
   var err = console.error;
