@@ -20,6 +20,7 @@ pub mod animate;
 pub mod check;
 pub mod columns;
 pub mod design;
+pub mod diff;
 pub mod export;
 pub mod format;
 pub mod kinematics;

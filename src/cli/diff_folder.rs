@@ -1,9 +1,9 @@
-//! `wishbone diff EXPECTED_DIR ACTUAL_DIR -o OUT` (wishbone::picture::folder).
+//! `wishbone diff EXPECTED_DIR ACTUAL_DIR -o OUT` (wishbone::diff).
 
 use super::{bad_input, output_failure, print_out, DiffArgs, Failure, MetricArg, Outcome};
 use std::path::{Path, PathBuf};
 use wishbone::picture::diff::{PixelTolerance, Tolerance, DEFAULT_FLIP};
-use wishbone::picture::folder::{self, Metric};
+use wishbone::diff::{self as folder, Metric};
 
 /// `path` with its links resolved as far as it exists (an output folder need not exist yet).
 fn resolved(path: &Path) -> PathBuf {

@@ -786,7 +786,9 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         wishbone::memory::check(pixels.saturating_mul(per_pixel), || format!("comparing {w}×{h} pictures with {metric}"))
             .map_err(environment)?;
     }
-    let (expected, actual) = (read(&a.expected)?, read(&a.actual)?);
+    // Both decoded at once (rayon): a 1600 × 1200 PNG takes a few tens of ms.
+    let (expected, actual) = rayon::join(|| read(&a.expected), || read(&a.actual));
+    let (expected, actual) = (expected?, actual?);
     let size =
         |e: wishbone::picture::diff::SizeMismatch| bad_input(anyhow::anyhow!("{} vs {}: {e}", a.expected.display(), a.actual.display()));
     let (within, summary, img) = match tol {

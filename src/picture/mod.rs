@@ -1,12 +1,11 @@
 //! Pictures as files, whatever drew them (the 3D views, the charts, the sheet, the animations):
 //! one PNG encoder ([`encode_png`]), the palette PNGs and the colour quantizer behind the small
 //! files ([`palette`], [`quantize`]), the animated PNG ([`apng`]), the image comparison of
-//! `wishbone diff` and the golden tests ([`diff`]) and its folder mode ([`folder`]), and the embedded font every picture's text is
+//! `wishbone diff` and the golden tests ([`diff`]; its folder mode is the top-level `diff` module), and the embedded font every picture's text is
 //! drawn in ([`font`]).
 
 pub mod apng;
 pub mod diff;
-pub mod folder;
 pub mod font;
 pub mod palette;
 pub mod quantize;

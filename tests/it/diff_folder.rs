@@ -147,8 +147,8 @@ fn a_folder_pair_gives_three_failures_a_page_a_junit_and_a_summary() {
     assert!(stdout(&o).contains("3 of 6 pictures fail"), "{}", stdout(&o));
 }
 
-/// Mutation tried: judging the pair by bytes only (no decode) fails the re-encoded picture, and a
-/// zero tolerance fails the noisy one; both are checked here by their verdicts.
+/// A zero pixel tolerance fails the noisy picture (it did go through the metric) and still passes
+/// the re-encoded one (equal decoded pixels pass before any metric) and the identical file.
 #[test]
 fn a_strict_tolerance_fails_the_noisy_picture_but_never_the_re_encoded_one() {
     let dir = tmp();
@@ -219,36 +219,35 @@ fn bad_folders_and_pictures_exit_2_naming_the_file() {
     let dir = tmp();
     let (e, a) = prepared(dir.path());
     let out = dir.path().join("out");
-    let run = |args: &[&str]| wishbone(args);
     let code2 = |o: &std::process::Output, needle: &str, what: &str| {
         assert_eq!(o.status.code(), Some(2), "{what}: {}", stderr(o));
         assert!(stderr(o).contains(needle), "{what}: {}", stderr(o));
         assert!(!stderr(o).contains("panicked"), "{what}: {}", stderr(o));
     };
     // A folder and a picture; no OUT; OUT inside an input; OUT an input.
-    code2(&run(&["diff", s(&e), s(&a.join("views/iso.png")), "-o", s(&out)]), "not a folder", "a folder and a file");
-    code2(&run(&["diff", s(&e), s(&a)]), "-o OUT", "no OUT");
-    code2(&run(&["diff", s(&e), s(&a), "-o", s(&a.join("report"))]), "inside the compared folder", "OUT inside ACTUAL");
-    code2(&run(&["diff", s(&e), s(&a), "-o", s(&e)]), "refusing", "OUT is EXPECTED");
+    code2(&wishbone(&["diff", s(&e), s(&a.join("views/iso.png")), "-o", s(&out)]), "not a folder", "a folder and a file");
+    code2(&wishbone(&["diff", s(&e), s(&a)]), "-o OUT", "no OUT");
+    code2(&wishbone(&["diff", s(&e), s(&a), "-o", s(&a.join("report"))]), "inside the compared folder", "OUT inside ACTUAL");
+    code2(&wishbone(&["diff", s(&e), s(&a), "-o", s(&e)]), "refusing", "OUT is EXPECTED");
     assert!(!a.join("report").exists());
-    code2(&run(&["diff", s(&e.join("views/iso.png")), s(&a.join("views/iso.png")), "-o", s(&out)]), "for two folders", "-o with pictures");
+    code2(&wishbone(&["diff", s(&e.join("views/iso.png")), s(&a.join("views/iso.png")), "-o", s(&out)]), "for two folders", "-o with pictures");
 
     // A file named .png that is not one; a picture whose header is too large; a link loop.
     let broken = dir.path().join("broken");
     copy(&report_picture("charts/kpi.png"), &broken.join("charts/kpi.png"));
     std::fs::write(broken.join("charts/zz.png"), b"not a png at all").unwrap();
-    code2(&run(&["diff", s(&e), s(&broken), "-o", s(&out)]), "zz.png", "a corrupt PNG");
+    code2(&wishbone(&["diff", s(&e), s(&broken), "-o", s(&out)]), "zz.png", "a corrupt PNG");
     std::fs::write(broken.join("charts/zz.png"), forged_png(30000, 30000)).unwrap();
-    code2(&run(&["diff", s(&e), s(&broken), "-o", s(&out)]), "30000×30000", "a huge PNG");
+    code2(&wishbone(&["diff", s(&e), s(&broken), "-o", s(&out)]), "30000×30000", "a huge PNG");
     std::fs::remove_file(broken.join("charts/zz.png")).unwrap();
     std::os::unix::fs::symlink("..", broken.join("charts/up")).unwrap();
-    code2(&run(&["diff", s(&e), s(&broken), "-o", s(&out)]), "link loop", "a link loop");
+    code2(&wishbone(&["diff", s(&e), s(&broken), "-o", s(&out)]), "link loop", "a link loop");
     assert!(!out.exists(), "nothing written on bad input");
 
     // The same path a file on one side and a folder on the other: deleted and new, said so.
     let other = dir.path().join("other");
     copy(&report_picture("charts/kpi.png"), &other.join("charts/toe.png/inside.png"));
-    let o = run(&["diff", s(&e), s(&other), "-o", s(&out)]);
+    let o = wishbone(&["diff", s(&e), s(&other), "-o", s(&out)]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(md.contains("charts/toe\\.png | deleted | only in EXPECTED") && md.contains("ACTUAL has a folder at this path"), "{md}");

@@ -1,10 +1,12 @@
 //! `wishbone diff EXPECTED_DIR ACTUAL_DIR -o OUT`: image regression over two folders of pictures.
+//! (A module of its own, not under `picture`: it writes the report's JUnit and Markdown escapes,
+//! and `report` uses `picture`.)
 //!
 //! Every PNG in either folder (recursively, links followed) is matched with the one at the same
 //! relative path in the other and judged: **changed** (both there, outside the tolerance or of
 //! different sizes), **new** (only in ACTUAL), **deleted** (only in EXPECTED) or **passed**. Two
 //! files with the same bytes pass unread; two whose decoded pixels are equal pass without the
-//! metric (a re-encoded picture); the others go to the metric ([`super::diff`]: FLIP over the
+//! metric (a re-encoded picture); the others go to the metric ([`crate::picture::diff`]: FLIP over the
 //! differing tiles only, or the pixel count). Pairs are judged in parallel (rayon), each pair's two
 //! pictures decoded at once.
 //!
@@ -18,7 +20,7 @@
 //! picture larger than the decoder takes) is an error naming the file; a picture that fits the
 //! decoder but not this machine's memory is [`FolderError::Memory`].
 
-use super::diff::{self, PixelTolerance, Tolerance};
+use crate::picture::diff::{self, PixelTolerance, Tolerance};
 use crate::output::{self, Inputs, OutputError};
 use image::RgbaImage;
 use minijinja::Environment;
@@ -298,7 +300,7 @@ fn judge(rel: &Path, expected: Option<&Path>, actual: Option<&Path>, other: (&Pa
             if !within {
                 keep(&mut item, eb, ab);
                 if let Some(img) = map {
-                    let png = super::encode_png(&super::into_rgb(img)).map_err(|err| input_error(a, err))?;
+                    let png = crate::picture::encode_png(&crate::picture::into_rgb(img)).map_err(|err| input_error(a, err))?;
                     item.diff_png = Some(png);
                 }
             }
@@ -315,9 +317,8 @@ pub fn compare(expected: &Path, actual: &Path, metric: Metric) -> Result<FolderD
             return Err(input_error(root, "is not a folder"));
         }
     }
-    let ((e, ei), (a, ai)) = match rayon::join(|| pictures(expected), || pictures(actual)) {
-        (e, a) => (e?, a?),
-    };
+    let (e, a) = rayon::join(|| pictures(expected), || pictures(actual));
+    let ((e, ei), (a, ai)) = (e?, a?);
     let mut paths: Vec<&PathBuf> = e.keys().chain(a.keys()).collect();
     paths.sort();
     paths.dedup();
@@ -335,7 +336,7 @@ pub fn compare(expected: &Path, actual: &Path, metric: Metric) -> Result<FolderD
 // What is written
 // ---------------------------------------------------------------------------------------------
 
-const TEMPLATE: &str = include_str!("templates/folder-diff.html");
+const TEMPLATE: &str = include_str!("folder-diff.html");
 
 #[derive(Serialize)]
 struct Page {
