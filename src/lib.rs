@@ -21,6 +21,7 @@ pub mod car;
 pub mod check;
 pub mod columns;
 pub mod design;
+pub mod diff;
 pub mod export;
 pub mod format;
 pub mod kinematics;

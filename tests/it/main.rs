@@ -9,6 +9,7 @@ mod bad_input;
 mod car;
 mod ci;
 mod colours;
+mod diff_folder;
 mod docs;
 mod edges;
 mod export;
