@@ -45,7 +45,10 @@ pub fn check(design: &Design, corner: &Corner) -> Result<Check, PoseError> {
     let _ = writeln!(out, "\n\nDesign position");
     for c in columns::for_features(design.axle, design.features()) {
         // A quantity undefined at this pose (e.g. a derivative at a turning point) says so.
-        let v = c.value(&m).map_or_else(|| "undefined".to_string(), display);
+        // At the unit's digits, as the report and the JUnit messages show it (CSV and JSON keep
+        // every digit); a value past any design's size in powers of ten, not hundreds of digits.
+        let text = |v: Real| if v.abs() < 1e12 { fixed(v, c.unit) } else { display(v) };
+        let v = c.value(&m).map_or_else(|| "undefined".to_string(), text);
         let _ = writeln!(out, "  {:<30} {:>14} {:<7} {}", c.name, v, c.unit, c.label);
     }
     let results = evaluate_targets(design, corner)?;
@@ -135,7 +138,7 @@ mod tests {
         let c = check(&design, &corner).unwrap();
         let m = corner.metrics_at(0.0, 0.0).unwrap();
         for col in columns::for_features(design.axle, design.features()) {
-            let v = col.value(&m).map_or_else(|| "undefined".to_string(), display);
+            let v = col.value(&m).map_or_else(|| "undefined".to_string(), |v| fixed(v, col.unit));
             assert!(c.text.lines().any(|l| l.split_whitespace().take(2).eq([col.name, v.as_str()])), "{} {v}\n{}", col.name, c.text);
         }
         // Every target once in the text and in the XML; the failures counted as the text shows them.

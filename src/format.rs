@@ -42,15 +42,33 @@ pub fn display(v: Real) -> String {
 /// The decimals a value in `unit` is shown with to people (the report's page, sheet and
 /// `summary.md`, and the JUnit messages): about what a drawing or a rig can tell apart.
 pub fn unit_decimals(unit: &str) -> usize {
-    match unit {
+    known_unit_decimals(unit).unwrap_or(4)
+}
+
+/// [`unit_decimals`] of a unit the outputs use, `None` for any other (shown with 4; a test holds
+/// every unit of the catalogues and the report's tables to an entry here, so none falls back).
+pub fn known_unit_decimals(unit: &str) -> Option<usize> {
+    Some(match unit {
         "mm" => 2,
         "deg" => 3,
-        "deg/mm" => 4,
+        // Rates per mm or per degree, and dimensionless ratios (motion ratio, a unit vector's
+        // component): four decimals.
+        "deg/mm" | "mm/deg" | "deg/deg" | "" => 4,
         "%" => 1,
         "N" | "N·m" | "kg" => 1,
         "N/mm" => 2,
         "Hz" => 3,
-        _ => 4,
+        _ => return None,
+    })
+}
+
+/// A unit as a table's unit cell shows it: `–` for a dimensionless quantity (an empty cell read
+/// as a unit left out).
+pub fn unit_cell(unit: &str) -> &str {
+    if unit.is_empty() {
+        "–"
+    } else {
+        unit
     }
 }
 
@@ -260,6 +278,34 @@ mod tests {
         // A value just outside: the bound gets the digits that show it.
         assert_eq!(bounds(-7.378996, 7.378996, "deg", Some(7.379)), "-7.378996 … 7.378996 deg");
         assert_eq!(bounds(-0.0, 1.0, "", None), "0.0000 … 1.0000");
+    }
+
+    /// Every unit a column, a roll column or a report table shows has its own digits (issue 25:
+    /// `mm/deg` fell back to the default), and the rates and ratios have four.
+    #[test]
+    fn every_unit_in_use_has_an_entry() {
+        let roll = crate::report::roll::RollSummary {
+            camber_outer: 0.0,
+            camber_inner: 0.0,
+            rc_lateral: None,
+            rc_vertical: None,
+            steer: 0.0,
+            span_deg: 3.0,
+        };
+        let units = crate::columns::ALL
+            .iter()
+            .map(|c| c.unit)
+            .chain(crate::columns::RollCol::ALL.iter().map(|c| c.unit()))
+            .chain(roll.rows().into_iter().map(|r| r.1))
+            .chain(["%", "N", "N·m", "N/mm", "Hz"]);
+        for u in units {
+            assert!(known_unit_decimals(u).is_some(), "`{u}` has no digits of its own");
+        }
+        for u in ["deg/mm", "mm/deg", "deg/deg", ""] {
+            assert_eq!(unit_decimals(u), 4, "{u}");
+        }
+        assert_eq!(fixed(-1.234567, "mm/deg"), "-1.2346");
+        assert_eq!((unit_cell(""), unit_cell("mm")), ("–", "mm"));
     }
 
     #[test]

@@ -273,14 +273,17 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, sz
         }
     }
 
-    // Later series draw on top: callers put the baseline first, the design last.
+    // Later series draw on top: callers put the baseline first, the design last. A point whose y
+    // is not finite breaks the curve (a pose the chart leaves out: the line does not bridge it).
     for s in &c.series {
         let st = s.color.stroke_width(sz.line);
-        if s.dashed {
-            let dash = (sz.line * 4) as i32;
-            chart.draw_series(DashedLineSeries::new(s.points.iter().copied(), dash, dash * 2 / 3, st))?;
-        } else {
-            chart.draw_series(LineSeries::new(s.points.iter().copied(), st))?;
+        for run in s.points.split(|p| !p.1.is_finite()).filter(|r| !r.is_empty()) {
+            if s.dashed {
+                let dash = (sz.line * 4) as i32;
+                chart.draw_series(DashedLineSeries::new(run.iter().copied(), dash, dash * 2 / 3, st))?;
+            } else {
+                chart.draw_series(LineSeries::new(run.iter().copied(), st))?;
+            }
         }
     }
     for s in &c.series {

@@ -74,11 +74,19 @@ pub enum Chart {
     CamberGain,
     AntiDive,
     AntiSquat,
+    AntiLift,
+    SwingArmFront,
+    SwingArmSide,
+    IcHeight,
     SteerAngle,
     Ackermann,
     SteerRatio,
     CamberSteer,
     CasterSteer,
+    AckermannInner,
+    TrailSteer,
+    ScrubSteer,
+    LiftSteer,
     PathFront,
     PathSide,
     SurfaceCamber,
@@ -123,11 +131,22 @@ pub static CATALOGUE: &[ChartInfo] = &[
     info!(CamberGain, "camber-gain", Travel, "camber gain d camber / d travel against wheel travel"),
     info!(AntiDive, "anti-dive", Travel, "anti-dive against wheel travel (front, needs vehicle)"),
     info!(AntiSquat, "anti-squat", Travel, "anti-squat against wheel travel (rear, needs vehicle)"),
+    info!(AntiLift, "anti-lift", Travel, "anti-lift under drive against wheel travel (front, needs vehicle.drive_front_fraction)"),
+    info!(SwingArmFront, "fvsa", Travel, "front-view swing-arm length against wheel travel"),
+    info!(SwingArmSide, "svsa", Travel, "side-view swing-arm length against wheel travel"),
+    info!(IcHeight, "ic-height", Travel, "front- and side-view instant-centre heights against wheel travel"),
     info!(SteerAngle, "steer-angle", Steer, "steer angle of the left wheel and the mirrored right wheel against rack travel (front)"),
     info!(Ackermann, "ackermann", Steer, "Ackermann percentage against rack travel (front, needs vehicle)"),
     info!(SteerRatio, "steer-ratio", Steer, "steering ratio, steer angle per mm of rack, against rack travel (front)"),
     info!(CamberSteer, "camber-steer", Steer, "camber under steer: camber against rack travel (front)"),
     info!(CasterSteer, "caster-steer", Steer, "caster under steer: caster against rack travel (front)"),
+    info!(
+        AckermannInner,
+        "ackermann-inner", Steer, "the outer wheel's steer angle against the inner's, with parallel steer and 100 % Ackermann (front, needs vehicle)"
+    ),
+    info!(TrailSteer, "trail-steer", Steer, "trail at the ground against rack travel (front)"),
+    info!(ScrubSteer, "scrub-steer", Steer, "scrub radius at the ground against rack travel (front)"),
+    info!(LiftSteer, "wheel-lift-steer", Steer, "wheel lift (jacking): the contact point's height against rack travel, W_z held (front)"),
     info!(PathFront, "path-front", Path, "wheel-centre path over the travel sweep, front view (y, z)"),
     info!(PathSide, "path-side", Path, "wheel-centre path over the travel sweep, side view (x, z)"),
     info!(
@@ -182,13 +201,17 @@ impl Chart {
         match self {
             Chart::AntiDive if !front => Some("anti-dive is a front-axle quantity; this is a rear corner (use anti-squat)".into()),
             Chart::AntiSquat if front => Some("anti-squat is a rear-axle quantity; this is a front corner (use anti-dive)".into()),
+            Chart::AntiLift if !front => Some("anti-lift is a front-axle quantity here (a rear corner's drive is anti-squat)".into()),
+            Chart::AntiLift if !design.features().drive => {
+                Some("it needs the design's `vehicle.drive_front_fraction`, which this design does not give".into())
+            }
             Chart::AntiDive | Chart::AntiSquat if !vehicle => {
                 Some("it needs the design's `vehicle` (wheelbase, cg_height, brake_front_fraction), which this design does not give".into())
             }
             _ if !front && matches!(self.family(), Family::Steer | Family::Surface) => {
                 Some("a rear corner has no rack, so there is no steering sweep or (λ, rack) surface".into())
             }
-            Chart::Ackermann if !vehicle => {
+            Chart::Ackermann | Chart::AckermannInner if !vehicle => {
                 Some("Ackermann needs the design's `vehicle` (its wheelbase), which this design does not give".into())
             }
             _ => None,

@@ -57,6 +57,18 @@ fn spec(chart: Chart) -> Spec {
         Chart::CamberGain => one("Camber gain vs wheel travel", Col::CamberGain, 0.02),
         Chart::AntiDive => one("Anti-dive vs wheel travel", Col::AntiDive, 10.0),
         Chart::AntiSquat => one("Anti-squat vs wheel travel", Col::AntiSquat, 10.0),
+        Chart::AntiLift => one("Anti-lift (drive) vs wheel travel", Col::AntiLift, 10.0),
+        Chart::SwingArmFront => one("Front-view swing arm vs wheel travel", Col::Fvsa, 200.0),
+        Chart::SwingArmSide => one("Side-view swing arm vs wheel travel", Col::Svsa, 200.0),
+        Chart::IcHeight => Spec {
+            title: "Instant-centre heights vs wheel travel",
+            y_desc: "Instant-centre height, z [mm]",
+            curves: vec![
+                Curve { column: Col::FvIcZ, name: "front view", dashed: false },
+                Curve { column: Col::SvIcZ, name: "side view", dashed: true },
+            ],
+            min_span: 50.0,
+        },
         _ => unreachable!("not a travel chart: {chart:?}"),
     }
 }
@@ -144,14 +156,72 @@ pub(super) fn column_desc(spec_desc: &str, column: Col) -> String {
     desc(column.label(), column.unit())
 }
 
+/// How far a swing arm is drawn: up to this many times its median over the sweep. Where a
+/// view's arms pass through parallel the instant centre goes to infinity and back (road-front's
+/// front view: 2.8 km at one pose, 2 to 7 m at the rest), and one such pose would flatten the
+/// curve into the axis; beyond the cap the curve is broken, and the subtitle says so.
+pub const SWING_ARM_CAP: f64 = 4.0;
+
+/// The swing-arm column of an instant-centre column's view.
+fn swing_arm_of(column: Col) -> Option<Col> {
+    match column {
+        Col::Fvsa | Col::FvIcY | Col::FvIcZ => Some(Col::Fvsa),
+        Col::Svsa | Col::SvIcX | Col::SvIcZ => Some(Col::Svsa),
+        _ => None,
+    }
+}
+
+/// The travels of `sweep` at which the swing arm `arm` is over [`SWING_ARM_CAP`] times its median.
+pub(super) fn far_travels(sweep: &Sweep, arm: Col) -> Vec<f64> {
+    let mut arms: Vec<f64> = sweep.rows.iter().filter_map(|m| m.get(arm)).filter(|v| v.is_finite()).collect();
+    if arms.is_empty() {
+        return Vec::new();
+    }
+    arms.sort_by(f64::total_cmp);
+    let cap = SWING_ARM_CAP * arms[arms.len() / 2];
+    sweep.rows.iter().filter(|m| m.get(arm).is_some_and(|v| v > cap)).map(|m| m.travel_mm).collect()
+}
+
+/// Breaks the curves of instant-centre charts where their view's swing arm is far over its median
+/// ([`far_travels`]): the point's y becomes NaN, which the chart draws as a gap. How many poses
+/// were left out, for the subtitle.
+fn break_far_points(input: &PlotInput, chart: Chart, curves: &[Curve], series: &mut [Series]) -> Result<usize, PlotError> {
+    let mut cut = 0;
+    let mut k = 0;
+    for (s, _) in input.subjects(chart) {
+        let sweep = s.travel()?;
+        for c in curves {
+            if let Some(arm) = swing_arm_of(c.column) {
+                let far = far_travels(sweep, arm);
+                let sr = &mut series[k];
+                for p in sr.points.iter_mut().filter(|p| far.contains(&p.0)) {
+                    p.1 = f64::NAN;
+                    cut += 1;
+                }
+                if sr.design_point.is_some_and(|p| far.contains(&p.0)) {
+                    sr.design_point = None;
+                }
+            }
+            k += 1;
+        }
+    }
+    Ok(cut)
+}
+
 pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotError> {
     let sp = spec(chart);
-    let series = series(input, chart, &sp.curves, |s| s.travel(), Col::Travel)?;
+    let mut series = series(input, chart, &sp.curves, |s| s.travel(), Col::Travel)?;
+    let cut = break_far_points(input, chart, &sp.curves, &mut series)?;
+    let condition = if cut == 0 {
+        "rack 0 mm".to_string()
+    } else {
+        format!("rack 0 mm · swing arm over {}× its median: not drawn", super::shortest(SWING_ARM_CAP))
+    };
     let d = &input.main.design;
     let x_span = d.travel.bump + d.travel.droop;
     Ok(LineChart {
         title: sp.title.to_string(),
-        subtitle: subtitle(input, chart, "rack 0 mm"),
+        subtitle: subtitle(input, chart, &condition),
         x_desc: "Wheel travel, bump + [mm]".into(),
         y_desc: column_desc(sp.y_desc, sp.curves[0].column),
         x_fit: Fit::exact(10.0),

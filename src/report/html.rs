@@ -252,6 +252,24 @@ fn roll_rows(design: &super::roll::RollSummary, baseline: Option<&super::roll::R
         .collect()
 }
 
+/// The steering table (full lock, Ackermann, the turning circle), formatted; empty where the design
+/// has none (a rear corner, no `vehicle`).
+fn steering_rows(main: &Analysis, baseline: Option<&Analysis>) -> Vec<CoefficientRow> {
+    let Some(s) = main.steering else { return Vec::new() };
+    let base = baseline.map(|b| b.steering.map(|b| b.rows()));
+    s.rows()
+        .into_iter()
+        .enumerate()
+        .map(|(i, (label, unit, v, how))| CoefficientRow {
+            label,
+            unit,
+            value: value(v, unit),
+            baseline: base.as_ref().map(|b| b.as_ref().map_or_else(|| "—".to_string(), |rows| value(rows[i].2, unit))),
+            how,
+        })
+        .collect()
+}
+
 /// The charts that do not apply for one reason.
 #[derive(Serialize)]
 struct Skipped {
@@ -356,7 +374,7 @@ fn metric_rows(main: &Analysis, base: Option<&Analysis>, names: Option<&[Col]>) 
             MetricRow {
                 label: q.column.label,
                 name: q.column.name,
-                unit,
+                unit: crate::format::unit_cell(unit),
                 design: value(q.design, unit),
                 droop: value(q.droop, unit),
                 bump: value(q.bump, unit),
@@ -475,7 +493,11 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 })
                 .collect(),
             bands: input.charts.iter().filter(|c| c.group == g && c.bands).map(|c| c.chart.name()).collect(),
-            table: if g == Group::Roll { roll_rows(input.roll.0, input.roll.1) } else { Vec::new() },
+            table: match g {
+                Group::Roll => roll_rows(input.roll.0, input.roll.1),
+                Group::Steering => steering_rows(main, input.baseline),
+                _ => Vec::new(),
+            },
             spring_table: if g == Group::SpringDamper { super::actuation::rows(main, input.baseline) } else { Vec::new() },
         })
         .filter(|g| !g.charts.is_empty())

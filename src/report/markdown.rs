@@ -153,6 +153,7 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, roll: (&RollSummary, Opt
     m.push('\n');
 
     spring_and_roll(&mut m, main, base, roll);
+    steering(&mut m, main, base);
 
     m.push_str("## Files\n\n");
     m.push_str(if links.base.is_some() {
@@ -200,7 +201,7 @@ fn spring_and_roll(m: &mut String, main: &Analysis, base: Option<&Analysis>, rol
         if let Some(b) = b {
             let _ = write!(m, " {} |", text(b));
         }
-        let _ = writeln!(m, " {} |", escape(unit));
+        let _ = writeln!(m, " {} |", escape(crate::format::unit_cell(unit)));
     };
     if let Some(s) = &main.spring {
         let bs = base.map(|b| b.spring.as_ref());
@@ -217,6 +218,27 @@ fn spring_and_roll(m: &mut String, main: &Analysis, base: Option<&Analysis>, rol
     row(m, "Roll-centre height at design (kinematic)", "mm", at_design(main), base.map(at_design));
     for (i, (label, unit, v, _)) in r.rows().into_iter().enumerate() {
         row(m, label, unit, v, bv(&|b: &RollSummary| b.rows()[i].2));
+    }
+    m.push('\n');
+}
+
+/// The page's steering table (full lock, Ackermann, the turning circle), where the design has it.
+fn steering(m: &mut String, main: &Analysis, base: Option<&Analysis>) {
+    let Some(s) = main.steering else { return };
+    let _ = writeln!(m, "## Steering at full lock\n");
+    let brows = base.map(|b| b.steering.map(|b| b.rows()));
+    if brows.is_some() {
+        m.push_str("| Quantity | Design | Baseline | Unit |\n| --- | ---: | ---: | --- |\n");
+    } else {
+        m.push_str("| Quantity | Design | Unit |\n| --- | ---: | --- |\n");
+    }
+    let text = |v: Option<f64>, unit: &str| v.map_or_else(|| "—".to_string(), |v| fixed(v, unit));
+    for (i, (label, unit, v, _)) in s.rows().into_iter().enumerate() {
+        let _ = write!(m, "| {label} | {} |", text(v, unit));
+        if let Some(b) = &brows {
+            let _ = write!(m, " {} |", b.as_ref().map_or_else(|| "—".to_string(), |rows| text(rows[i].2, unit)));
+        }
+        let _ = writeln!(m, " {} |", escape(unit));
     }
     m.push('\n');
 }

@@ -31,6 +31,7 @@ pub mod progress;
 pub mod roll;
 pub mod sensitivity;
 pub mod sheet;
+pub mod steering;
 pub mod summary;
 pub mod views;
 
@@ -159,6 +160,8 @@ pub struct Analysis {
     pub loads: Vec<crate::kinematics::statics::CaseLoads>,
     /// Every value the design file gave, with where it came from (the Inputs section).
     pub inputs: Vec<inputs::Input>,
+    /// The steering at full lock and the turning circle (front, with `vehicle`).
+    pub steering: Option<steering::SteerSummary>,
 }
 
 impl Analysis {
@@ -228,6 +231,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         spring: actuation::SpringDamper::from_sweep(design, &at_design, &travel.rows),
         loads,
         inputs: inputs::inputs(design),
+        steering: steering::SteerSummary::of(design, corner).map_err(pose_err)?,
     })
 }
 
@@ -262,8 +266,20 @@ impl Group {
         use Chart::*;
         match self {
             Group::RideBump => &[Camber, Toe, Caster, Kpi, CamberGain, HalfTrack, WheelbaseChange, PathFront, PathSide],
-            Group::Steering => &[SteerAngle, Ackermann, SteerRatio, CamberSteer, CasterSteer, ScrubRadius, Trail],
-            Group::RollAnti => &[RollCentre, AntiDive, AntiSquat],
+            Group::Steering => &[
+                SteerAngle,
+                Ackermann,
+                AckermannInner,
+                SteerRatio,
+                CamberSteer,
+                CasterSteer,
+                ScrubRadius,
+                ScrubSteer,
+                Trail,
+                TrailSteer,
+                LiftSteer,
+            ],
+            Group::RollAnti => &[RollCentre, SwingArmFront, IcHeight, SwingArmSide, AntiDive, AntiLift, AntiSquat],
             Group::Roll => &[RollCamber, RollSteer, RollCentrePath],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
             Group::SpringDamper => &[MotionRatio, DamperLength, WheelRate],

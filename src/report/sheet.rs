@@ -63,12 +63,44 @@ fn clip(s: &str, max: usize) -> String {
 /// charts of [`CHART_SIZE`]. A failure to draw (text the font cannot lay out, say) is an error,
 /// not a sheet with a blank where the text was.
 pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbImage>, charts: &[RgbImage]) -> Result<RgbImage, ReportError> {
+    compose_laid_out(main, baseline, iso, charts).map(|(img, _)| img)
+}
+
+/// The targets' and key metrics' headings and the gap between them, px: what the two tables
+/// beside the iso view take besides their rows.
+const TABLES_HEAD: i32 = 26 + 10 + 26 + ROW;
+
+/// The lines the targets table may take of the `lines` rows beside the iso view (its "+ N more"
+/// line included): what the key metrics leave, at least three and at most seven (issue 25:
+/// road-front's fourteen metrics ran under the charts, the last three hidden by them).
+fn target_lines(main: &Analysis, lines: usize) -> usize {
+    let metrics = KEY_METRICS.iter().filter(|&&k| main.quantity(k).is_some()).count();
+    lines.saturating_sub(metrics).clamp(3, 7)
+}
+
+/// Where the sheet's key-metric table ended, and where the charts begin, px.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    pub metrics_bottom: i32,
+    /// How many of the key metrics the table shows (the rest: "+ N more in index.html").
+    pub metrics_shown: usize,
+    pub charts_top: i32,
+}
+
+/// [`compose`], and its [`Layout`] (a test holds the key metrics above the charts).
+pub fn compose_laid_out(
+    main: &Analysis,
+    baseline: Option<&Analysis>,
+    iso: Option<&RgbImage>,
+    charts: &[RgbImage],
+) -> Result<(RgbImage, Layout), ReportError> {
     style::ensure_font();
     let (w, h) = SIZE;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     let right = w as i32 - MARGIN;
     let row2 = MARGIN + TITLE_H + GAP;
     let charts_top = row2 + ISO_SIZE.1 as i32 + GAP;
+    let mut layout = Layout { metrics_bottom: 0, metrics_shown: 0, charts_top };
     let drawn = (|| -> Drawn {
         let root = crate::plot::text::GlyphText(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         title_block(&root, main, baseline, right)?;
@@ -79,8 +111,9 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
             text(&root, "(report made with --no-3d)", cx, row2 + 216, 14.0, style::SUBTLE_TEXT, HPos::Center)?;
         }
         let x = MARGIN + ISO_SIZE.0 as i32 + 24;
-        let y = targets_table(&root, main, x, row2, right)?;
-        metrics_table(&root, main, baseline, x, y + 10, right)?;
+        let lines = ((charts_top - 4 - row2 - TABLES_HEAD) / ROW) as usize;
+        let y = targets_table(&root, main, x, row2, right, target_lines(main, lines))?;
+        (layout.metrics_bottom, layout.metrics_shown) = metrics_table(&root, main, baseline, x, y + 10, right, charts_top - 4)?;
         let mut y = charts_top + 2 * (CHART_SIZE.1 as i32 + 8);
         if !main.loads.is_empty() {
             y = loads_table(&root, main, MARGIN, y, right)? + GAP;
@@ -100,7 +133,7 @@ pub fn compose(main: &Analysis, baseline: Option<&Analysis>, iso: Option<&RgbIma
         let y = charts_top as i64 + row * (CHART_SIZE.1 as i64 + 8);
         image::imageops::replace(&mut img, c, x, y);
     }
-    Ok(img)
+    Ok((img, layout))
 }
 
 /// How many charts the sheet has room for: four, the third row holding the inputs in brief (and
@@ -198,17 +231,17 @@ fn title_block(root: &Area, main: &Analysis, baseline: Option<&Analysis>, right:
     rect(root, MARGIN, MARGIN + TITLE_H - 2, right, MARGIN + TITLE_H, RULE)
 }
 
-/// The targets, failures first; returns the y below the table.
-fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Result<i32, String> {
+/// The targets, failures first, in at most `max_lines` lines; returns the y below the table.
+fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32, max_lines: usize) -> Result<i32, String> {
     text(root, "Targets", x, y, 17.0, style::TEXT, HPos::Left)?;
     let mut y = y + 26;
     if main.targets.is_empty() {
         text(root, "The design sets no targets.", x, y, 13.0, style::SUBTLE_TEXT, HPos::Left)?;
         return Ok(y + ROW);
     }
-    const MAX_ROWS: usize = 6;
     let sorted = main.targets_failures_first();
-    for t in sorted.iter().take(MAX_ROWS) {
+    let rows = if sorted.len() <= max_lines { sorted.len() } else { max_lines.saturating_sub(1) };
+    for t in sorted.iter().take(rows) {
         let (label, unit) = (t.target.measure.label(), t.target.measure.unit());
         let (mark, color) = if t.pass { ("PASS", PASS) } else { ("FAIL", FAIL) };
         rect(root, x, y - 1, x + 44, y + ROW - 3, color)?;
@@ -219,8 +252,8 @@ fn targets_table(root: &Area, main: &Analysis, x: i32, y: i32, right: i32) -> Re
         text(root, &format!("in {}", range_text(t)), right - 160, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
         y += ROW;
     }
-    if sorted.len() > MAX_ROWS {
-        text(root, &format!("+ {} more in index.html", sorted.len() - MAX_ROWS), x + 52, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
+    if sorted.len() > rows {
+        text(root, &format!("+ {} more in index.html", sorted.len() - rows), x + 52, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
         y += ROW;
     }
     Ok(y)
@@ -267,7 +300,17 @@ pub fn metric_cells(main: &Analysis, baseline: Option<&Analysis>) -> (Vec<String
     (heads, rows)
 }
 
-fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i32, y: i32, right: i32) -> Drawn {
+/// The key metrics, in the rows that fit above `bottom` (the rest: "+ N more in index.html");
+/// returns the y below the table and how many rows it shows.
+fn metrics_table(
+    root: &Area,
+    main: &Analysis,
+    baseline: Option<&Analysis>,
+    x: i32,
+    y: i32,
+    right: i32,
+    bottom: i32,
+) -> Result<(i32, usize), String> {
     text(root, "Key metrics", x, y, 17.0, style::TEXT, HPos::Left)?;
     let y = y + 26;
     let (heads, rows) = metric_cells(main, baseline);
@@ -278,7 +321,9 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
         text(root, h, col(i), y, 12.0, style::SUBTLE_TEXT, HPos::Right)?;
     }
     let mut y = y + ROW;
-    for (i, (label, cells)) in rows.iter().enumerate() {
+    let fit = ((bottom - y) / ROW).max(0) as usize;
+    let shown = if rows.len() <= fit { rows.len() } else { fit.saturating_sub(1) };
+    for (i, (label, cells)) in rows.iter().take(shown).enumerate() {
         if i % 2 == 0 {
             rect(root, x - 4, y - 2, right + 2, y + ROW - 3, STRIPE)?;
         }
@@ -288,7 +333,11 @@ fn metrics_table(root: &Area, main: &Analysis, baseline: Option<&Analysis>, x: i
         }
         y += ROW;
     }
-    Ok(())
+    if rows.len() > shown {
+        text(root, &format!("+ {} more in index.html", rows.len() - shown), x, y + 1, 12.0, style::SUBTLE_TEXT, HPos::Left)?;
+        y += ROW;
+    }
+    Ok((y, shown))
 }
 
 #[cfg(test)]

@@ -41,7 +41,35 @@ struct Summary {
     /// The load cases (docs/loads.md), when the design has them: every row of `wishbone loads`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     loads: Vec<CaseJson>,
+    /// Full lock and the turning circle (front, with `vehicle`: the page's steering table).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    steering: Option<SteeringJson>,
     baseline: Option<BaselineJson>,
+}
+
+#[derive(Serialize)]
+struct SteeringJson {
+    full_lock_rack_mm: Real,
+    inner_deg: Real,
+    outer_deg: Real,
+    ackermann_pct: Option<Real>,
+    turning_circle_kerb_to_kerb_mm: Option<Real>,
+    turning_radius_centre_line_mm: Option<Real>,
+    wheelbase_mm: Real,
+    track_mm: Real,
+}
+
+fn steering_json(s: &super::steering::SteerSummary) -> SteeringJson {
+    SteeringJson {
+        full_lock_rack_mm: n(s.rack),
+        inner_deg: n(s.inner_deg),
+        outer_deg: n(s.outer_deg),
+        ackermann_pct: s.ackermann_pct.map(n),
+        turning_circle_kerb_to_kerb_mm: s.kerb_to_kerb_mm().map(n),
+        turning_radius_centre_line_mm: s.centre_line_radius_mm().map(n),
+        wheelbase_mm: n(s.wheelbase),
+        track_mm: n(s.track),
+    }
 }
 
 #[derive(Serialize)]
@@ -301,6 +329,7 @@ pub fn to_json(main: &Analysis, baseline: Option<&Analysis>) -> String {
         },
         spring_damper: main.spring.as_ref().map(spring_json),
         loads: loads_json(&main.loads),
+        steering: main.steering.as_ref().map(steering_json),
         baseline: baseline.map(|b| BaselineJson {
             design: design_json(&b.identity, b),
             quantities: quantities(b),

@@ -157,9 +157,9 @@ fn every_chart_renders_for_every_design_as_png_and_svg() {
             }
         }
     }
-    // fsae-front and road-front: all but anti-squat; fsae-rear: the travel, path and roll families
-    // but anti-dive.
-    assert_eq!(drawn, 2 * (CATALOGUE.len() - 1) + 13 + 3);
+    // fsae-front: all but anti-squat and anti-lift (no drive_front_fraction); road-front: all but
+    // anti-squat; fsae-rear: the travel, path and roll families but anti-dive and anti-lift.
+    assert_eq!(drawn, (CATALOGUE.len() - 2) + (CATALOGUE.len() - 1) + 16 + 3);
 }
 
 /// The figure holds data and the picture shows it: the curves recoloured (or the heat map's values
@@ -169,7 +169,9 @@ fn assert_shows_its_data(at: &str, fig: &Figure, img: &image::RgbImage) {
     let least = match &mut flat {
         Figure::Lines(c) => {
             for s in &c.series {
-                assert!(s.points.len() >= 2 && s.points.iter().all(|p| p.0.is_finite() && p.1.is_finite()), "{at}: {}", s.label);
+                // A y that is not finite is a gap the chart leaves (a swing arm past its cap).
+                let finite = s.points.iter().filter(|p| p.1.is_finite()).count();
+                assert!(finite >= 2 && s.points.iter().all(|p| p.0.is_finite() && !p.1.is_infinite()), "{at}: {}", s.label);
             }
             c.series.iter_mut().for_each(|s| s.color = plotters::style::RGBColor(255, 0, 255));
             // A curve across the plot, 3 px wide: well over a thousand pixels.

@@ -481,6 +481,12 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
     assert!(out.contains(&"$.x: committed 1, fresh 1.001".to_string()), "{out:#?}");
 }
 
+/// Issue 25 item 5's charts and rows: ackermann-inner, trail-steer, scrub-steer, wheel-lift-steer,
+/// fvsa, svsa, ic-height and (with `vehicle.drive_front_fraction`) anti-lift, eight palette PNGs of
+/// 520 × 390 at about 10 kB each, each in `charts/` and again in the page as base64 (× 1.33), some
+/// 23 kB a chart; and the steering table in the page, `summary.md` and `summary.json` (2 kB).
+const ITEM5_CHARTS: u64 = 8 * 23_000 + 2_000;
+
 /// Issue 13's budget: each committed report folder (every file of it) is at most 3 MB, so the
 /// repository and a CI artifact stay light; and each load case (issue 23) at most 75 kB more: its
 /// coloured view in the page (base64) and in `views/` (some 24 kB a view in 256 colours), its two
@@ -489,13 +495,14 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 /// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64). Issue 25
 /// item 5's eight sweep columns (instant centres, swing arms, toe_mm, anti-lift) add 25 kB: some
 /// 15 kB on road-front, in `sweep.csv`, `summary.json` and the page's quantity table.
+/// [`ITEM5_CHARTS`]: the charts and rows of the same item.
 #[test]
 fn committed_reports_are_at_most_3_mb_each() {
     for (stem, design) in committed_reports() {
         let dir = root().join("reports").join(&stem);
         let bytes: u64 = listing(&dir).iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
         let cases = wishbone::Design::load(&design).unwrap().loads.len() as u64;
-        let budget = 3_025_000 + 75_000 * cases;
+        let budget = 3_025_000 + 75_000 * cases + ITEM5_CHARTS;
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
         assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
     }
