@@ -118,21 +118,13 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     if scene.legend.is_none() && !present.is_empty() {
         let swatch = cap(scale);
         let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + swatch + 5 * scale;
-        let (rw, rh) = (kw + 6 * scale, present.len() as i64 * line + 4 * scale);
-        // The orthographic views' linkage can reach the top-left corner (the front view's damper);
-        // the iso view keeps its key there, where its animations' frames all have it.
-        let r = if camera.view == crate::scene::View::Iso {
-            (pad - 3 * scale, pad - 3 * scale, rw, rh)
-        } else {
-            key_corner(img, (rw, rh), pad - 3 * scale, top - 3 * scale - pad)
-        };
+        let r = (pad - 3 * scale, pad - 3 * scale, kw + 6 * scale, present.len() as i64 * line + 4 * scale);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
-        let (x0, y0) = (r.0 + 3 * scale, r.1 + 3 * scale);
         for (i, (_, name, c)) in present.iter().enumerate() {
-            let y = y0 + i as i64 * line;
-            fill(img, x0, y, swatch, swatch, px(*c));
-            text(img, x0 + swatch + 5 * scale, y, name, scale, INK);
+            let y = pad + i as i64 * line;
+            fill(img, pad, y, swatch, swatch, px(*c));
+            text(img, pad + swatch + 5 * scale, y, name, scale, INK);
         }
     }
 
@@ -173,44 +165,6 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
 
 /// The coordinates of the major grid lines in the orthographic views, in mm, written at the image's
 /// top edge (lines upright on the screen) and right edge (level lines), wherever they have room.
-/// How many pixels of the picture's parts a rectangle would cover: those coloured or dark, not the
-/// white background, the light neutral grid or the tyre's pale grey.
-fn ink(img: &RgbaImage, (x, y, w, h): Rect) -> usize {
-    let mut n = 0;
-    for yy in y.max(0)..(y + h).min(img.height() as i64) {
-        for xx in x.max(0)..(x + w).min(img.width() as i64) {
-            let p = img.get_pixel(xx as u32, yy as u32);
-            let (hi, lo) = (p[0].max(p[1]).max(p[2]), p[0].min(p[1]).min(p[2]));
-            let lum = (299 * p[0] as u32 + 587 * p[1] as u32 + 114 * p[2] as u32) / 1000;
-            n += usize::from(hi - lo > 48 || lum < 110);
-        }
-    }
-    n
-}
-
-/// Where the part key of `size` goes: the top-left corner, unless it would hide parts there (issue
-/// 25: the front view's key covered the damper) and another corner hides under half as many of
-/// them: top-right, bottom-right, or bottom-left above the note (whose top is `bottom`). `inset`:
-/// the key's distance from the picture's edges. A corner is left only for a clear gain, so a
-/// picture a few pixels different on another machine keeps its key where it was.
-fn key_corner(img: &RgbaImage, (w, h): (i64, i64), inset: i64, bottom: i64) -> Rect {
-    let (iw, ih) = (img.width() as i64, img.height() as i64);
-    let corners = [(inset, inset), (iw - inset - w, inset), (iw - inset - w, ih - inset - h), (inset, bottom - h)];
-    let rects: Vec<Rect> = corners.iter().map(|&(x, y)| (x, y, w, h)).filter(|r| r.0 >= 0 && r.1 >= 0).collect();
-    let first = rects[0];
-    let first_ink = ink(img, first);
-    // Less than 1 % of the key's area under it: nothing worth moving for.
-    if first_ink * 100 <= (w * h) as usize {
-        return first;
-    }
-    let best = rects.iter().copied().min_by_key(|r| ink(img, *r)).unwrap_or(first);
-    if ink(img, best) * 2 < first_ink {
-        best
-    } else {
-        first
-    }
-}
-
 fn grid_labels(img: &mut RgbaImage, grid: &GridPlane, camera: &Camera, scale: i64, taken: &mut Vec<Rect>) {
     use crate::scene::View;
     let (w, h) = (img.width() as i64, img.height() as i64);
@@ -512,41 +466,6 @@ mod tests {
         assert!(t.iter().all(|v| (v * 100.0 - (v * 100.0).round()).abs() < 1e-9 && (0.013..=0.071).contains(v)), "{t:?}");
         assert_eq!(round_ticks(1.0, 1.0, 5).0, Vec::<f64>::new());
         assert_eq!(round_ticks(f64::NAN, 1.0, 5).0, Vec::<f64>::new());
-    }
-
-    /// The key stays top-left over background, grid and the tyre's pale grey; over parts it moves
-    /// to the corner that hides fewest of them, and only for a clear gain.
-    #[test]
-    fn the_key_goes_where_it_hides_no_parts() {
-        let (w, h) = (200, 160);
-        let key = (40, 50);
-        let blank = || RgbaImage::from_pixel(w, h, Px([255, 255, 255, 255]));
-        let paint = |img: &mut RgbaImage, x0: u32, y0: u32, c: [u8; 3]| {
-            for y in y0..y0 + 40 {
-                for x in x0..x0 + 30 {
-                    img.put_pixel(x, y, Px([c[0], c[1], c[2], 255]));
-                }
-            }
-        };
-        let mut grid = blank();
-        for x in (0..w).step_by(10) {
-            for y in 0..h {
-                grid.put_pixel(x, y, Px([200, 200, 200, 255]));
-            }
-        }
-        assert_eq!(key_corner(&grid, key, 5, 130), (5, 5, 40, 50), "grid lines and background: top-left");
-        // A brown damper under the top-left corner: the key goes to the top-right.
-        let mut damper = grid.clone();
-        paint(&mut damper, 8, 8, [120, 72, 30]);
-        assert_eq!(key_corner(&damper, key, 5, 130), (155, 5, 40, 50));
-        // Parts in the two top corners: bottom-right.
-        paint(&mut damper, 160, 8, [0, 114, 178]);
-        assert_eq!(key_corner(&damper, key, 5, 130), (155, 105, 40, 50));
-        // Parts everywhere, about as many: it stays top-left.
-        paint(&mut damper, 160, 110, [0, 114, 178]);
-        paint(&mut damper, 8, 82, [0, 114, 178]);
-        assert_eq!(key_corner(&damper, key, 5, 130).0, 5);
-        assert_eq!(key_corner(&damper, key, 5, 130).1, 5);
     }
 
     #[test]
