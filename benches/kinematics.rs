@@ -170,11 +170,12 @@ fn loads(c: &mut Criterion) {
 /// (the budget: 2 µs), and the worst of each over the whole travel × rack domain on one
 /// core (budget: 20 ms).
 fn packaging(c: &mut Criterion) {
-    use wishbone::packaging::{worst_over, Domain};
+    use wishbone::kinematics::packaging::{worst_over, Domain};
     let (design, corner) = wishbone::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/packaging-front.yaml")).unwrap();
     let solids = corner.packaging.unwrap();
     let mut g = c.benchmark_group("packaging");
-    let poses: Vec<_> = [(0.0, 0.0), (-30.0, 30.0), (12.0, -10.0), (25.0, 20.0)].iter().map(|&(t, r)| corner.pose_at_travel(t, r).unwrap()).collect();
+    let poses: Vec<_> =
+        [(0.0, 0.0), (-30.0, 30.0), (12.0, -10.0), (25.0, 20.0)].iter().map(|&(t, r)| corner.pose_at_travel(t, r).unwrap()).collect();
     g.throughput(Throughput::Elements(1));
     g.bench_function("both clearances at one pose (a solved pose)", |b| {
         let mut i = 0usize;
@@ -186,7 +187,11 @@ fn packaging(c: &mut Criterion) {
     let domain = Domain::of(&design);
     g.sample_size(10);
     g.bench_function("worst over travel x rack (one thread, fresh corner)", |b| {
-        b.iter_batched(|| wishbone::Corner::new(&design).unwrap(), |corner| black_box(worst_over(&corner, &solids, &domain).unwrap()), BatchSize::SmallInput)
+        b.iter_batched(
+            || wishbone::Corner::new(&design).unwrap(),
+            |corner| black_box(worst_over(&corner, &solids, &domain).unwrap()),
+            BatchSize::SmallInput,
+        )
     });
     g.finish();
 }

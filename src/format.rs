@@ -168,6 +168,17 @@ fn format_number_ryu(v: Real, out: &mut String) {
     out.push_str(s.strip_suffix(".0").unwrap_or(s));
 }
 
+/// Appends a CSV field, quoted when it holds a comma, a quote or a line break.
+pub fn csv_field(text: &str, out: &mut String) {
+    if text.contains([',', '"', '\n', '\r']) {
+        out.push('"');
+        out.push_str(&text.replace('"', "\"\""));
+        out.push('"');
+    } else {
+        out.push_str(text);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

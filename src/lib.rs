@@ -28,7 +28,6 @@ pub mod kinematics;
 pub mod math;
 pub mod memory;
 pub mod output;
-pub mod packaging;
 pub mod picture;
 pub mod plot;
 pub mod render;

@@ -212,7 +212,9 @@ impl Checker<'_> {
                 format!("{given} has no `actuation` section: a car needs each corner's spring (`spring_rate_n_per_mm`) and tyre (`tyre_rate_n_per_mm`) rates"),
             ));
         };
-        for (what, present) in [("spring_rate_n_per_mm", a.spring_rate_n_per_mm.is_some()), ("tyre_rate_n_per_mm", a.tyre_rate_n_per_mm.is_some())] {
+        for (what, present) in
+            [("spring_rate_n_per_mm", a.spring_rate_n_per_mm.is_some()), ("tyre_rate_n_per_mm", a.tyre_rate_n_per_mm.is_some())]
+        {
             if !present {
                 return Err(self.error(key, format!("{given} has no `actuation.{what}`: a car's roll stiffness and ride need it")));
             }
@@ -229,15 +231,14 @@ impl Checker<'_> {
         let total_kg = self.positive("mass.total_kg", m.total_kg)?;
         let unsprung_front_kg = self.positive("mass.unsprung_front_kg", m.unsprung_front_kg)?;
         let unsprung_rear_kg = self.positive("mass.unsprung_rear_kg", m.unsprung_rear_kg)?;
-        let cg = Point3::new(
-            self.finite("mass.cg[0]", m.cg[0])?,
-            self.finite("mass.cg[1]", m.cg[1])?,
-            self.finite("mass.cg[2]", m.cg[2])?,
-        );
+        let cg = Point3::new(self.finite("mass.cg[0]", m.cg[0])?, self.finite("mass.cg[1]", m.cg[1])?, self.finite("mass.cg[2]", m.cg[2])?);
         if cg.y.abs() > CENTRE_LINE_MM {
             return Err(self.error(
                 "mass.cg[1]",
-                format!("y = {} mm: the centre of mass must be on the centre line (y = 0; the car is its left corners and their mirror)", shortest(cg.y)),
+                format!(
+                    "y = {} mm: the centre of mass must be on the centre line (y = 0; the car is its left corners and their mirror)",
+                    shortest(cg.y)
+                ),
             ));
         }
         let unsprung = 2.0 * (unsprung_front_kg + unsprung_rear_kg);

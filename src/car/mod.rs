@@ -57,10 +57,11 @@ pub fn check_targets(car: &Car, table: &[CarRow]) -> Vec<CarTargetResult> {
     car.targets
         .iter()
         .flat_map(|t| {
-            table
-                .iter()
-                .filter(move |r| r.quantity == t.quantity && r.lateral_g.is_none())
-                .map(move |r| CarTargetResult { target: *t, axle: r.axle, value: r.value })
+            table.iter().filter(move |r| r.quantity == t.quantity && r.lateral_g.is_none()).map(move |r| CarTargetResult {
+                target: *t,
+                axle: r.axle,
+                value: r.value,
+            })
         })
         .collect()
 }

@@ -289,8 +289,11 @@ fn state(car: &Car, front: &AxleValues, rear: &AxleValues, roll_gradient: Real, 
             source,
         })?;
         // Turning left (g > 0) the right wheel is the outer one.
-        let (outer, inner) =
-            if g >= 0.0 { (p.camber_ground_right_deg, p.camber_ground_left_deg) } else { (p.camber_ground_left_deg, p.camber_ground_right_deg) };
+        let (outer, inner) = if g >= 0.0 {
+            (p.camber_ground_right_deg, p.camber_ground_left_deg)
+        } else {
+            (p.camber_ground_left_deg, p.camber_ground_right_deg)
+        };
         let transfer = g.abs() * v.lateral_load_transfer_n_per_g;
         Ok(AxleState {
             roll_deg: roll,

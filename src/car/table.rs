@@ -109,7 +109,9 @@ pub fn rows(v: &CarValues) -> Vec<CarRow> {
     for s in &v.states {
         for q in Quantity::ALL {
             match q.scope() {
-                Scope::StateCar => out.push(CarRow { quantity: q, axle: "car", lateral_g: Some(s.lateral_g), value: Some(s.body_roll_deg) }),
+                Scope::StateCar => {
+                    out.push(CarRow { quantity: q, axle: "car", lateral_g: Some(s.lateral_g), value: Some(s.body_roll_deg) })
+                }
                 Scope::StateAxle => {
                     for (axle, a) in [(Axle::Front, &s.front), (Axle::Rear, &s.rear)] {
                         out.push(CarRow { quantity: q, axle: axle.as_str(), lateral_g: Some(s.lateral_g), value: state_value(a, q) });

@@ -64,7 +64,11 @@ pub fn run(a: &CarArgs) -> Result<Outcome, Failure> {
         None => {
             let stdout = std::io::stdout();
             let mut lock = std::io::BufWriter::new(stdout.lock());
-            write(&mut lock).and_then(|_| lock.flush()).or_else(ignore_broken_pipe).context("cannot write to stdout").map_err(environment)?
+            write(&mut lock)
+                .and_then(|_| lock.flush())
+                .or_else(ignore_broken_pipe)
+                .context("cannot write to stdout")
+                .map_err(environment)?
         }
     }
     if !notes.is_empty() {

@@ -3,8 +3,8 @@
 use super::{bad_input, environment, load, output_failure, print_out, ClearanceArgs, Failure, Format, Outcome};
 use anyhow::Context;
 use std::io::Write;
+use wishbone::kinematics::packaging::{self, Domain};
 use wishbone::output::{self, Inputs};
-use wishbone::packaging::{self, Domain};
 
 pub fn clearance(a: &ClearanceArgs) -> Result<Outcome, Failure> {
     let (design, corner) = load(&a.design)?;

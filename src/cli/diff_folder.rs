@@ -2,8 +2,8 @@
 
 use super::{bad_input, output_failure, print_out, DiffArgs, Failure, MetricArg, Outcome};
 use std::path::{Path, PathBuf};
-use wishbone::picture::diff::{PixelTolerance, Tolerance, DEFAULT_FLIP};
 use wishbone::diff::{self as folder, Metric};
+use wishbone::picture::diff::{PixelTolerance, Tolerance, DEFAULT_FLIP};
 
 /// `path` with its links resolved as far as it exists (an output folder need not exist yet).
 fn resolved(path: &Path) -> PathBuf {

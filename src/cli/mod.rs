@@ -793,7 +793,9 @@ fn diff(a: &DiffArgs) -> Result<Outcome, Failure> {
         return diff_folder::diff_folders(a);
     }
     if a.output.is_some() || a.update {
-        return Err(bad_input(anyhow::anyhow!("-o and --update are for two folders; for two pictures the difference image goes to --diff-out")));
+        return Err(bad_input(anyhow::anyhow!(
+            "-o and --update are for two folders; for two pictures the difference image goes to --diff-out"
+        )));
     }
     let read = |p: &Path| {
         image::open(p).map(|i| i.to_rgba8()).with_context(|| format!("cannot read {} as an image", p.display())).map_err(bad_input)
@@ -854,7 +856,8 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
         Options,
     };
     let progress = Progress::new(Mode::detect(a.quiet));
-    let opts = Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
+    let opts =
+        Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
     let fail = |e: report::ReportError| {
         progress.abandon();
         Failure { code: e.exit_code(), source: e.into() }

@@ -397,7 +397,10 @@ impl Validator<'_> {
                 return Err(self.error(&key("shaft"), "give `rate_nm_per_deg` or `shaft`, not both"));
             }
             (None, None) => {
-                return Err(self.error(KEY, "missing its rate: give `rate_nm_per_deg` or `shaft: { outer_diameter, inner_diameter, length, shear_modulus_gpa }`"));
+                return Err(self.error(
+                    KEY,
+                    "missing its rate: give `rate_nm_per_deg` or `shaft: { outer_diameter, inner_diameter, length, shear_modulus_gpa }`",
+                ));
             }
             (Some(r), None) => {
                 let r = self.finite(&key("rate_nm_per_deg"), r)?;
@@ -410,7 +413,10 @@ impl Validator<'_> {
                 let outer_diameter = self.positive(&key("shaft.outer_diameter"), s.outer_diameter)?;
                 let inner_diameter = self.length(&key("shaft.inner_diameter"), s.inner_diameter)?;
                 if inner_diameter < 0.0 {
-                    return Err(self.error(&key("shaft.inner_diameter"), format!("must be 0 (a solid bar) or more (got {})", shortest(inner_diameter))));
+                    return Err(self.error(
+                        &key("shaft.inner_diameter"),
+                        format!("must be 0 (a solid bar) or more (got {})", shortest(inner_diameter)),
+                    ));
                 }
                 if inner_diameter >= outer_diameter {
                     return Err(self.error(

@@ -9,11 +9,11 @@ mod locate;
 mod packaging;
 mod raw;
 
+pub use self::packaging::Packaging;
 pub use actuation::{Actuation, AntiRollBar, BarDrivenBy, BarRate, Drive, DrivenBy, Rocker, Shaft};
 pub use loads::{LoadCase, MAX_CASES};
 pub use locate::locate;
 pub use raw::{Ordered, RawTarget};
-pub use packaging::Packaging;
 
 pub use crate::columns::Axle;
 use crate::columns::{self, Col, Features};
@@ -378,7 +378,11 @@ pub fn parse_yaml<T: serde::de::DeserializeOwned>(source: &str, file: &str, what
         return Err(whole(None, None, format!("the {what} is empty")));
     }
     if let Some((line, column)) = too_deep(source) {
-        return Err(whole(Some(line), Some(column), format!("brackets nested deeper than {MAX_NESTING} levels: a {what} is not this deep")));
+        return Err(whole(
+            Some(line),
+            Some(column),
+            format!("brackets nested deeper than {MAX_NESTING} levels: a {what} is not this deep"),
+        ));
     }
     serde_yaml::from_str(source).map_err(|e| yaml_error(&e, file))
 }
@@ -679,10 +683,9 @@ impl Validator<'_> {
                 Some("rack") => return Err(self.error(&format!("{key}.over"), "`over: rack` needs a front (steered) corner")),
                 Some("surface") => TargetScope::Surface,
                 Some(other) => {
-                    return Err(self.error(
-                        &format!("{key}.over"),
-                        format!("unknown scope `{other}`: expected design, travel, rack or surface"),
-                    ))
+                    return Err(
+                        self.error(&format!("{key}.over"), format!("unknown scope `{other}`: expected design, travel, rack or surface"))
+                    )
                 }
             };
             let min = self.finite(&format!("{key}.range[0]"), t.range[0])?;

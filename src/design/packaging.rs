@@ -1,5 +1,5 @@
 //! The optional `packaging` section (docs/packaging.md): the wheel solid (rim barrel and tyre) and the
-//! sizes of the parts (capsules and spheres). Validated here; the distances are `crate::packaging`.
+//! sizes of the parts (capsules and spheres). Validated here; the distances are computed in src/kinematics/packaging.
 
 use super::raw::RawPackaging;
 use super::{DesignError, Validator};

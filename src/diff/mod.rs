@@ -20,8 +20,8 @@
 //! picture larger than the decoder takes) is an error naming the file; a picture that fits the
 //! decoder but not this machine's memory is [`FolderError::Memory`].
 
-use crate::picture::diff::{self, PixelTolerance, Tolerance};
 use crate::output::{self, Inputs, OutputError};
+use crate::picture::diff::{self, PixelTolerance, Tolerance};
 use image::RgbaImage;
 use minijinja::Environment;
 use rayon::prelude::*;
@@ -544,7 +544,9 @@ pub fn update(d: &FolderDiff) -> Result<usize, FolderError> {
         if i.verdict == Verdict::New && target.is_dir() {
             return Err(input_error(&target, "--update cannot copy ACTUAL's picture here: EXPECTED has a folder at this path"));
         }
-        if let Some(blocked) = target.ancestors().skip(1).take_while(|p| p.starts_with(&d.expected) && *p != d.expected).find(|p| p.is_file()) {
+        if let Some(blocked) =
+            target.ancestors().skip(1).take_while(|p| p.starts_with(&d.expected) && *p != d.expected).find(|p| p.is_file())
+        {
             return Err(input_error(blocked, format!("--update cannot create {}: this is a file in EXPECTED", target.display())));
         }
     }

@@ -317,7 +317,8 @@ fn bodies(design: &Design, corner: &Corner, pose: &Pose) -> Vec<Body> {
             let centre = if u.y.abs() > 1e-3 { root - u * (root.y / u.y) } else { Point3::new(root.x, 0.0, root.z) };
             let lever_parts = vec![tube(root, centre, arm * 0.75), tube(root, b.lever_end, knuckle * 0.6), sphere(root, knuckle * 0.9)];
             out.push(Body::new("anti_roll_bar", palette::ANTI_ROLL_BAR, lever_parts, Motion::Frame([BarAxis0, BarAxis1, BarLeverEnd])));
-            let link_parts = vec![tube(b.link_outer, b.lever_end, tie * 0.75), sphere(b.link_outer, ball * 0.6), sphere(b.lever_end, ball * 0.6)];
+            let link_parts =
+                vec![tube(b.link_outer, b.lever_end, tie * 0.75), sphere(b.link_outer, ball * 0.6), sphere(b.lever_end, ball * 0.6)];
             out.push(Body::new("drop_link", palette::DROP_LINK, link_parts, Motion::Link(BarLinkOuter, BarLeverEnd)));
             let bearing = root + (centre - root).normalize() * (2.5 * knuckle).min((centre - root).norm());
             chassis.push(Shape::Cuboid { center: bearing, half: Vector3::repeat(pickup * 0.7) });

@@ -66,7 +66,7 @@ pub struct Corner {
     /// Whole-vehicle figures, when the design gives them.
     pub vehicle: Option<Vehicle>,
     /// The wheel solid's and the parts' sizes (docs/packaging.md), when the design gives them.
-    pub packaging: Option<crate::packaging::Solids>,
+    pub packaging: Option<crate::kinematics::packaging::Solids>,
     /// The pose at design (λ₀, rack 0).
     pub(super) design_pose: Pose,
     /// [`super::RackSlice`] bounds already found, by rack (they cost a search each).
@@ -515,12 +515,20 @@ impl Corner {
                 if err.is_nan() || err >= 1e-6 || b.lever.abs() >= 1e-9 {
                     return Err(design.error_at(
                         "actuation.anti_roll_bar",
-                        format!("the drop link cannot reach the lever at the design position (the lever solves {err:.3e} mm from lever_end)"),
+                        format!(
+                            "the drop link cannot reach the lever at the design position (the lever solves {err:.3e} mm from lever_end)"
+                        ),
                     ));
                 }
             }
         }
-        Ok(Corner { form, vehicle: design.vehicle, packaging: crate::packaging::Solids::new(design), design_pose: pose, slices: Default::default() })
+        Ok(Corner {
+            form,
+            vehicle: design.vehicle,
+            packaging: crate::kinematics::packaging::Solids::new(design),
+            design_pose: pose,
+            slices: Default::default(),
+        })
     }
 
     /// The pose at design (λ₀, rack 0).

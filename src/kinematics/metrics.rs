@@ -105,7 +105,7 @@ pub struct Metrics {
     /// The spring and damper (docs/actuation.md), when the design has them.
     pub actuation: Option<ActuationMetrics>,
     /// Both clearances (docs/packaging.md), when the design has a `packaging` section.
-    pub clearance: Option<crate::packaging::Clearance>,
+    pub clearance: Option<crate::kinematics::packaging::Clearance>,
 }
 
 impl Metrics {

@@ -6,6 +6,7 @@ pub mod columns;
 mod corner;
 pub mod frames;
 mod metrics;
+pub mod packaging;
 mod reach;
 pub mod roll;
 mod roots;

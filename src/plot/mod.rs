@@ -142,7 +142,9 @@ pub static CATALOGUE: &[ChartInfo] = &[
     info!(CasterSteer, "caster-steer", Steer, "caster under steer: caster against rack travel (front)"),
     info!(
         AckermannInner,
-        "ackermann-inner", Steer, "the outer wheel's steer angle against the inner's, with parallel steer and 100 % Ackermann (front, needs vehicle)"
+        "ackermann-inner",
+        Steer,
+        "the outer wheel's steer angle against the inner's, with parallel steer and 100 % Ackermann (front, needs vehicle)"
     ),
     info!(TrailSteer, "trail-steer", Steer, "trail at the ground against rack travel (front)"),
     info!(ScrubSteer, "scrub-steer", Steer, "scrub radius at the ground against rack travel (front)"),

@@ -323,7 +323,8 @@ impl Doc {
 
         // The font: DejaVu Sans cut to the glyphs used, as a CID-keyed TrueType font.
         let font = FontUse::font();
-        let subset = subsetter::subset(crate::picture::font::DEJAVU_SANS, 0, &self.font.remap).map_err(|e| format!("subsetting the font: {e}"))?;
+        let subset =
+            subsetter::subset(crate::picture::font::DEJAVU_SANS, 0, &self.font.remap).map_err(|e| format!("subsetting the font: {e}"))?;
         let base = Name(b"WISHBO+DejaVuSans");
         let system = SystemInfo { registry: Str(b"Adobe"), ordering: Str(b"Identity"), supplement: 0 };
         pdf.type0_font(type0).base_font(base).encoding_predefined(Name(b"Identity-H")).descendant_font(cid).to_unicode(cmap);

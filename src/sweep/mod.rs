@@ -9,13 +9,14 @@ mod table;
 mod targets;
 
 pub use self::parquet::{unit_of, write_parquet};
+pub use crate::format::csv_field;
 pub use crate::format::format_number;
 pub use crate::math::linspace;
 pub use loads::{LoadsTable, LOADS_COLUMNS};
 pub use roll::{default_roll, report_roll, roll_span_deg, RollSweep, DEFAULT_SPAN_DEG, ROLL_COLUMNS};
 pub use sensitivity::{SensitivityTable, SENSITIVITY_COLUMNS};
 pub use surface::{Surface, SurfacePoint, SURFACE_COLUMNS};
-pub use table::{csv_field, write_csv, write_json, Table};
+pub use table::{write_csv, write_json, Table};
 
 pub use targets::{evaluate_targets, load_value, loads_for_targets, over_surface, targets_over, TargetResult, WorstAt};
 

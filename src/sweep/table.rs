@@ -1,6 +1,6 @@
 //! CSV and JSON of a table of numbers, at full precision and in a fixed order.
 
-use crate::format::format_number;
+use crate::format::{csv_field, format_number};
 use crate::math::Real;
 use rayon::prelude::*;
 use std::io::{self, Write};
@@ -128,15 +128,4 @@ pub fn write_json(t: &dyn Table, w: &mut dyn Write) -> io::Result<()> {
         s.push_str(if last { "}\n" } else { "},\n" });
     })?;
     w.write_all(b"]\n")
-}
-
-/// Appends a CSV field, quoted when it holds a comma, a quote or a line break.
-pub fn csv_field(text: &str, out: &mut String) {
-    if text.contains([',', '"', '\n', '\r']) {
-        out.push('"');
-        out.push_str(&text.replace('"', "\"\""));
-        out.push('"');
-    } else {
-        out.push_str(text);
-    }
 }

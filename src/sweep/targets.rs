@@ -58,11 +58,11 @@ pub fn evaluate_targets(design: &Design, corner: &Corner) -> Result<Vec<TargetRe
 
 /// The `over: surface` targets of `results` (which [`targets_over`] leaves without values), over
 /// every pose of travel × rack (docs/packaging.md): a clearance by its worst over the domain
-/// ([`crate::packaging::worst_over`], to 0.01 mm), its largest and any other column on the grid
+/// ([`crate::kinematics::packaging::worst_over`], to 0.01 mm), its largest and any other column on the grid
 /// of the design's default travel × default rack.
 pub fn over_surface(design: &Design, corner: &Corner, results: &mut [TargetResult]) -> Result<(), PoseError> {
     use crate::columns::Col;
-    use crate::packaging::{worst_over, Domain};
+    use crate::kinematics::packaging::{worst_over, Domain};
     if !results.iter().any(|r| r.target.scope == TargetScope::Surface) {
         return Ok(());
     }
@@ -80,8 +80,7 @@ pub fn over_surface(design: &Design, corner: &Corner, results: &mut [TargetResul
     };
     for r in results.iter_mut().filter(surface) {
         let Some(col) = r.target.measure.col() else { continue };
-        let mut values: Vec<(Real, Real, Real)> =
-            grid.iter().filter_map(|m| col.value(m).map(|v| (v, m.travel_mm, m.rack_mm))).collect();
+        let mut values: Vec<(Real, Real, Real)> = grid.iter().filter_map(|m| col.value(m).map(|v| (v, m.travel_mm, m.rack_mm))).collect();
         if let Some(w) = worst.as_ref().and_then(|w| match col {
             Col::WheelClearance => Some(&w.wheel),
             Col::LinkClearance => Some(&w.link),

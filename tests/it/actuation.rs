@@ -393,7 +393,15 @@ fn golden_plot_wheel_rate_with_baseline() {
 
 #[test]
 fn actuation_charts_need_an_actuation() {
-    let out = wishbone(&["plot", "designs/fsae-rear.yaml", "--chart", "motion-ratio", "-o", "/dev/null/x.png"]);
+    // Every bundled design has an actuation now: the rear corner without it.
+    let dir = tempfile::tempdir().unwrap();
+    let bare = dir.path().join("rear-bare.yaml");
+    std::fs::write(
+        &bare,
+        crate::support::without_actuation(&std::fs::read_to_string(crate::support::root().join("designs/fsae-rear.yaml")).unwrap()),
+    )
+    .unwrap();
+    let out = wishbone(&["plot", bare.to_str().unwrap(), "--chart", "motion-ratio", "-o", "/dev/null/x.png"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("needs the design's `actuation` section"), "{}", stderr(&out));
     let list = stdout(&wishbone(&["plot", "--list"]));
@@ -435,7 +443,13 @@ fn the_report_has_a_spring_and_damper_section() {
     assert_eq!(sd["damper_length_limits_mm"], serde_json::json!([170.0, 240.0]));
     // A design without an actuation has no such section, and says why its charts are left out.
     let rear_dir = dir.path().join("rear");
-    let out = wishbone(&["report", "designs/fsae-rear.yaml", "--no-3d", "--quiet", "-o", rear_dir.to_str().unwrap()]);
+    let bare = dir.path().join("rear-bare.yaml");
+    std::fs::write(
+        &bare,
+        crate::support::without_actuation(&std::fs::read_to_string(crate::support::root().join("designs/fsae-rear.yaml")).unwrap()),
+    )
+    .unwrap();
+    let out = wishbone(&["report", bare.to_str().unwrap(), "--no-3d", "--quiet", "-o", rear_dir.to_str().unwrap()]);
     assert!(matches!(out.status.code(), Some(0 | 1)), "{}", stderr(&out));
     let rear = std::fs::read_to_string(rear_dir.join("index.html")).unwrap();
     assert!(!rear.contains("<h2>Spring and damper</h2>"));

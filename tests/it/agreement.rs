@@ -141,8 +141,9 @@ fn every_column_matches_the_newton_solution_on_a_grid() {
             let q = reference::quantities(&r, m.travel_mm, m.rack_mm)
                 .unwrap_or_else(|| panic!("{}: reference cannot reach travel {} rack {}", path.display(), m.travel_mm, m.rack_mm));
             for c in &sweep.columns {
-                if crate::actuation::COLUMNS.contains(&c.name) || crate::packaging::COLUMNS.contains(&c.name) {
-                    continue; // docs/actuation.md, docs/packaging.md: checked against their own references
+                if crate::actuation::COLUMNS.contains(&c.name) || crate::packaging::COLUMNS.contains(&c.name) || c.name.starts_with("arb_")
+                {
+                    continue; // docs/actuation.md (the bar: arb_columns.rs), docs/packaging.md: checked against their own references
                 }
                 let at = format!("{} travel {} rack {}", path.display(), m.travel_mm, m.rack_mm);
                 // Empty (an instant centre at infinity) exactly where the reference's is.
@@ -227,7 +228,7 @@ fn sweep_command_prints_every_column_for_21_poses() {
     for row in &rows {
         let q = reference::quantities(&r, row[ti], row[ri]).unwrap();
         for (name, v) in header.iter().zip(row) {
-            if crate::actuation::COLUMNS.contains(name) || crate::packaging::COLUMNS.contains(name) {
+            if crate::actuation::COLUMNS.contains(name) || crate::packaging::COLUMNS.contains(name) || name.starts_with("arb_") {
                 continue; // docs/actuation.md, docs/packaging.md: checked in actuation.rs, packaging.rs
             }
             // The CSV's numbers are the shortest that read back to the same f64: the library's.

@@ -39,13 +39,14 @@ fn the_sweep_and_roll_columns_are_the_reference_lever_and_twist() {
     assert_eq!(h.last().map(String::as_str), Some("arb_twist_deg"), "after the roll columns");
     let (tl, tr, psi) = (col(&h, "travel_left_mm"), col(&h, "travel_right_mm"), col(&h, "arb_twist_deg"));
     for row in &rows {
-        let want = (lever(&r, &a, &b, row[tl].unwrap(), 0.0).unwrap().beta - right_lever(&r, &a, &b, row[tr].unwrap(), 0.0).unwrap()).to_degrees();
+        let want =
+            (lever(&r, &a, &b, row[tl].unwrap(), 0.0).unwrap().beta - right_lever(&r, &a, &b, row[tr].unwrap(), 0.0).unwrap()).to_degrees();
         assert!((row[psi].unwrap() - want).abs() < 1e-9, "ψ {:?} vs {want}", row[psi]);
     }
     assert_eq!(rows[1][psi], Some(0.0), "no twist at roll 0");
-    // `check` prints both at design.
+    // `check` prints both at design, to the unit's digits (the sweep's CSV above has them in full).
     let check = stdout(&wishbone(&["check", CAR_FRONT]));
-    assert!(check.lines().any(|l| l.trim_start().starts_with("arb_lever_rate_deg_per_mm") && l.contains("-0.105401")), "{check}");
+    assert!(check.lines().any(|l| l.trim_start().starts_with("arb_lever_rate_deg_per_mm") && l.contains("-0.1054 deg/mm")), "{check}");
 }
 
 #[test]
@@ -55,7 +56,8 @@ fn a_design_without_a_bar_has_none_of_its_columns() {
     let (h, _) = csv(&["roll", "designs/fsae-front.yaml", "--roll", "1"]);
     assert!(!h.iter().any(|c| c.starts_with("arb_")), "{h:?}");
     // And a target on one names what is missing.
-    let text = std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap().replace("targets:", "targets:\n  arb_lever_deg: [-1, 1]");
+    let text =
+        std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap().replace("targets:", "targets:\n  arb_lever_deg: [-1, 1]");
     let t = tempfile::tempdir().unwrap();
     let path = t.path().join("no-bar.yaml");
     std::fs::write(&path, text).unwrap();

@@ -17,7 +17,9 @@ fn product(path: &Path) -> BTreeMap<(String, String, String), Option<f64>> {
     let values = car::solve(&car, &car.lateral_g).unwrap_or_else(|e| panic!("{e}"));
     car::rows(&values)
         .into_iter()
-        .map(|r: CarRow| ((r.quantity.name().to_string(), r.axle.to_string(), r.lateral_g.map_or(String::new(), |g| format!("{g}"))), r.value))
+        .map(|r: CarRow| {
+            ((r.quantity.name().to_string(), r.axle.to_string(), r.lateral_g.map_or(String::new(), |g| format!("{g}"))), r.value)
+        })
         .collect()
 }
 
@@ -127,7 +129,10 @@ fn the_command_writes_the_table() {
     assert_eq!(rows[0]["quantity"], "wheelbase_mm");
     assert_eq!(rows[0]["lateral_g"], serde_json::Value::Null);
     let l = stdout(&wishbone(&["car", "designs/fsae-car.yaml", "--lateral", "0.25,2"]));
-    assert!(l.contains("\nbody_roll_deg,car,0.25,") && l.contains("\nbody_roll_deg,car,2,") && !l.contains("\nbody_roll_deg,car,1.5,"), "{l}");
+    assert!(
+        l.contains("\nbody_roll_deg,car,0.25,") && l.contains("\nbody_roll_deg,car,2,") && !l.contains("\nbody_roll_deg,car,1.5,"),
+        "{l}"
+    );
     let bad = wishbone(&["car", "designs/fsae-car.yaml", "--lateral", "9"]);
     assert_eq!(bad.status.code(), Some(2), "{}", stderr(&bad));
     assert!(stderr(&bad).contains("--lateral"), "{}", stderr(&bad));
@@ -198,8 +203,12 @@ fn bad_car_files_name_the_key() {
     let road = root().join("designs/road-front.yaml");
     // Without its spring (and what needs one: the sprung mass and the tyre rate).
     let needs_spring = ["spring_rate_n_per_mm", "sprung_mass_kg", "tyre_rate_n_per_mm"];
-    let no_spring =
-        std::fs::read_to_string(&road).unwrap().lines().filter(|l| !needs_spring.iter().any(|k| l.contains(k))).collect::<Vec<_>>().join("\n");
+    let no_spring = std::fs::read_to_string(&road)
+        .unwrap()
+        .lines()
+        .filter(|l| !needs_spring.iter().any(|k| l.contains(k)))
+        .collect::<Vec<_>>()
+        .join("\n");
     std::fs::write(t.path().join("x/no-spring.yaml"), no_spring).unwrap();
     let cases: Vec<(&str, String, &str, &str)> = vec![
         ("an unknown key", base.replace("\nname:", "\ncolour: red\nname:"), "", "unknown field `colour`"),
@@ -219,7 +228,12 @@ fn bad_car_files_name_the_key() {
         ("no lateral acceleration", base.replace("lateral_g: [0.5, 1.0, 1.5]", "lateral_g: []"), "lateral_g", "at least one"),
         ("an unknown target", base.replace("targets:\n", "targets:\n  grip_pct: [1, 2]\n"), "targets.grip_pct", "unknown car quantity"),
         ("an empty target range", base.replace("targets:\n", "targets:\n  lltd_front_pct: [60, 40]\n"), "targets.lltd_front_pct", "empty"),
-        ("a state as a target", base.replace("targets:\n", "targets:\n  body_roll_deg: [0, 1]\n"), "targets.body_roll_deg", "unknown car quantity"),
+        (
+            "a state as a target",
+            base.replace("targets:\n", "targets:\n  body_roll_deg: [0, 1]\n"),
+            "targets.body_roll_deg",
+            "unknown car quantity",
+        ),
         ("YAML syntax", base.replace("\nname: Sample FSAE car", "\nname: 'unterminated"), "", "YAML"),
         ("a wrong type", base.replace("total_kg: 290", "total_kg: heavy"), "mass.total_kg", "wrong type"),
     ];

@@ -380,7 +380,7 @@ fn md_row<'a>(outline: &'a str, label: &str) -> Vec<&'a str> {
 fn summary_md_carries_the_spring_and_roll_numbers() {
     use wishbone::format::fixed;
     let t = tmp();
-    for (file, spring) in [("designs/fsae-front.yaml", true), ("designs/road-front.yaml", true), ("designs/fsae-rear.yaml", false)] {
+    for (file, spring) in [("designs/fsae-front.yaml", true), ("designs/road-front.yaml", true), ("designs/fsae-rear.yaml", true)] {
         let dir = t.path().join(file.replace('/', "-"));
         let o = wishbone(&["report", file, "--no-3d", "--quiet", "-o", s(&dir)]);
         assert!(o.status.code().is_some_and(|c| c <= 1), "{}", stderr(&o));
@@ -393,7 +393,10 @@ fn summary_md_carries_the_spring_and_roll_numbers() {
             let a = at.actuation.unwrap();
             assert_eq!(md_row(&outline, "Motion ratio (damper / wheel)")[1], fixed(a.motion_ratio, ""), "{file}");
             assert_eq!(md_row(&outline, "Wheel rate")[1], fixed(a.wheel_rate_n_per_mm.unwrap(), "N/mm"), "{file}");
-            assert_eq!(md_row(&outline, "Ride frequency")[1], fixed(a.ride_frequency_hz.unwrap(), "Hz"), "{file}");
+            // The rear corner has no sprung mass of its own (its car gives it): no ride frequency.
+            if let Some(f) = a.ride_frequency_hz {
+                assert_eq!(md_row(&outline, "Ride frequency")[1], fixed(f, "Hz"), "{file}");
+            }
             assert_eq!(md_row(&outline, "Wheel rate")[2], "N/mm");
         }
         assert!(outline.contains("H2 Axle in roll\n"), "{file}");

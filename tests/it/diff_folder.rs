@@ -118,7 +118,8 @@ fn a_folder_pair_gives_three_failures_a_page_a_junit_and_a_summary() {
     }
     let changed_at = text.find("views/iso.png").unwrap();
     assert!(changed_at < text.find("charts/new.png").unwrap() && changed_at < text.find("charts/camber.png").unwrap(), "changed first");
-    for f in ["images/0001/expected.png", "images/0001/actual.png", "images/0001/diff.png", "images/0002/actual.png", "images/0003/expected.png"]
+    for f in
+        ["images/0001/expected.png", "images/0001/actual.png", "images/0001/diff.png", "images/0002/actual.png", "images/0003/expected.png"]
     {
         assert!(html.contains(&f.replace('/', "&#x2f;")) || html.contains(f), "the page shows {f}");
         image::open(out.join(f)).unwrap_or_else(|err| panic!("{f}: {err}"));
@@ -230,7 +231,11 @@ fn bad_folders_and_pictures_exit_2_naming_the_file() {
     code2(&wishbone(&["diff", s(&e), s(&a), "-o", s(&a.join("report"))]), "inside the compared folder", "OUT inside ACTUAL");
     code2(&wishbone(&["diff", s(&e), s(&a), "-o", s(&e)]), "refusing", "OUT is EXPECTED");
     assert!(!a.join("report").exists());
-    code2(&wishbone(&["diff", s(&e.join("views/iso.png")), s(&a.join("views/iso.png")), "-o", s(&out)]), "for two folders", "-o with pictures");
+    code2(
+        &wishbone(&["diff", s(&e.join("views/iso.png")), s(&a.join("views/iso.png")), "-o", s(&out)]),
+        "for two folders",
+        "-o with pictures",
+    );
 
     // A file named .png that is not one; a picture whose header is too large; a link loop.
     let broken = dir.path().join("broken");

@@ -3,8 +3,8 @@
 //! interference, the `surface` target scope gating `check`, and the section's validation.
 
 use crate::support::{load, parse, root, wishbone};
+use wishbone::kinematics::packaging::{worst_over, Domain};
 use wishbone::math::{Point3, Real, Vector3};
-use wishbone::packaging::{worst_over, Domain};
 use wishbone::Pose;
 
 /// The sweep columns of docs/packaging.md: held to brute force here, not to the Newton reference.
@@ -46,13 +46,22 @@ fn parts(design: &wishbone::Design, pose: &Pose) -> (Vec<(&'static str, Point3, 
         ("lower_rear_leg", h.lower_rear, pose.lower_ball),
         ("tie_rod", pose.tie_rod_outer, pose.tie_rod_inner),
     ];
-    let mut spheres =
-        vec![("upper_ball", pose.upper_ball), ("lower_ball", pose.lower_ball), ("tie_rod_outer", pose.tie_rod_outer), ("tie_rod_inner", pose.tie_rod_inner)];
+    let mut spheres = vec![
+        ("upper_ball", pose.upper_ball),
+        ("lower_ball", pose.lower_ball),
+        ("tie_rod_outer", pose.tie_rod_outer),
+        ("tie_rod_inner", pose.tie_rod_inner),
+    ];
     if let (Some(a), Some(spec)) = (&pose.actuation, &design.actuation) {
         let rr = a.rocker_rod.expect("the fixture has a rocker");
         caps.push(("rod", a.part_joint, rr));
         caps.push(("damper", a.damper_end, spec.damper_chassis));
-        spheres.extend([("rod_outer", a.part_joint), ("rocker_rod", rr), ("rocker_damper", a.damper_end), ("damper_chassis", spec.damper_chassis)]);
+        spheres.extend([
+            ("rod_outer", a.part_joint),
+            ("rocker_rod", rr),
+            ("rocker_damper", a.damper_end),
+            ("damper_chassis", spec.damper_chassis),
+        ]);
     }
     (caps, spheres)
 }
@@ -65,7 +74,14 @@ fn brute_force(design: &wishbone::Design, pose: &Pose, step: Real) -> ((Real, St
     let (caps, spheres) = parts(design, pose);
     let (tube, ball) = (p.tubes / 2.0, p.ball_joints / 2.0);
     let ring = |q: Point3| {
-        ring_distance(pose.wheel_center, pose.spin_axis.into_inner(), p.rim_inner_diameter / 2.0, p.tyre_diameter / 2.0, p.tyre_width / 2.0, q)
+        ring_distance(
+            pose.wheel_center,
+            pose.spin_axis.into_inner(),
+            p.rim_inner_diameter / 2.0,
+            p.tyre_diameter / 2.0,
+            p.tyre_width / 2.0,
+            q,
+        )
     };
     let mut wheel = (Real::INFINITY, String::new());
     for (name, c) in &spheres {

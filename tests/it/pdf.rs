@@ -159,7 +159,11 @@ fn report_pdf_on_letter_and_byte_identical_reruns() {
     make("designs/road-front.yaml", &one, &["--no-3d", "--paper", "letter"]);
     make("designs/road-front.yaml", &two, &["--no-3d", "--paper", "letter"]);
     make("designs/road-front.yaml", &a4, &["--no-3d"]);
-    let (b1, b2, b3) = (std::fs::read(one.join("report.pdf")).unwrap(), std::fs::read(two.join("report.pdf")).unwrap(), std::fs::read(a4.join("report.pdf")).unwrap());
+    let (b1, b2, b3) = (
+        std::fs::read(one.join("report.pdf")).unwrap(),
+        std::fs::read(two.join("report.pdf")).unwrap(),
+        std::fs::read(a4.join("report.pdf")).unwrap(),
+    );
     assert!(b1 == b2, "two runs gave different report.pdf bytes");
     assert!(b1 != b3, "--paper letter gave A4's bytes");
     let Some(info) = info(&one.join("report.pdf")) else { return };
@@ -313,7 +317,10 @@ fn page_contents(pdf: &Path, scratch: &Path) -> Option<Vec<Vec<u8>>> {
 fn every_text_of_report_pdf_is_at_least_7_pt() {
     let t = tempfile::tempdir().unwrap();
     // With a baseline (its own title line and key-metric columns) and with load cases (fsae-front).
-    for (design, extra) in [("designs/fsae-front.yaml", vec!["--no-3d"]), ("designs/road-front.yaml", vec!["--no-3d", "--baseline", "designs/fsae-front.yaml", "--paper", "letter"])] {
+    for (design, extra) in [
+        ("designs/fsae-front.yaml", vec!["--no-3d"]),
+        ("designs/road-front.yaml", vec!["--no-3d", "--baseline", "designs/fsae-front.yaml", "--paper", "letter"]),
+    ] {
         let dir = t.path().join(Path::new(design).file_stem().unwrap());
         make(design, &dir, &extra);
         let Some(pages) = page_contents(&dir.join("report.pdf"), t.path()) else { return };

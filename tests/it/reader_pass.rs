@@ -46,7 +46,12 @@ fn rates_ratios_and_check_use_the_unit_digits() {
         assert_eq!(row[1], "mm/deg");
         assert_eq!(row[2].split_once('.').map(|(_, d)| d.len()), Some(4), "{label}: {}", row[2]);
         let md_row = md.lines().find(|l| l.starts_with(&format!("| {label} |"))).unwrap();
-        assert!(md_row.contains(&format!("| {} |", row[2].replace('-', "\\-").replace('.', "\\."))) || md_row.contains(&format!("| {} |", row[2])), "{md_row} vs {}", row[2]);
+        assert!(
+            md_row.contains(&format!("| {} |", row[2].replace('-', "\\-").replace('.', "\\.")))
+                || md_row.contains(&format!("| {} |", row[2])),
+            "{md_row} vs {}",
+            row[2]
+        );
     }
     // The appendix's motion-ratio row and summary.md's spring table: a dimensionless unit reads `–`.
     let mr = row_cells(&html, "Motion ratio (damper &#x2f; wheel)");
@@ -65,4 +70,3 @@ fn rates_ratios_and_check_use_the_unit_digits() {
     }
     assert_eq!(value("camber_deg"), "-1.500");
 }
-

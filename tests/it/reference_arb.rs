@@ -310,19 +310,42 @@ fn every_bad_bar_is_exit_2_naming_the_key() {
         ("unknown key", good.replace("    lever_end:", "    lever_tip: [1, 2, 3]\n    lever_end:"), "unknown field `lever_tip`"),
         ("bad driven_by", good.replace("driven_by: lower_arm", "driven_by: chassis"), "driven_by"),
         ("missing link_outer", good.replace("    link_outer: [20, 300, 125]\n", ""), "link_outer"),
-        ("non-finite point", good.replace("link_outer: [20, 300, 125]", "link_outer: [20, .nan, 125]"), "actuation.anti_roll_bar.link_outer[1]"),
-        ("axis points coincide", good.replace("[[-100, 300, 230], [-100, 0, 230]]", "[[-100, 300, 230], [-100, 300, 230]]"), "actuation.anti_roll_bar.lever_axis"),
-        ("lever end on the axis", good.replace("lever_end: [20, 300, 230]", "lever_end: [-100, 150, 230]"), "actuation.anti_roll_bar.lever_end"),
+        (
+            "non-finite point",
+            good.replace("link_outer: [20, 300, 125]", "link_outer: [20, .nan, 125]"),
+            "actuation.anti_roll_bar.link_outer[1]",
+        ),
+        (
+            "axis points coincide",
+            good.replace("[[-100, 300, 230], [-100, 0, 230]]", "[[-100, 300, 230], [-100, 300, 230]]"),
+            "actuation.anti_roll_bar.lever_axis",
+        ),
+        (
+            "lever end on the axis",
+            good.replace("lever_end: [20, 300, 230]", "lever_end: [-100, 150, 230]"),
+            "actuation.anti_roll_bar.lever_end",
+        ),
         ("zero-length link", good.replace("link_outer: [20, 300, 125]", "link_outer: [20, 300, 230]"), "actuation.anti_roll_bar.lever_end"),
         // The link along the lever's arm: the drop link cannot reach (a dead centre).
         ("dead centre", good.replace("link_outer: [20, 300, 125]", "link_outer: [120, 300, 230]"), "dead centre"),
         ("rate and shaft", good.replace("    shaft:", "    rate_nm_per_deg: 60\n    shaft:"), "not both"),
         ("no rate", good.split("    shaft:").next().unwrap().to_string(), "rate_nm_per_deg"),
-        ("rate not positive", good.replace("    shaft: { outer_diameter: 16, inner_diameter: 12, length: 400, shear_modulus_gpa: 79.3 }", "    rate_nm_per_deg: -5"), "actuation.anti_roll_bar.rate_nm_per_deg"),
+        (
+            "rate not positive",
+            good.replace(
+                "    shaft: { outer_diameter: 16, inner_diameter: 12, length: 400, shear_modulus_gpa: 79.3 }",
+                "    rate_nm_per_deg: -5",
+            ),
+            "actuation.anti_roll_bar.rate_nm_per_deg",
+        ),
         ("inner ≥ outer", good.replace("inner_diameter: 12", "inner_diameter: 16"), "actuation.anti_roll_bar.shaft.inner_diameter"),
         ("inner negative", good.replace("inner_diameter: 12", "inner_diameter: -1"), "actuation.anti_roll_bar.shaft.inner_diameter"),
         ("length zero", good.replace("length: 400", "length: 0"), "actuation.anti_roll_bar.shaft.length"),
-        ("modulus zero", good.replace("shear_modulus_gpa: 79.3", "shear_modulus_gpa: 0"), "actuation.anti_roll_bar.shaft.shear_modulus_gpa"),
+        (
+            "modulus zero",
+            good.replace("shear_modulus_gpa: 79.3", "shear_modulus_gpa: 0"),
+            "actuation.anti_roll_bar.shaft.shear_modulus_gpa",
+        ),
         ("shaft unknown key", good.replace("length: 400", "length: 400, grade: 4140"), "unknown field `grade`"),
         ("outer not positive", good.replace("outer_diameter: 16", "outer_diameter: 0"), "actuation.anti_roll_bar.shaft.outer_diameter"),
     ];
@@ -342,7 +365,9 @@ fn every_bad_bar_is_exit_2_naming_the_key() {
     let direct = text
         .replace("  kind: rocker  ", "  kind: direct  ")
         .lines()
-        .filter(|l| !["rod_outer:", "rocker_axis:", "rocker_rod:", "rocker_damper:"].contains(&l.trim_start().split(' ').next().unwrap_or("")))
+        .filter(|l| {
+            !["rod_outer:", "rocker_axis:", "rocker_rod:", "rocker_damper:"].contains(&l.trim_start().split(' ').next().unwrap_or(""))
+        })
         .collect::<Vec<_>>()
         .join("\n")
         .replace("  damper_chassis:", "  damper_outer: [-5, 520, 135]\n  damper_chassis:");

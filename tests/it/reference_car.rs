@@ -218,7 +218,18 @@ fn axle(c: &RefCorner) -> RefAxle {
     let tyres = c.tyre * track * track / 2.0 * to_nm_per_deg;
     let bar = c.bar.map_or(0.0, |b| b.rate * dpsi * dpsi);
     let sus = springs + bar;
-    RefAxle { x: p.wheel_center[0], track, wz: p.wheel_center[2], cz: contact[2], rc_z: q["roll_center_z_mm"], mr, springs, bar, tyres, k: sus * tyres / (sus + tyres) }
+    RefAxle {
+        x: p.wheel_center[0],
+        track,
+        wz: p.wheel_center[2],
+        cz: contact[2],
+        rc_z: q["roll_center_z_mm"],
+        mr,
+        springs,
+        bar,
+        tyres,
+        k: sus * tyres / (sus + tyres),
+    }
 }
 
 /// Every docs/car.md quantity of the reference car, keyed by (quantity, axle, lateral_g as text).
@@ -283,7 +294,8 @@ pub fn car_quantities(car: &RefCar) -> BTreeMap<(String, String, String), f64> {
     for &g in &car.lateral_g {
         let phi = g * gradient;
         put("body_roll_deg", "car", Some(g), phi);
-        for (i, (name, a, c, static_frac)) in [("front", &f, &car.front, frac), ("rear", &r, &car.rear, 1.0 - frac)].into_iter().enumerate() {
+        for (i, (name, a, c, static_frac)) in [("front", &f, &car.front, frac), ("rear", &r, &car.rear, 1.0 - frac)].into_iter().enumerate()
+        {
             let phi_s = phi * a.k / (a.springs + a.bar);
             let q = roll_quantities(&c.d, phi_s, 0.0).expect("the axle rolls");
             let (outer, inner) = if g >= 0.0 { ("right", "left") } else { ("left", "right") };

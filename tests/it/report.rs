@@ -153,9 +153,10 @@ fn report_writes_every_file_well_formed() {
     assert_eq!(j["design"]["hardpoints"]["upper_ball"], serde_json::json!({"x": -10.0, "y": 545.0, "z": 340.0}));
     assert!(j["gains_at_design"]["camber_gain_deg_per_mm"].is_number());
     let targets = &j["targets"];
-    // The file's three on columns, its load target (docs/loads.md) and the damper's stroke limits (docs/actuation.md).
-    assert_eq!(targets["total"], 5);
-    assert_eq!(targets["met"], 5);
+    // The file's three on columns, its load target (docs/loads.md), the damper's stroke limits
+    // (docs/actuation.md) and its two clearances over the surface (docs/packaging.md).
+    assert_eq!(targets["total"], 7);
+    assert_eq!(targets["met"], 7);
     let load_target = targets["results"].as_array().unwrap().iter().find(|r| r["quantity"] == "max_member_force_n").unwrap();
     assert_eq!((load_target["over"].as_str(), load_target["unit"].as_str()), (Some("loads"), Some("N")));
     // Every load case with every row of `wishbone loads`, at full precision.
@@ -186,7 +187,7 @@ fn report_writes_every_file_well_formed() {
     for needle in [
         "Sample FSAE front left",
         "designs&#x2f;fsae-front.yaml",
-        "5 of 5 targets met",
+        "7 of 7 targets met",
         "Hardpoints",
         "Ride and bump",
         "Steering",
@@ -207,8 +208,9 @@ fn report_writes_every_file_well_formed() {
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
     // Lean: 3.4 MB for the FSAE corner, every picture in the page and as a file, since the charts
     // are drawn at the size the page shows them (4.2 MB before; issue 13 asks for 2 MB).
-    let total: u64 = files.iter().map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 3_600_000, "the report is {total} bytes");
+    // report.pdf is held to its own allowance (`committed_reports_fit_their_budget`).
+    let total: u64 = files.iter().filter(|f| f.as_str() != "report.pdf").map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
+    assert!(total < 3_600_000, "the report is {total} bytes, report.pdf aside");
 }
 
 #[test]

@@ -52,8 +52,7 @@ fn ackermann_against_the_inner_wheel_matches_the_reference() {
         let rd = to_ref(&design);
         let c = lines(Chart::AckermannInner, &input);
         let curve = c.series.iter().find(|s| s.label == design.name).expect("the design's curve");
-        let mut want: Vec<(f64, f64)> =
-            design.default_rack().into_iter().filter(|&r| r >= 0.0).map(|r| inner_outer(&rd, r)).collect();
+        let mut want: Vec<(f64, f64)> = design.default_rack().into_iter().filter(|&r| r >= 0.0).map(|r| inner_outer(&rd, r)).collect();
         want.sort_by(|a, b| a.0.total_cmp(&b.0));
         assert_eq!(curve.points.len(), want.len(), "{name}: one point a rack of the left turn");
         for (got, want) in curve.points.iter().zip(&want) {
@@ -151,7 +150,8 @@ fn trail_scrub_and_lift_under_steer_match_the_reference_at_their_ends() {
         let (design, _) = load(&root().join(format!("designs/{name}.yaml")));
         let rd = to_ref(&design);
         let r = design.rack.unwrap();
-        for (chart, column) in [(Chart::TrailSteer, "trail_mm"), (Chart::ScrubSteer, "scrub_radius_mm"), (Chart::LiftSteer, "contact_z_mm")] {
+        for (chart, column) in [(Chart::TrailSteer, "trail_mm"), (Chart::ScrubSteer, "scrub_radius_mm"), (Chart::LiftSteer, "contact_z_mm")]
+        {
             let c = lines(chart, &input);
             assert_eq!(c.series.len(), 1, "{}", chart.name());
             let pts = &c.series[0].points;
@@ -223,9 +223,6 @@ pub(crate) fn section<'a>(html: &'a str, id: &str) -> &'a str {
 
 /// The cells of the table row whose first cell is `label`, tags stripped.
 pub(crate) fn row_cells(html: &str, label: &str) -> Vec<String> {
-    let row = html
-        .split("<tr>")
-        .find(|r| r.starts_with(&format!("<td>{label}</td>")))
-        .unwrap_or_else(|| panic!("no row {label}"));
+    let row = html.split("<tr>").find(|r| r.starts_with(&format!("<td>{label}</td>"))).unwrap_or_else(|| panic!("no row {label}"));
     row.split("<td").skip(1).map(|c| html_text(c[c.find('>').unwrap() + 1..].split("</td>").next().unwrap())).collect()
 }

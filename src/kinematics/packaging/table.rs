@@ -2,8 +2,7 @@
 //! `quantity, value_mm, parts, travel_mm, rack_mm`, CSV or JSON at full precision.
 
 use super::{Worst, WorstPair};
-use crate::format::format_number;
-use crate::sweep::csv_field;
+use crate::format::{csv_field, format_number};
 use std::io::{self, Write};
 
 /// The columns, in order.

@@ -259,7 +259,8 @@ mod tests {
             let c = Capsule { a, b, radius: 8.0 };
             let (d, s) = r.to_capsule(&c, Real::INFINITY);
             let n = 20_000;
-            let sampled = (0..=n).map(|k| r.signed_distance(&(a + (b - a) * (k as Real / n as Real)))).fold(Real::INFINITY, Real::min) - 8.0;
+            let sampled =
+                (0..=n).map(|k| r.signed_distance(&(a + (b - a) * (k as Real / n as Real)))).fold(Real::INFINITY, Real::min) - 8.0;
             // The sampling's own error: at most half a step (Lipschitz).
             let step = (b - a).norm() / n as Real;
             assert!(d <= sampled + RING_TOLERANCE + 1e-12, "{i}: search {d} > sampled {sampled}");

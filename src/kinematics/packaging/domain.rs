@@ -201,15 +201,16 @@ fn search(
     };
     let mut heap = BinaryHeap::new();
     let bound = |corner_min: Real, t: (Real, Real), r: (Real, Real)| corner_min - 0.5 * (lt * (t.1 - t.0) + lr * (r.1 - r.0));
-    let corners = |memo: &mut Memo<'_>, t: (Real, Real), r: (Real, Real), best: &mut (Real, String, Real, Real)| -> Result<Real, PoseError> {
-        let mut m = Real::INFINITY;
-        for &tt in &[t.0, t.1] {
-            for &rr in &[r.0, r.1] {
-                m = m.min(value(memo, tt, rr, best)?);
+    let corners =
+        |memo: &mut Memo<'_>, t: (Real, Real), r: (Real, Real), best: &mut (Real, String, Real, Real)| -> Result<Real, PoseError> {
+            let mut m = Real::INFINITY;
+            for &tt in &[t.0, t.1] {
+                for &rr in &[r.0, r.1] {
+                    m = m.min(value(memo, tt, rr, best)?);
+                }
             }
-        }
-        Ok(m)
-    };
+            Ok(m)
+        };
     for &(t, r) in cells {
         let m = corners(memo, t, r, &mut best)?;
         heap.push(Cell { t, r, lower: bound(m, t, r) });
