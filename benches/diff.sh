@@ -12,9 +12,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}" WISHBONE_ADAPTER="${WISHBONE_ADAPTER:-cpu}" XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
-node_bin=.ci/node/node_modules/.bin
+# odiff and pixelmatch, pinned, in a folder of their own (not in .ci/node: odiff-bin's per-platform
+# optional packages keep `npm ci` from accepting a lock file written on one platform).
+node_dir="${DIFF_BENCH_NODE:-target/diff-bench-node}"
+node_bin="$node_dir/node_modules/.bin"
+if [ ! -x "$node_bin/odiff" ] || [ ! -x "$node_bin/pixelmatch" ]; then
+  mkdir -p "$node_dir"
+  npm install --prefix "$node_dir" --no-save --no-audit --no-fund --silent odiff-bin@4.5.0 pixelmatch@8.0.0 ||
+    { echo "benches/diff.sh: cannot install odiff-bin 4.5.0 and pixelmatch 8.0.0 with npm" >&2; exit 2; }
+fi
 for t in odiff pixelmatch; do
-  [ -x "$node_bin/$t" ] || { echo "benches/diff.sh: $node_bin/$t is missing: run (cd .ci/node && npm ci)" >&2; exit 2; }
+  [ -x "$node_bin/$t" ] || { echo "benches/diff.sh: $node_bin/$t is missing" >&2; exit 2; }
 done
 # WISHBONE=path/to/wishbone times that binary instead of building this tree's release one.
 wb="${WISHBONE:-target/release/wishbone}"
