@@ -35,9 +35,12 @@ fn point_segment(p: Point3, a: Point3, b: Point3) -> Real {
     (p - (a + e * t)).norm()
 }
 
+/// Capsules (name, ends) and spheres (name, centre).
+type Parts = (Vec<(&'static str, Point3, Point3)>, Vec<(&'static str, Point3)>);
+
 /// The parts at a pose, written out from docs/packaging.md's list (not the product's): capsules by name,
 /// spheres by joint key.
-fn parts(design: &wishbone::Design, pose: &Pose) -> (Vec<(&'static str, Point3, Point3)>, Vec<(&'static str, Point3)>) {
+fn parts(design: &wishbone::Design, pose: &Pose) -> Parts {
     let h = &design.hardpoints;
     let mut caps = vec![
         ("upper_front_leg", h.upper_front, pose.upper_ball),

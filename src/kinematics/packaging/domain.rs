@@ -166,7 +166,7 @@ pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<W
     let scale = |(a, b): (Real, Real)| (a * RATE_MARGIN, b * RATE_MARGIN);
     let wheel_rates = scale(rates.wheel);
     let link_rates = scale(rates.link);
-    let cells: Vec<((Real, Real), (Real, Real))> = (0..rj.max(1))
+    let cells: Vec<Spans> = (0..rj.max(1))
         .flat_map(|j| (0..ti.max(1)).map(move |i| (i, j)))
         .map(|(i, j)| ((tv(i), if ti == 0 { tv(0) } else { tv(i + 1) }), (rv(j), if rj == 0 { rv(0) } else { rv(j + 1) })))
         .collect();
@@ -180,12 +180,15 @@ pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<W
     })
 }
 
+/// A cell of the (travel, rack) grid: its travel span and its rack span.
+type Spans = ((Real, Real), (Real, Real));
+
 /// Branch and bound over the cells for one clearance (`pick`): a cell's bound is its smallest
 /// corner value less the most the clearance can fall from the nearest corner (Lipschitz in each
 /// axis); cells that cannot beat the best by [`DOMAIN_TOLERANCE`] are dropped, the rest quartered.
 fn search(
     memo: &mut Memo<'_>,
-    cells: &[((Real, Real), (Real, Real))],
+    cells: &[Spans],
     (lt, lr): (Real, Real),
     pick: impl Fn(&Clearance) -> (Real, String),
 ) -> Result<Worst, PoseError> {

@@ -153,6 +153,8 @@ impl Solids {
 
     /// Both clearances at a pose (docs/packaging.md). Ties go to the part (pair) first in order:
     /// spheres before capsules, then [`CAPSULES`] order.
+    // The pair loops index on purpose: `counted(i, j)` and the names go by the capsules' indices.
+    #[allow(clippy::needless_range_loop)]
     pub fn clearance(&self, pose: &Pose) -> Clearance {
         let parts = self.parts(pose);
         let ring = self.ring(pose);
