@@ -3,7 +3,7 @@
 //! rejection is a [`DesignError`] naming the car file, the key and its line, as a design's are.
 
 use crate::columns::Axle;
-use crate::design::{locate, parse_yaml, Design, DesignError, Ordered, RawTarget, MAX_FILE_BYTES, MAX_NAME_CHARS};
+use crate::design::{parse_yaml, Design, DesignError, Ordered, RawTarget, Validator as Checker, MAX_FILE_BYTES, MAX_NAME_CHARS};
 use crate::format::shortest;
 use crate::kinematics::{ground, Corner};
 use crate::math::{Point3, Real};
@@ -156,29 +156,9 @@ impl Car {
     }
 }
 
-struct Checker<'a> {
-    source: &'a str,
-    file: &'a str,
-}
-
 impl Checker<'_> {
-    fn error(&self, key: &str, message: impl Into<String>) -> DesignError {
-        let (line, column) = match locate(self.source, key) {
-            Some((l, c)) => (Some(l), Some(c)),
-            None => (None, None),
-        };
-        DesignError { file: self.file.to_string(), key: key.to_string(), line, column, message: message.into() }
-    }
-
-    fn finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.error(key, format!("not a finite number ({v})")))
-        }
-    }
-
-    fn positive(&self, key: &str, v: Real) -> Result<Real, DesignError> {
+    /// A finite number greater than 0 (no length bound: masses and rates).
+    fn positive_finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
         let v = self.finite(key, v)?;
         if v > 0.0 {
             Ok(v)
@@ -228,9 +208,9 @@ impl Checker<'_> {
             return Err(self.error("name", format!("{chars} characters: a car's name is at most {MAX_NAME_CHARS}")));
         }
         let m = &raw.mass;
-        let total_kg = self.positive("mass.total_kg", m.total_kg)?;
-        let unsprung_front_kg = self.positive("mass.unsprung_front_kg", m.unsprung_front_kg)?;
-        let unsprung_rear_kg = self.positive("mass.unsprung_rear_kg", m.unsprung_rear_kg)?;
+        let total_kg = self.positive_finite("mass.total_kg", m.total_kg)?;
+        let unsprung_front_kg = self.positive_finite("mass.unsprung_front_kg", m.unsprung_front_kg)?;
+        let unsprung_rear_kg = self.positive_finite("mass.unsprung_rear_kg", m.unsprung_rear_kg)?;
         let cg = Point3::new(self.finite("mass.cg[0]", m.cg[0])?, self.finite("mass.cg[1]", m.cg[1])?, self.finite("mass.cg[2]", m.cg[2])?);
         if cg.y.abs() > CENTRE_LINE_MM {
             return Err(self.error(

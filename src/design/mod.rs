@@ -488,16 +488,18 @@ fn yaml_error(e: &serde_yaml::Error, file: &str) -> DesignError {
     DesignError { file: file.to_string(), key, line, column, message }
 }
 
-struct Validator<'a> {
-    source: &'a str,
-    file: &'a str,
+/// Checks values of a YAML file, each error placed at its key's line (the car file's checks, in
+/// src/car/file.rs, are methods of this too).
+pub(crate) struct Validator<'a> {
+    pub(crate) source: &'a str,
+    pub(crate) file: &'a str,
 }
 
 /// Below this (mm) two points count as coincident, or a point as lying on a line.
 const COINCIDENT_MM: Real = 1e-6;
 
 impl Validator<'_> {
-    fn error(&self, key: &str, message: impl Into<String>) -> DesignError {
+    pub(crate) fn error(&self, key: &str, message: impl Into<String>) -> DesignError {
         let (line, column) = match locate(self.source, key) {
             Some((l, c)) => (Some(l), Some(c)),
             None => (None, None),
@@ -505,7 +507,7 @@ impl Validator<'_> {
         DesignError { file: self.file.to_string(), key: key.to_string(), line, column, message: message.into() }
     }
 
-    fn finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
+    pub(crate) fn finite(&self, key: &str, v: Real) -> Result<Real, DesignError> {
         if v.is_finite() {
             Ok(v)
         } else {
