@@ -100,6 +100,7 @@ pub enum Chart {
     RollCamber,
     RollSteer,
     RollCentrePath,
+    RollCentreLateral,
 }
 
 /// A chart's name, family and one line on what it shows.
@@ -167,6 +168,10 @@ pub static CATALOGUE: &[ChartInfo] = &[
     info!(
         RollCentrePath,
         "roll-centre-path", Roll, "the axle in roll: the roll centre's path, lateral position against height, one point per roll angle"
+    ),
+    info!(
+        RollCentreLateral,
+        "roll-centre-lateral", Roll, "the axle in roll: the roll centre's lateral position against the outer (right) wheel's travel"
     ),
 ];
 

@@ -1,6 +1,7 @@
 //! Charts of the axle in roll (docs/roll.md), over the default roll sweep (−3° … 3°, rack 0): camber
 //! to the ground of both wheels and roll steer against the roll angle, and the roll centre's path
-//! in the front view (one point per roll angle).
+//! in the front view (one point per roll angle), and its lateral position against the outer wheel's
+//! travel in roll (in heave it stays on the centre line).
 
 use super::lines::{LineChart, Series};
 use super::scale::Fit;
@@ -35,10 +36,19 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
         Chart::RollCentrePath => {
             ("Roll-centre path in roll", "Roll-centre height above the ground line [mm]", &[(RollCol::RollCenterHeight, "", false)], 20.0)
         }
+        Chart::RollCentreLateral => (
+            "Roll-centre lateral position vs travel in roll",
+            "Roll-centre lateral position, left + [mm]",
+            &[(RollCol::RollCenterY, "", false)],
+            20.0,
+        ),
         _ => unreachable!("not a roll chart: {chart:?}"),
     };
     let (x_col, x_desc, x_fit) = match chart {
         Chart::RollCentrePath => (RollCol::RollCenterY, "Roll-centre lateral position, left + [mm]", Fit::new(20.0)),
+        // In heave the roll centre stays on the centre line (the axle is symmetric); in roll it
+        // moves, and travel is the outer (right) wheel's as the body rolls.
+        Chart::RollCentreLateral => (RollCol::TravelRight, "Outer (right) wheel travel in roll, bump + [mm]", Fit::new(10.0)),
         _ => (RollCol::Roll, "Roll angle, body's left side up + [deg]", Fit::exact(1.0)),
     };
     let subjects = input.subjects(chart);
@@ -59,6 +69,7 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<LineChart, PlotE
     }
     let condition = match chart {
         Chart::RollCentrePath => "roll −3° … 3°, one point per 0.1°, rack 0 mm",
+        Chart::RollCentreLateral => "roll −3° … 3° (left side up +), one point per 0.1°, rack 0 mm; in heave RC_y = 0",
         _ => "left travel −s, right +s, rack 0 mm",
     };
     Ok(LineChart {

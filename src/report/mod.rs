@@ -287,7 +287,7 @@ impl Group {
                 LiftSteer,
             ],
             Group::RollAnti => &[RollCentre, SwingArmFront, IcHeight, SwingArmSide, AntiDive, AntiLift, AntiSquat],
-            Group::Roll => &[RollCamber, RollSteer, RollCentrePath],
+            Group::Roll => &[RollCamber, RollSteer, RollCentrePath, RollCentreLateral],
             Group::Surface => &[SurfaceCamber, SurfaceToe, SurfaceWx, SurfaceWy, SurfaceWz],
             Group::SpringDamper => &[MotionRatio, DamperLength, WheelRate],
         }

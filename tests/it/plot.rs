@@ -160,7 +160,7 @@ fn every_chart_renders_for_every_design_as_png_and_svg() {
     // fsae-front: all but anti-squat and anti-lift (no drive_front_fraction); road-front: all but
     // anti-squat; fsae-rear: the travel, path and roll families but anti-dive and anti-lift, and its
     // rocker's three spring-and-damper charts (issue 22 gave it an actuation).
-    assert_eq!(drawn, (CATALOGUE.len() - 2) + (CATALOGUE.len() - 1) + 16 + 3 + 3);
+    assert_eq!(drawn, (CATALOGUE.len() - 2) + (CATALOGUE.len() - 1) + 17 + 3 + 3);
 }
 
 /// The figure holds data and the picture shows it: the curves recoloured (or the heat map's values

@@ -485,12 +485,13 @@ fn summary_differences_are_numeric_within_1e_9_and_all_listed() {
 }
 
 /// Issue 25 item 5's charts and rows: ackermann-inner, trail-steer, scrub-steer, wheel-lift-steer,
-/// fvsa, svsa, ic-height and (with `vehicle.drive_front_fraction`) anti-lift, eight palette PNGs of
+/// fvsa, svsa, ic-height, roll-centre-lateral and (with `vehicle.drive_front_fraction`) anti-lift, nine palette PNGs of
 /// 520 × 390 at about 10 kB each, each in `charts/` and again in the page as base64 (× 1.33), some
 /// 24 kB a chart; and the steering table in the page, `summary.md` and `summary.json` (2 kB).
 /// Measured: road-front's eight and its table took it from 3 248 823 to 3 442 680 bytes (+194 kB),
-/// fsae-front's seven from 3 236 879 to 3 400 560 (+164 kB).
-const ITEM5_CHARTS: u64 = 8 * 24_500 + 2_000;
+/// fsae-front's seven from 3 236 879 to 3 400 560 (+164 kB); roll-centre-lateral, the ninth, added
+/// 11 kB to each folder's `charts/` and its base64 to the page (road-front to 3 452 886).
+const ITEM5_CHARTS: u64 = 9 * 24_500 + 2_000;
 
 /// Issue 13's budget: each committed report folder (every file of it) is at most 3 MB, so the
 /// repository and a CI artifact stay light; and each load case (issue 23) at most 75 kB more: its

@@ -377,6 +377,42 @@ fn roll_charts_plot_the_roll_sweep_one_point_per_angle() {
     }
 }
 
+/// Issue 25 item 5: the roll centre's lateral position against the outer (right) wheel's travel in
+/// roll is the reference's (roll_center_y_mm against travel_right_mm) at each angle of the default
+/// sweep, for every bundled design, through the design point (0, 0); in heave the roll centre stays on
+/// the centre line, which the chart's subtitle says. Seen failing with the x column the left wheel's
+/// travel and with the sign of RC_y flipped.
+#[test]
+fn roll_centre_lateral_chart_is_the_reference_against_the_outer_wheels_travel() {
+    use wishbone::plot::{figure, Chart, Figure, PlotInput, Subject};
+    for path in bundled_designs() {
+        let subject = Subject::load(&path).unwrap();
+        let (design, _) = load(&path);
+        let rd = to_ref(&design);
+        let input = PlotInput::new(subject, None::<Subject>);
+        let Figure::Lines(c) = figure(Chart::RollCentreLateral, &input).unwrap() else { panic!("a line chart") };
+        assert_eq!(c.series.len(), 1);
+        let s = &c.series[0];
+        let sweep = RollSweep::run(&input.main.corner, &wishbone::sweep::default_roll(), &[0.0]).unwrap();
+        let defined: Vec<&RollPoint> = sweep.rows.iter().filter(|r| r.roll_center_y_mm().is_some()).collect();
+        assert_eq!(s.points.len(), defined.len(), "{}: one point per roll angle with a roll centre", path.display());
+        assert!(s.points.len() > 50, "{}", path.display());
+        for (p, row) in s.points.iter().zip(defined) {
+            let r = roll_quantities(&rd, row.roll_deg, 0.0).expect("the reference reaches the default roll");
+            let (t, y) = (r["travel_right_mm"].unwrap(), r["roll_center_y_mm"].unwrap());
+            assert!(
+                (p.0 - t).abs() < 1e-7 && (p.1 - y).abs() < 1e-6,
+                "{}: roll {}°: {p:?} vs the reference ({t}, {y})",
+                path.display(),
+                row.roll_deg
+            );
+        }
+        let (t0, y0) = s.design_point.unwrap();
+        assert!(t0.abs() < 1e-9 && y0.abs() < 1e-9, "{}: the design point is (0, 0): {t0}, {y0}", path.display());
+        assert!(c.subtitle.contains("in heave RC_y = 0"), "{}", c.subtitle);
+    }
+}
+
 /// Every committed report has the Roll section: the three roll charts and the coefficients,
 /// which are the library's roll points at 0° and ±3°.
 #[test]
@@ -389,7 +425,7 @@ fn every_committed_report_has_the_roll_section() {
         let start = html.find("<section id=\"charts-axle-roll\">").unwrap_or_else(|| panic!("reports/{stem}: no Roll section"));
         let section = &html[start..start + html[start..].find("</section>").unwrap()];
         assert!(section.contains("<h2>Axle in roll</h2>"), "reports/{stem}");
-        for chart in ["roll-camber", "roll-steer", "roll-centre-path"] {
+        for chart in ["roll-camber", "roll-steer", "roll-centre-path", "roll-centre-lateral"] {
             assert!(dir.join(format!("charts/{chart}.png")).is_file(), "reports/{stem}: charts/{chart}.png");
             assert!(section.contains(&format!("charts&#x2f;{chart}.png")), "reports/{stem}: {chart} not in the Roll section");
         }
