@@ -184,8 +184,23 @@ fn packaging(c: &mut Criterion) {
             black_box(solids.clearance(black_box(&poses[i])))
         })
     });
+    // The same by the thread's own time on a CPU (a machine shared with other work inflates the
+    // wall clock, not this).
+    if on_cpu_ns().is_some() {
+        g.bench_function("both clearances at one pose (a solved pose, on-CPU time)", |b| {
+            b.iter_custom(|iters| {
+                let start = on_cpu_ns().unwrap();
+                for i in 0..iters {
+                    black_box(solids.clearance(black_box(&poses[i as usize % poses.len()])));
+                }
+                std::time::Duration::from_nanos(on_cpu_ns().unwrap() - start)
+            })
+        });
+    }
     let domain = Domain::of(&design);
     g.sample_size(10);
+    // The search runs on the calling thread alone: one core. A fresh corner each time, so that
+    // its rack slices are found again (as `wishbone clearance` finds them).
     g.bench_function("worst over travel x rack (one thread, fresh corner)", |b| {
         b.iter_batched(
             || wishbone::Corner::new(&design).unwrap(),
@@ -193,6 +208,20 @@ fn packaging(c: &mut Criterion) {
             BatchSize::SmallInput,
         )
     });
+    if on_cpu_ns().is_some() {
+        g.bench_function("worst over travel x rack (one thread, on-CPU time, fresh corner)", |b| {
+            b.iter_custom(|iters| {
+                let mut total = 0;
+                for _ in 0..iters {
+                    let corner = wishbone::Corner::new(&design).unwrap();
+                    let start = on_cpu_ns().unwrap();
+                    black_box(worst_over(&corner, &solids, &domain).unwrap());
+                    total += on_cpu_ns().unwrap() - start;
+                }
+                std::time::Duration::from_nanos(total)
+            })
+        });
+    }
     g.finish();
 }
 

@@ -53,7 +53,10 @@ impl Ring {
         let half = 0.5 * (self.outer - self.inner);
         let qx = (rho - mid).abs() - half;
         let qy = z.abs() - self.half_width;
-        let outside = qx.max(0.0).hypot(qy.max(0.0));
+        let (ox, oy) = (qx.max(0.0), qy.max(0.0));
+        // Not `hypot`: its care for overflow costs more than the whole rest here, and millimetres
+        // squared are far from overflowing.
+        let outside = (ox * ox + oy * oy).sqrt();
         outside + qx.max(qy).min(0.0)
     }
 
@@ -74,10 +77,52 @@ impl Ring {
     /// along the segment from `a` of the point found. `bound`: stop early (returning a value ≥
     /// `bound`) once the capsule is known to be no nearer than it: the caller's best so far.
     pub fn to_capsule(&self, c: &Capsule, bound: Real) -> (Real, Real) {
-        let (s, d) = RingSegment::new(self, c).min(bound + c.radius);
+        let (s, d, _) = RingSegment::new(self, c).min(bound + c.radius);
         (d - c.radius, s)
     }
+
+    /// A proven lower bound of the clearance of each of `out.len()` equal pieces of a capsule
+    /// (from `a` to `b`), each within [`RING_TOLERANCE`] of the piece's clearance or, where that is
+    /// at least `bounds[k]`, at least `bounds[k] − RING_TOLERANCE` (the search stops there).
+    pub fn capsule_piece_lowers(&self, c: &Capsule, bounds: &[Real], out: &mut [Real]) {
+        let seg = RingSegment::new(self, c);
+        let n = out.len();
+        let mut a = seg.at(0.0);
+        for (k, o) in out.iter_mut().enumerate() {
+            let b = seg.at(seg.len * (k + 1) as Real / n as Real);
+            let bound = bounds[k] + c.radius;
+            // Most pieces are far: their ends' bound settles them without a search.
+            *o = if b.s <= a.s {
+                a.f.min(b.f)
+            } else {
+                let lower = seg.lower_bound(&a, &b);
+                if lower >= bound - RING_TOLERANCE {
+                    lower
+                } else {
+                    seg.min_between(a, b, bound).1
+                }
+            } - c.radius;
+            a = b;
+        }
+    }
 }
+
+/// A point of the segment: its arc length s, its signed distance f, and its (ρ, z).
+#[derive(Debug, Clone, Copy)]
+struct Knot {
+    s: Real,
+    f: Real,
+    rho: Real,
+    z: Real,
+}
+
+/// A piece of the segment between two evaluated points.
+type Piece = (Knot, Knot);
+
+/// The deepest the halving can go: a piece narrower than [`RING_TOLERANCE`] is never halved, so the
+/// depth is at most log2(length / tolerance) + 1, below 64 for any segment shorter than 10¹⁵ mm.
+/// The depth-first stack holds at most one piece per level plus one.
+const STACK: usize = 66;
 
 /// A segment in the ring's frame: z(s) = z0 + s·dz, the radial vector r0 + s·dr (s in mm).
 struct RingSegment<'a> {
@@ -107,84 +152,110 @@ impl<'a> RingSegment<'a> {
     }
 
     #[inline]
-    fn at(&self, s: Real) -> Real {
-        self.ring.meridian(self.rho(s), self.z0 + self.dz * s)
+    fn at(&self, s: Real) -> Knot {
+        let (rho, z) = (self.rho(s), self.z0 + self.dz * s);
+        Knot { s, f: self.ring.meridian(rho, z), rho, z }
     }
 
     /// The smallest ρ on [s0, s1] (ρ(s) is the norm of an affine function: convex, closed form).
-    fn min_rho(&self, s0: Real, s1: Real) -> Real {
+    fn min_rho(&self, a: &Knot, b: &Knot) -> Real {
         let dd = self.dr.norm_squared();
-        let s = if dd > 0.0 { (-self.r0.dot(&self.dr) / dd).clamp(s0, s1) } else { s0 };
-        self.rho(s)
+        if dd == 0.0 {
+            return a.rho;
+        }
+        let s = -self.r0.dot(&self.dr) / dd;
+        if s <= a.s {
+            a.rho
+        } else if s >= b.s {
+            b.rho
+        } else {
+            self.rho(s)
+        }
     }
 
-    /// A lower bound of the signed distance on [s0, s1], given its values f0, f1 at the ends.
-    /// Three bounds, each valid on its own (docs/packaging.md):
-    /// - Lipschitz: a signed distance changes by at most the distance moved;
-    /// - semiconcavity: where the distance is ≥ δ > 0 on the whole piece, f'' ≤ 1/δ along it,
-    ///   so f lies above its chord less (s − s0)(s1 − s)/(2δ);
+    /// A lower bound of the signed distance on the piece between knots `a` and `b`. Three kinds,
+    /// each valid on its own, and their largest is taken (docs/packaging.md):
     /// - the sides: the signed distance is never below any side's signed distance (ρ − outer,
     ///   inner − ρ, |z| − half_width), and each side's minimum on the piece is exact (ρ is convex,
-    ///   inner − ρ concave, z affine).
-    fn lower_bound(&self, s0: Real, s1: Real, f0: Real, f1: Real) -> Real {
-        let w = s1 - s0;
-        let lipschitz = 0.5 * (f0 + f1 - w);
-        if lipschitz > 0.0 {
-            let k = 1.0 / (2.0 * lipschitz);
-            // min over [0, w] of f0 + (f1 − f0)·x/w − k·x·(w − x): a convex quadratic in x.
-            let slope = (f1 - f0) / w;
-            let x = ((k * w - slope) / (2.0 * k)).clamp(0.0, w);
-            let semiconcave = f0 + slope * x - k * x * (w - x);
-            return lipschitz.max(semiconcave);
-        }
+    ///   inner − ρ concave, z affine);
+    /// - Lipschitz: a signed distance changes by at most the distance moved;
+    /// - semiconcavity: where the distance is ≥ δ > 0 on the whole piece (δ the larger of the two
+    ///   bounds above), f'' ≤ 1/δ along it, so f lies above its chord less (s − s0)(s1 − s)/(2δ).
+    fn lower_bound(&self, a: &Knot, b: &Knot) -> Real {
         let r = self.ring;
-        let (rho0, rho1) = (self.rho(s0), self.rho(s1));
-        let (z0, z1) = (self.z0 + self.dz * s0, self.z0 + self.dz * s1);
-        let outer = self.min_rho(s0, s1) - r.outer;
-        let inner = r.inner - rho0.max(rho1);
+        let w = b.s - a.s;
+        let lipschitz = 0.5 * (a.f + b.f - w);
+        let inner = r.inner - a.rho.max(b.rho);
         // |z| on the piece: its minimum is 0 where z changes sign, else the smaller end.
-        let faces = if z0 * z1 <= 0.0 { -r.half_width } else { z0.abs().min(z1.abs()) - r.half_width };
-        lipschitz.max(outer).max(inner).max(faces)
+        let faces = if a.z * b.z <= 0.0 { -r.half_width } else { a.z.abs().min(b.z.abs()) - r.half_width };
+        let mut delta = lipschitz.max(inner).max(faces);
+        // ρ − outer needs the piece's smallest ρ: only worth it where the piece reaches past the tyre.
+        if a.rho.min(b.rho) > r.outer {
+            delta = delta.max(self.min_rho(a, b) - r.outer);
+        }
+        if delta > 0.0 {
+            let k = 1.0 / (2.0 * delta);
+            // min over [0, w] of f0 + (f1 − f0)·x/w − k·x·(w − x): a convex quadratic in x.
+            let slope = (b.f - a.f) / w;
+            let x = ((k * w - slope) / (2.0 * k)).clamp(0.0, w);
+            let semiconcave = a.f + slope * x - k * x * (w - x);
+            return delta.max(semiconcave);
+        }
+        delta
     }
 
-    /// The smallest signed distance on the segment and where (s, value), to [`RING_TOLERANCE`];
-    /// stops early with a value ≥ `bound` once no point can be below it.
-    fn min(&self, bound: Real) -> (Real, Real) {
-        let f0 = self.at(0.0);
+    /// The smallest signed distance on the segment, where (s, value), and a proven lower bound of
+    /// it, to [`RING_TOLERANCE`]; stops early with a value ≥ `bound` once no point can be below it
+    /// (the lower bound is then at least `bound − RING_TOLERANCE`).
+    fn min(&self, bound: Real) -> (Real, Real, Real) {
+        let k0 = self.at(0.0);
         if self.len == 0.0 {
-            return (0.0, f0);
+            return (0.0, k0.f, k0.f);
         }
-        let f1 = self.at(self.len);
-        let mut best = if f0 <= f1 { (0.0, f0) } else { (self.len, f1) };
+        let (best, lower) = self.min_between(k0, self.at(self.len), bound);
+        (best.s, best.f, lower)
+    }
+
+    /// As [`RingSegment::min`] on the piece between two knots: the best point and the lower bound.
+    fn min_between(&self, k0: Knot, k1: Knot, bound: Real) -> (Knot, Real) {
+        let mut best = if k0.f <= k1.f { k0 } else { k1 };
+        if k1.s <= k0.s {
+            return (best, best.f);
+        }
         // Depth first, the nearer half last (explored first); a few dozen pieces at most in practice.
-        let mut stack: Vec<(Real, Real, Real, Real)> = Vec::with_capacity(64);
-        stack.push((0.0, self.len, f0, f1));
+        let mut stack = [(k0, k1); STACK];
+        let mut n = 1usize;
         let mut evaluations = 2usize;
-        while let Some((s0, s1, a, b)) = stack.pop() {
-            let cut = best.1.min(bound) - RING_TOLERANCE;
-            if self.lower_bound(s0, s1, a, b) >= cut {
+        let mut capped = Real::INFINITY;
+        while n > 0 {
+            n -= 1;
+            let (a, b) = stack[n];
+            let cut = best.f.min(bound) - RING_TOLERANCE;
+            if self.lower_bound(&a, &b) >= cut {
                 continue;
             }
-            let m = 0.5 * (s0 + s1);
-            let fm = self.at(m);
+            let m = self.at(0.5 * (a.s + b.s));
             evaluations += 1;
-            if fm < best.1 {
-                best = (m, fm);
+            if m.f < best.f {
+                best = m;
             }
-            // A piece below the tolerance's width cannot hide a lower point (Lipschitz), and the
-            // evaluation cap only guards against a pathological input looping.
-            if s1 - s0 <= RING_TOLERANCE || evaluations > 1 << 16 {
+            // A piece below the tolerance's width cannot hide a lower point (Lipschitz: its halves
+            // are within a quarter of it of their ends).
+            if b.s - a.s <= RING_TOLERANCE {
                 continue;
             }
-            if a < b {
-                stack.push((m, s1, fm, b));
-                stack.push((s0, m, a, fm));
-            } else {
-                stack.push((s0, m, a, fm));
-                stack.push((m, s1, fm, b));
+            // The evaluation cap guards against a pathological input looping, the stack's size
+            // against a segment longer than 10¹⁵ mm: a piece left there keeps its own bound.
+            if evaluations > 1 << 16 || n + 2 > STACK {
+                capped = capped.min(self.lower_bound(&a, &m)).min(self.lower_bound(&m, &b));
+                continue;
             }
+            let (near, far): (Piece, Piece) = if a.f < b.f { ((a, m), (m, b)) } else { ((m, b), (a, m)) };
+            stack[n] = far;
+            stack[n + 1] = near;
+            n += 2;
         }
-        best
+        (best, (best.f.min(bound) - RING_TOLERANCE).min(capped))
     }
 }
 
@@ -270,6 +341,40 @@ mod tests {
             worst = worst.max(d - sampled);
         }
         assert!(worst < RING_TOLERANCE, "{worst}");
+    }
+
+    /// Each piece's lower bound (the domain search's per-piece bound) against dense sampling of
+    /// the piece: never above its sampled minimum, within the tolerance of it when searched to the
+    /// end, and at least the bound less the tolerance where the search stopped there. Mutation
+    /// tried: the lower bound returned as the best value found without the tolerance (it is then
+    /// above the sampled minimum on some piece).
+    #[test]
+    fn the_piece_lower_bounds_hold() {
+        let r = ring();
+        for i in 0..200 {
+            let f = |k: u32| ((i as Real + 2.0) * (k as Real * 0.618034 + 0.2)).sin();
+            let a = point([250.0 * f(1), 600.0 + 250.0 * f(2), 228.0 + 250.0 * f(3)]);
+            let b = point([250.0 * f(4), 600.0 + 250.0 * f(5), 228.0 + 250.0 * f(6)]);
+            let c = Capsule { a, b, radius: 8.0 };
+            let sampled = |u: usize| {
+                let n = 4000;
+                let (s0, s1) = (u as Real / 4.0, (u + 1) as Real / 4.0);
+                (0..=n).map(|k| r.signed_distance(&(a + (b - a) * (s0 + (s1 - s0) * k as Real / n as Real)))).fold(Real::INFINITY, Real::min)
+                    - 8.0
+            };
+            let (mut full, mut stopped) = ([0.0; 4], [0.0; 4]);
+            r.capsule_piece_lowers(&c, &[Real::INFINITY; 4], &mut full);
+            let bounds = [0.0, 20.0, 40.0, 60.0];
+            r.capsule_piece_lowers(&c, &bounds, &mut stopped);
+            // The sampling's own error: at most half a step (Lipschitz).
+            let step = (b - a).norm() / 4.0 / 4000.0;
+            for u in 0..4 {
+                let m = sampled(u);
+                assert!(full[u] <= m + 1e-9 && full[u] >= m - step / 2.0 - RING_TOLERANCE - 1e-9, "{i}/{u}: {} vs sampled {m}", full[u]);
+                assert!(stopped[u] <= m + 1e-9, "{i}/{u}: {} above sampled {m}", stopped[u]);
+                assert!(stopped[u] >= m.min(bounds[u]) - step / 2.0 - RING_TOLERANCE - 1e-9, "{i}/{u}: {} vs {m}, bound {}", stopped[u], bounds[u]);
+            }
+        }
     }
 
     #[test]

@@ -32,14 +32,24 @@ pub struct Solids {
     driven_by: Option<DrivenBy>,
     /// The damper's chassis eye (fixed to the body).
     damper_chassis: Option<Point3>,
+    /// The pairs the link clearance counts, (i, j) by [`CAPSULES`] index, i < j, j-major: the
+    /// first `n_pairs` used.
+    pairs: [(u8, u8); MAX_PAIRS],
+    n_pairs: usize,
 }
+
+/// At most this many joint spheres.
+pub const MAX_SPHERES: usize = 8;
+/// At most this many pairs the link clearance counts (the tie rod and 4 legs, the rod and up to 4,
+/// the damper and 6).
+pub const MAX_PAIRS: usize = 14;
 
 /// The parts at one pose: capsules by [`CAPSULES`] index (absent ones `None`) and the joint spheres.
 #[derive(Debug, Clone, Copy)]
 pub struct Parts {
     pub capsules: [Option<Capsule>; 7],
     /// (key, sphere), the first `n_spheres` used.
-    pub spheres: [(&'static str, Sphere); 8],
+    pub spheres: [(&'static str, Sphere); MAX_SPHERES],
     pub n_spheres: usize,
 }
 
@@ -68,19 +78,49 @@ impl Clearance {
     pub fn link_pair(&self) -> String {
         format!("{}+{}", self.link_parts.0, self.link_parts.1)
     }
+
+    /// [`Clearance::link_pair`] without an allocation (a table's text cell): `""` for no pair.
+    pub fn link_pair_str(&self) -> &'static str {
+        static NAMES: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+        let names = NAMES.get_or_init(|| CAPSULES.iter().flat_map(|a| CAPSULES.iter().map(move |b| format!("{a}+{b}"))).collect());
+        let (i, j) = index_pair(self.link_parts);
+        if i < CAPSULES.len() && j < CAPSULES.len() {
+            &names[i * CAPSULES.len() + j]
+        } else {
+            ""
+        }
+    }
 }
 
 impl Solids {
     /// The design's solids, when it has a `packaging` section.
     pub fn new(design: &Design) -> Option<Solids> {
         let h = &design.hardpoints;
-        design.packaging.map(|sizes| Solids {
-            sizes,
-            pivots: [h.upper_front, h.upper_rear, h.lower_front, h.lower_rear],
-            rocker: design.actuation.map(|a| a.rocker().is_some()),
-            driven_by: design.actuation.map(|a| a.driven_by),
-            damper_chassis: design.actuation.map(|a| a.damper_chassis),
+        design.packaging.map(|sizes| {
+            let mut solids = Solids {
+                sizes,
+                pivots: [h.upper_front, h.upper_rear, h.lower_front, h.lower_rear],
+                rocker: design.actuation.map(|a| a.rocker().is_some()),
+                driven_by: design.actuation.map(|a| a.driven_by),
+                damper_chassis: design.actuation.map(|a| a.damper_chassis),
+                pairs: [(0, 0); MAX_PAIRS],
+                n_pairs: 0,
+            };
+            for j in TIE_ROD..CAPSULES.len() {
+                for i in 0..j {
+                    if solids.counted(i, j) {
+                        solids.pairs[solids.n_pairs] = (i as u8, j as u8);
+                        solids.n_pairs += 1;
+                    }
+                }
+            }
+            solids
         })
+    }
+
+    /// The pairs the link clearance counts, (i, j) by [`CAPSULES`] index.
+    pub fn pairs(&self) -> &[(u8, u8)] {
+        &self.pairs[..self.n_pairs]
     }
 
     /// The wheel solid at a pose: about the spin axis through W.
@@ -110,7 +150,7 @@ impl Solids {
             None,
         ];
         let sphere = |center: Point3| Sphere { center, radius: ball };
-        let mut spheres = [("", sphere(Point3::origin())); 8];
+        let mut spheres = [("", sphere(Point3::origin())); MAX_SPHERES];
         let mut n = 0;
         let mut push = |key: &'static str, p: Point3| {
             spheres[n] = (key, sphere(p));
@@ -153,11 +193,15 @@ impl Solids {
 
     /// Both clearances at a pose (docs/packaging.md). Ties go to the part (pair) first in order:
     /// spheres before capsules, then [`CAPSULES`] order.
-    // The pair loops index on purpose: `counted(i, j)` and the names go by the capsules' indices.
-    #[allow(clippy::needless_range_loop)]
     pub fn clearance(&self, pose: &Pose) -> Clearance {
         let parts = self.parts(pose);
-        let ring = self.ring(pose);
+        let (wheel_mm, wheel_part) = self.wheel_clearance(&parts, &self.ring(pose));
+        let (link_mm, link_parts) = self.link_clearance(&parts);
+        Clearance { wheel_mm, wheel_part, link_mm, link_parts }
+    }
+
+    /// The wheel clearance and its part, of the parts and the ring at one pose.
+    pub fn wheel_clearance(&self, parts: &Parts, ring: &Ring) -> (Real, &'static str) {
         let mut wheel = (Real::INFINITY, "");
         // The spheres first: closed form, and a bound that lets most capsules stop at once.
         for (key, s) in parts.spheres() {
@@ -174,21 +218,22 @@ impl Solids {
                 }
             }
         }
-        let mut link = (Real::INFINITY, ("", ""));
-        for j in TIE_ROD..CAPSULES.len() {
-            let Some(y) = &parts.capsules[j] else { continue };
-            for i in 0..j {
-                let Some(x) = &parts.capsules[i] else { continue };
-                if !self.counted(i, j) {
-                    continue;
-                }
-                let d = distance::capsule_capsule(x, y);
-                if d < link.0 || (d == link.0 && (i, j) < index_pair(link.1)) {
-                    link = (d, (CAPSULES[i], CAPSULES[j]));
-                }
+        wheel
+    }
+
+    /// The link clearance and its pair, of the parts at one pose.
+    pub fn link_clearance(&self, parts: &Parts) -> (Real, (&'static str, &'static str)) {
+        let mut link = (Real::INFINITY, (usize::MAX, usize::MAX));
+        for &(i, j) in self.pairs() {
+            let (i, j) = (i as usize, j as usize);
+            let (Some(x), Some(y)) = (&parts.capsules[i], &parts.capsules[j]) else { continue };
+            let d = distance::capsule_capsule(x, y);
+            if d < link.0 || (d == link.0 && (i, j) < link.1) {
+                link = (d, (i, j));
             }
         }
-        Clearance { wheel_mm: wheel.0, wheel_part: wheel.1, link_mm: link.0, link_parts: link.1 }
+        let name = |i: usize| CAPSULES.get(i).copied().unwrap_or("");
+        (link.0, (name(link.1 .0), name(link.1 .1)))
     }
 
     /// The closest points of a clearance's pair at a pose (for drawing): on the wheel solid and on
