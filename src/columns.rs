@@ -333,6 +333,13 @@ catalogue! {
         "shortest distance between two capsules that share no joint (tie rod and legs, rod, damper), − by the depth of an overlap";
 }
 
+/// The sweep's text columns (docs/columns.md): name, one-line definition, and the number column it
+/// follows in a sweep's header (it names that column's part or pair).
+pub const SWEEP_TEXT_COLUMNS: [(&str, &str, Col); 2] = [
+    ("wheel_clearance_part", "the part wheel_clearance_mm is measured to: a capsule's name or a joint's key", Col::WheelClearance),
+    ("link_clearance_parts", "the two capsules link_clearance_mm is measured between, written A+B", Col::LinkClearance),
+];
+
 /// The columns of `wishbone loads` (docs/loads.md): name, unit, one-line definition, in output
 /// order (a test holds them to the table's header).
 pub const LOADS_DEFINITIONS: [(&str, &str, &str); 10] = [

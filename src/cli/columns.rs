@@ -2,7 +2,7 @@
 //! column registry (`wishbone::columns`), table by table in output order.
 
 use std::fmt::Write;
-use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, ROLL_BAR_COLUMN, SENSITIVITY_DEFINITIONS};
+use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, ROLL_BAR_COLUMN, SENSITIVITY_DEFINITIONS, SWEEP_TEXT_COLUMNS};
 use wishbone::sweep::SURFACE_COLUMNS;
 
 /// The listing `wishbone columns` prints.
@@ -19,6 +19,9 @@ pub fn listing() -> String {
     for c in ALL {
         let applies = if SURFACE_COLUMNS.contains(&c.name) { format!("{} S", c.applies.name()) } else { c.applies.name().to_string() };
         row(&mut out, c.name, c.unit, &applies, c.definition);
+        for (name, definition, _) in SWEEP_TEXT_COLUMNS.iter().filter(|t| t.2 == c.id) {
+            row(&mut out, name, "", c.applies.name(), definition);
+        }
     }
     let _ = writeln!(out, "\nwishbone roll (the axle: the corner and its mirror in y = 0)");
     for c in RollCol::ALL {

@@ -22,6 +22,7 @@ pub use targets::{evaluate_targets, load_value, loads_for_targets, over_surface,
 
 use crate::columns::{self, Col, Column};
 use crate::design::{Axle, Design};
+use crate::kinematics::packaging::Clearance;
 use crate::kinematics::{Corner, Metrics, PartnerWheel, Partners, PoseError, RackSlice};
 use crate::math::Real;
 use rayon::prelude::*;
@@ -177,7 +178,7 @@ impl<'a> SweepStream<'a> {
 
 impl Table for SweepStream<'_> {
     fn header(&self) -> Vec<&'static str> {
-        self.columns.iter().map(|c| c.name).collect()
+        header(&self.columns)
     }
     fn len(&self) -> usize {
         self.slices.len() * self.travels.len()
@@ -189,6 +190,59 @@ impl Table for SweepStream<'_> {
             Ok(m) => out.extend(self.columns.iter().map(|c| c.value(&m))),
             Err(_) => out.extend(self.columns.iter().map(|_| None)),
         }
+    }
+    fn text_columns(&self) -> usize {
+        text_columns(&self.columns).len()
+    }
+    fn is_text(&self, j: usize) -> bool {
+        is_text(&self.columns, j)
+    }
+    /// The pose's clearances alone (the Parquet writer asks a column at a time).
+    fn text(&self, i: usize, j: usize) -> &str {
+        let (rack, t) = (i / self.travels.len(), i % self.travels.len());
+        let clearance = self.slices[rack].pose_at_travel(self.travels[t]).ok().and_then(|p| Some(self.corner.packaging?.clearance(&p)));
+        text_of(text_columns(&self.columns)[j], clearance.as_ref())
+    }
+    fn row_and_text<'s>(&'s self, i: usize, out: &mut Vec<Option<Real>>, texts: &mut Vec<&'s str>) {
+        let (rack, t) = (i / self.travels.len(), i % self.travels.len());
+        let m = metrics_in_sweep(self.corner, &self.slices[rack], self.table.as_ref(), &self.travels, t).ok();
+        match &m {
+            Some(m) => out.extend(self.columns.iter().map(|c| c.value(m))),
+            None => out.extend(self.columns.iter().map(|_| None)),
+        }
+        let clearance = m.and_then(|m| m.clearance);
+        texts.extend(text_columns(&self.columns).into_iter().map(|k| text_of(k, clearance.as_ref())));
+    }
+}
+
+/// A sweep's header: its columns' names, each text column (docs/columns.md) right after the
+/// number it names the part(s) of.
+fn header(columns: &[&'static Column]) -> Vec<&'static str> {
+    let mut h = Vec::with_capacity(columns.len() + 2);
+    for c in columns {
+        h.push(c.name);
+        h.extend(columns::SWEEP_TEXT_COLUMNS.iter().filter(|t| t.2 == c.id).map(|t| t.0));
+    }
+    h
+}
+
+/// The sweep's text columns, by their index in [`columns::SWEEP_TEXT_COLUMNS`], in header order.
+fn text_columns(columns: &[&'static Column]) -> Vec<usize> {
+    columns.iter().flat_map(|c| (0..columns::SWEEP_TEXT_COLUMNS.len()).filter(move |&k| columns::SWEEP_TEXT_COLUMNS[k].2 == c.id)).collect()
+}
+
+/// Whether header column `j` is a text column.
+fn is_text(columns: &[&'static Column], j: usize) -> bool {
+    let names = columns::SWEEP_TEXT_COLUMNS.map(|t| t.0);
+    header(columns).get(j).is_some_and(|n| names.contains(n))
+}
+
+/// Text column `k`'s cell ([`columns::SWEEP_TEXT_COLUMNS`]) from a pose's clearances: empty without.
+fn text_of(k: usize, clearance: Option<&Clearance>) -> &'static str {
+    match (k, clearance) {
+        (0, Some(c)) => c.wheel_part,
+        (1, Some(c)) => c.link_pair_str(),
+        _ => "",
     }
 }
 
@@ -225,12 +279,21 @@ impl Sweep {
 
 impl Table for Sweep {
     fn header(&self) -> Vec<&'static str> {
-        self.columns.iter().map(|c| c.name).collect()
+        header(&self.columns)
     }
     fn len(&self) -> usize {
         self.rows.len()
     }
     fn row(&self, i: usize, out: &mut Vec<Option<Real>>) {
         out.extend(self.columns.iter().map(|c| c.value(&self.rows[i])));
+    }
+    fn text_columns(&self) -> usize {
+        text_columns(&self.columns).len()
+    }
+    fn is_text(&self, j: usize) -> bool {
+        is_text(&self.columns, j)
+    }
+    fn text(&self, i: usize, j: usize) -> &str {
+        text_of(text_columns(&self.columns)[j], self.rows[i].clearance.as_ref())
     }
 }

@@ -57,10 +57,9 @@ fn io_error(e: ParquetError) -> io::Error {
 /// the key-value metadata).
 fn schema_and_properties(t: &dyn Table, metadata: &[(&str, String)]) -> Result<(TypePtr, WriterPropertiesPtr), ParquetError> {
     let header = t.header();
-    let texts = t.text_columns();
     // Text columns (a row's names) are required UTF-8 strings; the rest optional doubles.
     let field = |j: usize, name: &str| {
-        if j < texts {
+        if t.is_text(j) {
             Type::primitive_type_builder(name, PhysicalType::BYTE_ARRAY)
                 .with_repetition(Repetition::REQUIRED)
                 .with_logical_type(Some(LogicalType::String))
@@ -74,7 +73,7 @@ fn schema_and_properties(t: &dyn Table, metadata: &[(&str, String)]) -> Result<(
     let json = |s: &str| serde_json::Value::from(s).to_string();
     // A text column (a name) has no unit: "".
     let units: Vec<String> =
-        header.iter().enumerate().map(|(j, c)| format!("{}:{}", json(c), json(if j < texts { "" } else { unit_of(c) }))).collect();
+        header.iter().enumerate().map(|(j, c)| format!("{}:{}", json(c), json(if t.is_text(j) { "" } else { unit_of(c) }))).collect();
     let kv = std::iter::once(KeyValue::new("wishbone.units".into(), format!("{{{}}}", units.join(","))))
         .chain(metadata.iter().map(|(k, v)| KeyValue::new(k.to_string(), v.clone())))
         .collect();
@@ -93,12 +92,14 @@ fn schema_and_properties(t: &dyn Table, metadata: &[(&str, String)]) -> Result<(
 /// Writes `t` as Parquet to `w`, with `metadata` (key, value) in the file's key-value metadata
 /// after the units.
 pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Write) -> io::Result<()> {
-    let texts = t.text_columns();
+    let columns = t.header().len();
     let (schema, props) = schema_and_properties(t, metadata).map_err(io_error)?;
     // The writer wants to own a `Send` sink: it writes into a buffer that is handed on to `w` after
     // every row group (its offsets count what went through it, not what the buffer holds).
     let mut file = SerializedFileWriter::new(Vec::new(), schema, props.clone()).map_err(io_error)?;
-    let descr: Vec<ColumnDescPtr> = file.schema_descr().columns()[texts..].to_vec();
+    // The numbers' columns, encoded ahead; the texts' are written in their places in between.
+    let descr: Vec<ColumnDescPtr> =
+        file.schema_descr().columns().iter().enumerate().filter(|(j, _)| !t.is_text(*j)).map(|(_, c)| c.clone()).collect();
     let n = t.len();
     let groups = (0..n).step_by(ROW_GROUP).map(|first| first..(first + ROW_GROUP).min(n));
     // A producer thread has the pool form and encode the next row group while this thread splices
@@ -118,14 +119,18 @@ pub fn write_parquet(t: &dyn Table, metadata: &[(&str, String)], w: &mut dyn Wri
         });
         for (rows, encoded) in groups.zip(rx) {
             let mut group = file.next_row_group().map_err(io_error)?;
-            for k in 0..texts {
-                let Some(mut column) = group.next_column().map_err(io_error)? else { break };
-                let strings: Vec<ByteArray> = rows.clone().map(|i| ByteArray::from(t.text(i, k))).collect();
-                column.typed::<ByteArrayType>().write_batch(&strings, None, None).map_err(io_error)?;
-                column.close().map_err(io_error)?;
-            }
-            for (bytes, close) in encoded.map_err(io_error)? {
-                group.append_column(&bytes, close).map_err(io_error)?;
+            let mut numbers = encoded.map_err(io_error)?.into_iter();
+            let mut k = 0;
+            for j in 0..columns {
+                if t.is_text(j) {
+                    let Some(mut column) = group.next_column().map_err(io_error)? else { break };
+                    let strings: Vec<ByteArray> = rows.clone().map(|i| ByteArray::from(t.text(i, k))).collect();
+                    column.typed::<ByteArrayType>().write_batch(&strings, None, None).map_err(io_error)?;
+                    column.close().map_err(io_error)?;
+                    k += 1;
+                } else if let Some((bytes, close)) = numbers.next() {
+                    group.append_column(&bytes, close).map_err(io_error)?;
+                }
             }
             group.close().map_err(io_error)?;
             file.flush()?;

@@ -335,3 +335,55 @@ fn tune_holds_a_clearance_target() {
     let w = worst_of(&tuned);
     assert!(w >= 18.95 - 0.01, "{w}\n{text}");
 }
+
+/// The sweep's text columns (docs/columns.md): `wheel_clearance_part` right after `wheel_clearance_mm` and
+/// `link_clearance_parts` after `link_clearance_mm`, in CSV and JSON; at design they name the worked
+/// example's parts (`upper_ball`, `lower_rear_leg+tie_rod`), and at the worst poses `wishbone
+/// clearance` finds, the parts it names there. Mutation tried: `text_of` giving the wheel's part in
+/// both columns (the link's name then differs).
+#[test]
+fn the_sweep_names_the_parts_as_clearance_does() {
+    let f = fixture();
+    let f = f.to_str().unwrap();
+    let out = wishbone(&["clearance", f, "--format", "json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let worst: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let row = |k: usize| {
+        let r = &worst[k];
+        (r["travel_mm"].as_f64().unwrap(), r["rack_mm"].as_f64().unwrap(), r["parts"].as_str().unwrap().to_string())
+    };
+    let (wheel, link) = (row(0), row(1));
+    let list = |a: f64, b: f64| format!("0,{a},{b}");
+    let (travels, racks) = (list(wheel.0, link.0), list(wheel.1, link.1));
+    let sweep = |format: &str| {
+        let out = wishbone(&["sweep", f, "--travel", &travels, "--rack", &racks, "--format", format]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let csv = sweep("csv");
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no {name}"));
+    assert_eq!(col("wheel_clearance_part"), col("wheel_clearance_mm") + 1);
+    assert_eq!(col("link_clearance_parts"), col("link_clearance_mm") + 1);
+    let json: serde_json::Value = serde_json::from_str(&sweep("json")).unwrap();
+    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 9);
+    let find = |t: f64, r: f64| {
+        let i = rows
+            .iter()
+            .position(|row| row[col("travel_mm")].parse::<f64>().unwrap() == t && row[col("rack_mm")].parse::<f64>().unwrap() == r)
+            .unwrap_or_else(|| panic!("no row at ({t}, {r})"));
+        let j = &json[i];
+        assert_eq!(j["wheel_clearance_part"].as_str().unwrap(), rows[i][col("wheel_clearance_part")]);
+        assert_eq!(j["link_clearance_parts"].as_str().unwrap(), rows[i][col("link_clearance_parts")]);
+        assert!(j["wheel_clearance_mm"].is_f64(), "{j}");
+        (rows[i][col("wheel_clearance_part")].to_string(), rows[i][col("link_clearance_parts")].to_string())
+    };
+    assert_eq!(find(0.0, 0.0), ("upper_ball".to_string(), "lower_rear_leg+tie_rod".to_string()));
+    assert_eq!(find(wheel.0, wheel.1).0, wheel.2);
+    assert_eq!(find(link.0, link.1).1, link.2);
+    // And `wishbone columns` lists them.
+    let out = wishbone(&["columns"]);
+    let listing = String::from_utf8_lossy(&out.stdout);
+    assert!(listing.contains("wheel_clearance_part") && listing.contains("link_clearance_parts"), "{listing}");
+}
