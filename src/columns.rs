@@ -270,7 +270,7 @@ catalogue! {
     Svsa: "svsa_mm", "mm", "Side-view swing arm", All, Derivative,
         "|IC_x − C_x| = |v_z/ω_y|, the side-view swing-arm length; empty where ω_y = 0";
     ToeMm: "toe_mm", "mm", "Toe at the rim (in +)", All, Position,
-        "D·sin(toe), D = 2·radius (no rim diameter in the design file yet): + toe-in";
+        "D·sin(toe), D = packaging.rim_inner_diameter, or 2·radius without a packaging section: + toe-in";
     AntiLift: "anti_lift_pct", "%", "Anti-lift (drive)", FrontWithDrive, Derivative,
         "100·(v_x/v_z)·wheelbase/cg_height·drive_front_fraction, v = d W / d travel (drive torque on the chassis)";
     Rocker: "rocker_deg", "deg", "Rocker angle", WithRocker, Angle,

@@ -91,7 +91,7 @@ pub struct Metrics {
     pub front_view_ic: Option<(Real, Real)>,
     /// The knuckle's side-view instant centre (x, z), `None` where ω_y = 0.
     pub side_view_ic: Option<(Real, Real)>,
-    /// D·sin(toe), D = 2·radius: toe as a length at the rim, + toe-in.
+    /// D·sin(toe), D = `packaging.rim_inner_diameter` or else 2·radius: toe as a length at the rim, + toe-in.
     pub toe_mm: Real,
     /// Front, with `vehicle.drive_front_fraction`.
     pub anti_lift_pct: Option<Real>,
@@ -303,7 +303,7 @@ impl Corner {
             steer_ratio_deg_per_mm: steer_ratio,
             front_view_ic: centres.and_then(|c| c.front_view),
             side_view_ic: centres.and_then(|c| c.side_view),
-            toe_mm: 2.0 * self.radius * toe.to_radians().sin(),
+            toe_mm: self.packaging.map_or(2.0 * self.radius, |p| p.sizes.rim_inner_diameter) * toe.to_radians().sin(),
             anti_lift_pct: anti_lift.filter(|_| rates.is_some()),
             half_track_change_mm: g.contact.y - g0.contact.y,
             wheelbase_change_mm: g.contact.x - g0.contact.x,

@@ -40,17 +40,27 @@ fn the_instant_centres_agree_with_the_roll_centre_and_the_swing_arms() {
     }
 }
 
-/// toe_mm is toe_deg at the rim, D = 2·radius: sign and size by hand on the sample.
+/// toe_mm is toe_deg at the rim, D = packaging.rim_inner_diameter (docs/columns.md), or 2·radius for a
+/// design without a packaging section: sign and size by hand on the sample. Fails with D = 2·radius
+/// on the packaged design (the column before issue 24's fix).
 #[test]
 fn toe_at_the_rim_is_the_angle_across_the_wheel() {
     let (design, corner) = load(&root().join("designs/fsae-front.yaml"));
+    let rim = design.packaging.expect("the bundled front design has a packaging section").rim_inner_diameter;
+    assert!((rim - 2.0 * design.wheel.radius).abs() > 10.0, "the two diameters must differ for the test to tell them apart");
     for rack in [-20.0, 0.0, 20.0] {
         let m = corner.metrics_at(0.0, rack).unwrap();
         let toe = m.get(Col::Toe).unwrap();
         let mm = m.get(Col::ToeMm).unwrap();
-        assert!((mm - 2.0 * design.wheel.radius * toe.to_radians().sin()).abs() < 1e-12, "rack {rack}: {mm} vs {toe} deg");
+        assert!((mm - rim * toe.to_radians().sin()).abs() < 1e-12, "rack {rack}: {mm} vs {toe} deg");
         assert_eq!(mm > 0.0, toe > 0.0, "rack {rack}: toe-in positive in both");
     }
+    // Without a packaging section (the road design): the wheel's diameter.
+    let (plain_design, plain) = load(&root().join("designs/road-front.yaml"));
+    assert!(plain_design.packaging.is_none());
+    let m = plain.metrics_at(0.0, 20.0).unwrap();
+    let (toe, mm) = (m.get(Col::Toe).unwrap(), m.get(Col::ToeMm).unwrap());
+    assert!((mm - 2.0 * plain_design.wheel.radius * toe.to_radians().sin()).abs() < 1e-12, "{mm} vs {toe} deg");
     // Steered either way, the rim moves by millimetres, opposite ways (the sample's toe at design is 0).
     let at = |rack: f64| corner.metrics_at(0.0, rack).unwrap().get(Col::ToeMm).unwrap();
     assert!(at(20.0) * at(-20.0) < 0.0 && at(20.0).abs() > 1.0 && at(-20.0).abs() > 1.0, "{} {}", at(20.0), at(-20.0));

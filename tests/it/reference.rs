@@ -185,6 +185,8 @@ pub struct RefDesign {
     pub tie_rod_outer: [f64; 3],
     pub wheel_center: [f64; 3],
     pub radius: f64,
+    /// `packaging.rim_inner_diameter`, when the design has one: toe_mm's D.
+    pub rim_diameter: Option<f64>,
     pub camber_deg: f64,
     pub toe_deg: f64,
     pub vehicle: Option<RefVehicle>,
@@ -239,6 +241,7 @@ pub fn sample_design() -> RefDesign {
         tie_rod_outer: [-70.0, 555.0, 150.0],
         wheel_center: [0.0, 600.0, 228.0],
         radius: 228.0,
+        rim_diameter: None,
         camber_deg: -1.5,
         toe_deg: 0.0,
         vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65, drive_front_fraction: None }),
@@ -695,9 +698,10 @@ pub fn quantities(d: &RefDesign, travel_mm: f64, rack_mm: f64) -> Option<BTreeMa
     ins(&mut m, "wheel_center_z_mm", w[2]);
     ins(&mut m, "camber_deg", camber_rad(a).to_degrees());
     ins(&mut m, "toe_deg", toe_rad(a).to_degrees());
-    // Toe at the rim: the wheel's horizontal diameter (2·radius along the heading h, about W) has
-    // its rear end this far outboard of its front end.
-    let (front_rim, rear_rim) = (add(w, scale(h, d.radius)), sub(w, scale(h, d.radius)));
+    // Toe at the rim: the rim's horizontal diameter (D along the heading h, about W; D the rim's
+    // diameter, else 2·radius) has its rear end this far outboard of its front end.
+    let half = d.rim_diameter.map_or(d.radius, |dia| dia / 2.0);
+    let (front_rim, rear_rim) = (add(w, scale(h, half)), sub(w, scale(h, half)));
     ins(&mut m, "toe_mm", rear_rim[1] - front_rim[1]);
     ins(&mut m, "steer_deg", steer_rad(d, &p).to_degrees());
     let caster = (-k[0]).atan2(k[2]);
@@ -920,6 +924,7 @@ mod tests {
             tie_rod_outer: [-70.0, 555.0, 150.0],
             wheel_center: [0.0, 600.0, 228.0],
             radius: 228.0,
+            rim_diameter: None,
             camber_deg: -1.5,
             toe_deg: 0.0,
             vehicle: Some(RefVehicle { wheelbase: 1550.0, cg_height: 280.0, brake_front_fraction: 0.65, drive_front_fraction: None }),
@@ -940,6 +945,7 @@ mod tests {
             tie_rod_outer: [-100.0, 500.0, 250.0],
             wheel_center: [0.0, 550.0, 250.0],
             radius: 250.0,
+            rim_diameter: None,
             camber_deg: 0.0,
             toe_deg: 0.0,
             vehicle: None,

@@ -55,6 +55,7 @@ pub fn to_ref(d: &Design) -> RefDesign {
         tie_rod_outer: p(h.tie_rod_outer),
         wheel_center: p(d.wheel.center),
         radius: d.wheel.radius,
+        rim_diameter: d.packaging.map(|p| p.rim_inner_diameter),
         camber_deg: d.wheel.camber_deg,
         toe_deg: d.wheel.toe_deg,
         vehicle: d.vehicle.map(|v| RefVehicle {
