@@ -216,7 +216,10 @@ fn sweep_command_prints_every_column_for_21_poses() {
     ] {
         assert!(header.contains(&name), "missing column {name}");
     }
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    // The part names (docs/columns.md) are text: NaN here, and not compared below.
+    let text = |j: usize| crate::packaging::TEXT_COLUMNS.contains(&header[j]);
+    let rows: Vec<Vec<f64>> =
+        lines.map(|l| l.split(',').enumerate().map(|(j, v)| if text(j) { f64::NAN } else { v.parse().unwrap() }).collect()).collect();
     assert_eq!(rows.len(), 21);
     // Ordered by rack, then travel.
     let (ti, ri) = (0, 1);
@@ -228,7 +231,11 @@ fn sweep_command_prints_every_column_for_21_poses() {
     for row in &rows {
         let q = reference::quantities(&r, row[ti], row[ri]).unwrap();
         for (name, v) in header.iter().zip(row) {
-            if crate::actuation::COLUMNS.contains(name) || crate::packaging::COLUMNS.contains(name) || name.starts_with("arb_") {
+            if crate::actuation::COLUMNS.contains(name)
+                || crate::packaging::COLUMNS.contains(name)
+                || crate::packaging::TEXT_COLUMNS.contains(name)
+                || name.starts_with("arb_")
+            {
                 continue; // docs/actuation.md, docs/packaging.md: checked in actuation.rs, packaging.rs
             }
             // The CSV's numbers are the shortest that read back to the same f64: the library's.

@@ -587,6 +587,11 @@ fn assert_all_finite_csv(text: &str, what: &str) {
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     for (n, line) in lines.enumerate() {
         for (h, cell) in header.iter().zip(line.split(',')) {
+            // A part's name (docs/columns.md): never empty where its number is written.
+            if crate::packaging::TEXT_COLUMNS.contains(h) {
+                assert!(!cell.is_empty(), "{what}: row {n}: {h} is empty");
+                continue;
+            }
             if cell.is_empty() {
                 let col = wishbone::columns::by_name(h);
                 assert!(
@@ -627,6 +632,10 @@ fn every_number_written_is_finite_even_at_the_edges_of_reach() {
             let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap_or_else(|e| panic!("{name}: JSON: {e}"));
             for row in v.as_array().unwrap() {
                 for (k, x) in row.as_object().unwrap() {
+                    if crate::packaging::TEXT_COLUMNS.contains(&k.as_str()) {
+                        assert!(x.as_str().is_some_and(|s| !s.is_empty()), "{name}: {k} = {x}");
+                        continue;
+                    }
                     assert!(x.is_null() || x.as_f64().is_some_and(f64::is_finite), "{name}: {k} = {x}");
                 }
             }

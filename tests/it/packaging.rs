@@ -10,6 +10,9 @@ use wishbone::Pose;
 /// The sweep columns of docs/packaging.md: held to brute force here, not to the Newton reference.
 pub const COLUMNS: [&str; 2] = ["wheel_clearance_mm", "link_clearance_mm"];
 
+/// The sweep's text columns (docs/columns.md): names, not numbers.
+pub const TEXT_COLUMNS: [&str; 2] = ["wheel_clearance_part", "link_clearance_parts"];
+
 fn fixture() -> std::path::PathBuf {
     root().join("tests/data/packaging-front.yaml")
 }

@@ -9,21 +9,33 @@ use parquet::record::Field;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// A table as read: the column names and, per row, each value (`None`: empty cell / null).
+/// A table as read: the column names and, per row, each value (`None`: empty cell / null): a
+/// number as its bits in hex, a text column's name (docs/columns.md) as `s:` and the text.
 #[derive(Debug, PartialEq)]
 struct Read {
     header: Vec<String>,
-    rows: Vec<Vec<Option<u64>>>,
+    rows: Vec<Vec<Option<String>>>,
 }
 
-fn bits(v: Option<f64>) -> Option<u64> {
-    v.map(f64::to_bits)
+fn bits(v: f64) -> String {
+    format!("{:016x}", v.to_bits())
+}
+
+fn is_text(name: &str) -> bool {
+    crate::packaging::TEXT_COLUMNS.contains(&name)
 }
 
 fn csv(text: &str) -> Read {
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| bits((!c.is_empty()).then(|| c.parse().unwrap()))).collect()).collect();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(str::to_string).collect();
+    let cell = |j: usize, c: &str| {
+        if is_text(&header[j]) {
+            Some(format!("s:{c}"))
+        } else {
+            (!c.is_empty()).then(|| bits(c.parse().unwrap()))
+        }
+    };
+    let rows = lines.map(|l| l.split(',').enumerate().map(|(j, c)| cell(j, c)).collect()).collect();
     Read { header, rows }
 }
 
@@ -33,8 +45,10 @@ fn read_rust(path: &Path) -> (Read, BTreeMap<String, String>, usize) {
     let meta = reader.metadata().file_metadata();
     let header = meta.schema_descr().columns().iter().map(|c| c.name().to_string()).collect();
     for c in meta.schema_descr().columns() {
-        assert_eq!(c.physical_type(), PhysicalType::DOUBLE, "{}", c.name());
-        assert_eq!(c.self_type().get_basic_info().repetition(), Repetition::OPTIONAL, "{}", c.name());
+        let (kind, repetition) =
+            if is_text(c.name()) { (PhysicalType::BYTE_ARRAY, Repetition::REQUIRED) } else { (PhysicalType::DOUBLE, Repetition::OPTIONAL) };
+        assert_eq!(c.physical_type(), kind, "{}", c.name());
+        assert_eq!(c.self_type().get_basic_info().repetition(), repetition, "{}", c.name());
     }
     let kv = meta.key_value_metadata().unwrap().iter().map(|k| (k.key.clone(), k.value.clone().unwrap())).collect();
     let rows = reader
@@ -44,7 +58,8 @@ fn read_rust(path: &Path) -> (Read, BTreeMap<String, String>, usize) {
             r.unwrap()
                 .get_column_iter()
                 .map(|(_, f)| match f {
-                    Field::Double(v) => Some(v.to_bits()),
+                    Field::Double(v) => Some(bits(*v)),
+                    Field::Str(t) => Some(format!("s:{t}")),
                     Field::Null => None,
                     f => panic!("not a double: {f:?}"),
                 })
@@ -68,8 +83,11 @@ import pyarrow.parquet as pq
 t = pq.read_table(sys.argv[1])
 cols = []
 for c in t.columns:
+    if str(c.type) == "string":
+        cols.append(["s:" + v for v in c.to_pylist()])
+        continue
     assert str(c.type) == "double", c.type
-    cols.append([None if v is None else struct.pack("<d", v).hex() for v in c.to_pylist()])
+    cols.append([None if v is None else "%016x" % struct.unpack("<Q", struct.pack("<d", v))[0] for v in c.to_pylist()])
 rows = [list(r) for r in zip(*cols)] if cols else []
 meta = {k.decode(): v.decode() for k, v in (t.schema.metadata or {}).items()}
 print(json.dumps({"header": t.column_names, "rows": rows, "meta": meta}))
@@ -78,10 +96,8 @@ print(json.dumps({"header": t.column_names, "rows": rows, "meta": meta}))
     assert!(o.status.success(), "pyarrow: {}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let header = v["header"].as_array().unwrap().iter().map(|h| h.as_str().unwrap().to_string()).collect();
-    let le = |h: &str| {
-        u64::from_le_bytes((0..8).map(|i| u8::from_str_radix(&h[2 * i..2 * i + 2], 16).unwrap()).collect::<Vec<_>>().try_into().unwrap())
-    };
-    let rows = v["rows"].as_array().unwrap().iter().map(|r| r.as_array().unwrap().iter().map(|c| c.as_str().map(le)).collect()).collect();
+    let rows =
+        v["rows"].as_array().unwrap().iter().map(|r| r.as_array().unwrap().iter().map(|c| c.as_str().map(str::to_string)).collect()).collect();
     let meta = v["meta"].as_object().unwrap().iter().map(|(k, v)| (k.clone(), v.as_str().unwrap().to_string())).collect();
     Some((Read { header, rows }, meta))
 }
