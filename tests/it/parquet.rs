@@ -120,7 +120,9 @@ fn same_as_csv(args: &[&str], design: &str) -> (usize, usize) {
     assert_eq!(got.header, want.header, "{args:?}");
     assert!(got.rows == want.rows, "{args:?}: the parquet crate reads other values than the CSV's");
     let (d, _) = wishbone::load(&root().join(design)).unwrap();
-    let units: Vec<String> = want.header.iter().map(|h| format!("\"{h}\":\"{}\"", wishbone::sweep::unit_of(h))).collect();
+    // A text column (a name) has no unit: "".
+    let units: Vec<String> =
+        want.header.iter().map(|h| format!("\"{h}\":\"{}\"", if is_text(h) { "" } else { wishbone::sweep::unit_of(h) })).collect();
     let expected = BTreeMap::from([
         ("wishbone.units".to_string(), format!("{{{}}}", units.join(","))),
         ("wishbone.design.name".to_string(), d.name.clone()),
