@@ -342,8 +342,8 @@ fn tune_holds_a_clearance_target() {
 /// The sweep's text columns (docs/columns.md): `wheel_clearance_part` right after `wheel_clearance_mm` and
 /// `link_clearance_parts` after `link_clearance_mm`, in CSV and JSON; at design they name the worked
 /// example's parts (`upper_ball`, `lower_rear_leg+tie_rod`), and at the worst poses `wishbone
-/// clearance` finds, the parts it names there. Mutation tried: `text_of` giving the wheel's part in
-/// both columns (the link's name then differs).
+/// clearance` finds, the parts it names there. Seen failing against the binary without the columns
+/// ("no wheel_clearance_part"); meant also to catch `text_of` giving one column's name in both.
 #[test]
 fn the_sweep_names_the_parts_as_clearance_does() {
     let f = fixture();

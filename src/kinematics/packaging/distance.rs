@@ -345,9 +345,9 @@ mod tests {
 
     /// Each piece's lower bound (the domain search's per-piece bound) against dense sampling of
     /// the piece: never above its sampled minimum, within the tolerance of it when searched to the
-    /// end, and at least the bound less the tolerance where the search stopped there. Mutation
-    /// tried: the lower bound returned as the best value found without the tolerance (it is then
-    /// above the sampled minimum on some piece).
+    /// end, and at least the bound less the tolerance where the search stopped there. Meant to
+    /// catch a lower bound returned without the tolerance (above the sampled minimum on some piece);
+    /// that mutation has not been run yet.
     #[test]
     fn the_piece_lower_bounds_hold() {
         let r = ring();
