@@ -270,7 +270,7 @@ catalogue! {
     Svsa: "svsa_mm", "mm", "Side-view swing arm", All, Derivative,
         "|IC_x − C_x| = |v_z/ω_y|, the side-view swing-arm length; empty where ω_y = 0";
     ToeMm: "toe_mm", "mm", "Toe at the rim (in +)", All, Position,
-        "D·sin(toe), D = 2·radius (no rim diameter in the design file yet): + toe-in";
+        "D·sin(toe), D = packaging.rim_inner_diameter, or 2·radius without a packaging section: + toe-in";
     AntiLift: "anti_lift_pct", "%", "Anti-lift (drive)", FrontWithDrive, Derivative,
         "100·(v_x/v_z)·wheelbase/cg_height·drive_front_fraction, v = d W / d travel (drive torque on the chassis)";
     Rocker: "rocker_deg", "deg", "Rocker angle", WithRocker, Angle,
@@ -332,6 +332,13 @@ catalogue! {
     LinkClearance: "link_clearance_mm", "mm", "Link clearance", WithPackaging, Position,
         "shortest distance between two capsules that share no joint (tie rod and legs, rod, damper), − by the depth of an overlap";
 }
+
+/// The sweep's text columns (docs/columns.md): name, one-line definition, and the number column it
+/// follows in a sweep's header (it names that column's part or pair).
+pub const SWEEP_TEXT_COLUMNS: [(&str, &str, Col); 2] = [
+    ("wheel_clearance_part", "the part wheel_clearance_mm is measured to: a capsule's name or a joint's key", Col::WheelClearance),
+    ("link_clearance_parts", "the two capsules link_clearance_mm is measured between, written A+B", Col::LinkClearance),
+];
 
 /// The columns of `wishbone loads` (docs/loads.md): name, unit, one-line definition, in output
 /// order (a test holds them to the table's header).
