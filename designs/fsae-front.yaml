@@ -42,6 +42,17 @@ actuation:
   damper_length: [170, 240]          # optional: eye-to-eye limits, checked over the travel sweep
   sprung_mass_kg: 65                 # optional, with a spring rate: ride frequency
   tyre_rate_n_per_mm: 110            # optional: ride rate = wheel rate in series with the tyre
+  anti_roll_bar:                     # docs/car.md: a U-bar ahead of the rockers, a drop link from each rocker to its lever
+    driven_by: rocker                # the FSAE norm: the rocker drives the drop link, so the bar sees the damper's motion
+    link_outer: [0, 195, 422]        # an ear 35 mm inboard of the rocker's pivot, level with it: at design the joint moves
+                                     # along the drop link, so the lever's rate stays within 0.32..0.39 deg/mm over the travel
+    lever_axis: [[63, 195, 347], [63, 0, 347]]   # the bar runs across the car 63 mm ahead of the axle; centre lines
+                                     # at design 82 mm from the damper, 99 mm from the upper arm's front leg
+    lever_end: [0, 195, 347]         # a 63 mm lever square to a 75 mm vertical drop link at design; the lever turns
+                                     # -10 / +11 deg at droop 30 / bump 30, so the two stay within about 13 deg of square
+    shaft: { outer_diameter: 16, inner_diameter: 12, length: 390, shear_modulus_gpa: 79.3 }   # a 16 × 2 mm steel tube
+                                     # between the levers (15.6 N·m/deg); the lever's length was chosen for the car's
+                                     # balance (fsae-car.yaml: 0.56 deg/g, 54 % LLTD); a shorter lever stiffens the front
 packaging:                           # docs/packaging.md: 13" rims, a 470 mm FSAE slick, 16 mm tubes
   rim_inner_diameter: 330            # the inside of the rim's barrel
   tyre: { diameter: 470, width: 200 }   # the unloaded tyre, centred on W

@@ -282,7 +282,8 @@ fn the_pages_animations_are_smooth_at_the_views_size() {
     let drawn = frames(crate::render::renderer(), &d, &c, &req).unwrap();
     assert_eq!(drawn.len(), ANIMATION_FRAMES);
     for k in [0, ANIMATION_FRAMES / 4] {
-        crate::render::assert_key_reads_at_11_px(&drawn[k], 11, &format!("bump frame {k}"));
+        // fsae-front's key: 13 entries (its anti-roll bar and drop link among them).
+        crate::render::assert_key_reads_at_11_px(&drawn[k], 13, &format!("bump frame {k}"));
     }
     for (stem, motions) in [("fsae-front", &["bump", "steer"][..]), ("fsae-rear", &["bump"][..])] {
         for m in motions {

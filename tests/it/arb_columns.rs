@@ -51,13 +51,13 @@ fn the_sweep_and_roll_columns_are_the_reference_lever_and_twist() {
 
 #[test]
 fn a_design_without_a_bar_has_none_of_its_columns() {
-    let (h, _) = csv(&["sweep", "designs/fsae-front.yaml", "--travel", "0"]);
+    let (h, _) = csv(&["sweep", "designs/road-front.yaml", "--travel", "0"]);
     assert!(!h.iter().any(|c| c.starts_with("arb_")), "{h:?}");
-    let (h, _) = csv(&["roll", "designs/fsae-front.yaml", "--roll", "1"]);
+    let (h, _) = csv(&["roll", "designs/road-front.yaml", "--roll", "1"]);
     assert!(!h.iter().any(|c| c.starts_with("arb_")), "{h:?}");
     // And a target on one names what is missing.
     let text =
-        std::fs::read_to_string(root().join("designs/fsae-front.yaml")).unwrap().replace("targets:", "targets:\n  arb_lever_deg: [-1, 1]");
+        std::fs::read_to_string(root().join("designs/road-front.yaml")).unwrap().replace("targets:", "targets:\n  arb_lever_deg: [-1, 1]");
     let t = tempfile::tempdir().unwrap();
     let path = t.path().join("no-bar.yaml");
     std::fs::write(&path, text).unwrap();

@@ -54,6 +54,44 @@ fn the_bundled_car_agrees_with_the_reference() {
     eprintln!("fsae-car: worst relative disagreement {worst:.2e}");
 }
 
+/// The bundled car is a car a Formula Student team would run (issue 22): ride near 3 Hz, a roll
+/// gradient in 0.3–0.6 deg/g and a little more of the load transfer at the front (50–55 %); and
+/// its front bar is laid out sanely: the drop link never within 60° of in line with the lever
+/// (a dead centre) over the travel, and the lever turning less than 20° either way.
+#[test]
+fn the_bundled_car_is_in_the_asked_range_with_a_sane_front_bar() {
+    let ours = product(&root().join("designs/fsae-car.yaml"));
+    let v = |q: &str, axle: &str| ours[&(q.to_string(), axle.to_string(), String::new())].unwrap();
+    let gradient = v("roll_gradient_deg_per_g", "car");
+    assert!((0.3..=0.6).contains(&gradient), "roll gradient {gradient} deg/g");
+    let lltd = v("lltd_front_pct", "car");
+    assert!((50.0..=55.0).contains(&lltd), "LLTD {lltd} %");
+    for axle in ["front", "rear"] {
+        let f = v("ride_frequency_hz", axle);
+        assert!((2.5..=3.5).contains(&f), "{axle} ride {f} Hz");
+        assert!(v("roll_stiffness_bar_nm_per_deg", axle) > 0.0, "{axle} has a bar");
+    }
+    let (design, corner) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let bar = corner.bar().expect("fsae-front has a bar");
+    let axis = design.actuation.unwrap().anti_roll_bar.unwrap().lever_axis;
+    let u = (axis[1] - axis[0]).normalize();
+    let root_point = bar.lever_root();
+    let mut worst_square = 0.0_f64;
+    for travel in wishbone::math::linspace(-design.travel.droop, design.travel.bump, 25) {
+        let pose = corner.pose_at_travel(travel, 0.0).unwrap();
+        let b = pose.actuation.unwrap().bar.unwrap();
+        // The lever's arm and the drop link: 90° is square, 0° or 180° a dead centre.
+        let arm = b.lever_end - root_point;
+        let tangent = u.cross(&arm).normalize();
+        let link = (b.link_outer - b.lever_end).normalize();
+        let off_square = link.dot(&tangent).abs().acos().to_degrees();
+        assert!(off_square < 30.0, "travel {travel}: the drop link is {off_square}° off the lever's tangent");
+        worst_square = worst_square.max(off_square);
+        assert!(b.lever.to_degrees().abs() < 20.0, "travel {travel}: the lever turns {}°", b.lever.to_degrees());
+    }
+    eprintln!("fsae-car: {gradient} deg/g, LLTD {lltd} %; the front drop link within {worst_square:.1}° of the lever's tangent");
+}
+
 /// The rear corner as a front one (a rack that stays at 0, every point moved forward by `dx`), so
 /// that both axles are the same corner.
 fn as_front(rear_yaml: &str, dx: f64) -> String {
@@ -161,12 +199,14 @@ fn car_with(t: &tempfile::TempDir, text: &str) -> std::process::Output {
 fn car_targets_gate_ci() {
     let t = tmp();
     let base = std::fs::read_to_string(root().join("designs/fsae-car.yaml")).unwrap();
-    let failing = base.replace("targets:\n", "targets:\n  lltd_front_pct: [10, 20]\n");
+    // The bundled car's own LLTD target, narrowed to miss, then widened.
+    assert!(base.contains("\n  lltd_front_pct: [50, 55]"), "the bundled car has an LLTD target");
+    let failing = base.replace("\n  lltd_front_pct: [50, 55]", "\n  lltd_front_pct: [10, 20]");
     let o = car_with(&t, &failing);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stdout(&o).contains("\nlltd_front_pct,car,,"), "the table is still written");
     assert!(stderr(&o).contains("lltd_front_pct (car)") && stderr(&o).contains("FAILED"), "{}", stderr(&o));
-    let passing = base.replace("targets:\n", "targets:\n  lltd_front_pct: [10, 90]\n");
+    let passing = base.replace("\n  lltd_front_pct: [50, 55]", "\n  lltd_front_pct: [10, 90]");
     let o = car_with(&t, &passing);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stderr(&o).contains("ride_frequency_hz (rear)"), "an axle target is checked on each axle: {}", stderr(&o));
@@ -227,7 +267,7 @@ fn bad_car_files_name_the_key() {
         ("a bad lateral acceleration", base.replace("lateral_g: [0.5, 1.0, 1.5]", "lateral_g: [0.5, 12]"), "lateral_g[1]", "±5 g"),
         ("no lateral acceleration", base.replace("lateral_g: [0.5, 1.0, 1.5]", "lateral_g: []"), "lateral_g", "at least one"),
         ("an unknown target", base.replace("targets:\n", "targets:\n  grip_pct: [1, 2]\n"), "targets.grip_pct", "unknown car quantity"),
-        ("an empty target range", base.replace("targets:\n", "targets:\n  lltd_front_pct: [60, 40]\n"), "targets.lltd_front_pct", "empty"),
+        ("an empty target range", base.replace("\n  lltd_front_pct: [50, 55]", "\n  lltd_front_pct: [60, 40]"), "targets.lltd_front_pct", "empty"),
         (
             "a state as a target",
             base.replace("targets:\n", "targets:\n  body_roll_deg: [0, 1]\n"),

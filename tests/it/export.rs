@@ -99,6 +99,8 @@ fn the_glb_reads_back_with_named_nodes_bounds_on_the_hardpoints_and_exact_keyfra
         "rocker",
         "damper_body",
         "damper_shaft",
+        "anti_roll_bar",
+        "drop_link",
     ] {
         assert!(names.contains(&want), "no node {want} in {names:?}");
     }
@@ -132,12 +134,13 @@ fn the_glb_reads_back_with_named_nodes_bounds_on_the_hardpoints_and_exact_keyfra
     check("chassis", &[rd.upper_front, rd.upper_rear, rd.lower_front, rd.lower_rear, [0.0, 0.0, 400.0]], 9.0);
     check("tie_rod", &[rd.tie_rod_inner, rd.tie_rod_outer], 12.0);
 
-    // Animations: bump and steer, a rotation and a translation channel for each of the 12 moving
-    // nodes and the spring's weight; spin, the wheel and the rim.
+    // Animations: bump and steer, a rotation and a translation channel for each of the 14 moving
+    // nodes (the anti-roll bar's lever and drop link among them) and the spring's weight; spin, the
+    // wheel and the rim.
     let tr = tracks(doc, blob);
     assert_eq!(tr.keys().collect::<Vec<_>>(), ["bump", "spin", "steer"]);
     for a in doc.animations() {
-        let want = if a.name() == Some("spin") { 4 } else { 25 };
+        let want = if a.name() == Some("spin") { 4 } else { 29 };
         assert_eq!(a.channels().count(), want, "{:?}", a.name());
     }
     assert!(!tr["bump"].contains_key("chassis") && !tr["bump"].contains_key("rack_housing"), "static parts do not move");
@@ -199,7 +202,7 @@ fn mirror_adds_the_right_corner_and_a_rear_has_no_steer() {
     assert!(names.contains(&"axle") && names.contains(&"right_knuckle") && names.contains(&"knuckle"), "{names:?}");
     let tr = tracks(&gl.document, gl.blob.as_deref().unwrap());
     for a in gl.document.animations() {
-        let want = if a.name() == Some("spin") { 8 } else { 50 };
+        let want = if a.name() == Some("spin") { 8 } else { 58 };
         assert_eq!(a.channels().count(), want, "{:?}", a.name());
     }
     // The right knuckle at keyframe k is the mirror image (glTF X negated) of the left one at −rack.

@@ -286,7 +286,7 @@ fn the_twist_flips_with_the_roll_and_is_absent_without_a_bar() {
     let (p, m) = (corner.roll_point(2.0, 0.0).unwrap(), corner.roll_point(-2.0, 0.0).unwrap());
     assert_eq!(p.arb_twist().unwrap(), -m.arb_twist().unwrap());
     assert_eq!(p.arb_twist_per_roll, m.arb_twist_per_roll);
-    let (_, plain) = crate::support::load(&root().join("designs/fsae-front.yaml"));
+    let (_, plain) = crate::support::load(&root().join("designs/road-front.yaml"));
     let q = plain.roll_point(2.0, 0.0).unwrap();
     assert_eq!((q.arb_twist(), q.arb_twist_per_roll), (None, None));
     assert!(plain.bar().is_none() && plain.bar_lever(plain.design_pose()).is_none());

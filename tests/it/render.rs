@@ -355,7 +355,8 @@ fn the_key_reads_at_11_px_in_the_views() {
         let s = scene("fsae-front.yaml", &DESIGN);
         let cam = Camera::for_scene(view, &s, w, h);
         let img = renderer().render(&s, &cam, w, h).unwrap();
-        assert_key_reads_at_11_px(&img, 11, view.name());
+        // fsae-front's key: 13 entries (its anti-roll bar and drop link among them).
+        assert_key_reads_at_11_px(&img, 13, view.name());
     }
 }
 

@@ -198,7 +198,10 @@ fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
 fn roll_command_prints_the_spec_columns_over_3_degrees_matching_the_reference() {
     let out = wishbone(&["roll", "designs/fsae-front.yaml"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    let (header, rows) = parse_csv(&stdout(&out));
+    let (mut header, rows) = parse_csv(&stdout(&out));
+    // fsae-front has an anti-roll bar: its twist follows the SPEC's columns (checked against the
+    // bar's own reference in reference_arb.rs), the rest here.
+    assert_eq!(header.pop().as_deref(), Some("arb_twist_deg"));
     assert_eq!(header, SPEC_COLUMNS);
     assert_eq!(rows.len(), 61);
     assert_eq!(rows[0][0], Some(-3.0));
