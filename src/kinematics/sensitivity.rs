@@ -30,7 +30,13 @@ pub const QUANTITIES: &[Col] = &[
     Col::Ackermann,
     Col::SteerRatio,
     Col::MotionRatio,
+    Col::ArbLeverRate,
 ];
+
+/// The anti-roll bar's points (docs/actuation.md), as `sensitivity` names them after
+/// `actuation.anti_roll_bar.`: they move the lever's rate (`arb_lever_rate_deg_per_mm`) and nothing
+/// else. (`arb_lever_deg` is 0 at design by definition, so it has no sensitivity to report.)
+pub const BAR_POINTS: [&str; 4] = ["link_outer", "lever_axis[0]", "lever_axis[1]", "lever_end"];
 
 /// The first step of the Richardson table, mm.
 pub const STEP_MM: Real = 1.0;
@@ -83,12 +89,15 @@ impl Coordinate {
 }
 
 /// Every point of the design file that `sensitivity` moves, in file order: the hardpoints, the wheel
-/// centre, then the actuation points when there are any.
+/// centre, then the actuation points when there are any, the anti-roll bar's last.
 pub fn points(design: &Design) -> Vec<String> {
     let mut v: Vec<String> = design.hardpoints.named().iter().map(|(n, _)| n.to_string()).collect();
     v.push("wheel.center".into());
     if let Some(a) = &design.actuation {
         v.extend(a.named_points().iter().map(|(n, _)| format!("actuation.{n}")));
+        if a.anti_roll_bar.is_some() {
+            v.extend(BAR_POINTS.iter().map(|n| format!("actuation.anti_roll_bar.{n}")));
+        }
     }
     v
 }
@@ -114,6 +123,16 @@ pub fn point_mut<'a>(design: &'a mut Design, name: &str) -> Option<&'a mut Point
         other => {
             let a = design.actuation.as_mut()?;
             let rest = other.strip_prefix("actuation.")?;
+            if let Some(bar_point) = rest.strip_prefix("anti_roll_bar.") {
+                let b = a.anti_roll_bar.as_mut()?;
+                return Some(match bar_point {
+                    "link_outer" => &mut b.link_outer,
+                    "lever_axis[0]" => &mut b.lever_axis[0],
+                    "lever_axis[1]" => &mut b.lever_axis[1],
+                    "lever_end" => &mut b.lever_end,
+                    _ => return None,
+                });
+            }
             match (rest, &mut a.drive) {
                 ("damper_chassis", _) => &mut a.damper_chassis,
                 ("damper_outer", Drive::Direct { damper_outer }) => damper_outer,

@@ -60,6 +60,9 @@ fn every_sensitivity_matches_the_newton_solution_of_moved_designs() {
             if s.quantity.name == "motion_ratio" || s.coordinate.point.starts_with("actuation.") {
                 continue; // checked against re-solved designs in `motion_ratio_sensitivities_…`
             }
+            if s.quantity.name == "arb_lever_rate_deg_per_mm" {
+                continue; // checked against the bar's own Newton reference in `the_bar_lever_rate_…`
+            }
             // The sample in full; the other designs on the knuckle's points (the Newton solves are slow).
             let knuckle = ["upper_ball", "lower_ball", "tie_rod_inner", "tie_rod_outer", "wheel.center"];
             if !path.ends_with("fsae-front.yaml") && !knuckle.contains(&s.coordinate.point.as_str()) {
@@ -146,6 +149,69 @@ fn motion_ratio_sensitivities_match_small_step_differences() {
     assert!(n > 50, "{n}");
 }
 
+/// The reference's point called `name` (as `sensitivity` names it) in the corner, its actuation or
+/// its bar, moved by `dx` along `axis`: written out here, apart from the library's `point_mut`.
+fn move_ref(
+    r: &mut RefDesign,
+    a: &mut crate::reference_actuation::RefActuation,
+    b: &mut crate::reference_arb::RefBar,
+    name: &str,
+    axis: usize,
+    dx: f64,
+) {
+    let rocker = a.rocker.as_mut();
+    let p: &mut [f64; 3] = match name {
+        "actuation.rod_outer" => &mut a.joint,
+        "actuation.rocker_axis[0]" => &mut rocker.unwrap().axis[0],
+        "actuation.rocker_axis[1]" => &mut rocker.unwrap().axis[1],
+        "actuation.rocker_rod" => &mut rocker.unwrap().rod,
+        "actuation.rocker_damper" => &mut rocker.unwrap().damper,
+        "actuation.damper_chassis" => &mut a.damper_chassis,
+        "actuation.anti_roll_bar.link_outer" => &mut b.link_outer,
+        "actuation.anti_roll_bar.lever_axis[0]" => &mut b.axis[0],
+        "actuation.anti_roll_bar.lever_axis[1]" => &mut b.axis[1],
+        "actuation.anti_roll_bar.lever_end" => &mut b.lever_end,
+        other => ref_point(r, other).unwrap_or_else(|| panic!("the reference has no point {other}")),
+    };
+    p[axis] += dx;
+}
+
+/// Issue 22: the bar's points are hardpoints of `arb_lever_rate_deg_per_mm`, as the rocker's are of
+/// `motion_ratio`. Every coordinate of the bundled front (hardpoints, rocker, bar) against the bar's
+/// independent reference (tests/it/reference_arb.rs: the pose by Newton, the lever by Newton on the
+/// drop link's length, β' by differences in travel), moved here and extrapolated by hand on 1, ½, ¼ mm.
+#[test]
+fn the_bar_lever_rate_sensitivities_match_the_bars_newton_reference() {
+    use crate::reference_arb::{lever_rate, to_ref_bar};
+    let (design, _) = load(&root().join("designs/fsae-front.yaml"));
+    let rows: Vec<_> = sensitivity::sensitivities(&design).into_iter().filter(|s| s.quantity.name == "arb_lever_rate_deg_per_mm").collect();
+    assert_eq!(rows.len(), sensitivity::coordinates(&design).len(), "every coordinate moves the lever's rate");
+    let (r, a, b) = (to_ref(&design), crate::reference_actuation::to_ref(&design).unwrap(), to_ref_bar(&design).unwrap());
+    let rate = |c: &Coordinate, dx: f64| {
+        let (mut r, mut a, mut b) = (r.clone(), a, b);
+        move_ref(&mut r, &mut a, &mut b, &c.point, c.axis, dx);
+        lever_rate(&r, &a, &b, 0.0, 0.0).unwrap_or_else(|| panic!("the reference cannot move {}", c.label())).to_degrees()
+    };
+    let scale = rows.iter().map(|s| s.per_mm.unwrap().abs()).fold(0.0, f64::max);
+    let (mut worst, mut bar_points, mut moved) = (0.0_f64, 0, 0);
+    for s in &rows {
+        let c = &s.coordinate;
+        let d = |h: f64| (rate(c, h) - rate(c, -h)) / (2.0 * h);
+        let (d1, d2, d4) = (d(1.0), d(0.5), d(0.25));
+        let (r1, r2) = ((4.0 * d2 - d1) / 3.0, (4.0 * d4 - d2) / 3.0);
+        let theirs = (16.0 * r2 - r1) / 15.0;
+        let ours = s.per_mm.unwrap_or_else(|| panic!("d arb_lever_rate / d {} is empty", c.label()));
+        let rel = (ours - theirs).abs() / theirs.abs().max(1e-2 * scale);
+        assert!(rel <= 1e-6, "d arb_lever_rate_deg_per_mm / d {}: ours {ours:e}, Newton {theirs:e} ({rel:e})", c.label());
+        worst = worst.max(rel);
+        bar_points += usize::from(c.point.starts_with("actuation.anti_roll_bar."));
+        moved += usize::from(theirs.abs() > 1e-2 * scale);
+    }
+    assert_eq!(bar_points, 12, "the bar's four points, three axes each");
+    assert!(moved > 15, "only {moved} coordinates move the lever's rate visibly");
+    eprintln!("bar lever rate sensitivities vs Newton: {} coordinates ({moved} above 1 % of the largest), worst {worst:e} relative", rows.len());
+}
+
 /// Plain central differences converge to the extrapolated value at O(h²): halving h quarters the
 /// error, wherever the error is well above rounding.
 #[test]
@@ -212,6 +278,10 @@ fn the_table_lists_every_point_axis_and_quantity_in_file_order() {
         "actuation.rocker_rod",
         "actuation.rocker_damper",
         "actuation.damper_chassis",
+        "actuation.anti_roll_bar.link_outer",
+        "actuation.anti_roll_bar.lever_axis[0]",
+        "actuation.anti_roll_bar.lever_axis[1]",
+        "actuation.anti_roll_bar.lever_end",
     ];
     let quantities = [
         "camber_gain_deg_per_mm",
@@ -226,6 +296,7 @@ fn the_table_lists_every_point_axis_and_quantity_in_file_order() {
         "ackermann_pct",
         "steer_ratio_deg_per_mm",
         "motion_ratio",
+        "arb_lever_rate_deg_per_mm",
     ];
     assert_eq!(rows.len(), points.len() * 3 * quantities.len());
     let mut i = 0;
