@@ -6,7 +6,7 @@
 //! input is checked digit for digit against the file). A value the tool used that the file left
 //! out (a load case's travel, say) is listed with no line, as the default.
 
-use crate::design::{locate, Axle, Design, Drive};
+use crate::design::{locate, Axle, BarRate, Design, Drive};
 use crate::format::shortest;
 use crate::math::{Point3, Real};
 use serde::Serialize;
@@ -51,7 +51,7 @@ pub fn line_of(source: &str, key: &str) -> Option<usize> {
 }
 
 /// Every value of `design`'s file, in file-section order: identity, hardpoints, wheel, travel,
-/// rack, vehicle, actuation, targets, loads.
+/// rack, vehicle, actuation (its anti-roll bar last), targets, packaging, loads.
 pub fn inputs(design: &Design) -> Vec<Input> {
     let src = design.source();
     let mut out = Vec::new();
@@ -130,6 +130,26 @@ pub fn inputs(design: &Design) -> Vec<Input> {
         if let Some(k) = a.tyre_rate_n_per_mm {
             push("Actuation", "actuation.tyre_rate_n_per_mm".into(), num(k), "N/mm", "vertical tyre rate");
         }
+        if let Some(b) = &a.anti_roll_bar {
+            let key = |k: &str| format!("actuation.anti_roll_bar.{k}");
+            const S: &str = "Anti-roll bar";
+            push(S, key("driven_by"), b.driven_by.as_str().into(), "", "the part the drop link hangs from");
+            push(S, key("link_outer"), point(&b.link_outer), "mm", "the drop link's joint on that part");
+            let axis = format!("[{}, {}]", point(&b.lever_axis[0]), point(&b.lever_axis[1]));
+            push(S, key("lever_axis"), axis, "mm", "two points on the bar's axis (the lever turns about it)");
+            push(S, key("lever_end"), point(&b.lever_end), "mm", "the drop link's joint on the bar's lever");
+            match b.rate {
+                BarRate::Given { nm_per_deg } => {
+                    push(S, key("rate_nm_per_deg"), num(nm_per_deg), "N·m/deg", "torsional rate, one lever turned against the other");
+                }
+                BarRate::Shaft(s) => {
+                    push(S, key("shaft.outer_diameter"), num(s.outer_diameter), "mm", "the bar's tube: outer diameter");
+                    push(S, key("shaft.inner_diameter"), num(s.inner_diameter), "mm", "inner diameter (0: a solid bar)");
+                    push(S, key("shaft.length"), num(s.length), "mm", "length between the levers (rate G·J/L)");
+                    push(S, key("shaft.shear_modulus_gpa"), num(s.shear_modulus_gpa), "GPa", "shear modulus G of its material");
+                }
+            }
+        }
     }
     for t in &design.targets {
         let key = format!("targets.{}", t.quantity);
@@ -138,6 +158,14 @@ pub fn inputs(design: &Design) -> Vec<Input> {
         if line_of(src, &key).is_some() {
             push("Targets", key, pair(t.min, t.max), t.measure.unit(), &format!("{} {}", t.measure.label(), t.scope.text()));
         }
+    }
+    if let Some(p) = &design.packaging {
+        const S: &str = "Packaging";
+        push(S, "packaging.rim_inner_diameter".into(), num(p.rim_inner_diameter), "mm", "the inside of the rim's barrel");
+        push(S, "packaging.tyre.diameter".into(), num(p.tyre_diameter), "mm", "the unloaded tyre's outer diameter, centred on W");
+        push(S, "packaging.tyre.width".into(), num(p.tyre_width), "mm", "the tyre's width along the spin axis");
+        push(S, "packaging.tubes".into(), num(p.tubes), "mm", "diameter of the legs, the tie rod, the rod and the damper");
+        push(S, "packaging.ball_joints".into(), num(p.ball_joints), "mm", "diameter of every joint");
     }
     for c in &design.loads {
         let key = |k: &str| format!("loads.{}.{k}", c.name);
@@ -177,6 +205,20 @@ fn brief_label(key: &str) -> &str {
         "vehicle.drive_front_fraction" => "drive front",
         "wheel.camber_deg" => "camber",
         "wheel.toe_deg" => "toe",
+        "actuation.anti_roll_bar.driven_by" => "bar on",
+        "actuation.anti_roll_bar.link_outer" => "drop link",
+        "actuation.anti_roll_bar.lever_axis" => "bar axis",
+        "actuation.anti_roll_bar.lever_end" => "lever end",
+        "actuation.anti_roll_bar.rate_nm_per_deg" => "rate",
+        "actuation.anti_roll_bar.shaft.outer_diameter" => "OD",
+        "actuation.anti_roll_bar.shaft.inner_diameter" => "ID",
+        "actuation.anti_roll_bar.shaft.length" => "L",
+        "actuation.anti_roll_bar.shaft.shear_modulus_gpa" => "G",
+        "packaging.rim_inner_diameter" => "rim",
+        "packaging.tyre.diameter" => "tyre",
+        "packaging.tyre.width" => "w",
+        "packaging.tubes" => "tube",
+        "packaging.ball_joints" => "joint",
         _ => key.rsplit('.').next().unwrap_or(key),
     }
 }
@@ -276,7 +318,9 @@ mod tests {
                 shown.remove(at);
             }
         }
-        assert!(brief.lines().count() <= 24, "the sheet has room for 24 lines:\n{brief}");
+        // Nine rows of three columns: the anti-roll bar's and the packaging's lines made it 27 (24
+        // before); fsae-front's sheet, the fullest (its loads table above the block), was looked at.
+        assert!(brief.lines().count() <= 27, "the sheet has room for 27 lines:\n{brief}");
         assert!(brief.lines().all(|l| l.chars().count() <= BRIEF_WIDTH + 4), "{brief}");
     }
 }

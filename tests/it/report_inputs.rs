@@ -5,7 +5,7 @@
 use crate::support::html_text;
 use std::path::Path;
 use std::process::Command;
-use wishbone::design::{Design, Drive};
+use wishbone::design::{BarRate, Design, Drive};
 
 fn root() -> std::path::PathBuf {
     std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -143,12 +143,44 @@ fn design_values(d: &Design) -> Vec<(String, Result<Vec<f64>, String>)> {
         if let Some((lo, hi)) = a.damper_length {
             out.push(("actuation.damper_length".into(), Ok(vec![lo, hi])));
         }
+        if let Some(b) = &a.anti_roll_bar {
+            let key = |k: &str| format!("actuation.anti_roll_bar.{k}");
+            out.push((key("driven_by"), Err(b.driven_by.as_str().into())));
+            out.push((key("link_outer"), p(&b.link_outer)));
+            let (a0, a1) = (b.lever_axis[0], b.lever_axis[1]);
+            out.push((key("lever_axis"), Ok(vec![a0.x, a0.y, a0.z, a1.x, a1.y, a1.z])));
+            out.push((key("lever_end"), p(&b.lever_end)));
+            match b.rate {
+                BarRate::Given { nm_per_deg } => out.push((key("rate_nm_per_deg"), Ok(vec![nm_per_deg]))),
+                BarRate::Shaft(s) => {
+                    for (k, v) in [
+                        ("outer_diameter", s.outer_diameter),
+                        ("inner_diameter", s.inner_diameter),
+                        ("length", s.length),
+                        ("shear_modulus_gpa", s.shear_modulus_gpa),
+                    ] {
+                        out.push((key(&format!("shaft.{k}")), Ok(vec![v])));
+                    }
+                }
+            }
+        }
     }
     for t in &d.targets {
         let key = format!("targets.{}", t.quantity);
         // The damper's stroke target comes from `actuation.damper_length`, not from `targets`.
         if line_in(d.source(), &key).is_some() {
             out.push((key, Ok(vec![t.min, t.max])));
+        }
+    }
+    if let Some(pk) = &d.packaging {
+        for (k, v) in [
+            ("rim_inner_diameter", pk.rim_inner_diameter),
+            ("tyre.diameter", pk.tyre_diameter),
+            ("tyre.width", pk.tyre_width),
+            ("tubes", pk.tubes),
+            ("ball_joints", pk.ball_joints),
+        ] {
+            out.push((format!("packaging.{k}"), Ok(vec![v])));
         }
     }
     for c in &d.loads {
@@ -160,6 +192,26 @@ fn design_values(d: &Design) -> Vec<(String, Result<Vec<f64>, String>)> {
             out.push((format!("loads.{}.rack", c.name), Ok(vec![c.rack])));
         }
     }
+    out
+}
+
+/// Every key of the file itself that holds a value (a scalar or a sequence), read as plain YAML:
+/// `travel.bump`, `actuation.anti_roll_bar.shaft.length`, `targets.toe_deg.range`. What the file
+/// says, apart from what the parsed design (or [`design_values`]) thinks it holds.
+fn file_keys(src: &str) -> Vec<String> {
+    fn walk(v: &serde_yaml::Value, key: &str, out: &mut Vec<String>) {
+        match v {
+            serde_yaml::Value::Mapping(m) => {
+                for (k, v) in m {
+                    let k = k.as_str().unwrap_or_else(|| panic!("{key}: a key that is not text"));
+                    walk(v, &if key.is_empty() { k.to_string() } else { format!("{key}.{k}") }, out);
+                }
+            }
+            _ => out.push(key.to_string()),
+        }
+    }
+    let mut out = Vec::new();
+    walk(&serde_yaml::from_str(src).unwrap(), "", &mut out);
     out
 }
 
@@ -185,6 +237,13 @@ fn every_input_of_the_design_is_on_the_page_with_its_line() {
             assert_eq!(row[3], line, "{file}: {key}'s line");
         }
         assert_eq!(rows.len(), expected.len(), "{file}: rows {:?}", rows.iter().map(|r| &r[0]).collect::<Vec<_>>());
+        // And each key of the file has its row (or, inside a target, its target's row): a section
+        // the page and the walk above both leave out (the anti-roll bar's, the packaging's, once)
+        // fails here.
+        for key in file_keys(d.source()) {
+            let covered = rows.iter().any(|r| r[0] == key || (key.starts_with("targets.") && key.starts_with(&format!("{}.", r[0]))));
+            assert!(covered, "{file}: the file's {key} has no Inputs row");
+        }
         // The units of the numbers people check against a drawing.
         let unit = |k: &str| rows.iter().find(|r| r[0] == k).map(|r| r[2].clone());
         assert_eq!(unit("hardpoints.upper_ball").as_deref(), Some("mm"));
