@@ -357,6 +357,16 @@ pub const SENSITIVITY_DEFINITIONS: [(&str, &str, &str); 5] = [
     ("per_mm", "see unit", "d quantity / d coordinate, everything else held; empty where the move breaks the linkage"),
 ];
 
+/// The columns of `wishbone car`'s table (docs/car.md), as [`LOADS_DEFINITIONS`]; the quantities
+/// in its `quantity` column are `car::Quantity`'s, each with its unit and definition.
+pub const CAR_DEFINITIONS: [(&str, &str, &str); 5] = [
+    ("quantity", "", "the car quantity of the row (listed below with its unit), in docs/car.md's order"),
+    ("axle", "", "front or rear for an axle's value, car for the whole car's"),
+    ("lateral_g", "g", "a cornering state's lateral acceleration, + turning left (empty for a static quantity)"),
+    ("value", "see unit", "the quantity's value (empty where it is undefined, e.g. parallel roll-centre lines)"),
+    ("unit", "", "the quantity's unit, e.g. N·m/deg, deg/g (empty for a ratio or a flag)"),
+];
+
 impl Col {
     /// The catalogue entry.
     pub fn column(self) -> &'static Column {

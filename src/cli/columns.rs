@@ -2,14 +2,28 @@
 //! column registry (`wishbone::columns`), table by table in output order.
 
 use std::fmt::Write;
-use wishbone::columns::{RollCol, ALL, LOADS_DEFINITIONS, ROLL_BAR_COLUMN, SENSITIVITY_DEFINITIONS};
+use wishbone::car::{Quantity, Scope};
+use wishbone::columns::{RollCol, ALL, CAR_DEFINITIONS, LOADS_DEFINITIONS, ROLL_BAR_COLUMN, SENSITIVITY_DEFINITIONS};
 use wishbone::sweep::SURFACE_COLUMNS;
+
+/// The width of the listing's name column: the longest name (a car quantity's) and a space.
+pub const NAME_WIDTH: usize = 34;
+
+/// Where a car quantity lives, in the listing's `applies` column.
+fn scope_name(s: Scope) -> &'static str {
+    match s {
+        Scope::Car => "car",
+        Scope::Axle => "each axle",
+        Scope::StateCar => "state, car",
+        Scope::StateAxle => "state, each axle",
+    }
+}
 
 /// The listing `wishbone columns` prints.
 pub fn listing() -> String {
     let mut out = String::new();
     let row = |out: &mut String, name: &str, unit: &str, applies: &str, definition: &str| {
-        let _ = writeln!(out, "  {name:<30} {unit:<8} {applies:<16} {definition}");
+        let _ = writeln!(out, "  {name:<NAME_WIDTH$} {unit:<8} {applies:<16} {definition}");
     };
     let _ = writeln!(
         out,
@@ -33,6 +47,13 @@ pub fn listing() -> String {
     for (name, unit, definition) in SENSITIVITY_DEFINITIONS {
         row(&mut out, name, unit, "all", definition);
     }
+    let _ = writeln!(out, "\nwishbone car (a car file; docs/car.md): the table's columns, then its quantities (state: a cornering state, per lateral_g)");
+    for (name, unit, definition) in CAR_DEFINITIONS {
+        row(&mut out, name, unit, "car", definition);
+    }
+    for q in Quantity::ALL {
+        row(&mut out, q.name(), q.unit(), scope_name(q.scope()), q.definition());
+    }
     out
 }
 
@@ -48,5 +69,13 @@ mod tests {
         assert_eq!(names(&wishbone::columns::SENSITIVITY_DEFINITIONS), SENSITIVITY_COLUMNS);
         let roll: Vec<&str> = wishbone::columns::RollCol::ALL.iter().map(|c| c.name()).collect();
         assert_eq!(roll, ROLL_COLUMNS);
+        assert_eq!(names(&wishbone::columns::CAR_DEFINITIONS), wishbone::car::CAR_COLUMNS);
+    }
+
+    /// Every name fits the listing's name column (the definitions start in one column).
+    #[test]
+    fn every_name_fits_its_column() {
+        let longest = super::listing().lines().filter(|l| l.starts_with("  ")).map(|l| l.split_whitespace().next().unwrap().len()).max();
+        assert!(longest.is_some_and(|n| n < super::NAME_WIDTH), "{longest:?}");
     }
 }

@@ -24,7 +24,7 @@ fn header(args: &[&str]) -> Vec<String> {
 fn written_columns() -> BTreeSet<String> {
     let mut all = BTreeSet::new();
     let bundled = crate::support::bundled_designs().into_iter().map(|d| format!("designs/{}", d.file_name().unwrap().to_string_lossy()));
-    // And a corner with an anti-roll bar (its columns), while no bundled design has one.
+    // And the car's example front corner (a bar on its rocker, as the bundled corners have).
     for rel in bundled.chain([crate::reference_arb::CAR_FRONT.to_string()]) {
         let front = read(&rel).contains("axle: front");
         let rack = if front { vec!["--rack", "-5,0,5"] } else { vec![] };
@@ -39,6 +39,10 @@ fn written_columns() -> BTreeSet<String> {
         let table = check.lines().skip_while(|l| *l != "Design position").skip(1).take_while(|l| !l.is_empty());
         all.extend(table.filter_map(|l| l.split_whitespace().next().map(str::to_string)));
     }
+    // The car's table: its columns and the quantities its rows name.
+    let car = stdout(&wishbone(&["car", "designs/fsae-car.yaml"]));
+    all.extend(car.lines().next().unwrap_or_default().split(',').map(str::to_string));
+    all.extend(car.lines().skip(1).filter_map(|l| l.split(',').next().map(str::to_string)));
     all
 }
 
@@ -66,8 +70,8 @@ fn registry() -> std::collections::BTreeMap<String, String> {
         let mut words = line.split_whitespace();
         let name = words.next().unwrap().to_string();
         // Name, unit (may be empty: then two spaces only), applies, definition: the definition is
-        // what follows the applies column (column 58 on).
-        let definition = line.get(58..).unwrap_or("").trim().to_string();
+        // what follows the applies column (character 62 on).
+        let definition = line.chars().skip(62).collect::<String>().trim().to_string();
         out.insert(name, definition);
     }
     out
@@ -88,6 +92,32 @@ fn every_written_column_is_documented_and_defined() {
     assert!(stale.is_empty(), "documented or listed, but no table writes them: {stale:?}");
 }
 
+/// `wishbone columns` gives each car quantity its unit and definition, as the car's table and
+/// docs/columns.md have them (issue 22): the listing's car lines, not the sweep's of the same name.
+#[test]
+fn the_listing_gives_each_car_quantity_its_unit() {
+    let o = wishbone(&["columns"]);
+    let text = stdout(&o);
+    let car = text.split("\nwishbone car").nth(1).expect("a car section in `wishbone columns`");
+    let table = stdout(&wishbone(&["car", "designs/fsae-car.yaml"]));
+    let page = read("docs/columns.md");
+    let page = page.split("## `wishbone car`").nth(1).expect("a car section in docs/columns.md");
+    for q in wishbone::car::Quantity::ALL {
+        let lines: Vec<&str> = car.lines().filter(|l| l.split_whitespace().next() == Some(q.name())).collect();
+        assert!(!lines.is_empty(), "{} is not in the listing's car section", q.name());
+        let unit: String = lines[0].chars().skip(37).take(8).collect();
+        assert!(lines.iter().any(|l| l.ends_with(q.definition())), "{}: {lines:?}", q.name());
+        assert_eq!(unit.trim(), q.unit(), "{}", lines[0]);
+        // The table's rows carry the same unit.
+        let row = table.lines().find(|l| l.starts_with(&format!("{},", q.name()))).unwrap();
+        assert!(row.ends_with(&format!(",{}", q.unit())), "{row}");
+        // And the page documents it in its car section, with that unit.
+        let doc = page.lines().find(|l| l.starts_with("| `") && l.contains(&format!("`{}`", q.name()))).unwrap_or_else(|| panic!("{} undocumented", q.name()));
+        let unit_cell = doc.trim_matches('|').split(" | ").nth(1).unwrap().trim();
+        assert_eq!(unit_cell, q.unit(), "{doc}");
+    }
+}
+
 /// `wishbone columns` gives each sweep column the unit the Parquet files carry.
 #[test]
 fn the_listing_gives_each_column_its_unit() {
@@ -95,7 +125,7 @@ fn the_listing_gives_each_column_its_unit() {
     let text = stdout(&o);
     for c in wishbone::columns::ALL {
         let line = text.lines().find(|l| l.split_whitespace().next() == Some(c.name)).unwrap_or_else(|| panic!("{}", c.name));
-        assert_eq!(line.get(33..41).map(str::trim), Some(c.unit), "{line}");
+        assert_eq!(line.get(37..45).map(str::trim), Some(c.unit), "{line}");
         assert!(line.ends_with(c.definition), "{line}");
     }
 }
