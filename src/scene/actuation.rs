@@ -1,7 +1,9 @@
 //! The spring and damper in the picture (docs/actuation.md): the rod, the rocker (a plate through its three
 //! joints and its pivot axis) and the damper (body, shaft and, with a spring rate, a coil); and the
 //! anti-roll bar: its half from the lever to the car's centre line (the mirrored side draws the
-//! other half, so in an axle's picture the bar crosses y = 0), the lever and the drop link.
+//! other half, so in an axle's picture the bar crosses y = 0), the lever and the drop link. A single
+//! corner's picture ends the bar at the centre line with a collar ([`Scene::add_bar_centre_end`]),
+//! so that the bar's end reads as the car's middle, not a stub ending in the air.
 
 use super::{palette, with_alpha, PartKind, Scene, Shape, Sizes};
 use crate::design::{AntiRollBar, BarDrivenBy, Design, DrivenBy};
@@ -14,6 +16,16 @@ use crate::math::{mirror_y, Point3, Real, UnitVector3, Vector3};
 pub(crate) const COIL_TURNS: usize = 7;
 pub(crate) const COIL_SEGMENTS: usize = 14;
 pub(crate) const COIL_RADIUS: Real = 1.9;
+
+/// The bar's lever root (where its axis meets the lever's plane) and where the axis meets the
+/// centre line y = 0 (an axis that runs fore and aft: the point square across from the root).
+fn bar_span(bar: &AntiRollBar) -> (Point3, Point3) {
+    let (a0, a1) = (bar.lever_axis[0], bar.lever_axis[1]);
+    let u = (a1 - a0).normalize();
+    let root = a0 + u * (bar.lever_end - a0).dot(&u);
+    let centre = if u.y.abs() > 1e-3 { root - u * (root.y / u.y) } else { Point3::new(root.x, 0.0, root.z) };
+    (root, centre)
+}
 
 impl Scene {
     /// The actuation at `pose` (nothing when the design has none); `alpha < 1` draws a ghost.
@@ -106,14 +118,11 @@ impl Scene {
         let sz = Sizes::of(design);
         let m = |p: Point3| if mirrored { mirror_y(p) } else { p };
         let c = |col| with_alpha(col, alpha);
-        let (a0, a1) = (bar.lever_axis[0], bar.lever_axis[1]);
-        let u = (a1 - a0).normalize();
-        let root = a0 + u * (bar.lever_end - a0).dot(&u);
+        let (root, centre) = bar_span(bar);
         let (link, end) = (m(b.link_outer), m(b.lever_end));
         if alpha >= 1.0 {
             // The bar along its axis to where the axis meets y = 0 (both halves meet there); an
             // axis that runs fore and aft stops square across from the root instead.
-            let centre = if u.y.abs() > 1e-3 { root - u * (root.y / u.y) } else { Point3::new(root.x, 0.0, root.z) };
             self.tube(PartKind::AntiRollBar, palette::ANTI_ROLL_BAR, m(root), m(centre), sz.arm * 0.75);
             // A bearing on the chassis beside the lever.
             let bearing = root + (centre - root).normalize() * (2.5 * sz.knuckle).min((centre - root).norm());
@@ -144,6 +153,27 @@ impl Scene {
             }
             BarDrivenBy::Knuckle => self.bracket(&[(pose.lower_ball, pose.upper_ball)], m, link, c(palette::KNUCKLE), bracket_r),
         }
+    }
+
+    /// In a single corner's picture, where the bar meets the centre line: a collar about the bar
+    /// (twice its radius), so that the bar ends there plainly. (Drawing the other half faded was
+    /// tried and looked at: in the front and top views it ran under the key and widened the
+    /// framing, shrinking the corner; the collar stays inside the corner's own bounds.) The axle's
+    /// picture needs none: the two halves meet there.
+    pub(super) fn add_bar_centre_end(&mut self, design: &Design) {
+        let Some(bar) = design.actuation.as_ref().and_then(|a| a.anti_roll_bar.as_ref()) else { return };
+        let sz = Sizes::of(design);
+        let (root, centre) = bar_span(bar);
+        if (centre - root).norm() < 1e-9 {
+            return; // a lever on the centre line: no half to end
+        }
+        let along = UnitVector3::new_normalize(centre - root);
+        let bar_r = sz.arm * 0.75;
+        self.push(
+            PartKind::AntiRollBar,
+            palette::ANTI_ROLL_BAR,
+            Shape::Ring { center: centre, axis: along, radius: 2.0 * bar_r, tube_radius: 0.6 * bar_r },
+        );
     }
 
     /// A damper from its chassis eye to its moving eye: a body of fixed length at the chassis end,
@@ -273,9 +303,41 @@ mod tests {
         let ghosted = Scene::ghosted(&design, &corner, corner.design_pose(), SceneOptions::default()).unwrap();
         assert_eq!(ghosted.parts.iter().filter(|p| p.kind == PartKind::DropLink && p.translucent()).count(), 4);
         // A design without a bar draws none.
-        let (plain_design, plain_corner) = load("fsae-front.yaml");
+        let (plain_design, plain_corner) = load("road-front.yaml");
         let none = Scene::from_pose(&plain_design, &plain_corner, plain_corner.design_pose(), SceneOptions::default());
         assert_eq!(count(&none, PartKind::AntiRollBar) + count(&none, PartKind::DropLink), 0);
+    }
+
+    /// Issue 22: a single corner's picture ends the bar at the centre line with a collar about
+    /// the bar's axis, centred where the bar ends; the axle's picture (the halves meet) has none,
+    /// and a design without a bar none either.
+    #[test]
+    fn a_single_corner_ends_the_bar_at_the_centre_line() {
+        let (design, corner) = with_bar();
+        let pose = corner.pose_at_travel(20.0, 10.0).unwrap();
+        let rings = |s: &Scene| {
+            s.parts
+                .iter()
+                .filter(|p| p.kind == PartKind::AntiRollBar)
+                .filter_map(|p| match p.shape {
+                    Shape::Ring { center, axis, radius, .. } => Some((center, axis, radius)),
+                    _ => None,
+                })
+                .collect::<Vec<_>>()
+        };
+        let plain = Scene::from_pose(&design, &corner, &pose, SceneOptions::default());
+        let collars = rings(&plain);
+        assert_eq!(collars.len(), 1, "{collars:?}");
+        let (centre, axis, radius) = collars[0];
+        let bar_end = tubes(&plain, PartKind::AntiRollBar).into_iter().find(|(_, e)| e.y == 0.0).unwrap();
+        assert!((centre - bar_end.1).norm() < 1e-9 && centre.y == 0.0, "the collar sits where the bar meets y = 0");
+        let along = (bar_end.1 - bar_end.0).normalize();
+        assert!((axis.into_inner().dot(&along) - 1.0).abs() < 1e-12, "about the bar's axis");
+        assert!(radius > 0.0);
+        let axle = Scene::from_pose(&design, &corner, &pose, SceneOptions { mirror: true, ..Default::default() });
+        assert!(rings(&axle).is_empty(), "the axle's halves meet: no collar");
+        let (road, road_corner) = load("road-front.yaml");
+        assert!(rings(&Scene::from_pose(&road, &road_corner, road_corner.design_pose(), SceneOptions::default())).is_empty());
     }
 
     #[test]

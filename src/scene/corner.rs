@@ -52,6 +52,9 @@ impl Scene {
             if let Ok(right) = corner.pose_at_travel(travel, -pose.rack) {
                 scene.add_corner(design, corner, &right, 1.0, true);
             }
+        } else {
+            // A single corner's bar ends at the centre line: mark it.
+            scene.add_bar_centre_end(design);
         }
         if options.markers {
             scene.add_markers(design, corner, pose);
