@@ -500,8 +500,8 @@ const ITEM5_CHARTS: u64 = 8 * 24_500 + 2_000;
 /// 3.13 MB (bump 359 kB, steer 196 kB, in `animations/` and again in the page as base64). Issue 25
 /// item 5's eight sweep columns (instant centres, swing arms, toe_mm, anti-lift) add 25 kB: some
 /// 15 kB on road-front, in `sweep.csv`, `summary.json` and the page's quantity table.
-/// [`ITEM5_CHARTS`]: the charts and rows of the same item. `report.pdf` (issue 26) is held to an
-/// allowance of its own, 300 kB.
+/// [`ITEM5_CHARTS`]: the charts and rows of the same item. An anti-roll bar 30 kB (below).
+/// `report.pdf` (issue 26) is held to an allowance of its own, 300 kB.
 #[test]
 fn committed_reports_are_at_most_3_mb_each() {
     for (stem, design) in committed_reports() {
@@ -514,7 +514,10 @@ fn committed_reports_are_at_most_3_mb_each() {
         let pdf = std::fs::metadata(dir.join("report.pdf")).map_or(0, |m| m.len());
         assert!(pdf <= 300_000, "reports/{stem}/report.pdf takes {pdf} bytes, over its 300 kB allowance");
         let bytes = bytes - pdf;
-        let budget = 3_025_000 + 75_000 * cases + ITEM5_CHARTS;
+        // An anti-roll bar (issue 22) adds its two sweep columns, its Inputs rows, its rows of the
+        // sensitivity table and chart, and its parts in the views: 22 kB on fsae-front; 30 kB.
+        let bar = wishbone::Design::load(&design).unwrap().actuation.is_some_and(|a| a.anti_roll_bar.is_some());
+        let budget = 3_025_000 + 75_000 * cases + ITEM5_CHARTS + if bar { 30_000 } else { 0 };
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
         assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes beside report.pdf, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
     }
