@@ -474,6 +474,10 @@ pub struct RenderArgs {
     /// Write each hardpoint's name (and the seed's symbol) beside it, and the body axes (docs/conventions.md).
     #[arg(long, conflicts_with_all = ["surface", "roll"])]
     pub labels: bool,
+    /// Draw the packaging solids (docs/packaging.md): the wheel solid, the links as capsules, the joints as
+    /// spheres, and both clearances' closest pairs marked with their distances. Needs a `packaging` section.
+    #[arg(long, conflicts_with_all = ["surface", "roll", "ghost"])]
+    pub packaging: bool,
     /// The PNG to write (atomically).
     #[arg(short, long, value_name = "FILE.png")]
     pub output: PathBuf,
@@ -727,6 +731,16 @@ fn render(a: &RenderArgs) -> Result<Outcome, Failure> {
         None if a.roll.is_some() => {
             let point = corner.roll_point(a.roll.unwrap_or(0.0), a.rack).map_err(|e| bad_input(anyhow::anyhow!("{}: {e}", design.file)))?;
             Scene::rolled(&design, &corner, &point, options)
+        }
+        None if a.packaging => {
+            if corner.packaging.is_none() {
+                return Err(bad_input(anyhow::anyhow!(
+                    "{}: --packaging: the design has no `packaging` section (docs/packaging.md: rim_inner_diameter, tyre, tubes, ball_joints)",
+                    design.file
+                )));
+            }
+            use wishbone::scene::packaging::Mark;
+            Scene::packaged(&design, &corner, &pose, options, &[Mark::Wheel, Mark::Link])
         }
         None => Scene::from_pose(&design, &corner, &pose, options),
     };

@@ -7,6 +7,7 @@
 //! `style` holds the one palette, the embedded font and the sizes.
 
 mod actuation;
+pub mod clearance;
 mod contour;
 mod lines;
 mod path;

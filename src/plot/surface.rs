@@ -81,6 +81,9 @@ pub struct HeatMap {
     /// Wheel travel (mm) at rack 0 at each of `xs`, monotonic: the top axis's labels, so λ reads
     /// as the travel it is (issue 25). `None` where rack 0 has no pose or travel turns back.
     pub travel: Option<Vec<f64>>,
+    /// Contours drawn over the others in the targets' green, each named in the legend (a target's
+    /// bound: the clearance heat maps, [`super::clearance`]).
+    pub targets: Vec<(String, Vec<Segment>)>,
 }
 
 /// A surface chart's quantity: short name, label, unit, how to read it, the smallest colour span.
@@ -133,6 +136,7 @@ pub(super) fn figure(chart: Chart, input: &PlotInput) -> Result<HeatMap, PlotErr
         design_point: (g.lambda0_deg, 0.0),
         baseline,
         travel: g.travel_at_rack0.clone().filter(|t| monotonic(t)),
+        targets: Vec::new(),
     })
 }
 
@@ -218,6 +222,9 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
             label: format!("contours and ● of baseline {name}"),
             swatch: Swatch::Line { color: style::BASELINE, dashed: false },
         });
+    }
+    for (label, _) in &h.targets {
+        legend.push(LegendEntry { label: label.clone(), swatch: Swatch::Line { color: style::TARGET_EDGE, dashed: false } });
     }
     let header = Header { title: h.title.clone(), subtitle: h.subtitle.clone(), legend };
     let area = lines::draw_header(root, &header, sz)?;
@@ -305,6 +312,10 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, h: &HeatMap, sz: 
     for (level, segs) in &h.contours {
         let color = if norm(*level) > 0.45 { style::CONTOUR } else { WHITE };
         chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], color.stroke_width(2 * sz.px))))?;
+    }
+    for (_, segs) in &h.targets {
+        let st = style::TARGET_EDGE.stroke_width(3 * sz.px);
+        chart.draw_series(segs.iter().map(|&(a, b)| PathElement::new(vec![a, b], st)))?;
     }
     if let Some((_, segs, dp)) = &h.baseline {
         let st = style::BASELINE.stroke_width(2 * sz.px);

@@ -36,10 +36,12 @@ pub struct PageInput<'a> {
     pub levers: (&'a [super::sensitivity::Levers], &'a [u8]),
     /// Each load case's coloured view (PNG), in case order; empty without views.
     pub load_views: &'a [Vec<u8>],
+    /// The Packaging section (docs/packaging.md); `None` without a `packaging` section.
+    pub packaging: Option<&'a super::packaging::Page>,
 }
 
 #[derive(Serialize)]
-struct Page {
+struct Page<'a> {
     title: String,
     version: &'static str,
     design: Ident,
@@ -68,6 +70,8 @@ struct Page {
     levers_chart: Img,
     /// The Loads section (docs/loads.md); `None` without load cases.
     loads: Option<LoadsSection>,
+    /// The Packaging section (docs/packaging.md).
+    packaging: Option<&'a super::packaging::Page>,
 }
 
 #[derive(Serialize)]
@@ -290,7 +294,7 @@ fn skipped_by_reason(skipped: &[(Chart, String)]) -> Vec<Skipped> {
     out
 }
 
-fn data_uri(png: &[u8]) -> Value {
+pub(super) fn data_uri(png: &[u8]) -> Value {
     let b64 = base64::engine::general_purpose::STANDARD.encode(png);
     // Only [A-Za-z0-9+/=] follows the prefix: nothing to escape in an attribute.
     Value::from_safe_string(format!("data:image/png;base64,{b64}"))
@@ -298,7 +302,7 @@ fn data_uri(png: &[u8]) -> Value {
 
 /// Width and height from a PNG's IHDR (the page gives every image its size, so the layout does
 /// not jump while it loads).
-fn png_size(png: &[u8]) -> (u32, u32) {
+pub(super) fn png_size(png: &[u8]) -> (u32, u32) {
     let be = |i: usize| png.get(i..i + 4).map_or(0, |b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
     (be(16), be(20))
 }
@@ -586,6 +590,7 @@ pub fn render(input: &PageInput) -> Result<String, ReportError> {
                 height: h,
             }
         },
+        packaging: input.packaging,
     };
     let mut env = Environment::new();
     env.add_template("report.html", TEMPLATE).map_err(template_error)?;

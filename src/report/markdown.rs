@@ -154,6 +154,22 @@ pub fn render(main: &Analysis, base: Option<&Analysis>, roll: (&RollSummary, Opt
 
     spring_and_roll(&mut m, main, base, roll);
     steering(&mut m, main, base);
+    if let Some(c) = &main.packaging {
+        m.push_str("## Packaging\n\n| Clearance | Worst | Parts | Where |\n| --- | ---: | --- | --- |\n");
+        for w in super::packaging::WHICH {
+            let worst = c.worst(w);
+            let _ = writeln!(
+                m,
+                "| {} (`{}`) | {} mm | `{}` | {} |",
+                w.label(),
+                w.column(),
+                fixed(worst.value_mm, "mm"),
+                worst.parts,
+                super::packaging::pose_text(worst)
+            );
+        }
+        m.push('\n');
+    }
 
     m.push_str("## Files\n\n");
     m.push_str(if links.base.is_some() {

@@ -28,6 +28,7 @@ pub mod inputs;
 pub mod junit;
 pub mod loads;
 pub mod markdown;
+pub mod packaging;
 pub mod pdf;
 pub mod progress;
 pub mod roll;
@@ -166,6 +167,8 @@ pub struct Analysis {
     pub inputs: Vec<inputs::Input>,
     /// The steering at full lock and the turning circle (front, with `vehicle`).
     pub steering: Option<steering::SteerSummary>,
+    /// The worst of each clearance over the domain (docs/packaging.md), with a `packaging` section.
+    pub packaging: Option<packaging::Clearances>,
 }
 
 impl Analysis {
@@ -239,6 +242,7 @@ pub fn analyse(design: &Design, corner: &Corner, travel: &Sweep, rack: Option<&S
         loads,
         inputs: inputs::inputs(design),
         steering: steering::SteerSummary::of(design, corner).map_err(pose_err)?,
+        packaging: packaging::Clearances::of(design, corner).map_err(pose_err)?,
     })
 }
 
@@ -503,7 +507,11 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let opening = (!opts.no_3d).then(|| JoinedOnDrop(Some(std::thread::spawn(views::ViewRenderer::open))));
 
     let charts_wanted = applicable_charts(&main_design);
-    let view_count = if opening.is_some() { views::count(&main_design) + 1 + usize::from(!main_design.loads.is_empty()) } else { 0 };
+    let view_count = if opening.is_some() {
+        views::count(&main_design) + 1 + usize::from(!main_design.loads.is_empty()) + usize::from(main_design.packaging.is_some())
+    } else {
+        0
+    };
     progress.start(2 + view_count + charts_wanted.len() + 2);
 
     progress.step("sweeps");
@@ -590,6 +598,8 @@ struct Drawn3d {
     print_iso: Option<Vec<u8>>,
     animations: Vec<Animation>,
     loads: Vec<Vec<u8>>,
+    /// The Packaging section's views (PNG), in [`packaging::WHICH`] order; empty without them.
+    packaging: Vec<Vec<u8>>,
 }
 
 /// What is made beside the views and charts: What moves what (its levers and heat map), the
@@ -599,6 +609,8 @@ struct Beside {
     sensitivity_png: Vec<u8>,
     roll: (roll::RollSummary, Option<roll::RollSummary>),
     glb: Vec<u8>,
+    /// The Packaging section's heat maps (PNG), in [`packaging::WHICH`] order.
+    packaging_charts: Vec<Option<Vec<u8>>>,
 }
 
 impl Stage<'_> {
@@ -620,7 +632,14 @@ impl Stage<'_> {
     fn draw_3d(&self, opening: Option<JoinedOnDrop<Result<views::ViewRenderer, views::ViewError>>>) -> Result<Drawn3d, ReportError> {
         let Some(opening) = opening else {
             let views = Views::Skipped("the report was made with --no-3d".into());
-            return Ok(Drawn3d { views, sheet: self.sheet(None)?, print_iso: None, animations: Vec::new(), loads: Vec::new() });
+            return Ok(Drawn3d {
+                views,
+                sheet: self.sheet(None)?,
+                print_iso: None,
+                animations: Vec::new(),
+                loads: Vec::new(),
+                packaging: Vec::new(),
+            });
         };
         let r = &opening
             .join()
@@ -635,6 +654,14 @@ impl Stage<'_> {
         if !load_views.is_empty() {
             self.progress.advance();
         }
+        let packaging_views = match &self.main.packaging {
+            Some(c) => {
+                let v = r.render_packaging(self.design, self.corner, c).map_err(view_error)?;
+                self.progress.advance();
+                v
+            }
+            None => Vec::new(),
+        };
         // This thread draws the animations while the others encode the views and make the sheet.
         let (animations, rest) = rayon::join(
             || animations(r.renderer(), self.design, self.corner),
@@ -647,12 +674,13 @@ impl Stage<'_> {
                     })
                     .collect::<Result<Vec<_>, ReportError>>()?;
                 let loads = load_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
+                let packaging = packaging_views.par_iter().map(|v| encode_render_png(&to_rgb(v))).collect::<Result<Vec<_>, _>>()?;
                 let (sheet, print_iso) = rayon::join(|| self.sheet(Some(&sheet_iso)), || encode_render_png(&to_rgb(&print_iso)));
-                Ok((encoded, sheet?, print_iso?, loads))
+                Ok((encoded, sheet?, print_iso?, loads, packaging))
             },
         );
-        let ((encoded, sheet, print_iso, loads), animations) = (rest?, animations?);
-        Ok(Drawn3d { views: Views::Rendered(encoded), sheet, print_iso: Some(print_iso), animations, loads })
+        let ((encoded, sheet, print_iso, loads, packaging), animations) = (rest?, animations?);
+        Ok(Drawn3d { views: Views::Rendered(encoded), sheet, print_iso: Some(print_iso), animations, loads, packaging })
     }
 
     /// The page's charts, in parallel.
@@ -693,13 +721,20 @@ impl Stage<'_> {
             crate::export::gltf::ExportError::Pose { file, error } => ReportError::Pose { file, error },
             crate::export::gltf::ExportError::Roll { file, error } => ReportError::Roll { file, error },
         })?;
-        Ok(Beside { levers, sensitivity_png, roll: (roll_main, roll_base), glb })
+        let packaging_charts = match &self.main.packaging {
+            Some(c) => packaging::charts(self.design, self.corner, c)?,
+            None => Vec::new(),
+        };
+        Ok(Beside { levers, sensitivity_png, roll: (roll_main, roll_base), glb, packaging_charts })
     }
 
     /// The page, the summaries and every file of the report, in its layout.
     fn files(&self, sweep_csv: Vec<u8>, drawn: Drawn3d, charts: Vec<ChartImage>, beside: Beside) -> Result<Vec<OutFile>, ReportError> {
         let skipped_charts: Vec<(Chart, String)> =
             Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(self.design).map(|r| (*c, r))).collect();
+        let packaging_page = self.main.packaging.as_ref().map(|c| {
+            packaging::page(self.design, c, &drawn.packaging, &beside.packaging_charts, |png| (html::data_uri(png), html::png_size(png)))
+        });
         let page = html::render(&html::PageInput {
             main: self.main,
             baseline: self.baseline,
@@ -710,6 +745,7 @@ impl Stage<'_> {
             animations: &drawn.animations,
             levers: (&beside.levers, &beside.sensitivity_png),
             load_views: &drawn.loads,
+            packaging: packaging_page.as_ref(),
         })?;
         let figures = self.sheet_charts.iter().map(|&c| plot::figure(c, self.input)).collect::<Result<Vec<_>, _>>()?;
         let pdf = pdf::design_pdf(
@@ -749,6 +785,14 @@ impl Stage<'_> {
         );
         files.extend(charts.into_iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png }));
         files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: beside.sensitivity_png });
+        for (w, png) in packaging::WHICH.iter().zip(drawn.packaging) {
+            files.push(OutFile { path: packaging::view_file(*w), bytes: png });
+        }
+        for (w, png) in packaging::WHICH.iter().zip(beside.packaging_charts) {
+            if let Some(png) = png {
+                files.push(OutFile { path: packaging::chart_file(*w), bytes: png });
+            }
+        }
         Ok(files)
     }
 }

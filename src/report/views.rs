@@ -140,6 +140,27 @@ impl ViewRenderer {
         loads.iter().map(|l| self.one(&Scene::loaded(design, corner, l, scale), View::Iso, "loads")).collect()
     }
 
+    /// The Packaging section's views (docs/packaging.md): for each clearance of `c`, in
+    /// [`super::packaging::WHICH`] order, the corner at its worst pose with its packaging solids
+    /// and that clearance's closest pair marked, iso.
+    pub fn render_packaging(&self, design: &Design, corner: &Corner, c: &super::packaging::Clearances) -> Result<Vec<RgbaImage>, ViewError> {
+        use crate::scene::packaging::Mark;
+        let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), error: source };
+        let options = SceneOptions { mirror: false, markers: false, axes: true };
+        super::packaging::WHICH
+            .iter()
+            .map(|&w| {
+                let worst = c.worst(w);
+                let pose = corner.pose_at_travel(worst.travel, worst.rack).map_err(pose_err)?;
+                let mark = match w {
+                    crate::plot::clearance::Which::Wheel => Mark::Wheel,
+                    crate::plot::clearance::Which::Link => Mark::Link,
+                };
+                self.one(&Scene::packaged(design, corner, &pose, options, &[mark]), View::Iso, "packaging")
+            })
+            .collect()
+    }
+
     /// `scene` alone from `view` at [`VIEW_SIZE`].
     fn one(&self, scene: &Scene, view: View, name: &'static str) -> Result<RgbaImage, ViewError> {
         let (w, h) = VIEW_SIZE;

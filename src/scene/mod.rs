@@ -19,6 +19,7 @@ mod corner;
 mod dimensions;
 mod grid;
 mod loads;
+pub mod packaging;
 pub mod palette;
 mod shapes;
 mod surface;

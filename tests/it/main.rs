@@ -20,6 +20,7 @@ mod hostile;
 mod loads;
 mod more_columns;
 mod packaging;
+mod packaging_views;
 mod parquet;
 mod pdf;
 mod plot;

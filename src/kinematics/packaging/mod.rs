@@ -2,10 +2,12 @@
 //! the two clearances (`wheel_clearance_mm`, `link_clearance_mm`) and the worst of each over the
 //! (travel, rack) domain ([`domain`]).
 
+pub mod closest;
 pub mod distance;
 pub mod domain;
 pub mod table;
 
+pub use closest::{ClosestPair, ClosestPairs};
 pub use distance::{Capsule, Ring, Sphere};
 pub use domain::{worst_over, Domain, Worst, WorstPair};
 
