@@ -69,8 +69,8 @@ fn surface_target(design: &Design, which: Which) -> bool {
 /// single rack).
 pub fn figures(design: &Design, corner: &Corner, c: &Clearances) -> Result<Vec<Option<crate::plot::Figure>>, ReportError> {
     let solids = corner.packaging.expect("a design with clearances has solids");
-    let grid = ClearanceGrid::compute(corner, &solids, &c.domain)
-        .map_err(|error| ReportError::Pose { file: design.file.clone(), error })?;
+    let grid =
+        ClearanceGrid::compute(corner, &solids, &c.domain).map_err(|error| ReportError::Pose { file: design.file.clone(), error })?;
     Ok(WHICH
         .iter()
         .map(|&w| clearance::heat_map(&grid, w, &design.name, c.worst(w), target_range(design, w)).map(crate::plot::Figure::Heat))
@@ -129,8 +129,11 @@ pub fn pose_text(w: &Worst) -> String {
     format!("travel {} mm, rack {} mm", fixed(w.travel, "mm"), fixed(w.rack, "mm"))
 }
 
+/// A PNG as the page embeds it: its `src` and its size, px.
+pub type Embed = fn(&[u8]) -> (minijinja::Value, (u32, u32));
+
 /// The section's page: its table, each clearance's view (`views`, PNG, when drawn) and chart.
-pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option<Vec<u8>>], img: fn(&[u8]) -> (minijinja::Value, (u32, u32))) -> Page {
+pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option<Vec<u8>>], img: Embed) -> Page {
     let rows = WHICH
         .iter()
         .map(|&w| {
@@ -141,7 +144,8 @@ pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option
                 value: format!("{} mm", fixed(worst.value_mm, "mm")),
                 parts: worst.parts.clone(),
                 pose: pose_text(worst),
-                target: target_range(design, w).map_or_else(|| "—".into(), |(a, b)| crate::format::bounds(a, b, "mm", Some(worst.value_mm))),
+                target: target_range(design, w)
+                    .map_or_else(|| "—".into(), |(a, b)| crate::format::bounds(a, b, "mm", Some(worst.value_mm))),
             }
         })
         .collect();
@@ -193,11 +197,5 @@ pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option
             });
         }
     }
-    Page {
-        file: design.file.clone(),
-        rows,
-        figures,
-        views_skipped: views.is_empty(),
-        no_maps: charts.iter().all(|c| c.is_none()),
-    }
+    Page { file: design.file.clone(), rows, figures, views_skipped: views.is_empty(), no_maps: charts.iter().all(|c| c.is_none()) }
 }

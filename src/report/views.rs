@@ -143,7 +143,12 @@ impl ViewRenderer {
     /// The Packaging section's views (docs/packaging.md): for each clearance of `c`, in
     /// [`super::packaging::WHICH`] order, the corner at its worst pose with its packaging solids
     /// and that clearance's closest pair marked, iso.
-    pub fn render_packaging(&self, design: &Design, corner: &Corner, c: &super::packaging::Clearances) -> Result<Vec<RgbaImage>, ViewError> {
+    pub fn render_packaging(
+        &self,
+        design: &Design,
+        corner: &Corner,
+        c: &super::packaging::Clearances,
+    ) -> Result<Vec<RgbaImage>, ViewError> {
         use crate::scene::packaging::Mark;
         let pose_err = |source: PoseError| ViewError::Pose { file: design.file.clone(), error: source };
         let options = SceneOptions { mirror: false, markers: false, axes: true };

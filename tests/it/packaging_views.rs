@@ -84,7 +84,11 @@ fn the_marked_points_are_the_clearance_apart_on_the_named_parts() {
             }
             assert_eq!(got.wheel.parts, ("wheel", want.wheel_part), "{at}");
             let [on_ring, on_part] = got.wheel.points;
-            assert!(((on_ring - on_part).norm() - v.abs()).abs() < 1e-6, "{at}: wheel points {} apart, value {v}", (on_ring - on_part).norm());
+            assert!(
+                ((on_ring - on_part).norm() - v.abs()).abs() < 1e-6,
+                "{at}: wheel points {} apart, value {v}",
+                (on_ring - on_part).norm()
+            );
             assert!(ring_distance(&solids, &pose, on_ring).abs() < 1e-6, "{at}: the wheel's point is off the wheel solid");
             assert!(off_part(&solids, &pose, want.wheel_part, on_part) < 1e-6, "{at}: the point is off {}", want.wheel_part);
             if v > 0.0 {
@@ -94,7 +98,12 @@ fn the_marked_points_are_the_clearance_apart_on_the_named_parts() {
             assert_eq!(got.link.value_mm, want.link_mm, "{at}");
             assert_eq!(got.link.parts, want.link_parts, "{at}");
             let [p, q] = got.link.points;
-            assert!(((p - q).norm() - want.link_mm.abs()).abs() < 1e-6, "{at}: link points {} apart, clearance {}", (p - q).norm(), want.link_mm);
+            assert!(
+                ((p - q).norm() - want.link_mm.abs()).abs() < 1e-6,
+                "{at}: link points {} apart, clearance {}",
+                (p - q).norm(),
+                want.link_mm
+            );
             assert!(off_part(&solids, &pose, want.link_parts.0, p) < 1e-6, "{at}: off {}", want.link_parts.0);
             assert!(off_part(&solids, &pose, want.link_parts.1, q) < 1e-6, "{at}: off {}", want.link_parts.1);
             checked += 1;

@@ -133,9 +133,8 @@ impl Solids {
         let (s, t, _) = segment_segment(&x.a, &x.b, &y.a, &y.b);
         let (p, q) = (x.a + (x.b - x.a) * s, y.a + (y.b - y.a) * t);
         // Crossing axes (distance 0): any direction across both.
-        let u = (q - p).try_normalize(0.0).unwrap_or_else(|| {
-            (x.b - x.a).cross(&(y.b - y.a)).try_normalize(1e-12).unwrap_or_else(Vector3::z)
-        });
+        let u =
+            (q - p).try_normalize(0.0).unwrap_or_else(|| (x.b - x.a).cross(&(y.b - y.a)).try_normalize(1e-12).unwrap_or_else(Vector3::z));
         let link = ClosestPair { value_mm: c.link_mm, parts: c.link_parts, points: [p + u * x.radius, q - u * y.radius] };
         ClosestPairs { wheel, link }
     }
