@@ -1,8 +1,8 @@
 //! Colours that mean their values (issue 25): every pixel of a heat map drawn in its colour map
 //! (the fill, the colour bar), mapped back onto the map from the PNG the report writes, reads the
-//! value it was drawn for. The committed reports' surface charts and What moves what maps are
-//! checked as committed and as freshly encoded. The palette of before (the 256 commonest colours)
-//! drew the top of viridis grey in fsae-front's surface-camber and its bottom in surface-wy, and
+//! value it was drawn for. The committed reports' surface charts, Packaging clearance maps and
+//! What moves what maps are checked as committed and as freshly encoded. The palette of before
+//! (the 256 commonest colours) drew the top of viridis grey in fsae-front's surface-camber and its bottom in surface-wy, and
 //! this test failed on both.
 
 use crate::support::{bundled_designs, load, root};
@@ -103,6 +103,17 @@ fn heat_maps() -> Vec<(String, &'static Map, RgbImage, RgbImage, RgbImage)> {
             committed(report::sensitivity::CHART_FILE),
             fresh,
         ));
+        // The Packaging section's heat maps (docs/packaging.md), as the report draws them.
+        if let Some(c) = report::packaging::Clearances::of(&design, &corner).unwrap() {
+            let figures = report::packaging::figures(&design, &corner, &c).unwrap();
+            for (w, fig) in report::packaging::WHICH.iter().zip(figures) {
+                let Some(fig) = fig else { continue };
+                let drawn = plot::render_rgb_with(&fig, report::CHART_SIZE, report::chart_sizes()).unwrap();
+                let fresh = decode(&report::encode_chart_png(&drawn, &fig).unwrap());
+                let file = report::packaging::chart_file(*w);
+                out.push((format!("reports/{stem}/{file}"), surface, drawn, committed(&file), fresh));
+            }
+        }
         let input = PlotInput::new(Subject::new(design, corner), None::<Subject>);
         for chart in Chart::all().filter(|c| c.family() == Family::Surface) {
             if chart.not_applicable(&input.main.design).is_some() {
@@ -123,7 +134,7 @@ fn heat_maps() -> Vec<(String, &'static Map, RgbImage, RgbImage, RgbImage)> {
 #[test]
 fn heat_maps_keep_their_whole_colour_map() {
     let maps = heat_maps();
-    assert!(maps.len() >= 2 * 5 + 3, "only {} heat maps", maps.len());
+    assert!(maps.len() >= 2 * 5 + 3 + 2, "only {} heat maps", maps.len());
     let mut wrong = Vec::new();
     for (what, map, drawn, committed, fresh) in &maps {
         wrong.extend(misread(what, map, drawn, committed));

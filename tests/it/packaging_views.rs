@@ -230,3 +230,15 @@ fn a_design_with_packaging_draws_the_tyre() {
         assert_eq!(with.get_pixel(x, y), without.get_pixel(x, y), "({x}, {y})");
     }
 }
+
+/// The packaging view's golden (bless procedure: tests/it/golden.rs): fsae-front at full bump and
+/// rack −30 mm (the wheel clearance's worst pose) from the iso view, both pairs marked.
+#[test]
+fn render_packaging_iso() {
+    let (d, c, _) = packaged("designs/fsae-front.yaml");
+    let pose = c.pose_at_travel(30.0, -30.0).unwrap();
+    let s = Scene::packaged(&d, &c, &pose, SceneOptions::default(), &[Mark::Wheel, Mark::Link]);
+    let (w, h) = (crate::render::W, crate::render::H);
+    let cam = Camera::for_scene(View::Iso, &s, w, h);
+    crate::golden::check("render_packaging_iso", &renderer().render(&s, &cam, w, h).unwrap(), crate::render::TOLERANCE);
+}
