@@ -58,6 +58,9 @@ pub fn known_unit_decimals(unit: &str) -> Option<usize> {
         "N" | "N·m" | "kg" => 1,
         "N/mm" => 2,
         "Hz" => 3,
+        // The car's (docs/car.md): roll stiffness, load transfer per g, roll gradient.
+        "N·m/deg" | "N/g" => 1,
+        "deg/g" => 3,
         _ => return None,
     })
 }

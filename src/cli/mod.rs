@@ -361,9 +361,9 @@ pub struct SurfaceArgs {
 
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// The design file (YAML, docs/design-file.md).
+    /// The design file (YAML, docs/design-file.md), or a car file (docs/car.md: the car report, then each axle's).
     pub design: PathBuf,
-    /// A second design to compare with: every chart overlays both, the tables show both and the deltas.
+    /// A second design to compare with: every chart overlays both, the tables show both and the deltas (a car file for a car).
     #[arg(long, value_name = "OTHER.yaml")]
     pub baseline: Option<PathBuf>,
     /// The report folder, written whole or not at all (an existing report there is replaced).
@@ -856,6 +856,16 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
         Options,
     };
     let progress = Progress::new(Mode::detect(a.quiet));
+    if report::car::is_car_file(&a.design) {
+        return car_report(a, &progress);
+    }
+    if let Some(b) = a.baseline.as_deref().filter(|b| report::car::is_car_file(b)) {
+        return Err(bad_input(anyhow::anyhow!(
+            "{}: --baseline is a car file, but {} is a corner design: compare a corner with a corner, a car with a car",
+            b.display(),
+            a.design.display()
+        )));
+    }
     let opts =
         Options { design: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
     let fail = |e: report::ReportError| {
@@ -868,6 +878,23 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
     report::write(&a.output, &inputs, &r).map_err(fail)?;
     let (met, total) = (r.main.targets_met(), r.main.targets.len());
     progress.finish(&format!("{} written; {met} of {total} targets met", a.output.display()));
+    Ok(if r.all_targets_met() { Outcome::Ok } else { Outcome::CheckFailed })
+}
+
+/// `wishbone report CAR.yaml` (docs/car.md): the car report.
+fn car_report(a: &ReportArgs, progress: &wishbone::report::progress::Progress) -> Result<Outcome, Failure> {
+    use wishbone::report::{self, car};
+    let opts = car::CarOptions { car: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
+    let fail = |e: report::ReportError| {
+        progress.abandon();
+        Failure { code: e.exit_code(), source: e.into() }
+    };
+    let r = car::build(&opts, progress).map_err(fail)?;
+    progress.step("writing");
+    wishbone::output::write_folder(&a.output, &r.inputs(), r.files.iter().map(|f| Ok((f.path.as_str(), f.bytes.as_slice()))))
+        .map_err(|e| fail(report::ReportError::Write(e)))?;
+    let (met, total) = r.targets_count();
+    progress.finish(&format!("{} written; {met} of {total} targets met (the car's and both corners')", a.output.display()));
     Ok(if r.all_targets_met() { Outcome::Ok } else { Outcome::CheckFailed })
 }
 

@@ -7,6 +7,7 @@
 //! `style` holds the one palette, the embedded font and the sizes.
 
 mod actuation;
+pub mod car;
 mod contour;
 mod lines;
 mod path;
@@ -440,6 +441,19 @@ pub fn render_rgb(fig: &Figure, size: (u32, u32)) -> Result<RgbImage, PlotError>
 /// Draws a figure into an RGB image of `size` px with the type and line sizes `sizes` (the
 /// report's charts: drawn at the size the page shows them, with type sized for that slot).
 pub fn render_rgb_with(fig: &Figure, size: (u32, u32), sizes: style::Sizes) -> Result<RgbImage, PlotError> {
+    render_supersampled(size, sizes, |root, sz| paint(root, fig, *sz, 1, true).map_err(|e| e.to_string()))
+}
+
+/// The bitmap backend every chart is drawn on, with the embedded font's text.
+pub(crate) type Bitmap<'a> = DrawingArea<text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
+
+/// An RGB image of `size` px drawn by `draw` at [`SUPERSAMPLE`]× (given the sizes scaled to it)
+/// and averaged down: [`render_rgb_with`]'s and the car report's bar chart's (`car`).
+pub(crate) fn render_supersampled(
+    size: (u32, u32),
+    sizes: style::Sizes,
+    draw: impl FnOnce(&Bitmap<'_>, &style::Sizes) -> Result<(), String>,
+) -> Result<RgbImage, PlotError> {
     check_size(size)?;
     style::ensure_font();
     let (w, h) = size;
@@ -448,7 +462,7 @@ pub fn render_rgb_with(fig: &Figure, size: (u32, u32), sizes: style::Sizes) -> R
     let mut buf = vec![255u8; bw as usize * bh as usize * 3];
     {
         let root = text::GlyphText(BitMapBackend::with_buffer(&mut buf, (bw, bh))).into_drawing_area();
-        paint(&root, fig, sizes, k, true).map_err(|e| PlotError::Draw { chart: "", message: e.to_string() })?;
+        draw(&root, &sizes.scaled(k)).map_err(|message| PlotError::Draw { chart: "", message })?;
     }
     let mut out = vec![0u8; w as usize * h as usize * 3];
     let n = k * k;

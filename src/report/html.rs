@@ -290,7 +290,7 @@ fn skipped_by_reason(skipped: &[(Chart, String)]) -> Vec<Skipped> {
     out
 }
 
-fn data_uri(png: &[u8]) -> Value {
+pub(crate) fn data_uri(png: &[u8]) -> Value {
     let b64 = base64::engine::general_purpose::STANDARD.encode(png);
     // Only [A-Za-z0-9+/=] follows the prefix: nothing to escape in an attribute.
     Value::from_safe_string(format!("data:image/png;base64,{b64}"))
@@ -298,7 +298,7 @@ fn data_uri(png: &[u8]) -> Value {
 
 /// Width and height from a PNG's IHDR (the page gives every image its size, so the layout does
 /// not jump while it loads).
-fn png_size(png: &[u8]) -> (u32, u32) {
+pub(crate) fn png_size(png: &[u8]) -> (u32, u32) {
     let be = |i: usize| png.get(i..i + 4).map_or(0, |b| u32::from_be_bytes([b[0], b[1], b[2], b[3]]));
     (be(16), be(20))
 }

@@ -23,6 +23,7 @@
 //! order threads finish in.
 
 pub mod actuation;
+pub mod car;
 pub mod html;
 pub mod inputs;
 pub mod junit;
@@ -102,6 +103,9 @@ pub enum ReportError {
     Encode { what: String, message: String },
     #[error(transparent)]
     Write(#[from] crate::output::OutputError),
+    /// A car (docs/car.md) without an answer: bad input.
+    #[error("{file}: {error}")]
+    Car { file: String, error: crate::car::CarError },
 }
 
 impl ReportError {
@@ -112,7 +116,11 @@ impl ReportError {
         match self {
             ReportError::NoAdapter(_) | ReportError::Render(_) | ReportError::Encode { .. } => 3,
             ReportError::Write(e) => e.exit_code(),
-            ReportError::Design(_) | ReportError::Pose { .. } | ReportError::Plot(_) | ReportError::Roll { .. } => 2,
+            ReportError::Design(_)
+            | ReportError::Pose { .. }
+            | ReportError::Plot(_)
+            | ReportError::Roll { .. }
+            | ReportError::Car { .. } => 2,
         }
     }
 }
@@ -427,6 +435,10 @@ pub struct Report {
     pub main: Analysis,
     pub baseline: Option<Analysis>,
     pub files: Vec<OutFile>,
+    /// The figures of `report.pdf`'s charts and its iso view's PNG (`None` with --no-3d): what a
+    /// car report's PDF lays out again for this corner ([`pdf::design_pages`]).
+    pub pdf_charts: Vec<plot::Figure>,
+    pub print_iso: Option<Vec<u8>>,
 }
 
 impl Report {
@@ -548,9 +560,10 @@ pub fn build(opts: &Options, progress: &Progress) -> Result<Report, ReportError>
     let (drawn, charts, beside) = (drawn?, charts?, beside?);
 
     progress.step("page and summary");
-    let files = stage.files(sweep_csv, drawn, charts, beside)?;
+    let print_iso = drawn.print_iso.clone();
+    let (files, pdf_charts) = stage.files(sweep_csv, drawn, charts, beside)?;
     progress.advance();
-    Ok(Report { main, baseline: base_analysis, files })
+    Ok(Report { main, baseline: base_analysis, files, pdf_charts, print_iso })
 }
 
 /// The charts of the page that apply to `d`, by group.
@@ -697,7 +710,13 @@ impl Stage<'_> {
     }
 
     /// The page, the summaries and every file of the report, in its layout.
-    fn files(&self, sweep_csv: Vec<u8>, drawn: Drawn3d, charts: Vec<ChartImage>, beside: Beside) -> Result<Vec<OutFile>, ReportError> {
+    fn files(
+        &self,
+        sweep_csv: Vec<u8>,
+        drawn: Drawn3d,
+        charts: Vec<ChartImage>,
+        beside: Beside,
+    ) -> Result<(Vec<OutFile>, Vec<plot::Figure>), ReportError> {
         let skipped_charts: Vec<(Chart, String)> =
             Group::ALL.iter().flat_map(|g| g.charts().iter()).filter_map(|c| c.not_applicable(self.design).map(|r| (*c, r))).collect();
         let page = html::render(&html::PageInput {
@@ -749,7 +768,7 @@ impl Stage<'_> {
         );
         files.extend(charts.into_iter().map(|c| OutFile { path: format!("charts/{}.png", c.chart.name()), bytes: c.png }));
         files.push(OutFile { path: sensitivity::CHART_FILE.into(), bytes: beside.sensitivity_png });
-        Ok(files)
+        Ok((files, figures))
     }
 }
 

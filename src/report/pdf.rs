@@ -244,7 +244,7 @@ impl Doc {
     }
 
     /// The painter of the last page (a new one if there is none).
-    fn last_page(&mut self) -> Page<'_> {
+    pub fn last_page(&mut self) -> Page<'_> {
         if self.pages.is_empty() {
             return self.page();
         }

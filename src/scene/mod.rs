@@ -14,6 +14,7 @@ use crate::math::{Point3, Real, Vector3};
 mod actuation;
 pub(crate) use actuation::{COIL_RADIUS, COIL_SEGMENTS, COIL_TURNS};
 mod camera;
+mod car;
 mod colormap;
 mod corner;
 mod dimensions;
@@ -24,6 +25,7 @@ mod shapes;
 mod surface;
 
 pub use camera::{Camera, Projection, View};
+pub use car::{CarMarks, SPRUNG_CG};
 pub use colormap::{colormap, colormap_rgb8, diverging};
 pub use dimensions::dimensions;
 pub use grid::{grid_for, GridPlane};

@@ -7,6 +7,7 @@ mod arb_columns;
 mod arb_views;
 mod bad_input;
 mod car;
+mod car_report;
 mod ci;
 mod colours;
 mod diff_folder;
