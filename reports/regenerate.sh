@@ -10,9 +10,9 @@ export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
 export WISHBONE_ADAPTER="${WISHBONE_ADAPTER:-cpu}"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
 cargo build --release --quiet
+# A car file (docs/car.md, designs/*-car.yaml) gets the car report: the car, then each axle's corner
+# report under front/ and rear/ (the same bytes as that corner's own folder here).
 for design in designs/*.yaml; do
-  # A car file (docs/car.md) is not a corner design.
-  case "$design" in *-car.yaml) continue ;; esac
   stem="$(basename "$design" .yaml)"
   status=0
   target/release/wishbone report "$design" -o "reports/$stem" --quiet || status=$?

@@ -430,6 +430,49 @@ fn committed_reports() -> Vec<(String, PathBuf)> {
     v
 }
 
+/// The committed car reports (docs/car.md: `reports/<car>/`, each axle's corner report under
+/// `front/` and `rear/`), one per car file in `designs/`.
+fn committed_car_reports() -> Vec<(String, PathBuf)> {
+    let mut v: Vec<(String, PathBuf)> = std::fs::read_dir(root().join("designs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| crate::support::is_car_file(p))
+        .map(|p| (p.file_stem().unwrap().to_string_lossy().into_owned(), p))
+        .collect();
+    v.sort();
+    v
+}
+
+/// A car report's own files are within a corner report's budget (its PDF holds both axles' pages,
+/// each with its 300 dpi picture: three corner PDFs' allowance); its `front/` and `rear/` are the
+/// committed corner reports of its corners, byte for byte (so the repository holds them once).
+#[test]
+fn committed_car_reports_are_within_budget_and_hold_the_corner_reports() {
+    let cars = committed_car_reports();
+    assert!(!cars.is_empty(), "designs/ has a car");
+    for (stem, car) in cars {
+        let dir = root().join("reports").join(&stem);
+        let files = listing(&dir);
+        let own: Vec<&String> = files.iter().filter(|f| !f.starts_with("front/") && !f.starts_with("rear/")).collect();
+        let size = |f: &String| std::fs::metadata(dir.join(f)).unwrap().len();
+        let pdf = size(&"report.pdf".to_string());
+        assert!(pdf <= 900_000, "reports/{stem}/report.pdf takes {pdf} bytes");
+        let bytes: u64 = own.iter().map(|f| size(f)).sum::<u64>() - pdf;
+        assert!((100_000..=3_025_000).contains(&bytes), "reports/{stem}: its own files take {bytes} bytes beside report.pdf");
+        let yaml: serde_yaml::Value = serde_yaml::from_str(&read(&car)).unwrap();
+        for axle in ["front", "rear"] {
+            let corner = Path::new(yaml[axle].as_str().unwrap()).file_stem().unwrap().to_string_lossy().into_owned();
+            let (sub, committed) = (dir.join(axle), root().join("reports").join(&corner));
+            // (The corner's own folder has its write's manifest; a sub-folder has none.)
+            let files = |d: &Path| listing(d).into_iter().filter(|f| f != ".wishbone-manifest").collect::<Vec<_>>();
+            assert_eq!(files(&sub), files(&committed), "reports/{stem}/{axle} vs reports/{corner}");
+            for f in files(&sub) {
+                assert!(std::fs::read(sub.join(&f)).unwrap() == std::fs::read(committed.join(&f)).unwrap(), "reports/{stem}/{axle}/{f} is not reports/{corner}/{f}");
+            }
+        }
+    }
+}
+
 /// Numbers in `summary.json` may differ in their last bits on another platform's libm: the
 /// committed and the fresh summary must have the same shape (keys, strings, nulls, lengths) and
 /// numbers that agree to 1e-9 relative (or 1e-9 absolute near zero), as insta would have them
@@ -526,7 +569,7 @@ fn committed_reports_are_current() {
     // Every difference of every report, not just the first one found.
     let mut stale: Vec<String> = Vec::new();
     let (mut checked, mut views_skipped) = (0, false);
-    for (stem, design) in committed_reports() {
+    for (stem, design) in committed_reports().into_iter().chain(committed_car_reports()) {
         let committed = root().join("reports").join(&stem);
         if !committed.join("index.html").is_file() {
             stale.push(format!("reports/{stem} is missing"));
@@ -544,7 +587,11 @@ fn committed_reports_are_current() {
             o = report(&[&rel, "--quiet", "--no-3d", "-o", s(&fresh)]);
         }
         assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
-        let needs_views = |f: &str| f.starts_with("views/") || f == "report.png" || f == "report.pdf" || f == "index.html";
+        // (A car report's corner reports are under front/ and rear/.)
+        let needs_views = |f: &str| {
+            let f = f.strip_prefix("front/").or_else(|| f.strip_prefix("rear/")).unwrap_or(f);
+            f.starts_with("views/") || f == "report.png" || f == "report.pdf" || f == "index.html"
+        };
         let files: Vec<String> = listing(&fresh).into_iter().filter(|f| with_views || !needs_views(f)).collect();
         let committed_files: Vec<String> = listing(&committed).into_iter().filter(|f| with_views || !needs_views(f)).collect();
         if committed_files != files {
