@@ -144,6 +144,8 @@ pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Reque
         framing.dimensions.extend(extreme.dimensions);
     }
     let camera = Camera::for_scene(req.view, &framing, w, h);
+    // One place for the key, clear of every pose the frames draw, so it does not jump.
+    let key_at = crate::render::key_box(&framing, &camera, w, h).map(|r| (r.0, r.1));
     // There and back passes most values twice (every one, when the range is symmetric and the
     // frame count a multiple of four): a frame at a value already drawn is that frame again, as
     // the same scene through the same camera draws the same pixels.
@@ -158,6 +160,7 @@ pub fn frames(renderer: &Renderer, design: &Design, corner: &Corner, req: &Reque
         if v != 0.0 {
             add_ghost(&mut scene, &ghost);
         }
+        scene.key_at = key_at;
         let mut img = renderer.render(&scene, &camera, w, h)?;
         draw_caption(&mut img, &caption(req.motion, v));
         drawn.push((v.to_bits(), out.len()));

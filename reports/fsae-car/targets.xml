@@ -1,12 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="wishbone targets" tests="13" failures="0" errors="0" skipped="0">
-  <testsuite name="Sample FSAE car car targets" tests="2" failures="0" errors="0" skipped="0">
+<testsuites name="wishbone targets" tests="15" failures="0" errors="0" skipped="0">
+  <testsuite name="Sample FSAE car car targets" tests="4" failures="0" errors="0" skipped="0">
     <properties>
       <property name="car" value="Sample FSAE car"/>
       <property name="file" value="designs/fsae-car.yaml"/>
-      <property name="sha256" value="e586b46dc88939f7b7e2c1ab228c7fe14ee72c721580f8e4af2047bacec3b816"/>
+      <property name="sha256" value="cc802fa271b06fe29fdb8c88f7b095d8f742db2d460ee4488e464fd8feea47f3"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
+    <testcase name="roll_gradient_deg_per_g (car)" classname="wishbone.car.car">
+      <system-out>roll_gradient_deg_per_g (car) 0.558324 deg/g in [0.3, 0.6]: met</system-out>
+    </testcase>
+    <testcase name="lltd_front_pct (car)" classname="wishbone.car.car">
+      <system-out>lltd_front_pct (car) 54.2004 % in [50, 55]: met</system-out>
+    </testcase>
     <testcase name="ride_frequency_hz (front)" classname="wishbone.car.front">
       <system-out>ride_frequency_hz (front) 2.93243 Hz in [2.5, 3.5]: met</system-out>
     </testcase>
@@ -18,7 +24,7 @@
     <properties>
       <property name="design" value="Sample FSAE front left"/>
       <property name="file" value="designs/fsae-front.yaml"/>
-      <property name="sha256" value="95c887084b77fb6f7baf08e8128840c53412a89647c917ab1e6ac07afeff7260"/>
+      <property name="sha256" value="31e07d234815a76ccda9b144d5a9db4f5aaeae447c92be2dcdd80429f5a97408"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.fsae-front.design">

@@ -50,7 +50,10 @@ pub fn listing() -> String {
     for (name, unit, definition) in SENSITIVITY_DEFINITIONS {
         row(&mut out, name, unit, "all", definition);
     }
-    let _ = writeln!(out, "\nwishbone car (a car file; docs/car.md): the table's columns, then its quantities (state: a cornering state, per lateral_g)");
+    let _ = writeln!(
+        out,
+        "\nwishbone car (a car file; docs/car.md): the table's columns, then its quantities (state: a cornering state, per lateral_g)"
+    );
     for (name, unit, definition) in CAR_DEFINITIONS {
         row(&mut out, name, unit, "car", definition);
     }

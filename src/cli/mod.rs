@@ -898,7 +898,13 @@ fn report(a: &ReportArgs) -> Result<Outcome, Failure> {
 /// `wishbone report CAR.yaml` (docs/car.md): the car report.
 fn car_report(a: &ReportArgs, progress: &wishbone::report::progress::Progress) -> Result<Outcome, Failure> {
     use wishbone::report::{self, car};
-    let opts = car::CarOptions { car: a.design.clone(), baseline: a.baseline.clone(), no_3d: a.no_3d, link_base: a.link_base.clone(), paper: a.paper };
+    let opts = car::CarOptions {
+        car: a.design.clone(),
+        baseline: a.baseline.clone(),
+        no_3d: a.no_3d,
+        link_base: a.link_base.clone(),
+        paper: a.paper,
+    };
     let fail = |e: report::ReportError| {
         progress.abandon();
         Failure { code: e.exit_code(), source: e.into() }

@@ -138,7 +138,12 @@ fn split_of(v: &CarValues) -> [(Axle, [f64; 4]); 2] {
         let a = v.axle(axle);
         (
             axle,
-            [a.roll_stiffness_springs_nm_per_deg, a.roll_stiffness_bar_nm_per_deg, a.roll_stiffness_tyres_nm_per_deg, a.roll_stiffness_nm_per_deg],
+            [
+                a.roll_stiffness_springs_nm_per_deg,
+                a.roll_stiffness_bar_nm_per_deg,
+                a.roll_stiffness_tyres_nm_per_deg,
+                a.roll_stiffness_nm_per_deg,
+            ],
         )
     })
 }

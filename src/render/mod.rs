@@ -11,6 +11,7 @@
 //! `WISHBONE_ADAPTER=cpu` (or [`Renderer::with_choice`]) takes only a software adapter, so that a
 //! machine with a GPU draws the pixels the golden images hold.
 
+mod keyplace;
 pub mod labels;
 mod overlay;
 pub mod tessellate;
@@ -616,6 +617,16 @@ pub fn annotations(scene: &Scene, camera: &Camera, width: u32, height: u32) -> V
     let (_, minor_shown) = grid_lines(&grid, camera, height);
     let mut img = RgbaImage::from_pixel(width, height, image::Rgba([255, 255, 255, 255]));
     overlay::annotate(&mut img, scene, camera, &grid, minor_shown)
+}
+
+/// Where the overlay puts `scene`'s part key in a `width` × `height` picture through `camera` (its
+/// box: x, y, width, height, px; `None`: no key), as [`Renderer::render`] places it: clear of the
+/// drawing. An animation asks once, of a scene holding its extreme poses, and fixes the corner in
+/// each frame's [`Scene::key_at`] so the key stays put.
+pub fn key_box(scene: &Scene, camera: &Camera, width: u32, height: u32) -> Option<(i64, i64, i64, i64)> {
+    let grid = grid_for(scene, camera);
+    let (_, minor_shown) = grid_lines(&grid, camera, height);
+    overlay::key_box(scene, camera, (width, height), minor_shown)
 }
 
 /// The type size of the overlay's key, labels and dimensions in a picture `height` px tall, px of

@@ -78,16 +78,42 @@ pub fn scale_for(height: u32) -> i64 {
     (height as i64 / 560).clamp(1, 4)
 }
 
-/// The part key, the scale note (naming the grid lines drawn), the legend, the view's dimensions
-/// and the scene's labels; returns where the dimensions and labels went.
-pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &GridPlane, minor_shown: bool) -> Vec<super::Annotation> {
-    let mut taken: Vec<Rect> = Vec::new();
-    let (w, h) = (img.width() as i64, img.height() as i64);
-    let scale = scale_for(img.height());
-    let pad = 8 * scale;
-    let line = cap(scale) + desc(scale) + scale;
+/// The key's entries: the kinds present (a marker's by its colour).
+fn key_entries(scene: &Scene) -> Vec<&'static (PartKind, &'static str, Rgba)> {
+    let entries: &'static [(PartKind, &str, Rgba)] = &palette::KEY;
+    entries.iter().filter(|(k, _, c)| scene.parts.iter().any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))).collect()
+}
 
-    // The scale: which view, and what the grid's lines are.
+/// The key's box (width, height), px, at `scale`; `None` when there is no key (a colour legend
+/// takes its place, or nothing is keyed).
+fn key_size(scene: &Scene, scale: i64) -> Option<(i64, i64)> {
+    let present = key_entries(scene);
+    if scene.legend.is_some() || present.is_empty() {
+        return None;
+    }
+    let line = cap(scale) + desc(scale) + scale;
+    let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + cap(scale) + 5 * scale;
+    Some((kw + 6 * scale, present.len() as i64 * line + 4 * scale))
+}
+
+/// Where [`annotate`] puts the part key of `scene` in a `width` × `height` picture through
+/// `camera` (its box: x, y, width, height, px), or `None` when it draws none: an animation asks
+/// once, of a scene holding all its poses, and fixes the corner in every frame's [`Scene::key_at`].
+pub fn key_box(scene: &Scene, camera: &Camera, (width, height): (u32, u32), minor_shown: bool) -> Option<Rect> {
+    let (w, h) = (width as i64, height as i64);
+    let scale = scale_for(height);
+    let (kw, kh) = key_size(scene, scale)?;
+    if let Some((x, y)) = scene.key_at {
+        return Some((x, y, kw, kh));
+    }
+    let (_, note) = scale_note(scene, camera, minor_shown, h, scale);
+    let (x, y) = super::keyplace::place_key(scene, camera, (w, h), (kw, kh), 5 * scale, &[note]);
+    Some((x, y, kw, kh))
+}
+
+/// The note at the bottom left, naming the view and the grid lines drawn, and its box.
+fn scale_note(scene: &Scene, camera: &Camera, minor_shown: bool, h: i64, scale: i64) -> (String, Rect) {
+    let pad = 8 * scale;
     let projection = match camera.projection {
         Projection::Orthographic { .. } => "orthographic",
         Projection::Perspective { .. } => "perspective",
@@ -107,24 +133,36 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     let nw = text_width(&note, scale);
     let top = h - pad - cap(scale);
     let r = (pad - 3 * scale, top - 3 * scale, nw + 6 * scale, cap(scale) + desc(scale) + 4 * scale);
+    (note, r)
+}
+
+/// The part key, the scale note (naming the grid lines drawn), the legend, the view's dimensions
+/// and the scene's labels; returns where the dimensions and labels went.
+pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &GridPlane, minor_shown: bool) -> Vec<super::Annotation> {
+    let mut taken: Vec<Rect> = Vec::new();
+    let (w, h) = (img.width() as i64, img.height() as i64);
+    let scale = scale_for(img.height());
+    let pad = 8 * scale;
+    let line = cap(scale) + desc(scale) + scale;
+
+    // The scale: which view, and what the grid's lines are.
+    let (note, r) = scale_note(scene, camera, minor_shown, h, scale);
+    let top = r.1 + 3 * scale;
     taken.push(r);
     veil(img, r.0, r.1, r.2, r.3);
     text(img, pad, top, &note, scale, INK);
 
-    // The part key, for the kinds present.
-    let entries: &[(PartKind, &str, Rgba)] = &palette::KEY;
-    let present: Vec<_> =
-        entries.iter().filter(|(k, _, c)| scene.parts.iter().any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))).collect();
-    if scene.legend.is_none() && !present.is_empty() {
-        let swatch = cap(scale);
-        let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + swatch + 5 * scale;
-        let r = (pad - 3 * scale, pad - 3 * scale, kw + 6 * scale, present.len() as i64 * line + 4 * scale);
+    // The part key, for the kinds present, where it covers the least of the drawing.
+    if let Some((kw, kh)) = key_size(scene, scale) {
+        let (x, y) = scene.key_at.unwrap_or_else(|| super::keyplace::place_key(scene, camera, (w, h), (kw, kh), 5 * scale, &taken));
+        let r = (x, y, kw, kh);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
-        for (i, (_, name, c)) in present.iter().enumerate() {
-            let y = pad + i as i64 * line;
-            fill(img, pad, y, swatch, swatch, px(*c));
-            text(img, pad + swatch + 5 * scale, y, name, scale, INK);
+        let swatch = cap(scale);
+        for (i, (_, name, c)) in key_entries(scene).iter().enumerate() {
+            let (x, y) = (x + 3 * scale, y + 3 * scale + i as i64 * line);
+            fill(img, x, y, swatch, swatch, px(*c));
+            text(img, x + swatch + 5 * scale, y, name, scale, INK);
         }
     }
 

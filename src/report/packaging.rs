@@ -186,7 +186,8 @@ pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option
             figures.push(Img {
                 title: format!("{} over (travel, rack)", w.label()),
                 caption: format!(
-                    "on a {} × {} grid of poses, contours at the colour bar's ticks, ● the worst over the domain{target}",
+                    "{} on a {} × {} grid of poses, contours at the colour bar's ticks, ● the worst over the domain{target}",
+                    w.label(),
                     clearance::GRID.0,
                     clearance::GRID.1
                 ),

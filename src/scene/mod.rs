@@ -102,6 +102,10 @@ pub struct Scene {
     pub dimensions: Vec<Dimension>,
     /// Names beside points of the picture (the ghosts' poses), each joined to its point.
     pub labels: Vec<Label>,
+    /// Where the part key goes (its top left corner, px), when the caller fixed it: an animation
+    /// places it once for all its frames, so it stays put; `None`: the overlay places it clear of
+    /// the drawing (the renderer's `key_box`).
+    pub key_at: Option<(i64, i64)>,
 }
 
 /// A dimension of one view, in vehicle coordinates: its lines lie in the view's plane, and its
@@ -196,6 +200,7 @@ impl Scene {
             edge_axes: Vec::new(),
             dimensions: Vec::new(),
             labels: Vec::new(),
+            key_at: None,
         }
     }
 

@@ -281,10 +281,13 @@ fn the_pages_animations_are_smooth_at_the_views_size() {
         Request { motion: Motion::Bump, frames: ANIMATION_FRAMES, view: wishbone::scene::View::Iso, size: ANIMATION_SIZE, cycle_s: 2.4 };
     let drawn = frames(crate::render::renderer(), &d, &c, &req).unwrap();
     assert_eq!(drawn.len(), ANIMATION_FRAMES);
-    for k in [0, ANIMATION_FRAMES / 4] {
-        // fsae-front's key: 13 entries (its anti-roll bar and drop link among them).
-        crate::render::assert_key_reads_at_11_px(&drawn[k], 13, &format!("bump frame {k}"));
-    }
+    // The key reads at 11 px and stays put from frame to frame (placed once, clear of every pose);
+    // fsae-front's key has 13 entries (its anti-roll bar and drop link among them).
+    let at: Vec<_> = [0, ANIMATION_FRAMES / 4]
+        .iter()
+        .map(|&k| crate::render::assert_key_reads_at_11_px(&drawn[k], 13, &format!("bump frame {k}")))
+        .collect();
+    assert_eq!(at[0], at[1], "the key moved between frames");
     for (stem, motions) in [("fsae-front", &["bump", "steer"][..]), ("fsae-rear", &["bump"][..])] {
         for m in motions {
             let bytes = std::fs::read(root().join("reports").join(stem).join("animations").join(format!("{m}.png"))).unwrap();

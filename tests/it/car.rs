@@ -267,7 +267,12 @@ fn bad_car_files_name_the_key() {
         ("a bad lateral acceleration", base.replace("lateral_g: [0.5, 1.0, 1.5]", "lateral_g: [0.5, 12]"), "lateral_g[1]", "±5 g"),
         ("no lateral acceleration", base.replace("lateral_g: [0.5, 1.0, 1.5]", "lateral_g: []"), "lateral_g", "at least one"),
         ("an unknown target", base.replace("targets:\n", "targets:\n  grip_pct: [1, 2]\n"), "targets.grip_pct", "unknown car quantity"),
-        ("an empty target range", base.replace("\n  lltd_front_pct: [50, 55]", "\n  lltd_front_pct: [60, 40]"), "targets.lltd_front_pct", "empty"),
+        (
+            "an empty target range",
+            base.replace("\n  lltd_front_pct: [50, 55]", "\n  lltd_front_pct: [60, 40]"),
+            "targets.lltd_front_pct",
+            "empty",
+        ),
         (
             "a state as a target",
             base.replace("targets:\n", "targets:\n  body_roll_deg: [0, 1]\n"),

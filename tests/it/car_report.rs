@@ -306,7 +306,7 @@ fn bad_car_files_are_exit_2() {
 #[test]
 fn a_failing_car_target_fails_targets_xml() {
     let t = tmp();
-    let car = car_file(t.path(), "strict", 290.0, "targets:\n  lltd_front_pct: [45, 55]\n  ride_frequency_hz: [2.5, 3.5]\n");
+    let car = car_file(t.path(), "strict", 290.0, "targets:\n  lltd_front_pct: [30, 45]\n  ride_frequency_hz: [2.5, 3.5]\n");
     let dir = t.path().join("out");
     let o = report(&[s(&car), "--no-3d", "--quiet", "-o", s(&dir)]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));

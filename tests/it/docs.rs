@@ -112,7 +112,10 @@ fn the_listing_gives_each_car_quantity_its_unit() {
         let row = table.lines().find(|l| l.starts_with(&format!("{},", q.name()))).unwrap();
         assert!(row.ends_with(&format!(",{}", q.unit())), "{row}");
         // And the page documents it in its car section, with that unit.
-        let doc = page.lines().find(|l| l.starts_with("| `") && l.contains(&format!("`{}`", q.name()))).unwrap_or_else(|| panic!("{} undocumented", q.name()));
+        let doc = page
+            .lines()
+            .find(|l| l.starts_with("| `") && l.contains(&format!("`{}`", q.name())))
+            .unwrap_or_else(|| panic!("{} undocumented", q.name()));
         let unit_cell = doc.trim_matches('|').split(" | ").nth(1).unwrap().trim();
         assert_eq!(unit_cell, q.unit(), "{doc}");
     }

@@ -96,8 +96,12 @@ print(json.dumps({"header": t.column_names, "rows": rows, "meta": meta}))
     assert!(o.status.success(), "pyarrow: {}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let header = v["header"].as_array().unwrap().iter().map(|h| h.as_str().unwrap().to_string()).collect();
-    let rows =
-        v["rows"].as_array().unwrap().iter().map(|r| r.as_array().unwrap().iter().map(|c| c.as_str().map(str::to_string)).collect()).collect();
+    let rows = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_array().unwrap().iter().map(|c| c.as_str().map(str::to_string)).collect())
+        .collect();
     let meta = v["meta"].as_object().unwrap().iter().map(|(k, v)| (k.clone(), v.as_str().unwrap().to_string())).collect();
     Some((Read { header, rows }, meta))
 }

@@ -63,6 +63,11 @@ pub(crate) enum Mode {
     Roll {
         roll: f64,
     },
+    /// The packaging solids at (travel, rack), both clearances' pairs marked (docs/packaging.md).
+    Packaged {
+        travel: f64,
+        rack: f64,
+    },
 }
 
 pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
@@ -76,6 +81,11 @@ pub(crate) fn scene(file: &str, mode: &Mode) -> Scene {
         Mode::Surface(m) => Scene::surface(&d, &c, &default_surface(&d, &c).unwrap(), *m),
         Mode::Roll { roll } => {
             Scene::rolled(&d, &c, &c.roll_point(*roll, 0.0).unwrap(), SceneOptions { mirror: true, ..Default::default() })
+        }
+        Mode::Packaged { travel, rack } => {
+            use wishbone::scene::packaging::Mark;
+            let pose = c.pose_at_travel(*travel, *rack).unwrap();
+            Scene::packaged(&d, &c, &pose, SceneOptions::default(), &[Mark::Wheel, Mark::Link])
         }
     }
 }
@@ -333,18 +343,36 @@ fn ink_runs(img: &image::RgbaImage, x0: u32, x1: u32, y1: u32) -> Vec<(u32, u32)
     runs
 }
 
+/// The top left corner of the key's first swatch (the upper arm's colour, a cap height square of
+/// exactly its colour: the parts are shaded, so only the swatch is flat), scanning rows from the top.
+pub(crate) fn find_key_swatch(img: &image::RgbaImage) -> Option<(u32, u32)> {
+    let c = palette::KEY[0].2;
+    let b = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    let want = [b(c[0]), b(c[1]), b(c[2]), 255];
+    let side = 8;
+    let flat = |x: u32, y: u32| (0..side).all(|dy| (0..side).all(|dx| img.get_pixel(x + dx, y + dy).0 == want));
+    (0..img.height() - side).flat_map(|y| (0..img.width() - side).map(move |x| (x, y))).find(|&(x, y)| flat(x, y))
+}
+
 /// Issue 25: the key reads at the page's 11 px small print in the views at the size the page
 /// shows them. Measured in the picture: each line of the key is a run of inked rows, and the
 /// the key's 'push/pull rod' (the l's ascender to the p's descender, 0.968 em in DejaVu Sans) is
 /// at least 11 px, so the em is at least 11.4 px. The key as it was (9.6 px type, an 8.2 px em)
-/// measured 8 px and fails.
-pub(crate) fn assert_key_reads_at_11_px(img: &image::RgbaImage, entries: usize, what: &str) {
-    // The key's text starts right of its swatches (8 px in, a cap height wide, 5 px gap).
-    // Runs of one or two rows are the dots of i's (the key's lines are 3 px apart or less).
-    let runs: Vec<_> = ink_runs(img, 24, 130, img.height() / 2).into_iter().filter(|r| r.1 > 2).collect();
+/// measured 8 px and fails. The key is found by its first swatch (it goes where it hides the
+/// least of the drawing); returns where that is.
+pub(crate) fn assert_key_reads_at_11_px(img: &image::RgbaImage, entries: usize, what: &str) -> (u32, u32) {
+    let (sx, sy) = find_key_swatch(img).unwrap_or_else(|| panic!("{what}: no key swatch in the picture"));
+    // The key's text starts right of its swatches (a cap height wide, 5 px gap); its box starts
+    // 8 px above the first swatch. Runs of one or two rows are the dots of i's (the key's lines
+    // are 3 px apart or less).
+    // Its lines are 13 px apart at the views' size: the box ends 13 px a line below its top.
+    let top = sy.saturating_sub(8);
+    let bottom = sy + 13 * entries as u32 + 2;
+    let runs: Vec<_> = ink_runs(img, sx + 16, sx + 122, bottom).into_iter().filter(|r| r.0 >= top && r.1 > 2).collect();
     assert_eq!(runs.len(), entries, "{what}: {} lines of ink in the key, {entries} entries: {runs:?}", runs.len());
     let rod = palette::KEY.iter().position(|e| e.1 == "push/pull rod").unwrap();
     assert!(runs[rod].1 >= 11, "{what}: the key's 'push/pull rod' is {} px of ink: {runs:?}", runs[rod].1);
+    (sx, sy)
 }
 
 #[test]
@@ -356,8 +384,52 @@ fn the_key_reads_at_11_px_in_the_views() {
         let cam = Camera::for_scene(view, &s, w, h);
         let img = renderer().render(&s, &cam, w, h).unwrap();
         // fsae-front's key: 13 entries (its anti-roll bar and drop link among them).
-        assert_key_reads_at_11_px(&img, 13, view.name());
+        let at = assert_key_reads_at_11_px(&img, 13, view.name());
+        // Where the overlay says it puts the key (its box 3 px outside the first swatch).
+        let (kx, ky, _, _) = wishbone::render::key_box(&s, &cam, w, h).unwrap();
+        assert_eq!((at.0 as i64 - 3, at.1 as i64 - 3), (kx, ky), "{}", view.name());
     }
+}
+
+/// The key goes where it hides no joint (issue 25: in fsae-front's and fsae-rear's front views the
+/// top left key covered the damper's chassis end): in every view of every bundled design, no
+/// joint ball projects inside the key's box, and in those two front views the top left box would
+/// have covered one (so this fails on the old fixed placement; seen failing so).
+#[test]
+fn the_key_hides_no_joint() {
+    use wishbone::scene::{PartKind, Shape};
+    let (w, h) = wishbone::report::views::VIEW_SIZE;
+    let mut moved = 0;
+    for file in ["fsae-front.yaml", "fsae-rear.yaml", "road-front.yaml"] {
+        let s = scene(file, &DESIGN);
+        for view in [View::Front, View::Side, View::Top, View::Iso] {
+            let cam = Camera::for_scene(view, &s, w, h);
+            let (kx, ky, kw, kh) = wishbone::render::key_box(&s, &cam, w, h).unwrap();
+            let inside = |(x0, y0): (i64, i64), p: &wishbone::math::Point3| {
+                let q = cam.project(p);
+                let (x, y) = ((q.x + 1.0) / 2.0 * w as f64, (1.0 - q.y) / 2.0 * h as f64);
+                x >= x0 as f64 && x <= (x0 + kw) as f64 && y >= y0 as f64 && y <= (y0 + kh) as f64
+            };
+            let joints: Vec<_> = s
+                .parts
+                .iter()
+                .filter(|p| !matches!(p.kind, PartKind::Marker | PartKind::Axes))
+                .filter_map(|p| match &p.shape {
+                    Shape::Sphere { center, .. } => Some(*center),
+                    _ => None,
+                })
+                .collect();
+            assert!(joints.len() >= 6, "{file}: {} joints", joints.len());
+            for j in &joints {
+                assert!(!inside((kx, ky), j), "{file} {}: the key at ({kx}, {ky}) hides the joint at {j:?}", view.name());
+            }
+            if view == View::Front && file != "road-front.yaml" {
+                assert!(joints.iter().any(|j| inside((5, 5), j)), "{file}: the top left hides no joint: this proves nothing");
+                moved += 1;
+            }
+        }
+    }
+    assert_eq!(moved, 2);
 }
 
 /// The front and side views' dimensions are drawn where the scene's points project: the scrub

@@ -206,11 +206,12 @@ fn report_writes_every_file_well_formed() {
     // report.png: one A4 page at 150 dpi.
     let sheet = image::open(dir.join("report.png")).unwrap();
     assert_eq!((sheet.width(), sheet.height()), (1240, 1754));
-    // Lean: 3.4 MB for the FSAE corner, every picture in the page and as a file, since the charts
-    // are drawn at the size the page shows them (4.2 MB before; issue 13 asks for 2 MB).
-    // report.pdf is held to its own allowance (`committed_reports_fit_their_budget`).
+    // Lean: 3.7 MB for the FSAE corner, every picture in the page and as a file, since the charts
+    // are drawn at the size the page shows them (4.2 MB before; issue 13 asks for 2 MB); its
+    // Packaging section (issue 24) took 215 kB of it. report.pdf is held to its own allowance
+    // (`committed_reports_fit_their_budget`).
     let total: u64 = files.iter().filter(|f| f.as_str() != "report.pdf").map(|f| std::fs::metadata(dir.join(f)).unwrap().len()).sum();
-    assert!(total < 3_600_000, "the report is {total} bytes, report.pdf aside");
+    assert!(total < 3_850_000, "the report is {total} bytes, report.pdf aside");
 }
 
 #[test]
@@ -349,8 +350,12 @@ fn baseline_comparison_overlays_and_highlights_moved_hardpoints() {
     let plain = t.path().join("plain");
     let o = report(&["designs/fsae-front.yaml", "--no-3d", "-o", s(&plain)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    // (What moves what is the design's own sensitivities: it has no baseline to overlay.)
-    for f in listing(&plain).iter().filter(|f| f.starts_with("charts/") && *f != wishbone::report::sensitivity::CHART_FILE) {
+    // (What moves what is the design's own sensitivities, and the clearance maps its packaging
+    // (road-front has no packaging section): they have no baseline to overlay.)
+    for f in listing(&plain)
+        .iter()
+        .filter(|f| f.starts_with("charts/") && *f != wishbone::report::sensitivity::CHART_FILE && !f.starts_with("charts/clearance-"))
+    {
         assert!(std::fs::read(plain.join(f)).unwrap() != std::fs::read(dir2.join(f)).unwrap(), "{f} shows no baseline");
     }
 }
@@ -467,7 +472,10 @@ fn committed_car_reports_are_within_budget_and_hold_the_corner_reports() {
             let files = |d: &Path| listing(d).into_iter().filter(|f| f != ".wishbone-manifest").collect::<Vec<_>>();
             assert_eq!(files(&sub), files(&committed), "reports/{stem}/{axle} vs reports/{corner}");
             for f in files(&sub) {
-                assert!(std::fs::read(sub.join(&f)).unwrap() == std::fs::read(committed.join(&f)).unwrap(), "reports/{stem}/{axle}/{f} is not reports/{corner}/{f}");
+                assert!(
+                    std::fs::read(sub.join(&f)).unwrap() == std::fs::read(committed.join(&f)).unwrap(),
+                    "reports/{stem}/{axle}/{f} is not reports/{corner}/{f}"
+                );
             }
         }
     }
@@ -561,7 +569,11 @@ fn committed_reports_are_at_most_3_mb_each() {
         // An anti-roll bar (issue 22) adds its two sweep columns, its Inputs rows, its rows of the
         // sensitivity table and chart, and its parts in the views: 22 kB on fsae-front; 30 kB.
         let bar = wishbone::Design::load(&design).unwrap().actuation.is_some_and(|a| a.anti_roll_bar.is_some());
-        let budget = 3_025_000 + 75_000 * cases + ITEM5_CHARTS + if bar { 30_000 } else { 0 };
+        // A packaging section (issue 24 item 4) adds the Packaging section: two views at the
+        // worst poses and two clearance maps, 97 kB as files on fsae-front and again as base64 in
+        // the page (129 kB), and its table; 240 kB.
+        let packaging = wishbone::Design::load(&design).unwrap().packaging.is_some();
+        let budget = 3_025_000 + 75_000 * cases + ITEM5_CHARTS + if bar { 30_000 } else { 0 } + if packaging { 240_000 } else { 0 };
         assert!(bytes > 100_000, "reports/{stem}: only {bytes} bytes");
         assert!(bytes <= budget, "reports/{stem} takes {bytes} bytes beside report.pdf, over its budget of {budget} (3 MB, 25 kB for the columns of issue 25 item 5 and 75 kB a load case)");
     }

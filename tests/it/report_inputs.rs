@@ -285,6 +285,8 @@ fn one_number_policy_across_page_sheet_markdown_and_junit() {
     let md_rows: Vec<Vec<String>> = md
         .lines()
         .skip_while(|l| !l.starts_with("## Key metrics"))
+        .skip(1)
+        .take_while(|l| !l.starts_with("## "))
         .filter(|l| l.starts_with("| ") && l.contains("(`"))
         .map(|l| l.trim_matches('|').split(" | ").map(|c| c.trim().to_string()).collect())
         .collect();

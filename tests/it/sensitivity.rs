@@ -209,7 +209,10 @@ fn the_bar_lever_rate_sensitivities_match_the_bars_newton_reference() {
     }
     assert_eq!(bar_points, 12, "the bar's four points, three axes each");
     assert!(moved > 15, "only {moved} coordinates move the lever's rate visibly");
-    eprintln!("bar lever rate sensitivities vs Newton: {} coordinates ({moved} above 1 % of the largest), worst {worst:e} relative", rows.len());
+    eprintln!(
+        "bar lever rate sensitivities vs Newton: {} coordinates ({moved} above 1 % of the largest), worst {worst:e} relative",
+        rows.len()
+    );
 }
 
 /// Plain central differences converge to the extrapolated value at O(h²): halving h quarters the

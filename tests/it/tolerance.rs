@@ -36,6 +36,7 @@ fn render_cases() -> Vec<(&'static str, &'static str, Mode, View)> {
         ("render_surface_camber", "fsae-front.yaml", Surface(SurfaceMetric::Camber), View::Iso),
         ("render_surface_toe", "road-front.yaml", Surface(SurfaceMetric::Toe), View::Iso),
         ("render_surface_travel", "fsae-rear.yaml", Surface(SurfaceMetric::Travel), View::Side),
+        ("render_packaging_iso", "fsae-front.yaml", Packaged { travel: 30.0, rack: -30.0 }, View::Iso),
     ]
 }
 
@@ -291,7 +292,12 @@ fn renders_with_a_part_dropped_fail() {
         let cam = Camera::for_scene(view, &s, W, H);
         // The tie rod where there is one; on a surface, the x-y-z triad's first arrow.
         let kind = if s.parts.iter().any(|p| p.kind == PartKind::TieRod) { PartKind::TieRod } else { PartKind::Axes };
-        assert_fails(name, &format!("without its first {kind:?}"), &draw_with(renderer(), &without_first(&s, kind), &cam));
+        // In the packaging view the tie rod's capsule covers its line: drop both there.
+        let broken = match mode {
+            Mode::Packaged { .. } => without_all(&s, kind),
+            _ => without_first(&s, kind),
+        };
+        assert_fails(name, &format!("without its {kind:?}"), &draw_with(renderer(), &broken, &cam));
     }
 }
 
@@ -302,9 +308,15 @@ fn renders_without_a_marker_fail() {
     for (name, file, mode, view) in render_cases() {
         let s = scene(file, &mode);
         let cam = Camera::for_scene(view, &s, W, H);
-        let (whole, broken) = (draw_with(renderer(), &s, &cam), draw_with(renderer(), &without_first(&s, PartKind::Marker), &cam));
+        // In the packaging view the tyre solid hides the contact patch's ball: the pair's marks
+        // are its markers there (all of them dropped).
+        let broken = match mode {
+            Mode::Packaged { .. } => without_all(&s, PartKind::Marker),
+            _ => without_first(&s, PartKind::Marker),
+        };
+        let (whole, broken) = (draw_with(renderer(), &s, &cam), draw_with(renderer(), &broken, &cam));
         let px = differing_pixels(&whole, &broken);
-        assert!(px >= 25, "{name}: the first marker covers only {px} px: the test would prove nothing");
+        assert!(px >= 25, "{name}: the marker covers only {px} px: the test would prove nothing");
         assert_fails(name, &format!("without its first marker ({px} px)"), &broken);
     }
 }

@@ -4,7 +4,7 @@
     <properties>
       <property name="design" value="Sample FSAE front left"/>
       <property name="file" value="designs/fsae-front.yaml"/>
-      <property name="sha256" value="95c887084b77fb6f7baf08e8128840c53412a89647c917ab1e6ac07afeff7260"/>
+      <property name="sha256" value="31e07d234815a76ccda9b144d5a9db4f5aaeae447c92be2dcdd80429f5a97408"/>
       <property name="wishbone_version" value="0.1.0"/>
     </properties>
     <testcase name="camber_gain_deg_per_mm over design" classname="wishbone.fsae-front.design">

@@ -359,7 +359,9 @@ mod tests {
             let sampled = |u: usize| {
                 let n = 4000;
                 let (s0, s1) = (u as Real / 4.0, (u + 1) as Real / 4.0);
-                (0..=n).map(|k| r.signed_distance(&(a + (b - a) * (s0 + (s1 - s0) * k as Real / n as Real)))).fold(Real::INFINITY, Real::min)
+                (0..=n)
+                    .map(|k| r.signed_distance(&(a + (b - a) * (s0 + (s1 - s0) * k as Real / n as Real))))
+                    .fold(Real::INFINITY, Real::min)
                     - 8.0
             };
             let (mut full, mut stopped) = ([0.0; 4], [0.0; 4]);
@@ -372,7 +374,12 @@ mod tests {
                 let m = sampled(u);
                 assert!(full[u] <= m + 1e-9 && full[u] >= m - step / 2.0 - RING_TOLERANCE - 1e-9, "{i}/{u}: {} vs sampled {m}", full[u]);
                 assert!(stopped[u] <= m + 1e-9, "{i}/{u}: {} above sampled {m}", stopped[u]);
-                assert!(stopped[u] >= m.min(bounds[u]) - step / 2.0 - RING_TOLERANCE - 1e-9, "{i}/{u}: {} vs {m}, bound {}", stopped[u], bounds[u]);
+                assert!(
+                    stopped[u] >= m.min(bounds[u]) - step / 2.0 - RING_TOLERANCE - 1e-9,
+                    "{i}/{u}: {} vs {m}, bound {}",
+                    stopped[u],
+                    bounds[u]
+                );
             }
         }
     }

@@ -335,7 +335,6 @@ pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<W
     Ok(WorstPair { wheel: Worst { poses, largest_mm: largest.0, ..wheel }, link: Worst { poses, largest_mm: largest.1, ..link } })
 }
 
-
 /// The smallest on an interval of a function that is at least `a` less its rate times the distance
 /// from one end and at least `b` less the same from the other, `drop` being the rate times the
 /// interval's width: where the two cones cross, or at the far end when one is above the other all

@@ -3,7 +3,7 @@
 //! Each number's cell carries its full-precision value in `data-value`, so a reader (and a test)
 //! can take the exact number the table rounds.
 
-use super::views::{ChartImages, CarViews};
+use super::views::{CarViews, ChartImages};
 use super::{value_rows, CarAnalysis, ReportError, TABLE_AXLES};
 use crate::car::Quantity;
 use crate::format::{fixed, format_number, unit_cell};
@@ -181,9 +181,13 @@ fn states(main: &CarAnalysis) -> (Vec<String>, Vec<StateRow>) {
                             return Cell { text: String::new(), exact: String::new() };
                         }
                         let axle = if q.scope() == crate::car::Scope::StateCar { "car" } else { axle };
-                        let v = main.rows.iter().find(|r| r.quantity == q && r.axle == axle && r.lateral_g == Some(g)).and_then(|r| r.value);
+                        let v =
+                            main.rows.iter().find(|r| r.quantity == q && r.axle == axle && r.lateral_g == Some(g)).and_then(|r| r.value);
                         if q == Quantity::WheelLift {
-                            Cell { text: if v == Some(1.0) { "lifts".into() } else { "no".into() }, exact: v.map_or(String::new(), |v| format!("{v}")) }
+                            Cell {
+                                text: if v == Some(1.0) { "lifts".into() } else { "no".into() },
+                                exact: v.map_or(String::new(), |v| format!("{v}")),
+                            }
                         } else {
                             cell(v, q.unit())
                         }
@@ -226,7 +230,11 @@ pub fn render(input: &CarPageInput) -> Result<String, ReportError> {
         _ => format!("The {} corner fails a target of its own.", corners_failing.join(" and ")),
     };
     let verdict = match total {
-        0 => Verdict { text: "No car targets".into(), detail: format!("The car file sets no targets. {corner_note}"), class: if corners_failing.is_empty() { "none" } else { "fail" } },
+        0 => Verdict {
+            text: "No car targets".into(),
+            detail: format!("The car file sets no targets. {corner_note}"),
+            class: if corners_failing.is_empty() { "none" } else { "fail" },
+        },
         _ if met == total && corners_failing.is_empty() => {
             Verdict { text: format!("{met} of {total} car targets met"), detail: corner_note, class: "pass" }
         }
@@ -285,9 +293,27 @@ pub fn render(input: &CarPageInput) -> Result<String, ReportError> {
     };
     let c = input.charts;
     let charts = vec![
-        img("Ground camber", "Each axle's outer (solid) and inner (dashed) wheel's camber to the ground in a steady turn to the left.".into(), "charts/car-camber.png".into(), &c.camber, false),
-        img("Wheel loads", "Each wheel's vertical load; where an inner wheel's curve crosses the dashed zero line, it lifts.".into(), "charts/car-loads.png".into(), &c.loads, false),
-        img("Roll-stiffness split", "Each axle's roll stiffness from its springs, its anti-roll bar and its tyres, and the axle's (the three in series).".into(), "charts/car-roll-stiffness.png".into(), &c.split, false),
+        img(
+            "Ground camber",
+            "Each axle's outer (solid) and inner (dashed) wheel's camber to the ground in a steady turn to the left.".into(),
+            "charts/car-camber.png".into(),
+            &c.camber,
+            false,
+        ),
+        img(
+            "Wheel loads",
+            "Each wheel's vertical load; where an inner wheel's curve crosses the dashed zero line, it lifts.".into(),
+            "charts/car-loads.png".into(),
+            &c.loads,
+            false,
+        ),
+        img(
+            "Roll-stiffness split",
+            "Each axle's roll stiffness from its springs, its anti-roll bar and its tyres, and the axle's (the three in series).".into(),
+            "charts/car-roll-stiffness.png".into(),
+            &c.split,
+            false,
+        ),
     ];
     let (states_head, states) = states(main);
     let axles = [("front", front), ("rear", rear)]

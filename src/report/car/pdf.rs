@@ -8,7 +8,7 @@ use super::{value_rows, CarAnalysis, CarCharts, ReportError, TABLE_AXLES};
 use crate::car::Quantity;
 use crate::format::{fixed, unit_cell};
 use crate::plot::Figure;
-use crate::report::pdf::{design_pages, Align, ChartType, Doc, DesignPages, Meta, Page, Paper, MARGIN};
+use crate::report::pdf::{design_pages, Align, ChartType, DesignPages, Doc, Meta, Page, Paper, MARGIN};
 use crate::report::{Report, VERSION};
 
 const PASS: (u8, u8, u8) = (0, 122, 77);
@@ -106,8 +106,22 @@ pub fn car_pdf(
         p.text(mark, MARGIN + 14.0, flow.y + 7.5, SMALL, WHITE, Align::Center);
         let unit = t.target.quantity.unit();
         p.text(&format!("{} ({})", t.target.quantity.name(), t.axle), MARGIN + 34.0, flow.y + 8.0, BODY, TEXT, Align::Left);
-        p.text(&t.value.map_or("undefined".into(), |v| format!("{} {unit}", fixed(v, unit))), MARGIN + 300.0, flow.y + 8.0, BODY, TEXT, Align::Right);
-        p.text(&format!("required {}", crate::format::bounds(t.target.min, t.target.max, unit, t.value)), MARGIN + 310.0, flow.y + 8.0, BODY, SUBTLE, Align::Left);
+        p.text(
+            &t.value.map_or("undefined".into(), |v| format!("{} {unit}", fixed(v, unit))),
+            MARGIN + 300.0,
+            flow.y + 8.0,
+            BODY,
+            TEXT,
+            Align::Right,
+        );
+        p.text(
+            &format!("required {}", crate::format::bounds(t.target.min, t.target.max, unit, t.value)),
+            MARGIN + 310.0,
+            flow.y + 8.0,
+            BODY,
+            SUBTLE,
+            Align::Left,
+        );
         flow.y += ROW;
     }
     flow.y += 6.0;
@@ -240,8 +254,11 @@ pub fn car_pdf(
 
     // Each axle's pages.
     for r in [front, rear] {
-        design_pages(&mut doc, &DesignPages { main: &r.main, baseline: r.baseline.as_ref(), charts: &r.pdf_charts, iso_png: r.print_iso.as_deref() })
-            .map_err(err)?;
+        design_pages(
+            &mut doc,
+            &DesignPages { main: &r.main, baseline: r.baseline.as_ref(), charts: &r.pdf_charts, iso_png: r.print_iso.as_deref() },
+        )
+        .map_err(err)?;
     }
     let mut keywords = format!("sha256 {}", main.sha256);
     if let Some(b) = baseline {

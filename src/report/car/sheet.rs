@@ -58,7 +58,12 @@ pub const LAYOUT: Layout = {
 };
 
 /// The sheet's PNG (with its resolution).
-pub fn compose(main: &CarAnalysis, views: Option<&CarViews>, charts: &ChartImages, (front, rear): (&Report, &Report)) -> Result<Vec<u8>, ReportError> {
+pub fn compose(
+    main: &CarAnalysis,
+    views: Option<&CarViews>,
+    charts: &ChartImages,
+    (front, rear): (&Report, &Report),
+) -> Result<Vec<u8>, ReportError> {
     style::ensure_font();
     let (w, h) = SIZE;
     let mut buf = vec![255u8; w as usize * h as usize * 3];
@@ -75,7 +80,8 @@ pub fn compose(main: &CarAnalysis, views: Option<&CarViews>, charts: &ChartImage
         rect(&root, right - bw, MARGIN, right, MARGIN + 50, if ok { PASS } else { FAIL })?;
         text(&root, &verdict, right - bw / 2, MARGIN + 13, 22.0, RGBColor(255, 255, 255), HPos::Center)?;
         text(&root, &clip(&main.car.name, 40), MARGIN, MARGIN - 2, 32.0, style::TEXT, HPos::Left)?;
-        let line = format!("{}  ·  front {}  ·  rear {}  ·  wishbone {VERSION}", main.car.file, front.main.identity.file, rear.main.identity.file);
+        let line =
+            format!("{}  ·  front {}  ·  rear {}  ·  wishbone {VERSION}", main.car.file, front.main.identity.file, rear.main.identity.file);
         text(&root, &clip(&line, 110), MARGIN, MARGIN + 42, 15.0, style::SUBTLE_TEXT, HPos::Left)?;
         text(&root, &format!("sha256 {}", main.sha256), MARGIN, MARGIN + 62, 13.0, style::SUBTLE_TEXT, HPos::Left)?;
         rect(&root, MARGIN, MARGIN + TITLE_H - 8, right, MARGIN + TITLE_H - 7, RULE)?;
@@ -83,7 +89,15 @@ pub fn compose(main: &CarAnalysis, views: Option<&CarViews>, charts: &ChartImage
             for (top, (vw, vh)) in [(l.side_top, SHEET_SIDE_SIZE), (l.front_top, SHEET_FRONT_SIZE)] {
                 rect(&root, MARGIN, top, MARGIN + vw as i32, top + vh as i32, STRIPE)?;
                 let cx = MARGIN + vw as i32 / 2;
-                text(&root, "3D views not rendered (report made with --no-3d)", cx, top + vh as i32 / 2 - 9, 16.0, style::SUBTLE_TEXT, HPos::Center)?;
+                text(
+                    &root,
+                    "3D views not rendered (report made with --no-3d)",
+                    cx,
+                    top + vh as i32 / 2 - 9,
+                    16.0,
+                    style::SUBTLE_TEXT,
+                    HPos::Center,
+                )?;
             }
         }
         // The quantities beside the front view.
@@ -129,9 +143,25 @@ pub fn compose(main: &CarAnalysis, views: Option<&CarViews>, charts: &ChartImage
             text(&root, mark, x + 22, y + 1, 12.0, RGBColor(255, 255, 255), HPos::Center)?;
             let unit = t.target.quantity.unit();
             let value = t.value.map_or("undefined".into(), |v| fixed(v, unit));
-            text(&root, &clip(&format!("{} ({}) {value}", t.target.quantity.name(), t.axle), 46), x + 52, y + 1, 12.0, style::TEXT, HPos::Left)?;
+            text(
+                &root,
+                &clip(&format!("{} ({}) {value}", t.target.quantity.name(), t.axle), 46),
+                x + 52,
+                y + 1,
+                12.0,
+                style::TEXT,
+                HPos::Left,
+            )?;
             y += ROW;
-            text(&root, &clip(&format!("required {}", crate::format::bounds(t.target.min, t.target.max, unit, t.value)), 56), x + 52, y, 11.0, style::SUBTLE_TEXT, HPos::Left)?;
+            text(
+                &root,
+                &clip(&format!("required {}", crate::format::bounds(t.target.min, t.target.max, unit, t.value)), 56),
+                x + 52,
+                y,
+                11.0,
+                style::SUBTLE_TEXT,
+                HPos::Left,
+            )?;
             y += ROW;
         }
         y += 10;

@@ -91,7 +91,12 @@ pub fn summary_json(main: &CarAnalysis, baseline: Option<&CarAnalysis>, (front, 
 
 /// `summary.md`: the verdict, the car's targets, its quantities (with the baseline and the deltas)
 /// and a line per axle linking its own summary.
-pub fn summary_md(main: &CarAnalysis, baseline: Option<&CarAnalysis>, (front, rear): (&Report, &Report), link_base: Option<&str>) -> String {
+pub fn summary_md(
+    main: &CarAnalysis,
+    baseline: Option<&CarAnalysis>,
+    (front, rear): (&Report, &Report),
+    link_base: Option<&str>,
+) -> String {
     let mut s = String::new();
     let (met, total) = (main.targets_met(), main.targets.len());
     let _ = writeln!(s, "## {} — wishbone car report\n", md(&main.car.name));
@@ -149,7 +154,8 @@ pub fn summary_md(main: &CarAnalysis, baseline: Option<&CarAnalysis>, (front, re
             Some(b) => format!("[{axle}/summary.md]({}/{axle}/summary.md)", b.trim_end_matches('/')),
             None => format!("`{axle}/summary.md`"),
         };
-        let _ = writeln!(s, "- **{axle}**: {} (`{}`), {m} of {t} targets met; {link}", md(&r.main.identity.name), code(&r.main.identity.file));
+        let _ =
+            writeln!(s, "- **{axle}**: {} (`{}`), {m} of {t} targets met; {link}", md(&r.main.identity.name), code(&r.main.identity.file));
     }
     let _ = writeln!(s, "\n<sub>wishbone {VERSION}</sub>");
     s
@@ -183,13 +189,20 @@ pub fn targets_xml(main: &CarAnalysis, (front, rear): (&Report, &Report)) -> Str
         escape(&format!("{} car targets", main.car.name))
     );
     x.push_str("    <properties>\n");
-    for (k, v) in [("car", main.car.name.as_str()), ("file", main.car.file.as_str()), ("sha256", main.sha256.as_str()), ("wishbone_version", VERSION)] {
+    for (k, v) in
+        [("car", main.car.name.as_str()), ("file", main.car.file.as_str()), ("sha256", main.sha256.as_str()), ("wishbone_version", VERSION)]
+    {
         let _ = writeln!(x, "      <property name=\"{k}\" value=\"{}\"/>", escape(v));
     }
     x.push_str("    </properties>\n");
     for t in &main.targets {
         let line = t.line();
-        let _ = writeln!(x, "    <testcase name=\"{}\" classname=\"wishbone.car.{}\">", escape(&format!("{} ({})", t.target.quantity.name(), t.axle)), t.axle);
+        let _ = writeln!(
+            x,
+            "    <testcase name=\"{}\" classname=\"wishbone.car.{}\">",
+            escape(&format!("{} ({})", t.target.quantity.name(), t.axle)),
+            t.axle
+        );
         if !t.met() {
             let _ = writeln!(x, "      <failure message=\"{0}\" type=\"target\">{0}</failure>", escape(&line));
         }

@@ -63,7 +63,8 @@ pub struct CarViews {
 pub fn render(a: &CarAnalysis) -> Result<CarViews, ReportError> {
     let renderer = Renderer::new().map_err(|e| ReportError::NoAdapter(e.to_string()))?;
     let scene = scene(a)?;
-    let shots = [(View::Front, PAGE_FRONT_SIZE), (View::Side, PAGE_SIDE_SIZE), (View::Front, SHEET_FRONT_SIZE), (View::Side, SHEET_SIDE_SIZE)];
+    let shots =
+        [(View::Front, PAGE_FRONT_SIZE), (View::Side, PAGE_SIDE_SIZE), (View::Front, SHEET_FRONT_SIZE), (View::Side, SHEET_SIDE_SIZE)];
     let cams: Vec<(Camera, (u32, u32))> = shots.iter().map(|&(v, s)| (camera(&scene, v, s), s)).collect();
     let heights: Vec<(&Camera, u32)> = cams.iter().map(|(c, (_, h))| (c, *h)).collect();
     let mesh = renderer.upload(&scene, &heights);
@@ -80,7 +81,14 @@ pub fn render(a: &CarAnalysis) -> Result<CarViews, ReportError> {
     let mut imgs = out.into_iter().skip(2);
     let (front_png, side_png, sheet_front_png, sheet_side_png) =
         (pngs.next().expect("four"), pngs.next().expect("four"), pngs.next().expect("four"), pngs.next().expect("four"));
-    Ok(CarViews { front_png, side_png, sheet_front: imgs.next().expect("four"), sheet_side: imgs.next().expect("four"), sheet_front_png, sheet_side_png })
+    Ok(CarViews {
+        front_png,
+        side_png,
+        sheet_front: imgs.next().expect("four"),
+        sheet_side: imgs.next().expect("four"),
+        sheet_front_png,
+        sheet_side_png,
+    })
 }
 
 /// The car's charts as the page shows them (PNG at [`CHART_SIZE`]) and as the sheet does (RGB
