@@ -721,13 +721,14 @@ pub struct DesignPages<'a> {
     pub iso_png: Option<&'a [u8]>,
 }
 
-/// A page flow: a y cursor that starts a new page when a block does not fit.
-struct Flow {
-    y: f32,
+/// A page flow: a y cursor that starts a new page when a block does not fit (the car's pages,
+/// [`crate::report::car`], add their own blocks to it).
+pub(crate) struct Flow {
+    pub(crate) y: f32,
 }
 
 impl Flow {
-    fn need(&mut self, doc: &mut Doc, h: f32) {
+    pub(crate) fn need(&mut self, doc: &mut Doc, h: f32) {
         let (_, ph) = doc.paper().size();
         if self.y + h > ph - MARGIN {
             doc.page();

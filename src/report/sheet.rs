@@ -52,10 +52,10 @@ const FAIL: RGBColor = RGBColor(190, 30, 30);
 const RULE: RGBColor = RGBColor(200, 200, 200);
 const STRIPE: RGBColor = RGBColor(244, 245, 247);
 
-type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
+pub(crate) type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
 
 /// A drawing error of the sheet, as text (the backend's error types differ by backend).
-type Drawn = Result<(), String>;
+pub(crate) type Drawn = Result<(), String>;
 
 /// The types of `png`'s chunks, in file order.
 pub fn chunk_types(png: &[u8]) -> impl Iterator<Item = &[u8]> {
@@ -68,7 +68,8 @@ pub fn chunk_types(png: &[u8]) -> impl Iterator<Item = &[u8]> {
     })
 }
 
-fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
+/// Text in the sheet's font with its top at `y` (the car's sheet draws with it too).
+pub(crate) fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
     text_in(root, style::FAMILY, s, x, y, size, color, h)
 }
 
@@ -80,16 +81,16 @@ fn text_in(root: &Area, family: &str, s: &str, x: i32, y: i32, size: f64, color:
     root.draw_text(s, &style, (x, y)).map_err(|e| format!("text {s:?}: {e}"))
 }
 
-fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) -> Drawn {
+pub(crate) fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) -> Drawn {
     root.draw(&Rectangle::new([(x0, y0), (x1, y1)], color.filled())).map_err(|e| format!("a rectangle: {e}"))
 }
 
 /// Shortens `s` to `max` characters with an ellipsis.
-fn clip(s: &str, max: usize) -> String {
+pub(crate) fn clip(s: &str, max: usize) -> String {
     if s.chars().count() <= max {
         s.to_string()
     } else {
-        let mut t: String = s.chars().take(max - 1).collect();
+        let mut t: String = s.chars().take(max.saturating_sub(1)).collect();
         t.push('…');
         t
     }

@@ -8,7 +8,7 @@ use super::{value_rows, CarAnalysis, CarCharts, ReportError, TABLE_AXLES};
 use crate::car::Quantity;
 use crate::format::{fixed, unit_cell};
 use crate::plot::Figure;
-use crate::report::pdf::{design_pages, Align, ChartType, DesignPages, Doc, Meta, Page, Paper, MARGIN};
+use crate::report::pdf::{design_pages, Align, ChartType, DesignPages, Doc, Flow, Meta, Page, Paper, MARGIN};
 use crate::report::{Report, VERSION};
 
 const PASS: (u8, u8, u8) = (0, 122, 77);
@@ -24,20 +24,8 @@ const SMALL: f32 = 7.0;
 const HEAD: f32 = 11.0;
 const ROW: f32 = 11.0;
 
-/// A y cursor over the car's pages.
-struct Flow {
-    y: f32,
-}
-
+/// The car's blocks of the design pages' flow (a y cursor over the pages).
 impl Flow {
-    fn need(&mut self, doc: &mut Doc, h: f32) {
-        let (_, ph) = doc.paper().size();
-        if self.y + h > ph - MARGIN {
-            doc.page();
-            self.y = MARGIN;
-        }
-    }
-
     fn heading(&mut self, doc: &mut Doc, s: &str) {
         self.need(doc, HEAD + 3.0 * ROW);
         last(doc).text(s, MARGIN, self.y + HEAD, HEAD, TEXT, Align::Left);

@@ -7,11 +7,11 @@ use super::views::{CarViews, ChartImages, SHEET_FRONT_SIZE, SHEET_SIDE_SIZE};
 use super::{value_rows, CarAnalysis, ReportError, TABLE_AXLES};
 use crate::format::{fixed, unit_cell};
 use crate::plot::style;
-use crate::report::sheet::{with_resolution, CHART_SIZE, SIZE};
+use crate::report::sheet::{clip, rect, text, with_resolution, Drawn, CHART_SIZE, SIZE};
 use crate::report::{encode_render_png, Report, VERSION};
 use image::RgbImage;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::text_anchor::HPos;
 
 const MARGIN: i32 = 36;
 const TITLE_H: i32 = 96;
@@ -21,28 +21,6 @@ const PASS: RGBColor = RGBColor(0, 122, 77);
 const FAIL: RGBColor = RGBColor(190, 30, 30);
 const RULE: RGBColor = RGBColor(200, 200, 200);
 const STRIPE: RGBColor = RGBColor(244, 245, 247);
-
-type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
-type Drawn = Result<(), String>;
-
-fn text(root: &Area, s: &str, x: i32, y: i32, size: f64, color: RGBColor, h: HPos) -> Drawn {
-    let st = TextStyle::from((style::FAMILY, size).into_font()).color(&color).pos(Pos::new(h, VPos::Top));
-    root.draw_text(s, &st, (x, y)).map_err(|e| format!("text {s:?}: {e}"))
-}
-
-fn rect(root: &Area, x0: i32, y0: i32, x1: i32, y1: i32, color: RGBColor) -> Drawn {
-    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], color.filled())).map_err(|e| format!("a rectangle: {e}"))
-}
-
-fn clip(s: &str, max: usize) -> String {
-    if s.chars().count() <= max {
-        s.to_string()
-    } else {
-        let mut t: String = s.chars().take(max.saturating_sub(1)).collect();
-        t.push('…');
-        t
-    }
-}
 
 /// Where the sheet's blocks lie, px from the top.
 pub struct Layout {
