@@ -549,6 +549,20 @@ impl ChartBackend<'_> {
         self.content.set_line_cap(LineCapStyle::RoundCap);
         self.content.set_line_join(LineJoinStyle::RoundJoin);
     }
+
+    /// Moves to the first point and draws lines through the rest; whether there was a point.
+    fn trace<I: IntoIterator<Item = BackendCoord>>(&mut self, points: I) -> bool {
+        let mut first = true;
+        for (x, y) in points {
+            if first {
+                self.content.move_to(x as f32, y as f32);
+                first = false;
+            } else {
+                self.content.line_to(x as f32, y as f32);
+            }
+        }
+        !first
+    }
 }
 
 type DrawErr = DrawingErrorKind<PdfDrawError>;
@@ -604,16 +618,7 @@ impl DrawingBackend for ChartBackend<'_> {
             return Ok(());
         }
         self.stroke(style);
-        let mut first = true;
-        for (x, y) in path {
-            if first {
-                self.content.move_to(x as f32, y as f32);
-                first = false;
-            } else {
-                self.content.line_to(x as f32, y as f32);
-            }
-        }
-        if !first {
+        if self.trace(path) {
             self.content.stroke();
         }
         Ok(())
@@ -649,16 +654,7 @@ impl DrawingBackend for ChartBackend<'_> {
             return Ok(());
         }
         self.fill(style.color());
-        let mut first = true;
-        for (x, y) in vert {
-            if first {
-                self.content.move_to(x as f32, y as f32);
-                first = false;
-            } else {
-                self.content.line_to(x as f32, y as f32);
-            }
-        }
-        if !first {
+        if self.trace(vert) {
             self.content.close_path();
             self.content.fill_nonzero();
         }
