@@ -3,7 +3,7 @@
 //! rejection is a [`DesignError`] naming the car file, the key and its line, as a design's are.
 
 use crate::columns::Axle;
-use crate::design::{parse_yaml, Design, DesignError, Ordered, RawTarget, Validator as Checker, MAX_FILE_BYTES, MAX_NAME_CHARS};
+use crate::design::{parse_yaml, read_source, Design, DesignError, Ordered, RawTarget, Validator as Checker, MAX_NAME_CHARS};
 use crate::format::shortest;
 use crate::kinematics::{ground, Corner};
 use crate::math::{Point3, Real};
@@ -103,18 +103,7 @@ const CENTRE_LINE_MM: Real = 1e-9;
 impl Car {
     /// Reads and validates a car file and both its corners.
     pub fn load(path: &Path) -> Result<Car, DesignError> {
-        let file = path.display().to_string();
-        let source = crate::output::read_bounded(path, MAX_FILE_BYTES).map_err(|e| DesignError {
-            file: file.clone(),
-            key: String::new(),
-            line: None,
-            column: None,
-            message: match e.kind() {
-                std::io::ErrorKind::FileTooLarge => format!("{e}: a car file is a few lines of YAML, this is not one"),
-                std::io::ErrorKind::InvalidData => format!("{e}: a car file is YAML text"),
-                _ => format!("cannot read the car file: {e}"),
-            },
-        })?;
+        let (source, file) = read_source(path, "car file", "a few lines of YAML")?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Car::parse(&source, &file, &base)
     }

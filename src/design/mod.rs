@@ -272,24 +272,32 @@ impl fmt::Display for DesignError {
     }
 }
 
+/// The text of `path`, a `what` (e.g. "design file") that is `looks` (e.g. "a few kB of YAML"), at
+/// most [`MAX_FILE_BYTES`], and its name for messages; a file too big, not text or unreadable is a
+/// [`DesignError`] naming it (the car file reads through this too).
+pub(crate) fn read_source(path: &Path, what: &str, looks: &str) -> Result<(String, String), DesignError> {
+    let file = path.display().to_string();
+    let source = crate::output::read_bounded(path, MAX_FILE_BYTES).map_err(|e| DesignError {
+        file: file.clone(),
+        key: String::new(),
+        line: None,
+        column: None,
+        message: match e.kind() {
+            std::io::ErrorKind::FileTooLarge => format!("{e}: a {what} is {looks}, this is not one"),
+            std::io::ErrorKind::InvalidData => format!("{e}: a {what} is YAML text"),
+            _ => format!("cannot read the {what}: {e}"),
+        },
+    })?;
+    Ok((source, file))
+}
+
 /// Points in a default sweep (travel from −droop to +bump, or the rack's range).
 pub const DEFAULT_POINTS: usize = 61;
 
 impl Design {
     /// Reads and validates a design file.
     pub fn load(path: &Path) -> Result<Design, DesignError> {
-        let file = path.display().to_string();
-        let source = crate::output::read_bounded(path, MAX_FILE_BYTES).map_err(|e| DesignError {
-            file: file.clone(),
-            key: String::new(),
-            line: None,
-            column: None,
-            message: match e.kind() {
-                std::io::ErrorKind::FileTooLarge => format!("{e}: a design file is a few kB of YAML, this is not one"),
-                std::io::ErrorKind::InvalidData => format!("{e}: a design file is YAML text"),
-                _ => format!("cannot read the design file: {e}"),
-            },
-        })?;
+        let (source, file) = read_source(path, "design file", "a few kB of YAML")?;
         Design::parse(&source, &file)
     }
 
