@@ -14,8 +14,9 @@ use wishbone::design::{Design, Drive, DrivenBy};
 
 use crate::reference::{add, cross, dot, mat_vec, norm, scale, sub, unit, M3, V3};
 
-/// The rotation matrix (rows) of angle `angle` about the unit axis `u`: I + sin·[u]× + (1 − cos)·[u]×².
-fn rotation(u: V3, angle: f64) -> M3 {
+/// The rotation matrix (rows) of angle `angle` about the unit axis `u`: I + sin·[u]× + (1 − cos)·[u]×²
+/// (the bar's reference, tests/it/reference_arb.rs, turns its lever with it too).
+pub(crate) fn rotation(u: V3, angle: f64) -> M3 {
     let (s, c) = angle.sin_cos();
     let k = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
     let mut m = [[0.0; 3]; 3];

@@ -12,8 +12,8 @@
 //! mirror image of the axis, its right-handed angle there is γ, and its angle "in its own mirrored
 //! sense" is −γ (a reflection turns right-handed rotations into left-handed ones).
 
-use crate::reference::{self, add, cross, dot, mat_vec, norm, sub, unit, RefDesign, RefPose, M3, V3};
-use crate::reference_actuation::{self as refact, RefActuation, RefPart};
+use crate::reference::{self, add, cross, dot, mat_vec, norm, sub, unit, RefDesign, RefPose, V3};
+use crate::reference_actuation::{self as refact, rotation, RefActuation, RefPart};
 use crate::support::{parse, root, stderr, to_ref, wishbone};
 use wishbone::design::{BarDrivenBy, Design};
 use wishbone::Corner;
@@ -71,20 +71,6 @@ pub fn to_ref_bar(d: &Design) -> Option<RefBar> {
         axis: [p(b.lever_axis[0]), p(b.lever_axis[1])],
         lever_end: p(b.lever_end),
     })
-}
-
-/// The rotation matrix (rows) of `angle` about the unit axis `u`: I + sin·[u]× + (1 − cos)·[u]×².
-fn rotation(u: V3, angle: f64) -> M3 {
-    let (s, c) = angle.sin_cos();
-    let k = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
-    let mut m = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            let k2: f64 = (0..3).map(|l| k[i][l] * k[l][j]).sum();
-            m[i][j] = if i == j { 1.0 } else { 0.0 } + s * k[i][j] + (1.0 - c) * k2;
-        }
-    }
-    m
 }
 
 /// `p` turned by `angle` about the axis through `axis[0]` towards `axis[1]`.
