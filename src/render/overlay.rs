@@ -78,22 +78,27 @@ pub fn scale_for(height: u32) -> i64 {
     (height as i64 / 560).clamp(1, 4)
 }
 
+/// One line of the part key: the kind, its name and its colour.
+type KeyEntry = (PartKind, &'static str, Rgba);
+
 /// The key's entries: the kinds present (a marker's by its colour).
-fn key_entries(scene: &Scene) -> Vec<&'static (PartKind, &'static str, Rgba)> {
-    let entries: &'static [(PartKind, &str, Rgba)] = &palette::KEY;
+fn key_entries(scene: &Scene) -> Vec<&'static KeyEntry> {
+    let entries: &'static [KeyEntry] = &palette::KEY;
     entries.iter().filter(|(k, _, c)| scene.parts.iter().any(|p| p.kind == *k && (p.color == *c || *k != PartKind::Marker))).collect()
 }
 
-/// The key's box (width, height), px, at `scale`; `None` when there is no key (a colour legend
-/// takes its place, or nothing is keyed).
-fn key_size(scene: &Scene, scale: i64) -> Option<(i64, i64)> {
-    let present = key_entries(scene);
-    if scene.legend.is_some() || present.is_empty() {
+/// The box (x, y, width, height, px) of the key of `entries` at `scale` in a `(w, h)` picture:
+/// where the scene fixed it, else clear of the drawing and of `taken`; `None` when there is no key
+/// (a colour legend takes its place, or nothing is keyed).
+fn place_key_box(scene: &Scene, camera: &Camera, (w, h): (i64, i64), entries: &[&KeyEntry], scale: i64, taken: &[Rect]) -> Option<Rect> {
+    if scene.legend.is_some() || entries.is_empty() {
         return None;
     }
     let line = cap(scale) + desc(scale) + scale;
-    let kw = present.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + cap(scale) + 5 * scale;
-    Some((kw + 6 * scale, present.len() as i64 * line + 4 * scale))
+    let kw = entries.iter().map(|(_, n, _)| text_width(n, scale)).max().unwrap_or(0) + cap(scale) + 5 * scale + 6 * scale;
+    let kh = entries.len() as i64 * line + 4 * scale;
+    let (x, y) = scene.key_at.unwrap_or_else(|| super::keyplace::place_key(scene, camera, (w, h), (kw, kh), 5 * scale, taken));
+    Some((x, y, kw, kh))
 }
 
 /// Where [`annotate`] puts the part key of `scene` in a `width` × `height` picture through
@@ -102,13 +107,8 @@ fn key_size(scene: &Scene, scale: i64) -> Option<(i64, i64)> {
 pub fn key_box(scene: &Scene, camera: &Camera, (width, height): (u32, u32), minor_shown: bool) -> Option<Rect> {
     let (w, h) = (width as i64, height as i64);
     let scale = scale_for(height);
-    let (kw, kh) = key_size(scene, scale)?;
-    if let Some((x, y)) = scene.key_at {
-        return Some((x, y, kw, kh));
-    }
     let (_, note) = scale_note(scene, camera, minor_shown, h, scale);
-    let (x, y) = super::keyplace::place_key(scene, camera, (w, h), (kw, kh), 5 * scale, &[note]);
-    Some((x, y, kw, kh))
+    place_key_box(scene, camera, (w, h), &key_entries(scene), scale, &[note])
 }
 
 /// The note at the bottom left, naming the view and the grid lines drawn, and its box.
@@ -153,13 +153,13 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene, camera: &Camera, grid: &Grid
     text(img, pad, top, &note, scale, INK);
 
     // The part key, for the kinds present, where it covers the least of the drawing.
-    if let Some((kw, kh)) = key_size(scene, scale) {
-        let (x, y) = scene.key_at.unwrap_or_else(|| super::keyplace::place_key(scene, camera, (w, h), (kw, kh), 5 * scale, &taken));
-        let r = (x, y, kw, kh);
+    let entries = key_entries(scene);
+    if let Some(r) = place_key_box(scene, camera, (w, h), &entries, scale, &taken) {
+        let (x, y) = (r.0, r.1);
         taken.push(r);
         veil(img, r.0, r.1, r.2, r.3);
         let swatch = cap(scale);
-        for (i, (_, name, c)) in key_entries(scene).iter().enumerate() {
+        for (i, (_, name, c)) in entries.iter().enumerate() {
             let (x, y) = (x + 3 * scale, y + 3 * scale + i as i64 * line);
             fill(img, x, y, swatch, swatch, px(*c));
             text(img, x + swatch + 5 * scale, y, name, scale, INK);
