@@ -11,18 +11,7 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 n="${N:-51}"
 source benches/timing.sh
-run() {
-  local label=$1 start us=()
-  shift
-  for _ in $(seq "$n"); do
-    start=$(date +%s%N)
-    "$@" >"$out/stdout" 2>/dev/null
-    us+=($(( ($(date +%s%N) - start) / 1000 )))
-  done
-  read -r median best <<< "$(median_best "${us[@]}")"
-  printf '%s: median %d µs wall, best %d µs over %d runs; load %s\n' "$label" "$median" "$best" "$n" "$(cut -d' ' -f1-3 /proc/loadavg)"
-}
-run "wishbone --version (start-up alone)" target/release/wishbone --version
-run "wishbone car designs/fsae-car.yaml" target/release/wishbone car designs/fsae-car.yaml
+run_us "wishbone --version (start-up alone)" target/release/wishbone --version
+run_us "wishbone car designs/fsae-car.yaml" target/release/wishbone car designs/fsae-car.yaml
 printf '  (%d rows; goal 20 ms)\n' $(( $(wc -l < "$out/stdout") - 1 ))
 [ "$median" -le 20000 ]

@@ -7,7 +7,7 @@
 # Median and best wall time of N runs (default 5) and the median CPU time (user + sys, which a
 # loaded machine inflates less). Goals: the pixel metric ahead of odiff on the pair, FLIP
 # on the pair ≤ 0.2 s, the folder ≤ 2 s; exits 1 when one is missed.
-# Needs the npm tools: (cd .ci/node && npm ci). Run: benches/diff.sh   or   N=11 benches/diff.sh
+# Installs its npm tools (and pixelmatch's pngjs, which paints) itself. Run: benches/diff.sh   or   N=11 benches/diff.sh
 #   or   WISHBONE=target/release/wishbone benches/diff.sh (no build: a binary built already)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,7 +34,7 @@ source benches/timing.sh
 
 # paint IN OUT: OUT is IN with a block of 1 % of its area (a square) painted magenta, by pngjs.
 paint() {
-  NODE_PATH=.ci/node/node_modules node -e '
+  NODE_PATH="$node_dir/node_modules" node -e '
     const fs = require("fs"), { PNG } = require("pngjs");
     const png = PNG.sync.read(fs.readFileSync(process.argv[1]));
     const side = Math.round(Math.sqrt(0.01 * png.width * png.height));
@@ -73,7 +73,7 @@ timed() {
     start=$(date +%s%N)
     /usr/bin/env time -f '%U %S' -o "$out/time" "$@" >"$out/stdout" 2>"$out/stderr" || status=$?
     end=$(date +%s%N)
-    cpus+=($(awk '{printf "%d", ($1 + $2) * 1000}' "$out/time"))
+    cpus+=($(cpu_ms_of "$out/time"))
     case " $allowed " in
       *" $status "*) ;;
       *) cat "$out/stdout" "$out/stderr" >&2; echo "benches/diff.sh: $name exited $status" >&2; exit 2 ;;

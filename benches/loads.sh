@@ -13,20 +13,9 @@ trap 'rm -rf "$out"' EXIT
 n="${N:-51}"
 source benches/timing.sh
 worst=0
-run() {
-  local label=$1 start us=()
-  shift
-  for _ in $(seq "$n"); do
-    start=$(date +%s%N)
-    "$@" >"$out/stdout"
-    us+=($(( ($(date +%s%N) - start) / 1000 )))
-  done
-  read -r median best <<< "$(median_best "${us[@]}")"
-  printf '%s: median %d µs wall, best %d µs over %d runs; load %s\n' "$label" "$median" "$best" "$n" "$(cut -d' ' -f1-3 /proc/loadavg)"
-}
-run "wishbone --version (start-up alone)" target/release/wishbone --version
+run_us "wishbone --version (start-up alone)" target/release/wishbone --version
 for d in fsae-front road-front; do
-  run "wishbone loads designs/$d.yaml" target/release/wishbone loads "designs/$d.yaml"
+  run_us "wishbone loads designs/$d.yaml" target/release/wishbone loads "designs/$d.yaml"
   printf '  (%d rows; goal 10 ms)\n' $(( $(wc -l < "$out/stdout") - 1 ))
   [ "$median" -gt "$worst" ] && worst=$median
 done
