@@ -153,11 +153,16 @@ impl FlipMap {
 
 /// RGB of `img` over a white page.
 fn over_white(img: &RgbaImage) -> Vec<u8> {
-    let mut out = Vec::with_capacity(img.width() as usize * img.height() as usize * 3);
-    for p in img.pixels() {
-        let a = p[3] as u32;
-        for c in 0..3 {
-            out.push(((p[c] as u32 * a + 255 * (255 - a) + 127) / 255) as u8);
+    let mut out = vec![0u8; img.width() as usize * img.height() as usize * 3];
+    for (o, p) in out.chunks_exact_mut(3).zip(img.as_raw().chunks_exact(4)) {
+        // An opaque pixel (most of a render) is its own colour: the formula gives the same bytes.
+        if p[3] == 255 {
+            o.copy_from_slice(&p[..3]);
+        } else {
+            let a = p[3] as u32;
+            for c in 0..3 {
+                o[c] = ((p[c] as u32 * a + 255 * (255 - a) + 127) / 255) as u8;
+            }
         }
     }
     out
@@ -477,6 +482,23 @@ pub fn pixel_diff_image(expected: &RgbaImage, actual: &RgbaImage, tol: &PixelTol
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn over_white_composites_every_alpha() {
+        // Every alpha against the exact rounding of c·a/255 + 255·(1 − a/255), the opaque fast
+        // path included (alpha 255 keeps the colour; alpha 0 is white).
+        let img = RgbaImage::from_fn(256, 3, |x, y| Rgba([(7 * x + 50 * y) as u8, (y * 90) as u8, 255 - x as u8, x as u8]));
+        let out = over_white(&img);
+        for (i, p) in img.pixels().enumerate() {
+            let a = f64::from(p[3]) / 255.0;
+            for c in 0..3 {
+                let want = (f64::from(p[c]) * a + 255.0 * (1.0 - a)).round();
+                assert!((f64::from(out[3 * i + c]) - want).abs() <= 0.5, "pixel {i} channel {c}: {} against {want}", out[3 * i + c]);
+            }
+        }
+        assert_eq!(&out[3 * 255..3 * 256], &img.get_pixel(255, 0).0[..3]);
+        assert_eq!(&out[..3], &[255, 255, 255]);
+    }
 
     #[test]
     fn counts_pixels_over_the_threshold() {
