@@ -148,11 +148,13 @@ struct Ident {
     axle: &'static str,
 }
 
+/// The page's verdict box: its text, the line under it and its CSS class (`pass`, `fail`, `none`);
+/// the car page's too.
 #[derive(Serialize)]
-struct Verdict {
-    text: String,
-    detail: String,
-    class: &'static str,
+pub(crate) struct Verdict {
+    pub(crate) text: String,
+    pub(crate) detail: String,
+    pub(crate) class: &'static str,
 }
 
 #[derive(Serialize)]

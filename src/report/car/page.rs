@@ -8,7 +8,7 @@ use super::{value_rows, CarAnalysis, ReportError, TABLE_AXLES};
 use crate::car::Quantity;
 use crate::format::{fixed, format_number, unit_cell};
 use crate::math::Real;
-use crate::report::html::{data_uri, png_size};
+use crate::report::html::{data_uri, png_size, Verdict};
 use crate::report::{Analysis, Report, KEY_METRICS, VERSION};
 use minijinja::{Environment, Value};
 use serde::Serialize;
@@ -52,13 +52,6 @@ struct Ident {
     sha256: String,
     front: String,
     rear: String,
-}
-
-#[derive(Serialize)]
-struct Verdict {
-    text: String,
-    detail: String,
-    class: &'static str,
 }
 
 #[derive(Serialize)]
