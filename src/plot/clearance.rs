@@ -1,9 +1,12 @@
 //! Heat maps of the two packaging clearances (docs/packaging.md) over the (travel, rack) domain:
 //! each clearance on a grid of poses, coloured by the heat maps' colour map ([`super::surface`]'s
 //! drawing, palette and colour bar), contours at the scale's ticks, a clearance target's bounds as
-//! green contours and the worst pose over the domain (`wishbone clearance`'s) marked ●.
+//! green contours and the worst pose over the domain (`wishbone clearance`'s) marked ●. A corner
+//! with one rack (a rear corner) has no map: its clearance is a curve against travel
+//! ([`travel_chart`]), with the target as a band and the worst marked ●.
 
 use super::contour;
+use super::lines::{Band, LineChart, Series};
 use super::scale::{self, Fit};
 use super::surface::HeatMap;
 use crate::kinematics::packaging::{Domain, Solids, Worst};
@@ -127,5 +130,43 @@ pub fn heat_map(grid: &ClearanceGrid, which: Which, name: &str, worst: &Worst, t
         baseline: None,
         travel: None,
         targets,
+    })
+}
+
+/// The curve of `which` against travel on one rack (a rear corner, where [`heat_map`] has no map),
+/// every pose of `grid`'s one row, the worst over the travel (`worst`) marked ● and `target` as a
+/// band. `None` on a grid of several racks (that one has its map) or of one travel.
+pub fn travel_chart(grid: &ClearanceGrid, which: Which, name: &str, worst: &Worst, target: Option<(Real, Real)>) -> Option<LineChart> {
+    if grid.racks.len() != 1 || grid.travels.len() < 2 {
+        return None;
+    }
+    let mm = |v: Real| crate::format::fixed(v, "mm");
+    let points = grid.travels.iter().copied().zip(grid.values(which).iter().copied()).collect();
+    let bands = target
+        .into_iter()
+        .map(|(a, b)| Band { label: format!("target: {} in {} … {} mm", which.column(), mm(a), mm(b)), y: (a, b), x: None, fits: true })
+        .collect();
+    Some(LineChart {
+        title: format!("{} vs wheel travel", which.label()),
+        subtitle: format!(
+            "{name} · rack {} mm · ● worst {} mm at travel {} mm ({})",
+            mm(grid.racks[0]),
+            mm(worst.value_mm),
+            mm(worst.travel),
+            worst.parts
+        ),
+        x_desc: "Wheel travel, bump + [mm]".into(),
+        y_desc: format!("{} [mm]", which.label()),
+        x_fit: Fit::exact(10.0),
+        y_fit: Fit::new(1.0),
+        series: vec![Series {
+            label: which.label().into(),
+            points,
+            color: super::style::DESIGN,
+            dashed: false,
+            design_point: Some((worst.travel, worst.value_mm)),
+        }],
+        bands,
+        zero_lines: true,
     })
 }

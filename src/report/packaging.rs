@@ -65,15 +65,21 @@ fn surface_target(design: &Design, which: Which) -> bool {
     design.targets.iter().any(|t| t.quantity == which.column() && t.scope == TargetScope::Surface)
 }
 
-/// The two heat maps, in [`WHICH`] order; `None` for a clearance with no map (a rear corner's
-/// single rack).
+/// The two charts, in [`WHICH`] order: heat maps over (travel, rack), or on one rack (a rear
+/// corner) the curves against travel; `None` where the travel is one value too.
 pub fn figures(design: &Design, corner: &Corner, c: &Clearances) -> Result<Vec<Option<crate::plot::Figure>>, ReportError> {
     let solids = corner.packaging.expect("a design with clearances has solids");
     let grid =
         ClearanceGrid::compute(corner, &solids, &c.domain).map_err(|error| ReportError::Pose { file: design.file.clone(), error })?;
+    // A map over (travel, rack); on one rack (a rear corner), the curve against travel.
     Ok(WHICH
         .iter()
-        .map(|&w| clearance::heat_map(&grid, w, &design.name, c.worst(w), target_range(design, w)).map(crate::plot::Figure::Heat))
+        .map(|&w| {
+            let (worst, target) = (c.worst(w), target_range(design, w));
+            clearance::heat_map(&grid, w, &design.name, worst, target)
+                .map(crate::plot::Figure::Heat)
+                .or_else(|| clearance::travel_chart(&grid, w, &design.name, worst, target).map(crate::plot::Figure::Lines))
+        })
         .collect())
 }
 
@@ -120,7 +126,7 @@ pub struct Page {
     pub figures: Vec<Img>,
     /// Why there are no views (no 3D in this report), or nothing.
     pub views_skipped: bool,
-    /// Why there are no heat maps (one rack), or nothing.
+    /// Why there are no charts (a domain of one pose), or nothing.
     pub no_maps: bool,
 }
 
@@ -183,14 +189,30 @@ pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option
             } else {
                 ""
             };
+            let (title, caption) = if c.domain.rack.1 > c.domain.rack.0 {
+                (
+                    format!("{} over (travel, rack)", w.label()),
+                    format!(
+                        "{} on a {} × {} grid of poses, contours at the colour bar's ticks, ● the worst over the domain{target}",
+                        w.label(),
+                        clearance::GRID.0,
+                        clearance::GRID.1
+                    ),
+                )
+            } else {
+                let band = if target_range(design, w).is_some() { "; the target's range shaded green" } else { "" };
+                (
+                    format!("{} vs wheel travel", w.label()),
+                    format!(
+                        "{} at {} poses over the travel (one rack: the domain is the travel alone), ● the worst{band}",
+                        w.label(),
+                        clearance::GRID.0
+                    ),
+                )
+            };
             figures.push(Img {
-                title: format!("{} over (travel, rack)", w.label()),
-                caption: format!(
-                    "{} on a {} × {} grid of poses, contours at the colour bar's ticks, ● the worst over the domain{target}",
-                    w.label(),
-                    clearance::GRID.0,
-                    clearance::GRID.1
-                ),
+                title,
+                caption,
                 file: chart_file(w),
                 src,
                 width,

@@ -242,3 +242,47 @@ fn render_packaging_iso() {
     let cam = Camera::for_scene(View::Iso, &s, w, h);
     crate::golden::check("render_packaging_iso", &renderer().render(&s, &cam, w, h).unwrap(), crate::render::TOLERANCE);
 }
+
+/// A rear corner (one rack) with a `packaging` section: no map, but each chart is the clearance
+/// against travel, point for point the clearance at that pose, the worst over the travel marked
+/// where `worst_over` puts it (on the curve, within the search's tolerance) and the target a band.
+#[test]
+fn a_rear_corner_charts_its_clearances_against_travel() {
+    use wishbone::plot::clearance::travel_chart;
+    let yaml = std::fs::read_to_string(root().join("designs/fsae-rear.yaml")).unwrap();
+    assert!(!yaml.contains("packaging:"), "fsae-rear.yaml has a packaging section now: use it as is");
+    let yaml = format!("{yaml}\npackaging:\n  rim_inner_diameter: 330\n  tyre: {{ diameter: 470, width: 200 }}\n  tubes: 16\n  ball_joints: 28\n");
+    let (d, c) = crate::support::parse(&yaml);
+    let solids = c.packaging.expect("the section just added");
+    let domain = Domain::of(&d);
+    assert_eq!(domain.rack, (0.0, 0.0));
+    let grid = ClearanceGrid::compute(&c, &solids, &domain).unwrap();
+    assert_eq!((grid.travels.len(), grid.racks.len()), (wishbone::plot::clearance::GRID.0, 1));
+    let worst = worst_over(&c, &solids, &domain).unwrap();
+    let (fd, fc, fs) = packaged("designs/fsae-front.yaml");
+    let front = ClearanceGrid::compute(&fc, &fs, &Domain::of(&fd)).unwrap();
+    for (which, w) in [(Which::Wheel, &worst.wheel), (Which::Link, &worst.link)] {
+        assert!(heat_map(&grid, which, &d.name, w, None).is_none(), "{which:?}: a map on one rack");
+        let chart = travel_chart(&grid, which, &d.name, w, Some((5.0, 1000.0))).expect("a curve on one rack");
+        assert_eq!(chart.series.len(), 1);
+        let s = &chart.series[0];
+        assert_eq!(s.points.len(), grid.travels.len());
+        for &(t, v) in &s.points {
+            let at = solids.clearance(&c.pose_at_travel(t, 0.0).unwrap());
+            let want = if which == Which::Wheel { at.wheel_mm } else { at.link_mm };
+            assert_eq!(v, want, "{which:?} at travel {t}");
+        }
+        let (t, v) = s.design_point.expect("the worst marked");
+        assert_eq!((t, v), (w.travel, w.value_mm));
+        // The search's worst is within its tolerance of the true minimum, which is at most the
+        // curve's smallest and at least that less the curve's largest step between neighbours.
+        let min = s.points.iter().map(|p| p.1).fold(Real::INFINITY, Real::min);
+        let step = s.points.windows(2).map(|p| (p[1].1 - p[0].1).abs()).fold(0.0, Real::max);
+        assert!(v <= min + 0.005 && v >= min - step - 0.005, "{which:?}: the worst {v} against the curve's smallest {min} (step {step})");
+        assert_eq!(chart.bands.len(), 1);
+        assert_eq!(chart.bands[0].y, (5.0, 1000.0));
+        assert!(chart.subtitle.contains(&w.parts), "{}", chart.subtitle);
+        // Several racks: the map, not the curve.
+        assert!(travel_chart(&front, which, &fd.name, w, None).is_none());
+    }
+}
