@@ -77,7 +77,9 @@ pub fn camber_chart(main: CarCurves, baseline: Option<CarCurves>) -> LineChart {
         title: "Ground camber in the turn".into(),
         subtitle: subtitle(main, baseline),
         x_desc: "Lateral acceleration [g]".into(),
-        y_desc: "Camber to the ground, top outboard + [deg]".into(),
+        // Short enough for the handout's half-width chart (the longer "Camber to the ground, top
+        // outboard +" ran past the plot's ends there and was clipped).
+        y_desc: "Ground camber, top out + [deg]".into(),
         x_fit: Fit::exact(0.1),
         y_fit: Fit::new(1.0),
         series: curves(main, baseline, |a, outer| if outer { a.camber_ground_outer_deg } else { a.camber_ground_inner_deg }),

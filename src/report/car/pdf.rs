@@ -1,7 +1,8 @@
 //! The car's `report.pdf`: the car's pages (title and verdict, the car's targets, every quantity
-//! at design with the baseline's and the deltas, the views, the charts as vectors and the bar
-//! chart as its picture, the cornering states), then each axle's pages as its own report lays them
-//! out ([`crate::report::pdf::design_pages`]), on one paper.
+//! at design with the baseline's and the deltas, the cornering charts as vectors, the cornering
+//! states, then the views with the bar chart as its picture: the numbers fill the first page and
+//! the pictures the second, where the views first on page 2 left page 1 half empty), then each
+//! axle's pages as its own report lays them out ([`crate::report::pdf::design_pages`]), on one paper.
 
 use super::views::{CarViews, ChartImages, SHEET_FRONT_SIZE, SHEET_SIDE_SIZE, SPLIT_PRINT_SIZE};
 use super::{value_rows, CarAnalysis, CarCharts, ReportError, TABLE_AXLES};
@@ -163,31 +164,6 @@ pub fn car_pdf(
     }
     flow.y += 8.0;
 
-    // The views.
-    let pic = |size: (u32, u32), w: f32| (w, w * size.1 as f32 / size.0 as f32);
-    let (sw, sh) = pic(SHEET_SIDE_SIZE, width);
-    let (fw, fh) = pic(SHEET_FRONT_SIZE, (width - 12.0) / 2.0);
-    flow.need(&mut doc, HEAD + 6.0 + sh + fh + 12.0);
-    flow.heading(&mut doc, "The car at design: side and front views, roll axis and roll centres");
-    match views {
-        Some(v) => {
-            last(&mut doc).picture(&v.sheet_side_png, MARGIN, flow.y, sw, sh).map_err(err)?;
-            flow.y += sh + 6.0;
-            last(&mut doc).picture(&v.sheet_front_png, MARGIN, flow.y, fw, fh).map_err(err)?;
-        }
-        None => {
-            let mut p = last(&mut doc);
-            p.rect(MARGIN, flow.y, width, 40.0, STRIPE);
-            p.text("3D views not rendered (report made with --no-3d)", pw / 2.0, flow.y + 24.0, BODY, SUBTLE, Align::Center);
-            flow.y += 46.0;
-        }
-    }
-    // The roll-stiffness split beside the front view (or on its own row).
-    let (bw, bh) = pic(SPLIT_PRINT_SIZE, (width - 12.0) / 2.0);
-    let bx = if views.is_some() { MARGIN + fw + 12.0 } else { MARGIN };
-    last(&mut doc).picture(&images.split_print, bx, flow.y, bw, bh).map_err(err)?;
-    flow.y += if views.is_some() { fh.max(bh) } else { bh } + 8.0;
-
     // The cornering charts, as vectors.
     let cw = (width - 12.0) / 2.0;
     let ch = (cw * 0.70).round();
@@ -239,6 +215,32 @@ pub fn car_pdf(
         }
         flow.y += ROW;
     }
+
+
+    // The views.
+    let pic = |size: (u32, u32), w: f32| (w, w * size.1 as f32 / size.0 as f32);
+    let (sw, sh) = pic(SHEET_SIDE_SIZE, width);
+    let (fw, fh) = pic(SHEET_FRONT_SIZE, (width - 12.0) / 2.0);
+    flow.need(&mut doc, HEAD + 6.0 + sh + fh + 12.0);
+    flow.heading(&mut doc, "The car at design: side and front views, roll axis and roll centres");
+    match views {
+        Some(v) => {
+            last(&mut doc).picture(&v.sheet_side_png, MARGIN, flow.y, sw, sh).map_err(err)?;
+            flow.y += sh + 6.0;
+            last(&mut doc).picture(&v.sheet_front_png, MARGIN, flow.y, fw, fh).map_err(err)?;
+        }
+        None => {
+            let mut p = last(&mut doc);
+            p.rect(MARGIN, flow.y, width, 40.0, STRIPE);
+            p.text("3D views not rendered (report made with --no-3d)", pw / 2.0, flow.y + 24.0, BODY, SUBTLE, Align::Center);
+            flow.y += 46.0;
+        }
+    }
+    // The roll-stiffness split beside the front view (or on its own row).
+    let (bw, bh) = pic(SPLIT_PRINT_SIZE, (width - 12.0) / 2.0);
+    let bx = if views.is_some() { MARGIN + fw + 12.0 } else { MARGIN };
+    last(&mut doc).picture(&images.split_print, bx, flow.y, bw, bh).map_err(err)?;
+    flow.y += if views.is_some() { fh.max(bh) } else { bh } + 8.0;
 
     // Each axle's pages.
     for r in [front, rear] {
