@@ -239,8 +239,8 @@ pub fn car_pdf(
     // The roll-stiffness split beside the front view (or on its own row).
     let (bw, bh) = pic(SPLIT_PRINT_SIZE, (width - 12.0) / 2.0);
     let bx = if views.is_some() { MARGIN + fw + 12.0 } else { MARGIN };
+    // The car's last block: each axle's pages begin on a page of their own.
     last(&mut doc).picture(&images.split_print, bx, flow.y, bw, bh).map_err(err)?;
-    flow.y += if views.is_some() { fh.max(bh) } else { bh } + 8.0;
 
     // Each axle's pages.
     for r in [front, rear] {
