@@ -1,7 +1,8 @@
 //! The worst of each clearance over the (travel, rack) domain (docs/packaging.md, `wishbone
-//! clearance`): a coarse grid, then branch and bound on its cells with a Lipschitz lower bound per
-//! part (per pair), so that no cell can hold a value below the answer by more than
-//! [`DOMAIN_TOLERANCE`].
+//! clearance`): a coarse grid, then branch and bound on its cells with a lower bound per part (per
+//! pair), first order (Lipschitz, from the parts' rates) and, where the part is clear, second
+//! order (the clearance is semiconcave, from the rates and the parts' accelerations), so that no
+//! cell can hold a value below the answer by more than [`DOMAIN_TOLERANCE`].
 
 use super::distance::{segment_segment, Capsule, RING_TOLERANCE};
 use super::{Clearance, Parts, Solids, CAPSULES, MAX_PAIRS, MAX_SPHERES};
@@ -15,9 +16,9 @@ pub const DOMAIN_TOLERANCE: Real = 0.005;
 /// Coarse grid steps per axis.
 pub const GRID_STEPS: usize = 24;
 
-/// The rates measured on the grid's edges are multiplied by this for the cells' bound: the motion
-/// is smooth, and a point's speed relative to the knuckle (to the other part) changes by far less
-/// than half within one cell (docs/packaging.md).
+/// The rates and accelerations measured on the grid are multiplied by this for the cells' bound:
+/// the motion is smooth, and a point's speed and acceleration relative to the knuckle (to the other
+/// part) change by far less than half within one cell (docs/packaging.md).
 pub const RATE_MARGIN: Real = 1.5;
 
 /// The (travel, rack) rectangle, mm; a rear corner's rack is (0, 0).
@@ -255,8 +256,56 @@ fn displacements(solids: &Solids, a: &Ends, b: &Ends, out: &mut [Real]) {
     }
 }
 
+/// The second difference of each bounded part's ends over three poses `a`, `b`, `c` equally spaced
+/// along one axis, mm (divided by the step squared, a bound of the acceleration of the part's points
+/// relative to the wheel solid or to the other part): [`WHEEL`] of them, then [`LINK`]. The same
+/// combinations as [`displacements`]: a point of a piece is a fixed combination of its ends with
+/// weights in [0, 1], so its second derivative is no larger than its ends' largest; a pair's x − y
+/// is a fixed combination of the four end differences, so no larger than theirs.
+fn second_differences(solids: &Solids, a: &Ends, b: &Ends, c: &Ends, out: &mut [Real]) {
+    let (wheel, link) = out.split_at_mut(WHEEL);
+    for (k, w) in wheel.iter_mut().enumerate() {
+        let second = |e: usize| (a.wheel[k][e].coords - b.wheel[k][e].coords * 2.0 + c.wheel[k][e].coords).norm();
+        *w = second(0).max(second(1));
+    }
+    for (k, &(i, j)) in solids.pairs().iter().enumerate() {
+        let (i, j) = (i as usize, j as usize);
+        for u in 0..LINK_PIECES {
+            for v in 0..LINK_PIECES {
+                let diff = |e: &Ends, p: usize, q: usize| e.capsules[i][u][p] - e.capsules[j][v][q];
+                let mut most: Real = 0.0;
+                for p in 0..2 {
+                    for q in 0..2 {
+                        most = most.max((diff(a, p, q) - diff(b, p, q) * 2.0 + diff(c, p, q)).norm());
+                    }
+                }
+                link[(k * LINK_PIECES + u) * LINK_PIECES + v] = most;
+            }
+        }
+    }
+}
+
 /// The smallest of each clearance over `domain`, to [`DOMAIN_TOLERANCE`], with its part(s) and pose.
 pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<WorstPair, PoseError> {
+    let Prepared { mut memo, cells, curvature, largest } = prepare(corner, solids, domain)?;
+    let wheel = search(&mut memo, &cells, &curvature, 0..WHEEL, |c| (c.wheel_mm, (c.wheel_part, "")))?;
+    memo.wheel_done = true;
+    let link = search(&mut memo, &cells, &curvature, WHEEL..STRIDE, |c| (c.link_mm, c.link_parts))?;
+    let poses = memo.seen.len();
+    Ok(WorstPair { wheel: Worst { poses, largest_mm: largest.0, ..wheel }, link: Worst { poses, largest_mm: largest.1, ..link } })
+}
+
+/// What the searches start from: the coarse grid's poses evaluated, its cells, their parts' rates
+/// and accelerations, and the largest value of each clearance on the grid.
+struct Prepared<'a> {
+    memo: Memo<'a>,
+    cells: Vec<Spans>,
+    curvature: Curvature,
+    largest: (Real, Real),
+}
+
+/// The coarse grid over `domain`, evaluated, with each coarse cell's rates and accelerations.
+fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Result<Prepared<'a>, PoseError> {
     let (t0, t1) = domain.travel;
     let (r0, r1) = domain.rack;
     let nt = if t1 > t0 { GRID_STEPS } else { 1 };
@@ -308,6 +357,40 @@ pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<W
             }
         }
     }
+    // Each coarse cell's bound on its parts' accelerations per mm² of travel and of rack: the
+    // second differences centred on its two nodes along each of its edges (one-sided at the
+    // domain's edges), with the same margin. A rear corner has one rack: no rack terms.
+    let mut accels = vec![(0.0, 0.0); ci * cj * STRIDE];
+    let mut second = vec![0.0; STRIDE];
+    for j in 0..cj {
+        for i in 0..ci {
+            let cell = &mut accels[(j * ci + i) * STRIDE..][..STRIDE];
+            if ti >= 2 {
+                for jj in [j, j + 1].into_iter().filter(|&jj| jj <= rj) {
+                    for m in [i, i + 1].map(|m| m.clamp(1, ti - 1)) {
+                        second_differences(solids, &node(m - 1, jj).1, &node(m, jj).1, &node(m + 1, jj).1, &mut second);
+                        for (a, d) in cell.iter_mut().zip(&second) {
+                            a.0 = Real::max(a.0, d / (ht * ht) * RATE_MARGIN);
+                        }
+                    }
+                }
+            }
+            if rj >= 2 {
+                for ii in [i, i + 1].into_iter().filter(|&ii| ii <= ti) {
+                    for m in [j, j + 1].map(|m| m.clamp(1, rj - 1)) {
+                        second_differences(solids, &node(ii, m - 1).1, &node(ii, m).1, &node(ii, m + 1).1, &mut second);
+                        for (a, d) in cell.iter_mut().zip(&second) {
+                            a.1 = Real::max(a.1, d / (hr * hr) * RATE_MARGIN);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // What the points of each bounded part lie within of the core the distance is taken to: a
+    // sphere's or a capsule's radius for the wheel, both capsules' for a pair.
+    let (ball, tube) = (solids.sizes.ball_joints / 2.0, solids.sizes.tubes / 2.0);
+    let radii: Vec<Real> = (0..STRIDE).map(|p| if p < MAX_SPHERES { ball } else if p < WHEEL { tube } else { 2.0 * tube }).collect();
     let mut most = vec![(0.0, 0.0); STRIDE];
     for cell in rates.chunks(STRIDE) {
         for (m, r) in most.iter_mut().zip(cell) {
@@ -328,11 +411,7 @@ pub fn worst_over(corner: &Corner, solids: &Solids, domain: &Domain) -> Result<W
         .flat_map(|j| (0..ci).map(move |i| (i, j)))
         .map(|(i, j)| ((tv(i), if ti == 0 { tv(0) } else { tv(i + 1) }), (rv(j), if rj == 0 { rv(0) } else { rv(j + 1) })))
         .collect();
-    let wheel = search(&mut memo, &cells, &rates, 0..WHEEL, |c| (c.wheel_mm, (c.wheel_part, "")))?;
-    memo.wheel_done = true;
-    let link = search(&mut memo, &cells, &rates, WHEEL..STRIDE, |c| (c.link_mm, c.link_parts))?;
-    let poses = memo.seen.len();
-    Ok(WorstPair { wheel: Worst { poses, largest_mm: largest.0, ..wheel }, link: Worst { poses, largest_mm: largest.1, ..link } })
+    Ok(Prepared { memo, cells, curvature: Curvature { rates, accels, radii }, largest })
 }
 
 /// The smallest on an interval of a function that is at least `a` less its rate times the distance
@@ -343,6 +422,55 @@ fn cones(a: Real, b: Real, drop: Real) -> Real {
     (0.5 * (a + b - drop)).max(a.max(b) - drop)
 }
 
+/// The smallest on an interval of width `w` of a function that is `k`-semiconcave (its second
+/// derivative at most `k`) and at least `a` and `b` at its ends: it lies above its chord less
+/// k·x(w − x)/2, a convex quadratic whose minimum is closed form. Never above min(a, b) less k·w²/8.
+fn semiconcave(a: Real, b: Real, k: Real, w: Real) -> Real {
+    if w <= 0.0 || k <= 0.0 {
+        return a.min(b);
+    }
+    let (slope, half) = ((b - a) / w, 0.5 * k);
+    let x = ((half * w - slope) / (2.0 * half)).clamp(0.0, w);
+    a + slope * x - half * x * (w - x)
+}
+
+/// What a cell's bound takes of its coarse cell, per bounded part: the rates (per mm of travel,
+/// of rack), the accelerations (per mm², the same) and the radius its clearance is less than the
+/// distance between cores.
+struct Curvature {
+    /// [`STRIDE`] a coarse cell.
+    rates: Vec<(Real, Real)>,
+    /// The same.
+    accels: Vec<(Real, Real)>,
+    /// [`STRIDE`].
+    radii: Vec<Real>,
+}
+
+impl Curvature {
+    /// A proven lower bound of part `p`'s clearance over a cell of coarse cell `coarse`, `w` by `h`
+    /// mm, from lower bounds `c` of it at its corners ((t0, r0), (t1, r0), (t0, r1), (t1, r1)).
+    fn part_lower(&self, coarse: usize, p: usize, c: [Real; 4], w: Real, h: Real) -> Real {
+        let (lt, lr) = self.rates[coarse * STRIDE + p];
+        // First order: along each travel edge the part's clearance is above both corners' cones,
+        // and across the cell above both edges' bounds, each less its rate times the distance.
+        let e0 = cones(c[0], c[1], lt * w);
+        let e1 = cones(c[2], c[3], lt * w);
+        let first = cones(e0, e1, lr * h);
+        // Second order: where the cores are at least ρ > 0 apart all over the cell, the clearance
+        // is semiconcave along each axis with K = V²/ρ + A (docs/packaging.md): above the chords
+        // of its corners less K·x(w − x)/2 along one axis, then the same across.
+        let rho = first + self.radii[p];
+        if rho <= 0.0 {
+            return first;
+        }
+        let (at, ar) = self.accels[coarse * STRIDE + p];
+        let (kt, kr) = (lt * lt / rho + at, lr * lr / rho + ar);
+        let travel_first = semiconcave(semiconcave(c[0], c[1], kt, w), semiconcave(c[2], c[3], kt, w), kr, h);
+        let rack_first = semiconcave(semiconcave(c[0], c[2], kr, h), semiconcave(c[1], c[3], kr, h), kt, w);
+        first.max(travel_first).max(rack_first)
+    }
+}
+
 /// A cell of the (travel, rack) grid: its travel span and its rack span.
 type Spans = ((Real, Real), (Real, Real));
 
@@ -350,14 +478,13 @@ type Spans = ((Real, Real), (Real, Real));
 type Best = (Real, (&'static str, &'static str), Real, Real);
 
 /// Branch and bound over the cells for one clearance (`pick` its value and names at a pose; its
-/// bounded parts' lower bounds from `offset` in a pose's, with their `rates`): a cell's bound is,
-/// over the parts, the smallest of each part's lowest corner value less the most that part's
-/// clearance can fall from the nearest corner (Lipschitz in each axis); cells that cannot beat the
-/// best by [`DOMAIN_TOLERANCE`] are dropped, the rest quartered.
+/// bounded parts `parts`): a cell's bound is, over the parts, the smallest of each part's bound
+/// ([`Curvature::part_lower`]); cells that cannot beat the best by [`DOMAIN_TOLERANCE`] are
+/// dropped, the rest quartered.
 fn search(
     memo: &mut Memo<'_>,
     cells: &[Spans],
-    rates: &[(Real, Real)],
+    curvature: &Curvature,
     parts: std::ops::Range<usize>,
     pick: impl Fn(&Clearance) -> (Real, (&'static str, &'static str)),
 ) -> Result<Worst, PoseError> {
@@ -375,17 +502,11 @@ fn search(
             }
             at[k] = e.at;
         }
-        let (dt, dr) = (0.5 * (t.1 - t.0), 0.5 * (r.1 - r.0));
+        let (w, h) = (t.1 - t.0, r.1 - r.0);
         let l = &memo.lowers;
-        let cell_rates = &rates[coarse * STRIDE..][..STRIDE];
         let mut lower = Real::INFINITY;
         for p in parts.clone() {
-            let (lt, lr) = cell_rates[p];
-            // Along each travel edge the part's clearance is above both corners' cones, and
-            // across the cell above both edges' bounds, each less its rate times the distance.
-            let e0 = cones(l[at[0] + p], l[at[1] + p], 2.0 * lt * dt);
-            let e1 = cones(l[at[2] + p], l[at[3] + p], 2.0 * lt * dt);
-            lower = lower.min(cones(e0, e1, 2.0 * lr * dr));
+            lower = lower.min(curvature.part_lower(coarse, p, at.map(|a| l[a + p]), w, h));
         }
         Ok(lower)
     };
@@ -415,4 +536,75 @@ fn search(
     }
     let parts = if best.1 .1.is_empty() { best.1 .0.to_string() } else { format!("{}+{}", best.1 .0, best.1 .1) };
     Ok(Worst { value_mm: best.0, parts, travel: best.2, rack: best.3, largest_mm: Real::NEG_INFINITY, poses: 0 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each bounded part's cell bound ([`Curvature::part_lower`], first and second order) against
+    /// a fine sample of that part's clearance in the cell, on random sub-cells (1 to 1/8 of a
+    /// coarse cell a side, anywhere in it) of the bundled designs' domains: never above the
+    /// sample's smallest (each part found to the end at every pose, so within [`RING_TOLERANCE`] of
+    /// its true value).
+    #[test]
+    fn the_cell_bound_holds_on_random_sub_cells() {
+        // The largest dip of a part's sample below its lowest corner, as a share of its bound's.
+        let mut ratio: Real = 0.0;
+        for file in ["designs/fsae-front.yaml", "tests/data/packaging-front.yaml"] {
+            let (design, corner) = crate::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
+            let solids = corner.packaging.unwrap();
+            let Prepared { cells, curvature, .. } = prepare(&corner, &solids, &Domain::of(&design)).unwrap();
+            // Every part searched to the end, none settled as far.
+            let reach = vec![Real::INFINITY; STRIDE].into_boxed_slice();
+            let mut memo = Memo { corner: &corner, solids: &solids, seen: HashMap::new(), lowers: Vec::new(), reach, wheel_done: false };
+            let mut state = 0x2545_f491_4f6c_dd1d_u64;
+            let mut uniform = move || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as Real / (1u64 << 53) as Real
+            };
+            for _ in 0..64 {
+                let coarse = ((uniform() * cells.len() as Real) as usize).min(cells.len() - 1);
+                let ((t0, t1), (r0, r1)) = cells[coarse];
+                let mut sub = |a: Real, b: Real| {
+                    let w = (b - a) / (1 << (uniform() * 4.0) as u32) as Real;
+                    let s = a + (b - a - w) * uniform();
+                    (s, s + w)
+                };
+                let (t, r) = (sub(t0, t1), sub(r0, r1));
+                let at: Vec<usize> =
+                    [(t.0, r.0), (t.1, r.0), (t.0, r.1), (t.1, r.1)].iter().map(|&(tt, rr)| memo.at(tt, rr).unwrap().at).collect();
+                let bounds: Vec<Real> = (0..STRIDE)
+                    .map(|p| curvature.part_lower(coarse, p, [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]), t.1 - t.0, r.1 - r.0))
+                    .collect();
+                let n = 8;
+                let mut sampled = vec![Real::INFINITY; STRIDE];
+                for j in 0..=n {
+                    for i in 0..=n {
+                        let (tt, rr) = (t.0 + (t.1 - t.0) * i as Real / n as Real, r.0 + (r.1 - r.0) * j as Real / n as Real);
+                        let e = memo.at(tt, rr).unwrap();
+                        for (s, l) in sampled.iter_mut().zip(&memo.lowers[e.at..][..STRIDE]) {
+                            *s = s.min(*l);
+                        }
+                    }
+                }
+                for p in 0..STRIDE {
+                    if sampled[p].is_finite() {
+                        // The sample's values are within the ring's tolerance below the truth.
+                        let slack = sampled[p] + RING_TOLERANCE - bounds[p];
+                        assert!(slack >= -1e-9, "{file}: part {p} on ({t:?}, {r:?}): bound {} above the sampled {}", bounds[p], sampled[p]);
+                        let lowest = [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]).into_iter().fold(Real::INFINITY, Real::min);
+                        if lowest - bounds[p] > 1e-6 {
+                            ratio = ratio.max((lowest - sampled[p]) / (lowest - bounds[p]));
+                        }
+                    }
+                }
+            }
+        }
+        // The samples do dip below their cell's corners (the second order is what the bound rests
+        // on there): the largest dip is a fair part of the bound's own drop below the corners.
+        assert!(ratio > 0.05, "no sub-cell tested the second-order bound: {ratio}");
+    }
 }
