@@ -7,7 +7,7 @@
 use super::distance::{segment_segment, Capsule, RING_TOLERANCE};
 use super::{Clearance, Parts, Solids, CAPSULES, MAX_PAIRS, MAX_SPHERES};
 use crate::kinematics::{Corner, KnuckleMotion, Pose, PoseError};
-use crate::math::{Point3, Real};
+use crate::math::{Point3, Real, Vector3};
 use std::collections::{BinaryHeap, HashMap};
 
 /// The answer is within this of the true minimum over the domain, mm (the product promises 0.01).
@@ -189,97 +189,91 @@ impl Memo<'_> {
     }
 }
 
-/// The bounded parts' ends at a pose, where the rates are measured: each wheel part's (a sphere's
-/// centre twice) in the knuckle's frame, which the wheel solid is fixed in, and each capsule's link
-/// pieces' in the body's.
+/// The bounded parts' ends at a pose, where the rates are measured, as vectors (a combination of
+/// poses' ends is one too): each sphere's centre and each capsule's wheel pieces' ends in the
+/// knuckle's frame, which the wheel solid is fixed in, and each capsule's link pieces' ends in the
+/// body's (a capsule's pieces share their ends: `n` pieces, `n + 1` points).
+#[derive(Clone, Copy)]
 struct Ends {
-    wheel: [[Point3; 2]; WHEEL],
-    capsules: [[[Point3; 2]; LINK_PIECES]; CAPSULES.len()],
+    spheres: [Vector3; MAX_SPHERES],
+    wheel: [[Vector3; WHEEL_PIECES + 1]; CAPSULES.len()],
+    link: [[Vector3; LINK_PIECES + 1]; CAPSULES.len()],
 }
 
 impl Ends {
     fn new(parts: &Parts, knuckle: &KnuckleMotion) -> Ends {
-        let to_knuckle = |p: &Point3| knuckle.inverse_transform_point(p);
-        let mut wheel = [[Point3::origin(); 2]; WHEEL];
-        let mut capsules = [[[Point3::origin(); 2]; LINK_PIECES]; CAPSULES.len()];
+        let to_knuckle = |p: &Point3| knuckle.inverse_transform_point(p).coords;
+        let mut ends = Ends {
+            spheres: [Vector3::zeros(); MAX_SPHERES],
+            wheel: [[Vector3::zeros(); WHEEL_PIECES + 1]; CAPSULES.len()],
+            link: [[Vector3::zeros(); LINK_PIECES + 1]; CAPSULES.len()],
+        };
         for (k, (_, s)) in parts.spheres().iter().enumerate() {
-            let c = to_knuckle(&s.center);
-            wheel[k] = [c, c];
+            ends.spheres[k] = to_knuckle(&s.center);
         }
         for (i, c) in parts.capsules.iter().enumerate() {
             if let Some(c) = c {
                 let (a, b) = (to_knuckle(&c.a), to_knuckle(&c.b));
-                for u in 0..WHEEL_PIECES {
-                    let at = |u: usize| a + (b - a) * (u as Real / WHEEL_PIECES as Real);
-                    wheel[MAX_SPHERES + i * WHEEL_PIECES + u] = [at(u), at(u + 1)];
+                for (u, e) in ends.wheel[i].iter_mut().enumerate() {
+                    *e = a + (b - a) * (u as Real / WHEEL_PIECES as Real);
                 }
-                for (u, piece) in capsules[i].iter_mut().enumerate() {
-                    let at = |u: usize| c.a + (c.b - c.a) * (u as Real / LINK_PIECES as Real);
-                    *piece = [at(u), at(u + 1)];
+                for (u, e) in ends.link[i].iter_mut().enumerate() {
+                    *e = c.a.coords + (c.b - c.a) * (u as Real / LINK_PIECES as Real);
                 }
             }
         }
-        Ends { wheel, capsules }
+        ends
+    }
+
+    /// The combination Σ kᵢ·eᵢ, end by end.
+    fn combine<const N: usize>(terms: [(Real, &Ends); N]) -> Ends {
+        let mut out = *terms[0].1;
+        let each = |out: &mut [Vector3], at: &dyn Fn(&Ends) -> &[Vector3]| {
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = terms.iter().map(|(w, e)| at(e)[k] * *w).sum();
+            }
+        };
+        each(&mut out.spheres, &|e| &e.spheres);
+        for i in 0..CAPSULES.len() {
+            each(&mut out.wheel[i], &|e| &e.wheel[i]);
+            each(&mut out.link[i], &|e| &e.link[i]);
+        }
+        out
     }
 }
 
-/// How far each bounded part moves relative to the wheel solid, and each piece pair's pieces
-/// relative to each other, between two poses, mm (bounds): [`WHEEL`] of them, then [`LINK`].
+/// The largest length, for each bounded part, of a combination `d` of poses' ends
+/// ([`Ends::combine`]) over the part's ends: [`WHEEL`] of them, then [`LINK`]. With `d` the change
+/// between two poses, how far each part moves relative to the wheel solid (each piece pair's pieces
+/// relative to each other); with `d` a second difference, its acceleration's bound times the step
+/// squared.
 ///
 /// The wheel: the solid is fixed to the knuckle, so a part's clearance to it is the distance from
 /// the fixed solid to the part seen from the knuckle; each point of a capsule's piece or a sphere
-/// is a combination of its ends with weights in [0, 1], so it moves (in the knuckle's frame) no
-/// more than its farther-moving end. A pair: the distance between points x = (1−s)a + s·b and
-/// y = (1−t)c + t·d changes by at most |Δ(x − y)|, and x − y is a combination with weights in
-/// [0, 1] of a − c, a − d, b − c and b − d, so no more than the largest of their changes.
-fn displacements(solids: &Solids, a: &Ends, b: &Ends, out: &mut [Real]) {
+/// is a fixed combination of its ends with weights in [0, 1], so its change (in the knuckle's
+/// frame) is the same combination of theirs, no longer than the longest. A pair: the distance
+/// between points x = (1−s)a + s·b and y = (1−t)c + t·d depends on x − y, a fixed combination with
+/// weights in [0, 1] of a − c, a − d, b − c and b − d, so its change is no longer than the
+/// longest of theirs.
+fn part_lengths(solids: &Solids, d: &Ends, out: &mut [Real]) {
     let (wheel, link) = out.split_at_mut(WHEEL);
-    for (k, w) in wheel.iter_mut().enumerate() {
-        let [p, q] = a.wheel[k];
-        let [x, y] = b.wheel[k];
-        *w = (x - p).norm().max((y - q).norm());
+    for (k, s) in d.spheres.iter().enumerate() {
+        wheel[k] = s.norm();
     }
-    for (k, &(i, j)) in solids.pairs().iter().enumerate() {
-        let (i, j) = (i as usize, j as usize);
-        for u in 0..LINK_PIECES {
-            for v in 0..LINK_PIECES {
-                let (ea, eb) = ((a.capsules[i][u], a.capsules[j][v]), (b.capsules[i][u], b.capsules[j][v]));
-                let mut most: Real = 0.0;
-                for p in 0..2 {
-                    for q in 0..2 {
-                        most = most.max(((eb.0[p] - eb.1[q]) - (ea.0[p] - ea.1[q])).norm());
-                    }
-                }
-                link[(k * LINK_PIECES + u) * LINK_PIECES + v] = most;
-            }
+    for (i, ends) in d.wheel.iter().enumerate() {
+        let lengths = ends.map(|e| e.norm());
+        for u in 0..WHEEL_PIECES {
+            wheel[MAX_SPHERES + i * WHEEL_PIECES + u] = lengths[u].max(lengths[u + 1]);
         }
     }
-}
-
-/// The second difference of each bounded part's ends over three poses `a`, `b`, `c` equally spaced
-/// along one axis, mm (divided by the step squared, a bound of the acceleration of the part's points
-/// relative to the wheel solid or to the other part): [`WHEEL`] of them, then [`LINK`]. The same
-/// combinations as [`displacements`]: a point of a piece is a fixed combination of its ends with
-/// weights in [0, 1], so its second derivative is no larger than its ends' largest; a pair's x − y
-/// is a fixed combination of the four end differences, so no larger than theirs.
-fn second_differences(solids: &Solids, a: &Ends, b: &Ends, c: &Ends, out: &mut [Real]) {
-    let (wheel, link) = out.split_at_mut(WHEEL);
-    for (k, w) in wheel.iter_mut().enumerate() {
-        let second = |e: usize| (a.wheel[k][e].coords - b.wheel[k][e].coords * 2.0 + c.wheel[k][e].coords).norm();
-        *w = second(0).max(second(1));
-    }
     for (k, &(i, j)) in solids.pairs().iter().enumerate() {
-        let (i, j) = (i as usize, j as usize);
+        let (x, y) = (&d.link[i as usize], &d.link[j as usize]);
+        // Each point pair's difference once (pieces share their ends), squared.
+        let squared: [[Real; LINK_PIECES + 1]; LINK_PIECES + 1] = std::array::from_fn(|p| std::array::from_fn(|q| (x[p] - y[q]).norm_squared()));
         for u in 0..LINK_PIECES {
             for v in 0..LINK_PIECES {
-                let diff = |e: &Ends, p: usize, q: usize| e.capsules[i][u][p] - e.capsules[j][v][q];
-                let mut most: Real = 0.0;
-                for p in 0..2 {
-                    for q in 0..2 {
-                        most = most.max((diff(a, p, q) - diff(b, p, q) * 2.0 + diff(c, p, q)).norm());
-                    }
-                }
-                link[(k * LINK_PIECES + u) * LINK_PIECES + v] = most;
+                let most = squared[u][v].max(squared[u][v + 1]).max(squared[u + 1][v]).max(squared[u + 1][v + 1]);
+                link[(k * LINK_PIECES + u) * LINK_PIECES + v] = most.sqrt();
             }
         }
     }
@@ -329,7 +323,7 @@ fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Resul
     // margin (a sub-cell is bounded with the rates of the coarse cell it lies in).
     let edge = |a: &Ends, b: &Ends| {
         let mut moved = vec![0.0; WHEEL + LINK];
-        displacements(solids, a, b, &mut moved);
+        part_lengths(solids, &Ends::combine([(1.0, b), (-1.0, a)]), &mut moved);
         moved
     };
     let along_travel: Vec<Vec<Real>> =
@@ -358,19 +352,32 @@ fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Resul
         }
     }
     // Each coarse cell's bound on its parts' accelerations per mm² of travel and of rack: the
-    // second differences centred on its two nodes along each of its edges (one-sided at the
-    // domain's edges), with the same margin. A rear corner has one rack: no rack terms.
+    // second differences centred on its two nodes along each of its edges (at the domain's edges,
+    // the nearest centred three nodes), with the same margin. A rear corner has one rack: no rack
+    // terms. Each node's second differences are found once (centred on nodes 1 … n − 1).
+    let second = |a: &Ends, b: &Ends, c: &Ends, h: Real| {
+        let mut d = vec![0.0; STRIDE];
+        part_lengths(solids, &Ends::combine([(1.0, a), (-2.0, b), (1.0, c)]), &mut d);
+        d.iter_mut().for_each(|d| *d *= RATE_MARGIN / (h * h));
+        d
+    };
+    let travel_second: Vec<Vec<Real>> = (0..=rj)
+        .flat_map(|j| (1..ti).map(move |m| (m, j)))
+        .map(|(m, j)| second(&node(m - 1, j).1, &node(m, j).1, &node(m + 1, j).1, ht))
+        .collect();
+    let rack_second: Vec<Vec<Real>> = (1..rj)
+        .flat_map(|m| (0..=ti).map(move |i| (i, m)))
+        .map(|(i, m)| second(&node(i, m - 1).1, &node(i, m).1, &node(i, m + 1).1, hr))
+        .collect();
     let mut accels = vec![(0.0, 0.0); ci * cj * STRIDE];
-    let mut second = vec![0.0; STRIDE];
     for j in 0..cj {
         for i in 0..ci {
             let cell = &mut accels[(j * ci + i) * STRIDE..][..STRIDE];
             if ti >= 2 {
                 for jj in [j, j + 1].into_iter().filter(|&jj| jj <= rj) {
                     for m in [i, i + 1].map(|m| m.clamp(1, ti - 1)) {
-                        second_differences(solids, &node(m - 1, jj).1, &node(m, jj).1, &node(m + 1, jj).1, &mut second);
-                        for (a, d) in cell.iter_mut().zip(&second) {
-                            a.0 = Real::max(a.0, d / (ht * ht) * RATE_MARGIN);
+                        for (a, d) in cell.iter_mut().zip(&travel_second[jj * (ti - 1) + m - 1]) {
+                            a.0 = Real::max(a.0, *d);
                         }
                     }
                 }
@@ -378,9 +385,8 @@ fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Resul
             if rj >= 2 {
                 for ii in [i, i + 1].into_iter().filter(|&ii| ii <= ti) {
                     for m in [j, j + 1].map(|m| m.clamp(1, rj - 1)) {
-                        second_differences(solids, &node(ii, m - 1).1, &node(ii, m).1, &node(ii, m + 1).1, &mut second);
-                        for (a, d) in cell.iter_mut().zip(&second) {
-                            a.1 = Real::max(a.1, d / (hr * hr) * RATE_MARGIN);
+                        for (a, d) in cell.iter_mut().zip(&rack_second[(m - 1) * (ti + 1) + ii]) {
+                            a.1 = Real::max(a.1, *d);
                         }
                     }
                 }
@@ -449,7 +455,9 @@ struct Curvature {
 impl Curvature {
     /// A proven lower bound of part `p`'s clearance over a cell of coarse cell `coarse`, `w` by `h`
     /// mm, from lower bounds `c` of it at its corners ((t0, r0), (t1, r0), (t0, r1), (t1, r1)).
-    fn part_lower(&self, coarse: usize, p: usize, c: [Real; 4], w: Real, h: Real) -> Real {
+    /// Where the first-order bound is already at least `enough` (the caller's smallest so far),
+    /// that bound (the second order could only raise it).
+    fn part_lower(&self, coarse: usize, p: usize, c: [Real; 4], w: Real, h: Real, enough: Real) -> Real {
         let (lt, lr) = self.rates[coarse * STRIDE + p];
         // First order: along each travel edge the part's clearance is above both corners' cones,
         // and across the cell above both edges' bounds, each less its rate times the distance.
@@ -460,7 +468,7 @@ impl Curvature {
         // is semiconcave along each axis with K = V²/ρ + A (docs/packaging.md): above the chords
         // of its corners less K·x(w − x)/2 along one axis, then the same across.
         let rho = first + self.radii[p];
-        if rho <= 0.0 {
+        if rho <= 0.0 || first >= enough {
             return first;
         }
         let (at, ar) = self.accels[coarse * STRIDE + p];
@@ -506,7 +514,7 @@ fn search(
         let l = &memo.lowers;
         let mut lower = Real::INFINITY;
         for p in parts.clone() {
-            lower = lower.min(curvature.part_lower(coarse, p, at.map(|a| l[a + p]), w, h));
+            lower = lower.min(curvature.part_lower(coarse, p, at.map(|a| l[a + p]), w, h, lower));
         }
         Ok(lower)
     };
@@ -577,7 +585,7 @@ mod tests {
                 let at: Vec<usize> =
                     [(t.0, r.0), (t.1, r.0), (t.0, r.1), (t.1, r.1)].iter().map(|&(tt, rr)| memo.at(tt, rr).unwrap().at).collect();
                 let bounds: Vec<Real> = (0..STRIDE)
-                    .map(|p| curvature.part_lower(coarse, p, [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]), t.1 - t.0, r.1 - r.0))
+                    .map(|p| curvature.part_lower(coarse, p, [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]), t.1 - t.0, r.1 - r.0, Real::INFINITY))
                     .collect();
                 let n = 8;
                 let mut sampled = vec![Real::INFINITY; STRIDE];
