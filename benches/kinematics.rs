@@ -11,6 +11,9 @@ fn corner() -> (wishbone::Design, wishbone::Corner) {
 
 /// The calling thread's time on a CPU so far, ns (the first field of Linux's schedstat).
 fn on_cpu_ns() -> Option<u64> {
+    // The kernel brings the running thread's total up to date when it yields (otherwise it is as
+    // of the last tick, and a short sample reads zero).
+    std::thread::yield_now();
     std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
 }
 
