@@ -119,10 +119,17 @@ struct Knot {
 /// A piece of the segment between two evaluated points.
 type Piece = (Knot, Knot);
 
-/// The deepest the halving can go: a piece narrower than [`RING_TOLERANCE`] is never halved, so the
+/// The deepest the halving goes: a piece narrower than [`RING_TOLERANCE`] is never halved, so the
 /// depth is at most log2(length / tolerance) + 1, below 64 for any segment shorter than 10¹⁵ mm.
-/// The depth-first stack holds at most one piece per level plus one.
-const STACK: usize = 66;
+const MAX_DEPTH: usize = 64;
+
+/// A search's state: the best point so far, the evaluations, the bound of the pieces the caps left.
+struct Search {
+    best: Knot,
+    bound: Real,
+    evaluations: usize,
+    capped: Real,
+}
 
 /// A segment in the ring's frame: z(s) = z0 + s·dz, the radial vector r0 + s·dr (s in mm).
 struct RingSegment<'a> {
@@ -218,44 +225,44 @@ impl<'a> RingSegment<'a> {
 
     /// As [`RingSegment::min`] on the piece between two knots: the best point and the lower bound.
     fn min_between(&self, k0: Knot, k1: Knot, bound: Real) -> (Knot, Real) {
-        let mut best = if k0.f <= k1.f { k0 } else { k1 };
+        let best = if k0.f <= k1.f { k0 } else { k1 };
         if k1.s <= k0.s {
             return (best, best.f);
         }
-        // Depth first, the nearer half last (explored first); a few dozen pieces at most in practice.
-        let mut stack = [(k0, k1); STACK];
-        let mut n = 1usize;
-        let mut evaluations = 2usize;
-        let mut capped = Real::INFINITY;
-        while n > 0 {
-            n -= 1;
-            let (a, b) = stack[n];
-            let cut = best.f.min(bound) - RING_TOLERANCE;
-            if self.lower_bound(&a, &b) >= cut {
-                continue;
-            }
-            let m = self.at(0.5 * (a.s + b.s));
-            evaluations += 1;
-            if m.f < best.f {
-                best = m;
-            }
-            // A piece below the tolerance's width cannot hide a lower point (Lipschitz: its halves
-            // are within a quarter of it of their ends).
-            if b.s - a.s <= RING_TOLERANCE {
-                continue;
-            }
-            // The evaluation cap guards against a pathological input looping, the stack's size
-            // against a segment longer than 10¹⁵ mm: a piece left there keeps its own bound.
-            if evaluations > 1 << 16 || n + 2 > STACK {
-                capped = capped.min(self.lower_bound(&a, &m)).min(self.lower_bound(&m, &b));
-                continue;
-            }
-            let (near, far): (Piece, Piece) = if a.f < b.f { ((a, m), (m, b)) } else { ((m, b), (a, m)) };
-            stack[n] = far;
-            stack[n + 1] = near;
-            n += 2;
-        }
+        // Depth first, the nearer half first; a few dozen pieces at most in practice. By recursion
+        // rather than a stack array: nothing to set up for a capsule settled by its first bound.
+        let mut search = Search { best, bound, evaluations: 2, capped: Real::INFINITY };
+        self.descend(k0, k1, 0, &mut search);
+        let Search { best, capped, .. } = search;
         (best, (best.f.min(bound) - RING_TOLERANCE).min(capped))
+    }
+
+    /// [`RingSegment::min_between`]'s search of the piece between knots `a` and `b`, `depth`
+    /// halvings down.
+    fn descend(&self, a: Knot, b: Knot, depth: usize, search: &mut Search) {
+        let cut = search.best.f.min(search.bound) - RING_TOLERANCE;
+        if self.lower_bound(&a, &b) >= cut {
+            return;
+        }
+        let m = self.at(0.5 * (a.s + b.s));
+        search.evaluations += 1;
+        if m.f < search.best.f {
+            search.best = m;
+        }
+        // A piece below the tolerance's width cannot hide a lower point (Lipschitz: its halves
+        // are within a quarter of it of their ends).
+        if b.s - a.s <= RING_TOLERANCE {
+            return;
+        }
+        // The evaluation cap guards against a pathological input looping, the depth's against a
+        // segment longer than 10¹⁵ mm: a piece left there keeps its own bound.
+        if search.evaluations > 1 << 16 || depth >= MAX_DEPTH {
+            search.capped = search.capped.min(self.lower_bound(&a, &m)).min(self.lower_bound(&m, &b));
+            return;
+        }
+        let (near, far): (Piece, Piece) = if a.f < b.f { ((a, m), (m, b)) } else { ((m, b), (a, m)) };
+        self.descend(near.0, near.1, depth + 1, search);
+        self.descend(far.0, far.1, depth + 1, search);
     }
 }
 
