@@ -393,6 +393,45 @@ fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Resul
             }
         }
     }
+    // The rates measured are chords (a mean speed along an edge): inside the cell a part's speed
+    // along travel is within A_t·Δt/2 of its edge's mean and changes by at most the mixed
+    // derivative's bound M times the distance to the nearer travel edge, Δr/2 (the same across).
+    // M: the mixed second differences of the cell's and its neighbours' corners, with the margin.
+    if ti > 0 && rj > 0 {
+        let mixed: Vec<Vec<Real>> = (0..cj)
+            .flat_map(|j| (0..ci).map(move |i| (i, j)))
+            .map(|(i, j)| {
+                let mut d = vec![0.0; STRIDE];
+                let corners = [(1.0, &node(i + 1, j + 1).1), (-1.0, &node(i + 1, j).1), (-1.0, &node(i, j + 1).1), (1.0, &node(i, j).1)];
+                part_lengths(solids, &Ends::combine(corners), &mut d);
+                d.iter_mut().for_each(|d| *d *= RATE_MARGIN / (ht * hr));
+                d
+            })
+            .collect();
+        let mut m = vec![0.0; STRIDE];
+        for j in 0..cj {
+            for i in 0..ci {
+                m.fill(0.0);
+                for jj in j.saturating_sub(1)..=(j + 1).min(cj - 1) {
+                    for ii in i.saturating_sub(1)..=(i + 1).min(ci - 1) {
+                        for (m, d) in m.iter_mut().zip(&mixed[jj * ci + ii]) {
+                            *m = Real::max(*m, *d);
+                        }
+                    }
+                }
+                let at = (j * ci + i) * STRIDE;
+                for ((rate, a), m) in rates[at..at + STRIDE].iter_mut().zip(&accels[at..at + STRIDE]).zip(&m) {
+                    rate.0 += 0.5 * (a.0 * ht + m * hr);
+                    rate.1 += 0.5 * (a.1 * hr + m * ht);
+                }
+            }
+        }
+    } else {
+        for (rate, a) in rates.iter_mut().zip(&accels) {
+            rate.0 += 0.5 * a.0 * ht;
+            rate.1 += 0.5 * a.1 * hr;
+        }
+    }
     // What the points of each bounded part lie within of the core the distance is taken to: a
     // sphere's or a capsule's radius for the wheel, both capsules' for a pair.
     let (ball, tube) = (solids.sizes.ball_joints / 2.0, solids.sizes.tubes / 2.0);
@@ -614,5 +653,84 @@ mod tests {
         // The samples do dip below their cell's corners (the second order is what the bound rests
         // on there): the largest dip is a fair part of the bound's own drop below the corners.
         assert!(ratio > 0.05, "no sub-cell tested the second-order bound: {ratio}");
+    }
+
+    /// The assumption the cell bound rests on (docs/packaging.md): each coarse cell's rates and
+    /// accelerations, measured on the coarse grid with the margin, are at least the parts' speeds
+    /// and accelerations sampled finely inside the cell (first and second differences over an
+    /// eighth of the cell), on random coarse cells of the bundled designs' domains.
+    #[test]
+    fn the_rates_and_accelerations_bound_a_fine_sample() {
+        let mut worst: (Real, Real) = (0.0, 0.0);
+        for file in ["designs/fsae-front.yaml", "tests/data/packaging-front.yaml"] {
+            let (design, corner) = crate::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
+            let solids = corner.packaging.unwrap();
+            let Prepared { cells, curvature, .. } = prepare(&corner, &solids, &Domain::of(&design)).unwrap();
+            let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+            let mut uniform = move || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as Real / (1u64 << 53) as Real
+            };
+            for _ in 0..48 {
+                let coarse = ((uniform() * cells.len() as Real) as usize).min(cells.len() - 1);
+                let ((t0, t1), (r0, r1)) = cells[coarse];
+                let n = 8;
+                let (dt, dr) = ((t1 - t0) / n as Real, (r1 - r0) / n as Real);
+                let ends: Vec<Vec<Ends>> = (0..=n)
+                    .map(|j| {
+                        (0..=n)
+                            .map(|i| {
+                                let pose = corner.pose_at_travel(t0 + dt * i as Real, r0 + dr * j as Real).unwrap();
+                                Ends::new(&solids.parts(&pose), &pose.knuckle)
+                            })
+                            .collect()
+                    })
+                    .collect();
+                let mut d = vec![0.0; STRIDE];
+                let mut check = |d: &[Real], scale: Real, pick: &dyn Fn(usize) -> Real, kind: usize| {
+                    for (p, d) in d.iter().enumerate() {
+                        let (measured, estimate) = (d / scale, pick(p));
+                        assert!(measured <= estimate + 1e-9, "{file}: cell {coarse}, part {p}: {measured} above {estimate} ({kind})");
+                        if estimate > 1e-6 {
+                            let w = if kind < 2 { &mut worst.0 } else { &mut worst.1 };
+                            *w = w.max(measured / estimate);
+                        }
+                    }
+                };
+                let rate = |p: usize, axis: usize| {
+                    let r = curvature.rates[coarse * STRIDE + p];
+                    if axis == 0 { r.0 } else { r.1 }
+                };
+                let accel = |p: usize, axis: usize| {
+                    let a = curvature.accels[coarse * STRIDE + p];
+                    if axis == 0 { a.0 } else { a.1 }
+                };
+                for j in 0..=n {
+                    for i in 0..=n {
+                        let e = &ends[j][i];
+                        if i < n && dt > 0.0 {
+                            part_lengths(&solids, &Ends::combine([(1.0, &ends[j][i + 1]), (-1.0, e)]), &mut d);
+                            check(&d, dt, &|p| rate(p, 0), 0);
+                        }
+                        if j < n && dr > 0.0 {
+                            part_lengths(&solids, &Ends::combine([(1.0, &ends[j + 1][i]), (-1.0, e)]), &mut d);
+                            check(&d, dr, &|p| rate(p, 1), 1);
+                        }
+                        if i > 0 && i < n && dt > 0.0 {
+                            part_lengths(&solids, &Ends::combine([(1.0, &ends[j][i - 1]), (-2.0, e), (1.0, &ends[j][i + 1])]), &mut d);
+                            check(&d, dt * dt, &|p| accel(p, 0), 2);
+                        }
+                        if j > 0 && j < n && dr > 0.0 {
+                            part_lengths(&solids, &Ends::combine([(1.0, &ends[j - 1][i]), (-2.0, e), (1.0, &ends[j + 1][i])]), &mut d);
+                            check(&d, dr * dr, &|p| accel(p, 1), 3);
+                        }
+                    }
+                }
+            }
+        }
+        // What the margin leaves: at most about 2/3 of each estimate is used (1.5 is the margin).
+        assert!(worst.0 < 0.9 && worst.1 < 0.9, "the sample comes near the estimates: {worst:?}");
     }
 }
