@@ -14,7 +14,7 @@ use std::collections::{BinaryHeap, HashMap};
 pub const DOMAIN_TOLERANCE: Real = 0.005;
 
 /// Coarse grid steps per axis.
-pub const GRID_STEPS: usize = 24;
+pub const GRID_STEPS: usize = 16;
 
 /// The rates and accelerations measured on the grid are multiplied by this for the cells' bound:
 /// the motion is smooth, and a point's speed and acceleration relative to the knuckle (to the other
