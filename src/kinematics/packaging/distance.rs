@@ -189,6 +189,23 @@ impl<'a> RingSegment<'a> {
     /// - semiconcavity: where the distance is ≥ δ > 0 on the whole piece (δ the larger of the two
     ///   bounds above), f'' ≤ 1/δ along it, so f lies above its chord less (s − s0)(s1 − s)/(2δ).
     fn lower_bound(&self, a: &Knot, b: &Knot) -> Real {
+        let delta = self.sides_and_lipschitz(a, b);
+        if delta > 0.0 {
+            return delta.max(self.semiconcave(a, b, delta));
+        }
+        delta
+    }
+
+    /// Whether [`RingSegment::lower_bound`] of the piece is at least `cut`, without its
+    /// semiconcave part where the others already are.
+    fn prunes(&self, a: &Knot, b: &Knot, cut: Real) -> bool {
+        let delta = self.sides_and_lipschitz(a, b);
+        delta >= cut || (delta > 0.0 && self.semiconcave(a, b, delta) >= cut)
+    }
+
+    /// The largest of the sides' and the Lipschitz bounds of [`RingSegment::lower_bound`].
+    #[inline]
+    fn sides_and_lipschitz(&self, a: &Knot, b: &Knot) -> Real {
         let r = self.ring;
         let w = b.s - a.s;
         let lipschitz = 0.5 * (a.f + b.f - w);
@@ -200,15 +217,19 @@ impl<'a> RingSegment<'a> {
         if a.rho.min(b.rho) > r.outer {
             delta = delta.max(self.min_rho(a, b) - r.outer);
         }
-        if delta > 0.0 {
-            let k = 1.0 / (2.0 * delta);
-            // min over [0, w] of f0 + (f1 − f0)·x/w − k·x·(w − x): a convex quadratic in x.
-            let slope = (b.f - a.f) / w;
-            let x = ((k * w - slope) / (2.0 * k)).clamp(0.0, w);
-            let semiconcave = a.f + slope * x - k * x * (w - x);
-            return delta.max(semiconcave);
-        }
         delta
+    }
+
+    /// The semiconcave bound of [`RingSegment::lower_bound`] where the distance is at least
+    /// `delta` > 0 on the piece.
+    #[inline]
+    fn semiconcave(&self, a: &Knot, b: &Knot, delta: Real) -> Real {
+        let w = b.s - a.s;
+        let k = 1.0 / (2.0 * delta);
+        // min over [0, w] of f0 + (f1 − f0)·x/w − k·x·(w − x): a convex quadratic in x.
+        let slope = (b.f - a.f) / w;
+        let x = ((k * w - slope) / (2.0 * k)).clamp(0.0, w);
+        a.f + slope * x - k * x * (w - x)
     }
 
     /// The smallest signed distance on the segment, where (s, value), and a proven lower bound of
@@ -241,7 +262,7 @@ impl<'a> RingSegment<'a> {
     /// halvings down.
     fn descend(&self, a: Knot, b: Knot, depth: usize, search: &mut Search) {
         let cut = search.best.f.min(search.bound) - RING_TOLERANCE;
-        if self.lower_bound(&a, &b) >= cut {
+        if self.prunes(&a, &b, cut) {
             return;
         }
         let m = self.at(0.5 * (a.s + b.s));
