@@ -269,7 +269,8 @@ fn part_lengths(solids: &Solids, d: &Ends, out: &mut [Real]) {
     for (k, &(i, j)) in solids.pairs().iter().enumerate() {
         let (x, y) = (&d.link[i as usize], &d.link[j as usize]);
         // Each point pair's difference once (pieces share their ends), squared.
-        let squared: [[Real; LINK_PIECES + 1]; LINK_PIECES + 1] = std::array::from_fn(|p| std::array::from_fn(|q| (x[p] - y[q]).norm_squared()));
+        let squared: [[Real; LINK_PIECES + 1]; LINK_PIECES + 1] =
+            std::array::from_fn(|p| std::array::from_fn(|q| (x[p] - y[q]).norm_squared()));
         for u in 0..LINK_PIECES {
             for v in 0..LINK_PIECES {
                 let most = squared[u][v].max(squared[u][v + 1]).max(squared[u + 1][v]).max(squared[u + 1][v + 1]);
@@ -435,7 +436,17 @@ fn prepare<'a>(corner: &'a Corner, solids: &'a Solids, domain: &Domain) -> Resul
     // What the points of each bounded part lie within of the core the distance is taken to: a
     // sphere's or a capsule's radius for the wheel, both capsules' for a pair.
     let (ball, tube) = (solids.sizes.ball_joints / 2.0, solids.sizes.tubes / 2.0);
-    let radii: Vec<Real> = (0..STRIDE).map(|p| if p < MAX_SPHERES { ball } else if p < WHEEL { tube } else { 2.0 * tube }).collect();
+    let radii: Vec<Real> = (0..STRIDE)
+        .map(|p| {
+            if p < MAX_SPHERES {
+                ball
+            } else if p < WHEEL {
+                tube
+            } else {
+                2.0 * tube
+            }
+        })
+        .collect();
     let mut most = vec![(0.0, 0.0); STRIDE];
     for cell in rates.chunks(STRIDE) {
         for (m, r) in most.iter_mut().zip(cell) {
@@ -624,7 +635,9 @@ mod tests {
                 let at: Vec<usize> =
                     [(t.0, r.0), (t.1, r.0), (t.0, r.1), (t.1, r.1)].iter().map(|&(tt, rr)| memo.at(tt, rr).unwrap().at).collect();
                 let bounds: Vec<Real> = (0..STRIDE)
-                    .map(|p| curvature.part_lower(coarse, p, [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]), t.1 - t.0, r.1 - r.0, Real::INFINITY))
+                    .map(|p| {
+                        curvature.part_lower(coarse, p, [0, 1, 2, 3].map(|k| memo.lowers[at[k] + p]), t.1 - t.0, r.1 - r.0, Real::INFINITY)
+                    })
                     .collect();
                 let n = 8;
                 let mut sampled = vec![Real::INFINITY; STRIDE];
@@ -701,11 +714,19 @@ mod tests {
                 };
                 let rate = |p: usize, axis: usize| {
                     let r = curvature.rates[coarse * STRIDE + p];
-                    if axis == 0 { r.0 } else { r.1 }
+                    if axis == 0 {
+                        r.0
+                    } else {
+                        r.1
+                    }
                 };
                 let accel = |p: usize, axis: usize| {
                     let a = curvature.accels[coarse * STRIDE + p];
-                    if axis == 0 { a.0 } else { a.1 }
+                    if axis == 0 {
+                        a.0
+                    } else {
+                        a.1
+                    }
                 };
                 for j in 0..=n {
                     for i in 0..=n {
