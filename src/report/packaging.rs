@@ -210,14 +210,7 @@ pub fn page(design: &Design, c: &Clearances, views: &[Vec<u8>], charts: &[Option
                     ),
                 )
             };
-            figures.push(Img {
-                title,
-                caption,
-                file: chart_file(w),
-                src,
-                width,
-                height,
-            });
+            figures.push(Img { title, caption, file: chart_file(w), src, width, height });
         }
     }
     Page { file: design.file.clone(), rows, figures, views_skipped: views.is_empty(), no_maps: charts.iter().all(|c| c.is_none()) }

@@ -251,7 +251,8 @@ fn a_rear_corner_charts_its_clearances_against_travel() {
     use wishbone::plot::clearance::travel_chart;
     let yaml = std::fs::read_to_string(root().join("designs/fsae-rear.yaml")).unwrap();
     assert!(!yaml.contains("packaging:"), "fsae-rear.yaml has a packaging section now: use it as is");
-    let yaml = format!("{yaml}\npackaging:\n  rim_inner_diameter: 330\n  tyre: {{ diameter: 470, width: 200 }}\n  tubes: 16\n  ball_joints: 28\n");
+    let yaml =
+        format!("{yaml}\npackaging:\n  rim_inner_diameter: 330\n  tyre: {{ diameter: 470, width: 200 }}\n  tubes: 16\n  ball_joints: 28\n");
     let (d, c) = crate::support::parse(&yaml);
     let solids = c.packaging.expect("the section just added");
     let domain = Domain::of(&d);

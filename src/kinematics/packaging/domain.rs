@@ -600,6 +600,16 @@ fn search(
 mod tests {
     use super::*;
 
+    /// Uniform numbers in [0, 1) by xorshift64 from `seed`: the same sequence every run.
+    fn uniform(mut state: u64) -> impl FnMut() -> Real {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as Real / (1u64 << 53) as Real
+        }
+    }
+
     /// Each bounded part's cell bound ([`Curvature::part_lower`], first and second order) against
     /// a fine sample of that part's clearance in the cell, on random sub-cells (1 to 1/8 of a
     /// coarse cell a side, anywhere in it) of the bundled designs' domains: never above the
@@ -616,13 +626,7 @@ mod tests {
             // Every part searched to the end, none settled as far.
             let reach = vec![Real::INFINITY; STRIDE].into_boxed_slice();
             let mut memo = Memo { corner: &corner, solids: &solids, seen: HashMap::new(), lowers: Vec::new(), reach, wheel_done: false };
-            let mut state = 0x2545_f491_4f6c_dd1d_u64;
-            let mut uniform = move || {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                (state >> 11) as Real / (1u64 << 53) as Real
-            };
+            let mut uniform = uniform(0x2545_f491_4f6c_dd1d);
             for _ in 0..64 {
                 let coarse = ((uniform() * cells.len() as Real) as usize).min(cells.len() - 1);
                 let ((t0, t1), (r0, r1)) = cells[coarse];
@@ -679,13 +683,7 @@ mod tests {
             let (design, corner) = crate::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).unwrap();
             let solids = corner.packaging.unwrap();
             let Prepared { cells, curvature, .. } = prepare(&corner, &solids, &Domain::of(&design)).unwrap();
-            let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-            let mut uniform = move || {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                (state >> 11) as Real / (1u64 << 53) as Real
-            };
+            let mut uniform = uniform(0x9e37_79b9_7f4a_7c15);
             for _ in 0..48 {
                 let coarse = ((uniform() * cells.len() as Real) as usize).min(cells.len() - 1);
                 let ((t0, t1), (r0, r1)) = cells[coarse];
@@ -712,22 +710,10 @@ mod tests {
                         }
                     }
                 };
-                let rate = |p: usize, axis: usize| {
-                    let r = curvature.rates[coarse * STRIDE + p];
-                    if axis == 0 {
-                        r.0
-                    } else {
-                        r.1
-                    }
-                };
-                let accel = |p: usize, axis: usize| {
-                    let a = curvature.accels[coarse * STRIDE + p];
-                    if axis == 0 {
-                        a.0
-                    } else {
-                        a.1
-                    }
-                };
+                // A (travel, rack) pair's member along `axis` (0 travel, 1 rack).
+                let along = |v: (Real, Real), axis: usize| if axis == 0 { v.0 } else { v.1 };
+                let rate = |p: usize, axis: usize| along(curvature.rates[coarse * STRIDE + p], axis);
+                let accel = |p: usize, axis: usize| along(curvature.accels[coarse * STRIDE + p], axis);
                 for j in 0..=n {
                     for i in 0..=n {
                         let e = &ends[j][i];

@@ -216,7 +216,6 @@ pub fn car_pdf(
         flow.y += ROW;
     }
 
-
     // The views.
     let pic = |size: (u32, u32), w: f32| (w, w * size.1 as f32 / size.0 as f32);
     let (sw, sh) = pic(SHEET_SIDE_SIZE, width);
