@@ -212,14 +212,16 @@ struct MetricRow {
     changed: bool,
 }
 
-#[derive(Serialize)]
-struct Img {
-    title: String,
-    caption: String,
-    file: String,
-    src: Value,
-    width: u32,
-    height: u32,
+/// A picture as a page shows it: its title and caption, its file in the folder, its `src` (a data
+/// URI or the file) and its size, px. The Packaging section's too.
+#[derive(Debug, Serialize)]
+pub struct Img {
+    pub title: String,
+    pub caption: String,
+    pub file: String,
+    pub src: Value,
+    pub width: u32,
+    pub height: u32,
 }
 
 #[derive(Serialize)]

@@ -5,6 +5,7 @@
 //! the clearance over (travel, rack) with the target's contour and the worst pose
 //! (`charts/clearance-wheel.png`, `charts/clearance-link.png`). `summary.md` gets a line each.
 
+use super::html::Img;
 use super::{fixed, ReportError};
 use crate::design::{Design, TargetScope};
 use crate::kinematics::packaging::{worst_over, Domain, Worst, WorstPair};
@@ -93,17 +94,6 @@ pub fn charts(design: &Design, corner: &Corner, c: &Clearances) -> Result<Vec<Op
             Ok(Some(super::encode_chart_png(&img, &fig)?))
         })
         .collect()
-}
-
-/// A picture of the section, as the page shows it.
-#[derive(Debug, Serialize)]
-pub struct Img {
-    pub title: String,
-    pub caption: String,
-    pub file: String,
-    pub src: minijinja::Value,
-    pub width: u32,
-    pub height: u32,
 }
 
 /// A clearance's row of the section's table.

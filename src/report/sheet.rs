@@ -47,10 +47,11 @@ const TITLE_H: i32 = 104;
 const GAP: i32 = 16;
 const ROW: i32 = 19;
 
-const PASS: RGBColor = RGBColor(0, 122, 77);
-const FAIL: RGBColor = RGBColor(190, 30, 30);
-const RULE: RGBColor = RGBColor(200, 200, 200);
-const STRIPE: RGBColor = RGBColor(244, 245, 247);
+/// The sheets' colours (the car's sheet too): a met and a missed target, rules and table stripes.
+pub(crate) const PASS: RGBColor = RGBColor(0, 122, 77);
+pub(crate) const FAIL: RGBColor = RGBColor(190, 30, 30);
+pub(crate) const RULE: RGBColor = RGBColor(200, 200, 200);
+pub(crate) const STRIPE: RGBColor = RGBColor(244, 245, 247);
 
 pub(crate) type Area<'a> = DrawingArea<crate::plot::text::GlyphText<BitMapBackend<'a>>, plotters::coord::Shift>;
 

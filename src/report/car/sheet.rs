@@ -7,7 +7,7 @@ use super::views::{CarViews, ChartImages, SHEET_FRONT_SIZE, SHEET_SIDE_SIZE};
 use super::{value_rows, CarAnalysis, ReportError, TABLE_AXLES};
 use crate::format::{fixed, unit_cell};
 use crate::plot::style;
-use crate::report::sheet::{clip, rect, text, with_resolution, Drawn, CHART_SIZE, SIZE};
+use crate::report::sheet::{clip, rect, text, with_resolution, Drawn, CHART_SIZE, FAIL, PASS, RULE, SIZE, STRIPE};
 use crate::report::{encode_render_png, Report, VERSION};
 use image::RgbImage;
 use plotters::prelude::*;
@@ -17,10 +17,6 @@ const MARGIN: i32 = 36;
 const TITLE_H: i32 = 96;
 const GAP: i32 = 14;
 const ROW: i32 = 17;
-const PASS: RGBColor = RGBColor(0, 122, 77);
-const FAIL: RGBColor = RGBColor(190, 30, 30);
-const RULE: RGBColor = RGBColor(200, 200, 200);
-const STRIPE: RGBColor = RGBColor(244, 245, 247);
 
 /// Where the sheet's blocks lie, px from the top.
 pub struct Layout {
